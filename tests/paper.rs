@@ -87,6 +87,22 @@ fn verdict(s: &Value, id: &str) -> String {
         .to_owned()
 }
 
+/// The rows of a CSV table (header excluded).
+fn csv_rows(path: &Path) -> Vec<Vec<String>> {
+    csv::Reader::from_path(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .records()
+        .map(|r| r.unwrap().iter().map(str::to_owned).collect())
+        .collect()
+}
+
+/// The row whose first cells are `key`.
+fn find_row<'a>(rows: &'a [Vec<String>], key: &[&str]) -> &'a [String] {
+    rows.iter()
+        .find(|r| r.iter().zip(key).all(|(a, b)| a == b))
+        .unwrap_or_else(|| panic!("no row {key:?}"))
+}
+
 /// Rewrites every record of `results.jsonl` with `edit`.
 fn edit_results(out: &Path, edit: impl Fn(&mut Value)) {
     let path = out.join("results.jsonl");
@@ -146,6 +162,53 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
         .collect();
     assert!(charts.iter().any(|c| c.starts_with("fair-")));
     assert!(charts.iter().any(|c| c.starts_with("paper-")));
+
+    // Quality of the best points: per optimiser, the median clearance of the continuous
+    // curve and the rate of best paths that collide between samples, as computed here
+    // from the records themselves.
+    let quality = csv_rows(&out.join("tables/fair-quality.csv"));
+    let rates = csv_rows(&out.join("tables/fair-quality_rates.csv"));
+    assert!(md.contains("### Quality of the best points"));
+    for p in ["path@s1", "path@s2"] {
+        for o in ["coa@paper", "ga@paper", "random@paper"] {
+            let mine: Vec<&Value> = records
+                .iter()
+                .filter(|r| r["view"] == "fair" && r["problem"] == p && r["optimizer"] == o)
+                .collect();
+            let value = |r: &Value, k: &str| r["quality"][k].as_f64();
+            // Scenario 1 has no obstacle: its clearance is +inf (`null`), and not shown.
+            let mut c: Vec<f64> = mine
+                .iter()
+                .filter_map(|r| value(r, "min_clearance"))
+                .collect();
+            c.sort_by(f64::total_cmp);
+            let key = [p, "min_clearance", o];
+            if p == "path@s1" {
+                assert!(c.is_empty());
+                assert!(!quality.iter().any(|r| r[..3] == key), "{p} {o}");
+            } else {
+                let row = find_row(&quality, &key);
+                assert_eq!(row[3], "5");
+                assert_eq!(row[4].parse::<f64>().unwrap(), c[2], "{p} {o}: median of 5");
+            }
+            let collide: f64 = mine
+                .iter()
+                .map(|r| value(r, "continuous_collides").unwrap())
+                .sum();
+            let row = find_row(&rates, &[p, "continuous_collides", o]);
+            assert_eq!(row[4].parse::<f64>().unwrap(), collide / 5.0, "{p} {o}");
+            // At most two tracking figures per cell (the paper's Figs. 13-21: poses
+            // against the reference, forces), every check of the cell in the same two.
+            let figures = md
+                .lines()
+                .filter(|l| l.starts_with("![") && l.contains(&format!(": {o} on {p}]")))
+                .count();
+            assert!(
+                (1..=2).contains(&figures),
+                "{p} {o}: {figures} tracking figures"
+            );
+        }
+    }
 
     // The claims hold numbers from the run: one COA iteration costs more evaluations
     // than one GA generation (GA@paper: 190 per generation after the first 200).

@@ -55,7 +55,7 @@ fn writes_every_file_and_every_svg_parses() {
         "pairwise",
         "ranks",
         "sweep",
-        "downstream",
+        "downstream_toy_tracking",
     ] {
         assert!(
             d.join("tables").join(format!("{t}.csv")).is_file(),
@@ -197,11 +197,21 @@ fn tables_hold_the_hand_computed_numbers() {
     }
     assert_eq!(s[7], "FAIL");
     // Downstream on the corridor: a's best point (0.1, 0.2) costs 0.04 + 0.25 = 0.29.
-    let ds = read(d, "tables/downstream.csv");
-    assert!(
-        ds.contains("corridor,a,toy_tracking,FAIL,cost = 0.29,cost 0.2899999"),
-        "{ds}"
+    // One column per metric, the failed criteria counted in the table and listed below it.
+    let ds = csv(d, "downstream_toy_tracking");
+    assert_eq!(
+        ds[0],
+        ["problem", "optimizer", "verdict", "cost", "failed criteria"]
     );
+    let row = ds.iter().find(|r| r[..2] == ["corridor", "a"]).unwrap();
+    assert_eq!(row[2], "FAIL");
+    assert!(
+        (row[3].parse::<f64>().unwrap() - 0.29).abs() < 1e-12,
+        "{row:?}"
+    );
+    assert_eq!(row[4], "1");
+    let md = read(d, "report.md");
+    assert!(md.contains("- `a` on `corridor`: cost 0.2899999"), "{md}");
     // Across two problems b always ranks 2nd: average ranks 1 and 2.
     assert_eq!(csv(d, "ranks")[1..], [vec!["a", "1"], vec!["b", "2"]]);
 }
@@ -366,6 +376,66 @@ fn a_chart_that_cannot_be_drawn_is_reported_and_the_rest_is_written() {
     assert!(dir.path().join("charts/final_sphere_dim_2.svg").is_file());
     assert!(dir.path().join("summary.json").is_file() && dir.path().join("report.html").is_file());
     assert!(md.contains("on `void`, `a` has runs but"), "{md}");
+}
+
+#[test]
+fn quality_measures_give_medians_iqrs_and_flag_rates() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut records = fixtures::records("corridor");
+    let a: Vec<u32> = records
+        .iter()
+        .filter(|r| r.optimizer == "a")
+        .map(|r| r.rep)
+        .collect();
+    assert_eq!(a, [0, 1, 2, 3, 4]);
+    for r in records.iter_mut() {
+        let k = f64::from(r.rep);
+        // clearance 0.1, 0.2, ..., 0.5 by rep (b's reps 4 and 6 without a finite
+        // value); `collides` on the odd reps.
+        let clearance = (r.optimizer == "a" || r.rep < 4).then_some(0.1 * (k + 1.0));
+        r.quality.insert("clearance".into(), clearance);
+        r.quality
+            .insert("collides".into(), Some(f64::from(r.rep % 2 == 1)));
+    }
+    render(dir.path(), &records, &fixtures::problems(), &settings()).unwrap();
+    let md = read(dir.path(), "report.md");
+    assert!(md.contains("## Quality of the best points"), "{md}");
+    // Median and quartiles of 0.1 .. 0.5 (linear interpolation, as numpy): 0.3, 0.2, 0.4;
+    // of 0.1 .. 0.4: 0.25, 0.175, 0.325.
+    let rows = csv(dir.path(), "quality");
+    let row = |o: &str| {
+        rows.iter()
+            .find(|r| r[1] == "clearance" && r[2] == o)
+            .unwrap()
+    };
+    let nums = |r: &[String]| -> Vec<f64> { r[4..].iter().map(|x| x.parse().unwrap()).collect() };
+    assert_eq!(row("a")[3], "5");
+    for (got, want) in nums(row("a")).iter().zip([0.3, 0.2, 0.4, 0.1, 0.5]) {
+        assert!((got - want).abs() < 1e-12, "{:?}", row("a"));
+    }
+    assert_eq!(row("b")[3], "4");
+    for (got, want) in nums(row("b")).iter().zip([0.25, 0.175, 0.325, 0.1, 0.4]) {
+        assert!((got - want).abs() < 1e-12, "{:?}", row("b"));
+    }
+    // The 0/1 measure is a rate over the finished runs: 2 of a's 5, 2 of b's 6 (reps 0-4
+    // and 6; rep 5 failed).
+    let rates = csv(dir.path(), "quality_rates");
+    assert_eq!(
+        rates[0],
+        ["problem", "measure", "optimizer", "runs", "rate"]
+    );
+    for (o, runs, rate) in [("a", "5", 0.4), ("b", "6", 2.0 / 6.0)] {
+        let r = rates
+            .iter()
+            .find(|r| r[1] == "collides" && r[2] == o)
+            .unwrap();
+        assert_eq!(r[3], runs);
+        assert!((r[4].parse::<f64>().unwrap() - rate).abs() < 1e-15, "{r:?}");
+    }
+    assert!(
+        md.contains("`collides` = 1 in 40 % of the runs of `a`"),
+        "{md}"
+    );
 }
 
 #[test]

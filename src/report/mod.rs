@@ -20,19 +20,33 @@
 //! are still written.
 //!
 //! [`write_atomic`] is [`crate::io::write_atomic`], re-exported.
+//!
+//! # The data path
+//! ```text
+//! records + validation --analysis--> Analysis --model::build--> model (summary.json)
+//!   --sections--> blocks (text, tables, charts as data) --Document::draw--> Document
+//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/, coco/
+//! ```
+//! - `analysis`: groups, summaries, tests (the statistics of [`crate::stats`]).
+//! - `model`: the typed model of every number shown; `summary.json` is it serialised.
+//! - `sections`: one module per section, model to blocks; the module docs say how to add
+//!   a statistic.
+//! - `output`: one implementation of its `Output` trait per format; the module docs say
+//!   how to add one.
 
 mod analysis;
 mod charts;
 mod checks;
 mod claims;
 mod coco;
-mod content;
 mod doc;
 mod environment;
 mod ioh;
+mod model;
+mod output;
+mod sections;
 mod settings;
 mod suite_ecdf;
-mod summary;
 mod text;
 mod views;
 
@@ -142,15 +156,14 @@ pub fn render(
         .collect();
     let claims = claims::compute(&view_data, validation, settings.alpha);
     let single = parts.len() == 1 && parts[0].0.is_empty();
-    let mut blocks = Vec::new();
-    let mut warnings = Vec::new();
-    let mut summaries = Vec::new();
     // The other views show no validation sections (their best runs are not validated).
     let unvalidated = ReportSettings {
         sweeps: false,
         downstream: false,
         ..settings.clone()
     };
+    let mut blocks = Vec::new();
+    let mut models = Vec::new();
     for (i, ((view, recs), a)) in parts.iter().zip(&analyses).enumerate() {
         let (v, s) = if i == 0 {
             (validation, settings)
@@ -158,18 +171,13 @@ pub fn render(
             (&others, &unvalidated)
         };
         let checks = checks::Checks::from_stored(a, v, s);
-        let mut content = content::build(&name, &title, recs, a, &checks, s);
-        let (suite_blocks, suite_warnings) = suite_ecdf::section(a);
-        content.blocks.extend(suite_blocks);
-        content.warnings.extend(suite_warnings);
-        warnings.extend(content.warnings.iter().cloned());
-        let view_summary = summary::summary(&name, &title, a, &checks, settings);
+        let m = model::build(view, recs, a, &checks, i == 0, settings.alpha);
+        let view_blocks = sections::view(&m, &name, &title, &settings.producer, s);
         if single {
-            blocks = content.blocks;
+            blocks = view_blocks;
             // The claims come right after the title and the introduction.
             let at = blocks.len().min(2);
             blocks.splice(at..at, claims.blocks());
-            summaries.push(view_summary);
         } else {
             let heading = format!(
                 "View `{view}`: {} runs{}",
@@ -180,9 +188,9 @@ pub fn render(
                     ""
                 }
             );
-            blocks.extend(views::nest(content.blocks, view, heading));
-            summaries.push(serde_json::json!({ "view": view, "summary": view_summary }));
+            blocks.extend(views::nest(view_blocks, view, heading));
         }
+        models.push(m);
     }
     if !single {
         let mut head = vec![
@@ -202,57 +210,45 @@ pub fn render(
         head.append(&mut blocks);
         blocks = head;
     }
+    sections::files(&mut blocks, settings);
     // The "Environment" section: who made these results (absent file: no section).
     let provenance = crate::provenance::Provenance::read(dir)?;
     environment::section(&mut blocks, &provenance);
 
+    let body = if single {
+        model::Body::Single(Box::new(models.pop().unwrap_or_default()))
+    } else {
+        model::Body::Views {
+            views: models
+                .into_iter()
+                .map(|m| model::NamedView {
+                    view: m.view.clone(),
+                    summary: m,
+                })
+                .collect(),
+        }
+    };
+    let report = model::Report {
+        name,
+        title,
+        producer: settings.producer.clone(),
+        settings: settings.clone(),
+        body,
+        claims,
+    };
+    let document = doc::Document::draw(&report.title, blocks);
+    let cx = output::Context {
+        dir,
+        model: &report,
+        doc: &document,
+        first: analyses.first(),
+    };
     let mut out = Rendered {
-        warnings,
+        warnings: document.warnings.clone(),
         ..Rendered::default()
     };
-    let mut write = |path: PathBuf, bytes: &[u8]| -> Result<()> {
-        write_atomic(&path, bytes)?;
-        out.files.push(path);
-        Ok(())
-    };
-    for (file, svg) in content::charts_of(&blocks) {
-        write(dir.join(file), svg.as_bytes())?;
-    }
-    for t in content::tables_of(&blocks) {
-        write(
-            dir.join("tables").join(format!("{}.csv", t.name)),
-            t.to_csv().as_bytes(),
-        )?;
-    }
-    write(dir.join("report.md"), doc::markdown(&blocks).as_bytes())?;
-    write(
-        dir.join("report.html"),
-        doc::html(&title, &blocks).as_bytes(),
-    )?;
-    let mut summary = if single {
-        summaries.pop().unwrap_or_default()
-    } else {
-        serde_json::json!({ "name": name, "title": title, "views": summaries })
-    };
-    if let Some(map) = summary.as_object_mut() {
-        map.insert(
-            "claims".into(),
-            serde_json::to_value(&claims).unwrap_or_default(),
-        );
-    }
-    let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
-    write(dir.join("summary.json"), text.as_bytes())?;
-    // IOH export: the first view's runs (one budget, as IOHanalyzer expects).
-    if settings.ioh
-        && let Some(a) = analyses.first()
-    {
-        out.files.extend(ioh::export(dir, a)?);
-    }
-    // COCO export: the first view's runs, as the IOH one.
-    if settings.coco
-        && let Some(a) = analyses.first()
-    {
-        out.files.extend(coco::export(dir, a)?);
+    for o in output::all(settings) {
+        out.files.extend(o.write(&cx)?);
     }
     Ok(out)
 }

@@ -17,12 +17,10 @@
 //! pair solved at `t <= B` (0 if unsolved), which rewards solving early.
 
 use super::analysis::{self, Analysis};
-use super::charts;
 use super::coco::{BbobProblem, bbob_problem};
-use super::doc::{Block, Table};
-use super::text::short;
 use crate::record::RunRecord;
 use crate::stats;
+use serde::Serialize;
 use std::collections::BTreeSet;
 use std::ops::RangeInclusive;
 
@@ -153,112 +151,82 @@ fn ranked(aggs: &[Aggregate], budget: u64) -> Vec<usize> {
     idx
 }
 
-/// The section of the report (nothing without bbob runs), and the charts not drawn.
-pub(crate) fn section(a: &Analysis<'_>) -> (Vec<Block>, Vec<String>) {
+/// The aggregated ECDFs of every (dimension, function group) cell of the bbob runs of
+/// `a` (nothing without bbob runs): per dimension all functions first, then cocopp's five
+/// groups; optimisers ranked best first.
+pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
     let dims: BTreeSet<u64> = a
         .problems
         .iter()
         .filter_map(bbob_problem)
         .map(|b| b.dim)
         .collect();
-    let mut blocks = Vec::new();
-    let mut warnings = Vec::new();
-    if dims.is_empty() {
-        return (blocks, warnings);
-    }
-    blocks.push(Block::Heading(
-        2,
-        "bbob suite: aggregated runtime ECDFs".into(),
-    ));
-    blocks.push(Block::Para(
-        "As cocopp aggregates: for each dimension, the fraction of (run, target) pairs solved within a \
-         number of evaluations, over all functions and instances and over cocopp's five function groups; \
-         51 targets fopt + Δf, Δf = 10^2 ... 10^-8 in steps of 10^0.2. Ranked by the fraction solved at \
-         the largest budget, then by the area under the ECDF on log(evaluations) (1 = every pair solved \
-         at the first evaluation). Plain empirical ECDFs, without cocopp's simulated restarts; \
-         `coco/` holds the runs for cocopp itself."
-            .into(),
-    ));
-    let mut table = Table::new(
-        "bbob_ecdf",
-        &[
-            "dimension",
-            "functions",
-            "rank",
-            "optimizer",
-            "runs",
-            "pairs",
-            "budget",
-            "solved at budget",
-            "ECDF area",
-        ],
-    );
-    let mut verdicts = Vec::new();
     let all = ("all", "all functions", 1..=crate::suite::BBOB_FUNCTIONS);
+    let mut out = Vec::new();
     for &dim in &dims {
         for (key, name, functions) in std::iter::once(&all).chain(GROUPS.iter()) {
             let (aggs, budget) = aggregate(a, dim, functions);
             if aggs.is_empty() {
                 continue;
             }
-            let order = ranked(&aggs, budget);
-            let label = format!("f{}-f{} ({name})", functions.start(), functions.end());
-            for (rank, &i) in order.iter().enumerate() {
-                let g = &aggs[i];
-                table.push(vec![
-                    dim.into(),
-                    label.clone().into(),
-                    (rank + 1).into(),
-                    g.optimizer.as_str().into(),
-                    g.runs.into(),
-                    g.hits.len().into(),
-                    budget.into(),
-                    g.solved(budget).into(),
-                    g.area(budget).into(),
-                ]);
-            }
-            if *key == "all" {
-                let list: Vec<String> = order
-                    .iter()
-                    .map(|&i| {
-                        format!(
-                            "`{}` ({})",
-                            aggs[i].optimizer,
-                            short(aggs[i].solved(budget))
-                        )
-                    })
-                    .collect();
-                verdicts.push(format!(
-                    "{dim}-D, all functions, pairs solved at {budget} evaluations: {}",
-                    list.join(" > ")
-                ));
-            }
             let grid = analysis::log_grid(budget, 120);
-            let curves: Vec<charts::Curve> = order
-                .iter()
-                .map(|&i| charts::Curve {
-                    label: aggs[i].optimizer.clone(),
-                    points: grid
-                        .iter()
-                        .map(|&e| (e as f64, aggs[i].solved(e)))
-                        .collect(),
+            let ranking = ranked(&aggs, budget)
+                .into_iter()
+                .map(|i| {
+                    let g = &aggs[i];
+                    SuiteEntry {
+                        optimizer: g.optimizer.clone(),
+                        runs: g.runs,
+                        pairs: g.hits.len(),
+                        solved_at_budget: g.solved(budget),
+                        ecdf_area: g.area(budget),
+                        curve: grid.iter().map(|&e| (e as f64, g.solved(e))).collect(),
+                    }
                 })
                 .collect();
-            let title = format!("bbob {dim}-D, {label}: runtime ECDF, 51 targets");
-            let file = format!("charts/bbob_ecdf_d{dim:02}_{key}.svg");
-            match charts::ecdf(&title, budget as f64, &curves) {
-                Ok(svg) => blocks.push(Block::Chart { title, file, svg }),
-                Err(e) => {
-                    let msg = format!("chart `{file}` ({title}) not drawn: {e}");
-                    blocks.push(Block::Para(format!("*{msg}*")));
-                    warnings.push(msg);
-                }
-            }
+            out.push(SuiteCell {
+                dim,
+                key: (*key).to_owned(),
+                functions: format!("f{}-f{} ({name})", functions.start(), functions.end()),
+                budget,
+                ranking,
+            });
         }
     }
-    blocks.insert(2, Block::List(verdicts));
-    blocks.push(Block::Table(table));
-    (blocks, warnings)
+    out
+}
+
+/// One (dimension, functions) cell of the suite's aggregation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub(crate) struct SuiteCell {
+    /// The dimension.
+    pub(crate) dim: u64,
+    /// `all` or the group's key (`separable`, ...).
+    pub(crate) key: String,
+    /// The functions, as `f1-f5 (separable)`.
+    pub(crate) functions: String,
+    /// The largest evaluations of a run in the cell.
+    pub(crate) budget: u64,
+    /// The optimisers, best first.
+    pub(crate) ranking: Vec<SuiteEntry>,
+}
+
+/// One optimiser in a [`SuiteCell`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub(crate) struct SuiteEntry {
+    /// The optimiser.
+    pub(crate) optimizer: String,
+    /// Its runs in the cell.
+    pub(crate) runs: usize,
+    /// Its (run, target) pairs.
+    pub(crate) pairs: usize,
+    /// The fraction of pairs solved at the cell's budget.
+    pub(crate) solved_at_budget: f64,
+    /// The normalised area under its ECDF.
+    pub(crate) ecdf_area: f64,
+    /// The ECDF `(evaluations, fraction solved)` on a log grid (chart data).
+    #[serde(skip)]
+    pub(crate) curve: Vec<(f64, f64)>,
 }
 
 #[cfg(test)]

@@ -47,14 +47,13 @@ pub(crate) fn nest(blocks: Vec<Block>, view: &str, heading: String) -> Vec<Block
                 t.name = format!("{view}-{}", t.name);
                 Block::Table(t)
             }
-            Block::Chart { title, file, svg } => Block::Chart {
-                title,
-                file: match file.strip_prefix("charts/") {
+            Block::Chart(mut c) => {
+                c.file = match c.file.strip_prefix("charts/") {
                     Some(rest) => format!("charts/{view}-{rest}"),
-                    None => format!("{view}-{file}"),
-                },
-                svg,
-            },
+                    None => format!("{view}-{}", c.file),
+                };
+                Block::Chart(c)
+            }
             other => other,
         });
     }

@@ -1,6 +1,7 @@
 //! Charts, drawn with plotters into SVG strings. Each chart takes its data as plain
 //! structs and returns `Result<String, String>` (the error says what failed); nothing here
-//! panics or writes files.
+//! panics or writes files. Sections ask for charts as data ([`ChartSpec`]), drawn once
+//! when the document is assembled.
 
 mod boxplot;
 mod cd;
@@ -9,6 +10,7 @@ mod ecdf;
 mod figure;
 mod lines;
 mod panels;
+mod spec;
 mod ticks;
 
 pub(crate) use boxplot::{BoxData, box_plot};
@@ -17,7 +19,8 @@ pub(crate) use convergence::{Band, convergence};
 pub(crate) use ecdf::{Curve, ecdf};
 pub(crate) use figure::{figure, overlay};
 pub(crate) use lines::{Line, lines};
-pub(crate) use panels::series_figures;
+pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};
+pub(crate) use spec::ChartSpec;
 pub(crate) use ticks::{LABELS, TickFormat};
 
 use plotters::coord::Shift;

@@ -59,15 +59,12 @@ pub(crate) fn panels(title: &str, x_label: &str, panels: &[Panel]) -> ChartResul
     })
 }
 
-/// The figures of a downstream check's series: charts (`Series::chart`) whose series carry
-/// the same labels (for the robot: `reference` and `actual` for x, y and rotation; only
-/// `actual` for the forces) share a figure, one panel per chart, in order of first
-/// appearance. Each item is `(figure name, title, svg)`; the name joins the chart names
-/// with `-`, the title is `"<chart>, <chart>, ...: <suffix>"`.
-pub(crate) fn series_figures(
-    series: &[Series],
-    suffix: &str,
-) -> Vec<(String, String, ChartResult)> {
+/// The figures of a downstream check's series, as data: charts (`Series::chart`) whose
+/// series carry the same labels (for the robot: `reference` and `actual` for x, y and
+/// rotation; only `actual` for the forces) share a figure, one panel per chart, in order
+/// of first appearance. Each item is `(figure name, title, panels)`; the name joins the
+/// chart names with `-`, the title is `"<chart>, <chart>, ...: <suffix>"`.
+pub(crate) fn series_panels(series: &[Series], suffix: &str) -> Vec<(String, String, Vec<Panel>)> {
     // Charts in order of first appearance, each with its series.
     let mut charts: Vec<(&str, Vec<&Series>)> = Vec::new();
     for s in series {
@@ -107,11 +104,27 @@ pub(crate) fn series_figures(
         .into_iter()
         .map(|(_, ps, names)| {
             let title = format!("{}: {suffix}", names.join(", "));
-            let svg = panels(&title, "time [s]", &ps);
-            (names.join("-"), title, svg)
+            (names.join("-"), title, ps)
         })
         .collect()
 }
+
+/// [`series_panels`], drawn: `(figure name, title, svg)`.
+pub(crate) fn series_figures(
+    series: &[Series],
+    suffix: &str,
+) -> Vec<(String, String, ChartResult)> {
+    series_panels(series, suffix)
+        .into_iter()
+        .map(|(name, title, ps)| {
+            let svg = panels(&title, TIME_AXIS, &ps);
+            (name, title, svg)
+        })
+        .collect()
+}
+
+/// The label of the shared time axis of a check's figures.
+pub(crate) const TIME_AXIS: &str = "time [s]";
 
 #[cfg(test)]
 mod tests {

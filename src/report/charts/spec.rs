@@ -1,0 +1,116 @@
+//! Charts as data: what a section asks to draw, drawn later by [`ChartSpec::draw`]
+//! (so a section never draws, and the drawing of all charts can run in parallel).
+
+use super::figure::Overlay;
+use super::panels::{Panel, panels};
+use super::{
+    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure,
+    lines,
+};
+
+/// One chart to draw, with its data.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum ChartSpec {
+    /// Box plots of values per label ([`box_plot`]).
+    Box {
+        /// Title.
+        title: String,
+        /// Label of the y axis.
+        y_label: String,
+        /// One box per label.
+        data: Vec<BoxData>,
+    },
+    /// Median lines with interquartile bands ([`convergence`]).
+    Convergence {
+        /// Title.
+        title: String,
+        /// The x axis.
+        x: Axis,
+        /// The y axis.
+        y: Axis,
+        /// One band per label.
+        bands: Vec<Band>,
+    },
+    /// Runtime ECDFs ([`ecdf`]).
+    Ecdf {
+        /// Title.
+        title: String,
+        /// The right end of the evaluations axis.
+        max_evals: f64,
+        /// One curve per label.
+        curves: Vec<Curve>,
+    },
+    /// A critical-difference diagram ([`cd_diagram`]).
+    Cd {
+        /// Title.
+        title: String,
+        /// The methods.
+        names: Vec<String>,
+        /// Their average ranks.
+        ranks: Vec<f64>,
+        /// The critical difference.
+        cd: Option<f64>,
+    },
+    /// Lines with a marker each ([`lines`]).
+    Lines {
+        /// Title.
+        title: String,
+        /// Label of the x axis.
+        x_label: String,
+        /// Label of the y axis.
+        y_label: String,
+        /// The lines.
+        data: Vec<Line>,
+    },
+    /// A problem's figure, several best points overlaid ([`figure`]).
+    Figure(Overlay),
+    /// Stacked panels on one time axis ([`panels`]).
+    Panels {
+        /// Title.
+        title: String,
+        /// Label of the shared x axis.
+        x_label: String,
+        /// The panels, top to bottom.
+        panels: Vec<Panel>,
+    },
+    /// A chart whose data do not allow drawing it, with the reason.
+    Unavailable(String),
+}
+
+impl ChartSpec {
+    /// The SVG text, or why it could not be drawn.
+    pub(crate) fn draw(&self) -> ChartResult {
+        match self {
+            ChartSpec::Box {
+                title,
+                y_label,
+                data,
+            } => box_plot(title, y_label, data),
+            ChartSpec::Convergence { title, x, y, bands } => convergence(title, x, y, bands),
+            ChartSpec::Ecdf {
+                title,
+                max_evals,
+                curves,
+            } => ecdf(title, *max_evals, curves),
+            ChartSpec::Cd {
+                title,
+                names,
+                ranks,
+                cd,
+            } => cd_diagram(title, names, ranks, *cd),
+            ChartSpec::Lines {
+                title,
+                x_label,
+                y_label,
+                data,
+            } => lines(title, x_label, y_label, None, data),
+            ChartSpec::Figure(o) => figure(o),
+            ChartSpec::Panels {
+                title,
+                x_label,
+                panels: p,
+            } => panels(title, x_label, p),
+            ChartSpec::Unavailable(why) => Err(why.clone()),
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! The sections of the report: each turns part of the model ([`super::model`]) into
+//! document blocks (text, typed tables, charts as data). A section reads the model only;
+//! it computes no statistic, reads no file and runs no plugin code.
+//!
+//! # Adding a statistic
+//! 1. Compute it where the data are: a function in [`crate::stats`] (tested against an
+//!    independent reference), called from the analysis ([`super::analysis`]) or the
+//!    model builder ([`super::model`]) with the records of one problem or optimiser.
+//! 2. Give it a field of the model (a typed struct; it is then in `summary.json`).
+//! 3. Show it: a table column or a sentence in the section that owns the topic (or a new
+//!    section module here, listed in [`view`]). The CSV, Markdown and HTML outputs follow
+//!    by themselves.
+
+mod across;
+mod downstream;
+mod figures;
+mod overview;
+mod quality;
+mod results;
+mod suite;
+mod sweeps;
+
+use super::charts::ChartSpec;
+use super::doc::{Block, Chart, Table};
+use super::model::ViewModel;
+use super::settings::ReportSettings;
+use super::text::Slugs;
+
+/// A document being built: blocks, with unique chart file names.
+#[derive(Debug, Default)]
+pub(crate) struct Doc {
+    /// The blocks so far.
+    pub(crate) blocks: Vec<Block>,
+    slugs: Slugs,
+}
+
+impl Doc {
+    /// A heading.
+    pub(crate) fn h(&mut self, level: u8, text: impl Into<String>) {
+        self.blocks.push(Block::Heading(level, text.into()));
+    }
+
+    /// A paragraph.
+    pub(crate) fn p(&mut self, text: impl Into<String>) {
+        self.blocks.push(Block::Para(text.into()));
+    }
+
+    /// A bulleted list (nothing when empty).
+    pub(crate) fn list(&mut self, items: Vec<String>) {
+        if !items.is_empty() {
+            self.blocks.push(Block::List(items));
+        }
+    }
+
+    /// A table (nothing when it has no rows).
+    pub(crate) fn table(&mut self, t: Table) {
+        if !t.rows.is_empty() {
+            self.blocks.push(Block::Table(t));
+        }
+    }
+
+    /// A chart under `charts/<stem>.svg` (the stem made safe and unique).
+    pub(crate) fn chart(&mut self, stem: &str, title: String, spec: ChartSpec) {
+        let stem = self.slugs.make(stem);
+        self.blocks.push(Block::Chart(Chart {
+            title,
+            file: format!("charts/{stem}.svg"),
+            spec,
+        }));
+    }
+}
+
+/// Text as inline code.
+pub(crate) fn code(s: &str) -> String {
+    format!("`{}`", s.replace('`', "'"))
+}
+
+/// The blocks of one view, under a level-1 `title`.
+pub(crate) fn view(
+    v: &ViewModel,
+    name: &str,
+    title: &str,
+    producer: &str,
+    settings: &ReportSettings,
+) -> Vec<Block> {
+    let mut d = Doc::default();
+    overview::intro(&mut d, v, name, title, producer);
+    overview::experiment(&mut d, v, settings);
+    overview::verdicts(&mut d, v, settings.alpha);
+    results::final_values(&mut d, v);
+    results::convergence(&mut d, v);
+    results::fixed_budget(&mut d, v);
+    results::fixed_target(&mut d, v, settings);
+    results::pairwise(&mut d, v);
+    across::section(&mut d, v, settings.alpha);
+    quality::section(&mut d, v);
+    if v.validated {
+        if !v.notes.validation.is_empty() {
+            d.h(2, "Validation");
+            d.p(
+                "What is wrong with the stored validation (`validation.jsonl`); the sections below show \
+                 what it holds:",
+            );
+            d.list(v.notes.validation.clone());
+        }
+        if settings.sweeps {
+            sweeps::section(&mut d, v, settings);
+        }
+        downstream::section(&mut d, v);
+        figures::section(&mut d, v);
+    } else {
+        downstream::every_run(&mut d, v);
+    }
+    suite::section(&mut d, v);
+    d.blocks
+}
+
+/// The closing "Files" section.
+pub(crate) fn files(blocks: &mut Vec<Block>, settings: &ReportSettings) {
+    let mut d = Doc::default();
+    overview::files(&mut d, settings);
+    blocks.append(&mut d.blocks);
+}
