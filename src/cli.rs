@@ -185,9 +185,9 @@ enum Outcome {
 /// stderr and returns the exit code (see the module docs for the table).
 ///
 /// `optbench list` names the binary (its file name), optbench's version and the plugins
-/// registered beyond the stock set ([`Registry::producer`]); `run` stores that line in
-/// `producer.json` of the output directory, and every report of the directory states it,
-/// whichever binary renders it.
+/// registered beyond the stock set ([`Registry::producer`]); `run` and `merge` store that
+/// line in their session's entry of `provenance.json`, and every report of the directory
+/// states it, whichever binary renders it.
 ///
 /// # Example
 /// The whole `main` of a binary with one more optimiser (here the test double
@@ -228,6 +228,7 @@ where
         }
     };
     let producer = registry.producer(&binary_name());
+    crate::provenance::set_producer(&producer);
     match dispatch(cli.command, &registry, &producer) {
         Ok(Outcome::Passed) => ExitCode::SUCCESS,
         Ok(Outcome::Failed) => ExitCode::from(EXIT_FAILED),
@@ -265,19 +266,19 @@ fn finite_number(text: &str) -> std::result::Result<f64, String> {
 fn dispatch(command: Command, registry: &Registry, producer: &str) -> Result<Outcome> {
     match command {
         Command::List { json } => list(registry, producer, json).map(|()| Outcome::Passed),
-        Command::Run(args) => run(args, registry, producer),
+        Command::Run(args) => run(args, registry),
         Command::Eval { point, json } => {
             eval(registry, &point.problem, &point.at, json).map(|()| Outcome::Passed)
         }
         Command::Validate { dir, threads } => {
-            validate(registry, producer, &dir, threads_arg(threads)?).map(|()| Outcome::Passed)
+            validate(registry, &dir, threads_arg(threads)?).map(|()| Outcome::Passed)
         }
         Command::Report { dir } => report(&dir).map(|()| Outcome::Passed),
         Command::Merge {
             dirs,
             out,
             allow_partial,
-        } => merge(registry, producer, &dirs, &out, allow_partial).map(|()| Outcome::Passed),
+        } => merge(registry, &dirs, &out, allow_partial).map(|()| Outcome::Passed),
         Command::Track {
             point,
             phi_d,
@@ -328,7 +329,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
     console::print(&text)
 }
 
-fn run(args: RunArgs, registry: &Registry, producer: &str) -> Result<Outcome> {
+fn run(args: RunArgs, registry: &Registry) -> Result<Outcome> {
     let mut exp = match &args.file {
         Some(path) => Experiment::load(path, registry)?,
         None => quick_experiment(&args, registry)?,
@@ -375,7 +376,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &str) -> Result<Outcome> {
     }
     if shard.is_none() {
         // Results and the report first: nothing printed before them can cost them.
-        finish(&exp, &summary.records, threads, registry, producer)?;
+        finish(&exp, &summary.records, threads)?;
     }
     console::note(&format!(
         "{} runs done ({} now, {} resumed, {} failed) -> {}",
@@ -433,18 +434,10 @@ fn threads_arg(threads: Option<usize>) -> Result<Option<usize>> {
 }
 
 /// The last step of `run`, `merge` and `validate`, the commands that hold the plugins:
-/// `producer.json` (this binary), the validation stage on the finished set (what is stale
-/// or missing in `validation.jsonl`), then the report.
-fn finish(
-    exp: &Experiment,
-    records: &[RunRecord],
-    threads: Option<usize>,
-    registry: &Registry,
-    producer: &str,
-) -> Result<()> {
+/// the validation stage on the finished set (what is stale or missing in
+/// `validation.jsonl`), then the report.
+fn finish(exp: &Experiment, records: &[RunRecord], threads: Option<usize>) -> Result<()> {
     note_missing(exp.run_count(), records.len());
-    let text = serde_json::to_string_pretty(&producer_json(registry, producer)).unwrap_or_default();
-    crate::io::write_atomic(&exp.out.join(PRODUCER_FILE), text.as_bytes())?;
     let settings = exp.report.validation();
     // The stored validation is of the first view's best runs (every run without views).
     let first = exp.views.first().map_or("", |v| v.name.as_str());
@@ -468,19 +461,12 @@ fn finish(
 /// `optbench merge DIR... --out DIR`.
 fn merge(
     registry: &Registry,
-    producer: &str,
     dirs: &[PathBuf],
     out: &std::path::Path,
     allow_partial: bool,
 ) -> Result<()> {
     let merged = crate::merge::merge(dirs, out, registry, allow_partial)?;
-    finish(
-        &merged.experiment,
-        &merged.records,
-        None,
-        registry,
-        producer,
-    )?;
+    finish(&merged.experiment, &merged.records, None)?;
     for n in &merged.notices {
         console::note(n);
     }
@@ -509,11 +495,7 @@ fn note_missing(all: usize, have: usize) {
     }
 }
 
-/// The file of an output directory naming the binary of its last `run` (its `line` is
-/// [`Registry::producer`]'s), which the report states.
-const PRODUCER_FILE: &str = "producer.json";
-
-/// What `producer.json` and `list --json` say about the binary.
+/// What `list --json` says about the binary.
 fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
     json!({
         "line": producer,
@@ -523,36 +505,14 @@ fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
     })
 }
 
-/// The stored producer line of `dir` (empty when there is no producer file).
-fn stored_producer(dir: &Path) -> Result<String> {
-    let path = dir.join(PRODUCER_FILE);
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        return Ok(String::new());
-    };
-    let bad = |what: String| Error::Experiment {
-        file: path.clone(),
-        message: what,
-    };
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
-    v["line"]
-        .as_str()
-        .map(str::to_owned)
-        .ok_or_else(|| bad("`line` is missing or not a string".into()))
-}
-
-/// Renders a report into `dir`, stating the producer stored there.
+/// Renders a report into `dir` (it states the producers its `provenance.json` names).
 fn render(
     dir: &Path,
     records: &[RunRecord],
     validation: &ValidationSet,
     settings: &ReportSettings,
 ) -> Result<()> {
-    let settings = ReportSettings {
-        producer: stored_producer(dir)?,
-        ..settings.clone()
-    };
-    let rendered = crate::report::render(dir, records, validation, &settings)?;
+    let rendered = crate::report::render(dir, records, validation, settings)?;
     for w in &rendered.warnings {
         console::note(&format!("warning: {w}"));
     }
@@ -588,14 +548,14 @@ fn checked_records(dir: &Path, grid: &Grid) -> Result<Vec<RunRecord>> {
 /// `optbench validate DIR`: rebuilds the experiment from DIR/experiment.toml (its plugins
 /// must be in `registry`; the inputs are the copies in DIR/inputs/), brings
 /// DIR/validation.jsonl up to date and renders the report.
-fn validate(registry: &Registry, producer: &str, dir: &Path, threads: Option<usize>) -> Result<()> {
+fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<()> {
     let _lock = DirLock::acquire(dir)?;
     let mut exp = Experiment::load(&dir.join("experiment.toml"), registry)?;
     exp.out = dir.to_path_buf();
     let grid = Grid::of(&exp);
     let records = checked_records(dir, &grid)?;
     grid.write(dir)?;
-    finish(&exp, &records, threads, registry, producer)
+    finish(&exp, &records, threads)
 }
 
 /// `optbench report DIR`: renders DIR's files (experiment.toml for the settings, grid.json

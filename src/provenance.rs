@@ -10,7 +10,7 @@
 //!   "cpu": "AMD EPYC ...", "logical_cores": 2, "threads": 2, "host": "node1",
 //!   "started": "2026-12-15T21:40:00Z", "ended": "2026-12-15T21:41:07Z",
 //!   "command": ["optbench", "run", "experiments/paper.toml", "--shard", "2/3"],
-//!   "runs": 90}]}
+//!   "producer": "optbench, optbench 0.1.0, stock plugins", "runs": 90}]}
 //! ```
 //!
 //! `git_commit` is the commit the binary was built from (`unknown` when it was not built
@@ -24,6 +24,30 @@ use std::time::{SystemTime, UNIX_EPOCH};
 
 /// The file's name in a results directory.
 pub const PROVENANCE_FILE: &str = "provenance.json";
+
+/// This process's producer line (see [`set_producer`]).
+static PRODUCER: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+
+/// Names the binary of this process and its plugins in every [`Entry`] it begins from now
+/// on ([`Registry::producer`](crate::Registry::producer)'s line; `cli::main` sets it).
+/// The first call wins: a process is one binary.
+pub fn set_producer(line: &str) {
+    let _ = PRODUCER.set(line.to_owned());
+}
+
+impl Provenance {
+    /// The distinct producers of the sessions, in order, joined by `; ` (empty when no
+    /// session names one): what the report states as the binary that made the runs.
+    pub fn producers(&self) -> String {
+        let mut seen: Vec<&str> = Vec::new();
+        for e in &self.entries {
+            if !e.producer.is_empty() && !seen.contains(&e.producer.as_str()) {
+                seen.push(&e.producer);
+            }
+        }
+        seen.join("; ")
+    }
+}
 
 /// Every session that wrote into a results directory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -66,6 +90,11 @@ pub struct Entry {
     pub ended: String,
     /// The command line.
     pub command: Vec<String>,
+    /// The binary and the plugins it adds to the stock set
+    /// ([`Registry::producer`](crate::Registry::producer)'s line), as set by
+    /// [`set_producer`]; empty when none was set (a library caller).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub producer: String,
     /// Runs executed in this session.
     pub runs: usize,
     /// A merge only: the runs of the grid no input held (`--allow-partial`), as
@@ -94,6 +123,7 @@ impl Entry {
             started: now.clone(),
             ended: now,
             command: std::env::args().collect(),
+            producer: PRODUCER.get().cloned().unwrap_or_default(),
             runs: 0,
             missing_runs: Vec::new(),
         }

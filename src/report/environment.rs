@@ -41,6 +41,7 @@ pub(crate) fn section(blocks: &mut Vec<Block>, provenance: &Provenance) {
             "started (UTC)",
             "ended (UTC)",
             "runs",
+            "producer",
             "command",
         ],
     );
@@ -59,6 +60,7 @@ pub(crate) fn section(blocks: &mut Vec<Block>, provenance: &Provenance) {
             e.started.as_str().into(),
             e.ended.as_str().into(),
             e.runs.into(),
+            e.producer.as_str().into(),
             Cell::Text(e.command.join(" ")),
         ]);
     }

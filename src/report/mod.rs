@@ -127,6 +127,9 @@ pub fn render(
     } else {
         settings.title.clone()
     };
+    // Who made these results (absent file: not stated, no "Environment" section).
+    let provenance = crate::provenance::Provenance::read(dir)?;
+    let producer = provenance.producers();
     let parts = views::split(records, &settings.views);
     // The validation (sweeps, downstream checks, figures) is of the first view's best
     // runs; the other views see what it knows of the problems only.
@@ -172,7 +175,7 @@ pub fn render(
         };
         let checks = checks::Checks::from_stored(a, v, s);
         let m = model::build(view, recs, a, &checks, i == 0, settings.alpha);
-        let view_blocks = sections::view(&m, &name, &title, &settings.producer, s);
+        let view_blocks = sections::view(&m, &name, &title, &producer, s);
         if single {
             blocks = view_blocks;
             // The claims come right after the title and the introduction.
@@ -211,8 +214,6 @@ pub fn render(
         blocks = head;
     }
     sections::files(&mut blocks, settings);
-    // The "Environment" section: who made these results (absent file: no section).
-    let provenance = crate::provenance::Provenance::read(dir)?;
     environment::section(&mut blocks, &provenance);
 
     let body = if single {
@@ -231,7 +232,7 @@ pub fn render(
     let report = model::Report {
         name,
         title,
-        producer: settings.producer.clone(),
+        producer,
         settings: settings.clone(),
         body,
         claims,

@@ -48,12 +48,6 @@ pub struct ReportSettings {
     /// stored validation. Empty: the records' views by name.
     #[serde(skip)]
     pub views: Vec<String>,
-    /// What ran the experiment (binary, optbench version, plugins beyond the stock set:
-    /// [`Registry::producer`](crate::Registry::producer)), stated in the report and in
-    /// `summary.json`. The command line reads it from the output directory's
-    /// `producer.json`, not from experiment files. Default `""`: not stated.
-    #[serde(skip)]
-    pub producer: String,
 }
 
 impl Default for ReportSettings {
@@ -71,7 +65,6 @@ impl Default for ReportSettings {
             ioh: true,
             coco: true,
             views: Vec::new(),
-            producer: String::new(),
         }
     }
 }
