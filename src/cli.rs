@@ -397,8 +397,15 @@ fn run(args: RunArgs, registry: &Registry) -> Result<Outcome> {
             "note: runs ended before {budget} by the optimizer's own limit or stop test \
              (their budgets are not equal to the others'):"
         );
-        for line in early {
+        for line in early.iter().take(EARLY_LISTED) {
             text.push_str(&format!("\n  {line}"));
+        }
+        if early.len() > EARLY_LISTED {
+            text.push_str(&format!(
+                "\n  ... and {} more (problem, optimiser) cells; the report's runs table counts \
+                 them all (\"ended by optimizer\")",
+                early.len() - EARLY_LISTED
+            ));
         }
         console::note(&text);
     }
@@ -484,6 +491,10 @@ fn merge(
     }
     Ok(())
 }
+
+/// At most this many cells are listed in the note on runs that ended early (a suite has
+/// thousands of cells).
+const EARLY_LISTED: usize = 10;
 
 /// Says on stderr how many runs of a grid of `all` are missing when only `have` are there.
 fn note_missing(all: usize, have: usize) {

@@ -93,6 +93,35 @@ fn runs_ended_by_the_optimizers_limit_are_named() {
     assert_eq!(ga.split(',').nth(col), Some("2"), "{runs}");
 }
 
+/// The note on runs that ended early lists at most 10 cells, then says how many more.
+#[test]
+fn the_ended_early_note_is_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("q");
+    let mut args: Vec<String> = ["run", "--optimizer", "ga?max_iter=2&pop_size=4"]
+        .map(String::from)
+        .to_vec();
+    for d in 1..=12 {
+        args.extend(["--problem".into(), format!("sphere?dim={d}")]);
+    }
+    for a in ["--reps", "1", "--evals", "100", "--quiet", "--out"] {
+        args.push(a.into());
+    }
+    args.push(out.to_str().unwrap().into());
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let err = ok(&optbench(&args));
+    // 4 + 2 x 3 = 10 evaluations of 100, on each of the 12 problems.
+    let listed = err
+        .lines()
+        .filter(|l| l.contains("1 of 1 runs (fewest evaluations 10 of 100)"))
+        .count();
+    assert_eq!(listed, 10, "{err}");
+    assert!(
+        err.contains("... and 2 more (problem, optimiser) cells"),
+        "{err}"
+    );
+}
+
 /// 40 runs of 60,000 evaluations on one thread: several seconds in the dev profile.
 const LONG: &str = "seed = 3\nrepetitions = 40\n[budget]\nevaluations = 60000\n\
                     [[problems]]\nid = \"rastrigin\"\ndim = 10\n[[optimizers]]\nid = \"random\"\n\

@@ -143,7 +143,7 @@ fn the_stock_binary_reports_plugin_results_with_their_stored_checks() {
 
     // What the plugin's check computed is in the stock binary's report: the corridor's
     // verdict is pass iff f < 0.01 at the optimiser's best point, its metric is that f.
-    let rows: Vec<Vec<String>> = read(dir.path(), "tables/downstream.csv")
+    let rows: Vec<Vec<String>> = read(dir.path(), "tables/downstream_toy_tracking.csv")
         .lines()
         .map(|l| l.split(',').map(str::to_owned).collect())
         .collect();
@@ -162,9 +162,9 @@ fn the_stock_binary_reports_plugin_results_with_their_stored_checks() {
             .iter()
             .find(|r| r[0] == "corridor" && r[1] == optimizer)
             .unwrap_or_else(|| panic!("no row for {optimizer}: {rows:?}"));
-        assert_eq!(row[2], "toy_tracking");
-        assert_eq!(row[3], if f < 0.01 { "pass" } else { "FAIL" });
-        let metric: f64 = row[4].trim_start_matches("cost = ").parse().unwrap();
+        // problem, optimizer, verdict, cost, failed criteria.
+        assert_eq!(row[2], if f < 0.01 { "pass" } else { "FAIL" });
+        let metric: f64 = row[3].parse().unwrap();
         assert!((metric - f).abs() <= 1e-3 * f.max(1e-12), "{metric} vs {f}");
     }
     // The corridor's figure and tracking series are drawn from the stored data.
@@ -179,15 +179,21 @@ fn the_stock_binary_reports_plugin_results_with_their_stored_checks() {
                 .starts_with("downstream_corridor"))
     );
     // A panicking check or figure is a line of the report, not an abort.
+    let fragile: Vec<Vec<String>> = read(dir.path(), "tables/downstream_fragile_check.csv")
+        .lines()
+        .map(|l| l.split(',').map(str::to_owned).collect())
+        .collect();
     for optimizer in ["ga", "random"] {
-        let row = rows
+        let row = fragile
             .iter()
             .find(|r| r[0] == "fragile" && r[1] == optimizer)
             .unwrap();
-        assert_eq!(row[2..4], ["fragile_check", "error"]);
+        assert_eq!(row[2], "error");
         assert!(
-            row[5].starts_with("panicked: the controller fell over"),
-            "{row:?}"
+            by_plugin.contains(&format!(
+                "- `{optimizer}` on `fragile`: the check could not run: panicked: the controller fell over"
+            )),
+            "{by_plugin}"
         );
         assert!(
             by_plugin.contains(&format!(
