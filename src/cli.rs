@@ -446,14 +446,8 @@ fn finish(
     let text = serde_json::to_string_pretty(&producer_json(registry, producer)).unwrap_or_default();
     crate::io::write_atomic(&exp.out.join(PRODUCER_FILE), text.as_bytes())?;
     let settings = exp.report.validation();
-    // The stored validation is of the first view's best runs (every run without views).
-    let first = exp.views.first().map_or("", |v| v.name.as_str());
-    let validated: Vec<RunRecord> = records
-        .iter()
-        .filter(|r| r.view_name() == first)
-        .cloned()
-        .collect();
-    let done = crate::validate::update(&exp.out, &exp.problems, &validated, &settings, threads)?;
+    // The stored validation is of the best runs of every view.
+    let done = crate::validate::update(&exp.out, &exp.problems, records, &settings, threads)?;
     render(&exp.out, records, &done.set, &exp.report)?;
     console::note(&format!(
         "validation: {} checks ({} now, {} stored) -> {}",

@@ -93,8 +93,8 @@
 //! Every (view, problem, optimiser, repetition) is one run; its record carries the view's
 //! name (`view`) and the budget it ran at (`budget`), so a resumed run and the
 //! experiment's identity know which budget produced it. The report renders each view's
-//! comparison separately (its own tables, tests and charts): runs of different budgets are
-//! never compared inside one view. A run's seed does not depend on its view: the same
+//! comparison separately (its own tables, tests, charts and validation of its best runs):
+//! runs of different budgets are never compared inside one view. A run's seed does not depend on its view: the same
 //! (problem, optimiser, repetition) starts from the same seed in every view, so a run at a
 //! smaller budget is the prefix of the same run at a larger one.
 

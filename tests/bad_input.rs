@@ -172,3 +172,22 @@ fn views_name_known_optimizers_once_with_valid_budgets() {
     );
     assert!(e.contains("views[0].budget.evaluations: required"), "{e}");
 }
+
+#[test]
+fn sweep_settings_name_the_key_and_what_is_allowed() {
+    let sweep = |body: &str| format!("id = \"random\"\n[report.sweep]\n{body}");
+    let e = error_of("id = \"random\"", &sweep("zom = 0.1"));
+    assert!(e.contains("report.sweep") && e.contains("zom"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("zoom = 0.0"));
+    assert!(e.contains("`zoom` = 0: a fraction in (0, 1]"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("zoom = 1.5"));
+    assert!(e.contains("`zoom` = 1.5"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("points = 1"));
+    assert!(e.contains("`points` = 1: an integer from 2"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("window = 2.0"));
+    assert!(e.contains("`window` = 2"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("rel_tol = -1e-3"));
+    assert!(e.contains("`rel_tol` = -0.001"), "{e}");
+    let e = error_of("id = \"random\"", &sweep("zoom = \"wide\""));
+    assert!(e.contains("report.sweep.zoom"), "{e}");
+}

@@ -146,6 +146,25 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
         .collect();
     assert!(charts.iter().any(|c| c.starts_with("fair-")));
     assert!(charts.iter().any(|c| c.starts_with("paper-")));
+    // Both views are validated at their own best runs: per (view, problem, optimiser) a
+    // sweep table of the 6 variables and, as Figs. 11-12, variables 1-3 and 4-6 on the
+    // full range and zoomed.
+    for (view, optimizers) in [
+        ("fair", &["coa@paper", "ga@paper", "random@paper"][..]),
+        ("paper", &["coa@paper", "ga@paper"][..]),
+    ] {
+        for problem in ["path_s1", "path_s2"] {
+            for o in optimizers {
+                let stem = format!("{view}-sweep_{problem}_{}", o.replace('@', "_"));
+                let table = std::fs::read_to_string(out.join(format!("tables/{stem}.csv")))
+                    .unwrap_or_else(|e| panic!("{stem}: {e}"));
+                assert_eq!(table.lines().count(), 1 + 6, "{table}");
+                for chart in ["1-3", "1-3_zoom", "4-6", "4-6_zoom"] {
+                    assert!(charts.contains(&format!("{stem}_{chart}.svg")), "{stem}_{chart}");
+                }
+            }
+        }
+    }
 
     // The claims hold numbers from the run: one COA iteration costs more evaluations
     // than one GA generation (GA@paper: 190 per generation after the first 200).

@@ -54,7 +54,8 @@ fn writes_every_file_and_every_svg_parses() {
         "fixed_target",
         "pairwise",
         "ranks",
-        "sweep",
+        "sweep_sphere_dim_2_a",
+        "sweep_sphere_dim_2_b",
         "downstream",
     ] {
         assert!(
@@ -188,14 +189,38 @@ fn tables_hold_the_hand_computed_numbers() {
     assert_eq!(ert("a", "0.01").2, "200");
     assert_eq!(ert("b", "1"), ("1".into(), "6".into(), "5100".into()));
     assert_eq!(ert("b", "0.1").2, "inf");
-    // The sweep of the sphere around a's best point (0.1, 0.2) over [-5, 5] in 41 points
-    // (step 0.25): x1 = 0 gives 0.04 < f(x*) = 0.05, so x1 fails; its grid minimum is at 0.
-    let s = row("sweep", &["sphere?dim=2", "a rep 0", "x1"]);
-    let v: Vec<f64> = s[3..7].iter().map(|x| x.parse().unwrap()).collect();
-    for (got, want) in v.iter().zip([0.1, 0.05, 0.0, 0.04]) {
+    // The sweep of the sphere around a's best point (0.1, 0.2), f(x*) = 0.05. Along x1
+    // (f = x1^2 + 0.04): the full curve, 201 points over [-5, 5] (step 0.05), holds x1 = 0
+    // (f = 0.04); the zoomed one, x* ± 1 % of the range 10 = [0, 0.2], holds it too. So
+    // x1 is improvable by 0.01 (relative 0.01 / 0.05 = 0.2) at x1 = 0.
+    let s = row("sweep_sphere_dim_2_a", &["x1"]);
+    let v: Vec<f64> = [1, 2, 3, 4, 5, 6, 7, 8, 10, 11]
+        .iter()
+        .map(|&i| s[i].parse().unwrap())
+        .collect();
+    let want = [0.1, 0.05, 0.0, 0.04, 0.0, 0.2, 0.0, 0.04, 0.01, 0.2];
+    for (got, want) in v.iter().zip(want) {
         assert!((got - want).abs() < 1e-12, "{s:?}");
     }
-    assert_eq!(s[7], "FAIL");
+    assert_eq!(s[9], "improvable");
+    // Along x2 (f = 0.01 + x2^2, x* = 0.2): 0 on the full curve (f = 0.01), Δf = 0.04,
+    // relative 0.8; the zoomed window [0.1, 0.3] has its lowest point at its end 0.1.
+    let s = row("sweep_sphere_dim_2_a", &["x2"]);
+    let v: Vec<f64> = [3, 4, 5, 7, 8, 10, 11]
+        .iter()
+        .map(|&i| s[i].parse().unwrap())
+        .collect();
+    for (got, want) in v.iter().zip([0.0, 0.01, 0.1, 0.1, 0.02, 0.04, 0.8]) {
+        assert!((got - want).abs() < 1e-12, "{s:?}");
+    }
+    let md = read(d, "report.md");
+    assert!(
+        md.contains(
+            "`a` on `sphere?dim=2` (best run rep 0, f(x*) = 0.05): variable x1 improvable by \
+             0.01 (rel 0.2) at x1 = 0; variable x2 improvable by 0.04 (rel 0.8) at x2 = 0"
+        ),
+        "{md}"
+    );
     // Downstream on the corridor: a's best point (0.1, 0.2) costs 0.04 + 0.25 = 0.29.
     let ds = read(d, "tables/downstream.csv");
     assert!(
@@ -314,6 +339,14 @@ fn invalid_settings_name_the_key() {
         (ok.alpha, ok.sweep.points, ok.budget_fractions.len()),
         (0.1, 11, 4)
     );
+    // `[report.sweep]`: 201 points on each curve and a zoom of 2 % of the range by
+    // default; unknown keys are named.
+    let d = ReportSettings::default().sweep;
+    assert_eq!((d.points, d.window, d.zoom, d.rel_tol), (201, None, 0.02, 1e-9));
+    assert_eq!(ok.sweep.zoom, 0.02);
+    let parsed: Result<ReportSettings, _> = toml::from_str("[sweep]\nzom = 0.1");
+    let e = parsed.unwrap_err().to_string();
+    assert!(e.contains("zom") && e.contains("zoom"), "{e}");
 }
 
 #[test]

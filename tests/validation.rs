@@ -128,8 +128,8 @@ fn the_stock_binary_reports_plugin_results_with_their_stored_checks() {
     let exp = experiment(PLUGIN_EXPERIMENT, &registry, dir.path());
     let (records, executed, done) = run_all(&exp, false);
     assert_eq!(executed, 12);
-    // Per problem: 1 sweep, then per optimiser 1 downstream check and 1 figure.
-    assert_eq!((done.computed, done.reused), (2 * (1 + 2 + 2), 0));
+    // Per problem and optimiser: 1 sweep, 1 downstream check and 1 figure.
+    assert_eq!((done.computed, done.reused), (2 * (2 + 2 + 2), 0));
     let by_plugin = read(dir.path(), "report.md");
 
     // The stock binary knows neither problem: it can only render the stored files.
@@ -210,7 +210,7 @@ fn a_missing_validation_is_a_line_and_the_report_still_renders() {
     let md = read(dir.path(), "report.md");
     assert!(md.contains("`validation.jsonl` not found"), "{md}");
     assert!(
-        md.contains("`corridor`: not swept (no sweep in `validation.jsonl`)"),
+        md.contains("`ga` on `corridor`: not swept (no sweep in `validation.jsonl`)"),
         "{md}"
     );
     assert!(!md.contains("charts/figure_corridor.svg"), "{md}");
@@ -233,34 +233,38 @@ fn changed_sweep_settings_recompute_only_the_sweeps_and_no_run() {
     );
     assert_eq!(read(dir.path(), "validation.jsonl"), stored);
 
-    // A coarser grid: no run repeats, the two sweeps are recomputed, the checks and
-    // figures are reused.
+    // A coarser grid: no run repeats, the four sweeps (2 problems x 2 optimisers) are
+    // recomputed, the checks and figures are reused.
     let mut coarse = exp.clone();
     coarse.report.sweep.points = 11;
     let (_, executed, done) = run_all(&coarse, true);
     assert_eq!(
         (executed, done.computed, done.reused),
-        (0, 2, first.computed - 2)
+        (0, 4, first.computed - 4)
     );
     assert_eq!(read(dir.path(), "results.jsonl"), results);
-    let check = done.set.sweep("corridor").unwrap();
+    let check = done.set.sweep("", "corridor", "ga").unwrap();
     let Outcome::Done(sweep) = &check.outcome else {
         panic!("{:?}", check.outcome)
     };
-    // The grid 0, 0.1, ..., 1 over the bounds [0, 1], plus x*_1 unless it is on it; on
-    // it f = (v - 0.3)^2 + (x*_2 - 0.7)^2.
+    // The full grid 0, 0.1, ..., 1 over the bounds [0, 1], plus x*_1 unless it is on it;
+    // the zoomed one x*_1 ± 0.01 (2 % of the range), clipped to [0, 1], in 11 points
+    // centred on x*_1 unless clipped; on both f = (v - 0.3)^2 + (x*_2 - 0.7)^2.
     let x = &check.source.x;
-    let curve = &sweep.variables[0].curve;
+    let v1 = &sweep.variables[0];
     let on_grid = (0..=10).any(|i| (f64::from(i) / 10.0 - x[0]).abs() <= 1e-9);
-    assert_eq!(curve.len(), if on_grid { 11 } else { 12 });
-    for &(v, f) in curve {
+    assert_eq!(v1.full.points.len(), if on_grid { 11 } else { 12 });
+    let (lo, hi) = ((x[0] - 0.01).max(0.0), (x[0] + 0.01).min(1.0));
+    assert!((v1.zoom.window.0 - lo).abs() < 1e-15 && (v1.zoom.window.1 - hi).abs() < 1e-15);
+    assert!(v1.zoom.points.len() >= 11);
+    for &(v, f) in v1.full.points.iter().chain(&v1.zoom.points) {
         let expected = (v - 0.3).powi(2) + (x[1] - 0.7).powi(2);
         assert!((f - expected).abs() < 1e-12, "{v}: {f} vs {expected}");
     }
-    // The sweep is around the overall best point of the stored records.
+    // The sweep is around the best point of ga's runs.
     let best = records
         .iter()
-        .filter(|r| r.problem == "corridor")
+        .filter(|r| r.problem == "corridor" && r.optimizer == "ga")
         .min_by(|a, b| a.best_f.unwrap().total_cmp(&b.best_f.unwrap()))
         .unwrap();
     assert_eq!(x, &best.best_x);
@@ -270,10 +274,10 @@ fn changed_sweep_settings_recompute_only_the_sweeps_and_no_run() {
     optbench::report::render(dir.path(), &records, &done.set, &settings).unwrap();
     let md = read(dir.path(), "report.md");
     assert!(
-        md.contains("`corridor`: the stored sweep: stale (computed with other settings)"),
+        md.contains("`ga` on `corridor`: the stored sweep: stale (computed with other settings)"),
         "{md}"
     );
-    assert!(read(dir.path(), "tables/sweep.csv").contains("corridor"));
+    assert!(read(dir.path(), "tables/sweep_corridor_ga.csv").starts_with("variable,x*,"));
 }
 
 #[test]
@@ -372,4 +376,84 @@ fn an_interrupted_validation_resumes_from_what_it_stored() {
     let done = validate::update(dir.path(), &exp.problems, &records, &settings, Some(2)).unwrap();
     assert_eq!((done.computed, done.reused), (first.computed - 3, 3));
     assert_eq!(read(dir.path(), "validation.jsonl"), full);
+}
+
+/// The plugin experiment in two views: `fair` (both optimisers at 300 evaluations) and
+/// `short` (ga alone at 60).
+const TWO_VIEWS: &str = r#"
+[[views]]
+name = "fair"
+optimizers = ["random", "ga"]
+
+[[views]]
+name = "short"
+optimizers = ["ga"]
+budget = { evaluations = 60 }
+"#;
+
+#[test]
+fn every_view_is_validated_at_its_own_best_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let registry = plugin_registry();
+    let text = format!("{PLUGIN_EXPERIMENT}{TWO_VIEWS}");
+    let exp = experiment(&text, &registry, dir.path());
+    let (records, executed, done) = run_all(&exp, false);
+    assert_eq!(executed, 2 * 3 * 3);
+    // Per problem: (fair: 2 optimisers + short: 1) x (sweep, downstream check, figure).
+    assert_eq!((done.computed, done.reused), (2 * 3 * 3, 0));
+    let set = &done.set;
+    for (view, optimizer) in [("fair", "ga"), ("fair", "random"), ("short", "ga")] {
+        for problem in ["corridor", "fragile"] {
+            // The best run of that optimiser on that problem in that view.
+            let best = records
+                .iter()
+                .filter(|r| r.view_name() == view)
+                .filter(|r| r.problem == problem && r.optimizer == optimizer)
+                .min_by(|a, b| a.best_f.unwrap().total_cmp(&b.best_f.unwrap()))
+                .unwrap();
+            let case = format!("{optimizer} on {problem} in {view}");
+            let sweep = set.sweep(view, problem, optimizer).expect(&case);
+            assert_eq!(sweep.source.view, view);
+            assert_eq!(sweep.source.x, best.best_x, "{case}");
+            assert_eq!(sweep.source.rep, best.rep, "{case}");
+            let Outcome::Done(s) = &sweep.outcome else {
+                panic!("{case}: {:?}", sweep.outcome)
+            };
+            assert_eq!(s.x, best.best_x);
+            let check = set.downstream_of(view, problem, optimizer).expect(&case);
+            assert_eq!(check.source.x, best.best_x, "{case}");
+            let figure = set.figure_of(view, problem, optimizer).expect(&case);
+            assert_eq!(figure.source.x, best.best_x, "{case}");
+        }
+    }
+    assert!(set.sweep("short", "corridor", "random").is_none());
+    assert!(set.sweep("", "corridor", "ga").is_none());
+
+    // The report shows each view's own sweeps, checks and figures.
+    let md = read(dir.path(), "report.md");
+    for view in ["fair", "short"] {
+        let table = format!("tables/{view}-sweep_corridor_ga.csv");
+        let rows = read(dir.path(), &table);
+        // One row per variable, x* the view's best point.
+        let best = &set.sweep(view, "corridor", "ga").unwrap().source.x;
+        let xs: Vec<f64> = rows
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+            .collect();
+        assert_eq!(&xs, best, "{table}");
+        for chart in ["sweep_corridor_ga_1-2", "sweep_corridor_ga_1-2_zoom", "figure_corridor"]
+        {
+            let file = format!("charts/{view}-{chart}.svg");
+            assert!(dir.path().join(&file).is_file(), "{file}");
+            assert!(md.contains(&format!("]({file})")), "{file} not linked");
+        }
+        assert!(read(dir.path(), &format!("tables/{view}-downstream.csv")).contains("corridor,ga,"));
+    }
+    assert!(!md.contains("stale"), "{md}");
+    assert!(!md.contains("not swept"), "{md}");
+
+    // Resuming reuses every check of both views.
+    let (_, executed, again) = run_all(&exp, true);
+    assert_eq!((executed, again.computed, again.reused), (0, 0, done.computed));
 }

@@ -5,15 +5,15 @@ use super::analysis::{Analysis, ProblemAnalysis};
 use super::settings::ReportSettings;
 use crate::record::RunRecord;
 use crate::sweep::Sweep;
-use crate::validate::{FILE, Kind, Outcome, ValidationSet, ValidationSettings, sweep_run};
+use crate::validate::{FILE, Kind, Outcome, ValidationSet, ValidationSettings};
 use optbench_core::{Figure, Verdict};
 
-/// The sweep around the best point of one problem.
+/// The sweep around the best point of one optimiser on one problem.
 #[derive(Debug, Clone)]
 pub(crate) struct SweepResult {
     /// Index of the problem in the analysis.
     pub(crate) problem: usize,
-    /// The optimiser whose run found the point.
+    /// The optimiser whose best run found the point.
     pub(crate) optimizer: String,
     /// That run's rep.
     pub(crate) rep: u32,
@@ -49,9 +49,9 @@ pub(crate) struct FigureResult {
 /// failed or stale.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Checks {
-    /// One sweep per swept problem.
+    /// One sweep per swept (problem, optimiser).
     pub(crate) sweeps: Vec<SweepResult>,
-    /// Why problems were not swept, and stale sweeps.
+    /// Why best points were not swept, and stale sweeps.
     pub(crate) sweep_notes: Vec<String>,
     /// One check per (problem with a check, optimiser).
     pub(crate) downstream: Vec<DownstreamResult>,
@@ -71,11 +71,13 @@ fn stale_note(what: &str, reason: &str) -> String {
 }
 
 impl Checks {
-    /// Looks up, for the analysed runs, every check `settings` ask for in `stored`.
+    /// Looks up, for the analysed runs of `view` (`""` without `[[views]]`), every check
+    /// `settings` ask for in `stored`.
     pub(crate) fn from_stored(
         analysis: &Analysis<'_>,
         stored: &ValidationSet,
         settings: &ReportSettings,
+        view: &str,
     ) -> Self {
         let current = settings.validation();
         let mut c = Checks {
@@ -84,51 +86,58 @@ impl Checks {
         };
         for (i, p) in analysis.problems.iter().enumerate() {
             if settings.sweeps {
-                c.sweep(i, p, stored, &current);
+                c.sweeps(i, p, stored, view, &current);
             }
             if settings.downstream {
-                c.downstream(i, p, stored, &current);
+                c.downstream(i, p, stored, view, &current);
             }
-            c.figures(i, p, stored, &current);
+            c.figures(i, p, stored, view, &current);
         }
         c
     }
 
-    fn sweep(
+    fn sweeps(
         &mut self,
         i: usize,
         p: &ProblemAnalysis<'_>,
         stored: &ValidationSet,
+        view: &str,
         current: &ValidationSettings,
     ) {
         let label = &p.label;
-        let Some(run) = sweep_run(p.groups.iter().filter_map(|g| g.best_run)) else {
+        if !p.groups.iter().any(|g| with_point(g.best_run).is_some()) {
             self.sweep_notes
                 .push(format!("`{label}`: not swept (no run has a best point)"));
             return;
-        };
-        let Some(check) = stored.sweep(label) else {
-            self.sweep_notes
-                .push(format!("`{label}`: not swept (no sweep in `{FILE}`)"));
-            return;
-        };
-        if let Some(reason) = check.stale(&current.key(Kind::Sweep), run) {
-            self.sweep_notes
-                .push(stale_note(&format!("`{label}`: the stored sweep"), reason));
         }
-        match &check.outcome {
-            Outcome::Done(sweep) => self.sweeps.push(SweepResult {
-                problem: i,
-                optimizer: check.source.optimizer.clone(),
-                rep: check.source.rep,
-                sweep: sweep.clone(),
-            }),
-            Outcome::Skipped(why) => self
-                .sweep_notes
-                .push(format!("`{label}`: not swept ({why})")),
-            Outcome::Failed(why) => self
-                .sweep_notes
-                .push(format!("`{label}`: sweep failed: {why}")),
+        for g in &p.groups {
+            let Some(run) = with_point(g.best_run) else {
+                continue;
+            };
+            let what = format!("`{}` on `{label}`", g.optimizer);
+            let Some(check) = stored.sweep(view, label, &g.optimizer) else {
+                self.sweep_notes
+                    .push(format!("{what}: not swept (no sweep in `{FILE}`)"));
+                continue;
+            };
+            if let Some(reason) = check.stale(&current.key(Kind::Sweep), run) {
+                self.sweep_notes
+                    .push(stale_note(&format!("{what}: the stored sweep"), reason));
+            }
+            match &check.outcome {
+                Outcome::Done(sweep) => self.sweeps.push(SweepResult {
+                    problem: i,
+                    optimizer: check.source.optimizer.clone(),
+                    rep: check.source.rep,
+                    sweep: sweep.clone(),
+                }),
+                Outcome::Skipped(why) => {
+                    self.sweep_notes.push(format!("{what}: not swept ({why})"));
+                }
+                Outcome::Failed(why) => {
+                    self.sweep_notes.push(format!("{what}: sweep failed: {why}"));
+                }
+            }
         }
     }
 
@@ -137,6 +146,7 @@ impl Checks {
         i: usize,
         p: &ProblemAnalysis<'_>,
         stored: &ValidationSet,
+        view: &str,
         current: &ValidationSettings,
     ) {
         let declared = p.info.and_then(|info| info.downstream.as_deref());
@@ -144,7 +154,7 @@ impl Checks {
             let Some(run) = with_point(g.best_run) else {
                 continue;
             };
-            let found = stored.downstream_of(&p.label, &g.optimizer);
+            let found = stored.downstream_of(view, &p.label, &g.optimizer);
             if found.is_none() && declared.is_none() {
                 continue;
             }
@@ -175,6 +185,7 @@ impl Checks {
         i: usize,
         p: &ProblemAnalysis<'_>,
         stored: &ValidationSet,
+        view: &str,
         current: &ValidationSettings,
     ) {
         for g in &p.groups {
@@ -182,7 +193,7 @@ impl Checks {
                 continue;
             };
             let what = format!("the figure of `{}` on `{}`", g.optimizer, p.label);
-            let Some(check) = stored.figure_of(&p.label, &g.optimizer) else {
+            let Some(check) = stored.figure_of(view, &p.label, &g.optimizer) else {
                 if stored.problem(&p.label).is_some() {
                     self.figure_notes
                         .push(format!("{what}: not drawn (not in `{FILE}`)"));

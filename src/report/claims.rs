@@ -151,8 +151,8 @@ fn view_label(v: &ViewData<'_>) -> String {
     }
 }
 
-/// Computes the claims from the views (the first one holds the validation's best runs)
-/// and the stored validation.
+/// Computes the claims from the views (claims 2-4 read the first one) and the stored
+/// validation (of every view's best runs).
 pub(crate) fn compute(views: &[ViewData<'_>], validation: &ValidationSet, alpha: f64) -> Claims {
     let primary = views.first();
     Claims {
@@ -382,7 +382,7 @@ fn verdicts<'v>(
     let mut out = Vec::new();
     for p in &v.analysis.problems {
         for g in &p.groups {
-            if let Some(check) = validation.downstream_of(&p.label, &g.optimizer)
+            if let Some(check) = validation.downstream_of(v.name, &p.label, &g.optimizer)
                 && let Outcome::Done(verdict) = &check.outcome
             {
                 out.push((format!("{}, {}", p.label, g.optimizer), verdict));

@@ -37,18 +37,31 @@ impl Content {
 
     /// Adds a chart under `charts/<stem>.svg`, or a note saying why it is missing.
     fn chart(&mut self, stem: &str, title: String, svg: charts::ChartResult) {
-        let stem = self.slugs.make(stem);
-        match svg {
-            Ok(svg) => self.blocks.push(Block::Chart {
-                title,
-                file: format!("charts/{stem}.svg"),
-                svg,
-            }),
-            Err(e) => {
-                let msg = format!("chart `charts/{stem}.svg` ({title}) not drawn: {e}");
-                self.p(format!("*{msg}*"));
-                self.warnings.push(msg);
-            }
+        let block = chart_block(&mut self.slugs, &mut self.warnings, stem, title, svg);
+        self.blocks.push(block);
+    }
+}
+
+/// The block of a chart under `charts/<stem>.svg` (the stem made distinct by `slugs`), or
+/// the note saying why it is missing (also added to `warnings`).
+pub(crate) fn chart_block(
+    slugs: &mut Slugs,
+    warnings: &mut Vec<String>,
+    stem: &str,
+    title: String,
+    svg: charts::ChartResult,
+) -> Block {
+    let stem = slugs.make(stem);
+    match svg {
+        Ok(svg) => Block::Chart {
+            title,
+            file: format!("charts/{stem}.svg"),
+            svg,
+        },
+        Err(e) => {
+            let msg = format!("chart `charts/{stem}.svg` ({title}) not drawn: {e}");
+            warnings.push(msg.clone());
+            Block::Para(format!("*{msg}*"))
         }
     }
 }
@@ -725,77 +738,8 @@ fn sweep_section(
     notes: &[String],
     settings: &ReportSettings,
 ) {
-    if !settings.sweeps {
-        return;
-    }
-    c.h(2, "Validation sweeps");
-    c.p(format!(
-        "One variable at a time around the best point found on each problem (the paper's Figs. 11-12): \
-         variable j on {} grid points over {}, the others held at the point. It passes when the point is \
-         the lowest of the curve (f(x*) - min <= {} max(|f(x*)|, |min|)). A pass is necessary, not \
-         sufficient, for a minimum.",
-        settings.sweep.points,
-        settings
-            .sweep
-            .window
-            .map_or_else(|| "the full bounds".to_owned(), |w| format!("a window of {w} of the bound range centred on the point")),
-        settings.sweep.rel_tol
-    ));
-    if !notes.is_empty() {
-        c.blocks.push(Block::List(notes.to_vec()));
-    }
-    let mut t = Table::new(
-        "sweep",
-        &[
-            "problem",
-            "point from",
-            "variable",
-            "x*",
-            "f(x*)",
-            "grid min at",
-            "grid min",
-            "verdict",
-        ],
-    );
-    for s in sweeps {
-        let p = &a.problems[s.problem];
-        for v in &s.sweep.variables {
-            t.push(vec![
-                p.label.as_str().into(),
-                format!("{} rep {}", s.optimizer, s.rep).into(),
-                v.name.as_str().into(),
-                v.at.into(),
-                s.sweep.f.into(),
-                v.min.0.into(),
-                v.min.1.into(),
-                if v.passed { "pass" } else { "FAIL" }.into(),
-            ]);
-        }
-    }
-    c.table(t);
-    for s in sweeps {
-        let p = &a.problems[s.problem];
-        for (g, chunk) in s.sweep.variables.chunks(3).enumerate() {
-            let first = chunk.first().map_or(0, |v| v.index + 1);
-            let last = chunk.last().map_or(0, |v| v.index + 1);
-            let lines: Vec<charts::Line> = chunk
-                .iter()
-                .map(|v| charts::Line {
-                    label: v.name.clone(),
-                    points: v.curve.clone(),
-                    marker: Some((v.at, s.sweep.f)),
-                })
-                .collect();
-            let which = if first == last {
-                format!("variable {first}")
-            } else {
-                format!("variables {first}-{last}")
-            };
-            let title = format!("Sweeps on {}: {which}", p.label);
-            let svg = charts::lines(&title, "variable value", "cost", None, &lines);
-            c.chart(&format!("sweep_{}_{}", p.label, g + 1), title, svg);
-        }
-    }
+    let blocks = super::sweeps::section(a, sweeps, notes, settings, &mut c.slugs, &mut c.warnings);
+    c.blocks.extend(blocks);
 }
 
 fn downstream_section(

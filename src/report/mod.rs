@@ -33,6 +33,7 @@ mod ioh;
 mod settings;
 mod suite_ecdf;
 mod summary;
+mod sweeps;
 mod text;
 mod views;
 
@@ -114,19 +115,10 @@ pub fn render(
         settings.title.clone()
     };
     let parts = views::split(records, &settings.views);
-    // The validation (sweeps, downstream checks, figures) is of the first view's best
-    // runs; the other views see what it knows of the problems only.
-    let others = ValidationSet {
-        problems: validation.problems.clone(),
-        ..ValidationSet::default()
-    };
+    // The validation (sweeps, downstream checks, figures) is of each view's best runs.
     let analyses: Vec<analysis::Analysis<'_>> = parts
         .iter()
-        .enumerate()
-        .map(|(i, (_, recs))| {
-            let v = if i == 0 { validation } else { &others };
-            analysis::analyse(recs, v, settings)
-        })
+        .map(|(_, recs)| analysis::analyse(recs, validation, settings))
         .collect();
     let view_data: Vec<claims::ViewData<'_>> = parts
         .iter()
@@ -145,20 +137,9 @@ pub fn render(
     let mut blocks = Vec::new();
     let mut warnings = Vec::new();
     let mut summaries = Vec::new();
-    // The other views show no validation sections (their best runs are not validated).
-    let unvalidated = ReportSettings {
-        sweeps: false,
-        downstream: false,
-        ..settings.clone()
-    };
-    for (i, ((view, recs), a)) in parts.iter().zip(&analyses).enumerate() {
-        let (v, s) = if i == 0 {
-            (validation, settings)
-        } else {
-            (&others, &unvalidated)
-        };
-        let checks = checks::Checks::from_stored(a, v, s);
-        let mut content = content::build(&name, &title, recs, a, &checks, s);
+    for ((view, recs), a) in parts.iter().zip(&analyses) {
+        let checks = checks::Checks::from_stored(a, validation, settings, view);
+        let mut content = content::build(&name, &title, recs, a, &checks, settings);
         let (suite_blocks, suite_warnings) = suite_ecdf::section(a);
         content.blocks.extend(suite_blocks);
         content.warnings.extend(suite_warnings);
@@ -171,15 +152,7 @@ pub fn render(
             blocks.splice(at..at, claims.blocks());
             summaries.push(view_summary);
         } else {
-            let heading = format!(
-                "View `{view}`: {} runs{}",
-                recs.len(),
-                if i == 0 {
-                    " (validated: sweeps, tracking and figures of its best runs)"
-                } else {
-                    ""
-                }
-            );
+            let heading = format!("View `{view}`: {} runs", recs.len());
             blocks.extend(views::nest(content.blocks, view, heading));
             summaries.push(serde_json::json!({ "view": view, "summary": view_summary }));
         }

@@ -27,13 +27,15 @@ pub struct ReportSettings {
     /// Significance level of the pairwise tests (after Holm's correction) and of the
     /// Nemenyi critical difference. Default 0.05. In (0, 1).
     pub alpha: f64,
-    /// Whether to run the one-at-a-time validation sweep around each problem's best point
-    /// (computed by the validation stage, see [`crate::validate`]). Default `true`.
+    /// Whether to run the one-at-a-time validation sweeps around the best point of each
+    /// (view, problem, optimiser) (computed by the validation stage, see
+    /// [`crate::validate`]). Default `true`.
     pub sweeps: bool,
-    /// Problems with more variables than this are not swept (one chart per 3 variables).
-    /// Default 12.
+    /// Problems with more variables than this are not swept (two charts, full range and
+    /// zoomed, per 3 variables). Default 12.
     pub sweep_max_dim: usize,
-    /// How to sweep. Default [`SweepSettings::default`] (41 points over the full bounds).
+    /// How to sweep (`[report.sweep]`). Default [`SweepSettings::default`]: 201 points
+    /// over the full bounds and 201 over x* ± 1 % of the range, relative tolerance 1e-9.
     pub sweep: SweepSettings,
     /// Whether to run each problem's downstream check on the best point of every
     /// optimiser. Default `true`.
@@ -44,8 +46,8 @@ pub struct ReportSettings {
     /// cocopp. Default `true`.
     pub coco: bool,
     /// The experiment's view names in file order (from `[[views]]`, not a `[report]`
-    /// key): the report renders one comparison per view in this order, the first with the
-    /// stored validation. Empty: the records' views by name.
+    /// key): the report renders one comparison per view in this order, each with the
+    /// stored validation of its own best runs. Empty: the records' views by name.
     #[serde(skip)]
     pub views: Vec<String>,
     /// What ran the experiment (binary, optbench version, plugins beyond the stock set:

@@ -86,9 +86,12 @@ pub(crate) fn summary(
                 "rep": s.rep,
                 "x": s.sweep.x,
                 "f": s.sweep.f,
-                "passed": s.sweep.passed(),
+                "validated": s.sweep.validated(),
                 "variables": s.sweep.variables.iter().map(|v| json!({
-                    "name": v.name, "at": v.at, "min_at": v.min.0, "min": v.min.1, "passed": v.passed,
+                    "name": v.name, "at": v.at,
+                    "full": { "window": v.full.window, "min": v.full.min },
+                    "zoom": { "window": v.zoom.window, "min": v.zoom.min },
+                    "verdict": v.verdict,
                 })).collect::<Vec<_>>(),
             })
         })

@@ -19,15 +19,3 @@ pub(crate) fn best_run<'a>(runs: impl IntoIterator<Item = &'a RunRecord>) -> Opt
                 .then(a.rep.cmp(&b.rep))
         })
 }
-
-/// The point a problem is swept around: of the best runs of its optimisers (given in
-/// optimiser-label order), the one with a point and the lowest final value (the first
-/// on ties).
-pub(crate) fn sweep_run<'a>(
-    bests: impl IntoIterator<Item = &'a RunRecord>,
-) -> Option<&'a RunRecord> {
-    bests
-        .into_iter()
-        .filter(|r| !r.best_x.is_empty())
-        .min_by(|a, b| final_value(a).total_cmp(&final_value(b)))
-}

@@ -9,18 +9,21 @@
 //! same panic isolation as a run ([`crate::runner::catch`]):
 //! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the id of
 //!   its downstream check): what the report needs to know without building the problem;
-//! - per problem, the one-at-a-time [sweep](crate::sweep) around the best point found
-//!   (skipped above `sweep_max_dim` variables);
-//! - per problem with a downstream check and optimiser, the check of that optimiser's
-//!   best point (its verdict, metrics and time series);
-//! - per problem and optimiser, the problem's figure of that best point.
+//! - per (view, problem, optimiser), of the best run ([`best_run`]) of that optimiser on
+//!   that problem in that view (every view of the experiment is validated; without
+//!   `[[views]]` the view is `""`):
+//!   - the one-at-a-time [sweep](crate::sweep) around its best point, full range and
+//!     zoomed, with a verdict per variable (skipped above `sweep_max_dim` variables);
+//!   - the problem's downstream check of that point, if it has one (its verdict, metrics
+//!     and time series);
+//!   - the problem's figure of that point.
 //!
 //! A check that fails or panics is stored as [`Outcome::Failed`] with its message: the
 //! report shows it as a line and goes on.
 //!
 //! # The file
 //! `validation.jsonl` holds one [`Entry`] per line (tagged by `kind`). Each check names
-//! the run whose point it examined ([`Source`]: optimiser, rep, seed, point) and the key
+//! the run whose point it examined ([`Source`]: view, optimiser, rep, seed, point) and the key
 //! of the settings it depends on ([`ValidationSettings`]; the sweep grid and window key
 //! the sweeps, nothing keys downstream checks and figures but their point). The settings
 //! are not part of the experiment's identity: changing them changes no record.
@@ -29,8 +32,8 @@
 //! it finishes (a downstream check can take seconds): an interrupted validation keeps
 //! what it computed, and the next [`update`] reuses every stored check whose source and
 //! settings key still match and computes only the rest. When all are done it rewrites
-//! the file atomically in a canonical order (problems in the experiment's order,
-//! optimisers by label), so the file's bytes depend only on the records and settings,
+//! the file atomically in a canonical order (problems in the experiment's order, then
+//! views by name, optimisers by label), so the file's bytes depend only on the records and settings,
 //! never on the thread count or the order checks finish. [`read`] is lenient: a line
 //! that does not parse is a note, not an error.
 //!
@@ -45,7 +48,7 @@ mod file;
 mod settings;
 mod stored;
 
-pub(crate) use best::{best_run, final_value, sweep_run};
+pub(crate) use best::{best_run, final_value};
 pub use file::{FILE, read};
 pub(crate) use settings::Kind;
 pub use settings::ValidationSettings;
@@ -96,7 +99,7 @@ struct Task<'a> {
 /// #   "nonfinite":0,"optimum":0.0,"trace":[],"seconds":0.0}"#).unwrap();
 /// let set = validate::run(&[problem], &[record], &ValidationSettings::default(), Some(1))?;
 /// assert_eq!(set.problems[0].dim, 2);
-/// assert!(matches!(&set.sweeps[0].outcome, Outcome::Done(s) if s.passed()));
+/// assert!(matches!(&set.sweeps[0].outcome, Outcome::Done(s) if s.validated()));
 /// # Ok::<(), optbench::Error>(())
 /// ```
 pub fn run(
@@ -140,7 +143,8 @@ pub fn update(
 }
 
 /// The checks `records` call for, in canonical order: per problem (in `problems`' order)
-/// its sweep, then per optimiser (by label) its downstream check and figure.
+/// and view (by name), the sweeps of the best run of each optimiser (by label), then
+/// their downstream checks, then their figures.
 fn plan<'a>(
     problems: &'a [BuiltProblem],
     infos: &[Option<ProblemInfo>],
@@ -149,26 +153,32 @@ fn plan<'a>(
 ) -> Vec<Task<'a>> {
     let mut tasks = Vec::new();
     for (problem, info) in problems.iter().zip(infos) {
-        let mut by_optimizer: BTreeMap<&str, Vec<&RunRecord>> = BTreeMap::new();
+        let mut cells: BTreeMap<(&str, &str), Vec<&RunRecord>> = BTreeMap::new();
         for r in records.iter().filter(|r| r.problem == problem.label) {
-            by_optimizer.entry(&r.optimizer).or_default().push(r);
+            cells
+                .entry((r.view_name(), &r.optimizer))
+                .or_default()
+                .push(r);
         }
-        let bests: Vec<&RunRecord> = by_optimizer
-            .into_values()
-            .filter_map(best_run)
-            .filter(|r| !r.best_x.is_empty())
-            .collect();
-        let task = |kind, run| Task { kind, problem, run };
-        if settings.sweeps
-            && let Some(run) = sweep_run(bests.iter().copied())
-        {
-            tasks.push(task(Kind::Sweep, run));
+        let mut by_view: BTreeMap<&str, Vec<&RunRecord>> = BTreeMap::new();
+        for ((view, _), runs) in cells {
+            if let Some(best) = best_run(runs).filter(|r| !r.best_x.is_empty()) {
+                by_view.entry(view).or_default().push(best);
+            }
         }
         let has_check = info.as_ref().is_some_and(|i| i.downstream.is_some());
-        if settings.downstream && has_check {
-            tasks.extend(bests.iter().map(|r| task(Kind::Downstream, r)));
+        let kinds = [
+            (Kind::Sweep, settings.sweeps),
+            (Kind::Downstream, settings.downstream && has_check),
+            (Kind::Figure, true),
+        ];
+        for bests in by_view.values() {
+            for (kind, wanted) in kinds {
+                if wanted {
+                    tasks.extend(bests.iter().map(|&run| Task { kind, problem, run }));
+                }
+            }
         }
-        tasks.extend(bests.iter().map(|r| task(Kind::Figure, r)));
     }
     tasks
 }
@@ -199,19 +209,23 @@ fn compute(
     let infos: Vec<Option<ProblemInfo>> = problems.iter().map(info).collect();
     let tasks = plan(problems, &infos, records, settings);
     let stored = |t: &Task<'_>| -> Option<Entry> {
-        let (label, optimizer) = (t.problem.label.as_str(), t.run.optimizer.as_str());
+        let (view, label, optimizer) = (
+            t.run.view_name(),
+            t.problem.label.as_str(),
+            t.run.optimizer.as_str(),
+        );
         let key = settings.key(t.kind);
         match t.kind {
             Kind::Sweep => previous
-                .sweep(label)
+                .sweep(view, label, optimizer)
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Sweep(c.clone())),
             Kind::Downstream => previous
-                .downstream_of(label, optimizer)
+                .downstream_of(view, label, optimizer)
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Downstream(c.clone())),
             Kind::Figure => previous
-                .figure_of(label, optimizer)
+                .figure_of(view, label, optimizer)
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Figure(c.clone())),
         }

@@ -12,7 +12,7 @@ use serde::Serialize;
 /// the stored validation, which `run --resume` (or `optbench validate DIR`) recomputes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ValidationSettings {
-    /// Sweep the best point of every problem.
+    /// Sweep the best point of every (view, problem, optimiser).
     pub sweeps: bool,
     /// Problems with more variables are not swept.
     pub sweep_max_dim: usize,
@@ -39,13 +39,14 @@ pub(crate) enum Kind {
 impl ValidationSettings {
     /// The key of the settings an item of `kind` depends on: 16 hex digits of a stable
     /// 64-bit hash ([`stable_hash`](crate::runner)) of the kind's name, a format version
-    /// and, for sweeps, `sweep_max_dim` and `[report.sweep]` as JSON. Downstream checks
+    /// and, for sweeps, `sweep_max_dim` and `[report.sweep]` (`points`, `window`, `zoom`,
+    /// `rel_tol`) as JSON. Downstream checks
     /// and figures depend on no setting (only on the point), so changing the sweep grid
     /// recomputes the sweeps alone.
     pub(crate) fn key(&self, kind: Kind) -> String {
         let text = match kind {
             Kind::Sweep => format!(
-                "sweep v1 {}",
+                "sweep v2 {}",
                 serde_json::json!({"sweep_max_dim": self.sweep_max_dim, "sweep": self.sweep})
             ),
             Kind::Downstream => "downstream v1".to_owned(),
@@ -65,6 +66,10 @@ mod tests {
         let mut b = a.clone();
         b.sweep.window = Some(0.2);
         assert_ne!(a.key(Kind::Sweep), b.key(Kind::Sweep));
+        let mut c = a.clone();
+        c.sweep.zoom = 0.05;
+        assert_ne!(a.key(Kind::Sweep), c.key(Kind::Sweep));
+        assert_ne!(b.key(Kind::Sweep), c.key(Kind::Sweep));
         assert_eq!(a.key(Kind::Downstream), b.key(Kind::Downstream));
         assert_eq!(a.key(Kind::Figure), b.key(Kind::Figure));
         b = a.clone();

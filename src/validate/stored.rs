@@ -23,6 +23,10 @@ pub struct ProblemInfo {
 /// The run whose best point a check examined.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Source {
+    /// Its view ([`RunRecord::view_name`]: empty without `[[views]]`, and then not
+    /// written; files written before views read as empty).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub view: String,
     /// Its optimiser's label.
     pub optimizer: String,
     /// Its rep.
@@ -37,6 +41,7 @@ impl Source {
     /// The source of a check of `run`'s best point.
     pub fn of(run: &RunRecord) -> Self {
         Source {
+            view: run.view_name().to_owned(),
             optimizer: run.optimizer.clone(),
             rep: run.rep,
             seed: run.seed,
@@ -93,7 +98,7 @@ impl<T> Check<T> {
 pub enum Entry {
     /// What the report needs to know about a problem.
     Problem(ProblemInfo),
-    /// The one-at-a-time sweep around the best point of a problem.
+    /// The one-at-a-time sweep around the best point of one optimiser.
     Sweep(Check<Sweep>),
     /// The downstream check of the best point of one optimiser.
     Downstream(Check<Verdict>),
@@ -102,53 +107,64 @@ pub enum Entry {
 }
 
 /// The validation of a results directory: everything the report shows that needed
-/// plugin code, computed once and stored.
+/// plugin code, computed once and stored. Checks are of the best run of each (view,
+/// problem, optimiser).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ValidationSet {
     /// One per problem, in the experiment's order.
     pub problems: Vec<ProblemInfo>,
-    /// At most one per problem.
+    /// At most one per (view, problem, optimiser).
     pub sweeps: Vec<Check<Sweep>>,
-    /// At most one per (problem, optimiser).
+    /// At most one per (view, problem, optimiser).
     pub downstream: Vec<Check<Verdict>>,
-    /// At most one per (problem, optimiser).
+    /// At most one per (view, problem, optimiser).
     pub figures: Vec<Check<Option<Figure>>>,
     /// What was wrong with the file it was read from (unreadable lines, ...), for the
     /// report; never written.
     pub notes: Vec<String>,
 }
 
+impl<T> Check<T> {
+    /// Whether this is the check of the best run of `optimizer` on `problem` in `view`.
+    fn is_of(&self, view: &str, problem: &str, optimizer: &str) -> bool {
+        self.source.view == view && self.problem == problem && self.source.optimizer == optimizer
+    }
+}
+
+/// Puts `check` into `list`, replacing the one of the same (view, problem, optimiser).
+fn put<T>(list: &mut Vec<Check<T>>, check: Check<T>) {
+    let s = &check.source;
+    match list
+        .iter_mut()
+        .find(|x| x.is_of(&s.view, &check.problem, &s.optimizer))
+    {
+        Some(slot) => *slot = check,
+        None => list.push(check),
+    }
+}
+
+/// The check of `optimizer` on `problem` in `view` in `list`.
+fn find<'a, T>(
+    list: &'a [Check<T>],
+    view: &str,
+    problem: &str,
+    optimizer: &str,
+) -> Option<&'a Check<T>> {
+    list.iter().find(|c| c.is_of(view, problem, optimizer))
+}
+
 impl ValidationSet {
-    /// Adds an entry, replacing the one with the same key (kind, problem and, for
-    /// downstream checks and figures, optimiser): later lines of the file win.
+    /// Adds an entry, replacing the one with the same key (kind and problem, and for
+    /// checks view and optimiser): later lines of the file win.
     pub fn insert(&mut self, entry: Entry) {
-        fn put<T>(list: &mut Vec<T>, item: T, same: impl Fn(&T) -> bool) {
-            match list.iter_mut().find(|x| same(x)) {
-                Some(slot) => *slot = item,
-                None => list.push(item),
-            }
-        }
         match entry {
-            Entry::Problem(p) => {
-                let label = p.problem.clone();
-                put(&mut self.problems, p, |x| x.problem == label);
-            }
-            Entry::Sweep(c) => {
-                let label = c.problem.clone();
-                put(&mut self.sweeps, c, |x| x.problem == label);
-            }
-            Entry::Downstream(c) => {
-                let key = (c.problem.clone(), c.source.optimizer.clone());
-                put(&mut self.downstream, c, |x| {
-                    (&x.problem, &x.source.optimizer) == (&key.0, &key.1)
-                });
-            }
-            Entry::Figure(c) => {
-                let key = (c.problem.clone(), c.source.optimizer.clone());
-                put(&mut self.figures, c, |x| {
-                    (&x.problem, &x.source.optimizer) == (&key.0, &key.1)
-                });
-            }
+            Entry::Problem(p) => match self.problems.iter_mut().find(|x| x.problem == p.problem) {
+                Some(slot) => *slot = p,
+                None => self.problems.push(p),
+            },
+            Entry::Sweep(c) => put(&mut self.sweeps, c),
+            Entry::Downstream(c) => put(&mut self.downstream, c),
+            Entry::Figure(c) => put(&mut self.figures, c),
         }
     }
 
@@ -171,22 +187,79 @@ impl ValidationSet {
         self.problems.iter().find(|p| p.problem == problem)
     }
 
-    /// The sweep of a problem.
-    pub fn sweep(&self, problem: &str) -> Option<&Check<Sweep>> {
-        self.sweeps.iter().find(|c| c.problem == problem)
+    /// The sweep around the best point of an optimiser on a problem in a view (`""`
+    /// without `[[views]]`).
+    pub fn sweep(&self, view: &str, problem: &str, optimizer: &str) -> Option<&Check<Sweep>> {
+        find(&self.sweeps, view, problem, optimizer)
     }
 
-    /// The downstream check of an optimiser's best point on a problem.
-    pub fn downstream_of(&self, problem: &str, optimizer: &str) -> Option<&Check<Verdict>> {
-        self.downstream
-            .iter()
-            .find(|c| c.problem == problem && c.source.optimizer == optimizer)
+    /// The downstream check of the best point of an optimiser on a problem in a view.
+    pub fn downstream_of(
+        &self,
+        view: &str,
+        problem: &str,
+        optimizer: &str,
+    ) -> Option<&Check<Verdict>> {
+        find(&self.downstream, view, problem, optimizer)
     }
 
-    /// The figure of an optimiser's best point on a problem.
-    pub fn figure_of(&self, problem: &str, optimizer: &str) -> Option<&Check<Option<Figure>>> {
-        self.figures
-            .iter()
-            .find(|c| c.problem == problem && c.source.optimizer == optimizer)
+    /// The figure of the best point of an optimiser on a problem in a view.
+    pub fn figure_of(
+        &self,
+        view: &str,
+        problem: &str,
+        optimizer: &str,
+    ) -> Option<&Check<Option<Figure>>> {
+        find(&self.figures, view, problem, optimizer)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Lines as written before views: no `view` in the sources.
+    const OLD: [&str; 3] = [
+        r#"{"kind":"problem","problem":"p","dim":2,"variables":["x1","x2"],"optimum":null,"downstream":"c"}"#,
+        r#"{"kind":"downstream","problem":"p","source":{"optimizer":"ga","rep":1,"seed":9,"x":[0.5,0.25]},"settings":"0011223344556677","outcome":{"done":{"passed":true,"metrics":[],"failures":[],"series":[]}}}"#,
+        r#"{"kind":"figure","problem":"p","source":{"optimizer":"ga","rep":1,"seed":9,"x":[0.5,0.25]},"settings":"8899aabbccddeeff","outcome":{"done":null}}"#,
+    ];
+
+    #[test]
+    fn lines_written_before_views_read_as_the_unnamed_view() {
+        let mut set = ValidationSet::default();
+        for line in OLD {
+            set.insert(serde_json::from_str(line).unwrap());
+        }
+        let d = set.downstream_of("", "p", "ga").unwrap();
+        assert_eq!(d.source.view, "");
+        assert_eq!((d.source.rep, d.source.seed), (1, 9));
+        assert_eq!(d.source.x, [0.5, 0.25]);
+        assert!(matches!(&d.outcome, Outcome::Done(v) if v.passed));
+        assert!(set.figure_of("", "p", "ga").is_some());
+        assert!(set.downstream_of("fair", "p", "ga").is_none());
+        // Written back, the unnamed view is left out: the same bytes.
+        let entries = set.entries();
+        for (line, entry) in OLD.iter().zip(&entries) {
+            assert_eq!(serde_json::to_string(entry).unwrap(), *line);
+        }
+    }
+
+    #[test]
+    fn each_view_keeps_its_own_check() {
+        let mut set = ValidationSet::default();
+        for (view, rep) in [("fair", 1), ("paper", 2), ("fair", 3)] {
+            let mut line: serde_json::Value = serde_json::from_str(OLD[2]).unwrap();
+            line["source"]["view"] = view.into();
+            line["source"]["rep"] = rep.into();
+            set.insert(serde_json::from_value(line).unwrap());
+        }
+        // Two views, the later line of `fair` replacing the earlier one.
+        assert_eq!(set.figures.len(), 2);
+        assert_eq!(set.figure_of("fair", "p", "ga").unwrap().source.rep, 3);
+        assert_eq!(set.figure_of("paper", "p", "ga").unwrap().source.rep, 2);
+        assert!(set.figure_of("", "p", "ga").is_none());
+        let text = serde_json::to_string(&set.entries()[0]).unwrap();
+        assert!(text.contains(r#""source":{"view":"fair","optimizer":"ga""#), "{text}");
     }
 }

@@ -148,7 +148,8 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         .unwrap();
     assert_ok(&out);
     let by_plugin = std::fs::read(dir.path().join("report.md")).unwrap();
-    let sweep = std::fs::read_to_string(dir.path().join("tables/sweep.csv")).unwrap();
+    let sweep = std::fs::read_to_string(dir.path().join("tables/sweep_sphere_dim_3_one_plus_one.csv"))
+        .unwrap();
     // The stock binary does not know `one_plus_one`; it renders the stored files alone,
     // byte for byte as the plugin binary did, sweeps included.
     std::fs::remove_file(dir.path().join("report.md")).unwrap();
@@ -163,13 +164,19 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         by_plugin
     );
     // The sweep is around the best point of a (1+1)-ES on the sphere, near the origin:
-    // every variable passes (the grid's lowest point is x*).
+    // every variable is validated (x* is the lowest point of the full and zoomed curves).
     let rows: Vec<&str> = sweep.lines().skip(1).collect();
     assert_eq!(rows.len(), 3, "{sweep}");
     assert!(
         rows.iter()
-            .all(|r| r.contains("one_plus_one rep") && r.ends_with(",pass")),
+            .all(|r| r.split(',').nth(9) == Some("validated")),
         "{sweep}"
+    );
+    let md = String::from_utf8(by_plugin).unwrap();
+    assert!(
+        md.contains("`one_plus_one` on `sphere?dim=3` (best run rep ")
+            && md.contains("all 3 variables validated"),
+        "{md}"
     );
     // And the stock binary cannot re-validate (it would need the plugin): it says so.
     let out = Command::new(&stock)

@@ -1,0 +1,247 @@
+//! The report's validation sweeps (the paper's Figs. 11-12), read from the stored
+//! validation: per (problem, optimiser) of the view, a one-line summary, a table of the
+//! verdict of every variable and the charts of its curves, variables 1-3, 4-6, ... on
+//! the full range and on the zoomed window around x*.
+
+use super::analysis::Analysis;
+use super::charts::{self, Line};
+use super::checks::SweepResult;
+use super::content::chart_block;
+use super::doc::{Block, Table};
+use super::settings::ReportSettings;
+use super::text::{Slugs, short};
+use crate::sweep::{Sweep, SweepVerdict, VariableSweep, gap};
+
+/// Variables per chart.
+const PER_CHART: usize = 3;
+
+/// The section "Validation sweeps" of `sweeps` (with the `notes` on what is missing or
+/// stale), empty when `settings` ask for no sweeps. Charts get distinct file stems from
+/// `slugs`; a chart that cannot be drawn is a note in the section and in `warnings`.
+pub(crate) fn section(
+    a: &Analysis<'_>,
+    sweeps: &[SweepResult],
+    notes: &[String],
+    settings: &ReportSettings,
+    slugs: &mut Slugs,
+    warnings: &mut Vec<String>,
+) -> Vec<Block> {
+    if !settings.sweeps {
+        return Vec::new();
+    }
+    let s = &settings.sweep;
+    let full = s.window.map_or_else(
+        || "the full bounds".to_owned(),
+        |w| format!("a window of {w} of the bound range centred on the point"),
+    );
+    let mut blocks = vec![
+        Block::Heading(2, "Validation sweeps".into()),
+        Block::Para(format!(
+            "One variable at a time around the best point x* of each optimiser on each problem \
+             (the paper's Figs. 11-12), the other variables held at x*: variable j on {} grid \
+             points over {full} (the full curve), and on {} points over a zoomed window of {} of \
+             its bound range centred on x*_j (x*_j ± {} % of the range, clipped to the bounds). \
+             A variable is **validated** when x* is the lowest point of both curves (f(x*) - min \
+             <= {} max(|f(x*)|, |min|)), else **improvable** by Δf = f(x*) - min, at the x_j of \
+             that minimum. Validated is necessary, not sufficient, for a minimum. The zoomed \
+             charts show f - f(x*) against x_j - x*_j in % of the variable's range.",
+            s.points,
+            s.points,
+            s.zoom,
+            short(50.0 * s.zoom),
+            s.rel_tol
+        )),
+    ];
+    if !notes.is_empty() {
+        blocks.push(Block::List(notes.to_vec()));
+    }
+    if sweeps.is_empty() {
+        return blocks;
+    }
+    let title = |r: &SweepResult| {
+        format!(
+            "`{}` on `{}` (best run rep {}, f(x*) = {})",
+            r.optimizer,
+            a.problems[r.problem].label,
+            r.rep,
+            short(r.sweep.f)
+        )
+    };
+    blocks.push(Block::List(
+        sweeps
+            .iter()
+            .map(|r| format!("{}: {}", title(r), summary(&r.sweep)))
+            .collect(),
+    ));
+    for r in sweeps {
+        let label = &a.problems[r.problem].label;
+        let stem = format!("sweep_{label}_{}", r.optimizer);
+        blocks.push(Block::Para(format!("{}:", title(r))));
+        blocks.push(Block::Table(table(slugs.make(&stem), &r.sweep)));
+        for chunk in r.sweep.variables.chunks(PER_CHART) {
+            let (first, last) = (chunk[0].index + 1, chunk[chunk.len() - 1].index + 1);
+            let which = if first == last {
+                format!("variable {first}")
+            } else {
+                format!("variables {first}-{last}")
+            };
+            for zoomed in [false, true] {
+                let (suffix, range) = if zoomed {
+                    ("_zoom", "zoomed on x*")
+                } else {
+                    ("", "full curve")
+                };
+                let title = format!(
+                    "Sweeps of {} on {label}: {which}, {range}",
+                    r.optimizer
+                );
+                let svg = if zoomed {
+                    zoom_chart(&title, r.sweep.f, chunk)
+                } else {
+                    full_chart(&title, r.sweep.f, chunk)
+                };
+                let stem = format!("{stem}_{first}-{last}{suffix}");
+                blocks.push(chart_block(slugs, warnings, &stem, title, svg));
+            }
+        }
+    }
+    blocks
+}
+
+/// The one-line verdict of a sweep: "all 6 variables validated", or each improvable
+/// variable with by how much and where.
+pub(crate) fn summary(sweep: &Sweep) -> String {
+    let n = sweep.variables.len();
+    let improvable: Vec<String> = sweep
+        .variables
+        .iter()
+        .filter_map(|v| match v.verdict {
+            SweepVerdict::Validated => None,
+            SweepVerdict::Improvable { at, by, relative } => Some(format!(
+                "variable {} improvable by {} (rel {}) at {} = {}",
+                v.name,
+                short(by),
+                short(relative),
+                v.name,
+                short(at)
+            )),
+        })
+        .collect();
+    match (improvable.len(), n) {
+        (0, 1) => "its variable validated".to_owned(),
+        (0, _) => format!("all {n} variables validated"),
+        (k, _) if k == n => improvable.join("; "),
+        (k, _) => format!(
+            "{}; the other {} validated",
+            improvable.join("; "),
+            n - k
+        ),
+    }
+}
+
+/// The table of a sweep: per variable its curves' minima, verdict and Δf.
+fn table(name: String, sweep: &Sweep) -> Table {
+    let mut t = Table::new(
+        &name,
+        &[
+            "variable",
+            "x*",
+            "f(x*)",
+            "full: min at",
+            "full: min",
+            "zoom: from",
+            "zoom: to",
+            "zoom: min at",
+            "zoom: min",
+            "verdict",
+            "Δf",
+            "Δf relative",
+        ],
+    );
+    for v in &sweep.variables {
+        let (by, relative) = gap(sweep.f, v.min().1);
+        t.push(vec![
+            v.name.as_str().into(),
+            v.at.into(),
+            sweep.f.into(),
+            v.full.min.0.into(),
+            v.full.min.1.into(),
+            v.zoom.window.0.into(),
+            v.zoom.window.1.into(),
+            v.zoom.min.0.into(),
+            v.zoom.min.1.into(),
+            if v.verdict.validated() {
+                "validated"
+            } else {
+                "improvable"
+            }
+            .into(),
+            by.into(),
+            relative.into(),
+        ]);
+    }
+    t
+}
+
+/// The full curves of `vars`: cost against the variable's value, x* marked.
+fn full_chart(title: &str, f: f64, vars: &[VariableSweep]) -> charts::ChartResult {
+    let lines: Vec<Line> = vars
+        .iter()
+        .map(|v| Line {
+            label: v.name.clone(),
+            points: v.full.points.clone(),
+            marker: Some((v.at, f)),
+        })
+        .collect();
+    charts::lines(title, "variable value", "cost", None, &lines)
+}
+
+/// The zoomed curves of `vars` on one scale: `f - f(x*)` against `x_j - x*_j` in % of
+/// the variable's bound range, x* marked at the origin.
+fn zoom_chart(title: &str, f: f64, vars: &[VariableSweep]) -> charts::ChartResult {
+    let lines: Vec<Line> = vars
+        .iter()
+        .map(|v| {
+            let range = v.bounds.1 - v.bounds.0;
+            Line {
+                label: v.name.clone(),
+                points: v
+                    .zoom
+                    .points
+                    .iter()
+                    .map(|&(x, fx)| (100.0 * (x - v.at) / range, fx - f))
+                    .collect(),
+                marker: Some((0.0, 0.0)),
+            }
+        })
+        .collect();
+    charts::lines(
+        title,
+        "x_j - x*_j (% of the variable's range)",
+        "cost - f(x*)",
+        Some(false),
+        &lines,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::{SweepSettings, sweep};
+    use optbench_core::testing::Sphere;
+
+    #[test]
+    fn the_summary_names_each_improvable_variable() {
+        let p = Sphere::new(3);
+        let s = sweep(&p, &[0.0, 0.0, 0.0], &SweepSettings::default()).unwrap();
+        assert_eq!(summary(&s), "all 3 variables validated");
+        // f = x1^2 along x1 from x* = (1, 0, 0): 0 at x1 = 0 (on the full grid), 1 lower.
+        let s = sweep(&p, &[1.0, 0.0, 0.0], &SweepSettings::default()).unwrap();
+        assert_eq!(
+            summary(&s),
+            "variable x1 improvable by 1 (rel 1) at x1 = 0; the other 2 validated"
+        );
+        let one = sweep(&Sphere::new(1), &[0.0], &SweepSettings::default()).unwrap();
+        assert_eq!(summary(&one), "its variable validated");
+    }
+}
