@@ -378,7 +378,8 @@ mod tests {
         // Zoom 0.02 of the range 10: x* ± 0.1. Around 1: [0.9, 1.1], 201 points whose
         // centre is x*_1. Around 4.95: [4.85, 5] (clipped at the bound), step 0.00075,
         // 4.95 = 4.85 + 133.3 steps is inserted: 202 points.
-        let close = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12;
+        let close =
+            |a: (f64, f64), b: (f64, f64)| (a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-12;
         assert!(close(v1.zoom.window, (0.9, 1.1)), "{:?}", v1.zoom.window);
         assert!(close(v2.zoom.window, (4.85, 5.0)), "{:?}", v2.zoom.window);
         assert_eq!(xs(&v1.zoom).len(), 201);
@@ -423,13 +424,20 @@ mod tests {
         let s = sweep(&shifted(), &[1.005, 4.95], &wide).unwrap();
         let v1 = &s.variables[0];
         assert_eq!(v1.full.min, (1.005, s.f));
-        assert!((v1.full.window.0 + 1.495).abs() < 1e-12, "{:?}", v1.full.window);
+        assert!(
+            (v1.full.window.0 + 1.495).abs() < 1e-12,
+            "{:?}",
+            v1.full.window
+        );
         let SweepVerdict::Improvable { at, by, relative } = v1.verdict else {
             panic!("{:?}", v1.verdict)
         };
         assert!((at - 1.0).abs() < 1e-12, "{at}");
         assert!((by - 2.5e-5).abs() < 1e-15, "{by}");
-        assert!((relative - 2.5e-5 / (1.0 + 2.5e-5)).abs() < 1e-15, "{relative}");
+        assert!(
+            (relative - 2.5e-5 / (1.0 + 2.5e-5)).abs() < 1e-15,
+            "{relative}"
+        );
         // A tolerance above the relative Δf validates it.
         let loose = SweepSettings {
             rel_tol: 3e-5,
@@ -469,13 +477,34 @@ mod tests {
         assert!(sweep(&p, &[0.0, 9.0], &SweepSettings::default()).is_err());
         let bad = |s: SweepSettings, key: &str| {
             let e = s.validate().unwrap_err().to_string();
-            assert!(e.contains("[report.sweep]") && e.contains(&format!("`{key}`")), "{e}");
+            assert!(
+                e.contains("[report.sweep]") && e.contains(&format!("`{key}`")),
+                "{e}"
+            );
         };
         let d = SweepSettings::default;
         bad(SweepSettings { points: 1, ..d() }, "points");
-        bad(SweepSettings { window: Some(0.0), ..d() }, "window");
+        bad(
+            SweepSettings {
+                window: Some(0.0),
+                ..d()
+            },
+            "window",
+        );
         bad(SweepSettings { zoom: 1.5, ..d() }, "zoom");
-        bad(SweepSettings { zoom: f64::NAN, ..d() }, "zoom");
-        bad(SweepSettings { rel_tol: -1.0, ..d() }, "rel_tol");
+        bad(
+            SweepSettings {
+                zoom: f64::NAN,
+                ..d()
+            },
+            "zoom",
+        );
+        bad(
+            SweepSettings {
+                rel_tol: -1.0,
+                ..d()
+            },
+            "rel_tol",
+        );
     }
 }

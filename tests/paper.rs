@@ -160,7 +160,10 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
                     .unwrap_or_else(|e| panic!("{stem}: {e}"));
                 assert_eq!(table.lines().count(), 1 + 6, "{table}");
                 for chart in ["1-3", "1-3_zoom", "4-6", "4-6_zoom"] {
-                    assert!(charts.contains(&format!("{stem}_{chart}.svg")), "{stem}_{chart}");
+                    assert!(
+                        charts.contains(&format!("{stem}_{chart}.svg")),
+                        "{stem}_{chart}"
+                    );
                 }
             }
         }

@@ -189,28 +189,50 @@ fn tables_hold_the_hand_computed_numbers() {
     assert_eq!(ert("a", "0.01").2, "200");
     assert_eq!(ert("b", "1"), ("1".into(), "6".into(), "5100".into()));
     assert_eq!(ert("b", "0.1").2, "inf");
-    // The sweep of the sphere around a's best point (0.1, 0.2), f(x*) = 0.05. Along x1
-    // (f = x1^2 + 0.04): the full curve, 201 points over [-5, 5] (step 0.05), holds x1 = 0
-    // (f = 0.04); the zoomed one, x* ± 1 % of the range 10 = [0, 0.2], holds it too. So
-    // x1 is improvable by 0.01 (relative 0.01 / 0.05 = 0.2) at x1 = 0.
+    // The sweep of the sphere ([-5.12, 5.12]^2) around a's best point (0.1, 0.2), f(x*) =
+    // 0.05. Along x1 (f = x1^2 + 0.04): the full curve, 201 points over the bounds (step
+    // 0.0512), holds x1 = 0 (f = 0.04); the zoomed one, x* ± 1 % of the range 10.24 =
+    // [-0.0024, 0.2024] in steps of 0.001024, comes closest at -0.0024 + 2 steps = -0.000352
+    // (f = 0.04 + 0.000352^2). So x1 is improvable by 0.01 (relative 0.01 / 0.05 = 0.2)
+    // at x1 = 0, the full curve's minimum.
     let s = row("sweep_sphere_dim_2_a", &["x1"]);
     let v: Vec<f64> = [1, 2, 3, 4, 5, 6, 7, 8, 10, 11]
         .iter()
         .map(|&i| s[i].parse().unwrap())
         .collect();
-    let want = [0.1, 0.05, 0.0, 0.04, 0.0, 0.2, 0.0, 0.04, 0.01, 0.2];
+    let want = [
+        0.1,
+        0.05,
+        0.0,
+        0.04,
+        -0.0024,
+        0.2024,
+        -0.000352,
+        0.04 + 0.000352f64.powi(2),
+        0.01,
+        0.2,
+    ];
     for (got, want) in v.iter().zip(want) {
         assert!((got - want).abs() < 1e-12, "{s:?}");
     }
     assert_eq!(s[9], "improvable");
     // Along x2 (f = 0.01 + x2^2, x* = 0.2): 0 on the full curve (f = 0.01), Δf = 0.04,
-    // relative 0.8; the zoomed window [0.1, 0.3] has its lowest point at its end 0.1.
+    // relative 0.8; the zoomed window [0.0976, 0.3024] has its lowest point at its end.
     let s = row("sweep_sphere_dim_2_a", &["x2"]);
     let v: Vec<f64> = [3, 4, 5, 7, 8, 10, 11]
         .iter()
         .map(|&i| s[i].parse().unwrap())
         .collect();
-    for (got, want) in v.iter().zip([0.0, 0.01, 0.1, 0.1, 0.02, 0.04, 0.8]) {
+    let want = [
+        0.0,
+        0.01,
+        0.0976,
+        0.0976,
+        0.01 + 0.0976f64.powi(2),
+        0.04,
+        0.8,
+    ];
+    for (got, want) in v.iter().zip(want) {
         assert!((got - want).abs() < 1e-12, "{s:?}");
     }
     let md = read(d, "report.md");
@@ -342,7 +364,10 @@ fn invalid_settings_name_the_key() {
     // `[report.sweep]`: 201 points on each curve and a zoom of 2 % of the range by
     // default; unknown keys are named.
     let d = ReportSettings::default().sweep;
-    assert_eq!((d.points, d.window, d.zoom, d.rel_tol), (201, None, 0.02, 1e-9));
+    assert_eq!(
+        (d.points, d.window, d.zoom, d.rel_tol),
+        (201, None, 0.02, 1e-9)
+    );
     assert_eq!(ok.sweep.zoom, 0.02);
     let parsed: Result<ReportSettings, _> = toml::from_str("[sweep]\nzom = 0.1");
     let e = parsed.unwrap_err().to_string();

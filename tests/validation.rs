@@ -442,18 +442,26 @@ fn every_view_is_validated_at_its_own_best_runs() {
             .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
             .collect();
         assert_eq!(&xs, best, "{table}");
-        for chart in ["sweep_corridor_ga_1-2", "sweep_corridor_ga_1-2_zoom", "figure_corridor"]
-        {
+        for chart in [
+            "sweep_corridor_ga_1-2",
+            "sweep_corridor_ga_1-2_zoom",
+            "figure_corridor",
+        ] {
             let file = format!("charts/{view}-{chart}.svg");
             assert!(dir.path().join(&file).is_file(), "{file}");
             assert!(md.contains(&format!("]({file})")), "{file} not linked");
         }
-        assert!(read(dir.path(), &format!("tables/{view}-downstream.csv")).contains("corridor,ga,"));
+        assert!(
+            read(dir.path(), &format!("tables/{view}-downstream.csv")).contains("corridor,ga,")
+        );
     }
     assert!(!md.contains("stale"), "{md}");
     assert!(!md.contains("not swept"), "{md}");
 
     // Resuming reuses every check of both views.
     let (_, executed, again) = run_all(&exp, true);
-    assert_eq!((executed, again.computed, again.reused), (0, 0, done.computed));
+    assert_eq!(
+        (executed, again.computed, again.reused),
+        (0, 0, done.computed)
+    );
 }

@@ -135,7 +135,8 @@ impl Checks {
                     self.sweep_notes.push(format!("{what}: not swept ({why})"));
                 }
                 Outcome::Failed(why) => {
-                    self.sweep_notes.push(format!("{what}: sweep failed: {why}"));
+                    self.sweep_notes
+                        .push(format!("{what}: sweep failed: {why}"));
                 }
             }
         }

@@ -91,10 +91,7 @@ pub(crate) fn section(
                 } else {
                     ("", "full curve")
                 };
-                let title = format!(
-                    "Sweeps of {} on {label}: {which}, {range}",
-                    r.optimizer
-                );
+                let title = format!("Sweeps of {} on {label}: {which}, {range}", r.optimizer);
                 let svg = if zoomed {
                     zoom_chart(&title, r.sweep.f, chunk)
                 } else {
@@ -131,11 +128,7 @@ pub(crate) fn summary(sweep: &Sweep) -> String {
         (0, 1) => "its variable validated".to_owned(),
         (0, _) => format!("all {n} variables validated"),
         (k, _) if k == n => improvable.join("; "),
-        (k, _) => format!(
-            "{}; the other {} validated",
-            improvable.join("; "),
-            n - k
-        ),
+        (k, _) => format!("{}; the other {} validated", improvable.join("; "), n - k),
     }
 }
 

@@ -260,6 +260,9 @@ mod tests {
         assert_eq!(set.figure_of("paper", "p", "ga").unwrap().source.rep, 2);
         assert!(set.figure_of("", "p", "ga").is_none());
         let text = serde_json::to_string(&set.entries()[0]).unwrap();
-        assert!(text.contains(r#""source":{"view":"fair","optimizer":"ga""#), "{text}");
+        assert!(
+            text.contains(r#""source":{"view":"fair","optimizer":"ga""#),
+            "{text}"
+        );
     }
 }

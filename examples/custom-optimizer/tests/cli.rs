@@ -148,8 +148,11 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         .unwrap();
     assert_ok(&out);
     let by_plugin = std::fs::read(dir.path().join("report.md")).unwrap();
-    let sweep = std::fs::read_to_string(dir.path().join("tables/sweep_sphere_dim_3_one_plus_one.csv"))
-        .unwrap();
+    let sweep = std::fs::read_to_string(
+        dir.path()
+            .join("tables/sweep_sphere_dim_3_one_plus_one.csv"),
+    )
+    .unwrap();
     // The stock binary does not know `one_plus_one`; it renders the stored files alone,
     // byte for byte as the plugin binary did, sweeps included.
     std::fs::remove_file(dir.path().join("report.md")).unwrap();
