@@ -9,7 +9,7 @@ use super::checks::SweepResult;
 use super::content::chart_block;
 use super::doc::{Block, Table};
 use super::settings::ReportSettings;
-use super::text::{Slugs, short};
+use super::text::{Slugs, num, short};
 use crate::sweep::{Sweep, SweepVerdict, VariableSweep, gap};
 
 /// Variables per chart.
@@ -49,7 +49,7 @@ pub(crate) fn section(
             s.points,
             s.zoom,
             short(50.0 * s.zoom),
-            s.rel_tol
+            num(s.rel_tol)
         )),
     ];
     if !notes.is_empty() {
@@ -73,6 +73,11 @@ pub(crate) fn section(
             .map(|r| format!("{}: {}", title(r), summary(&r.sweep)))
             .collect(),
     ));
+    // Captions without `*`: they are emphasised in Markdown.
+    let zoom_text = format!(
+        "zoomed to ± {} % of the range around the best point",
+        short(50.0 * s.zoom)
+    );
     for r in sweeps {
         let label = &a.problems[r.problem].label;
         let stem = format!("sweep_{label}_{}", r.optimizer);
@@ -87,7 +92,7 @@ pub(crate) fn section(
             };
             for zoomed in [false, true] {
                 let (suffix, range) = if zoomed {
-                    ("_zoom", "zoomed on x*")
+                    ("_zoom", zoom_text.as_str())
                 } else {
                     ("", "full curve")
                 };

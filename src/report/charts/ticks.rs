@@ -112,6 +112,7 @@ impl TickFormat {
     pub(crate) fn label(self, v: f64) -> String {
         let s = match self {
             TickFormat::Fixed(d) => format!("{v:.d$}"),
+            TickFormat::Exp(_) if v == 0.0 => "0".to_owned(),
             TickFormat::Exp(d) => format!("{v:.d$e}"),
             TickFormat::Own(extra) => {
                 if v == 0.0 {
@@ -157,6 +158,9 @@ mod tests {
         let f = TickFormat::of(&[3.0e-6, 3.5e-6, 4.0e-6], Scale::Linear);
         assert_eq!(f, TickFormat::Exp(1));
         assert_eq!(f.label(3.5e-6), "3.5e-6");
+        // A tick at zero on such an axis (a sweep's f - f(x*)) is "0", not "0.0e0".
+        assert_eq!(f.label(0.0), "0");
+        assert_eq!(f.label(-0.0), "0");
         // Log ticks: their own digit.
         let f = TickFormat::of(&[0.001, 0.002, 0.01, 0.2, 1e-5], Scale::Log);
         assert_eq!(f.label(0.002), "0.002");
