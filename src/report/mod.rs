@@ -131,19 +131,10 @@ pub fn render(
     let provenance = crate::provenance::Provenance::read(dir)?;
     let producer = provenance.producers();
     let parts = views::split(records, &settings.views);
-    // The validation (sweeps, downstream checks, figures) is of the first view's best
-    // runs; the other views see what it knows of the problems only.
-    let others = ValidationSet {
-        problems: validation.problems.clone(),
-        ..ValidationSet::default()
-    };
+    // The validation (sweeps, downstream checks, figures) is of each view's best runs.
     let analyses: Vec<analysis::Analysis<'_>> = parts
         .iter()
-        .enumerate()
-        .map(|(i, (_, recs))| {
-            let v = if i == 0 { validation } else { &others };
-            analysis::analyse(recs, v, settings)
-        })
+        .map(|(_, recs)| analysis::analyse(recs, validation, settings))
         .collect();
     let view_data: Vec<claims::ViewData<'_>> = parts
         .iter()
@@ -159,38 +150,19 @@ pub fn render(
         .collect();
     let claims = claims::compute(&view_data, validation, settings.alpha);
     let single = parts.len() == 1 && parts[0].0.is_empty();
-    // The other views show no validation sections (their best runs are not validated).
-    let unvalidated = ReportSettings {
-        sweeps: false,
-        downstream: false,
-        ..settings.clone()
-    };
     let mut blocks = Vec::new();
     let mut models = Vec::new();
-    for (i, ((view, recs), a)) in parts.iter().zip(&analyses).enumerate() {
-        let (v, s) = if i == 0 {
-            (validation, settings)
-        } else {
-            (&others, &unvalidated)
-        };
-        let checks = checks::Checks::from_stored(a, v, s);
-        let m = model::build(view, recs, a, &checks, i == 0, settings.alpha);
-        let view_blocks = sections::view(&m, &name, &title, &producer, s);
+    for ((view, recs), a) in parts.iter().zip(&analyses) {
+        let checks = checks::Checks::from_stored(a, validation, settings, view);
+        let m = model::build(view, recs, a, &checks, settings.alpha);
+        let view_blocks = sections::view(&m, &name, &title, &producer, settings);
         if single {
             blocks = view_blocks;
             // The claims come right after the title and the introduction.
             let at = blocks.len().min(2);
             blocks.splice(at..at, claims.blocks());
         } else {
-            let heading = format!(
-                "View `{view}`: {} runs{}",
-                recs.len(),
-                if i == 0 {
-                    " (validated: sweeps, tracking and figures of its best runs)"
-                } else {
-                    ""
-                }
-            );
+            let heading = format!("View `{view}`: {} runs", recs.len());
             blocks.extend(views::nest(view_blocks, view, heading));
         }
         models.push(m);

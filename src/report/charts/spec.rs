@@ -59,6 +59,8 @@ pub(crate) enum ChartSpec {
         x_label: String,
         /// Label of the y axis.
         y_label: String,
+        /// Log scale on y (`None`: chosen from the data).
+        log_y: Option<bool>,
         /// The lines.
         data: Vec<Line>,
     },
@@ -102,8 +104,9 @@ impl ChartSpec {
                 title,
                 x_label,
                 y_label,
+                log_y,
                 data,
-            } => lines(title, x_label, y_label, None, data),
+            } => lines(title, x_label, y_label, *log_y, data),
             ChartSpec::Figure(o) => figure(o),
             ChartSpec::Panels {
                 title,

@@ -4,7 +4,7 @@ use super::quality::quality;
 use super::{
     AtBudget, BestRun, DownstreamModel, FailedRun, FigureModel, MetricModel, Notes, OptimizerModel,
     Outcome, PairModel, PassRate, ProblemModel, ProblemVerdict, RankingModel, ReferenceModel,
-    SweepModel, TargetModel, Versus, ViewModel,
+    SweepModel, SweepVariable, TargetModel, Versus, ViewModel,
 };
 use crate::record::{RunRecord, Status, Stop};
 use crate::report::analysis::{self, Analysis, Group, Pair, ProblemAnalysis};
@@ -27,7 +27,6 @@ pub(crate) fn build(
     records: &[RunRecord],
     a: &Analysis<'_>,
     checks: &Checks,
-    validated: bool,
     alpha: f64,
 ) -> ViewModel {
     let problems: Vec<ProblemModel> = a.problems.iter().map(|p| problem(p, alpha)).collect();
@@ -42,7 +41,6 @@ pub(crate) fn build(
         runs: records.len(),
         failed: failed.len(),
         optimizers: a.optimizers.clone(),
-        validated,
         ranking: a.ranking.as_ref().map(|r| RankingModel {
             problems: r.problems.clone(),
             optimizers: r.optimizers.clone(),
@@ -66,6 +64,21 @@ pub(crate) fn build(
                 problem: a.problems[s.problem].label.clone(),
                 optimizer: s.optimizer.clone(),
                 rep: s.rep,
+                x: s.sweep.x.clone(),
+                f: s.sweep.f,
+                validated: s.sweep.validated(),
+                variables: s
+                    .sweep
+                    .variables
+                    .iter()
+                    .map(|v| SweepVariable {
+                        name: v.name.clone(),
+                        at: v.at,
+                        full: (v.full.window, v.full.min),
+                        zoom: (v.zoom.window, v.zoom.min),
+                        verdict: v.verdict,
+                    })
+                    .collect(),
                 sweep: s.sweep.clone(),
             })
             .collect(),

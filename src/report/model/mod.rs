@@ -21,7 +21,7 @@ use super::claims::Claims;
 use super::settings::ReportSettings;
 use super::suite_ecdf::SuiteCell;
 use crate::stats::{Friedman, RankSumMethod, Summary};
-use crate::sweep::Sweep;
+use crate::sweep::{Sweep, SweepVerdict};
 use optbench_core::{Figure, Series};
 use serde::Serialize;
 
@@ -78,8 +78,6 @@ pub(crate) struct ViewModel {
     pub(crate) failed: usize,
     /// Every optimiser label, sorted.
     pub(crate) optimizers: Vec<String>,
-    /// Whether the view's best runs are validated (sweeps, checks, figures shown).
-    pub(crate) validated: bool,
     /// Per problem, in the experiment's order.
     pub(crate) problems: Vec<ProblemModel>,
     /// The Friedman test across problems (needs 2 problems and 2 optimisers).
@@ -360,7 +358,7 @@ pub(crate) struct QualityStats {
     pub(crate) rate: Option<f64>,
 }
 
-/// A sweep around a best point.
+/// A sweep around the best point of one optimiser on one problem.
 #[derive(Debug, Clone, Serialize)]
 pub(crate) struct SweepModel {
     /// The problem.
@@ -369,8 +367,32 @@ pub(crate) struct SweepModel {
     pub(crate) optimizer: String,
     /// That run's rep.
     pub(crate) rep: u32,
-    /// The sweep (its curves are *chart data* in spirit, but small: kept).
+    /// The point x*.
+    pub(crate) x: Vec<f64>,
+    /// `f(x*)`.
+    pub(crate) f: f64,
+    /// Whether every variable is validated.
+    pub(crate) validated: bool,
+    /// Per variable: the windows, minima and verdict.
+    pub(crate) variables: Vec<SweepVariable>,
+    /// The sweep with its curves (*chart data*).
+    #[serde(skip)]
     pub(crate) sweep: Sweep,
+}
+
+/// One variable of a [`SweepModel`].
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct SweepVariable {
+    /// Its name.
+    pub(crate) name: String,
+    /// x*_j.
+    pub(crate) at: f64,
+    /// The full curve's window and its lowest point `(x_j, f)`.
+    pub(crate) full: ((f64, f64), (f64, f64)),
+    /// The zoomed curve's window and its lowest point.
+    pub(crate) zoom: ((f64, f64), (f64, f64)),
+    /// Validated, or improvable by how much and where.
+    pub(crate) verdict: SweepVerdict,
 }
 
 /// A downstream check of a best point.

@@ -59,6 +59,11 @@ impl Doc {
         }
     }
 
+    /// A file stem for `label`, safe and distinct from every other stem of the document.
+    pub(crate) fn name(&mut self, label: &str) -> String {
+        self.slugs.make(label)
+    }
+
     /// A chart under `charts/<stem>.svg` (the stem made safe and unique).
     pub(crate) fn chart(&mut self, stem: &str, title: String, spec: ChartSpec) {
         let stem = self.slugs.make(stem);
@@ -94,23 +99,17 @@ pub(crate) fn view(
     results::pairwise(&mut d, v);
     across::section(&mut d, v, settings.alpha);
     quality::section(&mut d, v);
-    if v.validated {
-        if !v.notes.validation.is_empty() {
-            d.h(2, "Validation");
-            d.p(
-                "What is wrong with the stored validation (`validation.jsonl`); the sections below show \
-                 what it holds:",
-            );
-            d.list(v.notes.validation.clone());
-        }
-        if settings.sweeps {
-            sweeps::section(&mut d, v, settings);
-        }
-        downstream::section(&mut d, v);
-        figures::section(&mut d, v);
-    } else {
-        downstream::every_run(&mut d, v);
+    if !v.notes.validation.is_empty() {
+        d.h(2, "Validation");
+        d.p(
+            "What is wrong with the stored validation (`validation.jsonl`); the sections below show \
+             what it holds:",
+        );
+        d.list(v.notes.validation.clone());
     }
+    sweeps::section(&mut d, v, settings);
+    downstream::section(&mut d, v);
+    figures::section(&mut d, v);
     suite::section(&mut d, v);
     d.blocks
 }
