@@ -101,6 +101,33 @@ fn edit_results(out: &Path, edit: impl Fn(&mut Value)) {
     std::fs::write(&path, lines).unwrap();
 }
 
+/// Rewrites every stored tracking check of `validation.jsonl` with law `check` by setting
+/// the metrics `numbers`.
+fn edit_tracking(out: &Path, check: &str, numbers: &[(&str, f64)]) {
+    let path = out.join("validation.jsonl");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = String::new();
+    for line in text.lines() {
+        let mut e: Value = serde_json::from_str(line).unwrap();
+        if e["kind"] == "downstream" && e["check"] == check {
+            let metrics = e["outcome"]["done"]["metrics"].as_array_mut().unwrap();
+            for &(name, value) in numbers {
+                let m = metrics.iter_mut().find(|m| m["name"] == name).unwrap();
+                m["value"] = Value::from(value);
+            }
+        }
+        lines.push_str(&serde_json::to_string(&e).unwrap());
+        lines.push('\n');
+    }
+    std::fs::write(&path, lines).unwrap();
+}
+
+fn condition(s: &Value, id: &str) -> String {
+    let c = s["claims"]["claims"].as_array().unwrap();
+    let c = c.iter().find(|c| c["id"] == id).unwrap();
+    c["condition"].as_str().unwrap_or_default().to_owned()
+}
+
 #[test]
 fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
@@ -200,4 +227,41 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     });
     stock(&["report", out.to_str().unwrap()]);
     assert_eq!(verdict(&summary(&out), "paths"), "does_not_hold");
+
+    // Tracking and forces: every best path is tracked with both laws, and the verdicts
+    // follow the stored numbers. Within every threshold with both laws: both hold.
+    let text = std::fs::read_to_string(out.join("validation.jsonl")).unwrap();
+    let count = |check: &str| text.matches(&format!(r#""check":"{check}""#)).count();
+    assert!(count("smc_tracking") > 0);
+    assert_eq!(count("smc_tracking"), count("smc_tracking_sgn"));
+    let fine = [
+        ("settling_time", 0.3),
+        ("max_position_error", 1e-5),
+        ("max_orientation_error", 1e-4),
+        ("peak_force", 10.0),
+        ("rms_force", 5.0),
+        ("chattering", 5.0),
+    ];
+    for check in ["smc_tracking", "smc_tracking_sgn"] {
+        edit_tracking(&out, check, &fine);
+    }
+    stock(&["report", out.to_str().unwrap()]);
+    let s = summary(&out);
+    assert_eq!(verdict(&s, "tracking"), "holds");
+    assert_eq!(verdict(&s, "forces"), "holds");
+    // sgn chatters at 5e4 N/s: the forces are feasible only with the boundary layer.
+    edit_tracking(&out, "smc_tracking_sgn", &[("chattering", 5e4)]);
+    stock(&["report", out.to_str().unwrap()]);
+    let s = summary(&out);
+    assert_eq!(verdict(&s, "forces"), "holds_only_when");
+    assert_eq!(condition(&s, "forces"), "with the boundary layer");
+    assert_eq!(verdict(&s, "tracking"), "holds");
+    // sgn's error after settling 1 mm, above the 0.1 mm threshold: claim 3 too.
+    edit_tracking(&out, "smc_tracking_sgn", &[("max_position_error", 1e-3)]);
+    stock(&["report", out.to_str().unwrap()]);
+    let s = summary(&out);
+    assert_eq!(verdict(&s, "tracking"), "holds_only_when");
+    assert_eq!(condition(&s, "tracking"), "with the boundary layer");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains("not in this run's stored validation"));
 }

@@ -1,4 +1,13 @@
 //! Problem-specific downstream checks of a solution.
+//!
+//! A problem offers its main check through [`Problem::downstream`] and every check it has
+//! through [`Problem::downstream_checks`]: several when one check comes in variants a
+//! reader compares side by side (path planning tracks the same path under two controller
+//! laws, a smooth one and the paper's chattering `sgn`). Each check has its own id, and
+//! its [`Verdict`] names its units ([`Measure::unit`]) and headline metrics.
+//!
+//! [`Problem::downstream`]: crate::Problem::downstream
+//! [`Problem::downstream_checks`]: crate::Problem::downstream_checks
 
 use crate::{BoxError, Measure};
 
@@ -29,6 +38,13 @@ pub struct Verdict {
     pub failures: Vec<String>,
     /// Time series for charts (may be empty).
     pub series: Vec<Series>,
+    /// Names of the metrics a report shows as table columns, in order (the others are
+    /// listed apart); empty means all. Left out of JSON when empty.
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "Vec::is_empty")
+    )]
+    pub headline: Vec<String>,
 }
 
 /// A check that a solution is usable beyond its cost (path planning: can a controller

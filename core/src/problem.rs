@@ -12,14 +12,33 @@ pub struct Measure {
     /// The value; flags are 0 or 1.
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_float::number"))]
     pub value: f64,
+    /// The unit of `value` (`"m"`, `"N/s"`, `"1"` for flags and ratios); empty when not
+    /// stated (and then left out of JSON, so records without units still parse).
+    #[cfg_attr(
+        feature = "serde",
+        serde(default, skip_serializing_if = "String::is_empty")
+    )]
+    pub unit: String,
 }
 
 impl Measure {
-    /// Builds a measure.
+    /// Builds a measure without a unit.
     pub fn new(name: impl Into<String>, value: f64) -> Self {
+        Self::with_unit(name, value, "")
+    }
+
+    /// Builds a measure with its unit.
+    ///
+    /// ```
+    /// use optbench_core::Measure;
+    /// let m = Measure::with_unit("peak_force", 14.4, "N");
+    /// assert_eq!((m.name.as_str(), m.unit.as_str()), ("peak_force", "N"));
+    /// ```
+    pub fn with_unit(name: impl Into<String>, value: f64, unit: impl Into<String>) -> Self {
         Measure {
             name: name.into(),
             value,
+            unit: unit.into(),
         }
     }
 }
@@ -108,9 +127,23 @@ pub trait Problem: Send + Sync {
         None
     }
 
-    /// A problem-specific downstream check of a solution (path planning: SMC tracking).
+    /// A problem-specific downstream check of a solution (path planning: SMC tracking):
+    /// the main one of [`downstream_checks`](Problem::downstream_checks), the one
+    /// `[downstream] every_run` runs on every run.
     fn downstream(&self) -> Option<&dyn Downstream> {
         None
+    }
+
+    /// Every downstream check the problem offers, the main one
+    /// ([`downstream`](Problem::downstream)) first; the stored validation runs each on
+    /// every optimiser's best point. Default: the main check alone.
+    ///
+    /// Several checks are variants of one check that a reader wants side by side, such as
+    /// one plant tracked under two controller laws (path planning: `smc_tracking` with a
+    /// boundary layer and `smc_tracking_sgn` with the paper's pure `sgn`, which chatters):
+    /// each keeps its own id, verdict and metrics. Ids must be distinct.
+    fn downstream_checks(&self) -> Vec<&dyn Downstream> {
+        self.downstream().into_iter().collect()
     }
 }
 
@@ -128,6 +161,7 @@ macro_rules! forward_problem {
             fn quality(&self, x: &[f64]) -> Vec<Measure> { (**self).quality(x) }
             fn figure(&self, x: &[f64]) -> Option<Figure> { (**self).figure(x) }
             fn downstream(&self) -> Option<&dyn Downstream> { (**self).downstream() }
+            fn downstream_checks(&self) -> Vec<&dyn Downstream> { (**self).downstream_checks() }
         }
     )*};
 }
@@ -164,5 +198,6 @@ mod tests {
         by_ref.evaluate_batch(&b, &mut out);
         assert_eq!(out, [2.0, 4.0]);
         assert!(by_ref.downstream().is_none());
+        assert!(by_ref.downstream_checks().is_empty());
     }
 }

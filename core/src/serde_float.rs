@@ -166,6 +166,7 @@ mod tests {
                 unit: "m".into(),
                 points: odd.iter().map(|&v| (v, -v)).collect(),
             }],
+            headline: vec!["m".into()],
         };
         let text = serde_json::to_string(&verdict).unwrap();
         let back: Verdict = serde_json::from_str(&text).unwrap();
@@ -182,6 +183,31 @@ mod tests {
         let nan: Measure = serde_json::from_str(r#"{"name":"m","value":"NaN"}"#).unwrap();
         assert!(nan.value.is_nan());
         assert!(serde_json::from_str::<Measure>(r#"{"name":"m","value":"infinity"}"#).is_err());
+    }
+
+    #[test]
+    fn units_and_headlines_are_optional_in_json() {
+        // A record written before units: no `unit`, no `headline`.
+        let old: Verdict = serde_json::from_str(
+            r#"{"passed":true,"metrics":[{"name":"m","value":1.5}],"failures":[],"series":[]}"#,
+        )
+        .unwrap();
+        assert_eq!(old.metrics, [Measure::new("m", 1.5)]);
+        assert!(old.headline.is_empty());
+        // Empty ones are left out; set ones kept.
+        assert_eq!(
+            serde_json::to_string(&old).unwrap(),
+            r#"{"passed":true,"metrics":[{"name":"m","value":1.5}],"failures":[],"series":[]}"#
+        );
+        let with = Verdict {
+            metrics: vec![Measure::with_unit("peak_force", 2.0, "N")],
+            headline: vec!["peak_force".into()],
+            ..old
+        };
+        assert_eq!(
+            serde_json::to_string(&with).unwrap(),
+            r#"{"passed":true,"metrics":[{"name":"peak_force","value":2.0,"unit":"N"}],"failures":[],"series":[],"headline":["peak_force"]}"#
+        );
     }
 
     #[test]

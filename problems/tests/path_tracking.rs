@@ -88,3 +88,124 @@ fn tracking_the_straight_segment_of_s2_collides_with_the_small_circle() {
         assert!(v.series.iter().any(|s| s.chart == chart), "{chart}");
     }
 }
+
+fn metric(v: &optbench_core::Verdict, name: &str) -> f64 {
+    v.metrics
+        .iter()
+        .find(|m| m.name == name)
+        .unwrap_or_else(|| panic!("no metric {name}"))
+        .value
+}
+
+#[test]
+fn the_papers_sgn_law_is_tracked_beside_the_boundary_layer_and_chatters() {
+    let p = PathProblem::new(PathParams::scenario("s1")).unwrap();
+    let checks = p.downstream_checks();
+    let ids: Vec<&str> = checks.iter().map(|c| c.id()).collect();
+    assert_eq!(ids, ["smc_tracking", "smc_tracking_sgn"]);
+    assert_eq!(p.downstream().unwrap().id(), "smc_tracking");
+    // Scenario 1's optimum, the straight segment (9.9 s simulated with the hold).
+    let x = straight([0.01, 0.01], [0.038, 0.084]);
+    let timed = |i: usize| {
+        let t = std::time::Instant::now();
+        let v = checks[i].check(&x).unwrap();
+        (v, t.elapsed().as_secs_f64())
+    };
+    let ((layer, t_layer), (sign, t_sign)) = (timed(0), timed(1));
+    println!("boundary layer {t_layer:.3} s, sgn {t_sign:.3} s (this build)");
+    let limit = metric(&layer, "chattering_limit");
+    let (smooth, rough) = (metric(&layer, "chattering"), metric(&sign, "chattering"));
+    // PAPER.md section 7: sgn at 1 kHz flips the force by about +-M K every sample
+    // (~5e4 N/s of total variation); the layer Phi = 0.3 is far above the sampled
+    // stability bound Ts K 0.73 / 2 ~ 0.02 and does not chatter.
+    assert!(smooth < limit && rough > limit, "{smooth} vs {rough}");
+    assert!(
+        rough > 10.0 * smooth,
+        "sgn {rough} vs boundary layer {smooth}"
+    );
+    assert!(
+        sign.failures.iter().any(|f| f.contains("chattering")),
+        "{:?}",
+        sign.failures
+    );
+    assert!(layer.passed, "{:?}", layer.failures);
+    // Precision: both settle within the 1 s limit. sgn's error after settling is bounded
+    // by its quasi-sliding band: with zero-order hold, sgn keeps each |s_i| within one
+    // sample's change, Ts (K + d) with d ~ 33 m/s^2 the acceleration of the unmodelled load
+    // (PAPER.md section 7): 1e-3 (50 + 33) = 0.083 m/s. The error is s filtered by
+    // D / (D + lambda)^2 (s = e' + 2 lambda e + lambda^2 int e), whose impulse response
+    // e^{-lambda t} (1 - lambda t) has L1 norm 2 / (e lambda): |e_i| <= 2 / (e 20) 0.083
+    // = 3.05 mm, and |e_xy| <= sqrt 2 of that.
+    for v in [&layer, &sign] {
+        assert_eq!(metric(v, "settled"), 1.0);
+        assert!(metric(v, "settling_time") <= 1.0, "{:?}", v.metrics);
+    }
+    let band = 2.0 / (std::f64::consts::E * 20.0) * 1e-3 * (50.0 + 33.0);
+    let e_sign = metric(&sign, "max_position_error");
+    assert!(e_sign <= 2f64.sqrt() * band, "{e_sign}");
+    // Sampled sgn never comes to rest: at the goal it keeps a limit cycle (the error does
+    // not vanish), where the layer, linear near s = 0, lets the integral term remove the
+    // constant load's error exactly. And sgn's +-M K switching on top of the ~12 N that
+    // holding the load takes exceeds the 20 N actuator limit (README: 39 N).
+    assert!(
+        metric(&sign, "final_position_error") > 1e-6,
+        "{:?}",
+        sign.metrics
+    );
+    assert!(metric(&layer, "final_position_error") < 1e-9);
+    assert!(metric(&sign, "peak_force") > metric(&sign, "force_limit"));
+    assert!(metric(&layer, "peak_force") < metric(&layer, "force_limit"));
+    // Units and headline metrics for the report.
+    for v in [&layer, &sign] {
+        assert!(
+            v.metrics.iter().all(|m| !m.unit.is_empty()),
+            "{:?}",
+            v.metrics
+        );
+        assert_eq!(v.headline.len(), 7);
+    }
+    let unit = |name: &str| {
+        let m = layer.metrics.iter().find(|m| m.name == name).unwrap();
+        m.unit.clone()
+    };
+    assert_eq!(
+        [
+            "max_position_error",
+            "settling_time",
+            "max_orientation_error",
+            "chattering",
+            "settled"
+        ]
+        .map(unit),
+        ["m", "s", "rad", "N/s", "1"]
+    );
+    // Both run in a time fit for one check per (problem, optimiser) best point.
+    assert!(t_layer < 30.0 && t_sign < 30.0, "{t_layer} s, {t_sign} s");
+}
+
+#[test]
+fn a_scenario_that_already_switches_by_sgn_offers_one_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("sign.toml");
+    std::fs::write(
+        &file,
+        "start = [0.01, 0.01]\ngoal = [0.05, 0.05]\n[tracking]\nswitching = \"sign\"\n",
+    )
+    .unwrap();
+    let p = PathProblem::new(PathParams::scenario(file.to_str().unwrap())).unwrap();
+    let ids: Vec<&str> = p.downstream_checks().iter().map(|c| c.id()).collect();
+    assert_eq!(ids, ["smc_tracking"]);
+}
+
+#[test]
+fn quality_measures_carry_units() {
+    let p = PathProblem::new(PathParams::scenario("s2")).unwrap();
+    let q = p.quality(&straight([0.01, 0.01], [0.038, 0.084]));
+    let unit = |name: &str| q.iter().find(|m| m.name == name).unwrap().unit.as_str();
+    assert_eq!(unit("clearance_circle_1"), "m");
+    assert_eq!(unit("min_clearance"), "m");
+    assert_eq!(unit("continuous_collides"), "1");
+    assert_eq!(unit("gap_abs"), "m");
+    assert_eq!(unit("gap_rel"), "1");
+    assert!(q.iter().all(|m| !m.unit.is_empty()));
+}

@@ -51,6 +51,9 @@ impl Problem for Rebounded {
     fn downstream(&self) -> Option<&dyn Downstream> {
         self.inner.downstream()
     }
+    fn downstream_checks(&self) -> Vec<&dyn Downstream> {
+        self.inner.downstream_checks()
+    }
 }
 
 /// Reads `lower` / `upper` (a number for every variable, or one number per variable;

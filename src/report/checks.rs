@@ -53,7 +53,7 @@ pub(crate) struct Checks {
     pub(crate) sweeps: Vec<SweepResult>,
     /// Why problems were not swept, and stale sweeps.
     pub(crate) sweep_notes: Vec<String>,
-    /// One check per (problem with a check, optimiser).
+    /// One per (problem, optimiser, check of the problem), checks in the problem's order.
     pub(crate) downstream: Vec<DownstreamResult>,
     /// Stale downstream checks.
     pub(crate) downstream_notes: Vec<String>,
@@ -139,34 +139,44 @@ impl Checks {
         stored: &ValidationSet,
         current: &ValidationSettings,
     ) {
-        let declared = p.info.and_then(|info| info.downstream.as_deref());
         for (j, g) in p.groups.iter().enumerate() {
             let Some(run) = with_point(g.best_run) else {
                 continue;
             };
-            let found = stored.downstream_of(&p.label, &g.optimizer);
-            if found.is_none() && declared.is_none() {
-                continue;
-            }
-            let outcome = match found {
-                None => Err(format!("not checked (no check in `{FILE}`)")),
-                Some(found) => {
-                    if let Some(reason) = found.stale(&current.key(Kind::Downstream), run) {
-                        let what = format!("`{}` on `{}`: the stored check", g.optimizer, p.label);
-                        self.downstream_notes.push(stale_note(&what, reason));
-                    }
-                    match &found.outcome {
-                        Outcome::Done(v) => Ok(v.clone()),
-                        Outcome::Skipped(why) | Outcome::Failed(why) => Err(why.clone()),
-                    }
-                }
+            // The problem's checks or, without its information, the ones stored.
+            let ids: Vec<&str> = match p.info {
+                Some(info) => info.downstream.iter().map(String::as_str).collect(),
+                None => stored
+                    .downstream
+                    .iter()
+                    .filter(|c| c.problem == p.label && c.source.optimizer == g.optimizer)
+                    .map(|c| c.check.as_str())
+                    .collect(),
             };
-            self.downstream.push(DownstreamResult {
-                problem: i,
-                group: j,
-                check: declared.unwrap_or("downstream").to_owned(),
-                outcome,
-            });
+            for id in ids {
+                let outcome = match stored.downstream_of(&p.label, &g.optimizer, id) {
+                    None => Err(format!("not checked (no check `{id}` in `{FILE}`)")),
+                    Some(found) => {
+                        if let Some(reason) = found.stale(&current.key(Kind::Downstream), run) {
+                            let what = format!(
+                                "`{id}` of `{}` on `{}`: the stored check",
+                                g.optimizer, p.label
+                            );
+                            self.downstream_notes.push(stale_note(&what, reason));
+                        }
+                        match &found.outcome {
+                            Outcome::Done(v) => Ok(v.clone()),
+                            Outcome::Skipped(why) | Outcome::Failed(why) => Err(why.clone()),
+                        }
+                    }
+                };
+                self.downstream.push(DownstreamResult {
+                    problem: i,
+                    group: j,
+                    check: id.to_owned(),
+                    outcome,
+                });
+            }
         }
     }
 

@@ -4,15 +4,19 @@
 //!
 //! The claims are about the Cuckoo Optimization Algorithm (optimiser id `coa`) against the
 //! genetic algorithm (`ga`); optimisers are recognised by their id (the label before `@`
-//! or `?`), so `coa@paper` and `coa?motion_coeff=9` both count as COA. A claim whose data
-//! this run does not hold (no COA, no path problem, no stored tracking) is "not tested",
-//! never guessed.
+//! or `?`), so `coa@paper` and `coa?motion_coeff=9` both count as COA. Claims 3 and 4
+//! (tracking and forces) read the stored tracking checks of each scenario's best path with
+//! the boundary layer (`smc_tracking`) and with the paper's pure sgn (`smc_tracking_sgn`),
+//! judged against the thresholds stored with each verdict. A claim whose data this run
+//! does not hold (no COA, no path problem, no stored tracking) is "not tested", never
+//! guessed.
 
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::doc::{Block, Table};
 use crate::record::{RunRecord, Status};
 use crate::stats;
 use crate::validate::{Outcome, ValidationSet};
+use optbench_problems::robot;
 use serde::Serialize;
 
 /// Share of the axis (evaluations or iterations) at which "faster" is judged: the
@@ -155,12 +159,13 @@ fn view_label(v: &ViewData<'_>) -> String {
 /// and the stored validation.
 pub(crate) fn compute(views: &[ViewData<'_>], validation: &ValidationSet, alpha: f64) -> Claims {
     let primary = views.first();
+    let scenarios = tracked(primary, validation);
     Claims {
         claims: vec![
             convergence(views, alpha),
             paths(primary),
-            tracking(primary, validation),
-            forces(primary, validation),
+            tracking(&scenarios),
+            forces(&scenarios),
         ],
     }
 }
@@ -371,22 +376,72 @@ fn paths(view: Option<&ViewData<'_>>) -> Claim {
     )
 }
 
-/// The stored tracking metrics of every (problem, optimiser) best run of the view.
-fn verdicts<'v>(
-    view: Option<&ViewData<'_>>,
-    validation: &'v ValidationSet,
-) -> Vec<(String, &'v optbench_core::Verdict)> {
+/// The controller laws the tracking claims compare: the stored check's id and its name.
+/// The first is the path problem's main check (the scenario's switching law, by default
+/// the boundary layer), the second the paper's pure `sgn`.
+const LAWS: [(&str, &str); 2] = [
+    (robot::downstream::ID, "the boundary layer"),
+    (robot::downstream::SGN_ID, "sgn"),
+];
+
+/// The stored tracking verdicts of one scenario (problem): per law, the verdict of each
+/// optimiser's best path, and which optimiser found the scenario's best path.
+struct Tracked<'v> {
+    /// The problem's label.
+    problem: String,
+    /// The optimiser whose best run has the lowest final cost of those with a stored
+    /// verdict of the main law.
+    best: String,
+    /// Per law (as [`LAWS`]): `(optimiser, verdict)` of every best path with a verdict.
+    laws: [Vec<(String, &'v optbench_core::Verdict)>; 2],
+}
+
+impl<'v> Tracked<'v> {
+    /// The verdict of the scenario's best path with law `l`.
+    fn best(&self, l: usize) -> Option<&'v optbench_core::Verdict> {
+        self.laws[l]
+            .iter()
+            .find(|(o, _)| *o == self.best)
+            .map(|(_, v)| *v)
+    }
+}
+
+/// The stored tracking of every scenario of the view that has one.
+fn tracked<'v>(view: Option<&ViewData<'_>>, validation: &'v ValidationSet) -> Vec<Tracked<'v>> {
     let Some(v) = view else {
         return Vec::new();
     };
     let mut out = Vec::new();
     for p in &v.analysis.problems {
-        for g in &p.groups {
-            if let Some(check) = validation.downstream_of(&p.label, &g.optimizer)
-                && let Outcome::Done(verdict) = &check.outcome
-            {
-                out.push((format!("{}, {}", p.label, g.optimizer), verdict));
-            }
+        let laws = LAWS.map(|(id, _)| {
+            p.groups
+                .iter()
+                .filter_map(|g| {
+                    let check = validation.downstream_of(&p.label, &g.optimizer, id)?;
+                    match &check.outcome {
+                        Outcome::Done(verdict) => Some((g.optimizer.clone(), verdict)),
+                        _ => None,
+                    }
+                })
+                .collect::<Vec<_>>()
+        });
+        let cost = |o: &str| {
+            p.groups
+                .iter()
+                .find(|g| g.optimizer == o)
+                .and_then(|g| g.summary)
+                .map_or(f64::INFINITY, |s| s.best)
+        };
+        let best = laws[0]
+            .iter()
+            .map(|(o, _)| o)
+            .min_by(|a, b| cost(a).total_cmp(&cost(b)));
+        if let Some(best) = best {
+            out.push(Tracked {
+                problem: p.label.clone(),
+                best: best.clone(),
+                laws,
+            });
         }
     }
     out
@@ -399,78 +454,178 @@ fn metric(v: &optbench_core::Verdict, name: &str) -> f64 {
         .map_or(f64::NAN, |m| m.value)
 }
 
-fn tracking(view: Option<&ViewData<'_>>, validation: &ValidationSet) -> Claim {
-    let cases = verdicts(view, validation)
-        .into_iter()
-        .map(|(case, v)| {
-            // Precision only: the force criteria are claim 4's, the obstacles claim 2's.
-            let tracking_failures: Vec<&String> = v
-                .failures
-                .iter()
-                .filter(|f| !f.contains("force") && !f.contains("obstacle"))
-                .collect();
-            Case {
-                held: metric(v, "settled") == 1.0 && tracking_failures.is_empty(),
-                evidence: format!(
-                    "largest position error after settling {} m, settling time {} s, largest \
-                     orientation error {} rad{}",
-                    g4(metric(v, "max_position_error")),
-                    g4(metric(v, "settling_time")),
-                    g4(metric(v, "max_orientation_error")),
-                    failures_text(&tracking_failures)
-                ),
-                case: format!("{case}, boundary layer"),
-            }
-        })
-        .collect();
-    Claim::new(
-        "tracking",
-        "Sliding mode control tracks the optimal paths precisely despite the uncertainties.",
-        cases,
-        vec![
-            "the tracking of the paper's pure sgn law is not in this run's stored validation"
-                .into(),
-        ],
-    )
+/// `metric <= limit`, both read from the verdict (false when either is missing).
+fn within(v: &optbench_core::Verdict, name: &str, limit: &str) -> bool {
+    metric(v, name) <= metric(v, limit)
 }
 
-fn forces(view: Option<&ViewData<'_>>, validation: &ValidationSet) -> Claim {
-    let cases = verdicts(view, validation)
-        .into_iter()
-        .map(|(case, v)| {
-            let force_failures: Vec<&String> =
-                v.failures.iter().filter(|f| f.contains("force")).collect();
-            Case {
-                held: force_failures.is_empty() && metric(v, "diverged") == 0.0,
-                evidence: format!(
-                    "peak force {} N (actuator limit {} N), RMS force {} N (limit {} N), \
-                     chattering {} N/s{}",
-                    g4(metric(v, "peak_force")),
-                    g4(metric(v, "force_limit")),
-                    g4(metric(v, "rms_force")),
-                    g4(metric(v, "rms_force_limit")),
-                    g4(metric(v, "chattering")),
-                    failures_text(&force_failures)
-                ),
-                case: format!("{case}, boundary layer"),
-            }
-        })
-        .collect();
-    Claim::new(
-        "forces",
-        "The control forces are feasible for real actuators.",
-        cases,
-        vec!["a case holds when the tracking check's force criteria (peak and RMS against the actuator limits of the scenario's `[tracking]`) hold".into()],
-    )
+/// Claim 3 on one verdict: the run settled without diverging, and the settling time and
+/// the largest position and orientation errors after settling are within the check's
+/// thresholds (stored with the verdict).
+fn tracks_precisely(v: &optbench_core::Verdict) -> bool {
+    metric(v, "settled") == 1.0
+        && metric(v, "diverged") == 0.0
+        && within(v, "settling_time", "settling_time_limit")
+        && within(v, "max_position_error", "position_error_limit")
+        && within(v, "max_orientation_error", "orientation_error_limit")
 }
 
-fn failures_text(f: &[&String]) -> String {
-    if f.is_empty() {
-        String::new()
-    } else {
-        let list: Vec<&str> = f.iter().map(|s| s.as_str()).collect();
-        format!("; failed: {}", list.join("; "))
+/// Claim 4 on one verdict: no divergence, peak and RMS force within the actuator limits
+/// and chattering within the check's limit.
+fn forces_feasible(v: &optbench_core::Verdict) -> bool {
+    metric(v, "diverged") == 0.0
+        && within(v, "peak_force", "force_limit")
+        && within(v, "rms_force", "rms_force_limit")
+        && within(v, "chattering", "chattering_limit")
+}
+
+/// One case per (scenario, law): the scenario's best path judged by `held`, its numbers
+/// by `evidence` (given the verdicts of both laws on that path), and how many of the
+/// optimisers' best paths hold.
+fn law_cases(
+    scenarios: &[Tracked<'_>],
+    held: fn(&optbench_core::Verdict) -> bool,
+    evidence: impl Fn(usize, &optbench_core::Verdict, &Tracked<'_>) -> String,
+) -> Vec<Case> {
+    let mut cases = Vec::new();
+    for t in scenarios {
+        for (l, (_, law)) in LAWS.iter().enumerate() {
+            let Some(v) = t.best(l) else { continue };
+            let all = &t.laws[l];
+            let n = all.iter().filter(|(_, v)| held(v)).count();
+            cases.push(Case {
+                case: format!("{}, with {law}", t.problem),
+                held: held(v),
+                evidence: format!(
+                    "best path ({}): {}; holds on {n} of {} optimisers' best paths",
+                    t.best,
+                    evidence(l, v, t),
+                    all.len()
+                ),
+            });
+        }
     }
+    cases
+}
+
+/// "Holds only when" of a tracking claim, by law: "with the boundary layer" when it holds
+/// in every scenario with one law and in none with the other, else the laws and
+/// scenarios where it holds.
+fn law_condition(claim: &mut Claim) {
+    if claim.verdict != Verdict::HoldsOnlyWhen {
+        return;
+    }
+    let parts: Vec<String> = LAWS
+        .iter()
+        .filter_map(|(_, law)| {
+            let suffix = format!(", with {law}");
+            let of: Vec<&Case> = claim
+                .cases
+                .iter()
+                .filter(|c| c.case.ends_with(&suffix))
+                .collect();
+            let held: Vec<&str> = of
+                .iter()
+                .filter(|c| c.held)
+                .map(|c| c.case.trim_end_matches(&suffix))
+                .collect();
+            match held.len() {
+                0 => None,
+                n if n == of.len() => Some(format!("with {law}")),
+                _ => Some(format!("with {law} on {}", held.join(", "))),
+            }
+        })
+        .collect();
+    claim.condition = Some(parts.join("; "));
+}
+
+/// The note that sgn is missing, when no scenario has it.
+fn sgn_note(scenarios: &[Tracked<'_>]) -> Option<String> {
+    (!scenarios.is_empty() && scenarios.iter().all(|t| t.laws[1].is_empty())).then(|| {
+        "the tracking of the paper's pure sgn law is not in this run's stored validation".into()
+    })
+}
+
+/// A tracking claim over `scenarios`: one case per (scenario, law) judged by `held`, the
+/// `note` on what a case is, the note on a missing sgn, the condition by law.
+fn law_claim(
+    (id, statement): (&'static str, &'static str),
+    scenarios: &[Tracked<'_>],
+    held: fn(&optbench_core::Verdict) -> bool,
+    evidence: impl Fn(usize, &optbench_core::Verdict, &Tracked<'_>) -> String,
+    note: &str,
+) -> Claim {
+    let cases = law_cases(scenarios, held, evidence);
+    let mut notes = Vec::new();
+    if !cases.is_empty() {
+        notes.push(note.to_owned());
+    }
+    notes.extend(sgn_note(scenarios));
+    let mut claim = Claim::new(id, statement, cases, notes);
+    law_condition(&mut claim);
+    claim
+}
+
+fn tracking(scenarios: &[Tracked<'_>]) -> Claim {
+    law_claim(
+        (
+            "tracking",
+            "Sliding mode control tracks the optimal paths precisely despite the uncertainties.",
+        ),
+        scenarios,
+        tracks_precisely,
+        |_, v, _| {
+            format!(
+                "largest position error after settling {} m (limit {} m), settling time {} s \
+                 (limit {} s), largest orientation error {} rad (limit {} rad)",
+                g4(metric(v, "max_position_error")),
+                g4(metric(v, "position_error_limit")),
+                g4(metric(v, "settling_time")),
+                g4(metric(v, "settling_time_limit")),
+                g4(metric(v, "max_orientation_error")),
+                g4(metric(v, "orientation_error_limit")),
+            )
+        },
+        "a case is the scenario's best path (the lowest final cost of any optimiser's best run) \
+         tracked on the true plant with the law named; it holds when the run settles and its \
+         settling time and largest errors after settling (which include the stop at the goal) \
+         are within the check's thresholds",
+    )
+}
+
+fn forces(scenarios: &[Tracked<'_>]) -> Claim {
+    law_claim(
+        (
+            "forces",
+            "The control forces are feasible for real actuators.",
+        ),
+        scenarios,
+        forces_feasible,
+        |l, v, t| {
+            let mut text = format!(
+                "peak force {} N (actuator limit {} N), RMS force {} N (limit {} N), \
+                 chattering {} N/s (limit {} N/s)",
+                g4(metric(v, "peak_force")),
+                g4(metric(v, "force_limit")),
+                g4(metric(v, "rms_force")),
+                g4(metric(v, "rms_force_limit")),
+                g4(metric(v, "chattering")),
+                g4(metric(v, "chattering_limit")),
+            );
+            if l == 1
+                && let Some(layer) = t.best(0)
+            {
+                text.push_str(&format!(
+                    ", {}x the boundary layer's",
+                    g4(metric(v, "chattering") / metric(layer, "chattering"))
+                ));
+            }
+            text
+        },
+        "a case holds when, on the scenario's best path, the peak and RMS leg force are within \
+         the actuator limits and the chattering (total variation of the leg forces per second) \
+         within the limit of the scenario's `[tracking]` thresholds",
+    )
 }
 
 fn median(values: &[f64]) -> f64 {
@@ -562,6 +717,129 @@ mod tests {
         assert_eq!(Verdict::of(3, 3), Verdict::Holds);
         assert_eq!(Verdict::of(0, 3), Verdict::DoesNotHold);
         assert_eq!(Verdict::of(1, 3), Verdict::HoldsOnlyWhen);
+    }
+
+    /// A tracking verdict with the default thresholds' limits and the given numbers.
+    fn verdict(numbers: &[(&str, f64)]) -> optbench_core::Verdict {
+        let limits = [
+            ("settling_time_limit", 1.0),
+            ("position_error_limit", 1e-4),
+            ("orientation_error_limit", 1e-3),
+            ("force_limit", 20.0),
+            ("rms_force_limit", 15.0),
+            ("chattering_limit", 1000.0),
+        ];
+        optbench_core::Verdict {
+            // The first of a name counts: `numbers` override the flags.
+            metrics: numbers
+                .iter()
+                .chain(&[("settled", 1.0), ("diverged", 0.0)])
+                .chain(&limits)
+                .map(|&(n, v)| optbench_core::Measure::new(n, v))
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    /// The boundary layer's numbers on scenario 1's straight path (README), and the
+    /// paper's sgn with a 39 N peak and 5e4 N/s of chattering.
+    const LAYER: [(&str, f64); 6] = [
+        ("settling_time", 0.338),
+        ("max_position_error", 7.2e-5),
+        ("max_orientation_error", 7.9e-4),
+        ("peak_force", 14.4),
+        ("rms_force", 4.9),
+        ("chattering", 6.1),
+    ];
+    const SIGN: [(&str, f64); 6] = [
+        ("settling_time", 0.2),
+        ("max_position_error", 2e-5),
+        ("max_orientation_error", 1e-4),
+        ("peak_force", 39.0),
+        ("rms_force", 12.0),
+        ("chattering", 5e4),
+    ];
+
+    fn scenarios<'v>(
+        layer: &'v optbench_core::Verdict,
+        sign: &'v optbench_core::Verdict,
+    ) -> Vec<Tracked<'v>> {
+        ["path@s1", "path@s2"]
+            .map(|p| Tracked {
+                problem: p.into(),
+                best: "coa".into(),
+                laws: [vec![("coa".into(), layer)], vec![("coa".into(), sign)]],
+            })
+            .into()
+    }
+
+    #[test]
+    fn the_sgn_numbers_decide_the_tracking_and_force_verdicts() {
+        let layer = verdict(&LAYER);
+        let sign = verdict(&SIGN);
+        let f = forces(&scenarios(&layer, &sign));
+        assert_eq!(f.verdict, Verdict::HoldsOnlyWhen);
+        assert_eq!(f.condition.as_deref(), Some("with the boundary layer"));
+        assert_eq!(f.cases.len(), 4);
+        assert_eq!(f.cases[1].case, "path@s1, with sgn");
+        // 5e4 / 6.1 = 8197: the ratio is in the sgn case's numbers.
+        assert!(f.cases[1].evidence.contains("8197x"), "{:?}", f.cases[1]);
+        assert!(f.notes.iter().all(|n| !n.contains("not in this run")));
+        assert_eq!(tracking(&scenarios(&layer, &sign)).verdict, Verdict::Holds);
+        // Bring sgn's forces within the limits: now claim 4 holds with both laws.
+        let tame = verdict(&[
+            ("peak_force", 19.0),
+            ("rms_force", 14.0),
+            ("chattering", 900.0),
+        ]);
+        assert_eq!(forces(&scenarios(&layer, &tame)).verdict, Verdict::Holds);
+        // sgn's error after settling above the 0.1 mm limit: claim 3 holds only with the
+        // layer; the layer's above it too: it does not hold.
+        let off = |e: f64| {
+            verdict(&[
+                ("settling_time", 0.2),
+                ("max_position_error", e),
+                ("max_orientation_error", 1e-4),
+            ])
+        };
+        let (worse, far) = (off(1.1e-4), off(1.0));
+        let t = tracking(&scenarios(&layer, &worse));
+        assert_eq!(t.verdict, Verdict::HoldsOnlyWhen);
+        assert_eq!(t.condition.as_deref(), Some("with the boundary layer"));
+        assert_eq!(
+            tracking(&scenarios(&far, &worse)).verdict,
+            Verdict::DoesNotHold
+        );
+        // In one scenario only: the condition names it.
+        let mut mixed = scenarios(&layer, &sign);
+        mixed[1].laws[1][0].1 = &worse;
+        let t = tracking(&mixed);
+        assert_eq!(
+            t.condition.as_deref(),
+            Some("with the boundary layer; with sgn on path@s1")
+        );
+        // A run that never settled has no settling time: it does not track.
+        let unsettled = verdict(&[("settled", 0.0)]);
+        assert!(!tracks_precisely(&unsettled));
+    }
+
+    #[test]
+    fn without_sgn_the_claims_say_so() {
+        let layer = verdict(&LAYER);
+        let only = vec![Tracked {
+            problem: "path@s1".into(),
+            best: "coa".into(),
+            laws: [vec![("coa".into(), &layer)], vec![]],
+        }];
+        let t = tracking(&only);
+        assert_eq!(t.verdict, Verdict::Holds);
+        assert_eq!(t.cases.len(), 1);
+        assert!(
+            t.notes
+                .iter()
+                .any(|n| n.contains("not in this run's stored validation"))
+        );
+        assert_eq!(tracking(&[]).verdict, Verdict::NotTested);
     }
 
     #[test]

@@ -7,12 +7,14 @@
 //!
 //! On the finished records, [`run`] computes in parallel (rayon), each item under the
 //! same panic isolation as a run ([`crate::runner::catch`]):
-//! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the id of
-//!   its downstream check): what the report needs to know without building the problem;
+//! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the ids of
+//!   its downstream checks): what the report needs to know without building the problem;
 //! - per problem, the one-at-a-time [sweep](crate::sweep) around the best point found
 //!   (skipped above `sweep_max_dim` variables);
-//! - per problem with a downstream check and optimiser, the check of that optimiser's
-//!   best point (its verdict, metrics and time series);
+//! - per problem, optimiser and downstream check of the problem
+//!   ([`Problem::downstream_checks`]: path planning tracks with two controller laws), the
+//!   check of that optimiser's best point (its verdict, metrics and time series), stored
+//!   with the check's id;
 //! - per problem and optimiser, the problem's figure of that best point.
 //!
 //! A check that fails or panics is stored as [`Outcome::Failed`] with its message: the
@@ -74,11 +76,13 @@ pub struct Updated {
     pub reused: usize,
 }
 
-/// One check to make: its kind, problem and the run whose best point it examines.
+/// One check to make: its kind, problem and the run whose best point it examines (and
+/// for a downstream check, the id of the problem's check; empty otherwise).
 struct Task<'a> {
     kind: Kind,
     problem: &'a BuiltProblem,
     run: &'a RunRecord,
+    check: &'a str,
 }
 
 /// Computes the validation of `records` of the experiment's `problems` (records of other
@@ -140,10 +144,11 @@ pub fn update(
 }
 
 /// The checks `records` call for, in canonical order: per problem (in `problems`' order)
-/// its sweep, then per optimiser (by label) its downstream check and figure.
+/// its sweep, then per optimiser (by label) its downstream checks (in the problem's
+/// order) and figure.
 fn plan<'a>(
     problems: &'a [BuiltProblem],
-    infos: &[Option<ProblemInfo>],
+    infos: &'a [Option<ProblemInfo>],
     records: &'a [RunRecord],
     settings: &ValidationSettings,
 ) -> Vec<Task<'a>> {
@@ -158,15 +163,25 @@ fn plan<'a>(
             .filter_map(best_run)
             .filter(|r| !r.best_x.is_empty())
             .collect();
-        let task = |kind, run| Task { kind, problem, run };
+        let task = |kind, run| Task {
+            kind,
+            problem,
+            run,
+            check: "",
+        };
         if settings.sweeps
             && let Some(run) = sweep_run(bests.iter().copied())
         {
             tasks.push(task(Kind::Sweep, run));
         }
-        let has_check = info.as_ref().is_some_and(|i| i.downstream.is_some());
-        if settings.downstream && has_check {
-            tasks.extend(bests.iter().map(|r| task(Kind::Downstream, r)));
+        let checks = info.as_ref().map_or(&[][..], |i| &i.downstream[..]);
+        if settings.downstream {
+            for r in &bests {
+                tasks.extend(checks.iter().map(|check| Task {
+                    check,
+                    ..task(Kind::Downstream, r)
+                }));
+            }
         }
         tasks.extend(bests.iter().map(|r| task(Kind::Figure, r)));
     }
@@ -181,7 +196,11 @@ fn info(problem: &BuiltProblem) -> Option<ProblemInfo> {
         dim: p.bounds().dim(),
         variables: p.variable_names(),
         optimum: p.optimum(),
-        downstream: p.downstream().map(|c| c.id().to_owned()),
+        downstream: p
+            .downstream_checks()
+            .iter()
+            .map(|c| c.id().to_owned())
+            .collect(),
     })
     .ok()
 }
@@ -207,7 +226,7 @@ fn compute(
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Sweep(c.clone())),
             Kind::Downstream => previous
-                .downstream_of(label, optimizer)
+                .downstream_of(label, optimizer, t.check)
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Downstream(c.clone())),
             Kind::Figure => previous
@@ -240,6 +259,7 @@ fn compute(
         return Err(e);
     }
     let computed = entries.iter().filter(|e| e.1).count();
+    let reused = tasks.len() - computed;
     let mut set = ValidationSet::default();
     for info in infos.into_iter().flatten() {
         set.insert(Entry::Problem(info));
@@ -248,7 +268,7 @@ fn compute(
         set.insert(e);
     }
     Ok(Updated {
-        reused: tasks.len() - computed,
+        reused,
         computed,
         set,
     })
@@ -277,10 +297,19 @@ fn check(t: &Task<'_>, settings: &ValidationSettings) -> Entry {
             Entry::Sweep(t.made(key, outcome))
         }
         Kind::Downstream => {
-            let outcome = match catch(|| p.downstream().map(|c| c.check(x))) {
+            let checked = catch(|| {
+                let checks = p.downstream_checks();
+                checks
+                    .iter()
+                    .find(|c| c.id() == t.check)
+                    .map(|c| c.check(x))
+            });
+            let outcome = match checked {
                 Ok(Some(Ok(v))) => Outcome::Done(v),
                 Ok(Some(Err(e))) => Outcome::Failed(e.to_string()),
-                Ok(None) => Outcome::Skipped("the problem has no downstream check".into()),
+                Ok(None) => {
+                    Outcome::Skipped(format!("the problem has no downstream check `{}`", t.check))
+                }
                 Err(m) => panicked(m),
             };
             Entry::Downstream(t.made(key, outcome))
@@ -302,6 +331,7 @@ impl Task<'_> {
     fn made<T>(&self, settings: String, outcome: Outcome<T>) -> Check<T> {
         Check {
             problem: self.problem.label.clone(),
+            check: self.check.to_owned(),
             source: Source::of(self.run),
             settings,
             outcome,

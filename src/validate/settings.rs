@@ -48,7 +48,7 @@ impl ValidationSettings {
                 "sweep v1 {}",
                 serde_json::json!({"sweep_max_dim": self.sweep_max_dim, "sweep": self.sweep})
             ),
-            Kind::Downstream => "downstream v1".to_owned(),
+            Kind::Downstream => "downstream v2".to_owned(),
             Kind::Figure => "figure v1".to_owned(),
         };
         format!("{:016x}", crate::runner::stable_hash(text.as_bytes()))

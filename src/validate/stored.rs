@@ -16,8 +16,26 @@ pub struct ProblemInfo {
     pub variables: Vec<String>,
     /// The known optimal value, if any.
     pub optimum: Option<f64>,
-    /// The id of the problem's downstream check, if it has one.
-    pub downstream: Option<String>,
+    /// The ids of the problem's downstream checks, the main one first (empty: none).
+    /// Files written before a problem could offer several hold one id or `null`; both
+    /// are read.
+    #[serde(default, deserialize_with = "one_or_many")]
+    pub downstream: Vec<String>,
+}
+
+/// Reads a list of ids, or the older single id or `null`.
+fn one_or_many<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Ids {
+        One(String),
+        Many(Vec<String>),
+    }
+    Ok(match Option::<Ids>::deserialize(d)? {
+        None => Vec::new(),
+        Some(Ids::One(id)) => vec![id],
+        Some(Ids::Many(ids)) => ids,
+    })
 }
 
 /// The run whose best point a check examined.
@@ -62,6 +80,11 @@ pub enum Outcome<T> {
 pub struct Check<T> {
     /// The problem's label.
     pub problem: String,
+    /// Downstream checks: the id of the check (one problem may offer several); empty
+    /// for sweeps and figures, and left out of the file then. A downstream line of an
+    /// older file without it is the problem's main check ([`ValidationSet::insert`]).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub check: String,
     /// The run whose best point was checked.
     pub source: Source,
     /// The key of the settings it was computed with (see [`ValidationSettings`]).
@@ -109,7 +132,7 @@ pub struct ValidationSet {
     pub problems: Vec<ProblemInfo>,
     /// At most one per problem.
     pub sweeps: Vec<Check<Sweep>>,
-    /// At most one per (problem, optimiser).
+    /// At most one per (problem, optimiser, check id).
     pub downstream: Vec<Check<Verdict>>,
     /// At most one per (problem, optimiser).
     pub figures: Vec<Check<Option<Figure>>>,
@@ -120,7 +143,9 @@ pub struct ValidationSet {
 
 impl ValidationSet {
     /// Adds an entry, replacing the one with the same key (kind, problem and, for
-    /// downstream checks and figures, optimiser): later lines of the file win.
+    /// downstream checks and figures, optimiser, and for downstream checks the check id):
+    /// later lines of the file win. A downstream check without an id (an older file)
+    /// takes the id of its problem's main check, when that problem is already known.
     pub fn insert(&mut self, entry: Entry) {
         fn put<T>(list: &mut Vec<T>, item: T, same: impl Fn(&T) -> bool) {
             match list.iter_mut().find(|x| same(x)) {
@@ -137,10 +162,19 @@ impl ValidationSet {
                 let label = c.problem.clone();
                 put(&mut self.sweeps, c, |x| x.problem == label);
             }
-            Entry::Downstream(c) => {
-                let key = (c.problem.clone(), c.source.optimizer.clone());
+            Entry::Downstream(mut c) => {
+                if c.check.is_empty()
+                    && let Some(main) = self.problem(&c.problem).and_then(|p| p.downstream.first())
+                {
+                    c.check = main.clone();
+                }
+                let key = (
+                    c.problem.clone(),
+                    c.source.optimizer.clone(),
+                    c.check.clone(),
+                );
                 put(&mut self.downstream, c, |x| {
-                    (&x.problem, &x.source.optimizer) == (&key.0, &key.1)
+                    (&x.problem, &x.source.optimizer, &x.check) == (&key.0, &key.1, &key.2)
                 });
             }
             Entry::Figure(c) => {
@@ -176,11 +210,16 @@ impl ValidationSet {
         self.sweeps.iter().find(|c| c.problem == problem)
     }
 
-    /// The downstream check of an optimiser's best point on a problem.
-    pub fn downstream_of(&self, problem: &str, optimizer: &str) -> Option<&Check<Verdict>> {
+    /// The downstream check `check` (its id) of an optimiser's best point on a problem.
+    pub fn downstream_of(
+        &self,
+        problem: &str,
+        optimizer: &str,
+        check: &str,
+    ) -> Option<&Check<Verdict>> {
         self.downstream
             .iter()
-            .find(|c| c.problem == problem && c.source.optimizer == optimizer)
+            .find(|c| c.problem == problem && c.source.optimizer == optimizer && c.check == check)
     }
 
     /// The figure of an optimiser's best point on a problem.
@@ -188,5 +227,66 @@ impl ValidationSet {
         self.figures
             .iter()
             .find(|c| c.problem == problem && c.source.optimizer == optimizer)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info(downstream: &str) -> ProblemInfo {
+        serde_json::from_str(&format!(
+            r#"{{"problem":"p","dim":1,"variables":["x1"],"optimum":null{downstream}}}"#
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn problem_info_reads_the_old_single_id_and_null() {
+        assert_eq!(info(r#","downstream":"a""#).downstream, ["a"]);
+        assert!(info(r#","downstream":null"#).downstream.is_empty());
+        assert!(info("").downstream.is_empty());
+        assert_eq!(info(r#","downstream":["a","b"]"#).downstream, ["a", "b"]);
+        let now = serde_json::to_string(&info(r#","downstream":"a""#)).unwrap();
+        assert!(now.ends_with(r#""downstream":["a"]}"#), "{now}");
+    }
+
+    #[test]
+    fn downstream_checks_are_keyed_by_their_id_and_old_lines_are_the_main_check() {
+        let check = |id: &str, passed: bool| Check {
+            problem: "p".into(),
+            check: id.into(),
+            source: Source {
+                optimizer: "o".into(),
+                rep: 0,
+                seed: 1,
+                x: vec![0.5],
+            },
+            settings: "k".into(),
+            outcome: Outcome::Done(Verdict {
+                passed,
+                ..Verdict::default()
+            }),
+        };
+        let mut set = ValidationSet::default();
+        set.insert(Entry::Problem(info(r#","downstream":["a","b"]"#)));
+        // A line of an older file: no `check` key.
+        let mut old = serde_json::to_value(Entry::Downstream(check("", true))).unwrap();
+        assert!(old.get("check").is_none());
+        old.as_object_mut().unwrap().remove("check");
+        set.insert(serde_json::from_value(old).unwrap());
+        set.insert(Entry::Downstream(check("b", false)));
+        assert_eq!(set.downstream.len(), 2);
+        assert_eq!(set.downstream_of("p", "o", "a").unwrap().check, "a");
+        let b = set.downstream_of("p", "o", "b").unwrap();
+        assert_eq!(b.outcome, Outcome::Done(Verdict::default()));
+        assert!(set.downstream_of("p", "o", "c").is_none());
+        // A later line with the same key replaces the earlier one.
+        set.insert(Entry::Downstream(check("b", true)));
+        assert_eq!(set.downstream.len(), 2);
+        assert!(matches!(
+            &set.downstream_of("p", "o", "b").unwrap().outcome,
+            Outcome::Done(v) if v.passed
+        ));
     }
 }

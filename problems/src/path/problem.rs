@@ -7,7 +7,7 @@ use super::random::RandomScenario;
 use super::scenario::Scenario;
 use super::shortest::{ShortestPath, shortest_path};
 use super::spline::PlanarSpline;
-use super::tracking::{SplineOf, clearance_among, smc_tracking};
+use super::tracking::{SplineOf, clearance_among, smc_trackings};
 use crate::curve::Curve;
 use crate::robot::SmcTracking;
 use optbench_core::{Bounds, Downstream, Error, Figure, Measure, Problem, Result, Shape};
@@ -204,8 +204,9 @@ pub struct PathProblem {
     shortest: ShortestPath,
     /// The straight segment's decision vector, when its samples are collision-free.
     straight_optimum: Option<Vec<f64>>,
-    /// The downstream check: SMC tracking of the spline (shared, it is not `Clone`).
-    tracking: Arc<SmcTracking>,
+    /// The downstream checks, SMC tracking of the spline: the scenario's switching law
+    /// first, then the paper's `sgn` (shared, they are not `Clone`).
+    tracking: Arc<[SmcTracking]>,
 }
 
 impl PathProblem {
@@ -244,11 +245,12 @@ impl PathProblem {
         if let Some(phi_d) = params.phi_d {
             tracking_config.phi_d = phi_d;
         }
-        let tracking = Arc::new(smc_tracking(
+        let tracking = smc_trackings(
             tracking_config,
             SplineOf::new(&knots, scenario.start(), scenario.goal()),
             grown.clone(),
-        )?);
+        )?
+        .into();
         let mut p = PathProblem {
             id: format!("path-{}", scenario.name()),
             labels: obstacle_labels(&grown),
@@ -313,10 +315,10 @@ impl PathProblem {
         SplineOf::new(&self.knots, self.scenario.start(), self.scenario.goal()).build(x)
     }
 
-    /// The downstream check (SMC tracking of the spline), for runs with other settings
-    /// ([`SmcTracking::run_with`]).
+    /// The main downstream check (SMC tracking of the spline with the scenario's
+    /// switching law), for runs with other settings ([`SmcTracking::run_with`]).
     pub fn tracking(&self) -> &SmcTracking {
-        &self.tracking
+        &self.tracking[0]
     }
 
     /// Signed distance from `p` to the nearest grown obstacle: negative inside, `+inf`
@@ -416,7 +418,8 @@ impl Problem for PathProblem {
         out
     }
 
-    /// Of the continuous spline, against the grown obstacles:
+    /// Of the continuous spline, against the grown obstacles (each measure carries its
+    /// unit: `m`, or `1` for flags and ratios):
     /// - `clearance_circle_1`, ..., `clearance_rect_1`, ...: least signed distance from the
     ///   curve to each obstacle (m; negative = depth inside), by dense sampling and local
     ///   refinement;
@@ -439,38 +442,46 @@ impl Problem for PathProblem {
         for (o, label) in self.grown.iter().zip(&self.labels) {
             let (c, _) = curve_clearance(&spline, o);
             min = min.min(c);
-            out.push(Measure::new(format!("clearance_{label}"), c));
+            out.push(Measure::with_unit(format!("clearance_{label}"), c, "m"));
         }
         let collides = min < -COLLISION_TOLERANCE;
         let flag = |b: bool| if b { 1.0 } else { 0.0 };
         let continuous = spline.arc_length();
         let shortest = self.shortest.length;
         out.extend([
-            Measure::new("min_clearance", min),
-            Measure::new("continuous_collides", flag(collides)),
-            Measure::new(
+            Measure::with_unit("min_clearance", min, "m"),
+            Measure::with_unit("continuous_collides", flag(collides), "1"),
+            Measure::with_unit(
                 "sampled_free_but_collides",
                 flag(parts.ob == 0.0 && collides),
+                "1",
             ),
-            Measure::new("length_sampled", parts.length),
-            Measure::new("length_continuous", continuous),
-            Measure::new("shortest_path_length", shortest),
-            Measure::new("gap_abs", continuous - shortest),
-            Measure::new("gap_rel", (continuous - shortest) / shortest),
+            Measure::with_unit("length_sampled", parts.length, "m"),
+            Measure::with_unit("length_continuous", continuous, "m"),
+            Measure::with_unit("shortest_path_length", shortest, "m"),
+            Measure::with_unit("gap_abs", continuous - shortest, "m"),
+            Measure::with_unit("gap_rel", (continuous - shortest) / shortest, "1"),
         ]);
         out
+    }
+
+    /// `smc_tracking`: SMC tracking of the spline by the 3-RPR robot (PAPER.md sections
+    /// 5-7), with the scenario's `[tracking]` settings and `phi_d` override.
+    fn downstream(&self) -> Option<&dyn Downstream> {
+        Some(self.tracking())
+    }
+
+    /// `smc_tracking`, then `smc_tracking_sgn`: the same settings with the paper's pure
+    /// `sgn` (eq. 54) instead of the boundary layer, which chatters (left out when the
+    /// scenario's `[tracking]` already switches by `sgn`).
+    fn downstream_checks(&self) -> Vec<&dyn Downstream> {
+        self.tracking.iter().map(|c| c as &dyn Downstream).collect()
     }
 
     /// The obstacles (grown, and as given when the tool radius is positive), the shortest
     /// collision-free path, the spline (1001 points), its `nop` samples, the control
     /// points, start and goal. Extent: the control box and everything drawn but the
     /// obstacles, with a 5 % margin.
-    /// SMC tracking of the spline by the 3-RPR robot (PAPER.md sections 5-7), with the
-    /// scenario's `[tracking]` settings and `phi_d` override.
-    fn downstream(&self) -> Option<&dyn Downstream> {
-        Some(&*self.tracking)
-    }
-
     fn figure(&self, x: &[f64]) -> Option<Figure> {
         let spline = self.spline(x).ok()?;
         let n = self.params.n;

@@ -1,10 +1,12 @@
-//! The path problem's downstream check: sliding mode tracking of the spline by the 3-RPR
-//! robot ([`crate::robot`]), with collisions measured against the grown obstacles.
+//! The path problem's downstream checks: sliding mode tracking of the spline by the 3-RPR
+//! robot ([`crate::robot`]), with collisions measured against the grown obstacles, under
+//! the scenario's switching law and under the paper's pure `sgn`.
 
 use super::obstacle::Obstacle;
 use super::spline::PlanarSpline;
 use crate::curve::Curve;
-use crate::robot::{SmcTracking, TrackingConfig};
+use crate::robot::downstream::SGN_ID;
+use crate::robot::{SmcTracking, Switching, TrackingConfig};
 use optbench_core::{Error, Result};
 
 /// Builds the spline of a decision vector: start, the control points, goal, on the knots.
@@ -54,7 +56,7 @@ pub(super) fn clearance_among(obstacles: &[Obstacle], p: [f64; 2]) -> f64 {
 }
 
 /// The tracking check of the splines `spline_of` builds, among `grown` obstacles.
-pub(super) fn smc_tracking(
+fn smc_tracking(
     config: TrackingConfig,
     spline_of: SplineOf,
     grown: Vec<Obstacle>,
@@ -64,4 +66,25 @@ pub(super) fn smc_tracking(
         Box::new(move |x: &[f64]| -> Result<Box<dyn Curve>> { Ok(Box::new(spline_of.build(x)?)) }),
         Box::new(move |p| clearance_among(&grown, p)),
     )
+}
+
+/// The tracking checks: [`ID`](crate::robot::downstream::ID) with `config`, then, unless `config` already switches
+/// by `sgn`, [`SGN_ID`]: the same configuration with [`Switching::Sign`].
+pub(super) fn smc_trackings(
+    config: TrackingConfig,
+    spline_of: SplineOf,
+    grown: Vec<Obstacle>,
+) -> Result<Vec<SmcTracking>> {
+    let main = smc_tracking(config.clone(), spline_of.clone(), grown.clone())?;
+    if config.switching == Switching::Sign {
+        return Ok(vec![main]);
+    }
+    let sign = TrackingConfig {
+        switching: Switching::Sign,
+        ..config
+    };
+    Ok(vec![
+        main,
+        smc_tracking(sign, spline_of, grown)?.named(SGN_ID),
+    ])
 }

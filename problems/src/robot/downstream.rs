@@ -13,8 +13,19 @@ pub type CurveOf = Box<dyn Fn(&[f64]) -> Result<Box<dyn Curve>> + Send + Sync>;
 /// inside).
 pub type Clearance = Box<dyn Fn([f64; 2]) -> f64 + Send + Sync>;
 
-/// The downstream check `"smc_tracking"`: simulates the sliding mode controller tracking
-/// the path of a decision vector on the true plant and returns [`track`]'s verdict.
+/// The id of the tracking check with the configured switching law (by default the
+/// boundary layer).
+pub const ID: &str = "smc_tracking";
+
+/// The id of the tracking check with the paper's pure `sgn` ([`Switching::Sign`],
+/// eq. 54), offered beside [`ID`] so that chattering and forces can be compared.
+///
+/// [`Switching::Sign`]: super::Switching::Sign
+pub const SGN_ID: &str = "smc_tracking_sgn";
+
+/// The downstream check `"smc_tracking"` (or another id, [`named`](Self::named)):
+/// simulates the sliding mode controller tracking the path of a decision vector on the
+/// true plant and returns [`track`]'s verdict.
 ///
 /// # Example
 /// ```
@@ -52,6 +63,7 @@ pub type Clearance = Box<dyn Fn([f64; 2]) -> f64 + Send + Sync>;
 /// # Ok::<(), Box<dyn std::error::Error + Send + Sync>>(())
 /// ```
 pub struct SmcTracking {
+    id: String,
     config: TrackingConfig,
     curve_of: CurveOf,
     clearance: Clearance,
@@ -60,21 +72,31 @@ pub struct SmcTracking {
 impl std::fmt::Debug for SmcTracking {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("SmcTracking")
+            .field("id", &self.id)
             .field("config", &self.config)
             .finish_non_exhaustive()
     }
 }
 
 impl SmcTracking {
-    /// The check with `config` (validated here), the path of a decision vector
+    /// The check [`ID`] with `config` (validated here), the path of a decision vector
     /// `curve_of`, and the obstacles' `clearance`.
     pub fn new(config: TrackingConfig, curve_of: CurveOf, clearance: Clearance) -> Result<Self> {
         config.validate()?;
         Ok(SmcTracking {
+            id: ID.to_owned(),
             config,
             curve_of,
             clearance,
         })
+    }
+
+    /// The same check under another id (a variant, such as [`SGN_ID`]).
+    pub fn named(self, id: impl Into<String>) -> Self {
+        SmcTracking {
+            id: id.into(),
+            ..self
+        }
     }
 
     /// The configuration.
@@ -97,7 +119,7 @@ impl SmcTracking {
 
 impl Downstream for SmcTracking {
     fn id(&self) -> &str {
-        "smc_tracking"
+        &self.id
     }
 
     fn check(&self, x: &[f64]) -> std::result::Result<Verdict, BoxError> {

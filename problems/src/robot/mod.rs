@@ -9,7 +9,8 @@
 //! - [`smc`]: the sliding mode controller with an integral surface.
 //! - [`track`](mod@track): one closed-loop simulation, its [`Signals`] and its
 //!   [`Verdict`](optbench_core::Verdict) ([`verdict`]: the metrics and criteria).
-//! - [`SmcTracking`]: the [`Downstream`](optbench_core::Downstream) check `"smc_tracking"`.
+//! - [`SmcTracking`]: the [`Downstream`](optbench_core::Downstream) check `"smc_tracking"`
+//!   (and its variant `"smc_tracking_sgn"` with the paper's pure `sgn`).
 //!
 //! Units: SI throughout (m, rad, s, kg, N).
 //!

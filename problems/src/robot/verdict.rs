@@ -169,12 +169,13 @@ impl TrackingMetrics {
         }
     }
 
-    /// The metrics as named measures, units in the field docs of [`TrackingMetrics`]:
-    /// `diverged`, `settled` (flags 0/1), `path_time`, `duration`, `settling_time`,
-    /// `max_position_error`, `rms_position_error`, `max_position_error_after_stop`,
-    /// `max_orientation_error`, `final_position_error`, `peak_force`, `rms_force`,
-    /// `chattering`, `min_stroke`, `max_stroke`, `min_det_j_rho`, `max_condition_j_rho`,
-    /// `min_clearance`.
+    /// The metrics as named measures with their units (those of the field docs of
+    /// [`TrackingMetrics`]): `diverged`, `settled` (flags 0/1, unit `1`), `path_time`,
+    /// `duration`, `settling_time` (s), `max_position_error`, `rms_position_error`,
+    /// `max_position_error_after_stop` (m), `max_orientation_error` (rad),
+    /// `final_position_error` (m), `peak_force`, `rms_force` (N), `chattering` (N/s),
+    /// `min_stroke`, `max_stroke`, `min_det_j_rho` (m), `max_condition_j_rho` (1),
+    /// `min_clearance` (m).
     ///
     /// Only finite values are listed (JSON has no NaN or infinity): the after-settling
     /// errors and `settling_time` are absent when the run never settled,
@@ -183,31 +184,32 @@ impl TrackingMetrics {
     pub fn measures(&self) -> Vec<Measure> {
         let flag = |b: bool| if b { 1.0 } else { 0.0 };
         let all = [
-            ("diverged", flag(self.diverged)),
-            ("settled", flag(self.settling_time.is_some())),
-            ("path_time", self.path_time),
-            ("duration", self.duration),
-            ("settling_time", self.settling_time.unwrap_or(f64::NAN)),
-            ("max_position_error", self.max_position_error),
-            ("rms_position_error", self.rms_position_error),
+            ("diverged", flag(self.diverged), "1"),
+            ("settled", flag(self.settling_time.is_some()), "1"),
+            ("path_time", self.path_time, "s"),
+            ("duration", self.duration, "s"),
+            ("settling_time", self.settling_time.unwrap_or(f64::NAN), "s"),
+            ("max_position_error", self.max_position_error, "m"),
+            ("rms_position_error", self.rms_position_error, "m"),
             (
                 "max_position_error_after_stop",
                 self.max_position_error_after_stop,
+                "m",
             ),
-            ("max_orientation_error", self.max_orientation_error),
-            ("final_position_error", self.final_position_error),
-            ("peak_force", self.peak_force),
-            ("rms_force", self.rms_force),
-            ("chattering", self.chattering),
-            ("min_stroke", self.min_stroke),
-            ("max_stroke", self.max_stroke),
-            ("min_det_j_rho", self.min_det_j_rho),
-            ("max_condition_j_rho", self.max_condition_j_rho),
-            ("min_clearance", self.min_clearance),
+            ("max_orientation_error", self.max_orientation_error, "rad"),
+            ("final_position_error", self.final_position_error, "m"),
+            ("peak_force", self.peak_force, "N"),
+            ("rms_force", self.rms_force, "N"),
+            ("chattering", self.chattering, "N/s"),
+            ("min_stroke", self.min_stroke, "m"),
+            ("max_stroke", self.max_stroke, "m"),
+            ("min_det_j_rho", self.min_det_j_rho, "m"),
+            ("max_condition_j_rho", self.max_condition_j_rho, "1"),
+            ("min_clearance", self.min_clearance, "m"),
         ];
         all.into_iter()
-            .filter(|(_, v)| v.is_finite())
-            .map(|(name, v)| Measure::new(name, v))
+            .filter(|(_, v, _)| v.is_finite())
+            .map(|(name, v, unit)| Measure::with_unit(name, v, unit))
             .collect()
     }
 
@@ -286,20 +288,42 @@ impl TrackingMetrics {
         f
     }
 
-    /// The verdict with these metrics, the actuator limits they are judged against
-    /// (`force_limit`, `rms_force_limit`, N), the failed criteria and `series`.
+    /// The verdict with these metrics, then the thresholds the criteria judge them
+    /// against (so a reader of the stored verdict can re-judge it): `settling_time_limit`
+    /// (s), `position_error_limit` (m), `orientation_error_limit` (rad), `force_limit`,
+    /// `rms_force_limit` (N), `chattering_limit` (N/s); the failed criteria, `series`, and
+    /// as [`HEADLINE`] the metrics a report shows as columns.
     pub(super) fn verdict(&self, t: &Thresholds, series: Vec<Series>) -> Verdict {
         let failures = self.failures(t);
         let mut metrics = self.measures();
         metrics.extend([
-            Measure::new("force_limit", t.force_limit),
-            Measure::new("rms_force_limit", t.rms_force_limit),
+            Measure::with_unit("settling_time_limit", t.max_settling_time, "s"),
+            Measure::with_unit("position_error_limit", t.max_position_error, "m"),
+            Measure::with_unit("orientation_error_limit", t.max_orientation_error, "rad"),
+            Measure::with_unit("force_limit", t.force_limit, "N"),
+            Measure::with_unit("rms_force_limit", t.rms_force_limit, "N"),
+            Measure::with_unit("chattering_limit", t.chattering_limit, "N/s"),
         ]);
         Verdict {
             passed: failures.is_empty(),
             metrics,
             failures,
             series,
+            headline: HEADLINE.iter().map(|&h| h.to_owned()).collect(),
         }
     }
 }
+
+/// The headline metrics of a tracking verdict, in the order a report's table shows them:
+/// the largest position error after settling, the settling time, the largest orientation
+/// error, the peak and RMS force, the chattering and the smallest clearance (absent
+/// without obstacles).
+pub const HEADLINE: [&str; 7] = [
+    "max_position_error",
+    "settling_time",
+    "max_orientation_error",
+    "peak_force",
+    "rms_force",
+    "chattering",
+    "min_clearance",
+];
