@@ -426,7 +426,14 @@ fn every_view_is_validated_at_its_own_best_runs() {
                 panic!("{case}: {:?}", sweep.outcome)
             };
             assert_eq!(s.x, best.best_x);
-            let check = set.downstream_of(view, problem, optimizer).expect(&case);
+            let id = if problem == "corridor" {
+                "toy_tracking"
+            } else {
+                "fragile_check"
+            };
+            let check = set
+                .downstream_of(view, problem, optimizer, id)
+                .expect(&case);
             assert_eq!(check.source.x, best.best_x, "{case}");
             let figure = set.figure_of(view, problem, optimizer).expect(&case);
             assert_eq!(figure.source.x, best.best_x, "{case}");

@@ -7,15 +7,16 @@
 //!
 //! On the finished records, [`run`] computes in parallel (rayon), each item under the
 //! same panic isolation as a run ([`crate::runner::catch`]):
-//! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the id of
-//!   its downstream check): what the report needs to know without building the problem;
+//! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the ids of
+//!   its downstream checks): what the report needs to know without building the problem;
 //! - per (view, problem, optimiser), of the best run ([`best_run`]) of that optimiser on
 //!   that problem in that view (every view of the experiment is validated; without
 //!   `[[views]]` the view is `""`):
 //!   - the one-at-a-time [sweep](crate::sweep) around its best point, full range and
 //!     zoomed, with a verdict per variable (skipped above `sweep_max_dim` variables);
-//!   - the problem's downstream check of that point, if it has one (its verdict, metrics
-//!     and time series);
+//!   - each downstream check of the problem ([`Problem::downstream_checks`]: path
+//!     planning tracks with two controller laws) on that point (its verdict, metrics and
+//!     time series), stored with the check's id;
 //!   - the problem's figure of that point.
 //!
 //! A check that fails or panics is stored as [`Outcome::Failed`] with its message: the
@@ -77,11 +78,13 @@ pub struct Updated {
     pub reused: usize,
 }
 
-/// One check to make: its kind, problem and the run whose best point it examines.
+/// One check to make: its kind, problem and the run whose best point it examines (and
+/// for a downstream check, the id of the problem's check; empty otherwise).
 struct Task<'a> {
     kind: Kind,
     problem: &'a BuiltProblem,
     run: &'a RunRecord,
+    check: &'a str,
 }
 
 /// Computes the validation of `records` of the experiment's `problems` (records of other
@@ -144,10 +147,10 @@ pub fn update(
 
 /// The checks `records` call for, in canonical order: per problem (in `problems`' order)
 /// and view (by name), the sweeps of the best run of each optimiser (by label), then
-/// their downstream checks, then their figures.
+/// their downstream checks (in the problem's order), then their figures.
 fn plan<'a>(
     problems: &'a [BuiltProblem],
-    infos: &[Option<ProblemInfo>],
+    infos: &'a [Option<ProblemInfo>],
     records: &'a [RunRecord],
     settings: &ValidationSettings,
 ) -> Vec<Task<'a>> {
@@ -166,18 +169,26 @@ fn plan<'a>(
                 by_view.entry(view).or_default().push(best);
             }
         }
-        let has_check = info.as_ref().is_some_and(|i| i.downstream.is_some());
-        let kinds = [
-            (Kind::Sweep, settings.sweeps),
-            (Kind::Downstream, settings.downstream && has_check),
-            (Kind::Figure, true),
-        ];
+        let checks = info.as_ref().map_or(&[][..], |i| &i.downstream[..]);
+        let task = |kind, run| Task {
+            kind,
+            problem,
+            run,
+            check: "",
+        };
         for bests in by_view.values() {
-            for (kind, wanted) in kinds {
-                if wanted {
-                    tasks.extend(bests.iter().map(|&run| Task { kind, problem, run }));
+            if settings.sweeps {
+                tasks.extend(bests.iter().map(|&run| task(Kind::Sweep, run)));
+            }
+            if settings.downstream {
+                for &run in bests {
+                    tasks.extend(checks.iter().map(|check| Task {
+                        check,
+                        ..task(Kind::Downstream, run)
+                    }));
                 }
             }
+            tasks.extend(bests.iter().map(|&run| task(Kind::Figure, run)));
         }
     }
     tasks
@@ -191,7 +202,11 @@ fn info(problem: &BuiltProblem) -> Option<ProblemInfo> {
         dim: p.bounds().dim(),
         variables: p.variable_names(),
         optimum: p.optimum(),
-        downstream: p.downstream().map(|c| c.id().to_owned()),
+        downstream: p
+            .downstream_checks()
+            .iter()
+            .map(|c| c.id().to_owned())
+            .collect(),
     })
     .ok()
 }
@@ -221,7 +236,7 @@ fn compute(
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Sweep(c.clone())),
             Kind::Downstream => previous
-                .downstream_of(view, label, optimizer)
+                .downstream_of(view, label, optimizer, t.check)
                 .filter(|c| c.stale(&key, t.run).is_none())
                 .map(|c| Entry::Downstream(c.clone())),
             Kind::Figure => previous
@@ -254,6 +269,7 @@ fn compute(
         return Err(e);
     }
     let computed = entries.iter().filter(|e| e.1).count();
+    let reused = tasks.len() - computed;
     let mut set = ValidationSet::default();
     for info in infos.into_iter().flatten() {
         set.insert(Entry::Problem(info));
@@ -262,7 +278,7 @@ fn compute(
         set.insert(e);
     }
     Ok(Updated {
-        reused: tasks.len() - computed,
+        reused,
         computed,
         set,
     })
@@ -291,10 +307,19 @@ fn check(t: &Task<'_>, settings: &ValidationSettings) -> Entry {
             Entry::Sweep(t.made(key, outcome))
         }
         Kind::Downstream => {
-            let outcome = match catch(|| p.downstream().map(|c| c.check(x))) {
+            let checked = catch(|| {
+                let checks = p.downstream_checks();
+                checks
+                    .iter()
+                    .find(|c| c.id() == t.check)
+                    .map(|c| c.check(x))
+            });
+            let outcome = match checked {
                 Ok(Some(Ok(v))) => Outcome::Done(v),
                 Ok(Some(Err(e))) => Outcome::Failed(e.to_string()),
-                Ok(None) => Outcome::Skipped("the problem has no downstream check".into()),
+                Ok(None) => {
+                    Outcome::Skipped(format!("the problem has no downstream check `{}`", t.check))
+                }
                 Err(m) => panicked(m),
             };
             Entry::Downstream(t.made(key, outcome))
@@ -316,6 +341,7 @@ impl Task<'_> {
     fn made<T>(&self, settings: String, outcome: Outcome<T>) -> Check<T> {
         Check {
             problem: self.problem.label.clone(),
+            check: self.check.to_owned(),
             source: Source::of(self.run),
             settings,
             outcome,

@@ -16,8 +16,26 @@ pub struct ProblemInfo {
     pub variables: Vec<String>,
     /// The known optimal value, if any.
     pub optimum: Option<f64>,
-    /// The id of the problem's downstream check, if it has one.
-    pub downstream: Option<String>,
+    /// The ids of the problem's downstream checks, the main one first (empty: none).
+    /// Files written before a problem could offer several hold one id or `null`; both
+    /// are read.
+    #[serde(default, deserialize_with = "one_or_many")]
+    pub downstream: Vec<String>,
+}
+
+/// Reads a list of ids, or the older single id or `null`.
+fn one_or_many<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Ids {
+        One(String),
+        Many(Vec<String>),
+    }
+    Ok(match Option::<Ids>::deserialize(d)? {
+        None => Vec::new(),
+        Some(Ids::One(id)) => vec![id],
+        Some(Ids::Many(ids)) => ids,
+    })
 }
 
 /// The run whose best point a check examined.
@@ -67,6 +85,11 @@ pub enum Outcome<T> {
 pub struct Check<T> {
     /// The problem's label.
     pub problem: String,
+    /// Downstream checks: the id of the check (one problem may offer several); empty
+    /// for sweeps and figures, and left out of the file then. A downstream line of an
+    /// older file without it is the problem's main check ([`ValidationSet::insert`]).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub check: String,
     /// The run whose best point was checked.
     pub source: Source,
     /// The key of the settings it was computed with (see [`ValidationSettings`]).
@@ -115,7 +138,7 @@ pub struct ValidationSet {
     pub problems: Vec<ProblemInfo>,
     /// At most one per (view, problem, optimiser).
     pub sweeps: Vec<Check<Sweep>>,
-    /// At most one per (view, problem, optimiser).
+    /// At most one per (view, problem, optimiser, check id).
     pub downstream: Vec<Check<Verdict>>,
     /// At most one per (view, problem, optimiser).
     pub figures: Vec<Check<Option<Figure>>>,
@@ -131,12 +154,13 @@ impl<T> Check<T> {
     }
 }
 
-/// Puts `check` into `list`, replacing the one of the same (view, problem, optimiser).
+/// Puts `check` into `list`, replacing the one of the same (view, problem, optimiser,
+/// check id).
 fn put<T>(list: &mut Vec<Check<T>>, check: Check<T>) {
     let s = &check.source;
     match list
         .iter_mut()
-        .find(|x| x.is_of(&s.view, &check.problem, &s.optimizer))
+        .find(|x| x.is_of(&s.view, &check.problem, &s.optimizer) && x.check == check.check)
     {
         Some(slot) => *slot = check,
         None => list.push(check),
@@ -154,8 +178,10 @@ fn find<'a, T>(
 }
 
 impl ValidationSet {
-    /// Adds an entry, replacing the one with the same key (kind and problem, and for
-    /// checks view and optimiser): later lines of the file win.
+    /// Adds an entry, replacing the one with the same key (kind and problem, for checks
+    /// view and optimiser, and for downstream checks the check id): later lines of the
+    /// file win. A downstream check without an id (an older file) takes the id of its
+    /// problem's main check, when that problem is already known.
     pub fn insert(&mut self, entry: Entry) {
         match entry {
             Entry::Problem(p) => match self.problems.iter_mut().find(|x| x.problem == p.problem) {
@@ -163,7 +189,14 @@ impl ValidationSet {
                 None => self.problems.push(p),
             },
             Entry::Sweep(c) => put(&mut self.sweeps, c),
-            Entry::Downstream(c) => put(&mut self.downstream, c),
+            Entry::Downstream(mut c) => {
+                if c.check.is_empty()
+                    && let Some(main) = self.problem(&c.problem).and_then(|p| p.downstream.first())
+                {
+                    c.check = main.clone();
+                }
+                put(&mut self.downstream, c);
+            }
             Entry::Figure(c) => put(&mut self.figures, c),
         }
     }
@@ -193,14 +226,18 @@ impl ValidationSet {
         find(&self.sweeps, view, problem, optimizer)
     }
 
-    /// The downstream check of the best point of an optimiser on a problem in a view.
+    /// The downstream check `check` (its id) of the best point of an optimiser on a
+    /// problem in a view.
     pub fn downstream_of(
         &self,
         view: &str,
         problem: &str,
         optimizer: &str,
+        check: &str,
     ) -> Option<&Check<Verdict>> {
-        find(&self.downstream, view, problem, optimizer)
+        self.downstream
+            .iter()
+            .find(|c| c.is_of(view, problem, optimizer) && c.check == check)
     }
 
     /// The figure of the best point of an optimiser on a problem in a view.
@@ -231,18 +268,20 @@ mod tests {
         for line in OLD {
             set.insert(serde_json::from_str(line).unwrap());
         }
-        let d = set.downstream_of("", "p", "ga").unwrap();
+        // The old single downstream id is the problem's main check.
+        let d = set.downstream_of("", "p", "ga", "c").unwrap();
         assert_eq!(d.source.view, "");
         assert_eq!((d.source.rep, d.source.seed), (1, 9));
         assert_eq!(d.source.x, [0.5, 0.25]);
         assert!(matches!(&d.outcome, Outcome::Done(v) if v.passed));
         assert!(set.figure_of("", "p", "ga").is_some());
-        assert!(set.downstream_of("fair", "p", "ga").is_none());
-        // Written back, the unnamed view is left out: the same bytes.
+        assert!(set.downstream_of("fair", "p", "ga", "c").is_none());
+        // Written back, the unnamed view is left out; the figure's line is as it was.
         let entries = set.entries();
-        for (line, entry) in OLD.iter().zip(&entries) {
-            assert_eq!(serde_json::to_string(entry).unwrap(), *line);
+        for entry in &entries {
+            assert!(!serde_json::to_string(entry).unwrap().contains("\"view\""));
         }
+        assert_eq!(serde_json::to_string(&entries[2]).unwrap(), OLD[2]);
     }
 
     #[test]
@@ -264,5 +303,62 @@ mod tests {
             text.contains(r#""source":{"view":"fair","optimizer":"ga""#),
             "{text}"
         );
+    }
+
+    fn info(downstream: &str) -> ProblemInfo {
+        serde_json::from_str(&format!(
+            r#"{{"problem":"p","dim":1,"variables":["x1"],"optimum":null{downstream}}}"#
+        ))
+        .unwrap()
+    }
+
+    #[test]
+    fn problem_info_reads_the_old_single_id_and_null() {
+        assert_eq!(info(r#","downstream":"a""#).downstream, ["a"]);
+        assert!(info(r#","downstream":null"#).downstream.is_empty());
+        assert!(info("").downstream.is_empty());
+        assert_eq!(info(r#","downstream":["a","b"]"#).downstream, ["a", "b"]);
+        let now = serde_json::to_string(&info(r#","downstream":"a""#)).unwrap();
+        assert!(now.ends_with(r#""downstream":["a"]}"#), "{now}");
+    }
+
+    #[test]
+    fn downstream_checks_are_keyed_by_their_id_and_old_lines_are_the_main_check() {
+        let check = |id: &str, passed: bool| Check {
+            problem: "p".into(),
+            check: id.into(),
+            source: Source {
+                view: String::new(),
+                optimizer: "o".into(),
+                rep: 0,
+                seed: 1,
+                x: vec![0.5],
+            },
+            settings: "k".into(),
+            outcome: Outcome::Done(Verdict {
+                passed,
+                ..Verdict::default()
+            }),
+        };
+        let mut set = ValidationSet::default();
+        set.insert(Entry::Problem(info(r#","downstream":["a","b"]"#)));
+        // A line of an older file: no `check` key.
+        let mut old = serde_json::to_value(Entry::Downstream(check("", true))).unwrap();
+        assert!(old.get("check").is_none());
+        old.as_object_mut().unwrap().remove("check");
+        set.insert(serde_json::from_value(old).unwrap());
+        set.insert(Entry::Downstream(check("b", false)));
+        assert_eq!(set.downstream.len(), 2);
+        assert_eq!(set.downstream_of("", "p", "o", "a").unwrap().check, "a");
+        let b = set.downstream_of("", "p", "o", "b").unwrap();
+        assert_eq!(b.outcome, Outcome::Done(Verdict::default()));
+        assert!(set.downstream_of("", "p", "o", "c").is_none());
+        // A later line with the same key replaces the earlier one.
+        set.insert(Entry::Downstream(check("b", true)));
+        assert_eq!(set.downstream.len(), 2);
+        assert!(matches!(
+            &set.downstream_of("", "p", "o", "b").unwrap().outcome,
+            Outcome::Done(v) if v.passed
+        ));
     }
 }

@@ -319,9 +319,10 @@ fn downstream(a: &Analysis<'_>, checks: &Checks) -> Vec<DownstreamModel> {
                         .map(|x| MetricModel {
                             name: x.name.clone(),
                             value: x.value,
-                            unit: String::new(),
+                            unit: x.unit.clone(),
                         })
                         .collect();
+                    m.headline.clone_from(&v.headline);
                     m.failures.clone_from(&v.failures);
                     m.series.clone_from(&v.series);
                 }
