@@ -152,26 +152,26 @@ fn figures(d: &mut Doc, v: &ViewModel) {
     }
 }
 
-/// The series of several checks of one cell as one list: with more than one check, each
-/// series is labelled `label (check)`, and a series equal in every check is kept once
-/// under its own label.
+/// The series of several checks of one cell as one list: with more than one check, a
+/// series equal in every check (a reference) comes first, once, under its own label; the
+/// others follow labelled `label (check)`, the checks in reverse order, so that the main
+/// (first) check is drawn last, on top: a chattering law's band would hide it otherwise.
 fn merged(checks: &[&DownstreamModel]) -> Vec<Series> {
     if checks.len() < 2 {
         return checks.iter().flat_map(|r| r.series.clone()).collect();
     }
     let shared = |s: &Series| checks.iter().all(|r| r.series.contains(s));
-    let mut out: Vec<Series> = Vec::new();
-    for r in checks {
-        for s in &r.series {
-            if shared(s) {
-                if !out.contains(s) {
-                    out.push(s.clone());
-                }
-            } else {
-                let mut s = s.clone();
-                s.label = format!("{} ({})", s.label, r.check);
-                out.push(s);
-            }
+    let mut out: Vec<Series> = checks[0]
+        .series
+        .iter()
+        .filter(|s| shared(s))
+        .cloned()
+        .collect();
+    for r in checks.iter().rev() {
+        for s in r.series.iter().filter(|s| !shared(s)) {
+            let mut s = s.clone();
+            s.label = format!("{} ({})", s.label, r.check);
+            out.push(s);
         }
     }
     out
@@ -251,7 +251,8 @@ mod tests {
         );
         let m = merged(&[&a, &b]);
         let labels: Vec<&str> = m.iter().map(|s| s.label.as_str()).collect();
-        assert_eq!(labels, ["reference", "actual (a)", "actual (b)"]);
+        // The main check (a) last, drawn on top.
+        assert_eq!(labels, ["reference", "actual (b)", "actual (a)"]);
         // One chart, one figure.
         assert_eq!(charts::series_panels(&m, "o on p").len(), 1);
     }
