@@ -9,9 +9,9 @@
 //! same panic isolation as a run ([`crate::runner::catch`]):
 //! - per problem, a [`ProblemInfo`] (dimension, variable names, known optimum, the ids of
 //!   its downstream checks): what the report needs to know without building the problem;
-//! - per (view, problem, optimiser), of the best run ([`best_run`]) of that optimiser on
-//!   that problem in that view (every view of the experiment is validated; without
-//!   `[[views]]` the view is `""`):
+//! - per (view, problem, optimiser), of the best run of that optimiser on that problem in
+//!   that view (its finished run with the lowest final value, the lowest rep on ties;
+//!   every view of the experiment is validated; without `[[views]]` the view is `""`):
 //!   - the one-at-a-time [sweep](crate::sweep) around its best point, full range and
 //!     zoomed, with a verdict per variable (skipped above `sweep_max_dim` variables);
 //!   - each downstream check of the problem ([`Problem::downstream_checks`]: path
