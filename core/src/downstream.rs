@@ -47,6 +47,16 @@ pub struct Verdict {
     pub headline: Vec<String>,
 }
 
+impl Verdict {
+    /// The value of the metric `name`, if the check measured it.
+    pub fn metric(&self, name: &str) -> Option<f64> {
+        self.metrics
+            .iter()
+            .find(|m| m.name == name)
+            .map(|m| m.value)
+    }
+}
+
 /// A check that a solution is usable beyond its cost (path planning: can a controller
 /// track the path on a realistic plant?). Deterministic in `x`, like the objective.
 pub trait Downstream: Send + Sync {

@@ -90,11 +90,7 @@ fn tracking_the_straight_segment_of_s2_collides_with_the_small_circle() {
 }
 
 fn metric(v: &optbench_core::Verdict, name: &str) -> f64 {
-    v.metrics
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("no metric {name}"))
-        .value
+    v.metric(name).unwrap_or_else(|| panic!("no metric {name}"))
 }
 
 #[test]

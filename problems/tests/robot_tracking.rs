@@ -35,11 +35,7 @@ fn short_segment() -> Segment {
 }
 
 fn metric(v: &optbench_core::Verdict, name: &str) -> f64 {
-    v.metrics
-        .iter()
-        .find(|m| m.name == name)
-        .unwrap_or_else(|| panic!("no metric {name}"))
-        .value
+    v.metric(name).unwrap_or_else(|| panic!("no metric {name}"))
 }
 
 #[test]

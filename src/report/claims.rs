@@ -447,11 +447,9 @@ fn tracked<'v>(view: Option<&ViewData<'_>>, validation: &'v ValidationSet) -> Ve
     out
 }
 
+/// The metric `name` of `v`, NaN when not measured.
 fn metric(v: &optbench_core::Verdict, name: &str) -> f64 {
-    v.metrics
-        .iter()
-        .find(|m| m.name == name)
-        .map_or(f64::NAN, |m| m.value)
+    v.metric(name).unwrap_or(f64::NAN)
 }
 
 /// `metric <= limit`, both read from the verdict (false when either is missing).

@@ -114,6 +114,7 @@ pub(crate) fn build(
 }
 
 fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
+    let optimizers: Vec<OptimizerModel> = p.groups.iter().map(|g| optimizer(p, g)).collect();
     ProblemModel {
         problem: p.label.clone(),
         reference: p.reference.map(|r| ReferenceModel {
@@ -123,8 +124,8 @@ fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
         max_evaluations: p.max_evals,
         max_iterations: p.max_iters,
         budgets: p.budgets.clone(),
-        verdict: verdict(p, alpha),
-        optimizers: p.groups.iter().map(|g| optimizer(p, g)).collect(),
+        verdict: verdict(p, &optimizers, alpha),
+        optimizers,
         pairwise: p
             .pairs
             .iter()
@@ -223,7 +224,7 @@ fn optimizer(p: &ProblemAnalysis<'_>, g: &Group<'_>) -> OptimizerModel {
 
 /// Who wins on a problem, as data: the optimiser with the lowest median final value
 /// against every other, by the Holm-corrected rank-sum test at `alpha` and A12.
-fn verdict(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemVerdict {
+fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -> ProblemVerdict {
     let ranking = p.ranking();
     let outcome = match ranking.as_slice() {
         [] => Outcome::NoRuns,
@@ -272,21 +273,16 @@ fn verdict(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemVerdict {
             .filter(|g| g.runs.is_empty() && g.failed > 0)
             .map(|g| (g.optimizer.clone(), g.failed))
             .collect(),
-        unequal_budgets: unequal_budgets(p),
+        unequal_budgets: unequal_budgets(optimizers),
     }
 }
 
-/// The median evaluations per optimiser when they differ by more than 1 %.
-fn unequal_budgets(p: &ProblemAnalysis<'_>) -> Option<Vec<(String, f64)>> {
-    let medians: Vec<(String, f64)> = p
-        .groups
+/// Each optimiser with runs and its median evaluations, when those medians differ by
+/// more than 1 %.
+fn unequal_budgets(optimizers: &[OptimizerModel]) -> Option<Vec<(String, f64)>> {
+    let medians: Vec<(String, f64)> = optimizers
         .iter()
-        .filter(|g| !g.runs.is_empty())
-        .map(|g| {
-            let mut evals: Vec<f64> = g.runs.iter().map(|r| r.evaluations as f64).collect();
-            evals.sort_by(f64::total_cmp);
-            (g.optimizer.clone(), crate::stats::quantile(&evals, 0.5))
-        })
+        .filter_map(|o| Some((o.optimizer.clone(), o.median_evaluations?)))
         .collect();
     let lo = medians.iter().map(|m| m.1).fold(f64::INFINITY, f64::min);
     let hi = medians.iter().map(|m| m.1).fold(0.0, f64::max);
