@@ -4,7 +4,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use optbench::record::{RunRecord, Status, Stop, TraceEntry};
 use optbench::registry::Spec;
 use optbench::report::{ReportSettings, render};
-use optbench::stats::{friedman, nemenyi_cd, rank_sum};
+use optbench_stats::{friedman, nemenyi_cd, rank_sum};
 use std::hint::black_box;
 
 /// Deterministic pseudo-random values in (0, 1) (a fixed LCG; no RNG crate needed).

@@ -8,6 +8,7 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub use optbench_core as core;
+pub use optbench_stats as stats;
 
 pub mod cli;
 mod console;
@@ -26,7 +27,6 @@ pub mod registry;
 pub mod report;
 pub mod runner;
 pub mod shard;
-pub mod stats;
 pub mod suite;
 pub mod sweep;
 pub mod track;

@@ -1,7 +1,7 @@
 //! The statistics against worked examples from the literature (values cited per test).
 
 use approx::assert_relative_eq;
-use optbench::stats::{
+use optbench_stats::{
     Magnitude, RankSumMethod, a12, ert, friedman, hitting_time, holm, nemenyi_cd, nemenyi_p,
     nemenyi_q, rank_sum,
 };

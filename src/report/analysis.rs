@@ -3,9 +3,9 @@
 
 use super::settings::ReportSettings;
 use crate::record::{RunRecord, Status};
-use crate::stats::{self, Ert, Friedman, RankSum, Summary};
 pub(crate) use crate::validate::final_value;
 use crate::validate::{ProblemInfo, ValidationSet, best_run};
+use optbench_stats::{self as stats, Ert, Friedman, RankSum, Summary};
 use std::collections::BTreeSet;
 
 /// The reference value targets are measured from.

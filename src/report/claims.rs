@@ -14,9 +14,9 @@
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::doc::{Block, Table};
 use crate::record::{RunRecord, Status};
-use crate::stats;
 use crate::validate::{Outcome, ValidationSet};
 use optbench_problems::robot;
+use optbench_stats as stats;
 use serde::Serialize;
 
 /// Share of the axis (evaluations or iterations) at which "faster" is judged: the

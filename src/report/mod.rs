@@ -27,7 +27,7 @@
 //!   --sections--> blocks (text, tables, charts as data) --Document::draw--> Document
 //!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/, coco/
 //! ```
-//! - `analysis`: groups, summaries, tests (the statistics of [`crate::stats`]).
+//! - `analysis`: groups, summaries, tests (the statistics of [`optbench_stats`]).
 //! - `model`: the typed model of every number shown; `summary.json` is it serialised.
 //! - `sections`: one module per section, model to blocks; the module docs say how to add
 //!   a statistic.

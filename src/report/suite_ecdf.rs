@@ -19,7 +19,7 @@
 use super::analysis::{self, Analysis};
 use super::coco::{BbobProblem, bbob_problem};
 use crate::record::RunRecord;
-use crate::stats;
+use optbench_stats as stats;
 use serde::Serialize;
 use std::collections::BTreeSet;
 use std::ops::RangeInclusive;

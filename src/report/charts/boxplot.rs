@@ -1,7 +1,7 @@
 //! Box plots of final values.
 
 use super::{Axis, ChartResult, FONT, SIZE, Scale, cartesian, colour, svg};
-use crate::stats::quantile;
+use optbench_stats::quantile;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 

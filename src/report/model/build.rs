@@ -184,7 +184,7 @@ fn optimizer(p: &ProblemAnalysis<'_>, g: &Group<'_>) -> OptimizerModel {
         failed: g.failed,
         no_finite_value: g.no_value(),
         max_evaluations: g.runs.iter().map(|r| r.evaluations).max().unwrap_or(0),
-        median_evaluations: (!evals.is_empty()).then(|| crate::stats::quantile(&evals, 0.5)),
+        median_evaluations: (!evals.is_empty()).then(|| optbench_stats::quantile(&evals, 0.5)),
         ended_by_optimizer: g.runs.iter().filter(|r| r.stop == Stop::Optimizer).count(),
         max_iterations: g.runs.iter().map(|r| r.iterations).max().unwrap_or(0),
         final_values: g.summary,

@@ -20,9 +20,9 @@ pub(crate) use build::build;
 use super::claims::Claims;
 use super::settings::ReportSettings;
 use super::suite_ecdf::SuiteCell;
-use crate::stats::{Friedman, RankSumMethod, Summary};
 use crate::sweep::{Sweep, SweepVerdict};
 use optbench_core::{Figure, Series};
+use optbench_stats::{Friedman, RankSumMethod, Summary};
 use serde::Serialize;
 
 /// The whole report: one [`ViewModel`] per view (one, unnamed, without `[[views]]`).

@@ -40,7 +40,7 @@ pub(crate) fn quality(p: &ProblemAnalysis<'_>) -> Vec<QualityModel> {
                 .filter(|g| !g.runs.is_empty())
                 .filter_map(|g| {
                     let v = values(g);
-                    let s = crate::stats::summarize(&v)?;
+                    let s = optbench_stats::summarize(&v)?;
                     Some(QualityStats {
                         optimizer: g.optimizer.clone(),
                         runs: v.len(),

@@ -3,7 +3,7 @@
 //! it computes no statistic, reads no file and runs no plugin code.
 //!
 //! # Adding a statistic
-//! 1. Compute it where the data are: a function in [`crate::stats`] (tested against an
+//! 1. Compute it where the data are: a function in [`optbench_stats`] (tested against an
 //!    independent reference), called from the analysis ([`super::analysis`]) or the
 //!    model builder ([`super::model`]) with the records of one problem or optimiser.
 //! 2. Give it a field of the model (a typed struct; it is then in `summary.json`).

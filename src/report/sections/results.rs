@@ -7,7 +7,7 @@ use crate::report::doc::{Cell, Table};
 use crate::report::model::{OptimizerModel, ProblemModel, ViewModel};
 use crate::report::settings::ReportSettings;
 use crate::report::text::short;
-use crate::stats::{Magnitude, RankSumMethod, Summary};
+use optbench_stats::{Magnitude, RankSumMethod, Summary};
 
 /// best, median, mean, sd, worst (empty cells without a summary).
 fn summary_cells(s: Option<Summary>) -> Vec<Cell> {

@@ -8,7 +8,7 @@
 /// `p.adjust(method = "holm")`).
 ///
 /// ```
-/// let adj = optbench::stats::holm(&[0.01, 0.04, 0.03, 0.005]);
+/// let adj = optbench_stats::holm(&[0.01, 0.04, 0.03, 0.005]);
 /// assert_eq!(adj, [0.03, 0.06, 0.06, 0.02]);
 /// ```
 pub fn holm(p: &[f64]) -> Vec<f64> {

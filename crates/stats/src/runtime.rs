@@ -5,12 +5,12 @@ use serde::Serialize;
 /// The first evaluation at which a best-so-far trace reaches `target` (`best <= target`).
 ///
 /// `trace` holds `(evaluation, best-so-far)` pairs in increasing order of evaluation, one
-/// per improvement (as [`crate::record::TraceEntry`]).
+/// per improvement (as `optbench::record::TraceEntry`).
 ///
 /// ```
 /// let t = [(1, 5.0), (7, 2.0), (30, 0.5)];
-/// assert_eq!(optbench::stats::hitting_time(t.iter().copied(), 2.0), Some(7));
-/// assert_eq!(optbench::stats::hitting_time(t.iter().copied(), 0.1), None);
+/// assert_eq!(optbench_stats::hitting_time(t.iter().copied(), 2.0), Some(7));
+/// assert_eq!(optbench_stats::hitting_time(t.iter().copied(), 0.1), None);
 /// ```
 pub fn hitting_time(trace: impl IntoIterator<Item = (u64, f64)>, target: f64) -> Option<u64> {
     trace
@@ -52,7 +52,7 @@ impl Ert {
 /// ```
 /// // Two successes (after 10 and 30 evaluations) and one failure after 100:
 /// // (10 + 30 + 100) / 2 = 70.
-/// let e = optbench::stats::ert(&[(Some(10), 50), (Some(30), 50), (None, 100)]);
+/// let e = optbench_stats::ert(&[(Some(10), 50), (Some(30), 50), (None, 100)]);
 /// assert_eq!(e.ert, 70.0);
 /// ```
 pub fn ert(runs: &[(Option<u64>, u64)]) -> Ert {

@@ -27,7 +27,7 @@ pub struct Summary {
 /// The [`Summary`] of `values`, or `None` if it is empty. Quartiles as [`quantile`].
 ///
 /// ```
-/// let s = optbench::stats::summarize(&[4.0, 1.0, 3.0, 2.0]).unwrap();
+/// let s = optbench_stats::summarize(&[4.0, 1.0, 3.0, 2.0]).unwrap();
 /// assert_eq!((s.best, s.median, s.worst, s.mean), (1.0, 2.5, 4.0, 2.5));
 /// assert_eq!((s.q1, s.q3), (1.75, 3.25));
 /// ```
@@ -62,7 +62,7 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
 /// `p` is clamped to [0, 1]; an empty sample gives NaN.
 ///
 /// ```
-/// assert_eq!(optbench::stats::quantile(&[1.0, 2.0, 4.0], 0.75), 3.0);
+/// assert_eq!(optbench_stats::quantile(&[1.0, 2.0, 4.0], 0.75), 3.0);
 /// ```
 pub fn quantile(sorted: &[f64], p: f64) -> f64 {
     if sorted.is_empty() {

@@ -45,7 +45,7 @@ pub struct Friedman {
 /// // Three methods ranked the same way on four problems: mean ranks 1, 2, 3 and
 /// // chi2 = 12 * 4 / (3 * 4) * (1 + 4 + 9 - 3 * 16 / 4) = 8.
 /// let b = vec![vec![1.0, 2.0, 3.0]; 4];
-/// let f = optbench::stats::friedman(&b).unwrap();
+/// let f = optbench_stats::friedman(&b).unwrap();
 /// assert_eq!(f.mean_ranks, [1.0, 2.0, 3.0]);
 /// assert!((f.chi2 - 8.0).abs() < 1e-12);
 /// ```
@@ -147,7 +147,7 @@ pub fn nemenyi_q(k: usize, alpha: f64) -> Option<f64> {
 ///
 /// ```
 /// // Demšar (2006): k = 4, N = 14, alpha = 0.05 -> q = 2.569, CD = 1.25.
-/// let cd = optbench::stats::nemenyi_cd(4, 14, 0.05).unwrap();
+/// let cd = optbench_stats::nemenyi_cd(4, 14, 0.05).unwrap();
 /// assert!((cd - 1.25).abs() < 0.005);
 /// ```
 pub fn nemenyi_cd(k: usize, n: usize, alpha: f64) -> Option<f64> {

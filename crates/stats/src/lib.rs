@@ -12,6 +12,9 @@
 //! Every function takes plain slices of `f64` where **lower is better** (minimisation);
 //! values may be `+inf` (a run with no finite value), never NaN (callers map NaN to
 //! `+inf`, as the framework does for objective values). Distributions come from `statrs`.
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 mod descriptive;
 mod effect;

@@ -4,7 +4,7 @@
 /// span ("mid-ranks"). Values are compared with [`f64::total_cmp`], so `+inf` ranks last.
 ///
 /// ```
-/// assert_eq!(optbench::stats::mid_ranks(&[3.0, 1.0, 3.0, 2.0]), [3.5, 1.0, 3.5, 2.0]);
+/// assert_eq!(optbench_stats::mid_ranks(&[3.0, 1.0, 3.0, 2.0]), [3.5, 1.0, 3.5, 2.0]);
 /// ```
 pub fn mid_ranks(values: &[f64]) -> Vec<f64> {
     let mut order: Vec<usize> = (0..values.len()).collect();
@@ -30,7 +30,7 @@ pub fn mid_ranks(values: &[f64]) -> Vec<f64> {
 /// of the value.
 ///
 /// ```
-/// assert_eq!(optbench::stats::tie_sizes(&[2.0, 1.0, 2.0, 2.0]), [1, 3]);
+/// assert_eq!(optbench_stats::tie_sizes(&[2.0, 1.0, 2.0, 2.0]), [1, 3]);
 /// ```
 pub fn tie_sizes(values: &[f64]) -> Vec<usize> {
     let mut sorted = values.to_vec();

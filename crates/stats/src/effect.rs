@@ -11,7 +11,7 @@ use serde::Serialize;
 ///
 /// ```
 /// // 5 of the 6 pairs have x > y and one is tied: (5 + 0.5) / 6.
-/// let a = optbench::stats::a12(&[3.0, 5.0], &[1.0, 2.0, 3.0]).unwrap();
+/// let a = optbench_stats::a12(&[3.0, 5.0], &[1.0, 2.0, 3.0]).unwrap();
 /// assert!((a - 5.5 / 6.0).abs() < 1e-12);
 /// ```
 pub fn a12(x: &[f64], y: &[f64]) -> Option<f64> {
@@ -44,7 +44,7 @@ impl Magnitude {
     /// The label of an `A_12` value.
     ///
     /// ```
-    /// use optbench::stats::Magnitude;
+    /// use optbench_stats::Magnitude;
     /// assert_eq!(Magnitude::of(0.3), Magnitude::Medium);
     /// ```
     pub fn of(a: f64) -> Self {

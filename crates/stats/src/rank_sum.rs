@@ -48,7 +48,7 @@ pub struct RankSum {
 /// // Hollander and Wolfe (1973, p. 69), the example of R's `?wilcox.test`:
 /// let x = [0.80, 0.83, 1.89, 1.04, 1.45, 1.38, 1.91, 1.64, 0.73, 1.46];
 /// let y = [1.15, 0.88, 0.90, 0.74, 1.21];
-/// let t = optbench::stats::rank_sum(&x, &y).unwrap();
+/// let t = optbench_stats::rank_sum(&x, &y).unwrap();
 /// assert_eq!(t.u, 35.0);
 /// assert!((t.p - 0.2544).abs() < 5e-5);
 /// ```
