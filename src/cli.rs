@@ -18,9 +18,6 @@
 use crate::console;
 use crate::error::{Error, Result};
 use crate::experiment::{BudgetFile, Experiment, ExperimentFile, PluginFile};
-use crate::integrity::Grid;
-use crate::lock::DirLock;
-use crate::record::{RunRecord, Status};
 use crate::registry::{Registry, Spec};
 use crate::report::ReportSettings;
 use crate::runner::{MAX_THREADS, Runner};
@@ -28,6 +25,10 @@ use crate::shard::Shard;
 use crate::validate::ValidationSet;
 use clap::{Args, Parser, Subcommand};
 use optbench_core::ProblemExt;
+use optbench_store::grid::Grid;
+use optbench_store::lock::DirLock;
+use optbench_store::provenance::Producer;
+use optbench_store::record::{RunRecord, Status};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -228,7 +229,6 @@ where
         }
     };
     let producer = registry.producer(&binary_name());
-    crate::provenance::set_producer(&producer);
     match dispatch(cli.command, &registry, &producer) {
         Ok(Outcome::Passed) => ExitCode::SUCCESS,
         Ok(Outcome::Failed) => ExitCode::from(EXIT_FAILED),
@@ -263,10 +263,10 @@ fn finite_number(text: &str) -> std::result::Result<f64, String> {
     })
 }
 
-fn dispatch(command: Command, registry: &Registry, producer: &str) -> Result<Outcome> {
+fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Result<Outcome> {
     match command {
-        Command::List { json } => list(registry, producer, json).map(|()| Outcome::Passed),
-        Command::Run(args) => run(args, registry),
+        Command::List { json } => list(registry, &producer.line, json).map(|()| Outcome::Passed),
+        Command::Run(args) => run(args, registry, producer),
         Command::Eval { point, json } => {
             eval(registry, &point.problem, &point.at, json).map(|()| Outcome::Passed)
         }
@@ -278,7 +278,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &str) -> Result<Out
             dirs,
             out,
             allow_partial,
-        } => merge(registry, &dirs, &out, allow_partial).map(|()| Outcome::Passed),
+        } => merge(registry, &dirs, &out, allow_partial, producer).map(|()| Outcome::Passed),
         Command::Track {
             point,
             phi_d,
@@ -329,7 +329,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
     console::print(&text)
 }
 
-fn run(args: RunArgs, registry: &Registry) -> Result<Outcome> {
+fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcome> {
     let mut exp = match &args.file {
         Some(path) => Experiment::load(path, registry)?,
         None => quick_experiment(&args, registry)?,
@@ -351,14 +351,15 @@ fn run(args: RunArgs, registry: &Registry) -> Result<Outcome> {
     if let Some(out) = args.out {
         exp.out = out;
     }
-    crate::io::check_out_dir(&exp.out, args.fresh)?;
-    crate::io::remove_stale_temporaries(&exp.out);
+    optbench_store::io::check_out_dir(&exp.out, args.fresh)?;
+    optbench_store::io::remove_stale_temporaries(&exp.out);
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let mut runner = Runner::new()
         .resume(args.resume)
         .fresh(args.fresh)
         .progress(!args.quiet)
-        .shard(shard);
+        .shard(shard)
+        .producer(producer.clone());
     let threads = threads_arg(args.threads)?;
     if let Some(n) = threads {
         let runs = exp.run_count().max(1);
@@ -465,8 +466,9 @@ fn merge(
     dirs: &[PathBuf],
     out: &std::path::Path,
     allow_partial: bool,
+    producer: &Producer,
 ) -> Result<()> {
-    let merged = crate::merge::merge(dirs, out, registry, allow_partial)?;
+    let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
     finish(&merged.experiment, &merged.records, None)?;
     for n in &merged.notices {
         console::note(n);
@@ -530,12 +532,12 @@ fn render(
 }
 
 /// The records of `dir/results.jsonl` that belong to `grid` (every line checked, see
-/// [`crate::integrity`]; a torn last line dropped with a notice), in the grid's order; an
+/// [`optbench_store::grid`]; a torn last line dropped with a notice), in the grid's order; an
 /// error when it holds none.
 fn checked_records(dir: &Path, grid: &Grid) -> Result<Vec<RunRecord>> {
     let results = dir.join("results.jsonl");
-    crate::io::remove_stale_temporaries(dir);
-    let checked = crate::integrity::read_checked(&results, grid)?;
+    optbench_store::io::remove_stale_temporaries(dir);
+    let checked = optbench_store::grid::read_checked(&results, grid)?;
     if let Some(notice) = checked.torn_notice() {
         console::note(&notice);
     }
@@ -557,7 +559,7 @@ fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<(
     let _lock = DirLock::acquire(dir)?;
     let mut exp = Experiment::load(&dir.join("experiment.toml"), registry)?;
     exp.out = dir.to_path_buf();
-    let grid = Grid::of(&exp);
+    let grid = exp.grid();
     let records = checked_records(dir, &grid)?;
     grid.write(dir)?;
     finish(&exp, &records, threads)

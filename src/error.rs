@@ -74,26 +74,9 @@ pub enum Error {
         /// The underlying error.
         source: std::io::Error,
     },
-    /// A results file line that does not parse.
-    #[error("{path}:{line}: {message}", path = .path.display())]
-    Results {
-        /// The results file.
-        path: PathBuf,
-        /// 1-based line number.
-        line: usize,
-        /// What is wrong.
-        message: String,
-    },
-    /// Another process holds the output directory's lock (see [`crate::lock`]).
-    #[error(
-        "{dir}: another optbench process is writing to this directory (it holds {dir}/.optbench.lock); \
-         wait for it to finish, or use another --out",
-        dir = .dir.display()
-    )]
-    Locked {
-        /// The directory.
-        dir: PathBuf,
-    },
+    /// A results directory or one of its files (see [`optbench_store`]).
+    #[error(transparent)]
+    Store(#[from] optbench_store::Error),
     /// A plugin's own error.
     #[error(transparent)]
     Core(#[from] optbench_core::Error),

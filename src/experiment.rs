@@ -51,7 +51,7 @@
 //! # Paths
 //! Every path in an experiment file is taken relative to the directory of that file (an
 //! absolute path as it is): `out`, and the parameters that name files (a path problem's
-//! `scenario = "scenes/x.toml"`, see [`crate::inputs`]). The default output directory
+//! `scenario = "scenes/x.toml"`, see [`optbench_store::inputs`]). The default output directory
 //! `reports/<name>` is relative to the current directory.
 //!
 //! # The resolved experiment
@@ -100,11 +100,13 @@
 
 use crate::error::{Error, Result};
 use crate::fingerprint::Identity;
-use crate::inputs::{InputFile, Locator};
 use crate::registry::{
     BuiltOptimizer, BuiltProblem, Registry, Spec, finite_toml, toml_table_to_json,
 };
 use crate::report::ReportSettings;
+use optbench_store::grid::{Cell as GridCell, Grid, GridView};
+use optbench_store::inputs::{InputFile, Locator};
+pub use optbench_store::record::Budget;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -373,16 +375,6 @@ pub struct DownstreamOptions {
     pub every_run: bool,
 }
 
-/// The validated budget of one run (also stored in the records of views).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Budget {
-    /// Objective evaluations, at least 1.
-    pub evaluations: u64,
-    /// Iterations (asks), if limited.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub iterations: Option<u64>,
-}
-
 /// A validated experiment: every plugin built, every value checked.
 #[derive(Debug, Clone)]
 pub struct Experiment {
@@ -421,6 +413,48 @@ pub struct Experiment {
 }
 
 impl Experiment {
+    /// The grid every record of this experiment must match (stored as `grid.json`).
+    pub fn grid(&self) -> Grid {
+        let exp = self;
+        Grid {
+            fingerprint: exp.fingerprint.clone(),
+            seed: exp.seed.to_string(),
+            repetitions: exp.repetitions,
+            evaluations: exp.budget.evaluations,
+            problems: exp
+                .problems
+                .iter()
+                .map(|p| GridCell {
+                    label: p.label.clone(),
+                    params: p.params.clone(),
+                })
+                .collect(),
+            optimizers: exp
+                .optimizers
+                .iter()
+                .map(|o| GridCell {
+                    label: o.label.clone(),
+                    params: o.params.clone(),
+                })
+                .collect(),
+            views: exp
+                .views
+                .iter()
+                .filter(|v| !v.name.is_empty())
+                .map(|v| GridView {
+                    name: v.name.clone(),
+                    evaluations: v.budget.evaluations,
+                    iterations: v.budget.iterations,
+                    optimizers: v
+                        .optimizers
+                        .iter()
+                        .filter_map(|&i| exp.optimizers.get(i).map(|o| o.label.clone()))
+                        .collect(),
+                })
+                .collect(),
+        }
+    }
+
     /// Reads, parses and validates an experiment file; the paths in it are relative to it.
     pub fn load(path: &Path, registry: &Registry) -> Result<Self> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
@@ -629,18 +663,18 @@ impl Experiment {
     /// Writes what a results directory needs to be reported and resumed anywhere: the
     /// files the problems read (copied into `out/inputs/`), the resolved
     /// `out/experiment.toml` pointing at the copies, and `out/grid.json` (the
-    /// [`crate::integrity::Grid`] every record is checked against).
+    /// [`optbench_store::grid::Grid`] every record is checked against).
     ///
     /// # Errors
     /// A file that cannot be read or written (naming it).
     pub fn store(&self, out: &Path) -> Result<()> {
-        let mapping = crate::inputs::copy_inputs(out, &self.inputs)?;
+        let mapping = optbench_store::inputs::copy_inputs(out, &self.inputs)?;
         let spec = toml::to_string(&self.resolved(mapping)).map_err(|e| Error::Experiment {
             file: out.join("experiment.toml"),
             message: e.to_string(),
         })?;
-        crate::io::write_atomic(&out.join("experiment.toml"), spec.as_bytes())?;
-        crate::integrity::Grid::of(self).write(out)
+        optbench_store::io::write_atomic(&out.join("experiment.toml"), spec.as_bytes())?;
+        Ok(self.grid().write(out)?)
     }
 
     /// The number of runs the experiment holds.

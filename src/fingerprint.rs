@@ -37,10 +37,10 @@
 //! alpha ...): they change what the report says, not what a run computes.
 
 use crate::experiment::{Budget, View};
-use crate::inputs::InputFile;
 use crate::registry::{BuiltOptimizer, BuiltProblem};
+use optbench_store::hash::sha256_hex;
+use optbench_store::inputs::InputFile;
 use serde_json::{Value, json};
-use sha2::{Digest, Sha256};
 
 /// The version of the record format (`results.jsonl` line schema and the meaning of its
 /// fields). Part of the fingerprint, so records of another format are never mixed in.
@@ -140,22 +140,6 @@ impl Identity<'_> {
     pub fn fingerprint(&self) -> String {
         sha256_hex(self.document().as_bytes())
     }
-}
-
-/// SHA-256 of `bytes` as 64 lower-case hex digits.
-///
-/// ```
-/// // FIPS 180-4 test vector.
-/// assert_eq!(
-///     optbench::fingerprint::sha256_hex(b"abc"),
-///     "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
-/// );
-/// ```
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
 }
 
 /// Writes `v` as canonical JSON: keys sorted, no whitespace.

@@ -9,20 +9,17 @@
 
 pub use optbench_core as core;
 pub use optbench_stats as stats;
+pub use optbench_store as store;
+pub use optbench_store::record;
 
+pub mod build;
 pub mod cli;
 mod console;
 pub mod error;
 pub mod experiment;
 pub mod fingerprint;
-pub mod inputs;
-pub mod integrity;
-pub mod io;
-pub mod lock;
 pub mod merge;
 mod progress;
-pub mod provenance;
-pub mod record;
 pub mod registry;
 pub mod report;
 pub mod runner;

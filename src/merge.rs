@@ -2,7 +2,7 @@
 //! directory.
 //!
 //! Each input directory must hold the same experiment (same fingerprint) and records that
-//! pass [`crate::integrity::read_checked`]; no run may be in two inputs. Runs of the grid
+//! pass [`optbench_store::grid::read_checked`]; no run may be in two inputs. Runs of the grid
 //! that no input holds are named (with the shards they belong to, when the inputs were
 //! written by `--shard K/N`); they are an error unless partial merges are allowed. The
 //! output gets the resolved `experiment.toml`, `inputs/`, the records in the experiment's
@@ -10,15 +10,15 @@
 
 use crate::error::{Error, Result};
 use crate::experiment::Experiment;
-use crate::integrity::{Grid, read_checked, short};
-use crate::io::{to_jsonl, write_atomic};
-use crate::lock::DirLock;
-use crate::provenance::{Entry, Provenance};
-use crate::record::RunKey;
-use crate::record::RunRecord;
 use crate::registry::Registry;
 use crate::runner::sort_records;
 use crate::shard::stable_order;
+use optbench_store::grid::{read_checked, short};
+use optbench_store::io::{to_jsonl, write_atomic};
+use optbench_store::lock::DirLock;
+use optbench_store::provenance::{Entry, Producer, Provenance};
+use optbench_store::record::RunKey;
+use optbench_store::record::RunRecord;
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -48,6 +48,7 @@ pub fn merge(
     out: &Path,
     registry: &Registry,
     allow_partial: bool,
+    producer: &Producer,
 ) -> Result<Merged> {
     let cli = |message: String| Error::Experiment {
         file: PathBuf::from("<command line>"),
@@ -74,7 +75,7 @@ pub fn merge(
     let mut records = Vec::new();
     let mut notices = Vec::new();
     let mut provenance = Provenance::default();
-    let grid = Grid::of(&exp);
+    let grid = exp.grid();
     for dir in dirs {
         // Fails at once if a shard is still being written (a directory given twice is
         // locked once; its records then overlap).
@@ -100,20 +101,21 @@ pub fn merge(
         notices.extend(checked.torn_notice());
         for (line, r) in checked.records {
             if let Some((other, other_line)) = seen.get(&r.key()) {
-                return Err(Error::Results {
+                return Err(optbench_store::Error::Results {
                     path: dir.join("results.jsonl"),
                     line,
                     message: format!(
                         "the run ({}problem `{}`, optimizer `{}`, rep {}) is also in \
                          {}:{other_line}: the inputs overlap (a shard given twice, or run in two \
                          places); merge each share once",
-                        crate::integrity::view_prefix(&r),
+                        optbench_store::grid::view_prefix(&r),
                         r.problem,
                         r.optimizer,
                         r.rep,
                         other.join("results.jsonl").display()
                     ),
-                });
+                }
+                .into());
             }
             seen.insert(r.key(), (dir.clone(), line));
             records.push(r);
@@ -138,7 +140,7 @@ pub fn merge(
     }
     drop(input_locks);
     exp.out = out.to_path_buf();
-    let mut session = Entry::begin("merge", None, 1);
+    let mut session = Entry::begin("merge", None, 1, producer);
     exp.store(out)?;
     sort_records(&mut records, &exp);
     write_atomic(&out.join("results.jsonl"), &to_jsonl(&records)?)?;
@@ -196,7 +198,7 @@ fn missing_shards(exp: &Experiment, provenance: &Provenance, missing: &[RunKey])
     let [n] = ns.into_iter().collect::<Vec<_>>()[..] else {
         return String::new();
     };
-    let grid = Grid::of(exp);
+    let grid = exp.grid();
     let order = stable_order(
         &grid.view_cells(),
         exp.problems.iter().map(|p| p.label.as_str()),

@@ -2,10 +2,10 @@
 
 use crate::console;
 use crate::error::{Error, Result};
-use crate::io::write_atomic;
 use crate::registry::{Registry, Spec, finite_json};
 use crate::runner::{catch, measures_to_map};
 use optbench_core::{Series, Verdict};
+use optbench_store::io::write_atomic;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;

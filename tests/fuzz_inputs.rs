@@ -298,7 +298,7 @@ proptest! {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("results.jsonl");
         std::fs::write(&path, &text).unwrap();
-        let r = bounded(&text, || optbench::io::read_results(&path));
+        let r = bounded(&text, || optbench::store::io::read_results(&path));
         match r {
             Ok((records, _)) => prop_assert!(records.len() <= 2),
             Err(e) => prop_assert!(e.to_string().contains("results.jsonl"), "{e}"),

@@ -15,8 +15,8 @@ pub use finite::{finite, finite_json, finite_toml};
 pub use spec::Spec;
 
 use crate::error::{Error, Result};
-use crate::inputs::{InputFile, Locator};
 use optbench_core::{Optimizer, Problem};
+use optbench_store::inputs::{InputFile, Locator};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value};
@@ -31,7 +31,7 @@ struct Entry<T> {
     summary: String,
     defaults: Value,
     presets: BTreeMap<String, Value>,
-    /// Parameters whose values may name a file (see [`crate::inputs`]).
+    /// Parameters whose values may name a file (see [`optbench_store::inputs`]).
     file_params: Vec<String>,
     build: Build<T>,
 }
@@ -170,15 +170,21 @@ impl Registry {
         }
     }
 
+    /// The [`Producer`](optbench_store::provenance::Producer) of what `binary` writes with
+    /// this registry: this build, named by [`Registry::producer_line`].
+    pub fn producer(&self, binary: &str) -> optbench_store::provenance::Producer {
+        crate::build::producer(self.producer_line(binary))
+    }
+
     /// One line naming what produced an output: the binary, optbench's version and the
     /// plugins registered beyond the stock set, such as
     /// `custom-optimizer, optbench 0.1.0, with optimizer one_plus_one beyond the stock set`.
     ///
     /// ```
-    /// let line = optbench::Registry::default().producer("optbench");
+    /// let line = optbench::Registry::default().producer_line("optbench");
     /// assert_eq!(line, format!("optbench, optbench {}, stock plugins", env!("CARGO_PKG_VERSION")));
     /// ```
-    pub fn producer(&self, binary: &str) -> String {
+    pub fn producer_line(&self, binary: &str) -> String {
         let added = self.added();
         let version = env!("CARGO_PKG_VERSION");
         if added.is_empty() {
@@ -290,7 +296,7 @@ impl Registry {
     /// Declares that parameter `key` of problem `id` may name a file (a scenario file):
     /// such a value is found relative to the experiment file, its content enters the
     /// experiment's fingerprint and the file is copied with the results
-    /// (see [`crate::inputs`]).
+    /// (see [`optbench_store::inputs`]).
     ///
     /// # Panics
     /// If no problem `id` is registered (a programming error of the caller).

@@ -2,10 +2,10 @@
 //! fixed-target results, pairwise tests and the Friedman test.
 
 use super::settings::ReportSettings;
-use crate::record::{RunRecord, Status};
 pub(crate) use crate::validate::final_value;
 use crate::validate::{ProblemInfo, ValidationSet, best_run};
 use optbench_stats::{self as stats, Ert, Friedman, RankSum, Summary};
+use optbench_store::record::{RunRecord, Status};
 use std::collections::BTreeSet;
 
 /// The reference value targets are measured from.

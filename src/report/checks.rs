@@ -3,10 +3,10 @@
 
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::settings::ReportSettings;
-use crate::record::RunRecord;
 use crate::sweep::Sweep;
 use crate::validate::{FILE, Kind, Outcome, ValidationSet, ValidationSettings};
 use optbench_core::{Figure, Verdict};
+use optbench_store::record::RunRecord;
 
 /// The sweep around the best point of one optimiser on one problem.
 #[derive(Debug, Clone)]

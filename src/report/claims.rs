@@ -13,10 +13,10 @@
 
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::doc::{Block, Table};
-use crate::record::{RunRecord, Status};
 use crate::validate::{Outcome, ValidationSet};
 use optbench_problems::robot;
 use optbench_stats as stats;
+use optbench_store::record::{RunRecord, Status};
 use serde::Serialize;
 
 /// Share of the axis (evaluations or iterations) at which "faster" is judged: the

@@ -32,9 +32,9 @@
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::text::Slugs;
 use crate::error::Result;
-use crate::io::write_atomic;
-use crate::record::RunRecord;
 use crate::registry::Spec;
+use optbench_store::io::write_atomic;
+use optbench_store::record::RunRecord;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -413,7 +413,7 @@ mod tests {
     #[test]
     fn a_non_finite_start_is_cocos_infinity() {
         let run = RunRecord {
-            trace: vec![crate::record::TraceEntry {
+            trace: vec![optbench_store::record::TraceEntry {
                 eval: 3,
                 iter: 1,
                 best: 5.0,
@@ -459,7 +459,7 @@ mod tests {
                 .as_array()
                 .unwrap()
                 .iter()
-                .map(|t| crate::record::TraceEntry {
+                .map(|t| optbench_store::record::TraceEntry {
                     eval: t[0].as_u64().unwrap(),
                     iter: t[0].as_u64().unwrap(),
                     best: bits(&t[1]),
@@ -484,8 +484,8 @@ mod tests {
                 budget: None,
                 rep: 0,
                 seed: 0,
-                status: crate::record::Status::Ok,
-                stop: crate::record::Stop::Budget,
+                status: optbench_store::record::Status::Ok,
+                stop: optbench_store::record::Stop::Budget,
                 message: None,
                 best_f: None,
                 best_x: vec![],

@@ -1,7 +1,7 @@
 //! The report's "Environment" section and partial-merge note, from `provenance.json`.
 
 use super::doc::{Block, Cell, Table};
-use crate::provenance::Provenance;
+use optbench_store::provenance::Provenance;
 
 /// Adds the "Environment" section (one row per session) before the "Files" section, and
 /// a note under the title when the results are a partial merge. Nothing without entries.

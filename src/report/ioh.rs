@@ -35,9 +35,9 @@
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::text::{Slugs, num};
 use crate::error::Result;
-use crate::io::write_atomic;
-use crate::record::RunRecord;
-use crate::runner::{FNV_OFFSET, fnv1a};
+use optbench_store::hash::{FNV_OFFSET, fnv1a};
+use optbench_store::io::write_atomic;
+use optbench_store::record::RunRecord;
 use serde_json::json;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};

@@ -19,7 +19,7 @@
 //! be drawn is reported (in the report and in [`Rendered::warnings`]) and the other files
 //! are still written.
 //!
-//! [`write_atomic`] is [`crate::io::write_atomic`], re-exported.
+//! [`write_atomic`] is [`optbench_store::io::write_atomic`], re-exported.
 //!
 //! # The data path
 //! ```text
@@ -50,12 +50,12 @@ mod suite_ecdf;
 mod text;
 mod views;
 
-pub use crate::io::write_atomic;
+pub use optbench_store::io::write_atomic;
 pub use settings::ReportSettings;
 
 use crate::error::Result;
-use crate::record::RunRecord;
 use crate::validate::ValidationSet;
+use optbench_store::record::RunRecord;
 use std::path::{Path, PathBuf};
 
 /// Draws a downstream check's time series as figures of stacked panels, one panel per
@@ -128,7 +128,7 @@ pub fn render(
         settings.title.clone()
     };
     // Who made these results (absent file: not stated, no "Environment" section).
-    let provenance = crate::provenance::Provenance::read(dir)?;
+    let provenance = optbench_store::provenance::Provenance::read(dir)?;
     let producer = provenance.producers();
     let parts = views::split(records, &settings.views);
     // The validation (sweeps, downstream checks, figures) is of each view's best runs.

@@ -121,6 +121,6 @@ impl ReportSettings {
         if !(self.alpha > 0.0 && self.alpha < 1.0) {
             return Err(bad("alpha", self.alpha.to_string(), "a number in (0, 1)"));
         }
-        self.sweep.validate()
+        Ok(self.sweep.validate()?)
     }
 }

@@ -18,8 +18,8 @@
 
 use super::analysis::{self, Analysis};
 use super::coco::{BbobProblem, bbob_problem};
-use crate::record::RunRecord;
 use optbench_stats as stats;
+use optbench_store::record::RunRecord;
 use serde::Serialize;
 use std::collections::BTreeSet;
 use std::ops::RangeInclusive;

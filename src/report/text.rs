@@ -13,7 +13,7 @@ pub(crate) fn bounded(stem: String, label: &str) -> String {
     if stem.len() <= MAX_STEM {
         return stem;
     }
-    let hash = crate::runner::stable_hash(label.as_bytes());
+    let hash = optbench_store::hash::stable_hash(label.as_bytes());
     let head: String = stem.chars().take(MAX_STEM - 17).collect();
     format!("{head}-{hash:016x}")
 }
@@ -112,7 +112,7 @@ mod tests {
         assert_eq!(b.len(), MAX_STEM);
         assert_ne!(a, b);
         assert!(a.starts_with("path_scenario_random_circles_3_"), "{a}");
-        let h = crate::runner::stable_hash(long("x").as_bytes());
+        let h = optbench_store::hash::stable_hash(long("x").as_bytes());
         assert!(a.ends_with(&format!("-{h:016x}")), "{a}");
         assert_eq!(s.make("sphere"), "sphere");
     }

@@ -3,7 +3,7 @@
 
 use super::doc::Block;
 use super::text::bounded;
-use crate::record::RunRecord;
+use optbench_store::record::RunRecord;
 use std::collections::BTreeSet;
 
 /// The records of each view, in the order of `order` (then the others by name); one

@@ -1,8 +1,8 @@
 //! One run: the ask/evaluate/tell loop, the budget and the trace.
 
 use crate::experiment::Budget;
-use crate::record::{Stop, TraceEntry};
 use optbench_core::{Batch, Optimizer, Problem, Rng};
+use optbench_store::record::{Stop, TraceEntry};
 use rand::SeedableRng;
 
 /// What the loop produced.

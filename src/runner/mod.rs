@@ -4,29 +4,27 @@
 //! (derived by [`derive_seed`]), never on the thread count or the order runs finish.
 //! Each finished run is appended to `results.jsonl` as one complete line; `--resume`
 //! skips the runs a previous, interrupted invocation already wrote (after checking that
-//! each belongs, see [`crate::integrity`]). One process at a time writes into an output
-//! directory ([`crate::lock`]); [`Runner::shard`] runs a share of the grid
+//! each belongs, see [`optbench_store::grid`]). One process at a time writes into an output
+//! directory ([`optbench_store::lock`]); [`Runner::shard`] runs a share of the grid
 //! ([`crate::shard`]).
 
 mod drive;
 mod panic;
-mod seed;
 
 pub use drive::{Outcome, drive};
+pub use optbench_store::hash::derive_seed;
 pub use panic::catch;
-pub use seed::derive_seed;
-pub(crate) use seed::{FNV_OFFSET, fnv1a, stable_hash};
 
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
-use crate::integrity::{Checked, Grid, read_checked};
-use crate::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
-use crate::lock::DirLock;
-use crate::provenance::{Entry, Provenance};
-use crate::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use crate::shard::Shard;
 use optbench_core::{Measure, Problem};
+use optbench_store::grid::{Checked, read_checked};
+use optbench_store::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
+use optbench_store::lock::DirLock;
+use optbench_store::provenance::{Entry, Producer, Provenance};
+use optbench_store::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -38,7 +36,7 @@ use std::time::Instant;
 pub const MAX_THREADS: usize = 256;
 
 /// How to run an experiment (not what: that is the [`Experiment`]).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 #[must_use]
 pub struct Runner {
     threads: Option<usize>,
@@ -46,6 +44,7 @@ pub struct Runner {
     fresh: bool,
     progress: bool,
     shard: Option<Shard>,
+    producer: Producer,
 }
 
 /// What a call to [`Runner::run`] did.
@@ -71,6 +70,19 @@ struct Job<'a> {
     problem: &'a BuiltProblem,
     optimizer: &'a BuiltOptimizer,
     rep: u32,
+}
+
+impl Default for Runner {
+    fn default() -> Self {
+        Runner {
+            threads: None,
+            resume: false,
+            fresh: false,
+            progress: false,
+            shard: None,
+            producer: crate::build::producer(String::new()),
+        }
+    }
 }
 
 impl Runner {
@@ -110,7 +122,14 @@ impl Runner {
         self
     }
 
-    /// Locks `exp.out` (see [`crate::lock`]) and runs the experiment; see
+    /// The binary and plugins the session's provenance names (default: this build,
+    /// unnamed).
+    pub fn producer(mut self, producer: Producer) -> Self {
+        self.producer = producer;
+        self
+    }
+
+    /// Locks `exp.out` (see [`optbench_store::lock`]) and runs the experiment; see
     /// [`Runner::run_locked`].
     pub fn run(&self, exp: &Experiment) -> Result<RunSummary> {
         let lock = DirLock::acquire(&exp.out)?;
@@ -120,7 +139,7 @@ impl Runner {
     /// Runs every (problem, optimiser, repetition) of `exp` (of the shard, if one is set)
     /// not already done, writing `experiment.toml` (the resolved experiment),
     /// `inputs/`, `results.jsonl` and `provenance.json` into `exp.out`, which `lock` must
-    /// hold. Records already there are checked with [`crate::integrity::read_checked`].
+    /// hold. Records already there are checked with [`optbench_store::grid::read_checked`].
     pub fn run_locked(&self, exp: &Experiment, lock: &DirLock) -> Result<RunSummary> {
         let out = exp.out.clone();
         if lock.dir() != out {
@@ -162,6 +181,7 @@ impl Runner {
             "run",
             self.shard.map(|s| s.to_string()),
             pool.current_num_threads(),
+            &self.producer,
         );
         let bar = crate::progress::bar(total as u64, self.progress);
         let writer = Mutex::new(ResultsWriter::append(&results)?);
@@ -175,7 +195,7 @@ impl Runner {
                     write_error
                         .lock()
                         .unwrap_or_else(|e| e.into_inner())
-                        .get_or_insert(e);
+                        .get_or_insert(e.into());
                 }
                 drop(w);
                 bar.inc(1);
@@ -300,7 +320,7 @@ impl Runner {
                 ),
             });
         }
-        read_checked(results, &Grid::of(exp))
+        Ok(read_checked(results, &exp.grid())?)
     }
 }
 
@@ -347,7 +367,7 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
 
 /// Sorts records into the experiment's order: problems, optimisers, repetitions.
 pub fn sort_records(records: &mut [RunRecord], exp: &Experiment) {
-    Grid::of(exp).sort(records);
+    exp.grid().sort(records);
 }
 
 /// Each label's rank in the sorted order of `labels` (labels are distinct).

@@ -44,24 +44,19 @@
 //! resume that added runs), is rendered and marked stale; a missing one is a line.
 //! `optbench run FILE --resume` and `optbench validate DIR` recompute exactly those.
 
-mod best;
-mod file;
-mod settings;
-mod stored;
-
-pub(crate) use best::{best_run, final_value};
-pub use file::{FILE, read};
-pub(crate) use settings::Kind;
-pub use settings::ValidationSettings;
-pub use stored::{Check, Entry, Outcome, ProblemInfo, Source, ValidationSet};
+pub use optbench_store::best::{best_run, final_value};
+pub use optbench_store::layout::VALIDATION_FILE as FILE;
+pub use optbench_store::validation::{
+    Check, Entry, Kind, Outcome, ProblemInfo, Source, ValidationSet, ValidationSettings, read,
+};
 
 use crate::error::{Error, Result};
-use crate::io::{ResultsWriter, to_jsonl, write_atomic};
-use crate::record::RunRecord;
 use crate::registry::BuiltProblem;
 use crate::runner::catch;
 use crate::sweep::sweep;
 use optbench_core::Problem;
+use optbench_store::io::{ResultsWriter, to_jsonl, write_atomic};
+use optbench_store::record::RunRecord;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -139,7 +134,7 @@ pub fn update(
     let previous = read(&path)?;
     let log = Mutex::new(ResultsWriter::append(&path)?);
     let done = compute(problems, records, settings, threads, &previous, |entry| {
-        log.lock().unwrap_or_else(|e| e.into_inner()).write(entry)
+        Ok(log.lock().unwrap_or_else(|e| e.into_inner()).write(entry)?)
     })?;
     write_atomic(&path, &to_jsonl(&done.set.entries())?)?;
     Ok(done)

@@ -6,9 +6,9 @@ use super::{
     Outcome, PairModel, PassRate, ProblemModel, ProblemVerdict, RankingModel, ReferenceModel,
     SweepModel, SweepVariable, TargetModel, Versus, ViewModel,
 };
-use crate::record::{RunRecord, Status, Stop};
 use crate::report::analysis::{self, Analysis, Group, Pair, ProblemAnalysis};
 use crate::report::checks::Checks;
+use optbench_store::record::{RunRecord, Status, Stop};
 use std::collections::BTreeSet;
 
 /// Grid points of the convergence charts against evaluations (log spaced) and against

@@ -26,7 +26,7 @@ use super::doc::Document;
 use super::model::Report;
 use super::settings::ReportSettings;
 use crate::error::Result;
-use crate::io::write_atomic;
+use optbench_store::io::write_atomic;
 use std::path::{Path, PathBuf};
 
 /// What an output reads.

@@ -1,12 +1,15 @@
-//! Seed derivation: stable across platforms, releases and thread counts.
+//! Every hash the framework stores: the seed derivation (stable across platforms,
+//! releases and thread counts), the stable 64-bit hash of keys, and SHA-256 of contents.
+
+use sha2::{Digest, Sha256};
 
 /// FNV-1a's 64-bit offset basis: the hash of the empty input.
-pub(crate) const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+pub const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
 
 /// FNV-1a, 64 bit, continued from `h` ([`FNV_OFFSET`] to start): a fixed, documented hash
 /// (std's `DefaultHasher` may change between releases, so it cannot derive reproducible
 /// seeds).
-pub(crate) fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
+pub fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
     for &b in bytes {
         h ^= u64::from(b);
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
@@ -23,7 +26,7 @@ fn mix(mut z: u64) -> u64 {
 
 /// A stable 64-bit hash of `bytes` (FNV-1a, then SplitMix64's finaliser): the same on
 /// every platform and release, for keys stored in files.
-pub(crate) fn stable_hash(bytes: &[u8]) -> u64 {
+pub fn stable_hash(bytes: &[u8]) -> u64 {
     mix(fnv1a(FNV_OFFSET, bytes))
 }
 
@@ -32,7 +35,7 @@ pub(crate) fn stable_hash(bytes: &[u8]) -> u64 {
 /// Each part is length-prefixed, so no two different tuples share an encoding.
 ///
 /// ```
-/// use optbench::runner::derive_seed;
+/// use optbench_store::hash::derive_seed;
 /// let a = derive_seed(1, "sphere", "{}", "random", "{}", 0);
 /// assert_ne!(a, derive_seed(1, "sphere", "{}", "random", "{}", 1));
 /// assert_ne!(a, derive_seed(2, "sphere", "{}", "random", "{}", 0));
@@ -51,6 +54,22 @@ pub fn derive_seed(
         h = fnv1a(h, part.as_bytes());
     }
     mix(fnv1a(h, &rep.to_le_bytes()))
+}
+
+/// SHA-256 of `bytes` as 64 lower-case hex digits.
+///
+/// ```
+/// // FIPS 180-4 test vector.
+/// assert_eq!(
+///     optbench_store::hash::sha256_hex(b"abc"),
+///     "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+/// );
+/// ```
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! and their copies in the output directory's `inputs/`.
 //!
 //! A problem declares which of its parameters may name a file
-//! ([`Registry::file_param`](crate::registry::Registry::file_param)). A value of such a
+//! (`optbench::Registry::file_param`). A value of such a
 //! parameter that names an existing file is found relative to the experiment file that
 //! holds it (not the current directory); an absolute path is taken as it is. The value
 //! stays as written in the parameters, the labels and the records (it is part of each
@@ -14,7 +14,7 @@
 //! `report` and `--resume` read the copies, wherever the directory has moved.
 
 use crate::error::{Error, Result};
-use crate::fingerprint::sha256_hex;
+use crate::hash::sha256_hex;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -121,8 +121,8 @@ pub fn copy_inputs(out: &Path, inputs: &[InputFile]) -> Result<BTreeMap<String, 
         if dest != f.path {
             let bytes = std::fs::read(&f.path).map_err(|e| Error::io(&f.path, e))?;
             if sha256_hex(&bytes) != f.sha256 {
-                return Err(Error::Experiment {
-                    file: f.path.clone(),
+                return Err(Error::Invalid {
+                    path: f.path.clone(),
                     message: "changed while the experiment was being read; run again".into(),
                 });
             }

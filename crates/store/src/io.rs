@@ -114,14 +114,14 @@ pub fn read_numbered(path: &Path) -> Result<(Vec<(usize, RunRecord)>, bool)> {
 /// `/dev/zero`, a directory or a FIFO would be read without end.
 ///
 /// # Errors
-/// [`Error::Experiment`] naming `path`, or the metadata's I/O error.
+/// [`Error::Invalid`] naming `path`, or the metadata's I/O error.
 pub fn refuse_irregular(path: &Path, file: &File) -> Result<()> {
     let meta = file.metadata().map_err(|e| Error::io(path, e))?;
     if meta.is_file() {
         return Ok(());
     }
-    Err(Error::Experiment {
-        file: path.to_path_buf(),
+    Err(Error::Invalid {
+        path: path.to_path_buf(),
         message: "is not a regular file (a device, directory or pipe); it must be the \
                   file optbench wrote"
             .into(),
@@ -177,15 +177,15 @@ fn is_temporary(name: &str) -> bool {
 /// over somebody else's files.
 ///
 /// # Errors
-/// [`Error::Experiment`] naming `out` and what is allowed.
+/// [`Error::Invalid`] naming `out` and what is allowed.
 pub fn check_out_dir(out: &Path, fresh: bool) -> Result<()> {
-    let fail = |message: String| Error::Experiment {
-        file: out.to_path_buf(),
+    let fail = |message: String| Error::Invalid {
+        path: out.to_path_buf(),
         message,
     };
     if out.as_os_str().is_empty() {
-        return Err(Error::Experiment {
-            file: "out".into(),
+        return Err(Error::Invalid {
+            path: "out".into(),
             message: "the output directory is empty (\"\"); name a directory, or leave \
                       `out` out for reports/<name>"
                 .into(),

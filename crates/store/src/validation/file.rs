@@ -2,10 +2,8 @@
 
 use super::stored::{Entry, ValidationSet};
 use crate::error::{Error, Result};
+use crate::layout::VALIDATION_FILE as FILE;
 use std::path::Path;
-
-/// The name of the validation file in a results directory.
-pub const FILE: &str = "validation.jsonl";
 
 /// Reads a validation file; later lines replace earlier ones with the same key.
 ///

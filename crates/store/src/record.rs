@@ -3,6 +3,16 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
+/// The validated budget of one run (also stored in the records of views).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Budget {
+    /// Objective evaluations, at least 1.
+    pub evaluations: u64,
+    /// Iterations (asks), if limited.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u64>,
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -57,7 +67,7 @@ pub struct DownstreamRecord {
 /// One finished run: the schema of a `results.jsonl` line (see the README).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunRecord {
-    /// The fingerprint of the experiment the run belongs to (see [`crate::fingerprint`]);
+    /// The fingerprint of the experiment the run belongs to (see `optbench::fingerprint`);
     /// empty in records written before it existed.
     #[serde(default)]
     pub fingerprint: String,
@@ -76,7 +86,7 @@ pub struct RunRecord {
     pub view: Option<String>,
     /// The budget this run had (stored for runs of a view; absent without `[[views]]`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub budget: Option<crate::experiment::Budget>,
+    pub budget: Option<Budget>,
     /// The seed of this run's generator, derived from the master seed.
     pub seed: u64,
     /// How the run ended.

@@ -6,7 +6,7 @@ use serde::Serialize;
 
 /// The settings of the validation stage (from the `[report]` table of an experiment:
 /// `sweeps`, `sweep_max_dim`, `[report.sweep]` and `downstream`; see
-/// [`ReportSettings::validation`](crate::report::ReportSettings::validation)).
+/// `optbench_report::ReportSettings::validation`).
 ///
 /// They are not part of the experiment's identity: changing them changes no record, only
 /// the stored validation, which `run --resume` (or `optbench validate DIR`) recomputes.
@@ -24,26 +24,34 @@ pub struct ValidationSettings {
 
 impl Default for ValidationSettings {
     fn default() -> Self {
-        crate::report::ReportSettings::default().validation()
+        ValidationSettings {
+            sweeps: true,
+            sweep_max_dim: 12,
+            sweep: SweepSettings::default(),
+            downstream: true,
+        }
     }
 }
 
 /// The kinds of stored checks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Kind {
+pub enum Kind {
+    /// A validation sweep.
     Sweep,
+    /// A downstream check.
     Downstream,
+    /// A figure.
     Figure,
 }
 
 impl ValidationSettings {
     /// The key of the settings an item of `kind` depends on: 16 hex digits of a stable
-    /// 64-bit hash ([`stable_hash`](crate::runner)) of the kind's name, a format version
+    /// 64-bit hash ([`stable_hash`](crate::hash::stable_hash)) of the kind's name, a format version
     /// and, for sweeps, `sweep_max_dim` and `[report.sweep]` (`points`, `window`, `zoom`,
     /// `rel_tol`) as JSON. Downstream checks
     /// and figures depend on no setting (only on the point), so changing the sweep grid
     /// recomputes the sweeps alone.
-    pub(crate) fn key(&self, kind: Kind) -> String {
+    pub fn key(&self, kind: Kind) -> String {
         let text = match kind {
             Kind::Sweep => format!(
                 "sweep v2 {}",
@@ -52,7 +60,7 @@ impl ValidationSettings {
             Kind::Downstream => "downstream v2".to_owned(),
             Kind::Figure => "figure v1".to_owned(),
         };
-        format!("{:016x}", crate::runner::stable_hash(text.as_bytes()))
+        format!("{:016x}", crate::hash::stable_hash(text.as_bytes()))
     }
 }
 

@@ -23,16 +23,25 @@ use std::path::Path;
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// The file's name in a results directory.
-pub const PROVENANCE_FILE: &str = "provenance.json";
+pub use crate::layout::PROVENANCE_FILE;
 
-/// This process's producer line (see [`set_producer`]).
-static PRODUCER: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-
-/// Names the binary of this process and its plugins in every [`Entry`] it begins from now
-/// on ([`Registry::producer`](crate::Registry::producer)'s line; `cli::main` sets it).
-/// The first call wins: a process is one binary.
-pub fn set_producer(line: &str) {
-    let _ = PRODUCER.set(line.to_owned());
+/// The binary that writes an entry: its version and build (supplied by the application,
+/// which knows them at compile time) and the line naming it and its plugins.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Producer {
+    /// optbench's version.
+    pub version: String,
+    /// The git commit of the build, or `unknown`.
+    pub git_commit: String,
+    /// `rustc --version` of the build.
+    pub rustc: String,
+    /// The target triple.
+    pub target: String,
+    /// Cargo's profile (`debug`, `release`).
+    pub profile: String,
+    /// The binary and the plugins it adds to the stock set
+    /// (`optbench::Registry::producer`), empty for a library caller that names none.
+    pub line: String,
 }
 
 impl Provenance {
@@ -90,9 +99,8 @@ pub struct Entry {
     pub ended: String,
     /// The command line.
     pub command: Vec<String>,
-    /// The binary and the plugins it adds to the stock set
-    /// ([`Registry::producer`](crate::Registry::producer)'s line), as set by
-    /// [`set_producer`]; empty when none was set (a library caller).
+    /// The binary and the plugins it adds to the stock set ([`Producer::line`]); empty
+    /// when none was named (a library caller).
     #[serde(default, skip_serializing_if = "String::is_empty")]
     pub producer: String,
     /// Runs executed in this session.
@@ -104,17 +112,18 @@ pub struct Entry {
 }
 
 impl Entry {
-    /// An entry for this process, started now; [`Entry::finish`] sets the end and counts.
-    pub fn begin(role: &str, shard: Option<String>, threads: usize) -> Self {
+    /// An entry for this process, written by `producer` and started now; [`Entry::finish`]
+    /// sets the end and counts.
+    pub fn begin(role: &str, shard: Option<String>, threads: usize, producer: &Producer) -> Self {
         let now = utc_now();
         Entry {
             role: role.to_owned(),
             shard,
-            optbench_version: env!("CARGO_PKG_VERSION").to_owned(),
-            git_commit: env!("OPTBENCH_GIT_COMMIT").to_owned(),
-            rustc: env!("OPTBENCH_RUSTC").to_owned(),
-            target: env!("OPTBENCH_TARGET").to_owned(),
-            profile: env!("OPTBENCH_PROFILE").to_owned(),
+            optbench_version: producer.version.clone(),
+            git_commit: producer.git_commit.clone(),
+            rustc: producer.rustc.clone(),
+            target: producer.target.clone(),
+            profile: producer.profile.clone(),
             os: os(),
             cpu: cpu_model(),
             logical_cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -123,7 +132,7 @@ impl Entry {
             started: now.clone(),
             ended: now,
             command: std::env::args().collect(),
-            producer: PRODUCER.get().cloned().unwrap_or_default(),
+            producer: producer.line.clone(),
             runs: 0,
             missing_runs: Vec::new(),
         }
@@ -152,8 +161,8 @@ impl Provenance {
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join(PROVENANCE_FILE);
         match std::fs::read_to_string(&path) {
-            Ok(text) => serde_json::from_str(&text).map_err(|e| Error::Experiment {
-                file: path,
+            Ok(text) => serde_json::from_str(&text).map_err(|e| Error::Invalid {
+                path: path,
                 message: format!("not a provenance file: {e}"),
             }),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Provenance::default()),

@@ -2,7 +2,7 @@
 //! apply to every line of a `results.jsonl`.
 //!
 //! A record is accepted only when
-//! 1. its fingerprint is the experiment's (see [`crate::fingerprint`]),
+//! 1. its fingerprint is the experiment's (see `optbench::fingerprint`),
 //! 2. its problem and optimiser are in the experiment and its repetition is below
 //!    `repetitions`,
 //! 3. its seed is the one [`derive_seed`] gives for its cell,
@@ -23,16 +23,14 @@
 //! building a plugin (the stock binary checks results made by a plugin binary).
 
 use crate::error::{Error, Result};
-use crate::experiment::Experiment;
+use crate::hash::derive_seed;
 use crate::io::read_numbered;
 use crate::record::RunRecord;
-use crate::runner::derive_seed;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-/// The file in a results directory that holds its [`Grid`].
-pub const GRID_FILE: &str = "grid.json";
+use crate::layout::GRID_FILE;
 
 /// One problem or optimiser of the grid: its label and resolved parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -43,7 +41,7 @@ pub struct Cell {
     pub params: serde_json::Value,
 }
 
-/// What a record must match to belong to an experiment: derived from an [`Experiment`],
+/// What a record must match to belong to an experiment: derived from an experiment,
 /// stored as `OUT/grid.json` (problems and optimisers in the experiment's order).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
@@ -79,47 +77,6 @@ pub struct GridView {
 }
 
 impl Grid {
-    /// The grid of `exp`.
-    pub fn of(exp: &Experiment) -> Self {
-        Self {
-            fingerprint: exp.fingerprint.clone(),
-            seed: exp.seed.to_string(),
-            repetitions: exp.repetitions,
-            evaluations: exp.budget.evaluations,
-            problems: exp
-                .problems
-                .iter()
-                .map(|p| Cell {
-                    label: p.label.clone(),
-                    params: p.params.clone(),
-                })
-                .collect(),
-            optimizers: exp
-                .optimizers
-                .iter()
-                .map(|o| Cell {
-                    label: o.label.clone(),
-                    params: o.params.clone(),
-                })
-                .collect(),
-            views: exp
-                .views
-                .iter()
-                .filter(|v| !v.name.is_empty())
-                .map(|v| GridView {
-                    name: v.name.clone(),
-                    evaluations: v.budget.evaluations,
-                    iterations: v.budget.iterations,
-                    optimizers: v
-                        .optimizers
-                        .iter()
-                        .filter_map(|&i| exp.optimizers.get(i).map(|o| o.label.clone()))
-                        .collect(),
-                })
-                .collect(),
-        }
-    }
-
     /// The (view name, optimiser labels) of every view: one unnamed view of every
     /// optimiser without `[[views]]`.
     pub fn view_cells(&self) -> Vec<(&str, Vec<&str>)> {
@@ -141,8 +98,8 @@ impl Grid {
     /// # Errors
     /// The file cannot be written.
     pub fn write(&self, dir: &Path) -> Result<()> {
-        let text = serde_json::to_string_pretty(self).map_err(|e| Error::Experiment {
-            file: dir.join(GRID_FILE),
+        let text = serde_json::to_string_pretty(self).map_err(|e| Error::Invalid {
+            path: dir.join(GRID_FILE),
             message: e.to_string(),
         })?;
         crate::io::write_atomic(&dir.join(GRID_FILE), text.as_bytes())
@@ -154,8 +111,8 @@ impl Grid {
     /// The file is missing (with how to recover) or does not parse.
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join(GRID_FILE);
-        let fail = |message: String| Error::Experiment {
-            file: path.clone(),
+        let fail = |message: String| Error::Invalid {
+            path: path.clone(),
             message,
         };
         let text = std::fs::read_to_string(&path).map_err(|e| {

@@ -11,8 +11,7 @@ use crate::error::{Error, Result};
 use std::fs::{File, OpenOptions, TryLockError};
 use std::path::{Path, PathBuf};
 
-/// The lock file's name inside the directory.
-pub const LOCK_FILE: &str = ".optbench.lock";
+pub use crate::layout::LOCK_FILE;
 
 /// A held lock; dropping it releases the directory.
 #[derive(Debug)]

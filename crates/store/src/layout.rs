@@ -1,0 +1,112 @@
+//! The layout of a results directory: every file name optbench writes there, in one place.
+//!
+//! ```text
+//! OUT/.optbench.lock       the writer's lock (crate::lock)
+//! OUT/.optbench            the marker: optbench wrote this directory
+//! OUT/experiment.toml      the experiment as run (resolved)
+//! OUT/inputs/              copies of the experiment's input files
+//! OUT/grid.json            what a record must match (crate::grid)
+//! OUT/provenance.json      who ran what, where, when (crate::provenance)
+//! OUT/results.jsonl        one line per finished run (crate::record)
+//! OUT/validation.jsonl     sweeps, downstream checks, figures (crate::validation)
+//! OUT/report.md, report.html, summary.json, tables/, charts/   the report
+//! OUT/ioh/, OUT/coco/      the exports for IOHanalyzer and cocopp
+//! OUT/logs/                per-run logs of external plugins
+//! ```
+
+use std::path::{Path, PathBuf};
+
+/// The lock a writing process holds.
+pub const LOCK_FILE: &str = ".optbench.lock";
+/// The experiment as run.
+pub const EXPERIMENT_FILE: &str = "experiment.toml";
+/// The folder of copied input files.
+pub const INPUTS_DIR: &str = "inputs";
+/// The grid every record must match.
+pub const GRID_FILE: &str = "grid.json";
+/// The provenance of every session that wrote the directory.
+pub const PROVENANCE_FILE: &str = "provenance.json";
+/// The run records.
+pub const RESULTS_FILE: &str = "results.jsonl";
+/// The stored validation.
+pub const VALIDATION_FILE: &str = "validation.jsonl";
+/// The report in Markdown.
+pub const REPORT_MD: &str = "report.md";
+/// The report in HTML.
+pub const REPORT_HTML: &str = "report.html";
+/// The report's typed model.
+pub const SUMMARY_FILE: &str = "summary.json";
+/// The report's CSV tables.
+pub const TABLES_DIR: &str = "tables";
+/// The report's SVG charts.
+pub const CHARTS_DIR: &str = "charts";
+/// The IOHanalyzer export.
+pub const IOH_DIR: &str = "ioh";
+/// The cocopp export.
+pub const COCO_DIR: &str = "coco";
+/// Per-run logs (the stderr of external plugins).
+pub const LOGS_DIR: &str = "logs";
+
+/// A results directory: its path and the paths of its files.
+///
+/// ```
+/// use optbench_store::layout::ResultsDir;
+/// let d = ResultsDir::new("reports/paper");
+/// assert!(d.results().ends_with("results.jsonl"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ResultsDir {
+    root: PathBuf,
+}
+
+impl ResultsDir {
+    /// The directory at `root`.
+    pub fn new(root: impl Into<PathBuf>) -> Self {
+        Self { root: root.into() }
+    }
+
+    /// The directory itself.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// `results.jsonl`.
+    pub fn results(&self) -> PathBuf {
+        self.root.join(RESULTS_FILE)
+    }
+
+    /// `experiment.toml`.
+    pub fn experiment(&self) -> PathBuf {
+        self.root.join(EXPERIMENT_FILE)
+    }
+
+    /// `grid.json`.
+    pub fn grid(&self) -> PathBuf {
+        self.root.join(GRID_FILE)
+    }
+
+    /// `provenance.json`.
+    pub fn provenance(&self) -> PathBuf {
+        self.root.join(PROVENANCE_FILE)
+    }
+
+    /// `validation.jsonl`.
+    pub fn validation(&self) -> PathBuf {
+        self.root.join(VALIDATION_FILE)
+    }
+
+    /// `inputs/`.
+    pub fn inputs(&self) -> PathBuf {
+        self.root.join(INPUTS_DIR)
+    }
+
+    /// `report.md`.
+    pub fn report_md(&self) -> PathBuf {
+        self.root.join(REPORT_MD)
+    }
+
+    /// `logs/`.
+    pub fn logs(&self) -> PathBuf {
+        self.root.join(LOGS_DIR)
+    }
+}
