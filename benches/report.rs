@@ -3,7 +3,7 @@
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use optbench::record::{RunRecord, Status, Stop, TraceEntry};
 use optbench::registry::Spec;
-use optbench::report::{ReportSettings, render};
+use optbench::report::{Extensions, ReportSettings, render};
 use optbench_stats::{friedman, nemenyi_cd, rank_sum};
 use std::hint::black_box;
 
@@ -103,7 +103,18 @@ fn report(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function(
         BenchmarkId::new("render", "1 problem x 3 optimizers x 30 reps"),
-        |b| b.iter(|| render(dir.path(), black_box(&recs), &validation, &settings).unwrap()),
+        |b| {
+            b.iter(|| {
+                render(
+                    dir.path(),
+                    black_box(&recs),
+                    &validation,
+                    &settings,
+                    &Extensions::default(),
+                )
+                .unwrap()
+            })
+        },
     );
     g.finish();
 }

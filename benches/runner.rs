@@ -38,6 +38,7 @@ fn overhead(c: &mut Criterion) {
                     optimizer.optimizer.as_ref(),
                     budget,
                     7,
+                    None,
                 )
             })
         });

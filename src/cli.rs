@@ -18,17 +18,16 @@
 use crate::console;
 use crate::error::{Error, Result};
 use crate::experiment::{BudgetFile, Experiment, ExperimentFile, PluginFile};
+use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::{Registry, Spec};
-use crate::report::ReportSettings;
-use crate::runner::{MAX_THREADS, Runner};
+use crate::runner::MAX_THREADS;
 use crate::shard::Shard;
-use crate::validate::ValidationSet;
 use clap::{Args, Parser, Subcommand};
 use optbench_core::ProblemExt;
-use optbench_store::grid::Grid;
-use optbench_store::lock::DirLock;
+use optbench_report::Rendered;
+use optbench_store::layout::ResultsDir;
 use optbench_store::provenance::Producer;
-use optbench_store::record::{RunRecord, Status};
+use optbench_store::record::Status;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -273,7 +272,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
         Command::Validate { dir, threads } => {
             validate(registry, &dir, threads_arg(threads)?).map(|()| Outcome::Passed)
         }
-        Command::Report { dir } => report(&dir).map(|()| Outcome::Passed),
+        Command::Report { dir } => report(registry, &dir).map(|()| Outcome::Passed),
         Command::Merge {
             dirs,
             out,
@@ -351,15 +350,15 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcom
     if let Some(out) = args.out {
         exp.out = out;
     }
-    optbench_store::io::check_out_dir(&exp.out, args.fresh)?;
-    optbench_store::io::remove_stale_temporaries(&exp.out);
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    let mut runner = Runner::new()
-        .resume(args.resume)
-        .fresh(args.fresh)
-        .progress(!args.quiet)
-        .shard(shard)
-        .producer(producer.clone());
+    let mut options = RunOptions {
+        resume: args.resume,
+        fresh: args.fresh,
+        progress: !args.quiet,
+        shard,
+        producer: producer.clone(),
+        ..RunOptions::default()
+    };
     let threads = threads_arg(args.threads)?;
     if let Some(n) = threads {
         let runs = exp.run_count().max(1);
@@ -368,24 +367,22 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcom
                 "note: --threads {n} clamped to {runs} (the experiment has {runs} runs)"
             ));
         }
-        runner = runner.threads(n.min(runs));
+        options.threads = Some(n.min(runs));
     }
-    let lock = DirLock::acquire(&exp.out)?;
-    let summary = runner.run_locked(&exp, &lock)?;
-    if let Some(notice) = &summary.notice {
-        console::note(notice);
+    // Results and the report first: nothing printed before them can cost them.
+    let done = pipeline::run(registry, &exp, &options)?;
+    notes(&done.notes);
+    if let Some(f) = &done.finished {
+        finished(&exp.out, f);
     }
-    if shard.is_none() {
-        // Results and the report first: nothing printed before them can cost them.
-        finish(&exp, &summary.records, threads)?;
-    }
+    let summary = done.summary;
     console::note(&format!(
         "{} runs done ({} now, {} resumed, {} failed) -> {}",
         summary.records.len(),
         summary.executed,
         summary.skipped,
         summary.failed,
-        summary.out.join("results.jsonl").display()
+        ResultsDir::new(&summary.out).results().display()
     ));
     let early = crate::runner::ended_early(&summary.records, &exp);
     if !early.is_empty() {
@@ -441,23 +438,33 @@ fn threads_arg(threads: Option<usize>) -> Result<Option<usize>> {
     }
 }
 
-/// The last step of `run`, `merge` and `validate`, the commands that hold the plugins:
-/// the validation stage on the finished set (what is stale or missing in
-/// `validation.jsonl`), then the report.
-fn finish(exp: &Experiment, records: &[RunRecord], threads: Option<usize>) -> Result<()> {
-    note_missing(exp.run_count(), records.len());
-    let settings = exp.report.validation();
-    // The stored validation is of the best runs of every view.
-    let done = crate::validate::update(&exp.out, &exp.problems, records, &settings, threads)?;
-    render(&exp.out, records, &done.set, &exp.report)?;
+/// Prints what the validation and the report of a finished set did.
+fn finished(dir: &Path, f: &Finished) {
+    notes(&f.notes);
+    rendered(dir, &f.report);
     console::note(&format!(
         "validation: {} checks ({} now, {} stored) -> {}",
-        done.computed + done.reused,
-        done.computed,
-        done.reused,
-        exp.out.join(crate::validate::FILE).display()
+        f.validation.computed + f.validation.reused,
+        f.validation.computed,
+        f.validation.reused,
+        ResultsDir::new(dir).validation().display()
     ));
-    Ok(())
+}
+
+/// Prints notes, one per line.
+fn notes(notes: &[String]) {
+    for n in notes {
+        console::note(n);
+    }
+}
+
+/// Says where the report is.
+fn rendered(dir: &Path, report: &Rendered) {
+    console::note(&format!(
+        "report: {} ({} files)",
+        ResultsDir::new(dir).report_md().display(),
+        report.files.len()
+    ));
 }
 
 /// `optbench merge DIR... --out DIR`.
@@ -468,16 +475,14 @@ fn merge(
     allow_partial: bool,
     producer: &Producer,
 ) -> Result<()> {
-    let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
-    finish(&merged.experiment, &merged.records, None)?;
-    for n in &merged.notices {
-        console::note(n);
-    }
+    let (merged, done) = pipeline::merge(registry, dirs, out, allow_partial, producer)?;
+    finished(out, &done);
+    notes(&merged.notices);
     console::note(&format!(
         "{} runs merged from {} directories -> {}",
         merged.records.len(),
         dirs.len(),
-        out.join("results.jsonl").display()
+        ResultsDir::new(out).results().display()
     ));
     if !merged.missing.is_empty() {
         console::note(&format!(
@@ -492,16 +497,6 @@ fn merge(
 /// thousands of cells).
 const EARLY_LISTED: usize = 10;
 
-/// Says on stderr how many runs of a grid of `all` are missing when only `have` are there.
-fn note_missing(all: usize, have: usize) {
-    let missing = all.saturating_sub(have);
-    if missing > 0 {
-        console::note(&format!(
-            "note: {missing} of the grid's {all} runs are not in the results; the report covers the others"
-        ));
-    }
-}
-
 /// What `list --json` says about the binary.
 fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
     json!({
@@ -512,82 +507,19 @@ fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
     })
 }
 
-/// Renders a report into `dir` (it states the producers its `provenance.json` names).
-fn render(
-    dir: &Path,
-    records: &[RunRecord],
-    validation: &ValidationSet,
-    settings: &ReportSettings,
-) -> Result<()> {
-    let rendered = crate::report::render(dir, records, validation, settings)?;
-    for w in &rendered.warnings {
-        console::note(&format!("warning: {w}"));
-    }
-    console::note(&format!(
-        "report: {} ({} files)",
-        dir.join("report.md").display(),
-        rendered.files.len()
-    ));
+/// `optbench validate DIR`.
+fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<()> {
+    let done = pipeline::validate(registry, dir, threads)?;
+    finished(dir, &done);
     Ok(())
 }
 
-/// The records of `dir/results.jsonl` that belong to `grid` (every line checked, see
-/// [`optbench_store::grid`]; a torn last line dropped with a notice), in the grid's order; an
-/// error when it holds none.
-fn checked_records(dir: &Path, grid: &Grid) -> Result<Vec<RunRecord>> {
-    let results = dir.join("results.jsonl");
-    optbench_store::io::remove_stale_temporaries(dir);
-    let checked = optbench_store::grid::read_checked(&results, grid)?;
-    if let Some(notice) = checked.torn_notice() {
-        console::note(&notice);
-    }
-    let mut records = checked.into_records();
-    if records.is_empty() {
-        return Err(Error::Experiment {
-            file: results,
-            message: "holds no complete run to report".into(),
-        });
-    }
-    grid.sort(&mut records);
-    Ok(records)
-}
-
-/// `optbench validate DIR`: rebuilds the experiment from DIR/experiment.toml (its plugins
-/// must be in `registry`; the inputs are the copies in DIR/inputs/), brings
-/// DIR/validation.jsonl up to date and renders the report.
-fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<()> {
-    let _lock = DirLock::acquire(dir)?;
-    let mut exp = Experiment::load(&dir.join("experiment.toml"), registry)?;
-    exp.out = dir.to_path_buf();
-    let grid = exp.grid();
-    let records = checked_records(dir, &grid)?;
-    grid.write(dir)?;
-    finish(&exp, &records, threads)
-}
-
-/// `optbench report DIR`: renders DIR's files (experiment.toml for the settings, grid.json
-/// to check every record, results.jsonl, validation.jsonl); builds no plugin and runs no
-/// plugin code.
-fn report(dir: &Path) -> Result<()> {
-    let _lock = DirLock::acquire(dir)?;
-    let path = dir.join("experiment.toml");
-    let file = ExperimentFile::read(&path)?;
-    let name = file.name.clone().unwrap_or_else(|| "experiment".to_owned());
-    let settings = file.report_settings(&name).map_err(|e| match e {
-        Error::Experiment { message, .. } => Error::Experiment {
-            file: path.clone(),
-            message,
-        },
-        other => other,
-    })?;
-    let grid = Grid::read(dir)?;
-    let records = checked_records(dir, &grid)?;
-    note_missing(grid.run_count(), records.len());
-    let validation = crate::validate::read(&dir.join(crate::validate::FILE))?;
-    for note in &validation.notes {
-        console::note(&format!("warning: {note}"));
-    }
-    render(dir, &records, &validation, &settings)
+/// `optbench report DIR`.
+fn report(registry: &Registry, dir: &Path) -> Result<()> {
+    let (report, n) = pipeline::report(registry, dir)?;
+    notes(&n);
+    rendered(dir, &report);
+    Ok(())
 }
 
 /// Builds an experiment from `--problem/--optimizer/--reps/--evals`.

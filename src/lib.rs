@@ -8,6 +8,7 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub use optbench_core as core;
+pub use optbench_report as report;
 pub use optbench_stats as stats;
 pub use optbench_store as store;
 pub use optbench_store::record;
@@ -19,9 +20,11 @@ pub mod error;
 pub mod experiment;
 pub mod fingerprint;
 pub mod merge;
+pub mod observe;
+pub mod paper;
+pub mod pipeline;
 mod progress;
 pub mod registry;
-pub mod report;
 pub mod runner;
 pub mod shard;
 pub mod suite;

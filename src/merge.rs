@@ -63,7 +63,7 @@ pub fn merge(
     };
     if let Some(d) = dirs.iter().find(|d| same(d, out)) {
         return Err(cli(format!(
-            "--out {}: is one of the inputs; merge into a new directory",
+            "out {}: is one of the inputs; merge into a new directory",
             d.display()
         )));
     }

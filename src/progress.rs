@@ -17,3 +17,17 @@ pub fn bar(total: u64, show: bool) -> ProgressBar {
     }
     bar
 }
+
+/// The bar as a run observer: one step per finished run.
+#[derive(Debug)]
+pub struct RunsBar(pub ProgressBar);
+
+impl crate::observe::Observer for RunsBar {
+    fn on_run_end(
+        &self,
+        _run: &crate::observe::RunInfo<'_>,
+        _record: &optbench_store::record::RunRecord,
+    ) {
+        self.0.inc(1);
+    }
+}

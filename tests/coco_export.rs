@@ -9,7 +9,7 @@
 
 use optbench::experiment::Experiment;
 use optbench::record::{RunRecord, Status};
-use optbench::report::{ReportSettings, render};
+use optbench::report::ReportSettings;
 use optbench::runner::Runner;
 use optbench::{Registry, stats};
 use std::collections::BTreeMap;
@@ -105,7 +105,14 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         Some(2),
     )
     .unwrap();
-    let out = render(&exp.out, &summary.records, &validation, &settings).unwrap();
+    let out = optbench::pipeline::render(
+        &optbench::Registry::default(),
+        &exp.out,
+        &summary.records,
+        &validation,
+        &settings,
+    )
+    .unwrap();
     let coco = exp.out.join("coco");
     for folder in ["random", "ga"] {
         for f in [1, 2, 8] {

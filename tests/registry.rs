@@ -90,8 +90,9 @@ fn every_optimizer_asks_only_points_inside_the_bounds() {
             for s in specs {
                 let o = r.optimizer(&spec(&s)).unwrap();
                 for seed in 0..3 {
-                    let out =
-                        catch(|| drive(p.problem.as_ref(), o.optimizer.as_ref(), budget, seed));
+                    let out = catch(|| {
+                        drive(p.problem.as_ref(), o.optimizer.as_ref(), budget, seed, None)
+                    });
                     let out = out.unwrap_or_else(|e| panic!("{s} on {problem}: {e}"));
                     assert!(out.evaluations > 0, "{s} on {problem}");
                     assert!(p.problem.bounds().contains(&out.best_x), "{s} on {problem}");

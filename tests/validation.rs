@@ -106,7 +106,15 @@ fn run_all(exp: &Experiment, resume: bool) -> (Vec<RunRecord>, usize, validate::
         Some(2),
     )
     .unwrap();
-    optbench::report::render(&exp.out, &summary.records, &done.set, &exp.report).unwrap();
+    let registry = optbench::Registry::default();
+    optbench::pipeline::render(
+        &registry,
+        &exp.out,
+        &summary.records,
+        &done.set,
+        &exp.report,
+    )
+    .unwrap();
     (summary.records, summary.executed, done)
 }
 
@@ -277,7 +285,8 @@ fn changed_sweep_settings_recompute_only_the_sweeps_and_no_run() {
 
     // Rendering the old settings against the new validation: stale, rendered, said so.
     let settings = exp.report.clone();
-    optbench::report::render(dir.path(), &records, &done.set, &settings).unwrap();
+    let registry = optbench::Registry::default();
+    optbench::pipeline::render(&registry, dir.path(), &records, &done.set, &settings).unwrap();
     let md = read(dir.path(), "report.md");
     assert!(
         md.contains("`ga` on `corridor`: the stored sweep: stale (computed with other settings)"),

@@ -38,6 +38,7 @@ impl Default for Registry {
             PathProblem::new,
         );
         r.file_param("path", "scenario");
+        r.add_section(crate::paper::PaperClaims, &["path"]);
         // Optimizers.
         r.add_optimizer(
             "coa",

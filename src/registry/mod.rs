@@ -9,6 +9,7 @@
 mod builtin;
 mod finite;
 mod rebox;
+mod sections;
 mod spec;
 
 pub use finite::{finite, finite_json, finite_toml};
@@ -113,6 +114,8 @@ pub struct Registry {
     optimizers: BTreeMap<String, Entry<Arc<dyn Optimizer>>>,
     /// The ids of [`Registry::default`]'s problems and optimisers.
     stock: (BTreeSet<String>, BTreeSet<String>),
+    /// Report sections and outputs.
+    report: sections::ReportPlugins,
 }
 
 /// Problems and optimisers registered beyond the stock set, by id.
@@ -136,6 +139,7 @@ impl std::fmt::Debug for Registry {
         f.debug_struct("Registry")
             .field("problems", &self.problems.keys().collect::<Vec<_>>())
             .field("optimizers", &self.optimizers.keys().collect::<Vec<_>>())
+            .field("sections", &self.report.ids())
             .finish()
     }
 }
@@ -147,6 +151,7 @@ impl Registry {
             problems: BTreeMap::new(),
             optimizers: BTreeMap::new(),
             stock: (BTreeSet::new(), BTreeSet::new()),
+            report: sections::ReportPlugins::default(),
         }
     }
 

@@ -1,6 +1,7 @@
 //! One run: the ask/evaluate/tell loop, the budget and the trace.
 
 use crate::experiment::Budget;
+use crate::observe::{Generation, Observer, RunInfo};
 use optbench_core::{Batch, Optimizer, Problem, Rng};
 use optbench_store::record::{Stop, TraceEntry};
 use rand::SeedableRng;
@@ -31,12 +32,14 @@ pub struct Outcome {
 /// left is evaluated only as far as the budget allows, and the run ends without `tell`.
 /// NaN and infinite values count as `+inf` (and are counted). An asked point outside the
 /// bounds, or a batch of the wrong dimension, breaks the optimiser's contract and panics
-/// (the run is recorded as failed).
+/// (the run is recorded as failed). `observer` sees each evaluated generation and each
+/// improvement (see [`crate::observe`]); `None` costs nothing.
 pub fn drive(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
     budget: Budget,
     seed: u64,
+    observer: Option<(&dyn Observer, &RunInfo<'_>)>,
 ) -> Outcome {
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
@@ -90,6 +93,7 @@ pub fn drive(
         values.clear();
         values.resize(n, 0.0);
         problem.evaluate_batch(&batch, &mut values);
+        let before = out.evaluations;
         for (i, v) in values.iter_mut().enumerate() {
             out.evaluations += 1;
             if !v.is_finite() {
@@ -100,12 +104,27 @@ pub fn drive(
                 best = *v;
                 out.best_x.clear();
                 out.best_x.extend_from_slice(batch.row(i));
-                out.trace.push(TraceEntry {
+                let entry = TraceEntry {
                     eval: out.evaluations,
                     iter: out.iterations,
                     best,
-                });
+                };
+                out.trace.push(entry);
+                if let Some((o, run)) = observer {
+                    o.on_improvement(run, &entry, batch.row(i));
+                }
             }
+        }
+        if let Some((o, run)) = observer {
+            o.on_generation(
+                run,
+                &Generation {
+                    iteration: out.iterations,
+                    evaluations_before: before,
+                    batch: &batch,
+                    values: &values,
+                },
+            );
         }
         if n < batch.len() {
             out.stop = Stop::Budget;

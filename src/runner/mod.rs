@@ -17,6 +17,7 @@ pub use panic::catch;
 
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
+use crate::observe::{Fanout, Observer, RunInfo};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use crate::shard::Shard;
 use optbench_core::{Measure, Problem};
@@ -28,6 +29,7 @@ use optbench_store::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::Mutex;
 use std::time::Instant;
 
@@ -36,7 +38,7 @@ use std::time::Instant;
 pub const MAX_THREADS: usize = 256;
 
 /// How to run an experiment (not what: that is the [`Experiment`]).
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 #[must_use]
 pub struct Runner {
     threads: Option<usize>,
@@ -45,6 +47,7 @@ pub struct Runner {
     progress: bool,
     shard: Option<Shard>,
     producer: Producer,
+    observers: Vec<Arc<dyn Observer>>,
 }
 
 /// What a call to [`Runner::run`] did.
@@ -72,6 +75,18 @@ struct Job<'a> {
     rep: u32,
 }
 
+impl std::fmt::Debug for Runner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Runner")
+            .field("threads", &self.threads)
+            .field("resume", &self.resume)
+            .field("fresh", &self.fresh)
+            .field("shard", &self.shard)
+            .field("observers", &self.observers.len())
+            .finish_non_exhaustive()
+    }
+}
+
 impl Default for Runner {
     fn default() -> Self {
         Runner {
@@ -81,6 +96,7 @@ impl Default for Runner {
             progress: false,
             shard: None,
             producer: crate::build::producer(String::new()),
+            observers: Vec::new(),
         }
     }
 }
@@ -129,6 +145,12 @@ impl Runner {
         self
     }
 
+    /// Attaches an observer to every run (see [`crate::observe`]).
+    pub fn observer(mut self, observer: Arc<dyn Observer>) -> Self {
+        self.observers.push(observer);
+        self
+    }
+
     /// Locks `exp.out` (see [`optbench_store::lock`]) and runs the experiment; see
     /// [`Runner::run_locked`].
     pub fn run(&self, exp: &Experiment) -> Result<RunSummary> {
@@ -174,7 +196,7 @@ impl Runner {
             }
             b.build().map_err(|e| Error::Experiment {
                 file: PathBuf::from("<command line>"),
-                message: format!("--threads: {e}"),
+                message: format!("threads (the number of worker threads): {e}"),
             })?
         };
         let mut session = Entry::begin(
@@ -184,34 +206,33 @@ impl Runner {
             &self.producer,
         );
         let bar = crate::progress::bar(total as u64, self.progress);
-        let writer = Mutex::new(ResultsWriter::append(&results)?);
-        let write_error: Mutex<Option<Error>> = Mutex::new(None);
-        let fresh_records: Mutex<Vec<RunRecord>> = Mutex::new(Vec::new());
+        let sink = Arc::new(ResultsSink {
+            writer: Mutex::new(ResultsWriter::append(&results)?),
+            error: Mutex::new(None),
+            records: Mutex::new(Vec::new()),
+        });
+        // The framework's observers first (the record is on disk before anyone else
+        // hears of it), then the user's.
+        let mut observers: Vec<Arc<dyn Observer>> = vec![
+            sink.clone(),
+            Arc::new(crate::progress::RunsBar(bar.clone())),
+        ];
+        observers.extend(self.observers.iter().cloned());
         pool.install(|| {
             pending().par_bridge().for_each(|job| {
-                let record = execute(exp, &job);
-                let mut w = writer.lock().unwrap_or_else(|e| e.into_inner());
-                if let Err(e) = w.write(&record) {
-                    write_error
-                        .lock()
-                        .unwrap_or_else(|e| e.into_inner())
-                        .get_or_insert(e.into());
-                }
-                drop(w);
-                bar.inc(1);
-                fresh_records
-                    .lock()
-                    .unwrap_or_else(|e| e.into_inner())
-                    .push(record);
+                execute(exp, &job, Fanout(&observers), !self.observers.is_empty());
             });
         });
         bar.finish_and_clear();
-        if let Some(e) = write_error.into_inner().unwrap_or_else(|e| e.into_inner()) {
-            return Err(e);
+        drop(observers);
+        let sink = Arc::into_inner(sink).ok_or_else(|| Error::Experiment {
+            file: out.clone(),
+            message: "an observer of the runs is still in use".into(),
+        })?;
+        if let Some(e) = sink.error.into_inner().unwrap_or_else(|e| e.into_inner()) {
+            return Err(e.into());
         }
-        let fresh = fresh_records
-            .into_inner()
-            .unwrap_or_else(|e| e.into_inner());
+        let fresh = sink.records.into_inner().unwrap_or_else(|e| e.into_inner());
         let failed = fresh.iter().filter(|r| r.status == Status::Failed).count();
         let executed = fresh.len();
         session.finish(executed);
@@ -315,7 +336,7 @@ impl Runner {
             return Err(Error::Experiment {
                 file: results.to_path_buf(),
                 message: format!(
-                    "holds {} runs already; pass --resume to continue it or --fresh to start over",
+                    "holds {} runs already; resume it (`resume`, `run --resume`) or start over (`fresh`, `run --fresh`)",
                     records.len()
                 ),
             });
@@ -382,7 +403,33 @@ fn sorted_ranks<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<usize> {
 }
 
 /// Executes one run, catching any panic of the plugins.
-fn execute(exp: &Experiment, job: &Job) -> RunRecord {
+/// The results writer as a run observer: appends each record to `results.jsonl` as its
+/// run ends (the first write error is kept and ends the session) and keeps the records.
+struct ResultsSink {
+    writer: Mutex<ResultsWriter>,
+    error: Mutex<Option<optbench_store::Error>>,
+    records: Mutex<Vec<RunRecord>>,
+}
+
+impl Observer for ResultsSink {
+    fn on_run_end(&self, _run: &RunInfo<'_>, record: &RunRecord) {
+        let mut w = self.writer.lock().unwrap_or_else(|e| e.into_inner());
+        if let Err(e) = w.write(record) {
+            self.error
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .get_or_insert(e);
+        }
+        drop(w);
+        self.records
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .push(record.clone());
+    }
+}
+
+/// Executes one run, telling `observers` (each generation too when `generations`).
+fn execute(exp: &Experiment, job: &Job, observers: Fanout<'_>, generations: bool) {
     let problem = job.problem.problem.as_ref();
     let seed = derive_seed(
         exp.seed,
@@ -392,6 +439,14 @@ fn execute(exp: &Experiment, job: &Job) -> RunRecord {
         &job.optimizer.params.to_string(),
         job.rep,
     );
+    let info = RunInfo {
+        view: &job.view.name,
+        problem: &job.problem.label,
+        optimizer: &job.optimizer.label,
+        rep: job.rep,
+        seed,
+    };
+    observers.on_run_start(&info);
     let started = Instant::now();
     let outcome = catch(|| {
         drive(
@@ -399,6 +454,7 @@ fn execute(exp: &Experiment, job: &Job) -> RunRecord {
             job.optimizer.optimizer.as_ref(),
             job.view.budget_for(job.problem),
             seed,
+            generations.then_some((&observers as &dyn Observer, &info)),
         )
     });
     let mut record = RunRecord {
@@ -445,7 +501,7 @@ fn execute(exp: &Experiment, job: &Job) -> RunRecord {
         }
     }
     record.seconds = started.elapsed().as_secs_f64();
-    record
+    observers.on_run_end(&info, &record);
 }
 
 /// Quality measures (and, if asked, the downstream check) of the run's best point.

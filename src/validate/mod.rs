@@ -352,6 +352,6 @@ fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     }
     b.build().map_err(|e| Error::Experiment {
         file: PathBuf::from("<command line>"),
-        message: format!("--threads: {e}"),
+        message: format!("threads (the number of worker threads): {e}"),
     })
 }

@@ -13,6 +13,27 @@ pub struct Budget {
     pub iterations: Option<u64>,
 }
 
+/// The plugin id of a label (`coa` of `coa@paper?motion_coeff=2`): what comes before the
+/// first `@` or `?`.
+///
+/// ```
+/// assert_eq!(optbench_store::record::plugin_id("bbob?function=1&dim=2"), "bbob");
+/// ```
+pub fn plugin_id(label: &str) -> &str {
+    label.split(['@', '?']).next().unwrap_or(label)
+}
+
+/// Whether a label gives `key` in its `?key=value&...` part.
+///
+/// ```
+/// assert!(optbench_store::record::label_sets("bbob?lower=-1&upper=1", "lower"));
+/// ```
+pub fn label_sets(label: &str, key: &str) -> bool {
+    label
+        .split_once('?')
+        .is_some_and(|(_, q)| q.split('&').any(|kv| kv.split('=').next() == Some(key)))
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

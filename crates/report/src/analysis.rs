@@ -1,0 +1,457 @@
+//! From run records to the numbers of the report: groups, summaries, fixed-budget and
+//! fixed-target results, pairwise tests and the Friedman test.
+
+use super::settings::ReportSettings;
+use optbench_stats::{self as stats, Ert, Friedman, RankSum, Summary};
+use optbench_store::best::best_run;
+pub use optbench_store::best::final_value;
+use optbench_store::record::{RunRecord, Status};
+use optbench_store::validation::{ProblemInfo, ValidationSet};
+use std::collections::BTreeSet;
+
+/// The reference value targets are measured from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// `f_ref`.
+    pub value: f64,
+    /// Whether it is the problem's known optimum (else the best value any run found).
+    pub known: bool,
+}
+
+/// One fixed-target result: a precision, its target value and the ERT to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TargetResult {
+    /// Δf.
+    pub precision: f64,
+    /// `f_ref + Δf`.
+    pub target: f64,
+    /// Successes, runs and ERT.
+    pub ert: Ert,
+}
+
+/// The runs of one optimiser on one problem.
+#[derive(Debug, Clone)]
+pub struct Group<'a> {
+    /// The optimiser's label.
+    pub optimizer: String,
+    /// Runs with status `ok`, by rep.
+    pub runs: Vec<&'a RunRecord>,
+    /// Runs with status `failed` (excluded from every statistic).
+    pub failed: usize,
+    /// Final best value of each run in `runs` (`+inf` when it found no finite value).
+    pub finals: Vec<f64>,
+    /// Summary of `finals` (`None` without ok runs).
+    pub summary: Option<Summary>,
+    /// Summary of the best-so-far at each fixed budget of the problem.
+    pub at_budget: Vec<Option<Summary>>,
+    /// Fixed-target results, one per precision (empty without a reference).
+    pub targets: Vec<TargetResult>,
+    /// The run with the lowest final value (ties: lowest rep).
+    pub best_run: Option<&'a RunRecord>,
+}
+
+impl Group<'_> {
+    /// Ok runs that found no finite value.
+    pub fn no_value(&self) -> usize {
+        self.runs.iter().filter(|r| r.best_f.is_none()).count()
+    }
+}
+
+/// A pairwise comparison of two groups of one problem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pair {
+    /// Index of the first group.
+    pub a: usize,
+    /// Index of the second group.
+    pub b: usize,
+    /// The rank-sum test of a's final values against b's.
+    pub test: RankSum,
+    /// Its p-value after Holm's correction over the pairs of this problem.
+    pub p_holm: f64,
+    /// Probability that a run of a ends lower than a run of b (`A12(b, a)`).
+    pub a_better: f64,
+}
+
+/// Everything computed for one problem.
+#[derive(Debug, Clone)]
+pub struct ProblemAnalysis<'a> {
+    /// The label records carry.
+    pub label: String,
+    /// What the stored validation knows about the problem.
+    pub info: Option<&'a ProblemInfo>,
+    /// Reference value for targets.
+    pub reference: Option<Reference>,
+    /// Largest evaluations any ok run spent.
+    pub max_evals: u64,
+    /// Largest iterations any ok run began.
+    pub max_iters: u64,
+    /// Fixed budgets (evaluations), ascending.
+    pub budgets: Vec<u64>,
+    /// One group per optimiser that ran on this problem, by label.
+    pub groups: Vec<Group<'a>>,
+    /// Every pair of groups with ok runs.
+    pub pairs: Vec<Pair>,
+}
+
+impl ProblemAnalysis<'_> {
+    /// The groups with ok runs, best first by median final value (then mean, then order).
+    pub fn ranking(&self) -> Vec<usize> {
+        let mut idx: Vec<usize> = (0..self.groups.len())
+            .filter(|&i| self.groups[i].summary.is_some())
+            .collect();
+        let key = |i: usize| self.groups[i].summary.map(|s| (s.median, s.mean));
+        idx.sort_by(|&a, &b| {
+            let (ka, kb) = (key(a), key(b));
+            ka.partial_cmp(&kb).unwrap_or(std::cmp::Ordering::Equal)
+        });
+        idx
+    }
+
+    /// The comparison of groups i and j, oriented so that `a == i`.
+    pub fn pair(&self, i: usize, j: usize) -> Option<Pair> {
+        self.pairs.iter().find_map(|p| {
+            if p.a == i && p.b == j {
+                Some(p.clone())
+            } else if p.a == j && p.b == i {
+                Some(Pair {
+                    a: i,
+                    b: j,
+                    test: p.test,
+                    p_holm: p.p_holm,
+                    a_better: 1.0 - p.a_better,
+                })
+            } else {
+                None
+            }
+        })
+    }
+}
+
+/// The Friedman test over the problems every optimiser ran on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ranking {
+    /// The optimisers, in the order of `test.mean_ranks`.
+    pub optimizers: Vec<String>,
+    /// The problems used (blocks).
+    pub problems: Vec<String>,
+    /// The test on the median final values.
+    pub test: Friedman,
+    /// Nemenyi critical difference at the report's alpha.
+    pub cd: Option<f64>,
+}
+
+/// The whole analysis.
+#[derive(Debug, Clone)]
+pub struct Analysis<'a> {
+    /// Per problem: in the order of the validation's problems (the experiment's), then
+    /// the others by label.
+    pub problems: Vec<ProblemAnalysis<'a>>,
+    /// Every optimiser label, sorted.
+    pub optimizers: Vec<String>,
+    /// Across problems (needs at least 2 problems and 2 optimisers).
+    pub ranking: Option<Ranking>,
+}
+
+/// Analyses `records`.
+pub fn analyse<'a>(
+    records: &'a [RunRecord],
+    validation: &'a ValidationSet,
+    settings: &ReportSettings,
+) -> Analysis<'a> {
+    // Deterministic order whatever the order of the records (runs finish in any order):
+    // problems as the validation lists them, then the others by label; optimisers by
+    // label.
+    let mut labels: Vec<String> = validation
+        .problems
+        .iter()
+        .map(|p| p.problem.clone())
+        .collect();
+    let others: BTreeSet<&str> = records
+        .iter()
+        .map(|r| r.problem.as_str())
+        .filter(|l| !labels.iter().any(|k| k == l))
+        .collect();
+    labels.extend(others.into_iter().map(str::to_owned));
+    let optimizers: Vec<String> = records
+        .iter()
+        .map(|r| r.optimizer.as_str())
+        .collect::<BTreeSet<_>>()
+        .into_iter()
+        .map(str::to_owned)
+        .collect();
+    let problems: Vec<ProblemAnalysis<'a>> = labels
+        .iter()
+        .filter(|l| records.iter().any(|r| &r.problem == *l))
+        .map(|label| {
+            let info = validation.problem(label);
+            analyse_problem(label, info, records, &optimizers, settings)
+        })
+        .collect();
+    let ranking = rank_across(&problems, &optimizers, settings.alpha);
+    Analysis {
+        problems,
+        optimizers,
+        ranking,
+    }
+}
+
+fn analyse_problem<'a>(
+    label: &str,
+    info: Option<&'a ProblemInfo>,
+    records: &'a [RunRecord],
+    optimizers: &[String],
+    settings: &ReportSettings,
+) -> ProblemAnalysis<'a> {
+    let mine: Vec<&RunRecord> = records.iter().filter(|r| r.problem == label).collect();
+    let ok = || mine.iter().filter(|r| r.status == Status::Ok);
+    let max_evals = ok().map(|r| r.evaluations).max().unwrap_or(0);
+    let max_iters = ok().map(|r| r.iterations).max().unwrap_or(0);
+    let optimum = mine
+        .iter()
+        .find_map(|r| r.optimum)
+        .or_else(|| info.and_then(|i| i.optimum));
+    let reference = match optimum {
+        Some(value) => Some(Reference { value, known: true }),
+        None => ok()
+            .filter_map(|r| r.best_f)
+            .min_by(f64::total_cmp)
+            .map(|value| Reference {
+                value,
+                known: false,
+            }),
+    };
+    let mut budgets: Vec<u64> = settings
+        .budget_fractions
+        .iter()
+        .map(|f| ((f * max_evals as f64).ceil() as u64).max(1))
+        .filter(|_| max_evals > 0)
+        .collect();
+    budgets.sort_unstable();
+    budgets.dedup();
+    let groups: Vec<Group<'a>> = optimizers
+        .iter()
+        .filter(|o| mine.iter().any(|r| &&r.optimizer == o))
+        .map(|o| {
+            let of_o: Vec<&'a RunRecord> =
+                mine.iter().copied().filter(|r| &r.optimizer == o).collect();
+            group(o, &of_o, &budgets, reference, settings)
+        })
+        .collect();
+    let pairs = compare(&groups);
+    ProblemAnalysis {
+        label: label.to_owned(),
+        info,
+        reference,
+        max_evals,
+        max_iters,
+        budgets,
+        groups,
+        pairs,
+    }
+}
+
+fn group<'a>(
+    optimizer: &str,
+    runs: &[&'a RunRecord],
+    budgets: &[u64],
+    reference: Option<Reference>,
+    settings: &ReportSettings,
+) -> Group<'a> {
+    let mut ok: Vec<&'a RunRecord> = runs
+        .iter()
+        .copied()
+        .filter(|r| r.status == Status::Ok)
+        .collect();
+    ok.sort_by_key(|r| r.rep);
+    let failed = runs.len() - ok.len();
+    let finals: Vec<f64> = ok.iter().map(|r| final_value(r)).collect();
+    let at_budget = budgets
+        .iter()
+        .map(|&b| {
+            let v: Vec<f64> = ok
+                .iter()
+                .map(|r| r.best_at_eval(b).unwrap_or(f64::INFINITY))
+                .collect();
+            stats::summarize(&v)
+        })
+        .collect();
+    let targets = reference.map_or_else(Vec::new, |reference| {
+        settings
+            .target_precisions
+            .iter()
+            .map(|&precision| {
+                let target = reference.value + precision;
+                let outcomes: Vec<(Option<u64>, u64)> = ok
+                    .iter()
+                    .map(|r| {
+                        let hit =
+                            stats::hitting_time(r.trace.iter().map(|t| (t.eval, t.best)), target);
+                        (hit, r.evaluations)
+                    })
+                    .collect();
+                TargetResult {
+                    precision,
+                    target,
+                    ert: stats::ert(&outcomes),
+                }
+            })
+            .collect()
+    });
+    let best_run = best_run(ok.iter().copied());
+    Group {
+        optimizer: optimizer.to_owned(),
+        summary: stats::summarize(&finals),
+        runs: ok,
+        failed,
+        finals,
+        at_budget,
+        targets,
+        best_run,
+    }
+}
+
+fn compare(groups: &[Group<'_>]) -> Vec<Pair> {
+    let mut pairs = Vec::new();
+    for a in 0..groups.len() {
+        for b in a + 1..groups.len() {
+            let (x, y) = (&groups[a].finals, &groups[b].finals);
+            if let (Some(test), Some(a_better)) = (stats::rank_sum(x, y), stats::a12(y, x)) {
+                pairs.push(Pair {
+                    a,
+                    b,
+                    test,
+                    p_holm: test.p,
+                    a_better,
+                });
+            }
+        }
+    }
+    let raw: Vec<f64> = pairs.iter().map(|p| p.test.p).collect();
+    for (p, adj) in pairs.iter_mut().zip(stats::holm(&raw)) {
+        p.p_holm = adj;
+    }
+    pairs
+}
+
+fn rank_across(
+    problems: &[ProblemAnalysis<'_>],
+    optimizers: &[String],
+    alpha: f64,
+) -> Option<Ranking> {
+    let mut used = Vec::new();
+    let mut blocks = Vec::new();
+    for p in problems {
+        let medians: Option<Vec<f64>> = optimizers
+            .iter()
+            .map(|o| {
+                p.groups
+                    .iter()
+                    .find(|g| &g.optimizer == o)
+                    .and_then(|g| g.summary)
+                    .map(|s| s.median)
+            })
+            .collect();
+        if let Some(m) = medians {
+            used.push(p.label.clone());
+            blocks.push(m);
+        }
+    }
+    let test = stats::friedman(&blocks)?;
+    let cd = stats::nemenyi_cd(test.k, test.n, alpha);
+    Some(Ranking {
+        optimizers: optimizers.to_vec(),
+        problems: used,
+        test,
+        cd,
+    })
+}
+
+/// The median, first and third quartile of `values` (each may be `+inf`).
+pub fn quartiles(values: &[f64]) -> Option<(f64, f64, f64)> {
+    stats::summarize(values).map(|s| (s.q1, s.median, s.q3))
+}
+
+/// The best-so-far of every run of a group on a grid of evaluations (or iterations):
+/// `(grid point, q1, median, q3)`, `+inf` before a run's first finite value.
+pub fn convergence(
+    runs: &[&RunRecord],
+    grid: &[u64],
+    by_iteration: bool,
+) -> Vec<(u64, f64, f64, f64)> {
+    grid.iter()
+        .filter_map(|&g| {
+            let v: Vec<f64> = runs
+                .iter()
+                .map(|r| r.best_at(g, by_iteration).unwrap_or(f64::INFINITY))
+                .collect();
+            quartiles(&v).map(|(q1, m, q3)| (g, q1, m, q3))
+        })
+        .collect()
+}
+
+/// About `n` grid points from 1 to `max`, evenly spaced in log scale, `max` included.
+pub fn log_grid(max: u64, n: usize) -> Vec<u64> {
+    if max == 0 {
+        return Vec::new();
+    }
+    let top = (max as f64).ln();
+    let mut g: Vec<u64> = (0..n)
+        .map(|i| (top * i as f64 / (n.max(2) - 1) as f64).exp().round() as u64)
+        .map(|v| v.clamp(1, max))
+        .collect();
+    g.push(max);
+    g.sort_unstable();
+    g.dedup();
+    g
+}
+
+/// About `n` grid points from 1 to `max`, evenly spaced, `max` included.
+pub fn linear_grid(max: u64, n: usize) -> Vec<u64> {
+    if max == 0 {
+        return Vec::new();
+    }
+    let mut g: Vec<u64> = (0..n)
+        .map(|i| 1 + ((max - 1) as f64 * i as f64 / (n.max(2) - 1) as f64).round() as u64)
+        .collect();
+    g.push(max);
+    g.sort_unstable();
+    g.dedup();
+    g
+}
+
+/// The runtime ECDF of a group over every (run, target) pair: at each grid point, the
+/// fraction of pairs whose target was hit within that many evaluations.
+pub fn runtime_ecdf(group: &Group<'_>, grid: &[u64]) -> Vec<(u64, f64)> {
+    let hits: Vec<Option<u64>> = group
+        .runs
+        .iter()
+        .flat_map(|r| {
+            group.targets.iter().map(move |t| {
+                stats::hitting_time(r.trace.iter().map(|e| (e.eval, e.best)), t.target)
+            })
+        })
+        .collect();
+    if hits.is_empty() {
+        return Vec::new();
+    }
+    grid.iter()
+        .map(|&g| {
+            let n = hits.iter().filter(|h| h.is_some_and(|e| e <= g)).count();
+            (g, n as f64 / hits.len() as f64)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grids_hold_their_ends() {
+        let g = log_grid(1000, 4);
+        assert_eq!(g, [1, 10, 100, 1000]);
+        assert_eq!(linear_grid(9, 5), [1, 3, 5, 7, 9]);
+        assert!(log_grid(0, 5).is_empty());
+        assert_eq!(log_grid(1, 5), [1]);
+    }
+}

@@ -1,0 +1,555 @@
+//! Export of bbob runs in the COCO format, so that cocopp (`python -m cocopp coco/*`) can
+//! post-process them and set them beside COCO's archive.
+//!
+//! Written from the stored records (the trace of improvements, the evaluations spent and
+//! the problem's best value fopt), one folder per optimiser, as cocoex's `bbob` observer
+//! lays out `exdata/<name>/` (BBOB.md §9):
+//! ```text
+//! coco/<optimizer>/bbobexp_f<f>.info                     one 3-line block per dimension
+//! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.dat     rows at improvements over targets
+//! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.tdat    rows at fixed evaluation counts
+//! ```
+//! Only problems of the `bbob` family with a known optimum, in their own box, are
+//! exported (also for the suite aggregation of the report), and only runs
+//! that finished (a failed run has no trustworthy trace). The runs of a function and
+//! dimension are ordered by instance, then repetition; a run is one `%` header line and
+//! its rows `evals 0 best-fopt f best` (`%+10.9e`), with best = max(best-so-far, fopt) as
+//! COCO's logger clips it.
+//!
+//! The rows are those cocoex writes for the same sequence of values: `.dat` at evaluation
+//! 1 and at every improvement that reaches a new target of 20 per decade down to 1e-8, or
+//! a new multiple of 1e5; `.tdat` at evaluations `floor(10^(k/20))` and `d * {1, 2, 5} *
+//! 10^k`; both end with a row at the last evaluation if it was not logged. They are
+//! byte-identical to cocoex's in the columns cocopp reads, with three differences, all due
+//! to what a record keeps: no x columns (the record holds only the final best point);
+//! the `.tdat` "measured fitness" column is the best-so-far unless that evaluation
+//! improved it (the value of other evaluations is not stored); and a non-finite first
+//! evaluation is written as COCO's infinity, 3e21 (NaN, 2e21 in COCO, is not told apart).
+//! The `.info` header holds the keys cocopp reads (`suite`, `funcId`, `DIM`, `Precision`,
+//! `algId`, `data_format = 'bbob-new2'`, and `logger = 'optbench'`), not cocoex's
+//! `coco_version` and `settings`.
+
+use super::analysis::{Analysis, ProblemAnalysis};
+use super::text::Slugs;
+use optbench_store::Result;
+use optbench_store::io::write_atomic;
+use optbench_store::record::RunRecord;
+use optbench_store::record::{label_sets, plugin_id};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// COCO's logged value of an infinite evaluation (`INFINITY_FOR_LOGGING`).
+const INFINITY_FOR_LOGGING: f64 = 3e21;
+
+/// Log targets per decade (`OBSERVER_DEFAULT_NUMBER_OF_TARGET_TRIGGERS`).
+const TARGETS_PER_DECADE: f64 = 20.0;
+
+/// The smallest log target (`log_target_precision`).
+const LOG_PRECISION: f64 = 1e-8;
+
+/// The step of the linear targets (`lin_target_precision`).
+const LIN_PRECISION: f64 = 1e5;
+
+/// Evaluation triggers per decade (`OBSERVER_DEFAULT_NUMBER_OF_EVALUATION_TRIGGERS`).
+const EVALS_PER_DECADE: f64 = 20.0;
+
+/// The header of every run in a `.dat` or `.tdat` file, with fopt in `%13.12e`.
+fn run_header(fopt: f64) -> String {
+    format!(
+        "% f evaluations | g evaluations | best noise-free fitness - Fopt ({}) + sum g_i+ | \
+         measured fitness | best measured fitness or single-digit g-values | x1 | x2...\n",
+        c_exp(fopt, 12, false)
+    )
+}
+
+/// C's `%.<digits>e` (with `+` when `plus`): a mantissa, `e`, a sign and at least two
+/// exponent digits (`+9.475901789e+06`).
+pub(crate) fn c_exp(x: f64, digits: usize, plus: bool) -> String {
+    let s = format!("{x:.digits$e}");
+    let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+    let (sign, digits) = match exponent.strip_prefix('-') {
+        Some(d) => ('-', d),
+        None => ('+', exponent),
+    };
+    let lead = if plus && !mantissa.starts_with('-') {
+        "+"
+    } else {
+        ""
+    };
+    format!("{lead}{mantissa}e{sign}{digits:0>2}")
+}
+
+/// A bbob problem as its record's parameters name it, with its best value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BbobProblem {
+    /// Function number, 1-24.
+    pub(crate) function: u64,
+    /// Dimension.
+    pub(crate) dim: u64,
+    /// Instance number.
+    pub(crate) instance: u64,
+    /// COCO's best value (the problem's known optimum).
+    pub(crate) fopt: f64,
+}
+
+/// The bbob problem a problem of the analysis is, if it is one with a known optimum.
+pub(crate) fn bbob_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
+    // A bbob problem searched in another box (`lower`, `upper`) is not COCO's problem.
+    if plugin_id(&p.label) != "bbob"
+        || label_sets(&p.label, "lower")
+        || label_sets(&p.label, "upper")
+    {
+        return None;
+    }
+    let reference = p.reference.filter(|r| r.known)?;
+    // Every record carries the problem's resolved parameters: the report needs no plugin.
+    let params = p
+        .groups
+        .iter()
+        .flat_map(|g| &g.runs)
+        .map(|r| &r.problem_params)
+        .next()?;
+    let get = |key: &str| params.get(key).and_then(serde_json::Value::as_u64);
+    Some(BbobProblem {
+        function: get("function")?,
+        dim: get("dim")?,
+        instance: get("instance")?,
+        fopt: reference.value,
+    })
+}
+
+/// COCO's `coco_double_round_up_with_precision`.
+fn round_up_with_precision(number: f64, precision: f64) -> f64 {
+    let rounded_up = (number / precision).ceil() * precision;
+    let rounded = (number / precision + 0.5).floor() * precision;
+    if (rounded - rounded_up).abs() < precision {
+        rounded_up
+    } else if (number - rounded).abs() < 1e-12 {
+        rounded
+    } else {
+        rounded_up
+    }
+}
+
+/// The `.dat` target state of a run (`coco_observer_targets_t` with known optima).
+#[derive(Debug, Clone, Copy)]
+struct Targets {
+    /// Exponent of the last log target reached, in 1/20 decades.
+    exponent: i64,
+    /// The last linear target reached.
+    linear: f64,
+}
+
+impl Targets {
+    fn new() -> Self {
+        Targets {
+            exponent: i64::MAX,
+            linear: f64::MAX,
+        }
+    }
+
+    /// Whether `df` (>= 0) reaches a new log or linear target; both states are updated.
+    fn trigger(&mut self, df: f64) -> bool {
+        let verified = if df == 0.0 {
+            LOG_PRECISION / 10.0
+        } else {
+            df.max(LOG_PRECISION)
+        };
+        let exponent = (verified.log10() * TARGETS_PER_DECADE).ceil() as i64;
+        let log = exponent < self.exponent;
+        if log {
+            self.exponent = exponent;
+        }
+        let reached = round_up_with_precision(df, LIN_PRECISION);
+        let lin = reached < self.linear;
+        if lin {
+            self.linear = reached;
+        }
+        log || lin
+    }
+}
+
+/// The evaluation counts up to `n` that trigger a `.tdat` row in dimension `dim`.
+fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
+    let mut out = Vec::new();
+    // First trigger: floor(10^(k/20)), each value once.
+    let (mut value, mut k) = (1u64, 0i32);
+    while value <= n {
+        out.push(value);
+        let at = |k: i32| {
+            (10f64.powf(f64::from(k) / EVALS_PER_DECADE))
+                .floor()
+                .round() as u64
+        };
+        while at(k) <= value {
+            k += 1;
+        }
+        value = at(k);
+    }
+    // Second trigger: dim * {1, 2, 5} * 10^k.
+    let mut decade = 1u64;
+    'outer: loop {
+        for base in [1, 2, 5] {
+            let Some(v) = dim.checked_mul(base).and_then(|v| v.checked_mul(decade)) else {
+                break 'outer;
+            };
+            if v > n {
+                break 'outer;
+            }
+            out.push(v);
+        }
+        decade = match decade.checked_mul(10) {
+            Some(d) => d,
+            None => break,
+        };
+    }
+    out.sort_unstable();
+    out.dedup();
+    out
+}
+
+/// One row: evaluations, 0 g-evaluations, best - fopt, the measured value, the best.
+fn row(out: &mut String, evals: u64, fopt: f64, measured: f64, best: f64) {
+    out.push_str(&format!(
+        "{evals} 0 {} {} {}\n",
+        c_exp(best - fopt, 9, true),
+        c_exp(measured, 9, true),
+        c_exp(best, 9, true)
+    ));
+}
+
+/// COCO's `coco_double_max(f, fopt)`: the value the logger keeps as best.
+fn clip(f: f64, fopt: f64) -> f64 {
+    if f >= fopt { f } else { fopt }
+}
+
+/// The `.dat` rows of one run (without its header) and its final best value.
+pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
+    let mut out = String::new();
+    let mut targets = Targets::new();
+    let mut best = INFINITY_FOR_LOGGING;
+    let mut last = 0;
+    if run.trace.first().is_none_or(|t| t.eval != 1) && run.evaluations >= 1 {
+        row(
+            &mut out,
+            1,
+            fopt,
+            INFINITY_FOR_LOGGING,
+            INFINITY_FOR_LOGGING,
+        );
+        last = 1;
+    }
+    for t in &run.trace {
+        let kept = clip(t.best, fopt);
+        if t.eval == 1 {
+            best = kept;
+            row(&mut out, 1, fopt, t.best, best);
+            last = 1;
+        } else if kept < best {
+            best = kept;
+            if targets.trigger(best - fopt) {
+                row(&mut out, t.eval, fopt, t.best, best);
+                last = t.eval;
+            }
+        }
+    }
+    if run.evaluations != last {
+        row(&mut out, run.evaluations, fopt, best, best);
+    }
+    (out, best)
+}
+
+/// The `.tdat` rows of one run (without its header) in dimension `dim`.
+pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
+    let mut out = String::new();
+    let mut trace = run.trace.iter().peekable();
+    let mut best = INFINITY_FOR_LOGGING;
+    let mut last = 0;
+    for e in tdat_evaluations(run.evaluations, dim) {
+        let mut measured = None;
+        while let Some(t) = trace.next_if(|t| t.eval <= e) {
+            best = best.min(clip(t.best, fopt));
+            if t.eval == e {
+                measured = Some(t.best);
+            }
+        }
+        row(&mut out, e, fopt, measured.unwrap_or(best), best);
+        last = e;
+    }
+    for t in trace {
+        best = best.min(clip(t.best, fopt));
+    }
+    if run.evaluations != last {
+        row(&mut out, run.evaluations, fopt, best, best);
+    }
+    out
+}
+
+/// The runs of one function and dimension, by instance then repetition.
+type Cell<'a> = Vec<(BbobProblem, &'a RunRecord)>;
+
+/// The files of one optimiser: `(path relative to its folder, text)`.
+pub(crate) fn files(
+    algorithm: &str,
+    info: &str,
+    runs: &BTreeMap<(u64, u64), Cell<'_>>,
+) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut infos: BTreeMap<u64, String> = BTreeMap::new();
+    for (&(function, dim), cell) in runs {
+        let stem = format!("data_f{function}/bbobexp_f{function}_DIM{dim}");
+        let (mut dat, mut tdat) = (String::new(), String::new());
+        let text = infos.entry(function).or_default();
+        if !text.is_empty() {
+            text.push('\n');
+        }
+        text.push_str(&format!(
+            "suite = 'bbob', funcId = {function}, DIM = {dim}, Precision = {}, algId = '{algorithm}', \
+             logger = 'optbench', data_format = 'bbob-new2'\n% {info}\n{stem}.dat",
+            c_exp(LOG_PRECISION, 3, false)
+        ));
+        for (p, run) in cell {
+            dat.push_str(&run_header(p.fopt));
+            let (rows, best) = dat_rows(run, p.fopt);
+            dat.push_str(&rows);
+            tdat.push_str(&run_header(p.fopt));
+            tdat.push_str(&tdat_rows(run, p.fopt, dim));
+            text.push_str(&format!(
+                ", {}:{}|{}",
+                p.instance,
+                run.evaluations,
+                c_exp(best - p.fopt, 1, false)
+            ));
+        }
+        out.push((format!("{stem}.dat"), dat));
+        out.push((format!("{stem}.tdat"), tdat));
+    }
+    for (function, text) in infos {
+        out.push((format!("bbobexp_f{function}.info"), text));
+    }
+    out
+}
+
+/// Writes the export under `dir/coco`; returns the files written (none without bbob runs).
+pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>> {
+    let bbob: Vec<(BbobProblem, &ProblemAnalysis<'_>)> = analysis
+        .problems
+        .iter()
+        .filter_map(|p| bbob_problem(p).map(|b| (b, p)))
+        .collect();
+    let mut written = Vec::new();
+    let mut slugs = Slugs::default();
+    for optimizer in &analysis.optimizers {
+        let mut runs: BTreeMap<(u64, u64), Cell<'_>> = BTreeMap::new();
+        let mut params = None;
+        for (b, p) in &bbob {
+            for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
+                for r in &g.runs {
+                    params.get_or_insert(&r.params);
+                    runs.entry((b.function, b.dim)).or_default().push((*b, r));
+                }
+            }
+        }
+        if runs.is_empty() {
+            continue;
+        }
+        for cell in runs.values_mut() {
+            cell.sort_by_key(|(b, r)| (b.instance, r.rep));
+        }
+        let folder = slugs.make(optimizer);
+        let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
+        let base = dir.join("coco").join(&folder);
+        for (file, text) in files(&folder, &info, &runs) {
+            let path = base.join(file);
+            write_atomic(&path, text.as_bytes())?;
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn c_formats_match_printf() {
+        // Values printed by C's printf (glibc).
+        assert_eq!(c_exp(9_475_901.789_2, 9, true), "+9.475901789e+06");
+        assert_eq!(c_exp(-3.132_902_457_1, 9, true), "-3.132902457e+00");
+        assert_eq!(c_exp(-54.94, 12, false), "-5.494000000000e+01");
+        assert_eq!(c_exp(1e-8, 3, false), "1.000e-08");
+        assert_eq!(c_exp(6.14, 1, false), "6.1e+00");
+        assert_eq!(c_exp(3e21, 9, true), "+3.000000000e+21");
+        assert_eq!(c_exp(0.0, 1, false), "0.0e+00");
+        assert_eq!(c_exp(1.5e-100, 1, false), "1.5e-100");
+    }
+
+    /// The `.tdat` evaluations cocoex wrote for a 2-D run of 400 evaluations
+    /// (tests/fixtures/coco/reference.json, f10).
+    #[test]
+    fn tdat_triggers_are_cocoexs() {
+        let want = [
+            1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 17, 19, 20, 22, 25, 28, 31, 35, 39, 40, 44,
+            50, 56, 63, 70, 79, 89, 100, 112, 125, 141, 158, 177, 199, 200, 223, 251, 281, 316,
+            354, 398, 400,
+        ];
+        assert_eq!(tdat_evaluations(400, 2), want);
+    }
+
+    #[test]
+    fn linear_targets_round_up_to_steps() {
+        assert_eq!(round_up_with_precision(214_787.98, 1e5), 3e5);
+        assert_eq!(round_up_with_precision(1e5, 1e5), 1e5);
+        assert_eq!(round_up_with_precision(0.0, 1e5), 0.0);
+        let mut t = Targets::new();
+        assert!(t.trigger(9.4e6));
+        assert!(!t.trigger(9.4e6 - 1.0)); // same 1/20 decade and same 1e5 step
+        assert!(t.trigger(9.3e6)); // a new 1e5 step
+        assert!(t.trigger(0.0));
+        assert!(!t.trigger(0.0));
+    }
+
+    /// A run whose first evaluations were not finite: COCO logs evaluation 1 as its
+    /// infinity (3e21), then the first finite value (a new target), then the last row.
+    #[test]
+    fn a_non_finite_start_is_cocos_infinity() {
+        let run = RunRecord {
+            trace: vec![optbench_store::record::TraceEntry {
+                eval: 3,
+                iter: 1,
+                best: 5.0,
+            }],
+            evaluations: 10,
+            ..serde_json::from_value(serde_json::json!({
+                "problem": "bbob", "problem_params": {}, "optimizer": "o", "params": {},
+                "rep": 0, "seed": 0, "status": "ok", "stop": "budget", "best_f": 5.0,
+                "best_x": [], "evaluations": 0, "iterations": 0, "nonfinite": 2,
+                "optimum": 1.0, "trace": [], "seconds": 0.0
+            }))
+            .unwrap()
+        };
+        let (dat, best) = dat_rows(&run, 1.0);
+        assert_eq!(
+            dat,
+            "1 0 +3.000000000e+21 +3.000000000e+21 +3.000000000e+21\n\
+             3 0 +4.000000000e+00 +5.000000000e+00 +5.000000000e+00\n\
+             10 0 +4.000000000e+00 +5.000000000e+00 +5.000000000e+00\n"
+        );
+        assert_eq!(best, 5.0);
+        let tdat = tdat_rows(&run, 1.0, 2);
+        let evals: Vec<&str> = tdat.lines().map(|l| &l[..l.find(' ').unwrap()]).collect();
+        assert_eq!(evals, ["1", "2", "3", "4", "5", "6", "7", "8", "10"]);
+        assert!(tdat.starts_with("1 0 +3.000000000e+21"));
+    }
+
+    /// Rebuilds the runs of `tests/fixtures/coco/reference.json` (written by cocoex's
+    /// observer, see `make_reference.py` there) from their traces and compares the export
+    /// with cocoex's files: `.dat` rows in every column but x, `.tdat` rows in every column
+    /// but x and the measured value, and the `.info` data lines exactly.
+    #[test]
+    fn export_equals_cocoexs_files() {
+        let fixture: serde_json::Value =
+            serde_json::from_str(include_str!("../../../tests/fixtures/coco/reference.json"))
+                .unwrap();
+        let bits = |v: &serde_json::Value| {
+            f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
+        };
+        let mut records = Vec::new();
+        for run in fixture["runs"].as_array().unwrap() {
+            let int = |k: &str| run[k].as_u64().unwrap();
+            let trace = run["trace"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|t| optbench_store::record::TraceEntry {
+                    eval: t[0].as_u64().unwrap(),
+                    iter: t[0].as_u64().unwrap(),
+                    best: bits(&t[1]),
+                })
+                .collect();
+            let p = BbobProblem {
+                function: int("function"),
+                dim: int("dim"),
+                instance: int("instance"),
+                fopt: bits(&run["fopt"]),
+            };
+            let record = RunRecord {
+                fingerprint: String::new(),
+                problem: format!(
+                    "bbob?dim={}&function={}&instance={}",
+                    p.dim, p.function, p.instance
+                ),
+                problem_params: serde_json::json!({}),
+                optimizer: "A".into(),
+                params: serde_json::json!({}),
+                view: None,
+                budget: None,
+                rep: 0,
+                seed: 0,
+                status: optbench_store::record::Status::Ok,
+                stop: optbench_store::record::Stop::Budget,
+                message: None,
+                best_f: None,
+                best_x: vec![],
+                evaluations: int("evaluations"),
+                iterations: int("evaluations"),
+                nonfinite: 0,
+                optimum: Some(p.fopt),
+                trace,
+                quality: BTreeMap::new(),
+                downstream: None,
+                seconds: 0.0,
+            };
+            records.push((p, record));
+        }
+        let mut runs: BTreeMap<(u64, u64), Cell<'_>> = BTreeMap::new();
+        for (p, r) in &records {
+            runs.entry((p.function, p.dim)).or_default().push((*p, r));
+        }
+        let ours: BTreeMap<String, String> = files("A", "", &runs).into_iter().collect();
+        let theirs = fixture["files"].as_object().unwrap();
+        assert_eq!(ours.len(), theirs.len());
+        let fields = |line: &str, keep: &[usize]| -> String {
+            if line.starts_with('%') {
+                return line.to_owned();
+            }
+            let f: Vec<&str> = line.split(' ').collect();
+            keep.iter().map(|&i| f[i]).collect::<Vec<_>>().join(" ")
+        };
+        let (mut rows, mut info_lines) = (0, 0);
+        for (name, text) in theirs {
+            let text = text.as_str().unwrap();
+            let mine = &ours[name];
+            if name.ends_with(".info") {
+                let data = |t: &str| {
+                    t.lines()
+                        .filter(|l| l.starts_with("data_f"))
+                        .map(str::to_owned)
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(data(mine), data(text), "{name}");
+                info_lines += data(text).len();
+                assert!(mine.starts_with("suite = 'bbob', funcId = "), "{name}");
+                assert!(
+                    !mine.ends_with('\n'),
+                    "{name}: no trailing newline, as cocoex"
+                );
+                continue;
+            }
+            let keep: &[usize] = if name.ends_with(".tdat") {
+                &[0, 1, 2, 4]
+            } else {
+                &[0, 1, 2, 3, 4]
+            };
+            let want: Vec<String> = text.lines().map(|l| fields(l, keep)).collect();
+            let got: Vec<String> = mine.lines().map(|l| fields(l, keep)).collect();
+            assert_eq!(got, want, "{name}");
+            rows += want.len();
+        }
+        assert!(
+            rows > 200 && info_lines == 4,
+            "{rows} rows, {info_lines} info lines"
+        );
+    }
+}

@@ -1,0 +1,211 @@
+//! The report as a document: blocks (text, typed tables, charts as data), drawn once
+//! into a [`Document`] that every output reads.
+
+use super::charts::{ChartResult, ChartSpec};
+use super::text::{num, short};
+
+/// One cell of a [`Table`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    /// Text, as is.
+    Text(String),
+    /// A number: 4 significant digits for reading, full precision in CSV; NaN is empty.
+    Num(f64),
+    /// A count.
+    Int(u64),
+}
+
+impl Cell {
+    /// The cell for reading (Markdown, HTML).
+    pub fn display(&self) -> String {
+        match self {
+            Cell::Text(s) => s.clone(),
+            Cell::Num(x) => short(*x),
+            Cell::Int(i) => i.to_string(),
+        }
+    }
+
+    /// The cell in a CSV file.
+    pub fn csv(&self) -> String {
+        match self {
+            Cell::Text(s) => s.clone(),
+            Cell::Num(x) => num(*x),
+            Cell::Int(i) => i.to_string(),
+        }
+    }
+}
+
+impl From<&str> for Cell {
+    fn from(s: &str) -> Self {
+        Cell::Text(s.to_owned())
+    }
+}
+
+impl From<String> for Cell {
+    fn from(s: String) -> Self {
+        Cell::Text(s)
+    }
+}
+
+impl From<f64> for Cell {
+    fn from(x: f64) -> Self {
+        Cell::Num(x)
+    }
+}
+
+impl From<Option<f64>> for Cell {
+    fn from(x: Option<f64>) -> Self {
+        Cell::Num(x.unwrap_or(f64::NAN))
+    }
+}
+
+impl From<u64> for Cell {
+    fn from(i: u64) -> Self {
+        Cell::Int(i)
+    }
+}
+
+impl From<usize> for Cell {
+    fn from(i: usize) -> Self {
+        Cell::Int(i as u64)
+    }
+}
+
+/// A table: shown in the report and written to `tables/<name>.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// File stem of the CSV.
+    pub name: String,
+    /// Column names.
+    pub headers: Vec<String>,
+    /// Rows, each as long as `headers`.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+impl Table {
+    /// An empty table with these columns.
+    pub fn new(name: &str, headers: &[&str]) -> Self {
+        Table {
+            name: name.to_owned(),
+            headers: headers.iter().map(|h| (*h).to_owned()).collect(),
+            rows: Vec::new(),
+        }
+    }
+
+    /// Appends a row.
+    pub fn push(&mut self, row: Vec<Cell>) {
+        self.rows.push(row);
+    }
+}
+
+/// One block of the report.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Block {
+    /// A heading of level 1-3.
+    Heading(u8, String),
+    /// A paragraph; text between backticks is code.
+    Para(String),
+    /// A bulleted list; items as paragraphs.
+    List(Vec<String>),
+    /// A table (written as CSV too, and linked).
+    Table(Table),
+    /// A chart, as data: drawn by [`Document::draw`].
+    Chart(Chart),
+}
+
+/// A chart of the report: its caption, its file and what to draw (built by the report's
+/// own sections; a plugin section brings text and tables).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Chart {
+    /// Caption.
+    pub(crate) title: String,
+    /// Path relative to the report (`charts/x.svg`).
+    pub(crate) file: String,
+    /// What to draw.
+    pub(crate) spec: ChartSpec,
+}
+
+/// The report as the outputs see it: its blocks, and the SVG of every chart, drawn.
+#[derive(Debug, Clone, Default)]
+pub struct Document {
+    /// The title (of the HTML page).
+    pub(crate) title: String,
+    /// The blocks; a chart that could not be drawn is a paragraph saying why.
+    pub(crate) blocks: Vec<Block>,
+    /// `(file, svg)` of every chart of `blocks`, in order.
+    pub(crate) svgs: Vec<(String, String)>,
+    /// Charts that could not be drawn (each names its file and the reason).
+    pub(crate) warnings: Vec<String>,
+}
+
+impl Chart {
+    /// Caption.
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+
+    /// Path relative to the report (`charts/x.svg`).
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+}
+
+impl Document {
+    /// Draws every chart of `blocks` (in parallel; the result does not depend on the
+    /// thread count) into a document.
+    pub(crate) fn draw(title: &str, blocks: Vec<Block>) -> Self {
+        use rayon::prelude::*;
+        let drawn: Vec<Option<ChartResult>> = blocks
+            .par_iter()
+            .map(|b| match b {
+                Block::Chart(c) => Some(c.spec.draw()),
+                _ => None,
+            })
+            .collect();
+        let mut doc = Document {
+            title: title.to_owned(),
+            ..Document::default()
+        };
+        for (block, svg) in blocks.into_iter().zip(drawn) {
+            match (block, svg) {
+                (Block::Chart(c), Some(Ok(svg))) => {
+                    doc.svgs.push((c.file.clone(), svg));
+                    doc.blocks.push(Block::Chart(c));
+                }
+                (Block::Chart(c), Some(Err(e))) => {
+                    let msg = format!("chart `{}` ({}) not drawn: {e}", c.file, c.title);
+                    doc.blocks.push(Block::Para(format!("*{msg}*")));
+                    doc.warnings.push(msg);
+                }
+                (other, _) => doc.blocks.push(other),
+            }
+        }
+        doc
+    }
+
+    /// The title (of the HTML page).
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+
+    /// The blocks; a chart that could not be drawn is a paragraph saying why.
+    pub fn blocks(&self) -> &[Block] {
+        &self.blocks
+    }
+
+    /// The SVG of the chart in `file`.
+    pub fn svg(&self, file: &str) -> Option<&str> {
+        self.svgs
+            .iter()
+            .find(|(f, _)| f == file)
+            .map(|(_, s)| s.as_str())
+    }
+
+    /// The tables, in order.
+    pub fn tables(&self) -> impl Iterator<Item = &Table> {
+        self.blocks.iter().filter_map(|b| match b {
+            Block::Table(t) => Some(t),
+            _ => None,
+        })
+    }
+}

@@ -1,0 +1,251 @@
+//! Reports: from `results.jsonl` records to what a paper needs to say "A beats B".
+//!
+//! [`render`] writes, under one directory:
+//! ```text
+//! report.md        tables and charts (linked), readable on its own
+//! report.html      the same, self-contained (SVGs inline, no external resources)
+//! summary.json     every number, for scripts
+//! tables/*.csv     every table
+//! charts/*.svg     every chart
+//! ioh/             the runs in the IOHprofiler format (see the `ioh` module docs)
+//! coco/            bbob runs in the COCO format cocopp reads (see the `coco` module docs)
+//! ```
+//! The report is a pure function of files: the records and the stored validation
+//! ([`optbench_store::validation`]: sweeps, downstream checks, figures, problem information). It runs
+//! no plugin code, so any binary renders results made by any other.
+//!
+//! Statistics exclude failed runs (they are counted); a run without a finite value counts
+//! as `+inf`. Every file is written atomically ([`write_atomic`]). A chart that cannot
+//! be drawn is reported (in the report and in [`Rendered::warnings`]) and the other files
+//! are still written.
+//!
+//! [`write_atomic`] is [`optbench_store::io::write_atomic`], re-exported.
+//!
+//! # The data path
+//! ```text
+//! records + validation --analysis--> Analysis --model::build--> model (summary.json)
+//!   --sections--> blocks (text, tables, charts as data) --Document::draw--> Document
+//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/, coco/
+//! ```
+//! - `analysis`: groups, summaries, tests (the statistics of [`optbench_stats`]).
+//! - `model`: the typed model of every number shown; `summary.json` is it serialised.
+//! - `sections`: one module per section, model to blocks; the module docs say how to add
+//!   a statistic.
+//! - `output`: one implementation of its `Output` trait per format; the module docs say
+//!   how to add one.
+
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
+pub mod analysis;
+mod charts;
+mod checks;
+mod coco;
+mod doc;
+mod environment;
+mod ioh;
+mod model;
+mod output;
+mod plugin;
+mod sections;
+mod settings;
+mod suite_ecdf;
+mod text;
+mod views;
+
+pub use doc::{Block, Cell, Chart, Document, Table};
+pub use optbench_store::io::write_atomic;
+pub use output::{Context, Output};
+pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
+pub use settings::ReportSettings;
+
+use optbench_store::record::RunRecord;
+use optbench_store::validation::ValidationSet;
+pub use optbench_store::{Error, Result};
+use std::path::{Path, PathBuf};
+
+/// Draws a downstream check's time series as figures of stacked panels, one panel per
+/// [`Series::chart`] name and one line per label; charts whose series carry the same
+/// labels share a figure (for the robot: x, y and rotation against the reference in one,
+/// the three forces in another). Items are `(figure name, svg or the reason it could not
+/// be drawn)`; the figure name joins its chart names with `-`.
+///
+/// [`Series::chart`]: optbench_core::Series::chart
+pub fn series_svgs(
+    series: &[optbench_core::Series],
+    title_suffix: &str,
+) -> Vec<(String, std::result::Result<String, String>)> {
+    charts::series_figures(series, title_suffix)
+        .into_iter()
+        .map(|(chart, _, svg)| (chart, svg))
+        .collect()
+}
+
+/// What [`render`] wrote.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Rendered {
+    /// Every file written, in order.
+    pub files: Vec<PathBuf>,
+    /// Charts that could not be drawn (each names its file and the reason).
+    pub warnings: Vec<String>,
+}
+
+/// Renders the report of `records` into `dir`, with the stored `validation` (sweeps,
+/// downstream checks, figures and what is known of each problem).
+///
+/// A pure function of its inputs: it runs no plugin code, so the stock binary renders
+/// results made by any plugin binary. Problems come in the order of
+/// `validation.problems`, then the others by label; the same records give the same
+/// files, whatever their order. A check that `settings` ask for but `validation` lacks,
+/// failed or is stale (computed with other settings, or on another point than the
+/// current best run's) is a line in the report, never an error.
+///
+/// # Errors
+/// Invalid `settings` (naming the key), or a file that cannot be written (naming it).
+///
+/// ```no_run
+/// # fn main() -> optbench::Result<()> {
+/// # let (records, problems) = (vec![], vec![]);
+/// let settings = optbench_report::ReportSettings::default();
+/// let validation =
+///     optbench::validate::run(&problems, &records, &settings.validation(), None)?;
+/// let out = optbench_report::render("reports/demo".as_ref(), &records, &validation, &settings)?;
+/// println!("wrote {} files", out.files.len());
+/// # Ok(()) }
+/// ```
+pub fn render(
+    dir: &Path,
+    records: &[RunRecord],
+    validation: &ValidationSet,
+    settings: &ReportSettings,
+    extensions: &Extensions,
+) -> Result<Rendered> {
+    settings.validate()?;
+    let name = if settings.name.is_empty() {
+        dir.file_name().map_or_else(
+            || "experiment".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        )
+    } else {
+        settings.name.clone()
+    };
+    let title = if settings.title.is_empty() {
+        format!("Benchmark report: {name}")
+    } else {
+        settings.title.clone()
+    };
+    // Who made these results (absent file: not stated, no "Environment" section).
+    let provenance = optbench_store::provenance::Provenance::read(dir)?;
+    let producer = provenance.producers();
+    let parts = views::split(records, &settings.views);
+    // The validation (sweeps, downstream checks, figures) is of each view's best runs.
+    let analyses: Vec<analysis::Analysis<'_>> = parts
+        .iter()
+        .map(|(_, recs)| analysis::analyse(recs, validation, settings))
+        .collect();
+    let view_data: Vec<ViewInput<'_>> = parts
+        .iter()
+        .zip(&analyses)
+        .map(|((n, recs), a)| ViewInput {
+            name: n,
+            per_iteration: recs
+                .iter()
+                .any(|r| r.budget.is_some_and(|b| b.iterations.is_some())),
+            analysis: a,
+            records: recs,
+        })
+        .collect();
+    let input = SectionInput {
+        views: &view_data,
+        validation,
+        settings,
+    };
+    let mut plugin_blocks = Vec::new();
+    let mut plugin_models = std::collections::BTreeMap::new();
+    for s in &extensions.sections {
+        let out = s.render(&input);
+        plugin_blocks.extend(out.blocks);
+        if let Some(m) = out.model {
+            plugin_models.insert(s.id().to_owned(), m);
+        }
+    }
+    let single = parts.len() == 1 && parts[0].0.is_empty();
+    let mut blocks = Vec::new();
+    let mut models = Vec::new();
+    for ((view, recs), a) in parts.iter().zip(&analyses) {
+        let checks = checks::Checks::from_stored(a, validation, settings, view);
+        let m = model::build(view, recs, a, &checks, settings.alpha);
+        let view_blocks = sections::view(&m, &name, &title, &producer, settings);
+        if single {
+            blocks = view_blocks;
+            // Plugin sections come right after the title and the introduction.
+            let at = blocks.len().min(2);
+            blocks.splice(at..at, plugin_blocks.iter().cloned());
+        } else {
+            let heading = format!("View `{view}`: {} runs", recs.len());
+            blocks.extend(views::nest(view_blocks, view, heading));
+        }
+        models.push(m);
+    }
+    if !single {
+        let mut head = vec![
+            doc::Block::Heading(1, title.clone()),
+            doc::Block::Para(format!(
+                "Experiment `{name}`: {} comparisons (views), each at its own budget and read on \
+                 its own, never mixed: {}.",
+                parts.len(),
+                parts
+                    .iter()
+                    .map(|(n, r)| format!("`{n}` ({} runs)", r.len()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
+        ];
+        head.extend(plugin_blocks);
+        head.append(&mut blocks);
+        blocks = head;
+    }
+    sections::files(&mut blocks, settings);
+    environment::section(&mut blocks, &provenance);
+
+    let body = if single {
+        model::Body::Single(Box::new(models.pop().unwrap_or_default()))
+    } else {
+        model::Body::Views {
+            views: models
+                .into_iter()
+                .map(|m| model::NamedView {
+                    view: m.view.clone(),
+                    summary: m,
+                })
+                .collect(),
+        }
+    };
+    let report = model::Report {
+        name,
+        title,
+        producer,
+        settings: settings.clone(),
+        body,
+        sections: plugin_models,
+    };
+    let document = doc::Document::draw(&report.title, blocks);
+    let cx = output::Context {
+        dir,
+        model: &report,
+        doc: &document,
+        first: analyses.first(),
+    };
+    let mut out = Rendered {
+        warnings: document.warnings.clone(),
+        ..Rendered::default()
+    };
+    for o in output::all(settings) {
+        out.files.extend(o.write(&cx)?);
+    }
+    for o in &extensions.outputs {
+        out.files.extend(o.write(&cx)?);
+    }
+    Ok(out)
+}

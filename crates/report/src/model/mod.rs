@@ -1,0 +1,463 @@
+//! The report as data: every number the report shows, typed, computed from the stored
+//! files alone (the records and the stored validation) by [`build`].
+//!
+//! `summary.json` is this model serialised ([`Report`]); the sections
+//! ([`super::sections`]) turn it into document blocks, and the outputs
+//! ([`super::output`]) write those. The model owns its data (no borrow of the records),
+//! so a section reads nothing else.
+//!
+//! What is not serialised: the chart series (convergence quartiles on a grid, runtime
+//! ECDFs, the final values behind a box plot, sweep curves and downstream time series).
+//! They are drawn, and they are recomputable from `results.jsonl` and
+//! `validation.jsonl`; in `summary.json` they would be most of its bytes (a bbob suite
+//! has thousands of problems). Fields marked *chart data* below are those.
+
+mod build;
+mod quality;
+
+pub(crate) use build::build;
+
+use super::settings::ReportSettings;
+use super::suite_ecdf::SuiteCell;
+use optbench_core::{Figure, Series};
+use optbench_stats::{Friedman, RankSumMethod, Summary};
+use optbench_store::sweep::{Sweep, SweepVerdict};
+use serde::Serialize;
+
+/// The whole report: one [`ViewModel`] per view (one, unnamed, without `[[views]]`).
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct Report {
+    /// The experiment's name.
+    pub(crate) name: String,
+    /// The report's title.
+    pub(crate) title: String,
+    /// The binary (and plugins) that made the runs, as `optbench list` states it.
+    pub(crate) producer: String,
+    /// The settings the report was computed with.
+    pub(crate) settings: ReportSettings,
+    /// The comparisons. Serialised flat (the view's fields at the top level) when the
+    /// experiment has no views, else as `views: [{view, summary}]`.
+    #[serde(flatten)]
+    pub(crate) body: Body,
+    /// The models of the plugin sections, by section id.
+    #[serde(flatten)]
+    pub(crate) sections: std::collections::BTreeMap<String, serde_json::Value>,
+}
+
+/// The views of a [`Report`].
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub(crate) enum Body {
+    /// An experiment without `[[views]]`.
+    Single(Box<ViewModel>),
+    /// One entry per view, in the experiment's order.
+    Views {
+        /// The views.
+        views: Vec<NamedView>,
+    },
+}
+
+/// A view and its model.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct NamedView {
+    /// The view's name.
+    pub(crate) view: String,
+    /// Its model.
+    pub(crate) summary: ViewModel,
+}
+
+/// One comparison: runs at one budget, read on their own.
+#[derive(Debug, Clone, Default, Serialize)]
+pub(crate) struct ViewModel {
+    /// The view's name (empty without views).
+    #[serde(skip)]
+    pub(crate) view: String,
+    /// Records of the view.
+    pub(crate) runs: usize,
+    /// Of which failed.
+    pub(crate) failed: usize,
+    /// Every optimiser label, sorted.
+    pub(crate) optimizers: Vec<String>,
+    /// Per problem, in the experiment's order.
+    pub(crate) problems: Vec<ProblemModel>,
+    /// The Friedman test across problems (needs 2 problems and 2 optimisers).
+    pub(crate) ranking: Option<RankingModel>,
+    /// The first failed runs (at most 10), sorted by problem, optimiser and rep.
+    pub(crate) failed_runs: Vec<FailedRun>,
+    /// Sweeps around best points.
+    pub(crate) sweeps: Vec<SweepModel>,
+    /// Downstream checks of best points.
+    pub(crate) downstream: Vec<DownstreamModel>,
+    /// Pass rates of the checks recorded with every run (`every_run`).
+    pub(crate) downstream_runs: Vec<PassRate>,
+    /// Problem figures of the best points (*chart data*).
+    #[serde(skip)]
+    pub(crate) figures: Vec<FigureModel>,
+    /// What is missing, stale or failed in the stored validation.
+    pub(crate) notes: Notes,
+    /// The bbob suite's aggregated runtime ECDFs (empty without bbob runs).
+    pub(crate) suite: Vec<SuiteCell>,
+}
+
+/// Lines on the stored validation, by the section they belong to.
+#[derive(Debug, Clone, Default, Serialize)]
+pub(crate) struct Notes {
+    /// The validation file itself.
+    pub(crate) validation: Vec<String>,
+    /// Problems not swept, stale sweeps.
+    pub(crate) sweeps: Vec<String>,
+    /// Stale downstream checks.
+    pub(crate) downstream: Vec<String>,
+    /// Figures missing, failed or stale.
+    pub(crate) figures: Vec<String>,
+}
+
+/// A failed run.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct FailedRun {
+    /// Problem label.
+    pub(crate) problem: String,
+    /// Optimiser label.
+    pub(crate) optimizer: String,
+    /// Repetition.
+    pub(crate) rep: u32,
+    /// What failed.
+    pub(crate) message: String,
+}
+
+/// The reference value targets are measured from.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct ReferenceModel {
+    /// `f_ref`.
+    pub(crate) value: f64,
+    /// Whether it is the known optimum (else the best value any run found).
+    pub(crate) known_optimum: bool,
+}
+
+/// Everything the report says about one problem.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct ProblemModel {
+    /// The label records carry.
+    pub(crate) problem: String,
+    /// The reference value of the fixed-target results.
+    pub(crate) reference: Option<ReferenceModel>,
+    /// Largest evaluations of a finished run.
+    pub(crate) max_evaluations: u64,
+    /// Largest iterations of a finished run.
+    pub(crate) max_iterations: u64,
+    /// The fixed budgets (evaluations), ascending.
+    pub(crate) budgets: Vec<u64>,
+    /// Who wins, as data.
+    pub(crate) verdict: ProblemVerdict,
+    /// One entry per optimiser that ran, by label.
+    pub(crate) optimizers: Vec<OptimizerModel>,
+    /// Every pair of optimisers with finished runs.
+    pub(crate) pairwise: Vec<PairModel>,
+    /// The quality measures of the best points of every run.
+    pub(crate) quality: Vec<QualityModel>,
+}
+
+/// One optimiser on one problem.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct OptimizerModel {
+    /// The optimiser's label.
+    pub(crate) optimizer: String,
+    /// Finished runs.
+    pub(crate) runs: usize,
+    /// Failed runs (excluded from every statistic).
+    pub(crate) failed: usize,
+    /// Finished runs without a finite value.
+    pub(crate) no_finite_value: usize,
+    /// Largest evaluations of a run.
+    pub(crate) max_evaluations: u64,
+    /// Median evaluations of its runs.
+    pub(crate) median_evaluations: Option<f64>,
+    /// Runs the optimiser ended before the budget.
+    pub(crate) ended_by_optimizer: usize,
+    /// Largest iterations of a run.
+    pub(crate) max_iterations: u64,
+    /// Summary of the final values.
+    #[serde(rename = "final")]
+    pub(crate) final_values: Option<Summary>,
+    /// The final value of each run, by rep (*chart data*).
+    #[serde(skip)]
+    pub(crate) finals: Vec<f64>,
+    /// The run with the lowest final value.
+    pub(crate) best_run: Option<BestRun>,
+    /// The best-so-far at each fixed budget.
+    pub(crate) fixed_budget: Vec<AtBudget>,
+    /// Fixed-target results, one per precision.
+    pub(crate) fixed_target: Vec<TargetModel>,
+    /// Convergence against evaluations: `(evaluations, q1, median, q3)` (*chart data*).
+    #[serde(skip)]
+    pub(crate) convergence_evaluations: Vec<(f64, f64, f64, f64)>,
+    /// Convergence against iterations (*chart data*).
+    #[serde(skip)]
+    pub(crate) convergence_iterations: Vec<(f64, f64, f64, f64)>,
+    /// Runtime ECDF over the fixed targets: `(evaluations, fraction)` (*chart data*).
+    #[serde(skip)]
+    pub(crate) ecdf: Vec<(f64, f64)>,
+}
+
+/// The best run of an optimiser on a problem.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct BestRun {
+    /// Its repetition.
+    pub(crate) rep: u32,
+    /// Its seed.
+    pub(crate) seed: u64,
+    /// Its final value.
+    pub(crate) best_f: Option<f64>,
+    /// Its best point.
+    pub(crate) best_x: Vec<f64>,
+}
+
+/// The best-so-far values at one fixed budget.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct AtBudget {
+    /// The budget (evaluations).
+    pub(crate) budget: u64,
+    /// Their summary.
+    pub(crate) summary: Option<Summary>,
+}
+
+/// One fixed-target result.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct TargetModel {
+    /// Δf.
+    pub(crate) precision: f64,
+    /// `f_ref + Δf`.
+    pub(crate) target: f64,
+    /// Runs that reached it.
+    pub(crate) successes: usize,
+    /// Runs.
+    pub(crate) runs: usize,
+    /// `successes / runs` (0 without runs).
+    pub(crate) success_rate: f64,
+    /// COCO's expected running time (`+inf` without success).
+    pub(crate) ert: f64,
+}
+
+/// One pairwise comparison.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct PairModel {
+    /// The first optimiser.
+    pub(crate) first: String,
+    /// The second.
+    pub(crate) second: String,
+    /// Mann-Whitney U of the first against the second.
+    pub(crate) u: f64,
+    /// Its z (normal approximation; none for the exact test).
+    pub(crate) z: Option<f64>,
+    /// Two-sided p.
+    pub(crate) p: f64,
+    /// Exact or normal.
+    pub(crate) method: RankSumMethod,
+    /// p after Holm's correction over the problem's pairs.
+    pub(crate) p_holm: f64,
+    /// Probability that a run of the first ends lower.
+    pub(crate) a12_first_better: f64,
+}
+
+/// Who wins on a problem: the optimiser with the lowest median against each other one.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct ProblemVerdict {
+    /// What the data allow to say.
+    pub(crate) outcome: Outcome,
+    /// Optimisers all of whose runs failed, with their count.
+    pub(crate) all_failed: Vec<(String, usize)>,
+    /// Set when the optimisers' median evaluations differ by more than 1 %: each
+    /// optimiser with its median (the final values then compare unequal costs).
+    pub(crate) unequal_budgets: Option<Vec<(String, f64)>>,
+}
+
+/// The comparison part of a [`ProblemVerdict`].
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub(crate) enum Outcome {
+    /// No run finished.
+    NoRuns,
+    /// One optimiser has runs, none with a finite value.
+    NoFiniteValue {
+        /// It.
+        optimizer: String,
+    },
+    /// One optimiser has runs.
+    Only {
+        /// It.
+        optimizer: String,
+        /// Its median final value.
+        median: f64,
+    },
+    /// Several optimisers: the one with the lowest median against the others.
+    Ranked {
+        /// The lowest median.
+        winner: String,
+        /// Significantly worse than the winner (Holm p < alpha, A12 > 0.5).
+        beats: Vec<Versus>,
+        /// Significantly more often lower than the winner (A12 < 0.5).
+        beaten_by: Vec<Versus>,
+        /// No significant difference.
+        ties: Vec<Versus>,
+    },
+}
+
+/// The winner against one other optimiser.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct Versus {
+    /// The other optimiser.
+    pub(crate) optimizer: String,
+    /// Holm-adjusted p.
+    pub(crate) p_holm: f64,
+    /// Probability that a run of the winner ends lower.
+    pub(crate) a12: f64,
+}
+
+/// The Friedman test across problems.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct RankingModel {
+    /// The problems used (blocks).
+    pub(crate) problems: Vec<String>,
+    /// The optimisers, in the order of the ranks.
+    pub(crate) optimizers: Vec<String>,
+    /// The test.
+    pub(crate) friedman: Friedman,
+    /// Nemenyi's critical difference at the report's alpha.
+    pub(crate) nemenyi_cd: Option<f64>,
+}
+
+/// One quality measure of a problem: its values over the best points of the runs.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct QualityModel {
+    /// The measure's name.
+    pub(crate) measure: String,
+    /// Whether every value is 0 or 1 (a flag: shown as a rate).
+    pub(crate) flag: bool,
+    /// One entry per optimiser with finished runs.
+    pub(crate) optimizers: Vec<QualityStats>,
+}
+
+/// A quality measure over one optimiser's runs.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct QualityStats {
+    /// The optimiser.
+    pub(crate) optimizer: String,
+    /// Runs with a finite value of the measure.
+    pub(crate) runs: usize,
+    /// Their median.
+    pub(crate) median: f64,
+    /// Their first quartile.
+    pub(crate) q1: f64,
+    /// Their third quartile.
+    pub(crate) q3: f64,
+    /// The least value.
+    pub(crate) min: f64,
+    /// The largest value.
+    pub(crate) max: f64,
+    /// For a flag: the fraction of runs at 1.
+    pub(crate) rate: Option<f64>,
+}
+
+/// A sweep around the best point of one optimiser on one problem.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct SweepModel {
+    /// The problem.
+    pub(crate) problem: String,
+    /// The optimiser whose best run found the point.
+    pub(crate) optimizer: String,
+    /// That run's rep.
+    pub(crate) rep: u32,
+    /// The point x*.
+    pub(crate) x: Vec<f64>,
+    /// `f(x*)`.
+    pub(crate) f: f64,
+    /// Whether every variable is validated.
+    pub(crate) validated: bool,
+    /// Per variable: the windows, minima and verdict.
+    pub(crate) variables: Vec<SweepVariable>,
+    /// The sweep with its curves (*chart data*).
+    #[serde(skip)]
+    pub(crate) sweep: Sweep,
+}
+
+/// One variable of a [`SweepModel`].
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct SweepVariable {
+    /// Its name.
+    pub(crate) name: String,
+    /// x*_j.
+    pub(crate) at: f64,
+    /// The full curve's window and its lowest point `(x_j, f)`.
+    pub(crate) full: ((f64, f64), (f64, f64)),
+    /// The zoomed curve's window and its lowest point.
+    pub(crate) zoom: ((f64, f64), (f64, f64)),
+    /// Validated, or improvable by how much and where.
+    pub(crate) verdict: SweepVerdict,
+}
+
+/// A downstream check of a best point.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct DownstreamModel {
+    /// The problem.
+    pub(crate) problem: String,
+    /// The optimiser.
+    pub(crate) optimizer: String,
+    /// The check's id.
+    pub(crate) check: String,
+    /// Whether every criterion held (`None`: the check could not run).
+    pub(crate) passed: Option<bool>,
+    /// The measured quantities.
+    pub(crate) metrics: Vec<MetricModel>,
+    /// The names of the metrics shown as columns (empty: all).
+    pub(crate) headline: Vec<String>,
+    /// One line per failed criterion.
+    pub(crate) failures: Vec<String>,
+    /// Why the check could not run.
+    pub(crate) error: Option<String>,
+    /// Time series of the check (*chart data*).
+    #[serde(skip)]
+    pub(crate) series: Vec<Series>,
+}
+
+/// One measured quantity of a downstream check.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct MetricModel {
+    /// Its name.
+    pub(crate) name: String,
+    /// Its value.
+    pub(crate) value: f64,
+    /// Its unit (empty: none given).
+    pub(crate) unit: String,
+}
+
+/// The pass rate of a check recorded with every run.
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct PassRate {
+    /// The problem.
+    pub(crate) problem: String,
+    /// The optimiser.
+    pub(crate) optimizer: String,
+    /// The check.
+    pub(crate) check: String,
+    /// Runs checked.
+    pub(crate) checked: usize,
+    /// Of which passed.
+    pub(crate) passed: usize,
+    /// Of which the check could not run.
+    pub(crate) errors: usize,
+    /// `passed / checked`.
+    pub(crate) rate: f64,
+}
+
+/// The figure of the best point of one optimiser.
+#[derive(Debug, Clone)]
+pub(crate) struct FigureModel {
+    /// The problem.
+    pub(crate) problem: String,
+    /// The optimiser.
+    pub(crate) optimizer: String,
+    /// The figure.
+    pub(crate) figure: Figure,
+    /// The best point it draws (figures of equal points share their lines).
+    pub(crate) point: Vec<f64>,
+}

@@ -1,0 +1,131 @@
+//! What a report computes and draws: the `[report]` table of an experiment file.
+
+use optbench_store::sweep::SweepSettings;
+use optbench_store::validation::ValidationSettings;
+use optbench_store::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+/// Settings of [`render`](super::render). Every field has a default, so `[report]` may
+/// set any subset; unknown keys are errors.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ReportSettings {
+    /// Name of the experiment, shown in the title and in `summary.json`. Default `""`:
+    /// the report directory's name.
+    pub name: String,
+    /// Title of the report. Default `""`: `"Benchmark report: <name>"`.
+    pub title: String,
+    /// Fixed budgets of the fixed-budget table, as fractions of the largest number of
+    /// evaluations any run of the problem spent. Default `[0.01, 0.1, 0.5, 1.0]`. Each in
+    /// (0, 1].
+    pub budget_fractions: Vec<f64>,
+    /// Target precisions Δf of the fixed-target table, ERT and the runtime ECDF: a run
+    /// reaches the target when `best - f_ref <= Δf`, with `f_ref` the known optimum (or,
+    /// without one, the best value any run found, flagged in the report). Default
+    /// `[1e-1, 1e-2, ..., 1e-8]`. Each finite and >= 0.
+    pub target_precisions: Vec<f64>,
+    /// Significance level of the pairwise tests (after Holm's correction) and of the
+    /// Nemenyi critical difference. Default 0.05. In (0, 1).
+    pub alpha: f64,
+    /// Whether to run the one-at-a-time validation sweeps around the best point of each
+    /// (view, problem, optimiser) (computed by the validation stage, see
+    /// [`crate::validate`]). Default `true`.
+    pub sweeps: bool,
+    /// Problems with more variables than this are not swept (two charts, full range and
+    /// zoomed, per 3 variables). Default 12.
+    pub sweep_max_dim: usize,
+    /// How to sweep (`[report.sweep]`). Default [`SweepSettings::default`]: 201 points
+    /// over the full bounds and 201 over x* ± 1 % of the range, relative tolerance 1e-9.
+    pub sweep: SweepSettings,
+    /// Whether to run each problem's downstream check on the best point of every
+    /// optimiser. Default `true`.
+    pub downstream: bool,
+    /// Whether to export the runs in the IOHprofiler format under `ioh/`. Default `true`.
+    pub ioh: bool,
+    /// Whether to export the runs of bbob problems in the COCO format under `coco/`, for
+    /// cocopp. Default `true`.
+    pub coco: bool,
+    /// The experiment's view names in file order (from `[[views]]`, not a `[report]`
+    /// key): the report renders one comparison per view in this order, each with the
+    /// stored validation of its own best runs. Empty: the records' views by name.
+    #[serde(skip)]
+    pub views: Vec<String>,
+    /// Plugin sections the report has beyond those its problems bring (by id, such as
+    /// `"claims"`; `optbench list` names the registered ones). Default `[]`.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sections: Vec<String>,
+}
+
+impl Default for ReportSettings {
+    fn default() -> Self {
+        ReportSettings {
+            name: String::new(),
+            title: String::new(),
+            budget_fractions: vec![0.01, 0.1, 0.5, 1.0],
+            target_precisions: (1..=8).map(|k| 10f64.powi(-k)).collect(),
+            alpha: 0.05,
+            sweeps: true,
+            sweep_max_dim: 12,
+            sweep: SweepSettings::default(),
+            downstream: true,
+            ioh: true,
+            coco: true,
+            views: Vec::new(),
+            sections: Vec::new(),
+        }
+    }
+}
+
+impl ReportSettings {
+    /// The settings of the validation stage (`sweeps`, `sweep_max_dim`, `sweep`,
+    /// `downstream`): they key the stored validation, not the experiment.
+    pub fn validation(&self) -> ValidationSettings {
+        ValidationSettings {
+            sweeps: self.sweeps,
+            sweep_max_dim: self.sweep_max_dim,
+            sweep: self.sweep.clone(),
+            downstream: self.downstream,
+        }
+    }
+
+    /// Checks every invariant; the error names the key and what is allowed.
+    ///
+    /// ```
+    /// let mut s = optbench_report::ReportSettings::default();
+    /// assert!(s.validate().is_ok());
+    /// s.alpha = 1.5;
+    /// assert!(s.validate().unwrap_err().to_string().contains("alpha"));
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        let bad = |key: &str, value: String, allowed: &str| Error::Param {
+            target: "[report]".into(),
+            message: format!("`{key}` = {value}: {allowed}"),
+        };
+        if let Some(f) = self
+            .budget_fractions
+            .iter()
+            .find(|f| !(**f > 0.0 && **f <= 1.0))
+        {
+            return Err(bad(
+                "budget_fractions",
+                f.to_string(),
+                "fractions in (0, 1]",
+            ));
+        }
+        if let Some(p) = self
+            .target_precisions
+            .iter()
+            .find(|p| !(p.is_finite() && **p >= 0.0))
+        {
+            return Err(bad(
+                "target_precisions",
+                p.to_string(),
+                "finite numbers >= 0",
+            ));
+        }
+        if !(self.alpha > 0.0 && self.alpha < 1.0) {
+            return Err(bad("alpha", self.alpha.to_string(), "a number in (0, 1)"));
+        }
+        Ok(self.sweep.validate()?)
+    }
+}

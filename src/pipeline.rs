@@ -1,0 +1,306 @@
+//! The pipeline as a library: run an experiment, validate its best points, render its
+//! report, merge shards; what `optbench run | validate | report | merge` do, callable
+//! from Rust without the command line.
+//!
+//! ```text
+//! Experiment --run--> results.jsonl --finish: validate--> validation.jsonl --render--> report
+//! ```
+//! Every function returns what it did as data (the records, the validation counts, the
+//! files written) and the notes a user should read (`notes`: a torn line dropped, runs
+//! missing from the grid, charts that could not be drawn); the CLI prints them, a library
+//! caller decides. Errors name the setting, the file or the key, never a CLI flag.
+//!
+//! ```no_run
+//! use optbench::pipeline::{self, RunOptions};
+//! # fn main() -> optbench::Result<()> {
+//! let registry = optbench::Registry::default();
+//! let exp = optbench::experiment::Experiment::load("experiments/paper.toml".as_ref(), &registry)?;
+//! let done = pipeline::run(&registry, &exp, &RunOptions::default().resume(true))?;
+//! println!("{} runs, report: {:?}", done.summary.records.len(), done.finished.map(|f| f.report.files.len()));
+//! # Ok(()) }
+//! ```
+
+use crate::error::{Error, Result};
+use crate::experiment::{Experiment, ExperimentFile};
+use crate::merge::Merged;
+use crate::observe::Observer;
+use crate::registry::Registry;
+use crate::runner::{RunSummary, Runner};
+use crate::shard::Shard;
+use crate::validate::Updated;
+use optbench_report::{Rendered, ReportSettings};
+use optbench_store::grid::Grid;
+use optbench_store::layout::ResultsDir;
+use optbench_store::lock::DirLock;
+use optbench_store::provenance::Producer;
+use optbench_store::record::RunRecord;
+use optbench_store::validation::ValidationSet;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// How to run an experiment: threads, resume or fresh, a shard, the producer named in
+/// provenance, observers of every run.
+#[derive(Clone)]
+#[must_use]
+pub struct RunOptions {
+    /// Worker threads (`None`: one per core).
+    pub threads: Option<usize>,
+    /// Skip runs already in the results.
+    pub resume: bool,
+    /// Start over: remove what optbench wrote in the output directory.
+    pub fresh: bool,
+    /// A progress bar on stderr (only if it is a terminal).
+    pub progress: bool,
+    /// Run only this share of the grid (then no validation and no report).
+    pub shard: Option<Shard>,
+    /// Who writes (provenance).
+    pub producer: Producer,
+    /// Observers of every run, beside the framework's own.
+    pub observers: Vec<Arc<dyn Observer>>,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            threads: None,
+            resume: false,
+            fresh: false,
+            progress: false,
+            shard: None,
+            producer: crate::build::producer(String::new()),
+            observers: Vec::new(),
+        }
+    }
+}
+
+impl std::fmt::Debug for RunOptions {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RunOptions")
+            .field("threads", &self.threads)
+            .field("resume", &self.resume)
+            .field("fresh", &self.fresh)
+            .field("shard", &self.shard)
+            .field("observers", &self.observers.len())
+            .finish()
+    }
+}
+
+impl RunOptions {
+    /// Skip runs already in the results.
+    pub fn resume(mut self, yes: bool) -> Self {
+        self.resume = yes;
+        self
+    }
+
+    /// Worker threads.
+    pub fn threads(mut self, n: usize) -> Self {
+        self.threads = Some(n);
+        self
+    }
+
+    /// Attach an observer to every run.
+    pub fn observe(mut self, observer: impl Observer + 'static) -> Self {
+        self.observers.push(Arc::new(observer));
+        self
+    }
+}
+
+/// What the validation and the report of a finished set did.
+#[derive(Debug, Clone)]
+pub struct Finished {
+    /// The stored validation, brought up to date.
+    pub validation: Updated,
+    /// The report's files.
+    pub report: Rendered,
+    /// What the user should read.
+    pub notes: Vec<String>,
+}
+
+/// What [`run`] did.
+#[derive(Debug, Clone)]
+pub struct RunOutcome {
+    /// The runs.
+    pub summary: RunSummary,
+    /// The validation and the report (`None` for a shard: merge renders).
+    pub finished: Option<Finished>,
+    /// What the user should read (before `finished`'s notes).
+    pub notes: Vec<String>,
+}
+
+/// Runs `exp` into `exp.out` (locked), then, unless a shard was asked for, validates and
+/// renders ([`finish`]).
+///
+/// # Errors
+/// An output directory optbench may not write to, a record that does not belong, an
+/// invalid setting, a file that cannot be written.
+pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Result<RunOutcome> {
+    optbench_store::io::check_out_dir(&exp.out, options.fresh)?;
+    optbench_store::io::remove_stale_temporaries(&exp.out);
+    let mut runner = Runner::new()
+        .resume(options.resume)
+        .fresh(options.fresh)
+        .progress(options.progress)
+        .shard(options.shard)
+        .producer(options.producer.clone());
+    for o in &options.observers {
+        runner = runner.observer(Arc::clone(o));
+    }
+    if let Some(n) = options.threads {
+        runner = runner.threads(n);
+    }
+    let lock = DirLock::acquire(&exp.out)?;
+    let summary = runner.run_locked(exp, &lock)?;
+    let notes = summary.notice.iter().cloned().collect();
+    let finished = match options.shard {
+        Some(_) => None,
+        None => Some(finish(registry, exp, &summary.records, options.threads)?),
+    };
+    Ok(RunOutcome {
+        summary,
+        finished,
+        notes,
+    })
+}
+
+/// The last step of run, merge and validate: the validation stage on the finished set
+/// (what is stale or missing in `validation.jsonl`), then the report.
+///
+/// # Errors
+/// As [`crate::validate::update`] and [`render`].
+pub fn finish(
+    registry: &Registry,
+    exp: &Experiment,
+    records: &[RunRecord],
+    threads: Option<usize>,
+) -> Result<Finished> {
+    let mut notes: Vec<String> = missing_note(exp.run_count(), records.len())
+        .into_iter()
+        .collect();
+    let settings = exp.report.validation();
+    let validation = crate::validate::update(&exp.out, &exp.problems, records, &settings, threads)?;
+    let report = render(registry, &exp.out, records, &validation.set, &exp.report)?;
+    notes.extend(report.warnings.iter().map(|w| format!("warning: {w}")));
+    Ok(Finished {
+        validation,
+        report,
+        notes,
+    })
+}
+
+/// Renders the report of `records` into `dir` with the sections and outputs `registry`
+/// brings for their problems (and those `settings.sections` asks for).
+///
+/// # Errors
+/// A section `settings` asks for that is not registered; as [`optbench_report::render`].
+pub fn render(
+    registry: &Registry,
+    dir: &Path,
+    records: &[RunRecord],
+    validation: &ValidationSet,
+    settings: &ReportSettings,
+) -> Result<Rendered> {
+    let problems = records.iter().map(|r| r.problem.as_str());
+    let extensions = registry.report_extensions(problems, &settings.sections)?;
+    Ok(optbench_report::render(
+        dir,
+        records,
+        validation,
+        settings,
+        &extensions,
+    )?)
+}
+
+/// `optbench validate DIR`: rebuilds the experiment from `dir/experiment.toml` (its
+/// plugins must be in `registry`; the inputs are the copies in `dir/inputs/`), brings the
+/// stored validation up to date and renders the report.
+///
+/// # Errors
+/// The directory is locked by another process, its experiment or records do not load.
+pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<Finished> {
+    let _lock = DirLock::acquire(dir)?;
+    let layout = ResultsDir::new(dir);
+    let mut exp = Experiment::load(&layout.experiment(), registry)?;
+    exp.out = dir.to_path_buf();
+    let grid = exp.grid();
+    let (records, mut notes) = checked_records(dir, &grid)?;
+    grid.write(dir)?;
+    let mut done = finish(registry, &exp, &records, threads)?;
+    notes.append(&mut done.notes);
+    done.notes = notes;
+    Ok(done)
+}
+
+/// `optbench report DIR`: renders `dir` from its files alone (experiment.toml for the
+/// settings, grid.json to check every record, results.jsonl, validation.jsonl); builds no
+/// plugin and runs no plugin code.
+///
+/// # Errors
+/// The directory is locked, a file is missing or malformed, no record belongs.
+pub fn report(registry: &Registry, dir: &Path) -> Result<(Rendered, Vec<String>)> {
+    let _lock = DirLock::acquire(dir)?;
+    let layout = ResultsDir::new(dir);
+    let path = layout.experiment();
+    let file = ExperimentFile::read(&path)?;
+    let name = file.name.clone().unwrap_or_else(|| "experiment".to_owned());
+    let settings = file.report_settings(&name).map_err(|e| match e {
+        Error::Experiment { message, .. } => Error::Experiment {
+            file: path.clone(),
+            message,
+        },
+        other => other,
+    })?;
+    let grid = Grid::read(dir)?;
+    let (records, mut notes) = checked_records(dir, &grid)?;
+    notes.extend(missing_note(grid.run_count(), records.len()));
+    let validation = optbench_store::validation::read(&layout.validation())?;
+    notes.extend(validation.notes.iter().map(|n| format!("warning: {n}")));
+    let rendered = render(registry, dir, &records, &validation, &settings)?;
+    notes.extend(rendered.warnings.iter().map(|w| format!("warning: {w}")));
+    Ok((rendered, notes))
+}
+
+/// `optbench merge DIR... --out DIR`: the shards merged into `out`, validated and
+/// rendered.
+///
+/// # Errors
+/// As [`crate::merge::merge`] and [`finish`].
+pub fn merge(
+    registry: &Registry,
+    dirs: &[PathBuf],
+    out: &Path,
+    allow_partial: bool,
+    producer: &Producer,
+) -> Result<(Merged, Finished)> {
+    let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
+    let finished = finish(registry, &merged.experiment, &merged.records, None)?;
+    Ok((merged, finished))
+}
+
+/// The records of `dir/results.jsonl` that belong to `grid` (every line checked, see
+/// [`optbench_store::grid`]), in the grid's order, with the notice of a torn last line;
+/// an error when it holds none.
+fn checked_records(dir: &Path, grid: &Grid) -> Result<(Vec<RunRecord>, Vec<String>)> {
+    let results = ResultsDir::new(dir).results();
+    optbench_store::io::remove_stale_temporaries(dir);
+    let checked = optbench_store::grid::read_checked(&results, grid)?;
+    let notes = checked.torn_notice().into_iter().collect();
+    let mut records = checked.into_records();
+    if records.is_empty() {
+        return Err(Error::Experiment {
+            file: results,
+            message: "holds no complete run to report".into(),
+        });
+    }
+    grid.sort(&mut records);
+    Ok((records, notes))
+}
+
+/// The note that `have` of a grid's `all` runs are there, when some are missing.
+fn missing_note(all: usize, have: usize) -> Option<String> {
+    let missing = all.saturating_sub(have);
+    (missing > 0).then(|| {
+        format!(
+            "note: {missing} of the grid's {all} runs are not in the results; the report covers the others"
+        )
+    })
+}
