@@ -17,7 +17,7 @@ pub struct Summary {
     pub q3: f64,
     /// The largest value.
     pub worst: f64,
-    /// Arithmetic mean (`+inf` if any value is `+inf`).
+    /// Arithmetic mean (`+inf` if any value is `+inf`), from a compensated sum.
     pub mean: f64,
     /// Sample standard deviation (divisor n - 1); `None` for n = 1 or when a value is
     /// infinite.
@@ -25,6 +25,11 @@ pub struct Summary {
 }
 
 /// The [`Summary`] of `values`, or `None` if it is empty. Quartiles as [`quantile`].
+///
+/// The mean is Neumaier's compensated sum divided by n; the standard deviation comes from
+/// the corrected two-pass sum of squares `sum (x - m)^2 - (sum (x - m))^2 / n` about that
+/// mean m (both sums compensated), so that it stays exact to a few ulps when the spread is
+/// far below the rounding of the mean (29 equal values and one an ulp above).
 ///
 /// ```
 /// let s = optbench_stats::summarize(&[4.0, 1.0, 3.0, 2.0]).unwrap();
@@ -38,10 +43,17 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
     let mut sorted = values.to_vec();
     sorted.sort_by(f64::total_cmp);
     let n = sorted.len();
-    let mean = sorted.iter().sum::<f64>() / n as f64;
+    let mean = if sorted[n - 1].is_finite() {
+        compensated_sum(sorted.iter().copied()) / n as f64
+    } else {
+        f64::INFINITY
+    };
     let sd = (n > 1 && mean.is_finite()).then(|| {
-        let ss: f64 = sorted.iter().map(|v| (v - mean).powi(2)).sum();
-        (ss / (n - 1) as f64).sqrt()
+        // The corrected two-pass algorithm (Chan, Golub and LeVeque 1983, eq. 1.7): the
+        // second term removes the error of the rounded mean, both sums compensated.
+        let ss = compensated_sum(sorted.iter().map(|v| (v - mean).powi(2)));
+        let drift = compensated_sum(sorted.iter().map(|v| v - mean));
+        ((ss - drift * drift / n as f64).max(0.0) / (n - 1) as f64).sqrt()
     });
     Some(Summary {
         n,
@@ -53,6 +65,22 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
         mean,
         sd,
     })
+}
+
+/// Neumaier's (1974) compensated sum: Kahan's, also exact when an addend is larger than the
+/// running sum. Finite addends only.
+fn compensated_sum(values: impl Iterator<Item = f64>) -> f64 {
+    let (mut sum, mut compensation) = (0.0f64, 0.0f64);
+    for v in values {
+        let t = sum + v;
+        compensation += if sum.abs() >= v.abs() {
+            (sum - t) + v
+        } else {
+            (v - t) + sum
+        };
+        sum = t;
+    }
+    sum + compensation
 }
 
 /// The `p`-quantile of an ascending, non-empty sample by linear interpolation between order
@@ -94,6 +122,32 @@ mod tests {
         // type 7: h = 7 * 0.25 = 1.75 -> 4 + 0.75 * 0 = 4; h = 5.25 -> 5 + 0.25 * 2 = 5.5
         assert_relative_eq!(s.q1, 4.0);
         assert_relative_eq!(s.q3, 5.5);
+    }
+
+    #[test]
+    fn sd_is_exact_below_the_rounding_of_the_mean() {
+        // 29 copies of 0.0791201617794 and one of the next double up (0.07912016177940001):
+        // the exact sample sd of these doubles is ulp / sqrt(30) = 2.533725810203382e-18
+        // (Python 3.11.7, statistics.stdev, which sums exactly in fractions; also the
+        // square root at 200 bits with mpmath 1.4.1 of the exact Fraction variance).
+        // The plain two-pass formula gives ulp / sqrt(29) (NumPy: 1.3877787807814457e-17
+        // with a naive mean).
+        let x = 0.0791201617794f64;
+        let mut v = vec![x; 29];
+        v.push(f64::from_bits(x.to_bits() + 1));
+        let s = summarize(&v).unwrap();
+        assert_eq!(s.sd, Some(2.533725810203382e-18));
+        // 1e9 + 0.1, ..., 1e9 + 0.4 (as doubles): exact sd 0.129099414093878 (the same
+        // exact computation; np.std(ddof=1) gives 0.1290994140939514).
+        let s = summarize(&[1e9 + 0.1, 1e9 + 0.2, 1e9 + 0.3, 1e9 + 0.4]).unwrap();
+        assert_relative_eq!(s.sd.unwrap(), 0.129099414093878, max_relative = 4e-16);
+        // 10 x 0.1 and 0.7: exact mean 0.15454545454545454, sd 0.18090680674665816
+        // (statistics.fmean / statistics.stdev).
+        let mut v = vec![0.1; 10];
+        v.push(0.7);
+        let s = summarize(&v).unwrap();
+        assert_eq!(s.mean, 0.15454545454545454);
+        assert_relative_eq!(s.sd.unwrap(), 0.18090680674665816, max_relative = 4e-16);
     }
 
     #[test]

@@ -1,8 +1,13 @@
 //! Statistics a benchmark report needs to say "A beats B".
 //!
-//! - [`summarize`]: best / quartiles / median / mean / sd / worst of a sample.
+//! - [`summarize`]: best / quartiles / median / mean / sd / worst of a sample (mean by a
+//!   compensated sum, sd by the corrected two-pass algorithm: exact to a few ulps).
+//! - [`erfc`], [`normal_sf`], [`normal_cdf`], [`normal_quantile`]: the standard normal to a
+//!   few ulps relative, tails included (`erfc` is msun's `s_erf.c`, as the C library's
+//!   and so Python's `math.erfc`); every normal-approximation p-value here uses them.
 //! - [`rank_sum`]: the Wilcoxon rank-sum (Mann-Whitney U) test, exact for small samples
-//!   without ties, normal approximation with tie and continuity correction otherwise.
+//!   without ties, normal approximation with tie and continuity correction otherwise
+//!   (SciPy's `mannwhitneyu` to ~1e-14 relative).
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
@@ -20,6 +25,7 @@ mod descriptive;
 mod effect;
 mod friedman;
 mod holm;
+mod normal;
 mod rank_sum;
 mod ranks;
 mod runtime;
@@ -28,6 +34,7 @@ pub use descriptive::{Summary, quantile, summarize};
 pub use effect::{Magnitude, a12};
 pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, studentized_range_cdf};
 pub use holm::holm;
+pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
 pub use runtime::{Ert, ert, hitting_time};

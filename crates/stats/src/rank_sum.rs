@@ -1,8 +1,8 @@
 //! The Wilcoxon rank-sum (Mann-Whitney U) test.
 
+use super::normal::normal_sf;
 use super::ranks::{mid_ranks, tie_sizes};
 use serde::Serialize;
-use statrs::distribution::{ContinuousCDF, Normal};
 
 /// Both samples must be smaller than this for the exact distribution (R's `wilcox.test`
 /// rule); larger samples use the normal approximation.
@@ -41,7 +41,9 @@ pub struct RankSum {
 /// (Mann and Whitney 1947), in exact integer arithmetic. Otherwise the normal
 /// approximation with mean `n_x n_y / 2`, the tie-corrected variance
 /// `n_x n_y / 12 ((N + 1) - sum(t^3 - t) / (N (N - 1)))` and a continuity correction of
-/// 0.5 towards the mean, as R's `wilcox.test(correct = TRUE)` and SciPy's `mannwhitneyu`.
+/// 0.5 towards the mean, as R's `wilcox.test(correct = TRUE)` and SciPy's `mannwhitneyu`
+/// (`p = erfc(|z| / sqrt 2)` by [`normal_sf`](crate::normal_sf), equal to SciPy's to
+/// ~1e-15 relative however small).
 /// When every value is tied, `p = 1`. `None` if a sample is empty.
 ///
 /// ```
@@ -90,7 +92,7 @@ pub fn rank_sum(x: &[f64], y: &[f64]) -> Option<RankSum> {
     }
     let d = u - mean;
     let z = (d - 0.5 * d.signum()) / var.sqrt();
-    let p = (2.0 * Normal::standard().sf(z.abs())).min(1.0);
+    let p = (2.0 * normal_sf(z.abs())).min(1.0);
     Some(RankSum {
         u,
         z: Some(z),
@@ -168,6 +170,26 @@ mod tests {
             }
             assert_eq!(u_distribution(n, m), d, "symmetric in (m, n)");
         }
+    }
+
+    #[test]
+    fn normal_p_values_equal_scipy_far_in_the_tail() {
+        // x = 0, 1, ..., 59 and y = x + 27.5: no ties, 60 values each (normal method).
+        // SciPy 1.17.1, scipy.stats.mannwhitneyu(x, y, method='asymptotic'):
+        // statistic 528.0, pvalue 2.4952807993994337e-11.
+        let x: Vec<f64> = (0..60).map(f64::from).collect();
+        let y: Vec<f64> = x.iter().map(|v| v + 27.5).collect();
+        let t = rank_sum(&x, &y).unwrap();
+        assert_eq!((t.u, t.method), (528.0, RankSumMethod::Normal));
+        assert_relative_eq!(t.p, 2.4952807993994337e-11, max_relative = 1e-14);
+        // Each of 0..20 three times against each of 9..29 three times (ties).
+        // scipy.stats.mannwhitneyu(np.repeat(np.arange(20.0), 3),
+        // np.repeat(np.arange(20.0) + 9, 3)): statistic 544.5, pvalue 4.3313885213697824e-11.
+        let x: Vec<f64> = (0..60).map(|i| f64::from(i / 3)).collect();
+        let y: Vec<f64> = x.iter().map(|v| v + 9.0).collect();
+        let t = rank_sum(&x, &y).unwrap();
+        assert_eq!(t.u, 544.5);
+        assert_relative_eq!(t.p, 4.3313885213697824e-11, max_relative = 1e-14);
     }
 
     #[test]
