@@ -8,6 +8,10 @@
 //! - [`rank_sum`]: the Wilcoxon rank-sum (Mann-Whitney U) test, exact for small samples
 //!   without ties, normal approximation with tie and continuity correction otherwise
 //!   (SciPy's `mannwhitneyu` to ~1e-14 relative).
+//! - [`signed_rank`]: the Wilcoxon signed-rank test of paired samples, equal to SciPy's
+//!   `wilcoxon(x, y)` with its defaults: zero differences dropped; exact without ties or
+//!   zeros up to 50 pairs, the exact sign-flip distribution with them up to 13 pairs, the
+//!   tie-corrected normal approximation otherwise.
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
@@ -29,6 +33,7 @@ mod normal;
 mod rank_sum;
 mod ranks;
 mod runtime;
+mod signed_rank;
 
 pub use descriptive::{Summary, quantile, summarize};
 pub use effect::{Magnitude, a12};
@@ -38,3 +43,4 @@ pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
 pub use runtime::{Ert, ert, hitting_time};
+pub use signed_rank::{SignedRank, SignedRankMethod, signed_rank};
