@@ -55,17 +55,12 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
     if n < 2 || k < 2 || blocks.iter().any(|b| b.len() != k) {
         return None;
     }
-    let mut mean_ranks = vec![0.0; k];
-    let mut ties = 0.0;
-    for block in blocks {
-        for (m, r) in mean_ranks.iter_mut().zip(mid_ranks(block)) {
-            *m += r / n as f64;
-        }
-        ties += tie_sizes(block)
-            .into_iter()
-            .map(|t| (t * t * t - t) as f64)
-            .sum::<f64>();
-    }
+    let mean_ranks = mean_ranks(blocks, k);
+    let ties: f64 = blocks
+        .iter()
+        .flat_map(|block| tie_sizes(block))
+        .map(|t| (t * t * t - t) as f64)
+        .sum();
     let (nf, kf) = (n as f64, k as f64);
     let sum_sq: f64 = mean_ranks.iter().map(|r| r * r).sum();
     let chi2_uncorrected =
@@ -96,6 +91,19 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
         iman_davenport,
         p_iman_davenport,
     })
+}
+
+/// The average over the blocks of each method's mid-rank within its block (1 = lowest
+/// value = best); every block holds k values.
+pub(crate) fn mean_ranks(blocks: &[Vec<f64>], k: usize) -> Vec<f64> {
+    // Rank sums are exact (multiples of 1/2), so the one division rounds once.
+    let mut sums = vec![0.0; k];
+    for block in blocks {
+        for (m, r) in sums.iter_mut().zip(mid_ranks(block)) {
+            *m += r;
+        }
+    }
+    sums.iter().map(|s| s / blocks.len() as f64).collect()
 }
 
 /// `P(W <= w)` for the range W of k independent standard normal values (the studentized

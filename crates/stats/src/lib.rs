@@ -12,6 +12,10 @@
 //!   `wilcoxon(x, y)` with its defaults: zero differences dropped; exact without ties or
 //!   zeros up to 50 pairs, the exact sign-flip distribution with them up to 13 pairs, the
 //!   tie-corrected normal approximation otherwise.
+//! - [`pairwise_signed_rank`]: [`signed_rank`] between every pair of methods over the
+//!   problems, Holm-adjusted, with the mean ranks of [`friedman`] (Benavoli, Corani and
+//!   Mangili 2016); [`PairwiseSignedRank::groups`] gives the bars of the CD diagram at a
+//!   level alpha (maximal runs in mean-rank order with no significant pair, as autorank).
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
@@ -30,6 +34,7 @@ mod effect;
 mod friedman;
 mod holm;
 mod normal;
+mod pairwise;
 mod rank_sum;
 mod ranks;
 mod runtime;
@@ -40,6 +45,7 @@ pub use effect::{Magnitude, a12};
 pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, studentized_range_cdf};
 pub use holm::holm;
 pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
+pub use pairwise::{PairwiseSignedRank, SignedRankPair, pairwise_signed_rank};
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
 pub use runtime::{Ert, ert, hitting_time};
