@@ -16,6 +16,10 @@
 //!   problems, Holm-adjusted, with the mean ranks of [`friedman`] (Benavoli, Corani and
 //!   Mangili 2016); [`PairwiseSignedRank::groups`] gives the bars of the CD diagram at a
 //!   level alpha (maximal runs in mean-rank order with no significant pair, as autorank).
+//! - [`bayes_signed_rank`]: the Bayesian signed-rank test with a Dirichlet process prior
+//!   (Benavoli et al. 2017), baycomp's `SignedRankTest` with the arguments swapped (lower
+//!   is better here): P(x better), P(rope), P(y better) by seeded Monte Carlo, with points
+//!   for a simplex plot.
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
@@ -29,6 +33,7 @@
 #![deny(missing_docs)]
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
+mod bayes_signed_rank;
 mod descriptive;
 mod effect;
 mod friedman;
@@ -40,6 +45,7 @@ mod ranks;
 mod runtime;
 mod signed_rank;
 
+pub use bayes_signed_rank::{BAYCOMP_PRIOR, BayesSignedRank, PLOT_POINTS, bayes_signed_rank};
 pub use descriptive::{Summary, quantile, summarize};
 pub use effect::{Magnitude, a12};
 pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, studentized_range_cdf};
