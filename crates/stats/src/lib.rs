@@ -25,6 +25,11 @@
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
 //!   and the Nemenyi critical difference for the CD diagram (Demšar 2006).
 //! - [`ert`] and [`hitting_time`]: fixed-target measures (COCO's expected running time).
+//! - [`performance_profile`] (Dolan and Moré 2002) and [`data_profile`] (Moré and Wild
+//!   2009): step functions per solver over a table of costs (`+inf` = failed), as
+//!   [`Profile`]; [`convergence_target`] and [`converged_at`]: Moré and Wild's
+//!   convergence test `f <= f_L + tau (f_0 - f_L)` and the first evaluation of a trace
+//!   passing it.
 //!
 //! Every function takes plain slices of `f64` where **lower is better** (minimisation);
 //! values may be `+inf` (a run with no finite value), never NaN (callers map NaN to
@@ -40,6 +45,7 @@ mod friedman;
 mod holm;
 mod normal;
 mod pairwise;
+mod profiles;
 mod rank_sum;
 mod ranks;
 mod runtime;
@@ -52,6 +58,7 @@ pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, student
 pub use holm::holm;
 pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
 pub use pairwise::{PairwiseSignedRank, SignedRankPair, pairwise_signed_rank};
+pub use profiles::{Profile, converged_at, convergence_target, data_profile, performance_profile};
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
 pub use runtime::{Ert, ert, hitting_time};
