@@ -20,6 +20,9 @@
 //!   (Benavoli et al. 2017), baycomp's `SignedRankTest` with the arguments swapped (lower
 //!   is better here): P(x better), P(rope), P(y better) by seeded Monte Carlo, with points
 //!   for a simplex plot.
+//! - [`rank_sum_sample_size`] and [`rank_sum_power`]: runs per group for the rank-sum test
+//!   to detect an `A_12` at a level and power, and the power of a given size, by
+//!   Noether's (1987) normal approximation for equal groups.
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
@@ -45,6 +48,7 @@ mod friedman;
 mod holm;
 mod normal;
 mod pairwise;
+mod power;
 mod profiles;
 mod rank_sum;
 mod ranks;
@@ -58,6 +62,7 @@ pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, student
 pub use holm::holm;
 pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
 pub use pairwise::{PairwiseSignedRank, SignedRankPair, pairwise_signed_rank};
+pub use power::{rank_sum_power, rank_sum_sample_size};
 pub use profiles::{Profile, converged_at, convergence_target, data_profile, performance_profile};
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
