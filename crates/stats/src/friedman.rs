@@ -1,8 +1,9 @@
 //! The Friedman test over problems, and the Nemenyi post-hoc test (Demšar 2006).
 
+use super::normal::normal_cdf;
 use super::ranks::{mid_ranks, tie_sizes};
 use serde::Serialize;
-use statrs::distribution::{ChiSquared, ContinuousCDF, FisherSnedecor, Normal};
+use statrs::distribution::{ChiSquared, ContinuousCDF, FisherSnedecor};
 
 /// The Friedman test of k methods over N blocks (problems).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -114,11 +115,10 @@ pub fn studentized_range_cdf(w: f64, k: usize) -> f64 {
     if w <= 0.0 || k < 2 {
         return if k < 2 { 1.0 } else { 0.0 };
     }
-    let nd = Normal::standard();
     let (a, b, intervals) = (-9.0f64, 9.0f64, 3000usize);
     let h = (b - a) / intervals as f64;
     let f = |z: f64| {
-        let inner = (nd.cdf(z + w) - nd.cdf(z)).max(0.0);
+        let inner = (normal_cdf(z + w) - normal_cdf(z)).max(0.0);
         (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt() * inner.powi(k as i32 - 1)
     };
     let mut s = f(a) + f(b);
@@ -176,6 +176,7 @@ pub fn nemenyi_p(d: f64, k: usize, n: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use statrs::distribution::Normal;
 
     #[test]
     fn range_of_two_normals_is_sqrt2_half_normal() {

@@ -36,7 +36,9 @@
 //!
 //! Every function takes plain slices of `f64` where **lower is better** (minimisation);
 //! values may be `+inf` (a run with no finite value), never NaN (callers map NaN to
-//! `+inf`, as the framework does for objective values). Distributions come from `statrs`.
+//! `+inf`, as the framework does for objective values). The normal distribution is this
+//! crate's own ([`erfc`]), the chi-square and F distributions come from `statrs`, random
+//! draws from `rand_chacha`.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
