@@ -108,8 +108,8 @@ fn horner(c: &[f64], s: f64) -> f64 {
 }
 
 /// The complementary error function `erfc(x) = 2 / sqrt(pi) integral_x^inf exp(-t^2) dt`,
-/// with a relative error below 1 ulp everywhere it is a normal number (it underflows to
-/// subnormals beyond x ~ 26.5).
+/// with a relative error of about an ulp wherever the result is a normal number (it
+/// underflows to subnormals beyond x ~ 26.5, and to 0 from 28).
 ///
 /// msun's algorithm (see the module notice): a rational approximation of `erf` below
 /// 0.84375, of `erf(x) - 0.845` on [0.84375, 1.25], and beyond that of
