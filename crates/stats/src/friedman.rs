@@ -1,8 +1,9 @@
 //! The Friedman test over problems, and the Nemenyi post-hoc test (Demšar 2006).
 
+use super::normal::normal_cdf;
 use super::ranks::{mid_ranks, tie_sizes};
 use serde::Serialize;
-use statrs::distribution::{ChiSquared, ContinuousCDF, FisherSnedecor, Normal};
+use statrs::distribution::{ChiSquared, ContinuousCDF, FisherSnedecor};
 
 /// The Friedman test of k methods over N blocks (problems).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -55,17 +56,12 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
     if n < 2 || k < 2 || blocks.iter().any(|b| b.len() != k) {
         return None;
     }
-    let mut mean_ranks = vec![0.0; k];
-    let mut ties = 0.0;
-    for block in blocks {
-        for (m, r) in mean_ranks.iter_mut().zip(mid_ranks(block)) {
-            *m += r / n as f64;
-        }
-        ties += tie_sizes(block)
-            .into_iter()
-            .map(|t| (t * t * t - t) as f64)
-            .sum::<f64>();
-    }
+    let mean_ranks = mean_ranks(blocks, k);
+    let ties: f64 = blocks
+        .iter()
+        .flat_map(|block| tie_sizes(block))
+        .map(|t| (t * t * t - t) as f64)
+        .sum();
     let (nf, kf) = (n as f64, k as f64);
     let sum_sq: f64 = mean_ranks.iter().map(|r| r * r).sum();
     let chi2_uncorrected =
@@ -98,6 +94,19 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
     })
 }
 
+/// The average over the blocks of each method's mid-rank within its block (1 = lowest
+/// value = best); every block holds k values.
+pub(crate) fn mean_ranks(blocks: &[Vec<f64>], k: usize) -> Vec<f64> {
+    // Rank sums are exact (multiples of 1/2), so the one division rounds once.
+    let mut sums = vec![0.0; k];
+    for block in blocks {
+        for (m, r) in sums.iter_mut().zip(mid_ranks(block)) {
+            *m += r;
+        }
+    }
+    sums.iter().map(|s| s / blocks.len() as f64).collect()
+}
+
 /// `P(W <= w)` for the range W of k independent standard normal values (the studentized
 /// range with infinite degrees of freedom):
 /// `k * integral phi(z) [Phi(z + w) - Phi(z)]^(k - 1) dz`, by composite Simpson's rule on
@@ -106,11 +115,10 @@ pub fn studentized_range_cdf(w: f64, k: usize) -> f64 {
     if w <= 0.0 || k < 2 {
         return if k < 2 { 1.0 } else { 0.0 };
     }
-    let nd = Normal::standard();
     let (a, b, intervals) = (-9.0f64, 9.0f64, 3000usize);
     let h = (b - a) / intervals as f64;
     let f = |z: f64| {
-        let inner = (nd.cdf(z + w) - nd.cdf(z)).max(0.0);
+        let inner = (normal_cdf(z + w) - normal_cdf(z)).max(0.0);
         (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt() * inner.powi(k as i32 - 1)
     };
     let mut s = f(a) + f(b);
@@ -168,6 +176,7 @@ pub fn nemenyi_p(d: f64, k: usize, n: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use statrs::distribution::Normal;
 
     #[test]
     fn range_of_two_normals_is_sqrt2_half_normal() {
