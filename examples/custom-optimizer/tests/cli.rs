@@ -86,6 +86,22 @@ fn runs_and_beats_random_search_on_the_sphere() {
     // not below 0.1 (the volume of a ball of radius 0.3 is ~1e-5 of the box).
     assert!(best["one_plus_one"].iter().all(|&f| f < 1e-6), "{best:?}");
     assert!(best["random"].iter().all(|&f| f > 1e-1), "{best:?}");
+    // This crate's report section (registered for sphere problems) names the leader the
+    // records show, in the report and in summary.json; its output writes report.txt.
+    assert!(report.contains("## Leaderboard"), "{report}");
+    let row = report
+        .lines()
+        .find(|l| l.starts_with('|') && l.contains("sphere?dim=5") && l.contains("one_plus_one"));
+    assert!(row.is_some(), "{report}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["leaderboard"][0]["leader"], "one_plus_one");
+    let plain = std::fs::read_to_string(dir.path().join("report.txt")).unwrap();
+    assert!(
+        plain.starts_with("Benchmark report: ") && plain.contains("\nLeaderboard\n"),
+        "{plain}"
+    );
 }
 
 #[test]

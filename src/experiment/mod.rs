@@ -99,11 +99,14 @@
 //! smaller budget is the prefix of the same run at a larger one.
 
 use crate::error::{Error, Result};
-use crate::fingerprint::Identity;
+pub mod fingerprint;
+pub mod suite;
+
 use crate::registry::{
     BuiltOptimizer, BuiltProblem, Registry, Spec, finite_toml, toml_table_to_json,
 };
 use crate::report::ReportSettings;
+use fingerprint::Identity;
 use optbench_store::grid::{Cell as GridCell, Grid, GridView};
 use optbench_store::inputs::{InputFile, Locator};
 pub use optbench_store::record::Budget;
@@ -145,7 +148,7 @@ pub struct ExperimentFile {
     pub problems: Vec<PluginFile>,
     /// Suites, each expanded into problems after `problems` ([`crate::suite`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub suites: Vec<crate::suite::SuiteFile>,
+    pub suites: Vec<suite::SuiteFile>,
     /// Optimisers, each `id` (or `id@preset`) plus parameters.
     pub optimizers: Vec<PluginFile>,
     /// Comparisons at their own budgets (see the module docs); empty: one comparison of
@@ -574,8 +577,7 @@ impl Experiment {
         };
         let (mut problems, inputs): (Vec<_>, Vec<_>) = built.into_iter().unzip();
         let inputs: Vec<InputFile> = inputs.into_iter().flatten().collect();
-        crate::suite::build_into(&mut problems, &file.suites, file.repetitions, registry)
-            .map_err(fail)?;
+        suite::build_into(&mut problems, &file.suites, file.repetitions, registry).map_err(fail)?;
         let per_dim = file.budget.evaluations_per_dim;
         let evaluations = match (file.budget.evaluations, per_dim) {
             (Some(e), _) => e,

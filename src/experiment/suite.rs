@@ -38,7 +38,7 @@
 //! `1-5,61-70`; 2018-2020 `1-5,71-80`; 2021-2022 `1-5,91-100`; 2023 and later
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO.
 
-use crate::experiment::PluginFile;
+use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;

@@ -36,10 +36,11 @@
 //! Not part of it: the name, `description`, `out`, and `[report]` (title, targets, sweeps,
 //! alpha ...): they change what the report says, not what a run computes.
 
-use crate::experiment::{Budget, View};
+use super::View;
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use optbench_store::hash::sha256_hex;
 use optbench_store::inputs::InputFile;
+use optbench_store::record::Budget;
 use serde_json::{Value, json};
 
 /// The version of the record format (`results.jsonl` line schema and the meaning of its

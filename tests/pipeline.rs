@@ -1,0 +1,128 @@
+//! The pipeline as a library: an experiment run, validated and reported without the CLI;
+//! observers see every evaluation; the paper's claims are the path problem's section.
+
+use optbench::Registry;
+use optbench::experiment::Experiment;
+use optbench::observe::{Generation, Observer, RunInfo};
+use optbench::pipeline::{self, RunOptions};
+use optbench::record::RunRecord;
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::Mutex;
+
+/// Counts the evaluations each run's generations report, and the runs that ended.
+#[derive(Default)]
+struct Evaluations {
+    per_run: Mutex<BTreeMap<(String, String, u32), u64>>,
+    ended: Mutex<Vec<(String, String, u32, u64)>>,
+}
+
+impl Observer for Evaluations {
+    fn on_generation(&self, run: &RunInfo<'_>, g: &Generation<'_>) {
+        let key = (run.problem.to_owned(), run.optimizer.to_owned(), run.rep);
+        *self.per_run.lock().unwrap().entry(key).or_default() += g.values.len() as u64;
+    }
+    fn on_run_end(&self, run: &RunInfo<'_>, record: &RunRecord) {
+        let row = (
+            run.problem.to_owned(),
+            run.optimizer.to_owned(),
+            run.rep,
+            record.evaluations,
+        );
+        self.ended.lock().unwrap().push(row);
+    }
+}
+
+fn experiment(dir: &Path, body: &str) -> Experiment {
+    let text = format!(
+        "name = \"t\"\nseed = 3\nout = \"{}\"\n{body}",
+        dir.display()
+    );
+    Experiment::parse(&text, &dir.join("t.toml"), &Registry::default()).unwrap()
+}
+
+#[test]
+fn an_observer_attached_from_the_library_sees_every_evaluation() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    // DE's generations (15 x 2 = 30 points) do not divide 500: the last one is cut.
+    let exp = experiment(
+        &out,
+        "repetitions = 3\n[budget]\nevaluations = 500\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n\
+         [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+    );
+    let seen = std::sync::Arc::new(Evaluations::default());
+    let options = RunOptions::default().threads(2).observe(seen.clone());
+    let done = pipeline::run(&Registry::default(), &exp, &options).unwrap();
+    assert_eq!(done.summary.records.len(), 6);
+    let per_run = seen.per_run.lock().unwrap();
+    assert_eq!(per_run.len(), 6);
+    for r in &done.summary.records {
+        assert_eq!(r.evaluations, 500, "{}", r.optimizer);
+        let key = (r.problem.clone(), r.optimizer.clone(), r.rep);
+        assert_eq!(
+            per_run[&key], 500,
+            "{key:?}: the budget, counted by the observer"
+        );
+    }
+    let ended = seen.ended.lock().unwrap();
+    assert_eq!(ended.len(), 6);
+    assert!(ended.iter().all(|e| e.3 == 500));
+    // ... and the pipeline validated and rendered without the CLI.
+    let finished = done.finished.expect("not a shard: validated and rendered");
+    assert!(
+        finished
+            .report
+            .files
+            .iter()
+            .any(|f| f.ends_with("report.md"))
+    );
+    assert!(out.join("validation.jsonl").is_file());
+}
+
+#[test]
+fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let bbob_out = dir.path().join("bbob");
+    let bbob = experiment(
+        &bbob_out,
+        "repetitions = 1\n[budget]\nevaluations = 200\n\
+         [[suites]]\nid = \"bbob\"\nfunctions = \"1-2\"\ndimensions = [2]\ninstances = \"1-2\"\n\
+         [[optimizers]]\nid = \"coa\"\n[[optimizers]]\nid = \"ga\"\n",
+    );
+    pipeline::run(&registry, &bbob, &RunOptions::default()).unwrap();
+    let md = std::fs::read_to_string(bbob_out.join("report.md")).unwrap();
+    assert!(!md.contains("The paper's claims"), "{md}");
+    assert!(!md.contains("Tracking"), "{md}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(bbob_out.join("summary.json")).unwrap())
+            .unwrap();
+    assert!(summary.get("claims").is_none());
+
+    let path_out = dir.path().join("path");
+    let path = experiment(
+        &path_out,
+        "repetitions = 2\n[budget]\nevaluations = 300\n\
+         [[problems]]\nid = \"path@s1\"\n\
+         [[optimizers]]\nid = \"coa\"\n[[optimizers]]\nid = \"ga\"\n",
+    );
+    pipeline::run(&registry, &path, &RunOptions::default()).unwrap();
+    let md = std::fs::read_to_string(path_out.join("report.md")).unwrap();
+    assert!(
+        md.contains("## The paper's claims against this run"),
+        "{md}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path_out.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        summary["claims"]["claims"].as_array().map(Vec::len),
+        Some(4)
+    );
+    // `optbench report DIR` from the library gives the same report.
+    let before = std::fs::read(path_out.join("report.md")).unwrap();
+    pipeline::report(&registry, &path_out).unwrap();
+    assert_eq!(std::fs::read(path_out.join("report.md")).unwrap(), before);
+}
