@@ -5,7 +5,6 @@ use optbench_stats::{
     Magnitude, RankSumMethod, a12, ert, friedman, hitting_time, holm, nemenyi_cd, nemenyi_p,
     nemenyi_q, rank_sum,
 };
-use statrs::distribution::{ContinuousCDF, Normal};
 
 /// Hollander and Wolfe (1973), *Nonparametric Statistical Methods*, p. 69 (the example of
 /// R's `?wilcox.test`): permeability constants, x = at term, y = 12-26 weeks. R reports
@@ -68,7 +67,8 @@ fn mann_whitney_normal_with_ties() {
     let z = -7.0 / (95.0f64 / 6.0).sqrt();
     assert_relative_eq!(t.z.unwrap(), z, max_relative = 1e-12);
     assert!((z + 1.75919).abs() < 1e-5);
-    assert!((t.p - 2.0 * Normal::standard().cdf(z)).abs() < 1e-12);
+    // 2 Phi(z) = erfc(|z| / sqrt 2) = 0.0785458509511907 (Python's math.erfc, libm).
+    assert_relative_eq!(t.p, 0.0785458509511907, max_relative = 1e-14);
     assert!((t.p - 0.07855).abs() < 1e-5, "p = {}", t.p);
     // Every value tied: no evidence at all.
     let all = rank_sum(&[1.0, 1.0], &[1.0, 1.0, 1.0]).unwrap();

@@ -105,12 +105,14 @@ pub struct Rendered {
 /// Invalid `settings` (naming the key), or a file that cannot be written (naming it).
 ///
 /// ```no_run
-/// # fn main() -> optbench::Result<()> {
-/// # let (records, problems) = (vec![], vec![]);
-/// let settings = optbench_report::ReportSettings::default();
-/// let validation =
-///     optbench::validate::run(&problems, &records, &settings.validation(), None)?;
-/// let out = optbench_report::render("reports/demo".as_ref(), &records, &validation, &settings)?;
+/// # fn main() -> optbench_report::Result<()> {
+/// use optbench_report::{Extensions, ReportSettings, render};
+/// use optbench_store::{layout::ResultsDir, validation};
+/// let dir = ResultsDir::new("reports/demo");
+/// let (records, _torn) = optbench_store::io::read_results(&dir.results())?;
+/// let stored = validation::read(&dir.validation())?;
+/// let settings = ReportSettings::default();
+/// let out = render(dir.root(), &records, &stored, &settings, &Extensions::default())?;
 /// println!("wrote {} files", out.files.len());
 /// # Ok(()) }
 /// ```
@@ -175,7 +177,7 @@ pub fn render(
     let mut models = Vec::new();
     for ((view, recs), a) in parts.iter().zip(&analyses) {
         let checks = checks::Checks::from_stored(a, validation, settings, view);
-        let m = model::build(view, recs, a, &checks, settings.alpha);
+        let m = model::build(view, recs, a, &checks, settings);
         let view_blocks = sections::view(&m, &name, &title, &producer, settings);
         if single {
             blocks = view_blocks;

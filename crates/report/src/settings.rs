@@ -54,6 +54,11 @@ pub struct ReportSettings {
     /// `"claims"`; `optbench list` names the registered ones). Default `[]`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sections: Vec<String>,
+    /// Per-problem detail (final values, convergence, tests, sweep charts of every
+    /// problem): `true` always, `false` never (results pooled per function and dimension,
+    /// over instances), absent: pooled when the experiment varies instances (a suite).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub per_problem: Option<bool>,
 }
 
 impl Default for ReportSettings {
@@ -72,6 +77,7 @@ impl Default for ReportSettings {
             coco: true,
             views: Vec::new(),
             sections: Vec::new(),
+            per_problem: None,
         }
     }
 }

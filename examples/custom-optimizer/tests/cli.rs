@@ -163,14 +163,15 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         .output()
         .unwrap();
     assert_ok(&out);
-    let by_plugin = std::fs::read(dir.path().join("report.md")).unwrap();
+    let by_plugin = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     let sweep = std::fs::read_to_string(
         dir.path()
             .join("tables/sweep_sphere_dim_3_one_plus_one.csv"),
     )
     .unwrap();
     // The stock binary does not know `one_plus_one`; it renders the stored files alone,
-    // byte for byte as the plugin binary did, sweeps included.
+    // byte for byte as the plugin binary did, sweeps included, but for the plugin's own
+    // section (this crate's leaderboard), which only this binary has.
     std::fs::remove_file(dir.path().join("report.md")).unwrap();
     let out = Command::new(&stock)
         .arg("report")
@@ -178,9 +179,11 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         .output()
         .unwrap();
     assert_ok(&out);
+    let (head, rest) = by_plugin.split_once("## Leaderboard").unwrap();
+    let tail = &rest[rest.find("\n## ").unwrap() + 1..];
     assert_eq!(
-        std::fs::read(dir.path().join("report.md")).unwrap(),
-        by_plugin
+        std::fs::read_to_string(dir.path().join("report.md")).unwrap(),
+        format!("{head}{tail}")
     );
     // The sweep is around the best point of a (1+1)-ES on the sphere, near the origin:
     // every variable is validated (x* is the lowest point of the full and zoomed curves).

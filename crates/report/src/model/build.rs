@@ -27,8 +27,9 @@ pub(crate) fn build(
     records: &[RunRecord],
     a: &Analysis<'_>,
     checks: &Checks,
-    alpha: f64,
+    settings: &crate::settings::ReportSettings,
 ) -> ViewModel {
+    let alpha = settings.alpha;
     let problems: Vec<ProblemModel> = a.problems.iter().map(|p| problem(p, alpha)).collect();
     let mut failed: Vec<&RunRecord> = records
         .iter()
@@ -109,6 +110,8 @@ pub(crate) fn build(
             figures: checks.figure_notes.clone(),
         },
         suite: crate::suite_ecdf::cells(a),
+        aggregate: super::aggregate::aggregated(a, settings.per_problem)
+            .then(|| super::aggregate::build(a, &settings.target_precisions)),
         problems,
     }
 }

@@ -12,6 +12,7 @@
 //! `validation.jsonl`; in `summary.json` they would be most of its bytes (a bbob suite
 //! has thousands of problems). Fields marked *chart data* below are those.
 
+pub(crate) mod aggregate;
 mod build;
 mod quality;
 
@@ -97,6 +98,10 @@ pub(crate) struct ViewModel {
     pub(crate) notes: Notes,
     /// The bbob suite's aggregated runtime ECDFs (empty without bbob runs).
     pub(crate) suite: Vec<SuiteCell>,
+    /// The results pooled per function and dimension, when the report is aggregated
+    /// (a suite: see [`aggregate`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) aggregate: Option<aggregate::Aggregate>,
 }
 
 /// Lines on the stored validation, by the section they belong to.

@@ -12,6 +12,7 @@
 //!    by themselves.
 
 mod across;
+mod aggregate;
 mod downstream;
 mod figures;
 mod overview;
@@ -91,14 +92,20 @@ pub(crate) fn view(
     let mut d = Doc::default();
     overview::intro(&mut d, v, name, title, producer);
     overview::experiment(&mut d, v, settings);
-    overview::verdicts(&mut d, v, settings.alpha);
-    results::final_values(&mut d, v);
-    results::convergence(&mut d, v);
-    results::fixed_budget(&mut d, v);
-    results::fixed_target(&mut d, v, settings);
-    results::pairwise(&mut d, v);
+    if let Some(agg) = &v.aggregate {
+        aggregate::section(&mut d, v, agg);
+    } else {
+        overview::verdicts(&mut d, v, settings.alpha);
+        results::final_values(&mut d, v);
+        results::convergence(&mut d, v);
+        results::fixed_budget(&mut d, v);
+        results::fixed_target(&mut d, v, settings);
+        results::pairwise(&mut d, v);
+    }
     across::section(&mut d, v, settings.alpha);
-    quality::section(&mut d, v);
+    if v.aggregate.is_none() {
+        quality::section(&mut d, v);
+    }
     if !v.notes.validation.is_empty() {
         d.h(2, "Validation");
         d.p(
@@ -107,9 +114,11 @@ pub(crate) fn view(
         );
         d.list(v.notes.validation.clone());
     }
-    sweeps::section(&mut d, v, settings);
-    downstream::section(&mut d, v);
-    figures::section(&mut d, v);
+    if v.aggregate.is_none() {
+        sweeps::section(&mut d, v, settings);
+        downstream::section(&mut d, v);
+        figures::section(&mut d, v);
+    }
     suite::section(&mut d, v);
     d.blocks
 }
