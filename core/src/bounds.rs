@@ -5,7 +5,9 @@ use crate::{Error, Result};
 /// A validated box `[lower_j, upper_j]` for each of `dim` variables.
 ///
 /// Invariants (checked by [`Bounds::new`]): at least one variable, `lower` and `upper` of
-/// equal length, every bound finite, and `lower_j < upper_j` for every `j`.
+/// equal length, every bound finite, `lower_j < upper_j` and a finite width
+/// `upper_j - lower_j` for every `j` (so that [`Bounds::width`] and
+/// [`Bounds::from_unit`] never overflow to infinity).
 ///
 /// ```
 /// use optbench_core::Bounds;
@@ -42,6 +44,13 @@ impl Bounds {
             if lo >= hi {
                 return Err(Error::Bounds(format!(
                     "variable {j}: lower ({lo}) must be < upper ({hi})"
+                )));
+            }
+            if !(hi - lo).is_finite() {
+                return Err(Error::Bounds(format!(
+                    "variable {j}: the width upper - lower of [{lo}, {hi}] overflows to \
+                     infinity; allowed: bounds whose difference is at most {:e}",
+                    f64::MAX
                 )));
             }
         }
@@ -107,6 +116,17 @@ mod tests {
         assert!(Bounds::new(vec![0.0], vec![f64::INFINITY]).is_err());
         let e = Bounds::new(vec![0.0, 2.0], vec![1.0, 2.0]).unwrap_err();
         assert!(e.to_string().contains("variable 1"), "{e}");
+    }
+
+    #[test]
+    fn rejects_a_width_that_overflows() {
+        let e = Bounds::new(vec![0.0, -1.7e308], vec![1.0, 1.7e308]).unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("variable 1") && msg.contains("overflows"), "{msg}");
+        // The widest box whose width is still finite is allowed.
+        let b = Bounds::new(vec![-f64::MAX / 2.0], vec![f64::MAX / 2.0]).unwrap();
+        assert!(b.width(0).is_finite());
+        assert!(b.from_unit(0, 1.0).is_finite());
     }
 
     #[test]
