@@ -13,7 +13,8 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// Bounds are malformed (length mismatch, non-finite, or `lower >= upper`).
+    /// Bounds are malformed (length mismatch, non-finite, `lower >= upper`, or a width
+    /// `upper - lower` that overflows).
     #[error("invalid bounds: {0}")]
     Bounds(String),
     /// A parameter has a value outside what is allowed.
@@ -25,6 +26,23 @@ pub enum Error {
         value: String,
         /// What is allowed, in words (`"an integer >= 1"`).
         allowed: String,
+    },
+    /// One run's optimiser state would need more memory than the run's limit
+    /// ([`crate::limits::RunLimits`]); raised before anything is allocated.
+    #[error(
+        "{what} needs {needed} for one run, more than the memory limit of {limit} \
+         (set the environment variable {env} to raise it, e.g. {env}=16GiB)",
+        needed = crate::limits::Bytes(*.needed),
+        limit = crate::limits::Bytes(*.limit),
+        env = crate::limits::MAX_RUN_MEMORY_ENV
+    )]
+    Memory {
+        /// What needs it, in words (`"de: a population of 300000 points of dimension 20000"`).
+        what: String,
+        /// The bytes it needs (saturated at `u64::MAX`).
+        needed: u64,
+        /// The limit, in bytes.
+        limit: u64,
     },
     /// A plugin-specific failure (a scenario file that does not parse, ...).
     #[error(transparent)]

@@ -1,11 +1,17 @@
 //! The optimiser traits: a factory ([`Optimizer`]) and the state of one run ([`Search`]).
 
-use crate::{Batch, Bounds, Rng};
+use crate::limits::RunLimits;
+use crate::{Batch, Bounds, Result, Rng};
 
 /// A configured optimiser: a factory of [`Search`]es, one per run.
 ///
 /// Built by the framework's registry from validated parameters; `start` must not fail
-/// (validate parameters when the optimiser is built, not here).
+/// (validate parameters when the optimiser is built, not here). What depends on the
+/// problem's dimension, and so can only be known at the start of a run, is the size of
+/// the run's state: the framework starts runs with [`Optimizer::try_start`], which an
+/// optimiser whose buffers grow with the dimension overrides to check them against the
+/// run's memory limit ([`RunLimits`], 2 GiB unless the user sets
+/// `OPTBENCH_MAX_RUN_MEMORY`) before `start` allocates them.
 ///
 /// # Example
 /// A (1+1) random walk: the optimiser holds the configuration, its [`Search`] the state
@@ -63,7 +69,74 @@ pub trait Optimizer: Send + Sync {
     fn id(&self) -> &str;
 
     /// Begins one run on `bounds`. May draw from `rng` (an initial population).
+    ///
+    /// Allocates without checking any limit: the framework calls
+    /// [`try_start`](Optimizer::try_start).
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search>;
+
+    /// Begins one run on `bounds` as [`start`](Optimizer::start) does, after checking
+    /// that the run's state fits in `limits`. The framework starts every run with this.
+    ///
+    /// # Implementing
+    /// The default checks nothing and calls `start`: right for an optimiser whose state
+    /// does not grow with the dimension. Otherwise add up the bytes of every buffer that
+    /// `start` and the asks will hold (a population is `points × dim × 8` bytes, see
+    /// [`crate::limits::f64_bytes`]; count matrices, their decompositions and the
+    /// generation the framework's batch holds), check them with
+    /// [`RunLimits::check_memory`], and call `start` only when they fit. Draw nothing
+    /// from `rng` before the check, so that a run's points do not depend on the limit.
+    ///
+    /// # Errors
+    /// [`crate::Error::Memory`] when the state would exceed `limits`, naming what needs
+    /// the memory and the limit; the framework records the run as failed.
+    ///
+    /// ```
+    /// use optbench_core::limits::{RunLimits, f64_bytes};
+    /// use optbench_core::prelude::*;
+    ///
+    /// #[derive(Debug)]
+    /// struct Wide; // keeps 1000 points of every dimension
+    ///
+    /// impl Optimizer for Wide {
+    ///     fn id(&self) -> &str { "wide" }
+    ///     fn start(&self, bounds: &Bounds, _: &mut Rng) -> Box<dyn Search> {
+    ///         # struct S;
+    ///         # impl Search for S {
+    ///         #     fn ask(&mut self, _: &mut Rng, _: &mut Batch) {}
+    ///         #     fn tell(&mut self, _: &Batch, _: &[f64], _: &mut Rng) {}
+    ///         # }
+    ///         # let _ = vec![0.0; 1000 * bounds.dim()];
+    ///         Box::new(S)
+    ///     }
+    ///     fn try_start(
+    ///         &self,
+    ///         bounds: &Bounds,
+    ///         rng: &mut Rng,
+    ///         limits: &RunLimits,
+    ///     ) -> optbench_core::Result<Box<dyn Search>> {
+    ///         let bytes = f64_bytes(&[1000, bounds.dim()]);
+    ///         limits.check_memory(|| format!("wide: 1000 points of dimension {}", bounds.dim()), bytes)?;
+    ///         Ok(self.start(bounds, rng))
+    ///     }
+    /// }
+    ///
+    /// let mut rng = Rng::seed_from_u64(1);
+    /// let limits = RunLimits::new(1 << 20); // 1 MiB
+    /// assert!(Wide.try_start(&Bounds::uniform(10, 0.0, 1.0)?, &mut rng, &limits).is_ok());
+    /// let big = Bounds::uniform(1000, 0.0, 1.0)?; // 8 MB
+    /// let e = Wide.try_start(&big, &mut rng, &limits).err().unwrap();
+    /// assert!(e.to_string().contains("memory limit"), "{e}");
+    /// # Ok::<(), optbench_core::Error>(())
+    /// ```
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        let _ = limits;
+        Ok(self.start(bounds, rng))
+    }
 }
 
 /// The state of one optimisation run, driven by the framework with ask/tell.
@@ -137,6 +210,14 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
     }
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        (**self).try_start(bounds, rng, limits)
+    }
 }
 
 impl<O: Optimizer + ?Sized> Optimizer for &O {
@@ -146,6 +227,14 @@ impl<O: Optimizer + ?Sized> Optimizer for &O {
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
     }
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        (**self).try_start(bounds, rng, limits)
+    }
 }
 
 impl<S: Search + ?Sized> Search for Box<S> {
@@ -154,5 +243,45 @@ impl<S: Search + ?Sized> Search for Box<S> {
     }
     fn tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng) {
         (**self).tell(batch, values, rng)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    /// Refuses every run: shows whether `try_start` reaches the implementation.
+    struct Refuses;
+
+    impl Optimizer for Refuses {
+        fn id(&self) -> &str {
+            "refuses"
+        }
+        fn start(&self, _: &Bounds, _: &mut Rng) -> Box<dyn Search> {
+            unreachable!("the framework starts runs with try_start")
+        }
+        fn try_start(
+            &self,
+            bounds: &Bounds,
+            _: &mut Rng,
+            limits: &RunLimits,
+        ) -> Result<Box<dyn Search>> {
+            limits.check_memory(|| "refuses".into(), crate::limits::f64_bytes(&[bounds.dim()]))?;
+            unreachable!("the limit is below one number")
+        }
+    }
+
+    #[test]
+    fn dyn_optimizers_forward_try_start() {
+        let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();
+        let mut rng = Rng::seed_from_u64(0);
+        let limits = RunLimits::new(8);
+        let boxed: Box<dyn Optimizer> = Box::new(Refuses);
+        let by_ref: &dyn Optimizer = &boxed;
+        for o in [&boxed as &dyn Optimizer, &by_ref] {
+            let e = o.try_start(&bounds, &mut rng, &limits).err().unwrap();
+            assert!(matches!(e, crate::Error::Memory { needed: 16, limit: 8, .. }), "{e}");
+        }
     }
 }
