@@ -91,8 +91,11 @@ fn every_optimizer_asks_only_points_inside_the_bounds() {
                 let o = r.optimizer(&spec(&s)).unwrap();
                 for seed in 0..3 {
                     let out =
-                        catch(|| drive(p.problem.as_ref(), o.optimizer.as_ref(), budget, seed));
-                    let out = out.unwrap_or_else(|e| panic!("{s} on {problem}: {e}"));
+                        catch(|| drive(p.problem.as_ref(), o.optimizer.as_ref(), budget, seed))
+                            .map(|run| run.map_err(|e| e.to_string()));
+                    let out = out
+                        .and_then(|run| run)
+                        .unwrap_or_else(|e| panic!("{s} on {problem}: {e}"));
                     assert!(out.evaluations > 0, "{s} on {problem}");
                     assert!(p.problem.bounds().contains(&out.best_x), "{s} on {problem}");
                 }

@@ -2,6 +2,7 @@
 
 use crate::experiment::Budget;
 use crate::record::{Stop, TraceEntry};
+use optbench_core::limits::RunLimits;
 use optbench_core::{Batch, Optimizer, Problem, Rng};
 use rand::SeedableRng;
 
@@ -32,16 +33,21 @@ pub struct Outcome {
 /// NaN and infinite values count as `+inf` (and are counted). An asked point outside the
 /// bounds, or a batch of the wrong dimension, breaks the optimiser's contract and panics
 /// (the run is recorded as failed).
+///
+/// # Errors
+/// The optimiser's state does not fit in the run's memory limit ([`RunLimits::from_env`],
+/// 2 GiB unless `OPTBENCH_MAX_RUN_MEMORY` raises it): [`optbench_core::Error::Memory`],
+/// before anything is allocated or evaluated.
 pub fn drive(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
     budget: Budget,
     seed: u64,
-) -> Outcome {
+) -> optbench_core::Result<Outcome> {
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
     let dim = bounds.dim();
-    let mut search = optimizer.start(bounds, &mut rng);
+    let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
     let mut batch = Batch::new(dim);
     let mut values: Vec<f64> = Vec::new();
     let mut out = Outcome {
@@ -114,5 +120,5 @@ pub fn drive(
         search.tell(&batch, &values, &mut rng);
     }
     out.best_f = best.is_finite().then_some(best);
-    out
+    Ok(out)
 }

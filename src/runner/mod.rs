@@ -380,7 +380,9 @@ fn execute(exp: &Experiment, job: &Job) -> RunRecord {
             job.view.budget_for(job.problem),
             seed,
         )
-    });
+        .map_err(|e| e.to_string())
+    })
+    .and_then(|run| run);
     let mut record = RunRecord {
         fingerprint: exp.fingerprint.clone(),
         problem: job.problem.label.clone(),

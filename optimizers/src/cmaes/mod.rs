@@ -50,7 +50,17 @@
 //! search (the next ask is empty, as pycma without restarts); `restarts = ipop`
 //! (preset `cmaes@ipop`) starts a new run from a new uniform point with `sigma0` and
 //! the population multiplied by `incpopsize = 2` (floor), as pycma's `restarts` with
-//! `incpopsize = 2`, without a limit on the number of restarts.
+//! `incpopsize = 2`, without a limit on the number of restarts other than the
+//! population's: a restart whose population would exceed
+//! [`MAX_POINTS_PER_ASK`](optbench_core::limits::MAX_POINTS_PER_ASK) or the run's memory
+//! limit ends the search instead (the next ask is empty).
+//!
+//! # Memory
+//! A run holds `6 n²` numbers for its `n × n` matrices (C, B, `B D`, `C^(-1/2)`, and the
+//! copy and eigenvectors of the eigendecomposition) and `3 n lambda` for a generation,
+//! 8 bytes each: 4.8 GB in 10,000-D. [`Optimizer::try_start`] checks that against the
+//! run's memory limit (2 GiB unless `OPTBENCH_MAX_RUN_MEMORY` raises it, see
+//! [`optbench_core::limits::RunLimits`]): in 2 GiB, up to about 6,600 variables.
 //!
 //! # One iteration = one ask
 //! Each ask is one generation of the current run: `lambda` points (10 in 10-D, 8 in
@@ -82,7 +92,8 @@ pub use params::{CmaesParams, Restarts};
 pub use run::CmaesRun;
 pub use stop::Termination;
 
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::limits::RunLimits;
+use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A validated CMA-ES configuration; built by [`CmaesParams::validate`].
 #[derive(Debug, Clone)]
@@ -91,6 +102,21 @@ pub struct Cmaes {
 }
 
 impl Cmaes {
+    /// The bytes one run on `dim` variables holds with its first population (see the
+    /// module's "Memory"), 8 bytes a number: what [`Optimizer::try_start`] checks
+    /// against the run's memory limit.
+    pub fn state_bytes(&self, dim: usize) -> u64 {
+        strategy::state_bytes(dim, self.run_popsize(dim))
+    }
+
+    /// The population of the first run on `dim` variables: `popsize`, else
+    /// `4 + floor(3 ln dim)`.
+    fn run_popsize(&self, dim: usize) -> usize {
+        self.params
+            .popsize
+            .unwrap_or(4 + (3.0 * (dim as f64).ln()).floor() as usize)
+    }
+
     /// The validated parameters.
     pub fn params(&self) -> &CmaesParams {
         &self.params
@@ -109,5 +135,26 @@ impl Optimizer for Cmaes {
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))
+    }
+
+    /// Checks [`Cmaes::state_bytes`] against `limits`, then starts a run that keeps
+    /// every IPOP restart within them too.
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        _rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        let n = bounds.dim();
+        limits.check_memory(
+            || {
+                format!(
+                    "cmaes: 6 matrices of {n} x {n} and a population of {} points of dimension {n}",
+                    self.run_popsize(n)
+                )
+            },
+            self.state_bytes(n),
+        )?;
+        Ok(Box::new(self.run(bounds).within(*limits)))
     }
 }

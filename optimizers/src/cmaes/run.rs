@@ -2,9 +2,10 @@
 
 use super::params::{CmaesParams, Restarts};
 use super::stop::Termination;
-use super::strategy::{Strategy, Tolerances};
+use super::strategy::{Strategy, Tolerances, state_bytes};
 use super::transform::BoxTransform;
 use super::weights::Constants;
+use optbench_core::limits::{MAX_POINTS_PER_ASK, RunLimits};
 use optbench_core::{Batch, Bounds, Rng, Search};
 use rand::Rng as _;
 
@@ -27,6 +28,8 @@ pub struct CmaesRun {
     pending: bool,
     start: Vec<f64>,
     values: Vec<f64>,
+    /// What a restart's population may cost (unlimited unless started by `try_start`).
+    limits: RunLimits,
 }
 
 impl CmaesRun {
@@ -49,8 +52,16 @@ impl CmaesRun {
             pending: false,
             start: vec![0.0; n],
             values: Vec::new(),
+            limits: RunLimits::unlimited(),
             p,
         }
+    }
+
+    /// The same run, its IPOP restarts kept within `limits` (a restart whose state would
+    /// not fit ends the search).
+    pub fn within(mut self, limits: RunLimits) -> Self {
+        self.limits = limits;
+        self
     }
 
     /// Population size of the current run (of the next, before the first ask).
@@ -116,9 +127,16 @@ impl Search for CmaesRun {
             (Some(_), None, _) => {}
             (Some(_), Some(_), Restarts::None) => return,
             (Some(s), Some(_), Restarts::Ipop) => {
-                let lambda = (s.lambda() as f64 * self.p.incpopsize).floor() as usize;
+                let lambda = ((s.lambda() as f64 * self.p.incpopsize).floor() as usize)
+                    .max(s.lambda() + 1);
+                let n = self.bounds.dim();
+                if lambda > MAX_POINTS_PER_ASK
+                    || state_bytes(n, lambda) > self.limits.max_memory()
+                {
+                    return; // the next population does not fit: the search ends
+                }
                 self.restarts += 1;
-                self.begin(lambda.max(s.lambda() + 1), rng);
+                self.begin(lambda, rng);
             }
         }
         let Some(s) = self.strategy.as_mut() else {

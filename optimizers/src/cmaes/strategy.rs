@@ -5,6 +5,19 @@ use super::stop::{Termination, Watch};
 use super::weights::Constants;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use optbench_core::Rng;
+use optbench_core::limits::f64_bytes;
+
+/// The bytes of a run's state on `n` variables with population `lambda`: six `n × n`
+/// matrices (C, B, `B D`, `C^(-1/2)`, and the copy of C and its eigenvectors while it is
+/// decomposed), three `n × lambda` (z, y, the asked batch), the per-candidate and
+/// per-variable vectors; saturating.
+pub(crate) fn state_bytes(n: usize, lambda: usize) -> u64 {
+    f64_bytes(&[n, n])
+        .saturating_mul(6)
+        .saturating_add(f64_bytes(&[n, lambda]).saturating_mul(3))
+        .saturating_add(f64_bytes(&[lambda]).saturating_mul(6))
+        .saturating_add(f64_bytes(&[n]).saturating_mul(16))
+}
 
 /// The distribution `N(m, sigma^2 C)` and its evolution paths, with every buffer a
 /// generation needs (nothing is allocated between eigendecompositions).

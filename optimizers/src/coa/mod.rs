@@ -53,7 +53,8 @@ mod run;
 pub use params::{CapPolicy, CoaParams, EggCount, ElitePolicy, Variant};
 pub use run::CoaRun;
 
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::limits::{RunLimits, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A validated COA configuration; built by [`CoaParams::validate`].
 ///
@@ -77,6 +78,22 @@ pub struct Coa {
 }
 
 impl Coa {
+    /// The bytes one run on `dim` variables holds, 8 bytes a number: four arrays of up to `n_max × (eggs_max + 1) + n_init` points of `dim` numbers (the eggs drawn and laid, the pool, the asked batch).
+    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    pub fn state_bytes(&self, dim: usize) -> u64 {
+        let p = &self.params;
+        // At most `n_max` centres lay `eggs_max` eggs each: the drawn and laid eggs, the
+        // pool of eggs and survivors and the asked batch hold up to that many points,
+        // the initial centres `n_init`.
+        let points = p
+            .n_max
+            .saturating_mul(p.eggs_max.saturating_add(1))
+            .saturating_add(p.n_init);
+        f64_bytes(&[points, dim])
+            .saturating_mul(4)
+            .saturating_add(f64_bytes(&[points]).saturating_mul(4))
+    }
+
     /// The validated parameters.
     pub fn params(&self) -> &CoaParams {
         &self.params
@@ -95,5 +112,17 @@ impl Optimizer for Coa {
     }
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds, rng))
+    }
+
+    /// Checks [`Coa::state_bytes`] against `limits`, then starts.
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        let dim = bounds.dim();
+        limits.check_memory(|| format!("coa: up to {} cuckoos of {} eggs in dimension {dim}", self.params.n_max, self.params.eggs_max), self.state_bytes(dim))?;
+        Ok(self.start(bounds, rng))
     }
 }

@@ -32,7 +32,8 @@ mod run;
 pub use params::NelderMeadParams;
 pub use run::NelderMeadRun;
 
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::limits::{RunLimits, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A validated Nelder-Mead configuration; built by [`NelderMeadParams::validate`].
 ///
@@ -55,6 +56,14 @@ pub struct NelderMead {
 }
 
 impl NelderMead {
+    /// The bytes one run on `dim` variables holds, 8 bytes a number: two `(dim + 1) × dim` arrays (the simplex and the asked batch).
+    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    pub fn state_bytes(&self, dim: usize) -> u64 {
+        // The simplex and the asked batch (a shrink asks `dim` points): `(dim + 1) × dim`
+        // numbers each.
+        f64_bytes(&[dim.saturating_add(1), dim]).saturating_mul(2)
+    }
+
     /// The validated parameters.
     pub fn params(&self) -> &NelderMeadParams {
         &self.params
@@ -73,5 +82,17 @@ impl Optimizer for NelderMead {
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))
+    }
+
+    /// Checks [`NelderMead::state_bytes`] against `limits`, then starts.
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        let dim = bounds.dim();
+        limits.check_memory(|| format!("nelder_mead: a simplex of {} points of dimension {dim}", dim.saturating_add(1)), self.state_bytes(dim))?;
+        Ok(self.start(bounds, rng))
     }
 }

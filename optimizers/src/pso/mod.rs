@@ -45,7 +45,8 @@ mod run;
 pub use params::{PsoParams, PsoUpdating};
 pub use run::PsoRun;
 
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::limits::{RunLimits, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A validated SPSO 2011 configuration; built by [`PsoParams::validate`].
 ///
@@ -68,6 +69,18 @@ pub struct Pso {
 }
 
 impl Pso {
+    /// The bytes one run on `dim` variables holds, 8 bytes a number: four `swarm × dim` arrays (positions, velocities, personal bests, the asked batch) and the `swarm × swarm` links.
+    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    pub fn state_bytes(&self, dim: usize) -> u64 {
+        let s = self.params.swarm;
+        // Positions, velocities, personal bests and the asked batch; the `S × S` links
+        // (one byte each).
+        f64_bytes(&[s, dim])
+            .saturating_mul(4)
+            .saturating_add(f64_bytes(&[s, s]) / 8)
+            .saturating_add(f64_bytes(&[s]))
+    }
+
     /// The validated parameters.
     pub fn params(&self) -> &PsoParams {
         &self.params
@@ -86,5 +99,17 @@ impl Optimizer for Pso {
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))
+    }
+
+    /// Checks [`Pso::state_bytes`] against `limits`, then starts.
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        let dim = bounds.dim();
+        limits.check_memory(|| format!("pso: a swarm of {} particles of dimension {dim}", self.params.swarm), self.state_bytes(dim))?;
+        Ok(self.start(bounds, rng))
     }
 }
