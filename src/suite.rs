@@ -41,7 +41,7 @@
 use crate::experiment::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 
 /// The suites an experiment file can name.
 pub const SUITES: [&str; 1] = ["bbob"];
@@ -51,6 +51,17 @@ pub const BBOB_DIMENSIONS: [u64; 6] = [2, 3, 5, 10, 20, 40];
 
 /// The number of bbob functions.
 pub const BBOB_FUNCTIONS: u64 = 24;
+
+/// The most integers one key (`functions`, `dimensions`, `instances`) may stand for once
+/// its ranges are expanded: bbob's instances stop at 200,000, so a million leaves room
+/// while a typo such as `"1-4000000000"` is refused before anything is expanded.
+pub const MAX_LISTED: u64 = 1_000_000;
+
+/// The most problems one suite may stand for (functions × dimensions × instances),
+/// checked before any is built or expanded: 100,000, about 46 times COCO's full bbob
+/// suite (24 functions × 6 dimensions × 15 instances = 2,160). Every problem is built
+/// and held in memory (with its rotation matrices) before the first run.
+pub const MAX_SUITE_PROBLEMS: u64 = 100_000;
 
 /// One `[[suites]]` table as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -95,33 +106,84 @@ impl Numbers {
     /// The integers, in the order written (ranges ascending), duplicates kept.
     ///
     /// # Errors
-    /// A malformed item or a descending range, as a message naming it.
+    /// A malformed item, a descending range, or more than [`MAX_LISTED`] integers in all
+    /// (counted before a range is expanded), as a message naming the item.
     pub fn values(&self) -> Result<Vec<u64>, String> {
+        let count = self.count()?;
         match self {
             Numbers::One(n) => Ok(vec![*n]),
             Numbers::List(v) => Ok(v.clone()),
             Numbers::Text(s) => {
-                let mut out = Vec::new();
-                for item in s.split(',').map(str::trim) {
-                    let int = |t: &str| {
-                        t.trim().parse::<u64>().map_err(|_| {
-                            format!("`{item}` in \"{s}\" is not an integer or a range such as 1-5")
-                        })
-                    };
-                    match item.split_once('-') {
-                        Some((a, b)) => {
-                            let (a, b) = (int(a)?, int(b)?);
-                            if a > b {
-                                return Err(format!("range `{item}` in \"{s}\" is descending"));
-                            }
-                            out.extend(a..=b);
-                        }
-                        None => out.push(int(item)?),
-                    }
+                // `count` checked the total against MAX_LISTED (a usize on every target
+                // that runs optbench).
+                let mut out = Vec::with_capacity(usize::try_from(count).unwrap_or(0));
+                for (a, b) in Self::ranges(s)? {
+                    out.extend(a..=b);
                 }
                 Ok(out)
             }
         }
+    }
+
+    /// How many integers [`Numbers::values`] stands for, without expanding a range.
+    ///
+    /// ```
+    /// use optbench::suite::Numbers;
+    /// assert_eq!(Numbers::Text("1-5,101-110".into()).count(), Ok(15));
+    /// let e = Numbers::Text("1-18446744073709551615".into()).count().unwrap_err();
+    /// assert!(e.contains("at most 1000000"), "{e}");
+    /// ```
+    ///
+    /// # Errors
+    /// A malformed item, a descending range, or more than [`MAX_LISTED`] integers.
+    pub fn count(&self) -> Result<u64, String> {
+        let (n, what) = match self {
+            Numbers::One(_) => (1, String::new()),
+            Numbers::List(v) => (v.len() as u64, format!("{} listed integers", v.len())),
+            Numbers::Text(s) => {
+                let mut n: u64 = 0;
+                for (a, b) in Self::ranges(s)? {
+                    // b - a + 1 overflows only for 0-u64::MAX, which is too many anyway.
+                    n = n.saturating_add((b - a).saturating_add(1));
+                }
+                (n, format!("\"{s}\""))
+            }
+        };
+        if n > MAX_LISTED {
+            return Err(format!(
+                "{what} stands for {n} integers; at most {MAX_LISTED} are allowed"
+            ));
+        }
+        Ok(n)
+    }
+
+    /// The items of `s` as inclusive ranges `(a, b)`, `a <= b` (an integer is `(a, a)`).
+    fn ranges(s: &str) -> Result<Vec<(u64, u64)>, String> {
+        let mut out = Vec::new();
+        for item in s.split(',').map(str::trim) {
+            let int = |t: &str| {
+                t.trim().parse::<u64>().map_err(|_| {
+                    format!(
+                        "`{item}` in \"{s}\" is not an integer (0 to {}) or a range such as 1-5",
+                        u64::MAX
+                    )
+                })
+            };
+            match item.split_once('-') {
+                Some((a, b)) => {
+                    let (a, b) = (int(a)?, int(b)?);
+                    if a > b {
+                        return Err(format!("range `{item}` in \"{s}\" is descending"));
+                    }
+                    out.push((a, b));
+                }
+                None => {
+                    let a = int(item)?;
+                    out.push((a, a));
+                }
+            }
+        }
+        Ok(out)
     }
 }
 
@@ -228,6 +290,30 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
             SUITES.join(", ")
         ));
     }
+    // Sizes first: the product of the three counts, before anything is expanded.
+    let count = |key: &str, n: &Option<Numbers>, default: usize| {
+        n.as_ref()
+            .map_or(Ok(default as u64), Numbers::count)
+            .map_err(|e| format!("{key}: {e}"))
+    };
+    let listed_instances = match (&suite.instances, suite.year) {
+        (Some(n), None) => n.count().map_err(|e| format!("instances: {e}"))?,
+        (None, Some(year)) => bbob_year(year).map_or(0, |v| v.len() as u64),
+        _ => 0, // both or neither: refused below
+    };
+    let problems = count("functions", &suite.functions, BBOB_FUNCTIONS as usize)?
+        .saturating_mul(count(
+            "dimensions",
+            &suite.dimensions,
+            BBOB_DIMENSIONS.len(),
+        )?)
+        .saturating_mul(listed_instances);
+    if problems > MAX_SUITE_PROBLEMS {
+        return Err(format!(
+            "functions x dimensions x instances = {problems} problems; at most \
+             {MAX_SUITE_PROBLEMS} are allowed in one suite"
+        ));
+    }
     let read = |key: &str, n: &Option<Numbers>, default: &[u64]| {
         n.as_ref()
             .map_or_else(|| Ok(default.to_vec()), Numbers::values)
@@ -287,9 +373,10 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
 
 /// `values` without duplicates (an error names the first one).
 fn distinct(key: &str, values: Vec<u64>) -> Result<Vec<u64>, String> {
+    let mut set = std::collections::HashSet::with_capacity(values.len());
     let mut seen = Vec::with_capacity(values.len());
     for v in values {
-        if seen.contains(&v) {
+        if !set.insert(v) {
             return Err(format!("{key}: {v} is listed twice"));
         }
         seen.push(v);
@@ -343,6 +430,15 @@ pub(crate) fn build_into(
     repetitions: u32,
     registry: &Registry,
 ) -> Result<(), String> {
+    // Labels and (id, parameters) already present, so that a suite of many problems is
+    // checked in linear time.
+    let mut labels: HashMap<String, usize> = HashMap::new();
+    let mut same: HashMap<(String, String), usize> = HashMap::new();
+    for (k, p) in problems.iter().enumerate() {
+        labels.entry(p.label.clone()).or_insert(k);
+        same.entry((p.problem.id().to_owned(), p.params.to_string()))
+            .or_insert(k);
+    }
     for (i, suite) in suites.iter().enumerate() {
         let tables = expand(suite, repetitions).map_err(|e| format!("suites[{i}]: {e}"))?;
         for table in tables {
@@ -353,15 +449,15 @@ pub(crate) fn build_into(
                 .map_err(|e| format!("suites[{i}]: {e}"))?;
             // The same problem under another label (`bbob?dim=2` is function 1, instance
             // 1) counts as listed twice too.
-            if let Some(other) = problems.iter().find(|p| {
-                p.label == built.label
-                    || (p.problem.id() == built.problem.id() && p.params == built.params)
-            }) {
+            let key = (built.problem.id().to_owned(), built.params.to_string());
+            if let Some(&k) = labels.get(&built.label).or_else(|| same.get(&key)) {
                 return Err(format!(
                     "suites[{i}]: `{}` is listed twice (as `{}` in problems or another suite)",
-                    built.label, other.label
+                    built.label, problems[k].label
                 ));
             }
+            labels.insert(built.label.clone(), problems.len());
+            same.insert(key, problems.len());
             problems.push(built);
         }
     }
@@ -371,6 +467,46 @@ pub(crate) fn build_into(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_ranges_are_refused_before_they_are_expanded() {
+        let text = |t: &str| Some(Numbers::Text(t.into()));
+        for range in ["1-18446744073709551615", "1-4000000000", "0-18446744073709551615"] {
+            let started = std::time::Instant::now();
+            let e = expand(&suite(text(range), None), 1).unwrap_err();
+            assert!(e.starts_with("instances: "), "{e}");
+            assert!(e.contains(range) && e.contains("at most 1000000"), "{e}");
+            assert!(started.elapsed().as_secs() < 1);
+        }
+        // Many ranges adding up beyond the limit, and functions and dimensions likewise.
+        let many = (0..20).map(|k| format!("{}-{}", k * 100_000 + 1, (k + 1) * 100_000));
+        let e = Numbers::Text(many.collect::<Vec<_>>().join(",")).count().unwrap_err();
+        assert!(e.contains("2000000 integers"), "{e}");
+        let mut s = suite(None, Some(2023));
+        s.functions = text("1-99999999999");
+        let e = expand(&s, 1).unwrap_err();
+        assert!(e.starts_with("functions: ") && e.contains("at most"), "{e}");
+        let mut s = suite(None, Some(2023));
+        s.dimensions = text("2-18446744073709551615");
+        let e = expand(&s, 1).unwrap_err();
+        assert!(e.starts_with("dimensions: ") && e.contains("at most"), "{e}");
+        // An integer beyond u64 names the item and the range of integers.
+        let e = Numbers::Text("1-18446744073709551616".into()).values().unwrap_err();
+        assert!(e.contains("`1-18446744073709551616`") && e.contains("0 to"), "{e}");
+    }
+
+    #[test]
+    fn the_product_of_the_counts_is_limited_before_building() {
+        // 24 functions x 1000 dimensions x 15 instances = 360,000 problems.
+        let mut s = suite(None, Some(2023));
+        s.functions = None;
+        s.dimensions = Some(Numbers::Text("2-1001".into()));
+        let e = expand(&s, 1).unwrap_err();
+        assert!(e.contains("360000 problems") && e.contains("at most 100000"), "{e}");
+        // Within the limit, the count is what expand builds.
+        s.dimensions = Some(Numbers::Text("2-3".into()));
+        assert_eq!(expand(&s, 1).unwrap().len(), 24 * 2 * 15);
+    }
 
     fn suite(instances: Option<Numbers>, year: Option<u32>) -> SuiteFile {
         SuiteFile {
