@@ -107,7 +107,8 @@ pub struct TrackingConfig {
     pub speed: f64,
     /// Controller sampling period `Ts` (zero-order hold), s. Default 1e-3.
     pub ts: f64,
-    /// RK4 steps of the plant per controller sample. Default 10 (step Ts/10).
+    /// RK4 steps of the plant per controller sample, 1 to [`MAX_SUBSTEPS`], with
+    /// `substeps × duration / ts` at most [`MAX_PLANT_STEPS`]. Default 10 (step Ts/10).
     pub substeps: usize,
     /// Time held at the goal after the reference arrives, s. Default 2.0.
     pub hold: f64,
@@ -150,6 +151,33 @@ impl Default for TrackingConfig {
             series_points: 1000,
         }
     }
+}
+
+/// The most RK4 steps of the plant per controller sample (`substeps`): a step of
+/// `Ts / 1000` is far below what the plant's dynamics need (the default is 10).
+pub const MAX_SUBSTEPS: usize = 1_000;
+
+/// The most RK4 steps of the plant one tracking check integrates, `substeps × duration /
+/// ts`: 2e7, the default 10 substeps over the longest duration
+/// ([`MAX_SAMPLES`](super::track::MAX_SAMPLES) samples), about ten seconds of one core.
+/// It bounds the work of one check whatever the configuration.
+pub const MAX_PLANT_STEPS: f64 = 2e7;
+
+/// Checks that `substeps × ceil(duration / ts)` is at most [`MAX_PLANT_STEPS`]; the error
+/// names `substeps` and the product.
+pub(crate) fn check_plant_steps(duration: f64, ts: f64, substeps: usize) -> Result<()> {
+    let steps = (duration / ts).ceil() * substeps as f64;
+    if steps.is_nan() || steps > MAX_PLANT_STEPS {
+        return Err(Error::param(
+            "substeps",
+            substeps,
+            &format!(
+                "at most {MAX_PLANT_STEPS:e} plant steps per check in all, and substeps x \
+                 duration / ts = {substeps} x {duration} s / {ts} s = {steps:e}"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Checks that `v` is finite and `> 0`.
@@ -207,12 +235,17 @@ impl TrackingConfig {
         }
         positive("speed", self.speed)?;
         positive("ts", self.ts)?;
-        if self.substeps == 0 {
-            return Err(Error::param("substeps", self.substeps, "an integer >= 1"));
+        if !(1..=MAX_SUBSTEPS).contains(&self.substeps) {
+            return Err(Error::param(
+                "substeps",
+                self.substeps,
+                &format!("an integer from 1 to {MAX_SUBSTEPS}"),
+            ));
         }
         non_negative("hold", self.hold)?;
         if let Some(d) = self.duration {
             positive("duration", d)?;
+            check_plant_steps(d, self.ts, self.substeps)?;
         }
         for i in 0..3 {
             positive(&format!("lambda[{i}]"), self.lambda[i])?;
@@ -276,6 +309,24 @@ mod tests {
         assert_eq!(layer.apply(1, -0.05), -0.5);
         assert_eq!(layer.apply(1, -0.5), -1.0);
         assert_eq!(layer.apply(2, 7.0), 1.0);
+    }
+
+    #[test]
+    fn substeps_and_the_work_of_one_check_are_bounded() {
+        let with = |substeps, duration| TrackingConfig {
+            substeps,
+            duration,
+            ..TrackingConfig::default()
+        };
+        for bad in [0, MAX_SUBSTEPS + 1, 1_000_000_000] {
+            let e = with(bad, None).validate().unwrap_err().to_string();
+            assert!(e.contains("`substeps`") && e.contains("from 1 to 1000"), "{e}");
+        }
+        assert!(with(MAX_SUBSTEPS, None).validate().is_ok());
+        // 1000 substeps over 100 s at 1 kHz: 1e8 plant steps.
+        let e = with(MAX_SUBSTEPS, Some(100.0)).validate().unwrap_err().to_string();
+        assert!(e.contains("`substeps`") && e.contains("at most 2e7"), "{e}");
+        assert!(with(10, Some(100.0)).validate().is_ok());
     }
 
     #[test]

@@ -41,7 +41,9 @@ pub const MAX_SAMPLES: f64 = 2e6;
 ///
 /// # Errors
 /// A parameter of `config` out of range (naming the key), a duration of more than
-/// [`MAX_SAMPLES`] samples, or a curve whose tangent vanishes somewhere (the
+/// [`MAX_SAMPLES`] samples or of more than
+/// [`MAX_PLANT_STEPS`](super::config::MAX_PLANT_STEPS) plant steps (`substeps ×
+/// duration / ts`), or a curve whose tangent vanishes somewhere (the
 /// constant-speed reference is undefined there).
 pub fn track(
     curve: &dyn Curve,
@@ -62,6 +64,7 @@ pub fn track(
             &format!("at most {MAX_SAMPLES:e} controller samples (duration / ts)"),
         ));
     }
+    super::config::check_plant_steps(duration, config.ts, config.substeps)?;
     let steps = samples as usize;
     let mut signals = Signals::with_capacity(steps + 1);
     let mut extremes = Extremes::new();
