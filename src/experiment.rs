@@ -798,7 +798,7 @@ fn build_all<T>(
 /// Folds toml's multi-line syntax error into one line with its line number.
 fn one_line_toml_error(text: &str, e: &toml::de::Error) -> String {
     let mut message = e.message().trim().replace('\n', "; ");
-    if message.contains("as i128") {
+    if message.contains("as i128") || message.contains("u64 value was too large") {
         // toml reads integers as i64 and reports a larger one in terms of its parser.
         let number = message.split('`').nth(1).unwrap_or("an integer");
         message = format!(
@@ -808,8 +808,16 @@ fn one_line_toml_error(text: &str, e: &toml::de::Error) -> String {
     }
     match e.span() {
         Some(span) => {
-            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
-            format!("line {line}: {message}")
+            let start = span.start.min(text.len());
+            let line = text[..start].matches('\n').count() + 1;
+            // The key of that line, when it has one: `line 8: ... (key \`dim\`)`.
+            let begin = text[..start].rfind('\n').map_or(0, |i| i + 1);
+            match text[begin..].split_once('=') {
+                Some((key, _)) if !key.contains('\n') && !key.trim().is_empty() => {
+                    format!("line {line}: {message} (key `{}`)", key.trim())
+                }
+                _ => format!("line {line}: {message}"),
+            }
         }
         None => message,
     }

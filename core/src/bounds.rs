@@ -48,7 +48,7 @@ impl Bounds {
             }
             if !(hi - lo).is_finite() {
                 return Err(Error::Bounds(format!(
-                    "variable {j}: the width upper - lower of [{lo}, {hi}] overflows to \
+                    "variable {j}: the width upper - lower of [{lo:e}, {hi:e}] overflows to \
                      infinity; allowed: bounds whose difference is at most {:e}",
                     f64::MAX
                 )));

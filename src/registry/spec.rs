@@ -69,12 +69,30 @@ impl Spec {
     }
 }
 
+/// Why `v` cannot be a parameter value, if it cannot: parameters are TOML values (an
+/// experiment file writes them), so an integer beyond TOML's `i64` and JSON's `null`
+/// (anywhere inside an array or object too) have no place.
+fn unrepresentable(v: &Value) -> Option<String> {
+    match v {
+        Value::Null => Some("null is not a value; allowed: a number, a string, a boolean, an array or a table".into()),
+        Value::Number(n) if n.is_u64() && n.as_i64().is_none() => Some(format!(
+            "{n} is too large; integers are from {} to {}",
+            i64::MIN,
+            i64::MAX
+        )),
+        Value::Array(a) => a.iter().find_map(unrepresentable),
+        Value::Object(m) => m.values().find_map(unrepresentable),
+        _ => None,
+    }
+}
+
 impl std::str::FromStr for Spec {
     type Err = Error;
 
     /// Parses `id[@preset][?key=value&...]`; a value is read as JSON when it parses as
-    /// JSON (`2`, `true`, `[1,2]`), else as a string. A key given twice, and a number
-    /// that is not finite (`nan`, `inf`), are errors.
+    /// JSON (`2`, `true`, `[1,2]`), else as a string. A key given twice, a number that
+    /// is not finite (`nan`, `inf`), an integer beyond `i64` (TOML's integers) and `null`
+    /// are errors naming the key and the specification.
     fn from_str(s: &str) -> Result<Self> {
         let (head, query) = match s.split_once('?') {
             Some((h, q)) => (h, Some(q)),
@@ -92,6 +110,9 @@ impl std::str::FromStr for Spec {
                     Err(_) => Value::String(v.to_owned()),
                 },
             };
+            if let Some(why) = unrepresentable(&value) {
+                return Err(Error::Spec(format!("`{k}` = {v} in `{s}`: {why}")));
+            }
             if params.insert(k.to_owned(), value).is_some() {
                 return Err(Error::Spec(format!(
                     "`{k}` is given twice in `{s}`; give each parameter once"
@@ -99,5 +120,27 @@ impl std::str::FromStr for Spec {
             }
         }
         Spec::new(head, params)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_toml_cannot_hold_name_the_key_and_the_spec() {
+        for (text, key) in [
+            ("ga?pop_size=9223372036854775808", "pop_size"),
+            ("sphere?dim=18446744073709551615", "dim"),
+            ("sphere?dim=2&lower=[1,18446744073709551615]", "lower"),
+            ("ga?pop_size=null", "pop_size"),
+            ("ga?x={\"a\":null}", "x"),
+        ] {
+            let e = text.parse::<Spec>().unwrap_err().to_string();
+            assert!(e.contains(&format!("`{key}`")), "{e}");
+            assert!(e.contains(&format!("`{text}`")), "{e}");
+        }
+        assert!("ga?pop_size=9223372036854775807".parse::<Spec>().is_ok());
+        assert!("ga?pop_size=-9223372036854775808".parse::<Spec>().is_ok());
     }
 }
