@@ -8,9 +8,15 @@
 //! (problem, optimiser) group is spread over the shards as evenly, so a costly problem or
 //! optimiser weighs on every shard alike rather than on one.
 //!
-//! `--shard slurm` reads K and N from a Slurm job array: `K = SLURM_ARRAY_TASK_ID -
-//! SLURM_ARRAY_TASK_MIN + 1` (`SLURM_ARRAY_TASK_MIN` taken as 1 when absent) and
-//! `N = SLURM_ARRAY_TASK_COUNT`.
+//! `--shard slurm` reads K and N from a Slurm job array, whose task ids are `MIN, MIN +
+//! STEP, ..., MAX` (`--array=MIN-MAX` or `--array=MIN-MAX:STEP`): `K = (ID - MIN) / STEP
+//! + 1` and `N = COUNT`, from `SLURM_ARRAY_TASK_ID`, `SLURM_ARRAY_TASK_MIN` (1 when
+//! absent), `SLURM_ARRAY_TASK_STEP` (1 when absent), `SLURM_ARRAY_TASK_MAX` (`MIN +
+//! (COUNT - 1) STEP` when absent) and `SLURM_ARRAY_TASK_COUNT`. Before anything runs it
+//! refuses, with the reason, an id that is not one of the array's, and a `COUNT` other
+//! than `(MAX - MIN) / STEP + 1`: an array such as `--array=1,4,7-9` is no arithmetic
+//! progression, so its ids cannot be numbered as shards (use a contiguous or stepped
+//! range, or `--shard K/N`).
 
 use crate::error::{Error, Result};
 use std::path::PathBuf;
@@ -62,38 +68,95 @@ impl Shard {
         Self::new(k, n)
     }
 
-    /// K and N from a Slurm job array's variables, read with `var`.
+    /// K and N from a Slurm job array's variables, read with `var` (see the module docs).
+    ///
+    /// ```
+    /// use optbench::shard::Shard;
+    /// // sbatch --array=1-5:2: tasks 1, 3 and 5 are shards 1/3, 2/3 and 3/3.
+    /// let env = |id: &'static str| {
+    ///     move |k: &str| match k {
+    ///         "SLURM_ARRAY_TASK_ID" => Some(id.to_owned()),
+    ///         "SLURM_ARRAY_TASK_MIN" => Some("1".to_owned()),
+    ///         "SLURM_ARRAY_TASK_MAX" => Some("5".to_owned()),
+    ///         "SLURM_ARRAY_TASK_STEP" => Some("2".to_owned()),
+    ///         "SLURM_ARRAY_TASK_COUNT" => Some("3".to_owned()),
+    ///         _ => None,
+    ///     }
+    /// };
+    /// assert_eq!(Shard::from_slurm(env("3")).unwrap(), Shard::new(2, 3).unwrap());
+    /// assert_eq!(Shard::from_slurm(env("5")).unwrap(), Shard::new(3, 3).unwrap());
+    /// assert!(Shard::from_slurm(env("2")).is_err()); // not one of the array's ids
+    /// ```
     ///
     /// # Errors
-    /// A variable missing or not a number, or an id outside the array.
+    /// A variable missing or not a number, a step of 0, an id that is not one of the
+    /// array's, or a count that does not match the array's range (a list of ids such as
+    /// `--array=1,4,7-9`).
     pub fn from_slurm(var: impl Fn(&str) -> Option<String>) -> Result<Self> {
-        let get = |name: &str, default: Option<u32>| -> Result<u32> {
-            match var(name) {
-                Some(v) => v.trim().parse().map_err(|_| {
-                    cli_error(format!("--shard slurm: {name}={v:?} is not a whole number"))
-                }),
-                None => default.ok_or_else(|| {
-                    cli_error(format!(
-                        "--shard slurm: {name} is not set; run it as a task of a Slurm job \
-                         array (sbatch --array=1-N), or pass --shard K/N"
-                    ))
-                }),
-            }
+        let get = |name: &str| -> Result<Option<u64>> {
+            var(name)
+                .map(|v| {
+                    v.trim().parse::<u32>().map(u64::from).map_err(|_| {
+                        cli_error(format!(
+                            "--shard slurm: {name}={v:?} is not a whole number (0 to {})",
+                            u32::MAX
+                        ))
+                    })
+                })
+                .transpose()
         };
-        let id = get("SLURM_ARRAY_TASK_ID", None)?;
-        let count = get("SLURM_ARRAY_TASK_COUNT", None)?;
-        let min = get("SLURM_ARRAY_TASK_MIN", Some(1))?;
-        let k = id.checked_sub(min).map(|d| d + 1).ok_or_else(|| {
+        let required = |name: &str| -> Result<u64> {
+            get(name)?.ok_or_else(|| {
+                cli_error(format!(
+                    "--shard slurm: {name} is not set; run it as a task of a Slurm job \
+                     array (sbatch --array=1-N), or pass --shard K/N"
+                ))
+            })
+        };
+        let fail = |why: String| {
             cli_error(format!(
-                "--shard slurm: SLURM_ARRAY_TASK_ID={id} is below SLURM_ARRAY_TASK_MIN={min}"
+                "--shard slurm: {why}; shards need an array of evenly spaced ids \
+                 (--array=MIN-MAX or --array=MIN-MAX:STEP), or pass --shard K/N"
             ))
-        })?;
-        Self::new(k, count).map_err(|_| {
-            cli_error(format!(
-                "--shard slurm: task {id} of an array of {count} from {min} is not shard K/N \
-                 with K <= N; use a contiguous array (--array=1-N)"
-            ))
-        })
+        };
+        let id = required("SLURM_ARRAY_TASK_ID")?;
+        let count = required("SLURM_ARRAY_TASK_COUNT")?;
+        let min = get("SLURM_ARRAY_TASK_MIN")?.unwrap_or(1);
+        let step = get("SLURM_ARRAY_TASK_STEP")?.unwrap_or(1);
+        if step == 0 {
+            return Err(fail("SLURM_ARRAY_TASK_STEP=0 is not a step".into()));
+        }
+        if count == 0 {
+            return Err(fail("SLURM_ARRAY_TASK_COUNT=0: an array of no task".into()));
+        }
+        // u32 values: (count - 1) * step + min fits in u64.
+        let max = get("SLURM_ARRAY_TASK_MAX")?.unwrap_or(min + (count - 1) * step);
+        let names = format!(
+            "SLURM_ARRAY_TASK_MIN={min}, SLURM_ARRAY_TASK_MAX={max}, SLURM_ARRAY_TASK_STEP={step}"
+        );
+        if max < min || (max - min) % step != 0 {
+            return Err(fail(format!("{names} is no range of ids")));
+        }
+        let tasks = (max - min) / step + 1;
+        if count != tasks {
+            return Err(fail(format!(
+                "SLURM_ARRAY_TASK_COUNT={count}, but {names} stand for {tasks} tasks: the \
+                 array's ids are not a contiguous or stepped range (a list such as \
+                 --array=1,4,7-9)"
+            )));
+        }
+        if id < min || id > max || (id - min) % step != 0 {
+            return Err(fail(format!(
+                "SLURM_ARRAY_TASK_ID={id} is not one of the array's ids ({names})"
+            )));
+        }
+        let k = (id - min) / step + 1;
+        // k <= count <= u32::MAX, checked above.
+        let (k, n) = (u32::try_from(k), u32::try_from(count));
+        match (k, n) {
+            (Ok(k), Ok(n)) => Self::new(k, n),
+            _ => Err(fail(format!("task {id} of {count} is too large"))),
+        }
     }
 
     /// K, from 1.
@@ -198,5 +261,78 @@ mod tests {
         assert!(Shard::from_slurm(env("5", "3", Some("1"))).is_err());
         let err = Shard::from_slurm(|_| None).unwrap_err().to_string();
         assert!(err.contains("SLURM_ARRAY_TASK_ID"), "{err}");
+    }
+
+    /// The variables of one task: `(name suffix, value)` pairs.
+    fn array(vars: &[(&str, &str)]) -> Result<Shard> {
+        let vars: Vec<(String, String)> = vars
+            .iter()
+            .map(|(k, v)| (format!("SLURM_ARRAY_TASK_{k}"), (*v).to_owned()))
+            .collect();
+        Shard::from_slurm(move |name| {
+            vars.iter()
+                .find(|(k, _)| k == name)
+                .map(|(_, v)| v.clone())
+        })
+    }
+
+    #[test]
+    fn a_stepped_array_maps_every_task_to_its_shard() {
+        // sbatch --array=1-5:2: tasks 1, 3, 5.
+        let task = |id| {
+            array(&[("ID", id), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "3")])
+        };
+        assert_eq!(task("1").unwrap(), Shard::new(1, 3).unwrap());
+        assert_eq!(task("3").unwrap(), Shard::new(2, 3).unwrap());
+        assert_eq!(task("5").unwrap(), Shard::new(3, 3).unwrap());
+        // sbatch --array=10-40:10 (COUNT 4), and a contiguous array from 0.
+        let tens = |id| {
+            array(&[("ID", id), ("MIN", "10"), ("MAX", "40"), ("STEP", "10"), ("COUNT", "4")])
+        };
+        assert_eq!(tens("30").unwrap(), Shard::new(3, 4).unwrap());
+        let zero = array(&[("ID", "7"), ("MIN", "0"), ("MAX", "7"), ("COUNT", "8")]);
+        assert_eq!(zero.unwrap(), Shard::new(8, 8).unwrap());
+    }
+
+    #[test]
+    fn an_id_off_the_grid_is_refused() {
+        for id in ["2", "4", "0", "7"] {
+            let e = array(&[("ID", id), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "3")])
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("SLURM_ARRAY_TASK_ID={id} is not one of the array's ids")),
+                "{e}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_count_inconsistent_with_the_range_is_refused() {
+        // --array=1-5:2 claimed as 5 tasks, and a range whose MAX is off its step.
+        let e = array(&[("ID", "3"), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "5")])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("SLURM_ARRAY_TASK_COUNT=5") && e.contains("3 tasks"), "{e}");
+        let e = array(&[("ID", "1"), ("MIN", "1"), ("MAX", "6"), ("STEP", "2"), ("COUNT", "3")])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("is no range of ids"), "{e}");
+        let e = array(&[("ID", "1"), ("MIN", "1"), ("STEP", "0"), ("COUNT", "3")])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("SLURM_ARRAY_TASK_STEP=0"), "{e}");
+    }
+
+    #[test]
+    fn a_sparse_array_is_refused_with_the_alternatives() {
+        // sbatch --array=1,4,7-9: ids 1, 4, 7, 8, 9; Slurm sets no step.
+        for id in ["1", "4", "7", "9"] {
+            let e = array(&[("ID", id), ("MIN", "1"), ("MAX", "9"), ("COUNT", "5")])
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("not a contiguous or stepped range"), "{e}");
+            assert!(e.contains("--array=MIN-MAX:STEP") && e.contains("--shard K/N"), "{e}");
+        }
     }
 }
