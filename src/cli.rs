@@ -62,10 +62,10 @@ enum Command {
     /// Merge the results directories of an experiment's shards into one, and render it.
     Merge {
         /// The shards' results directories.
-        #[arg(required = true)]
+        #[arg(required = true, value_parser = utf8_path())]
         dirs: Vec<PathBuf>,
         /// The merged results directory (new).
-        #[arg(long)]
+        #[arg(long, value_parser = utf8_path())]
         out: PathBuf,
         /// Render even if runs of the grid are in no input (the report says so).
         #[arg(long)]
@@ -75,6 +75,7 @@ enum Command {
     /// figures: what changed or is missing) and render its report.
     Validate {
         /// The directory `optbench run` wrote.
+        #[arg(value_parser = utf8_path())]
         dir: PathBuf,
         /// Worker threads (default: one per core).
         #[arg(long)]
@@ -85,6 +86,7 @@ enum Command {
     Report {
         /// The directory `optbench run` wrote (holding experiment.toml, grid.json,
         /// results.jsonl and validation.jsonl).
+        #[arg(value_parser = utf8_path())]
         dir: PathBuf,
     },
     /// Run a problem's downstream check (path planning: SMC tracking) at one point.
@@ -98,7 +100,7 @@ enum Command {
         #[arg(long)]
         json: bool,
         /// Also write verdict.json, the time series as CSV and their charts here.
-        #[arg(long)]
+        #[arg(long, value_parser = utf8_path())]
         out: Option<PathBuf>,
     },
 }
@@ -123,9 +125,10 @@ struct ProblemPoint {
 struct RunArgs {
     /// The experiment file (TOML). Without it, --problem, --optimizer, --reps and --evals
     /// describe a quick experiment.
+    #[arg(value_parser = utf8_path())]
     file: Option<PathBuf>,
     /// Output directory (default: the file's `out`, else reports/<name>).
-    #[arg(long)]
+    #[arg(long, value_parser = utf8_path())]
     out: Option<PathBuf>,
     /// Worker threads (default: one per core); clamped to the number of runs and to 256.
     #[arg(long)]
@@ -250,6 +253,17 @@ fn binary_name() -> String {
                 .map(|s| s.to_string_lossy().into_owned())
         })
         .unwrap_or_else(|| "optbench".to_owned())
+}
+
+/// A path argument, UTF-8 only: optbench records paths as text (experiment.toml,
+/// provenance), so another is refused, naming the argument, before anything is created.
+fn utf8_path() -> impl clap::builder::TypedValueParser<Value = PathBuf> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::OsStringValueParser::new().try_map(|s| {
+        s.into_string().map(PathBuf::from).map_err(|s| {
+            format!("{} is not valid UTF-8; give a UTF-8 path", s.to_string_lossy())
+        })
+    })
 }
 
 /// Reads one number of a numeric option: surrounding blanks allowed, finite only.

@@ -6,6 +6,13 @@
 //! broken pipe (the reader stopped reading, as `head` does) and to one line on stderr
 //! with a non-zero exit otherwise; [`note`] writes a line to stderr and ignores a failure
 //! (there is nowhere left to report it).
+//!
+//! A stdout closed when the process started (`optbench list >&-`) is an error too, not
+//! a silent success: Rust's runtime reopens a closed standard stream on `/dev/null`
+//! (read-write) before `main`, so writes to it would succeed and the output vanish.
+//! [`print`] recognises that stream (on Linux, from `/proc/self/fd/1`: `/dev/null`
+//! opened read-write, which a shell's `>/dev/null` never does) and fails with
+//! [`Error::Output`].
 
 use crate::error::{Error, Result};
 use std::io::Write;
@@ -15,7 +22,48 @@ use std::io::Write;
 /// # Errors
 /// [`Error::Output`] if stdout cannot be written.
 pub(crate) fn print(text: &str) -> Result<()> {
+    if stdout_was_closed() {
+        return Err(Error::Output {
+            stream: "stdout",
+            source: closed(),
+        });
+    }
     write_to(&mut std::io::stdout().lock(), "stdout", text)
+}
+
+/// The error of a write to a closed stdout.
+fn closed() -> std::io::Error {
+    std::io::Error::other(
+        "stdout is closed (Bad file descriptor); redirect it to a file or to /dev/null \
+         instead of closing it",
+    )
+}
+
+/// Whether stdout was closed when the process started (see the module docs); looked up
+/// once.
+fn stdout_was_closed() -> bool {
+    static CLOSED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *CLOSED.get_or_init(|| {
+        let target = std::fs::read_link("/proc/self/fd/1");
+        let info = std::fs::read_to_string("/proc/self/fdinfo/1");
+        match (target, info) {
+            (Ok(target), Ok(info)) => is_reopened_null(&target, &info),
+            _ => false, // not Linux, or no /proc: nothing to tell
+        }
+    })
+}
+
+/// Whether a descriptor pointing at `target`, described by `fdinfo` (the text of
+/// `/proc/self/fdinfo/N`), is the `/dev/null` Rust's runtime opens read-write in place
+/// of a closed standard stream.
+fn is_reopened_null(target: &std::path::Path, fdinfo: &str) -> bool {
+    const O_ACCMODE: u32 = 0o3;
+    const O_RDWR: u32 = 0o2;
+    let flags = fdinfo
+        .lines()
+        .find_map(|l| l.strip_prefix("flags:"))
+        .and_then(|f| u32::from_str_radix(f.trim(), 8).ok());
+    target == std::path::Path::new("/dev/null") && flags.is_some_and(|f| f & O_ACCMODE == O_RDWR)
 }
 
 /// Writes `text` to `w` and flushes it; a failure is [`Error::Output`] naming `stream`.
@@ -52,6 +100,24 @@ mod tests {
         fn flush(&mut self) -> std::io::Result<()> {
             Ok(())
         }
+    }
+
+    #[test]
+    fn only_a_read_write_dev_null_counts_as_a_closed_stdout() {
+        let null = std::path::Path::new("/dev/null");
+        let info = |flags: &str| format!("pos:\t0\nflags:\t{flags}\nmnt_id:\t24\n");
+        assert!(is_reopened_null(null, &info("0100002")));
+        // `>/dev/null` (write-only), a terminal, a file opened read-write.
+        assert!(!is_reopened_null(null, &info("0100001")));
+        assert!(!is_reopened_null(std::path::Path::new("/dev/pts/0"), &info("0100002")));
+        assert!(!is_reopened_null(std::path::Path::new("/tmp/x"), &info("02")));
+        assert!(!is_reopened_null(null, "garbage"));
+        let e = Error::Output {
+            stream: "stdout",
+            source: closed(),
+        };
+        assert!(!is_broken_pipe(&e));
+        assert!(e.to_string().contains("stdout is closed"), "{e}");
     }
 
     #[test]
