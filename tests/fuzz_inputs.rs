@@ -305,3 +305,69 @@ proptest! {
         }
     }
 }
+
+/// A real plugin and one of its integer parameters: `(kind, id, key)`.
+const INTEGER_PARAMS: &[(&str, &str, &str)] = &[
+    ("problem", "sphere", "dim"),
+    ("problem", "rastrigin", "instance"),
+    ("problem", "bbob", "dim"),
+    ("problem", "bbob", "function"),
+    ("problem", "bbob", "instance"),
+    ("problem", "path", "nop"),
+    ("problem", "path", "n"),
+    ("problem", "path@s2", "nop"),
+    ("optimizer", "ga", "pop_size"),
+    ("optimizer", "ga@paper", "elite_count"),
+    ("optimizer", "coa", "n_init"),
+    ("optimizer", "coa", "eggs_max"),
+    ("optimizer", "coa@paper", "n_clusters"),
+    ("optimizer", "de", "popsize"),
+    ("optimizer", "pso", "swarm"),
+    ("optimizer", "pso", "informants"),
+    ("optimizer", "cuckoo_search", "nests"),
+    ("optimizer", "cmaes", "popsize"),
+    ("optimizer", "random", "batch"),
+];
+
+/// Integers no parameter can hold: beyond u32, beyond i64 (TOML's integers), beyond
+/// u64, and negative ones beyond i64.
+fn huge_integer() -> impl Strategy<Value = String> {
+    prop_oneof![
+        (u64::from(u32::MAX) + 1..=i64::MAX as u64).prop_map(|n| n.to_string()),
+        (i64::MAX as u64 + 1..=u64::MAX).prop_map(|n| n.to_string()),
+        (any::<u64>(), 0u32..1000).prop_map(|(n, k)| format!("{n}{k:03}")),
+        (0..=u64::MAX).prop_map(|n| format!("-{n}0")),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// An integer parameter out of every range is `Ok` (a parameter that takes any
+    /// integer) or an error naming the key and the plugin's label, in the spec parser or
+    /// the plugin's parameters alike.
+    #[test]
+    fn integer_overflows_name_the_key(
+        which in 0..INTEGER_PARAMS.len(),
+        big in huge_integer(),
+        in_array in any::<bool>(),
+    ) {
+        let (kind, id, key) = INTEGER_PARAMS[which];
+        let value = if in_array { format!("[{big}]") } else { big.clone() };
+        let text = format!("{id}?{key}={value}");
+        let registry = Registry::default();
+        let error = bounded(&text, || match text.parse::<Spec>() {
+            Err(e) => Some(e.to_string()),
+            // What the command line does with a spec: its parameters become TOML.
+            Ok(spec) if toml::Table::try_from(&spec.params).is_err() => {
+                Some(format!("{text}: its parameters are no TOML"))
+            }
+            Ok(spec) if kind == "problem" => registry.problem(&spec).err().map(|e| e.to_string()),
+            Ok(spec) => registry.optimizer(&spec).err().map(|e| e.to_string()),
+        });
+        if let Some(msg) = error {
+            prop_assert!(msg.contains(&format!("`{key}`")), "{text}: {msg}");
+            prop_assert!(msg.contains(&format!("{id}?{key}=")), "{text}: {msg}");
+        }
+    }
+}
