@@ -261,7 +261,10 @@ fn utf8_path() -> impl clap::builder::TypedValueParser<Value = PathBuf> {
     use clap::builder::TypedValueParser as _;
     clap::builder::OsStringValueParser::new().try_map(|s| {
         s.into_string().map(PathBuf::from).map_err(|s| {
-            format!("{} is not valid UTF-8; give a UTF-8 path", s.to_string_lossy())
+            format!(
+                "{} is not valid UTF-8; give a UTF-8 path",
+                s.to_string_lossy()
+            )
         })
     })
 }

@@ -109,8 +109,14 @@ mod tests {
         assert!(is_reopened_null(null, &info("0100002")));
         // `>/dev/null` (write-only), a terminal, a file opened read-write.
         assert!(!is_reopened_null(null, &info("0100001")));
-        assert!(!is_reopened_null(std::path::Path::new("/dev/pts/0"), &info("0100002")));
-        assert!(!is_reopened_null(std::path::Path::new("/tmp/x"), &info("02")));
+        assert!(!is_reopened_null(
+            std::path::Path::new("/dev/pts/0"),
+            &info("0100002")
+        ));
+        assert!(!is_reopened_null(
+            std::path::Path::new("/tmp/x"),
+            &info("02")
+        ));
         assert!(!is_reopened_null(null, "garbage"));
         let e = Error::Output {
             stream: "stdout",

@@ -122,7 +122,9 @@ impl Entry {
             host: host_name(),
             started: now.clone(),
             ended: now,
-            command: std::env::args_os().map(|a| a.to_string_lossy().into_owned()).collect(),
+            command: std::env::args_os()
+                .map(|a| a.to_string_lossy().into_owned())
+                .collect(),
             producer: PRODUCER.get().cloned().unwrap_or_default(),
             runs: 0,
             missing_runs: Vec::new(),

@@ -8,15 +8,15 @@
 //! (problem, optimiser) group is spread over the shards as evenly, so a costly problem or
 //! optimiser weighs on every shard alike rather than on one.
 //!
-//! `--shard slurm` reads K and N from a Slurm job array, whose task ids are `MIN, MIN +
-//! STEP, ..., MAX` (`--array=MIN-MAX` or `--array=MIN-MAX:STEP`): `K = (ID - MIN) / STEP
-//! + 1` and `N = COUNT`, from `SLURM_ARRAY_TASK_ID`, `SLURM_ARRAY_TASK_MIN` (1 when
-//! absent), `SLURM_ARRAY_TASK_STEP` (1 when absent), `SLURM_ARRAY_TASK_MAX` (`MIN +
-//! (COUNT - 1) STEP` when absent) and `SLURM_ARRAY_TASK_COUNT`. Before anything runs it
-//! refuses, with the reason, an id that is not one of the array's, and a `COUNT` other
-//! than `(MAX - MIN) / STEP + 1`: an array such as `--array=1,4,7-9` is no arithmetic
-//! progression, so its ids cannot be numbered as shards (use a contiguous or stepped
-//! range, or `--shard K/N`).
+//! `--shard slurm` reads K and N from a Slurm job array, whose task ids are
+//! `MIN, MIN + STEP, ..., MAX` (`--array=MIN-MAX` or `--array=MIN-MAX:STEP`):
+//! `K = (ID - MIN) / STEP + 1` and `N = COUNT`, from `SLURM_ARRAY_TASK_ID`,
+//! `SLURM_ARRAY_TASK_MIN` (1 when absent), `SLURM_ARRAY_TASK_STEP` (1 when absent),
+//! `SLURM_ARRAY_TASK_MAX` (`MIN + (COUNT - 1) STEP` when absent) and
+//! `SLURM_ARRAY_TASK_COUNT`. Before anything runs it refuses, with the reason, an id
+//! that is not one of the array's, and a `COUNT` other than `(MAX - MIN) / STEP + 1`:
+//! an array such as `--array=1,4,7-9` is no arithmetic progression, so its ids cannot
+//! be numbered as shards (use a contiguous or stepped range, or `--shard K/N`).
 
 use crate::error::{Error, Result};
 use std::path::PathBuf;
@@ -269,25 +269,33 @@ mod tests {
             .iter()
             .map(|(k, v)| (format!("SLURM_ARRAY_TASK_{k}"), (*v).to_owned()))
             .collect();
-        Shard::from_slurm(move |name| {
-            vars.iter()
-                .find(|(k, _)| k == name)
-                .map(|(_, v)| v.clone())
-        })
+        Shard::from_slurm(move |name| vars.iter().find(|(k, _)| k == name).map(|(_, v)| v.clone()))
     }
 
     #[test]
     fn a_stepped_array_maps_every_task_to_its_shard() {
         // sbatch --array=1-5:2: tasks 1, 3, 5.
         let task = |id| {
-            array(&[("ID", id), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "3")])
+            array(&[
+                ("ID", id),
+                ("MIN", "1"),
+                ("MAX", "5"),
+                ("STEP", "2"),
+                ("COUNT", "3"),
+            ])
         };
         assert_eq!(task("1").unwrap(), Shard::new(1, 3).unwrap());
         assert_eq!(task("3").unwrap(), Shard::new(2, 3).unwrap());
         assert_eq!(task("5").unwrap(), Shard::new(3, 3).unwrap());
         // sbatch --array=10-40:10 (COUNT 4), and a contiguous array from 0.
         let tens = |id| {
-            array(&[("ID", id), ("MIN", "10"), ("MAX", "40"), ("STEP", "10"), ("COUNT", "4")])
+            array(&[
+                ("ID", id),
+                ("MIN", "10"),
+                ("MAX", "40"),
+                ("STEP", "10"),
+                ("COUNT", "4"),
+            ])
         };
         assert_eq!(tens("30").unwrap(), Shard::new(3, 4).unwrap());
         let zero = array(&[("ID", "7"), ("MIN", "0"), ("MAX", "7"), ("COUNT", "8")]);
@@ -297,11 +305,19 @@ mod tests {
     #[test]
     fn an_id_off_the_grid_is_refused() {
         for id in ["2", "4", "0", "7"] {
-            let e = array(&[("ID", id), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "3")])
-                .unwrap_err()
-                .to_string();
+            let e = array(&[
+                ("ID", id),
+                ("MIN", "1"),
+                ("MAX", "5"),
+                ("STEP", "2"),
+                ("COUNT", "3"),
+            ])
+            .unwrap_err()
+            .to_string();
             assert!(
-                e.contains(&format!("SLURM_ARRAY_TASK_ID={id} is not one of the array's ids")),
+                e.contains(&format!(
+                    "SLURM_ARRAY_TASK_ID={id} is not one of the array's ids"
+                )),
                 "{e}"
             );
         }
@@ -310,13 +326,28 @@ mod tests {
     #[test]
     fn a_count_inconsistent_with_the_range_is_refused() {
         // --array=1-5:2 claimed as 5 tasks, and a range whose MAX is off its step.
-        let e = array(&[("ID", "3"), ("MIN", "1"), ("MAX", "5"), ("STEP", "2"), ("COUNT", "5")])
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("SLURM_ARRAY_TASK_COUNT=5") && e.contains("3 tasks"), "{e}");
-        let e = array(&[("ID", "1"), ("MIN", "1"), ("MAX", "6"), ("STEP", "2"), ("COUNT", "3")])
-            .unwrap_err()
-            .to_string();
+        let e = array(&[
+            ("ID", "3"),
+            ("MIN", "1"),
+            ("MAX", "5"),
+            ("STEP", "2"),
+            ("COUNT", "5"),
+        ])
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("SLURM_ARRAY_TASK_COUNT=5") && e.contains("3 tasks"),
+            "{e}"
+        );
+        let e = array(&[
+            ("ID", "1"),
+            ("MIN", "1"),
+            ("MAX", "6"),
+            ("STEP", "2"),
+            ("COUNT", "3"),
+        ])
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("is no range of ids"), "{e}");
         let e = array(&[("ID", "1"), ("MIN", "1"), ("STEP", "0"), ("COUNT", "3")])
             .unwrap_err()
@@ -332,7 +363,10 @@ mod tests {
                 .unwrap_err()
                 .to_string();
             assert!(e.contains("not a contiguous or stepped range"), "{e}");
-            assert!(e.contains("--array=MIN-MAX:STEP") && e.contains("--shard K/N"), "{e}");
+            assert!(
+                e.contains("--array=MIN-MAX:STEP") && e.contains("--shard K/N"),
+                "{e}"
+            );
         }
     }
 }

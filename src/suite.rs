@@ -471,7 +471,11 @@ mod tests {
     #[test]
     fn huge_ranges_are_refused_before_they_are_expanded() {
         let text = |t: &str| Some(Numbers::Text(t.into()));
-        for range in ["1-18446744073709551615", "1-4000000000", "0-18446744073709551615"] {
+        for range in [
+            "1-18446744073709551615",
+            "1-4000000000",
+            "0-18446744073709551615",
+        ] {
             let started = std::time::Instant::now();
             let e = expand(&suite(text(range), None), 1).unwrap_err();
             assert!(e.starts_with("instances: "), "{e}");
@@ -480,7 +484,9 @@ mod tests {
         }
         // Many ranges adding up beyond the limit, and functions and dimensions likewise.
         let many = (0..20).map(|k| format!("{}-{}", k * 100_000 + 1, (k + 1) * 100_000));
-        let e = Numbers::Text(many.collect::<Vec<_>>().join(",")).count().unwrap_err();
+        let e = Numbers::Text(many.collect::<Vec<_>>().join(","))
+            .count()
+            .unwrap_err();
         assert!(e.contains("2000000 integers"), "{e}");
         let mut s = suite(None, Some(2023));
         s.functions = text("1-99999999999");
@@ -489,10 +495,18 @@ mod tests {
         let mut s = suite(None, Some(2023));
         s.dimensions = text("2-18446744073709551615");
         let e = expand(&s, 1).unwrap_err();
-        assert!(e.starts_with("dimensions: ") && e.contains("at most"), "{e}");
+        assert!(
+            e.starts_with("dimensions: ") && e.contains("at most"),
+            "{e}"
+        );
         // An integer beyond u64 names the item and the range of integers.
-        let e = Numbers::Text("1-18446744073709551616".into()).values().unwrap_err();
-        assert!(e.contains("`1-18446744073709551616`") && e.contains("0 to"), "{e}");
+        let e = Numbers::Text("1-18446744073709551616".into())
+            .values()
+            .unwrap_err();
+        assert!(
+            e.contains("`1-18446744073709551616`") && e.contains("0 to"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -502,7 +516,10 @@ mod tests {
         s.functions = None;
         s.dimensions = Some(Numbers::Text("2-1001".into()));
         let e = expand(&s, 1).unwrap_err();
-        assert!(e.contains("360000 problems") && e.contains("at most 100000"), "{e}");
+        assert!(
+            e.contains("360000 problems") && e.contains("at most 100000"),
+            "{e}"
+        );
         // Within the limit, the count is what expand builds.
         s.dimensions = Some(Numbers::Text("2-3".into()));
         assert_eq!(expand(&s, 1).unwrap().len(), 24 * 2 * 15);

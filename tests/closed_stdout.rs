@@ -22,13 +22,21 @@ fn a_closed_stdout_is_an_error_with_exit_1() {
     let out = list_with(">&-");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
-    assert!(stderr.contains("cannot write to stdout") && stderr.contains("closed"), "{stderr}");
+    assert!(
+        stderr.contains("cannot write to stdout") && stderr.contains("closed"),
+        "{stderr}"
+    );
 }
 
 #[test]
 fn dev_null_is_not_a_closed_stdout() {
     let out = list_with(">/dev/null");
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(out.stderr.is_empty());
 }
 
@@ -42,7 +50,12 @@ fn a_reader_that_stops_still_ends_quietly() {
         .unwrap();
     drop(child.stdout.take()); // the reader goes before anything is read
     let mut stderr = String::new();
-    child.stderr.take().unwrap().read_to_string(&mut stderr).unwrap();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut stderr)
+        .unwrap();
     assert_eq!(child.wait().unwrap().code(), Some(0), "{stderr}");
     assert!(stderr.is_empty(), "{stderr}");
 }

@@ -12,8 +12,15 @@ const B: &str = env!("CARGO_BIN_EXE_optbench");
 /// Runs the binary in `dir` with `args`; it must end within 20 s.
 fn optbench(dir: &Path, args: &[&std::ffi::OsStr]) -> (Output, String) {
     let started = Instant::now();
-    let out = Command::new(B).current_dir(dir).args(args).output().unwrap();
-    assert!(started.elapsed() < Duration::from_secs(20), "{args:?} took too long");
+    let out = Command::new(B)
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(20),
+        "{args:?} took too long"
+    );
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     (out, stderr)
 }
@@ -42,7 +49,10 @@ fn huge_suite_ranges_are_refused_before_they_are_expanded() {
         );
         let (out, stderr) = run_file(dir.path(), "suite.toml", &text);
         assert_eq!(out.status.code(), Some(1), "{stderr}");
-        assert!(stderr.contains("suite.toml: suites[0]: instances: "), "{stderr}");
+        assert!(
+            stderr.contains("suite.toml: suites[0]: instances: "),
+            "{stderr}"
+        );
         assert!(stderr.contains("at most 1000000"), "{stderr}");
         assert!(!dir.path().join("out").exists());
     }
@@ -58,7 +68,10 @@ fn bounds_whose_width_overflows_are_refused_naming_the_variable() {
     let (out, stderr) = run_file(dir.path(), "box.toml", &text);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("box.toml: problems[0]: "), "{stderr}");
-    assert!(stderr.contains("variable 1") && stderr.contains("overflows"), "{stderr}");
+    assert!(
+        stderr.contains("variable 1") && stderr.contains("overflows"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -71,21 +84,42 @@ fn too_large_integer_parameters_name_the_key_and_the_label() {
         ("bbob?instance=4294967296", "random", "instance"),
     ] {
         let args = os(&[
-            "run", "--problem", problem, "--optimizer", optimizer, "--reps", "1", "--evals",
-            "10", "--out", "out",
+            "run",
+            "--problem",
+            problem,
+            "--optimizer",
+            optimizer,
+            "--reps",
+            "1",
+            "--evals",
+            "10",
+            "--out",
+            "out",
         ]);
-        let (out, stderr) =
-            optbench(dir.path(), &args.iter().map(|a| a.as_os_str()).collect::<Vec<_>>());
+        let (out, stderr) = optbench(
+            dir.path(),
+            &args.iter().map(|a| a.as_os_str()).collect::<Vec<_>>(),
+        );
         assert_eq!(out.status.code(), Some(1), "{stderr}");
-        let label = if key == "pop_size" { optimizer } else { problem };
+        let label = if key == "pop_size" {
+            optimizer
+        } else {
+            problem
+        };
         assert!(stderr.contains(&format!("`{key}`")), "{stderr}");
-        assert!(stderr.contains(label.split('=').next().unwrap()), "{stderr}");
+        assert!(
+            stderr.contains(label.split('=').next().unwrap()),
+            "{stderr}"
+        );
     }
     // In a file: the line and its key.
     let text = format!("{HEAD}[[problems]]\nid = \"sphere\"\ndim = 18446744073709551615\n");
     let (out, stderr) = run_file(dir.path(), "big.toml", &text);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
-    assert!(stderr.contains("big.toml: line 10: ") && stderr.contains("`dim`"), "{stderr}");
+    assert!(
+        stderr.contains("big.toml: line 10: ") && stderr.contains("`dim`"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -95,10 +129,21 @@ fn tracking_substeps_are_bounded() {
                     [bounds]\nx = [0.0, 0.1]\ny = [0.0, 0.1]\n\
                     [tracking]\nsubsteps = 1000000000\n";
     std::fs::write(dir.path().join("big.toml"), scenario).unwrap();
-    let args = os(&["track", "path?scenario=big.toml", "--at", "0.02,0.03,0.03,0.05,0.035,0.07"]);
-    let (out, stderr) = optbench(dir.path(), &args.iter().map(|a| a.as_os_str()).collect::<Vec<_>>());
+    let args = os(&[
+        "track",
+        "path?scenario=big.toml",
+        "--at",
+        "0.02,0.03,0.03,0.05,0.035,0.07",
+    ]);
+    let (out, stderr) = optbench(
+        dir.path(),
+        &args.iter().map(|a| a.as_os_str()).collect::<Vec<_>>(),
+    );
     assert_eq!(out.status.code(), Some(1), "{stderr}");
-    assert!(stderr.contains("tracking.substeps = 1000000000"), "{stderr}");
+    assert!(
+        stderr.contains("tracking.substeps = 1000000000"),
+        "{stderr}"
+    );
     assert!(stderr.contains("from 1 to 1000"), "{stderr}");
 }
 
@@ -112,14 +157,23 @@ fn non_utf8_paths_are_refused_naming_the_argument() {
     std::fs::write(dir.path().join(bad), &text).unwrap();
     std::fs::write(dir.path().join("ok.toml"), &text).unwrap();
     let cases: [(Vec<&std::ffi::OsStr>, &str); 3] = [
-        (vec!["run".as_ref(), bad, "--out".as_ref(), "o".as_ref()], "[FILE]"),
-        (vec!["run".as_ref(), "ok.toml".as_ref(), "--out".as_ref(), bad], "--out"),
+        (
+            vec!["run".as_ref(), bad, "--out".as_ref(), "o".as_ref()],
+            "[FILE]",
+        ),
+        (
+            vec!["run".as_ref(), "ok.toml".as_ref(), "--out".as_ref(), bad],
+            "--out",
+        ),
         (vec!["report".as_ref(), bad], "<DIR>"),
     ];
     for (args, name) in cases {
         let (out, stderr) = optbench(dir.path(), &args);
         assert_eq!(out.status.code(), Some(2), "{stderr}");
-        assert!(stderr.contains(name) && stderr.contains("not valid UTF-8"), "{stderr}");
+        assert!(
+            stderr.contains(name) && stderr.contains("not valid UTF-8"),
+            "{stderr}"
+        );
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
     // Nothing was created: no output directory holding only a lock.

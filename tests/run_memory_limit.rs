@@ -52,6 +52,9 @@ fn the_limit_is_set_by_the_environment() {
     let out = run(&dir.path().join("x"), "sphere", "de", Some("lots"));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
-    assert!(stderr.contains("OPTBENCH_MAX_RUN_MEMORY") && stderr.contains("GiB"), "{stderr}");
+    assert!(
+        stderr.contains("OPTBENCH_MAX_RUN_MEMORY") && stderr.contains("GiB"),
+        "{stderr}"
+    );
     assert!(!dir.path().join("x").exists());
 }

@@ -122,7 +122,10 @@ mod tests {
     fn rejects_a_width_that_overflows() {
         let e = Bounds::new(vec![0.0, -1.7e308], vec![1.0, 1.7e308]).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("variable 1") && msg.contains("overflows"), "{msg}");
+        assert!(
+            msg.contains("variable 1") && msg.contains("overflows"),
+            "{msg}"
+        );
         // The widest box whose width is still finite is allowed.
         let b = Bounds::new(vec![-f64::MAX / 2.0], vec![f64::MAX / 2.0]).unwrap();
         assert!(b.width(0).is_finite());

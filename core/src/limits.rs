@@ -238,11 +238,26 @@ mod tests {
     #[test]
     fn memory_limits_parse_with_binary_units_only() {
         assert_eq!(RunLimits::parse("1024").unwrap().max_memory(), 1024);
-        assert_eq!(RunLimits::parse(" 512 MiB ").unwrap().max_memory(), 512 << 20);
+        assert_eq!(
+            RunLimits::parse(" 512 MiB ").unwrap().max_memory(),
+            512 << 20
+        );
         assert_eq!(RunLimits::parse("3tib").unwrap().max_memory(), 3 << 40);
-        for bad in ["", "0", "lots", "1.5GiB", "-1", "8GB", "99999999999TiB", "GiB"] {
+        for bad in [
+            "",
+            "0",
+            "lots",
+            "1.5GiB",
+            "-1",
+            "8GB",
+            "99999999999TiB",
+            "GiB",
+        ] {
             let e = RunLimits::parse(bad).unwrap_err().to_string();
-            assert!(e.contains(MAX_RUN_MEMORY_ENV) && e.contains("GiB"), "{bad}: {e}");
+            assert!(
+                e.contains(MAX_RUN_MEMORY_ENV) && e.contains("GiB"),
+                "{bad}: {e}"
+            );
         }
     }
 

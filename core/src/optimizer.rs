@@ -267,7 +267,10 @@ mod tests {
             _: &mut Rng,
             limits: &RunLimits,
         ) -> Result<Box<dyn Search>> {
-            limits.check_memory(|| "refuses".into(), crate::limits::f64_bytes(&[bounds.dim()]))?;
+            limits.check_memory(
+                || "refuses".into(),
+                crate::limits::f64_bytes(&[bounds.dim()]),
+            )?;
             unreachable!("the limit is below one number")
         }
     }
@@ -281,7 +284,17 @@ mod tests {
         let by_ref: &dyn Optimizer = &boxed;
         for o in [&boxed as &dyn Optimizer, &by_ref] {
             let e = o.try_start(&bounds, &mut rng, &limits).err().unwrap();
-            assert!(matches!(e, crate::Error::Memory { needed: 16, limit: 8, .. }), "{e}");
+            assert!(
+                matches!(
+                    e,
+                    crate::Error::Memory {
+                        needed: 16,
+                        limit: 8,
+                        ..
+                    }
+                ),
+                "{e}"
+            );
         }
     }
 }

@@ -40,7 +40,10 @@ fn a_state_beyond_the_limit_is_refused_before_allocating() {
         let mut rng = Rng::seed_from_u64(1);
         let e = o.try_start(&bounds, &mut rng, &limits).err();
         let e = e.unwrap_or_else(|| panic!("{} started", o.id()));
-        assert!(matches!(e, Error::Memory { limit, .. } if limit == 1 << 20), "{e}");
+        assert!(
+            matches!(e, Error::Memory { limit, .. } if limit == 1 << 20),
+            "{e}"
+        );
         let msg = e.to_string();
         assert!(msg.starts_with(o.id()), "{msg}");
         assert!(msg.contains("memory limit of 1.0 MiB"), "{msg}");
@@ -72,7 +75,8 @@ fn a_run_within_the_limit_starts_as_start_does() {
         let first_ask = |checked: bool| {
             let mut rng = Rng::seed_from_u64(2026);
             let mut s = if checked {
-                o.try_start(&bounds, &mut rng, &RunLimits::default()).unwrap()
+                o.try_start(&bounds, &mut rng, &RunLimits::default())
+                    .unwrap()
             } else {
                 o.start(&bounds, &mut rng)
             };
@@ -113,7 +117,10 @@ fn ipop_restarts_stay_within_the_limit() {
     // A limit that holds the first population only: the first termination ends it.
     let limits = RunLimits::new(ipop.state_bytes(4) + 100);
     let limited = asks_until_the_end(&ipop, &limits, 1_000).unwrap();
-    assert!((1..unlimited).contains(&limited), "{limited} of {unlimited}");
+    assert!(
+        (1..unlimited).contains(&limited),
+        "{limited} of {unlimited}"
+    );
     let plain = CmaesParams::default().validate().unwrap();
     assert_eq!(
         asks_until_the_end(&plain, &RunLimits::unlimited(), 1_000),

@@ -74,7 +74,10 @@ impl Spec {
 /// (anywhere inside an array or object too) have no place.
 fn unrepresentable(v: &Value) -> Option<String> {
     match v {
-        Value::Null => Some("null is not a value; allowed: a number, a string, a boolean, an array or a table".into()),
+        Value::Null => Some(
+            "null is not a value; allowed: a number, a string, a boolean, an array or a table"
+                .into(),
+        ),
         Value::Number(n) if n.is_u64() && n.as_i64().is_none() => Some(format!(
             "{n} is too large; integers are from {} to {}",
             i64::MIN,

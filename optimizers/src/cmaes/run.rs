@@ -127,11 +127,10 @@ impl Search for CmaesRun {
             (Some(_), None, _) => {}
             (Some(_), Some(_), Restarts::None) => return,
             (Some(s), Some(_), Restarts::Ipop) => {
-                let lambda = ((s.lambda() as f64 * self.p.incpopsize).floor() as usize)
-                    .max(s.lambda() + 1);
+                let lambda =
+                    ((s.lambda() as f64 * self.p.incpopsize).floor() as usize).max(s.lambda() + 1);
                 let n = self.bounds.dim();
-                if lambda > MAX_POINTS_PER_ASK
-                    || state_bytes(n, lambda) > self.limits.max_memory()
+                if lambda > MAX_POINTS_PER_ASK || state_bytes(n, lambda) > self.limits.max_memory()
                 {
                     return; // the next population does not fit: the search ends
                 }

@@ -122,7 +122,15 @@ impl Optimizer for Coa {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("coa: up to {} cuckoos of {} eggs in dimension {dim}", self.params.n_max, self.params.eggs_max), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "coa: up to {} cuckoos of {} eggs in dimension {dim}",
+                    self.params.n_max, self.params.eggs_max
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

@@ -95,7 +95,15 @@ impl Optimizer for CuckooSearch {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("cuckoo_search: {} nests of dimension {dim}", self.params.nests), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "cuckoo_search: {} nests of dimension {dim}",
+                    self.params.nests
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

@@ -107,7 +107,15 @@ impl Optimizer for De {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("de: a population of {} points of dimension {dim}", self.params.population(dim)), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "de: a population of {} points of dimension {dim}",
+                    self.params.population(dim)
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

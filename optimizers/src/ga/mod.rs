@@ -90,7 +90,15 @@ impl Optimizer for Ga {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("ga: a population of {} points of dimension {dim}", self.params.pop_size), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "ga: a population of {} points of dimension {dim}",
+                    self.params.pop_size
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

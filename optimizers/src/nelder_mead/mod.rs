@@ -92,7 +92,15 @@ impl Optimizer for NelderMead {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("nelder_mead: a simplex of {} points of dimension {dim}", dim.saturating_add(1)), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "nelder_mead: a simplex of {} points of dimension {dim}",
+                    dim.saturating_add(1)
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

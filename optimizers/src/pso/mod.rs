@@ -109,7 +109,15 @@ impl Optimizer for Pso {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         let dim = bounds.dim();
-        limits.check_memory(|| format!("pso: a swarm of {} particles of dimension {dim}", self.params.swarm), self.state_bytes(dim))?;
+        limits.check_memory(
+            || {
+                format!(
+                    "pso: a swarm of {} particles of dimension {dim}",
+                    self.params.swarm
+                )
+            },
+            self.state_bytes(dim),
+        )?;
         Ok(self.start(bounds, rng))
     }
 }

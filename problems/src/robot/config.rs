@@ -320,11 +320,17 @@ mod tests {
         };
         for bad in [0, MAX_SUBSTEPS + 1, 1_000_000_000] {
             let e = with(bad, None).validate().unwrap_err().to_string();
-            assert!(e.contains("`substeps`") && e.contains("from 1 to 1000"), "{e}");
+            assert!(
+                e.contains("`substeps`") && e.contains("from 1 to 1000"),
+                "{e}"
+            );
         }
         assert!(with(MAX_SUBSTEPS, None).validate().is_ok());
         // 1000 substeps over 100 s at 1 kHz: 1e8 plant steps.
-        let e = with(MAX_SUBSTEPS, Some(100.0)).validate().unwrap_err().to_string();
+        let e = with(MAX_SUBSTEPS, Some(100.0))
+            .validate()
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("`substeps`") && e.contains("at most 2e7"), "{e}");
         assert!(with(10, Some(100.0)).validate().is_ok());
     }
