@@ -456,7 +456,9 @@ fn execute(exp: &Experiment, job: &Job, observers: Fanout<'_>, generations: bool
             seed,
             generations.then_some((&observers as &dyn Observer, &info)),
         )
-    });
+        .map_err(|e| e.to_string())
+    })
+    .and_then(|run| run);
     let mut record = RunRecord {
         fingerprint: exp.fingerprint.clone(),
         problem: job.problem.label.clone(),

@@ -131,7 +131,9 @@ impl Entry {
             host: host_name(),
             started: now.clone(),
             ended: now,
-            command: std::env::args().collect(),
+            command: std::env::args_os()
+                .map(|a| a.to_string_lossy().into_owned())
+                .collect(),
             producer: producer.line.clone(),
             runs: 0,
             missing_runs: Vec::new(),

@@ -194,7 +194,7 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
             .all(|r| r.split(',').nth(9) == Some("validated")),
         "{sweep}"
     );
-    let md = String::from_utf8(by_plugin).unwrap();
+    let md = by_plugin;
     assert!(
         md.contains("`one_plus_one` on `sphere?dim=3` (best run rep ")
             && md.contains("all 3 variables validated"),
