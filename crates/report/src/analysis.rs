@@ -1,8 +1,12 @@
 //! From run records to the numbers of the report: groups, summaries, fixed-budget and
-//! fixed-target results, pairwise tests and the Friedman test.
+//! fixed-target results, pairwise tests (with their power), the Friedman test, pairwise
+//! signed-rank and Bayesian signed-rank tests across problems, and performance and data
+//! profiles.
 
 use super::settings::ReportSettings;
-use optbench_stats::{self as stats, Ert, Friedman, RankSum, Summary};
+use optbench_stats::{
+    self as stats, BayesSignedRank, Ert, Friedman, PairwiseSignedRank, Profile, RankSum, Summary,
+};
 use optbench_store::best::best_run;
 pub use optbench_store::best::final_value;
 use optbench_store::record::{RunRecord, Status};
@@ -70,7 +74,16 @@ pub struct Pair {
     pub p_holm: f64,
     /// Probability that a run of a ends lower than a run of b (`A12(b, a)`).
     pub a_better: f64,
+    /// The power the test had at the report's alpha against the observed `a_better`
+    /// ([`stats::rank_sum_power`] with the smaller group's runs); `None` when undefined.
+    pub power: Option<f64>,
+    /// Runs per optimiser a power of 0.8 needs at that alpha for the observed effect
+    /// ([`stats::rank_sum_sample_size`]); `None` for no effect (A12 = 0.5).
+    pub runs_needed: Option<usize>,
 }
+
+/// The power the pairwise verdicts aim at (the rule of thumb 0.8).
+pub const TARGET_POWER: f64 = 0.8;
 
 /// Everything computed for one problem.
 #[derive(Debug, Clone)]
@@ -119,6 +132,8 @@ impl ProblemAnalysis<'_> {
                     test: p.test,
                     p_holm: p.p_holm,
                     a_better: 1.0 - p.a_better,
+                    power: p.power,
+                    runs_needed: p.runs_needed,
                 })
             } else {
                 None
@@ -138,6 +153,81 @@ pub struct Ranking {
     pub test: Friedman,
     /// Nemenyi critical difference at the report's alpha.
     pub cd: Option<f64>,
+    /// The blocks of the tests: `medians[p][o]`, the median final value of optimiser o
+    /// on problem p.
+    pub medians: Vec<Vec<f64>>,
+    /// Pairwise Wilcoxon signed-rank tests on `medians`, Holm-adjusted.
+    pub signed_rank: Option<PairwiseSignedRank>,
+    /// The Bayesian signed-rank test of every pair `a < b` on the relative differences of
+    /// their medians (empty above [`BAYES_MAX_PROBLEMS`] problems).
+    pub bayes: Vec<BayesPair>,
+    /// The rope of `bayes` (the `[report]` key).
+    pub rope: f64,
+}
+
+/// Monte Carlo samples of the Bayesian signed-rank test (up to [`BAYES_FULL_UP_TO`]
+/// problems; [`BAYES_SAMPLES_LARGE`] above, as each sample costs the square of the
+/// problems).
+pub const BAYES_SAMPLES: usize = 50_000;
+/// Problems up to which [`BAYES_SAMPLES`] are drawn.
+pub const BAYES_FULL_UP_TO: usize = 50;
+/// Samples above [`BAYES_FULL_UP_TO`] problems.
+pub const BAYES_SAMPLES_LARGE: usize = 5_000;
+/// Above this many problems the Bayesian test is not computed (render time).
+pub const BAYES_MAX_PROBLEMS: usize = 300;
+
+/// The Bayesian signed-rank test of optimisers `a < b` (indices into
+/// [`Ranking::optimizers`]) over the problems.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BayesPair {
+    /// The first optimiser.
+    pub a: usize,
+    /// The second.
+    pub b: usize,
+    /// The sampler's seed: [`bayes_seed`] of the two labels.
+    pub seed: u64,
+    /// `p_left`: a better; `p_rope`: equivalent; `p_right`: b better.
+    pub test: BayesSignedRank,
+}
+
+/// The seed of the Bayesian test of optimisers `a` and `b`: the stable hash of
+/// `"bayes-signed-rank\0<a>\0<b>"`, so a report is the same on every run and machine.
+pub fn bayes_seed(a: &str, b: &str) -> u64 {
+    optbench_store::hash::stable_hash(format!("bayes-signed-rank\0{a}\0{b}").as_bytes())
+}
+
+/// The score of the Bayesian test on one problem: the relative difference of two medians
+/// `(a - b) / max(|a|, |b|)`, 0 when they are equal (both infinite included), +1 when
+/// only `a` is infinite, -1 when only `b` is. Negative: a is lower (better).
+pub fn relative_difference(a: f64, b: f64) -> f64 {
+    if a == b {
+        0.0
+    } else if a.is_infinite() || b.is_infinite() {
+        if a > b { 1.0 } else { -1.0 }
+    } else {
+        (a - b) / a.abs().max(b.abs())
+    }
+}
+
+/// Performance and data profiles (Dolan and Moré 2002; Moré and Wild 2009) over the
+/// problems on which every optimiser has finished runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Profiles {
+    /// The problems (rows of `costs`).
+    pub problems: Vec<String>,
+    /// Their dimensions (data profiles count simplex gradients, `n + 1` evaluations).
+    pub dims: Vec<usize>,
+    /// The optimisers (columns).
+    pub optimizers: Vec<String>,
+    /// Moré and Wild's tolerance.
+    pub tau: f64,
+    /// `costs[p][o]`: the median over o's runs of the evaluations until the convergence
+    /// test passed (`+inf` for a run that never passed it).
+    pub costs: Vec<Vec<f64>>,
+    /// The performance profile of `costs`.
+    pub performance: Profile,
+    /// The data profile of `costs`.
+    pub data: Profile,
 }
 
 /// The whole analysis.
@@ -150,6 +240,8 @@ pub struct Analysis<'a> {
     pub optimizers: Vec<String>,
     /// Across problems (needs at least 2 problems and 2 optimisers).
     pub ranking: Option<Ranking>,
+    /// Performance and data profiles (needs at least 2 problems and 2 optimisers).
+    pub profiles: Option<Profiles>,
 }
 
 /// Analyses `records`.
@@ -187,11 +279,13 @@ pub fn analyse<'a>(
             analyse_problem(label, info, records, &optimizers, settings)
         })
         .collect();
-    let ranking = rank_across(&problems, &optimizers, settings.alpha);
+    let ranking = rank_across(&problems, &optimizers, settings);
+    let profiles = profiles(&problems, &optimizers, settings.profile_tau);
     Analysis {
         problems,
         optimizers,
         ranking,
+        profiles,
     }
 }
 
@@ -237,7 +331,7 @@ fn analyse_problem<'a>(
             group(o, &of_o, &budgets, reference, settings)
         })
         .collect();
-    let pairs = compare(&groups);
+    let pairs = compare(&groups, settings.alpha);
     ProblemAnalysis {
         label: label.to_owned(),
         info,
@@ -310,7 +404,7 @@ fn group<'a>(
     }
 }
 
-fn compare(groups: &[Group<'_>]) -> Vec<Pair> {
+fn compare(groups: &[Group<'_>], alpha: f64) -> Vec<Pair> {
     let mut pairs = Vec::new();
     for a in 0..groups.len() {
         for b in a + 1..groups.len() {
@@ -322,6 +416,8 @@ fn compare(groups: &[Group<'_>]) -> Vec<Pair> {
                     test,
                     p_holm: test.p,
                     a_better,
+                    power: stats::rank_sum_power(x.len().min(y.len()), a_better, alpha),
+                    runs_needed: stats::rank_sum_sample_size(a_better, alpha, TARGET_POWER),
                 });
             }
         }
@@ -336,8 +432,9 @@ fn compare(groups: &[Group<'_>]) -> Vec<Pair> {
 fn rank_across(
     problems: &[ProblemAnalysis<'_>],
     optimizers: &[String],
-    alpha: f64,
+    settings: &ReportSettings,
 ) -> Option<Ranking> {
+    let alpha = settings.alpha;
     let mut used = Vec::new();
     let mut blocks = Vec::new();
     for p in problems {
@@ -358,11 +455,104 @@ fn rank_across(
     }
     let test = stats::friedman(&blocks)?;
     let cd = stats::nemenyi_cd(test.k, test.n, alpha);
+    let signed_rank = stats::pairwise_signed_rank(&blocks);
+    let bayes = bayes_pairs(&blocks, optimizers, settings.rope);
     Some(Ranking {
         optimizers: optimizers.to_vec(),
         problems: used,
         test,
         cd,
+        medians: blocks,
+        signed_rank,
+        bayes,
+        rope: settings.rope,
+    })
+}
+
+/// The Bayesian signed-rank test of every pair of columns of `blocks`.
+fn bayes_pairs(blocks: &[Vec<f64>], optimizers: &[String], rope: f64) -> Vec<BayesPair> {
+    let n = blocks.len();
+    if n > BAYES_MAX_PROBLEMS {
+        return Vec::new();
+    }
+    let samples = if n <= BAYES_FULL_UP_TO {
+        BAYES_SAMPLES
+    } else {
+        BAYES_SAMPLES_LARGE
+    };
+    let mut out = Vec::new();
+    for a in 0..optimizers.len() {
+        for b in a + 1..optimizers.len() {
+            let d: Vec<f64> = blocks
+                .iter()
+                .map(|row| relative_difference(row[a], row[b]))
+                .collect();
+            let zeros = vec![0.0; d.len()];
+            let seed = bayes_seed(&optimizers[a], &optimizers[b]);
+            let prior = stats::BAYCOMP_PRIOR;
+            if let Some(test) = stats::bayes_signed_rank(&d, &zeros, rope, prior, samples, seed) {
+                out.push(BayesPair { a, b, seed, test });
+            }
+        }
+    }
+    out
+}
+
+/// The profiles over the problems where every optimiser has finished runs: the cost of a
+/// run is the evaluations until Moré and Wild's test `f <= f_L + tau (f_0 - f_L)` passes,
+/// with `f_L` the best value any run found on the problem and `f_0` the run's first
+/// value; the cost of an optimiser is the median over its runs.
+fn profiles(problems: &[ProblemAnalysis<'_>], optimizers: &[String], tau: f64) -> Option<Profiles> {
+    if optimizers.len() < 2 {
+        return None;
+    }
+    let (mut used, mut dims, mut costs) = (Vec::new(), Vec::new(), Vec::new());
+    for p in problems {
+        let f_best = p
+            .groups
+            .iter()
+            .flat_map(|g| g.finals.iter().copied())
+            .fold(f64::INFINITY, f64::min);
+        let row: Option<Vec<f64>> = optimizers
+            .iter()
+            .map(|o| {
+                let g = p.groups.iter().find(|g| &g.optimizer == o)?;
+                let c: Vec<f64> = g
+                    .runs
+                    .iter()
+                    .map(|r| {
+                        let trace = r.trace.iter().map(|t| (t.eval, t.best));
+                        stats::converged_at(trace, None, f_best, tau)
+                            .map_or(f64::INFINITY, |e| e.max(1) as f64)
+                    })
+                    .collect();
+                stats::summarize(&c).map(|s| s.median)
+            })
+            .collect();
+        if let Some(row) = row {
+            let dim = p.info.map(|i| i.dim).filter(|&d| d > 0).unwrap_or_else(|| {
+                p.groups
+                    .iter()
+                    .flat_map(|g| g.runs.iter().map(|r| r.best_x.len()))
+                    .max()
+                    .unwrap_or(0)
+            });
+            used.push(p.label.clone());
+            dims.push(dim.max(1));
+            costs.push(row);
+        }
+    }
+    if used.len() < 2 {
+        return None;
+    }
+    Some(Profiles {
+        performance: stats::performance_profile(&costs)?,
+        data: stats::data_profile(&costs, &dims)?,
+        problems: used,
+        dims,
+        optimizers: optimizers.to_vec(),
+        tau,
+        costs,
     })
 }
 

@@ -27,6 +27,17 @@ pub struct ReportSettings {
     /// Significance level of the pairwise tests (after Holm's correction) and of the
     /// Nemenyi critical difference. Default 0.05. In (0, 1).
     pub alpha: f64,
+    /// Region of practical equivalence of the Bayesian signed-rank test across problems,
+    /// as a relative difference of medians: on each problem the score is
+    /// `d = (a - b) / max(|a|, |b|)` of the two optimisers' median final values (0 when
+    /// they are equal, +1 or -1 when one of them is infinite), so problems of different
+    /// scales weigh alike; Benavoli et al. (2017) apply the rope to that score, the
+    /// pair is "equivalent" where `|d| <= rope`. Default 0.01 (1 %). Finite and >= 0.
+    pub rope: f64,
+    /// Moré and Wild's (2009) tolerance tau of the performance and data profiles: a run
+    /// has solved a problem once its best value is at most `f_L + tau (f_0 - f_L)`.
+    /// Default 1e-3. In (0, 1).
+    pub profile_tau: f64,
     /// Whether to run the one-at-a-time validation sweeps around the best point of each
     /// (view, problem, optimiser) (computed by the validation stage, see
     /// [`crate::validate`]). Default `true`.
@@ -64,6 +75,8 @@ impl Default for ReportSettings {
             budget_fractions: vec![0.01, 0.1, 0.5, 1.0],
             target_precisions: (1..=8).map(|k| 10f64.powi(-k)).collect(),
             alpha: 0.05,
+            rope: 0.01,
+            profile_tau: 1e-3,
             sweeps: true,
             sweep_max_dim: 12,
             sweep: SweepSettings::default(),
@@ -125,6 +138,16 @@ impl ReportSettings {
         }
         if !(self.alpha > 0.0 && self.alpha < 1.0) {
             return Err(bad("alpha", self.alpha.to_string(), "a number in (0, 1)"));
+        }
+        if !(self.rope.is_finite() && self.rope >= 0.0) {
+            return Err(bad("rope", self.rope.to_string(), "a finite number >= 0"));
+        }
+        if !(self.profile_tau > 0.0 && self.profile_tau < 1.0) {
+            return Err(bad(
+                "profile_tau",
+                self.profile_tau.to_string(),
+                "a number in (0, 1)",
+            ));
         }
         Ok(self.sweep.validate()?)
     }

@@ -1,4 +1,6 @@
-//! The critical-difference diagram of Demšar (2006, section 3.2.4).
+//! The critical-difference diagram of Demšar (2006, section 3.2.4), with the bars given
+//! explicitly: Nemenyi's cliques ([`nemenyi_groups`]) or the groups of pairwise
+//! signed-rank tests (`PairwiseSignedRank::groups`), so one chart draws both.
 
 use super::{ChartResult, FONT, svg};
 use crate::text::short;
@@ -21,14 +23,28 @@ pub(crate) fn cliques(sorted: &[f64], cd: f64) -> Vec<(usize, usize)> {
     out
 }
 
+/// Nemenyi's groups of methods by index into `ranks`, each best first: [`cliques`] of the
+/// ranks sorted, mapped back to the methods.
+pub(crate) fn nemenyi_groups(ranks: &[f64], cd: f64) -> Vec<Vec<usize>> {
+    let mut order: Vec<usize> = (0..ranks.len()).collect();
+    order.sort_by(|&a, &b| ranks[a].total_cmp(&ranks[b]));
+    let sorted: Vec<f64> = order.iter().map(|&i| ranks[i]).collect();
+    cliques(&sorted, cd)
+        .into_iter()
+        .map(|(i, j)| order[i..=j].to_vec())
+        .collect()
+}
+
 /// The CD diagram: the axis of average ranks with the best (rank 1) on the right, each
-/// method's rank marked and labelled, the critical difference drawn above the axis, and
-/// thick bars joining groups of methods that do not differ significantly (Nemenyi).
+/// method's rank marked and labelled, the critical difference (if any) drawn above the
+/// axis, and thick bars joining each group of `bars` (method indices), from its best
+/// to its worst rank: methods that do not differ significantly.
 pub(crate) fn cd_diagram(
     title: &str,
     names: &[String],
     ranks: &[f64],
     cd: Option<f64>,
+    bars: &[Vec<usize>],
 ) -> ChartResult {
     let k = ranks.len();
     if k < 2 || names.len() != k {
@@ -36,8 +52,15 @@ pub(crate) fn cd_diagram(
     }
     let mut order: Vec<usize> = (0..k).collect();
     order.sort_by(|&a, &b| ranks[a].total_cmp(&ranks[b]));
-    let sorted: Vec<f64> = order.iter().map(|&i| ranks[i]).collect();
-    let groups = cd.map_or_else(Vec::new, |cd| cliques(&sorted, cd));
+    let groups: Vec<(f64, f64)> = bars
+        .iter()
+        .filter_map(|g| {
+            let r: Vec<f64> = g.iter().filter_map(|&m| ranks.get(m).copied()).collect();
+            let lo = r.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = r.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            (r.len() >= 2).then_some((lo, hi))
+        })
+        .collect();
     let (left, right, axis_y) = (220i32, 640i32, 70i32);
     let half = k.div_ceil(2);
     let bars_y = axis_y + 16;
@@ -90,10 +113,10 @@ pub(crate) fn cd_diagram(
                 ))
                 .map_err(super::err)?;
             }
-            for (g, &(i, j)) in groups.iter().enumerate() {
+            for (g, &(lo, hi)) in groups.iter().enumerate() {
                 let y = bars_y + 8 * g as i32;
                 r.draw(&PathElement::new(
-                    vec![(pos(sorted[i]) + 3, y), (pos(sorted[j]) - 3, y)],
+                    vec![(pos(lo) + 3, y), (pos(hi) - 3, y)],
                     black.stroke_width(4),
                 ))
                 .map_err(super::err)?;
@@ -145,5 +168,10 @@ mod tests {
         // At CD = 1.25 everything is one group; with a tiny CD, none.
         assert_eq!(cliques(&sorted, 1.25), [(0, 3)]);
         assert!(cliques(&sorted, 0.01).is_empty());
+        // Back to method indices, best first.
+        assert_eq!(
+            nemenyi_groups(&[3.143, 2.893, 2.0, 1.964], 1.12),
+            [vec![3, 2, 1], vec![1, 0]]
+        );
     }
 }

@@ -10,16 +10,18 @@ mod ecdf;
 mod figure;
 mod lines;
 mod panels;
+mod simplex;
 mod spec;
 mod ticks;
 
 pub(crate) use boxplot::{BoxData, box_plot};
-pub(crate) use cd::cd_diagram;
+pub(crate) use cd::{cd_diagram, nemenyi_groups};
 pub(crate) use convergence::{Band, convergence};
 pub(crate) use ecdf::{Curve, ecdf};
 pub(crate) use figure::{figure, overlay};
 pub(crate) use lines::{Line, lines};
 pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};
+pub(crate) use simplex::simplex;
 pub(crate) use spec::ChartSpec;
 pub(crate) use ticks::{LABELS, TickFormat};
 

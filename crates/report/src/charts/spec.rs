@@ -5,7 +5,7 @@ use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
     Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure,
-    lines,
+    lines, simplex,
 };
 
 /// One chart to draw, with its data.
@@ -48,8 +48,19 @@ pub(crate) enum ChartSpec {
         names: Vec<String>,
         /// Their average ranks.
         ranks: Vec<f64>,
-        /// The critical difference.
+        /// The critical difference (drawn as a ruler when given).
         cd: Option<f64>,
+        /// The groups joined by a bar (method indices).
+        bars: Vec<Vec<usize>>,
+    },
+    /// The samples of a Bayesian comparison on the probability simplex ([`simplex`]).
+    Simplex {
+        /// Title.
+        title: String,
+        /// The vertices' labels: left (first better), top (equivalent), right.
+        labels: [String; 3],
+        /// The sampled probabilities `(left, rope, right)`.
+        points: Vec<[f64; 3]>,
     },
     /// Lines with a marker each ([`lines`]).
     Lines {
@@ -99,7 +110,13 @@ impl ChartSpec {
                 names,
                 ranks,
                 cd,
-            } => cd_diagram(title, names, ranks, *cd),
+                bars,
+            } => cd_diagram(title, names, ranks, *cd, bars),
+            ChartSpec::Simplex {
+                title,
+                labels,
+                points,
+            } => simplex(title, labels, points),
             ChartSpec::Lines {
                 title,
                 x_label,

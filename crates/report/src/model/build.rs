@@ -46,7 +46,13 @@ pub(crate) fn build(
             optimizers: r.optimizers.clone(),
             friedman: r.test.clone(),
             nemenyi_cd: r.cd,
+            nemenyi_groups: r.cd.map_or_else(Vec::new, |cd| {
+                crate::charts::nemenyi_groups(&r.test.mean_ranks, cd)
+            }),
+            signed_rank: super::across::signed_rank(r, alpha),
+            bayes: super::across::bayes(r),
         }),
+        profiles: a.profiles.as_ref().map(super::across::profiles),
         failed_runs: failed
             .iter()
             .take(FAILED_LISTED)
@@ -138,6 +144,8 @@ fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
                 method: x.test.method,
                 p_holm: x.p_holm,
                 a12_first_better: x.a_better,
+                power: x.power,
+                runs_for_power: x.runs_needed,
             })
             .collect(),
         quality: quality(p),

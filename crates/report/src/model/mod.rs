@@ -12,9 +12,11 @@
 //! `validation.jsonl`; in `summary.json` they would be most of its bytes (a bbob suite
 //! has thousands of problems). Fields marked *chart data* below are those.
 
+mod across;
 mod build;
 mod quality;
 
+pub(crate) use across::{BayesRow, ProfilesModel, SignedRankModel};
 pub(crate) use build::build;
 
 use super::settings::ReportSettings;
@@ -82,6 +84,8 @@ pub(crate) struct ViewModel {
     pub(crate) problems: Vec<ProblemModel>,
     /// The Friedman test across problems (needs 2 problems and 2 optimisers).
     pub(crate) ranking: Option<RankingModel>,
+    /// Performance and data profiles (needs 2 problems and 2 optimisers).
+    pub(crate) profiles: Option<ProfilesModel>,
     /// The first failed runs (at most 10), sorted by problem, optimiser and rep.
     pub(crate) failed_runs: Vec<FailedRun>,
     /// Sweeps around best points.
@@ -257,6 +261,10 @@ pub(crate) struct PairModel {
     pub(crate) p_holm: f64,
     /// Probability that a run of the first ends lower.
     pub(crate) a12_first_better: f64,
+    /// The power the test had at the report's alpha for the observed A12 (Noether 1987).
+    pub(crate) power: Option<f64>,
+    /// Runs per optimiser a power of 0.8 needs for the observed A12.
+    pub(crate) runs_for_power: Option<usize>,
 }
 
 /// Who wins on a problem: the optimiser with the lowest median against each other one.
@@ -324,6 +332,13 @@ pub(crate) struct RankingModel {
     pub(crate) friedman: Friedman,
     /// Nemenyi's critical difference at the report's alpha.
     pub(crate) nemenyi_cd: Option<f64>,
+    /// The bars of the Nemenyi CD diagram: sets of optimisers (indices, best first)
+    /// whose average ranks lie within the critical difference.
+    pub(crate) nemenyi_groups: Vec<Vec<usize>>,
+    /// Pairwise signed-rank tests over the same problems.
+    pub(crate) signed_rank: Option<SignedRankModel>,
+    /// Bayesian signed-rank tests of every pair.
+    pub(crate) bayes: Vec<BayesRow>,
 }
 
 /// One quality measure of a problem: its values over the best points of the runs.

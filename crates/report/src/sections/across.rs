@@ -1,11 +1,14 @@
-//! Across problems: the Friedman test, Iman-Davenport, average ranks and the
-//! critical-difference diagram.
+//! Across problems: the Friedman test with Nemenyi's mean-rank post-hoc test and its
+//! critical-difference diagram; pairwise Wilcoxon signed-rank tests with Holm's
+//! correction and their CD-style diagram; Bayesian signed-rank tests with a rope and
+//! their simplex plots.
 
 use super::{Doc, code};
 use crate::charts::ChartSpec;
 use crate::doc::Table;
-use crate::model::ViewModel;
+use crate::model::{RankingModel, ViewModel};
 use crate::text::short;
+use optbench_stats::SignedRankMethod;
 
 /// The section.
 pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
@@ -17,13 +20,21 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
         );
         return;
     };
+    friedman(d, r, alpha);
+    signed_rank(d, r, alpha);
+    bayes(d, r);
+}
+
+fn friedman(d: &mut Doc, r: &RankingModel, alpha: f64) {
     let f = &r.friedman;
+    d.h(3, "Friedman test and Nemenyi's mean-rank post-hoc test");
     d.p(format!(
         "Friedman test on the median final value of each optimiser on the {} problems where all {} \
          optimisers have finished runs ({}): chi2_F = {} with the tie correction (p = {}); Iman-Davenport F_F = {} (p = {}). \
          Average ranks (1 = best) below; the CD diagram joins optimisers whose average ranks differ by \
-         less than the Nemenyi critical difference CD = {} at alpha = {alpha} (Demšar 2006), i.e. that the \
-         data cannot tell apart.",
+         less than the Nemenyi critical difference CD = {} at alpha = {alpha} (Demšar 2006). Nemenyi's is a \
+         mean-rank post-hoc test: whether A beats B depends on the other optimisers in the pool \
+         (Benavoli, Corani and Mangili, JMLR 2016); the pairwise signed-rank tests below do not.",
         f.n,
         f.k,
         r.problems.iter().map(|p| code(p)).collect::<Vec<_>>().join(", "),
@@ -44,12 +55,147 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
     d.table(t);
     d.chart(
         "cd",
-        "Critical-difference diagram of the average ranks".into(),
+        "Critical-difference diagram of the average ranks (Nemenyi)".into(),
         ChartSpec::Cd {
             title: "Critical difference (Nemenyi)".into(),
             names: r.optimizers.clone(),
             ranks: f.mean_ranks.clone(),
             cd: r.nemenyi_cd,
+            bars: r.nemenyi_groups.clone(),
         },
     );
+}
+
+fn method_name(m: Option<SignedRankMethod>) -> &'static str {
+    match m {
+        Some(SignedRankMethod::Exact) => "exact",
+        Some(SignedRankMethod::Permutation) => "permutation",
+        Some(SignedRankMethod::Normal) => "normal",
+        None => "none",
+    }
+}
+
+fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
+    let Some(s) = &r.signed_rank else {
+        return;
+    };
+    d.h(3, "Pairwise Wilcoxon signed-rank tests");
+    let mut used: Vec<&str> = s.pairs.iter().map(|p| method_name(p.method)).collect();
+    used.sort_unstable();
+    used.dedup();
+    d.p(format!(
+        "Every pair of optimisers compared by the Wilcoxon signed-rank test over the same {} problems, \
+         paired by problem, on each optimiser's median final value (Benavoli, Corani and Mangili 2016): \
+         W+ sums the ranks of the problems where the first is higher (worse), W- where it is lower, W = \
+         min(W+, W-); problems where both medians are equal are dropped. p is two-sided, chosen as SciPy's \
+         `wilcoxon` does by default (exact without ties or zeros up to 50 problems; the exact sign-flip \
+         distribution with them up to 13; else the normal approximation with the tie correction): here \
+         {}. p (Holm) is corrected over all {} pairs. The diagram below joins optimisers (by average \
+         rank) no pair of which differs at alpha = {alpha} after Holm's correction.",
+        r.problems.len(),
+        used.join(", "),
+        s.pairs.len(),
+    ));
+    let mut t = Table::new(
+        "signed_rank",
+        &[
+            "first", "second", "W+", "W-", "W", "n", "zeros", "p", "p (Holm)", "method", "why",
+            "lower",
+        ],
+    );
+    for p in &s.pairs {
+        t.push(vec![
+            p.first.as_str().into(),
+            p.second.as_str().into(),
+            p.w_plus.into(),
+            p.w_minus.into(),
+            p.w.into(),
+            p.n.into(),
+            p.zeros.into(),
+            p.p.into(),
+            p.p_holm.into(),
+            method_name(p.method).into(),
+            p.why.as_str().into(),
+            if p.method.is_none() {
+                "tie"
+            } else if p.first_lower {
+                p.first.as_str()
+            } else {
+                p.second.as_str()
+            }
+            .into(),
+        ]);
+    }
+    d.table(t);
+    d.chart(
+        "cd_signed_rank",
+        "Average ranks; bars join optimisers no pair of which differs (signed-rank, Holm)".into(),
+        ChartSpec::Cd {
+            title: "Pairwise signed-rank tests (Holm)".into(),
+            names: r.optimizers.clone(),
+            ranks: s.mean_ranks.clone(),
+            cd: None,
+            bars: s.groups.clone(),
+        },
+    );
+}
+
+fn bayes(d: &mut Doc, r: &RankingModel) {
+    let Some(first) = r.bayes.first() else {
+        return;
+    };
+    d.h(3, "Bayesian signed-rank tests");
+    d.p(format!(
+        "The Bayesian signed-rank test (Benavoli et al. 2017, as baycomp's `SignedRankTest`, prior \
+         strength 0.5) of every pair over the same problems. Its score on a problem is the relative \
+         difference of the two median final values, (first - second) / max(|first|, |second|) (0 when \
+         equal, ±1 when one is infinite), so problems of different scales weigh alike; the pair is \
+         practically equivalent where |score| <= rope = {} (the `[report]` key `rope`). P(first better), \
+         P(equivalent) and P(second better) are the shares of {} Monte Carlo samples of the posterior in \
+         which that outcome is the most probable; the sampler's seed is the stable hash of the two labels, \
+         so the numbers are the same on every rendering. Each simplex plot shows the first 1000 samples.",
+        short(first.rope),
+        first.samples,
+    ));
+    let mut t = Table::new(
+        "bayes_signed_rank",
+        &[
+            "first",
+            "second",
+            "P(first better)",
+            "P(equivalent)",
+            "P(second better)",
+            "rope",
+            "samples",
+            "seed",
+        ],
+    );
+    for b in &r.bayes {
+        t.push(vec![
+            b.first.as_str().into(),
+            b.second.as_str().into(),
+            b.p_first_better.into(),
+            b.p_equivalent.into(),
+            b.p_second_better.into(),
+            b.rope.into(),
+            b.samples.into(),
+            format!("{:016x}", b.seed).into(),
+        ]);
+    }
+    d.table(t);
+    for b in &r.bayes {
+        d.chart(
+            &format!("bayes_{}_{}", b.first, b.second),
+            format!("Posterior samples: {} vs {}", b.first, b.second),
+            ChartSpec::Simplex {
+                title: format!("{} vs {}", b.first, b.second),
+                labels: [
+                    format!("{} better", b.first),
+                    "equivalent".to_owned(),
+                    format!("{} better", b.second),
+                ],
+                points: b.points.clone(),
+            },
+        );
+    }
 }

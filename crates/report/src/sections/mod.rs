@@ -15,6 +15,8 @@ mod across;
 mod downstream;
 mod figures;
 mod overview;
+mod power;
+mod profiles;
 mod quality;
 mod results;
 mod suite;
@@ -97,7 +99,9 @@ pub(crate) fn view(
     results::fixed_budget(&mut d, v);
     results::fixed_target(&mut d, v, settings);
     results::pairwise(&mut d, v);
+    power::section(&mut d, v, settings.alpha);
     across::section(&mut d, v, settings.alpha);
+    profiles::section(&mut d, v);
     quality::section(&mut d, v);
     if !v.notes.validation.is_empty() {
         d.h(2, "Validation");
