@@ -1,4 +1,4 @@
-//! The command line: `optbench list | run | validate | report | merge | eval | track`.
+//! The command line: `optbench list | run | validate | report | merge | compare | eval | track`.
 //!
 //! The only module that knows about clap. [`main`] takes the registry, so a crate that
 //! adds its own plugins runs the same CLI from its own `main`.
@@ -10,6 +10,7 @@
 //! | 1 | an error: bad input, a file that cannot be read or written, a full device; one line on stderr |
 //! | 2 | a usage error: an unknown option or a malformed argument (clap's message) |
 //! | 3 | the work was done but failed: `run` with at least one failed run (the results and the report are written), `track` with the verdict FAILED |
+//! | 4 | `compare`: NEW is significantly worse than BASE somewhere (the summary is written) |
 //!
 //! Results and reports are written before anything is printed; text goes through one
 //! writer that never panics, so a closed or full stdout or stderr never panics and never costs
@@ -86,6 +87,20 @@ enum Command {
         /// The directory `optbench run` wrote (holding experiment.toml, grid.json,
         /// results.jsonl and validation.jsonl).
         dir: PathBuf,
+    },
+    /// Compare two results directories run group by run group (rank-sum, Holm, A12):
+    /// exit 0 when NEW is nowhere worse than BASE, 4 when it is worse somewhere.
+    Compare {
+        /// The baseline results directory.
+        base: PathBuf,
+        /// The results directory to judge against it.
+        new: PathBuf,
+        /// Significance level after Holm's correction.
+        #[arg(long, default_value_t = 0.05, value_parser = finite_number)]
+        alpha: f64,
+        /// Write compare.md and compare.json here instead of printing the Markdown.
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Run a problem's downstream check (path planning: SMC tracking) at one point.
     Track {
@@ -172,6 +187,9 @@ pub const EXIT_FAILED: u8 = 3;
 /// Exit code of an error (bad input, a file that cannot be written).
 pub const EXIT_ERROR: u8 = 1;
 
+/// Exit code of `compare` when NEW is significantly worse than BASE somewhere.
+pub const EXIT_WORSE: u8 = 4;
+
 /// Whether a command's work, once done, succeeded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Outcome {
@@ -179,6 +197,8 @@ enum Outcome {
     Passed,
     /// Done, but a run or a verdict failed.
     Failed,
+    /// `compare`: worse somewhere.
+    Worse,
 }
 
 /// Parses the command line, runs it against `registry`, prints any error as one line on
@@ -231,6 +251,7 @@ where
     match dispatch(cli.command, &registry, &producer) {
         Ok(Outcome::Passed) => ExitCode::SUCCESS,
         Ok(Outcome::Failed) => ExitCode::from(EXIT_FAILED),
+        Ok(Outcome::Worse) => ExitCode::from(EXIT_WORSE),
         Err(e) if console::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             console::note(&format!("error: {e}"));
@@ -278,6 +299,12 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             out,
             allow_partial,
         } => merge(registry, &dirs, &out, allow_partial, producer).map(|()| Outcome::Passed),
+        Command::Compare {
+            base,
+            new,
+            alpha,
+            out,
+        } => compare(&base, &new, alpha, out.as_deref()),
         Command::Track {
             point,
             phi_d,
@@ -515,6 +542,23 @@ fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<(
 }
 
 /// `optbench report DIR`.
+fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Outcome> {
+    let c = crate::compare::compare(base, new, alpha)?;
+    match out {
+        Some(dir) => {
+            for f in crate::compare::write(&c, dir)? {
+                console::note(&format!("wrote {}", f.display()));
+            }
+        }
+        None => console::print(&c.markdown())?,
+    }
+    Ok(if c.any_worse() {
+        Outcome::Worse
+    } else {
+        Outcome::Passed
+    })
+}
+
 fn report(registry: &Registry, dir: &Path) -> Result<()> {
     let (report, n) = pipeline::report(registry, dir)?;
     notes(&n);

@@ -15,6 +15,7 @@ pub use optbench_store::record;
 
 pub mod build;
 pub mod cli;
+pub mod compare;
 mod console;
 pub mod error;
 pub mod experiment;

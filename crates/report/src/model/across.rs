@@ -106,9 +106,9 @@ pub(crate) struct ProfilesModel {
 fn why(method: SignedRankMethod, n: usize, zeros: usize) -> String {
     let pairs = n + zeros;
     match method {
-        SignedRankMethod::Exact => format!("{pairs} <= 50 problems, no ties or zero differences"),
+        SignedRankMethod::Exact => format!("{pairs} <= 50 problems; no ties or zero differences"),
         SignedRankMethod::Permutation => {
-            format!("ties or zero differences, {pairs} <= 13 problems: all 2^{n} sign flips")
+            format!("ties or zero differences; {pairs} <= 13 problems: all 2^{n} sign flips")
         }
         SignedRankMethod::Normal if pairs > 50 => format!("{pairs} > 50 problems"),
         SignedRankMethod::Normal => {
