@@ -194,10 +194,10 @@ pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
     } else {
         Matching::ByLabel
     };
-    let partner = |(p, o): &(String, String)| -> Option<&(( String, String), Vec<f64>)> {
-        n.groups.iter().find(|((np, no), _)| {
-            np == p && (matching == Matching::SingleOptimizer || no == o)
-        })
+    let partner = |(p, o): &(String, String)| -> Option<&((String, String), Vec<f64>)> {
+        n.groups
+            .iter()
+            .find(|((np, no), _)| np == p && (matching == Matching::SingleOptimizer || no == o))
     };
     let mut comparisons = Vec::new();
     let mut only_base = Vec::new();
@@ -214,9 +214,9 @@ pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
         .groups
         .iter()
         .filter(|((p, o), _)| {
-            !b.groups.iter().any(|((bp, bo), _)| {
-                bp == p && (matching == Matching::SingleOptimizer || bo == o)
-            })
+            !b.groups
+                .iter()
+                .any(|((bp, bo), _)| bp == p && (matching == Matching::SingleOptimizer || bo == o))
         })
         .map(|((p, o), _)| format!("{p} / {o}"))
         .collect();
@@ -257,7 +257,10 @@ pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
 /// One comparison, before Holm's correction (`p_holm = p`, no verdict yet).
 fn one(problem: &str, base_o: &str, new_o: &str, base: &[f64], new: &[f64]) -> Option<Comparison> {
     let (test, a12) = (stats::rank_sum(new, base)?, stats::a12(base, new)?);
-    let (bm, nm) = (stats::summarize(base)?.median, stats::summarize(new)?.median);
+    let (bm, nm) = (
+        stats::summarize(base)?.median,
+        stats::summarize(new)?.median,
+    );
     Some(Comparison {
         problem: problem.to_owned(),
         base_optimizer: base_o.to_owned(),
@@ -284,7 +287,10 @@ impl CompareReport {
 
     /// How many comparisons have `verdict`.
     pub fn count(&self, verdict: Verdict) -> usize {
-        self.comparisons.iter().filter(|c| c.verdict == verdict).count()
+        self.comparisons
+            .iter()
+            .filter(|c| c.verdict == verdict)
+            .count()
     }
 
     /// The summary as Markdown (a table and a verdict line), for a CI job to post.
@@ -307,7 +313,11 @@ impl CompareReport {
         let _ = writeln!(
             s,
             "**{}**: {} better, {} worse, {} no significant difference.\n",
-            if self.any_worse() { "WORSE somewhere" } else { "nothing worse" },
+            if self.any_worse() {
+                "WORSE somewhere"
+            } else {
+                "nothing worse"
+            },
             self.count(Verdict::Better),
             self.count(Verdict::Worse),
             self.count(Verdict::NoSignificantDifference),

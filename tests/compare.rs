@@ -18,7 +18,7 @@ fn quick(root: &Path, name: &str, problem: &str, optimizer: &str) -> PathBuf {
         "--reps",
         "5",
         "--evals",
-        "600",
+        "3000",
         "--threads",
         "2",
         "--quiet",
@@ -51,10 +51,18 @@ fn compare(base: &Path, new: &Path, extra: &[&str]) -> std::process::Output {
 fn a_directory_against_itself_shows_no_significant_difference_and_exits_0() {
     let (_, de, _, _) = dirs();
     let o = compare(de, de, &[]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let md = String::from_utf8_lossy(&o.stdout);
     assert!(md.contains("| no significant difference |"), "{md}");
-    assert!(!md.contains("| worse |") && !md.contains("| better |"), "{md}");
+    assert!(
+        !md.contains("| worse |") && !md.contains("| better |"),
+        "{md}"
+    );
     assert!(md.contains("nothing worse"), "{md}");
 }
 
@@ -63,15 +71,35 @@ fn random_against_de_is_better_one_way_and_worse_with_exit_4_the_other() {
     let (root, de, random, _) = dirs();
     // NEW = DE against BASE = random search: better, exit 0.
     let o = compare(random, de, &[]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let md = String::from_utf8_lossy(&o.stdout);
-    assert!(md.contains("`random` -> `de`") && md.contains("| better |"), "{md}");
+    assert!(
+        md.contains("`random` -> `de`") && md.contains("| better |"),
+        "{md}"
+    );
     // NEW = random against BASE = DE: worse, exit 4, files written with --out.
     let out = root.path().join("cmp");
-    let o = compare(de, random, &["--out", out.to_str().unwrap(), "--alpha", "0.05"]);
-    assert_eq!(o.status.code(), Some(4), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = compare(
+        de,
+        random,
+        &["--out", out.to_str().unwrap(), "--alpha", "0.05"],
+    );
+    assert_eq!(
+        o.status.code(),
+        Some(4),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let md = std::fs::read_to_string(out.join("compare.md")).unwrap();
-    assert!(md.contains("| worse |") && md.contains("WORSE somewhere"), "{md}");
+    assert!(
+        md.contains("| worse |") && md.contains("WORSE somewhere"),
+        "{md}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("compare.json")).unwrap()).unwrap();
     let c = &json["comparisons"][0];
@@ -89,5 +117,8 @@ fn directories_without_a_common_problem_are_refused() {
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("no problem in common"), "{err}");
-    assert!(err.contains("path@s1") && err.contains("sphere?dim=2"), "{err}");
+    assert!(
+        err.contains("path@s1") && err.contains("sphere?dim=2"),
+        "{err}"
+    );
 }

@@ -33,7 +33,13 @@ fn ranked_records() -> Vec<RunRecord> {
         for (i, v) in values.iter().enumerate() {
             for (rep, f) in [1.1 * v, *v, 0.9 * v].into_iter().enumerate() {
                 let trace = [(1, 100.0), (50, f)];
-                out.push(fixtures::record(&format!("q{i}"), o, rep as u32, &trace, 100));
+                out.push(fixtures::record(
+                    &format!("q{i}"),
+                    o,
+                    rep as u32,
+                    &trace,
+                    100,
+                ));
             }
         }
     }
@@ -71,7 +77,10 @@ fn signed_rank_table_equals_the_stats_crate_on_the_medians() {
     assert_eq!(pairs.len(), 3);
     let mut raw = Vec::new();
     for pair in pairs {
-        let (x, y) = (pair["first"].as_str().unwrap(), pair["second"].as_str().unwrap());
+        let (x, y) = (
+            pair["first"].as_str().unwrap(),
+            pair["second"].as_str().unwrap(),
+        );
         let t = optbench::stats::signed_rank(&column(x), &column(y)).unwrap();
         assert_eq!(pair["p"].as_f64().unwrap(), t.p, "{x} vs {y}");
         assert_eq!(pair["w"].as_f64().unwrap(), t.statistic);
@@ -112,8 +121,17 @@ fn bayesian_probabilities_sum_to_one_per_pair_and_rerendering_is_byte_identical(
         assert_eq!(b["rope"], 0.01);
     }
     // a is lower than c on 4 of 5 problems by far more than the rope.
-    assert!(bayes[1]["p_first_better"].as_f64().unwrap() > 0.5, "{}", bayes[1]);
-    for rel in ["report.md", "summary.json", "tables/bayes_signed_rank.csv", "tables/signed_rank.csv"] {
+    assert!(
+        bayes[1]["p_first_better"].as_f64().unwrap() > 0.5,
+        "{}",
+        bayes[1]
+    );
+    for rel in [
+        "report.md",
+        "summary.json",
+        "tables/bayes_signed_rank.csv",
+        "tables/signed_rank.csv",
+    ] {
         let (a, b) = (
             std::fs::read(d1.path().join(rel)).unwrap(),
             std::fs::read(d2.path().join(rel)).unwrap(),
@@ -124,7 +142,11 @@ fn bayesian_probabilities_sum_to_one_per_pair_and_rerendering_is_byte_identical(
         let p = entry.unwrap().path();
         let name = p.file_name().unwrap();
         let other = std::fs::read(d2.path().join("charts").join(name)).unwrap();
-        assert!(std::fs::read(&p).unwrap() == other, "{} differs", p.display());
+        assert!(
+            std::fs::read(&p).unwrap() == other,
+            "{} differs",
+            p.display()
+        );
     }
     let md = std::fs::read_to_string(d1.path().join("report.md")).unwrap();
     assert!(md.contains("charts/bayes_a_c.svg"), "{md}");
@@ -181,7 +203,9 @@ fn profiles_hold_the_hand_computed_values() {
     assert_eq!(data[3], ["10", "0.5", "0.5"]);
     assert_eq!(data[4], ["20", "0.5", "1"]);
     let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
-    assert!(md.contains("charts/performance_profile.svg") && md.contains("charts/data_profile.svg"));
+    assert!(
+        md.contains("charts/performance_profile.svg") && md.contains("charts/data_profile.svg")
+    );
 }
 
 #[test]
