@@ -149,6 +149,6 @@ impl ReportSettings {
                 "a number in (0, 1)",
             ));
         }
-        Ok(self.sweep.validate()?)
+        self.sweep.validate()
     }
 }
