@@ -191,17 +191,27 @@ fn profiles_hold_the_hand_computed_values() {
     assert_eq!(costs[2], ["p2", "2", "inf", "10"]);
     let perf = csv(dir.path(), "performance_profile");
     assert_eq!(perf[0], ["ratio r", "a", "b"]);
-    // r = 1: a best on p1, b on p2; r = 2: b within 2x on p1 too; a never on p2.
-    assert_eq!(perf[1], ["1", "0.5", "0.5"]);
-    assert_eq!(perf[2], ["2", "0.5", "1"]);
-    assert_eq!(perf[5], ["16", "0.5", "1"]);
+    // r = 1: a best on p1, b on p2; r = 2: b within 2x on p1 too; a never on p2. The
+    // table stops at the largest finite ratio, 2.
+    assert_eq!(
+        perf[1..],
+        [
+            ["1", "0.5", "0.5"],
+            ["1.5", "0.5", "0.5"],
+            ["2", "0.5", "1"]
+        ]
+    );
     let data = csv(dir.path(), "data_profile");
     assert_eq!(data[0], ["kappa", "a", "b"]);
-    // kappa 1, 5, 10, 20, ...: a solves p1 at 6.67; b p2 at 3.33 and p1 at 13.3.
-    assert_eq!(data[1], ["1", "0", "0"]);
-    assert_eq!(data[2], ["5", "0", "0.5"]);
-    assert_eq!(data[3], ["10", "0.5", "0.5"]);
-    assert_eq!(data[4], ["20", "0.5", "1"]);
+    // a solves p1 at 6.67; b p2 at 3.33 and p1 at 13.3 (the table stops at 20).
+    let expected = [
+        ["1", "0", "0"],
+        ["2", "0", "0"],
+        ["5", "0", "0.5"],
+        ["10", "0.5", "0.5"],
+        ["20", "0.5", "1"],
+    ];
+    assert_eq!(data[1..], expected);
     let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(
         md.contains("charts/performance_profile.svg") && md.contains("charts/data_profile.svg")

@@ -5,10 +5,34 @@ use crate::analysis::{Profiles, Ranking};
 use optbench_stats::{Profile, SignedRankMethod};
 use serde::Serialize;
 
-/// Performance ratios at which the performance profiles are tabulated.
-pub(crate) const PERFORMANCE_AT: [f64; 5] = [1.0, 2.0, 4.0, 8.0, 16.0];
-/// Simplex gradients (kappa) at which the data profiles are tabulated.
-pub(crate) const DATA_AT: [f64; 6] = [1.0, 5.0, 10.0, 20.0, 50.0, 100.0];
+/// Performance ratios at which the performance profiles are tabulated, up to the first
+/// at or above the largest finite ratio ([`up_to_the_data`]).
+pub(crate) const PERFORMANCE_AT: [f64; 12] = [
+    1.0, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0, 50.0, 100.0, 1e3, 1e4, 1e5,
+];
+/// Simplex gradients (kappa) at which the data profiles are tabulated, likewise.
+pub(crate) const DATA_AT: [f64; 14] = [
+    1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1e3, 2e3, 5e3, 1e4, 1e5,
+];
+
+/// The points of `grid` up to the first at or above the largest finite breakpoint of
+/// `profile` (all of them when none is that large, the first two at least).
+fn up_to_the_data(grid: &[f64], profile: &Profile) -> Vec<f64> {
+    let top = profile
+        .steps
+        .iter()
+        .flatten()
+        .map(|s| s.0)
+        .filter(|x| x.is_finite())
+        .fold(0.0, f64::max);
+    let end = grid
+        .iter()
+        .position(|&x| x >= top)
+        .map_or(grid.len(), |i| i + 1)
+        .max(2)
+        .min(grid.len());
+    grid[..end].to_vec()
+}
 
 /// Pairwise Wilcoxon signed-rank tests over the problems (Benavoli, Corani and Mangili
 /// 2016), on each optimiser's median final value.
@@ -95,9 +119,9 @@ pub(crate) struct ProfilesModel {
     pub(crate) performance: Profile,
     /// The data profile.
     pub(crate) data: Profile,
-    /// `(ratio, value per optimiser)` at [`PERFORMANCE_AT`].
+    /// `(ratio, value per optimiser)` at [`PERFORMANCE_AT`] (up to the data).
     pub(crate) performance_at: Vec<(f64, Vec<f64>)>,
-    /// `(kappa, value per optimiser)` at [`DATA_AT`].
+    /// `(kappa, value per optimiser)` at [`DATA_AT`] (up to the data).
     pub(crate) data_at: Vec<(f64, Vec<f64>)>,
 }
 
@@ -172,9 +196,10 @@ pub(crate) fn bayes(r: &Ranking) -> Vec<BayesRow> {
 
 /// The profiles' model, with their values at the tabulated points.
 pub(crate) fn profiles(p: &Profiles) -> ProfilesModel {
-    let at = |profile: &Profile, xs: &[f64]| -> Vec<(f64, Vec<f64>)> {
-        xs.iter()
-            .map(|&x| {
+    let at = |profile: &Profile, grid: &[f64]| -> Vec<(f64, Vec<f64>)> {
+        up_to_the_data(grid, profile)
+            .into_iter()
+            .map(|x| {
                 let v = (0..p.optimizers.len())
                     .map(|s| profile.value(s, x).unwrap_or(f64::NAN))
                     .collect();
