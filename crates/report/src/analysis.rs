@@ -174,7 +174,7 @@ pub const BAYES_FULL_UP_TO: usize = 50;
 /// Samples above [`BAYES_FULL_UP_TO`] problems.
 pub const BAYES_SAMPLES_LARGE: usize = 5_000;
 /// Above this many problems the Bayesian test is not computed (render time).
-pub const BAYES_MAX_PROBLEMS: usize = 300;
+pub const BAYES_MAX_PROBLEMS: usize = 200;
 
 /// The Bayesian signed-rank test of optimisers `a < b` (indices into
 /// [`Ranking::optimizers`]) over the problems.

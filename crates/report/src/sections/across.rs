@@ -142,6 +142,15 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
 
 fn bayes(d: &mut Doc, r: &RankingModel) {
     let Some(first) = r.bayes.first() else {
+        if r.problems.len() > crate::analysis::BAYES_MAX_PROBLEMS {
+            d.h(3, "Bayesian signed-rank tests");
+            d.p(format!(
+                "Not computed: {} problems; the Monte Carlo sampler's cost grows with the square of the \
+                 problems, and the report computes it up to {}.",
+                r.problems.len(),
+                crate::analysis::BAYES_MAX_PROBLEMS
+            ));
+        }
         return;
     };
     d.h(3, "Bayesian signed-rank tests");
