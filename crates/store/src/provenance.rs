@@ -164,7 +164,7 @@ impl Provenance {
         let path = dir.join(PROVENANCE_FILE);
         match std::fs::read_to_string(&path) {
             Ok(text) => serde_json::from_str(&text).map_err(|e| Error::Invalid {
-                path: path,
+                path,
                 message: format!("not a provenance file: {e}"),
             }),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Provenance::default()),

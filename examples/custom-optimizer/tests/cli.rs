@@ -180,7 +180,8 @@ fn the_stock_binary_reports_the_plugin_results_with_their_stored_validation() {
         .unwrap();
     assert_ok(&out);
     let (head, rest) = by_plugin.split_once("## Leaderboard").unwrap();
-    let tail = &rest[rest.find("\n## ").unwrap() + 1..];
+    let end = "(CSV: [tables/leaderboard.csv](tables/leaderboard.csv))\n\n";
+    let tail = &rest[rest.find(end).unwrap() + end.len()..];
     assert_eq!(
         std::fs::read_to_string(dir.path().join("report.md")).unwrap(),
         format!("{head}{tail}")

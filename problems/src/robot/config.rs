@@ -164,7 +164,7 @@ pub const MAX_SUBSTEPS: usize = 1_000;
 pub const MAX_PLANT_STEPS: f64 = 2e7;
 
 /// Checks that `substeps × ceil(duration / ts)` is at most [`MAX_PLANT_STEPS`]; the error
-/// names `substeps` and the product.
+/// names `substeps`, `duration` and the product.
 pub(crate) fn check_plant_steps(duration: f64, ts: f64, substeps: usize) -> Result<()> {
     let steps = (duration / ts).ceil() * substeps as f64;
     if steps.is_nan() || steps > MAX_PLANT_STEPS {
@@ -172,8 +172,9 @@ pub(crate) fn check_plant_steps(duration: f64, ts: f64, substeps: usize) -> Resu
             "substeps",
             substeps,
             &format!(
-                "at most {MAX_PLANT_STEPS:e} plant steps per check in all, and substeps x \
-                 duration / ts = {substeps} x {duration} s / {ts} s = {steps:e}"
+                "at most {MAX_PLANT_STEPS:e} plant steps per check in all, and `substeps` x \
+                 `duration` / `ts` = {substeps} x {duration} s / {ts} s = {steps:e}; lower \
+                 `substeps` or `duration`"
             ),
         ));
     }

@@ -16,6 +16,8 @@ mod aggregate;
 mod downstream;
 mod figures;
 mod overview;
+mod power;
+mod profiles;
 mod quality;
 mod results;
 mod suite;
@@ -101,8 +103,10 @@ pub(crate) fn view(
         results::fixed_budget(&mut d, v);
         results::fixed_target(&mut d, v, settings);
         results::pairwise(&mut d, v);
+        power::section(&mut d, v, settings.alpha);
     }
     across::section(&mut d, v, settings.alpha);
+    profiles::section(&mut d, v);
     if v.aggregate.is_none() {
         quality::section(&mut d, v);
     }
