@@ -13,6 +13,8 @@ use crate::experiment::Experiment;
 use crate::registry::Registry;
 use crate::runner::sort_records;
 use crate::shard::stable_order;
+use optbench_store::claim;
+use optbench_store::grid::Grid;
 use optbench_store::grid::{read_checked, short};
 use optbench_store::io::{to_jsonl, write_atomic};
 use optbench_store::lock::DirLock;
@@ -68,6 +70,22 @@ pub fn merge(
         )));
     }
     let lock = DirLock::acquire(out)?;
+    if let (claim::Holds::Optbench, Ok(there)) = (claim::holds(out)?, Grid::read(out)) {
+        // Merging into an existing results directory replaces its records: only those of
+        // the same experiment (a merge repeated).
+        let merged = Experiment::load(&first.join("experiment.toml"), registry)?;
+        if there.fingerprint != merged.fingerprint {
+            return Err(cli(format!(
+                "out {}: holds the results of another experiment (fingerprint {}; the shards' \
+                 is {}); merge into a new directory",
+                out.display(),
+                short(&there.fingerprint),
+                short(&merged.fingerprint)
+            )));
+        }
+    }
+    claim::claim(out, "merge", false)?;
+    optbench_store::io::remove_stale_temporaries(out);
     let mut input_locks = Vec::new();
     let mut locked: Vec<PathBuf> = Vec::new();
     let mut exp = Experiment::load(&first.join("experiment.toml"), registry)?;
@@ -81,7 +99,7 @@ pub fn merge(
         // locked once; its records then overlap).
         let canonical = dir.canonicalize().map_err(|e| Error::io(dir, e))?;
         if !locked.contains(&canonical) {
-            input_locks.push(DirLock::acquire(dir)?);
+            input_locks.push(DirLock::shared(dir)?);
             locked.push(canonical);
         }
         let this = Experiment::load(&dir.join("experiment.toml"), registry)?;

@@ -29,8 +29,9 @@ use crate::runner::{RunSummary, Runner};
 use crate::shard::Shard;
 use crate::validate::Updated;
 use optbench_report::{Rendered, ReportSettings};
+use optbench_store::claim;
 use optbench_store::grid::Grid;
-use optbench_store::layout::ResultsDir;
+use optbench_store::layout::{Marker, ResultsDir};
 use optbench_store::lock::DirLock;
 use optbench_store::provenance::Producer;
 use optbench_store::record::RunRecord;
@@ -134,7 +135,10 @@ pub struct RunOutcome {
 /// An output directory optbench may not write to, a record that does not belong, an
 /// invalid setting, a file that cannot be written.
 pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Result<RunOutcome> {
-    optbench_store::io::check_out_dir(&exp.out, options.fresh)?;
+    // The directory's lock first (it writes nothing), then the rule of what may be
+    // written to (see `optbench_store::claim`).
+    let lock = DirLock::acquire(&exp.out)?;
+    claim::claim(&exp.out, "run", options.fresh)?;
     optbench_store::io::remove_stale_temporaries(&exp.out);
     let mut runner = Runner::new()
         .resume(options.resume)
@@ -148,13 +152,13 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
     if let Some(n) = options.threads {
         runner = runner.threads(n);
     }
-    let lock = DirLock::acquire(&exp.out)?;
     let summary = runner.run_locked(exp, &lock)?;
     let notes = summary.notice.iter().cloned().collect();
     let finished = match options.shard {
         Some(_) => None,
         None => Some(finish(registry, exp, &summary.records, options.threads)?),
     };
+    claim::finish(&exp.out)?;
     Ok(RunOutcome {
         summary,
         finished,
@@ -218,6 +222,7 @@ pub fn render(
 /// The directory is locked by another process, its experiment or records do not load.
 pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<Finished> {
     let _lock = DirLock::acquire(dir)?;
+    claim::claim(dir, "validate", false)?;
     let layout = ResultsDir::new(dir);
     let mut exp = Experiment::load(&layout.experiment(), registry)?;
     exp.out = dir.to_path_buf();
@@ -225,6 +230,7 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
     let (records, mut notes) = checked_records(dir, &grid)?;
     grid.write(dir)?;
     let mut done = finish(registry, &exp, &records, threads)?;
+    claim::finish(dir)?;
     notes.append(&mut done.notes);
     done.notes = notes;
     Ok(done)
@@ -238,6 +244,33 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
 /// The directory is locked, a file is missing or malformed, no record belongs.
 pub fn report(registry: &Registry, dir: &Path) -> Result<(Rendered, Vec<String>)> {
     let _lock = DirLock::acquire(dir)?;
+    let mut notes = Vec::new();
+    match (claim::holds(dir)?, Marker::read(dir)) {
+        (claim::Holds::Foreign(name), None) => {
+            return Err(optbench_store::Error::invalid(
+                dir,
+                format!(
+                    "holds `{}` and is not a results directory optbench wrote; report only \
+                     into one",
+                    name.to_string_lossy()
+                ),
+            )
+            .into());
+        }
+        (_, Some(Marker::Writing(command))) if command == "merge" => {
+            return Err(optbench_store::Error::invalid(
+                dir,
+                "an interrupted `merge` left it incomplete (its validation and report may be \
+                 partial); merge the shards again into a new directory",
+            )
+            .into());
+        }
+        (_, Some(Marker::Writing(command))) => notes.push(format!(
+            "warning: an interrupted `{command}` wrote this directory last; the report covers \
+             what it finished (`optbench run FILE --resume` or `optbench validate DIR` completes it)"
+        )),
+        _ => {}
+    }
     let layout = ResultsDir::new(dir);
     let path = layout.experiment();
     let file = ExperimentFile::read(&path)?;
@@ -250,7 +283,8 @@ pub fn report(registry: &Registry, dir: &Path) -> Result<(Rendered, Vec<String>)
         other => other,
     })?;
     let grid = Grid::read(dir)?;
-    let (records, mut notes) = checked_records(dir, &grid)?;
+    let (records, mut checked) = checked_records(dir, &grid)?;
+    notes.append(&mut checked);
     notes.extend(missing_note(grid.run_count(), records.len()));
     let validation = optbench_store::validation::read(&layout.validation())?;
     notes.extend(validation.notes.iter().map(|n| format!("warning: {n}")));
@@ -273,6 +307,7 @@ pub fn merge(
 ) -> Result<(Merged, Finished)> {
     let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
     let finished = finish(registry, &merged.experiment, &merged.records, None)?;
+    claim::finish(out)?;
     Ok((merged, finished))
 }
 

@@ -212,8 +212,7 @@ impl ExperimentFile {
     /// # Errors
     /// The file cannot be read, or does not parse (naming the file, line or key).
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        Self::parse(&text, path)
+        Self::parse(&read_file(path)?, path)
     }
 
     /// Parses experiment text; `origin` names it in errors.
@@ -378,6 +377,21 @@ pub struct DownstreamOptions {
     pub every_run: bool,
 }
 
+/// An experiment file's text: a regular file of at most
+/// [`MAX_METADATA_FILE`](optbench_store::io::MAX_METADATA_FILE) bytes (a FIFO or a link to
+/// `/dev/zero` is refused, never read).
+fn read_file(path: &Path) -> Result<String> {
+    optbench_store::io::read_text(path, optbench_store::io::MAX_METADATA_FILE)?.ok_or_else(|| {
+        Error::io(
+            path,
+            std::io::Error::new(
+                std::io::ErrorKind::NotFound,
+                "No such file or directory (os error 2)",
+            ),
+        )
+    })
+}
+
 /// A validated experiment: every plugin built, every value checked.
 #[derive(Debug, Clone)]
 pub struct Experiment {
@@ -460,8 +474,7 @@ impl Experiment {
 
     /// Reads, parses and validates an experiment file; the paths in it are relative to it.
     pub fn load(path: &Path, registry: &Registry) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        Self::parse(&text, path, registry)
+        Self::parse(&read_file(path)?, path, registry)
     }
 
     /// Parses and validates experiment text; `origin` names it in errors, and the paths in

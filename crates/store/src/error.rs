@@ -47,10 +47,9 @@ pub enum Error {
     },
     /// Another process holds the directory's lock (see [`crate::lock`]).
     #[error(
-        "{dir}: another optbench process is writing to this directory (it holds {dir}/{lock}); \
-         wait for it to finish, or write elsewhere",
-        dir = .dir.display(),
-        lock = crate::layout::LOCK_FILE
+        "{dir}: another optbench process is using this directory (it holds the directory's \
+         lock); wait for it to finish, or write elsewhere",
+        dir = .dir.display()
     )]
     Locked {
         /// The directory.

@@ -115,11 +115,12 @@ impl Grid {
             path: path.clone(),
             message,
         };
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            fail(format!(
-                "{e}: the results directory has no grid (written by an older optbench?); \
+        let text = crate::io::read_text(&path, crate::io::MAX_METADATA_FILE)?.ok_or_else(|| {
+            fail(
+                "not found: the results directory has no grid (written by an older optbench?); \
                  `optbench validate DIR` with the binary that made the results writes it"
-            ))
+                    .into(),
+            )
         })?;
         serde_json::from_str(&text).map_err(|e| fail(format!("does not parse: {e}")))
     }

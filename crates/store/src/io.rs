@@ -39,6 +39,50 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// a full trace (a few kilobytes), and small enough to hold in memory.
 pub const MAX_RESULTS_LINE: u64 = 64 << 20;
 
+/// The largest metadata file optbench reads whole (`grid.json`, `provenance.json`,
+/// `experiment.toml`, the marker): 64 MiB, far above what it writes.
+pub const MAX_METADATA_FILE: u64 = 64 << 20;
+
+/// Reads a text file optbench wrote, bounded: `None` if it does not exist; an error if
+/// it is not a regular file (checked before opening it, so a FIFO never blocks and a
+/// device such as `/dev/zero` is never read), is longer than `max` bytes, or is not
+/// UTF-8.
+///
+/// # Errors
+/// [`Error::Invalid`] naming `path` and what is wrong, or the I/O error.
+pub fn read_text(path: &Path, max: u64) -> Result<Option<String>> {
+    let meta = match fs::metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(Error::io(path, e)),
+    };
+    if !meta.is_file() {
+        return Err(irregular(path));
+    }
+    if meta.len() > max {
+        return Err(Error::invalid(
+            path,
+            format!(
+                "is {} bytes, more than the {max} optbench reads from such a file",
+                meta.len()
+            ),
+        ));
+    }
+    let file = File::open(path).map_err(|e| Error::io(path, e))?;
+    refuse_irregular(path, &file)?;
+    let mut text = String::new();
+    file.take(max + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::InvalidData => Error::invalid(path, "is not UTF-8 text"),
+            _ => Error::io(path, e),
+        })?;
+    if text.len() as u64 > max {
+        return Err(Error::invalid(path, format!("is longer than {max} bytes")));
+    }
+    Ok(Some(text))
+}
+
 /// Reads the complete records of a `results.jsonl`.
 ///
 /// A last line without its newline is the trace of an interrupted write: it is dropped
@@ -53,6 +97,13 @@ pub fn read_results(path: &Path) -> Result<(Vec<RunRecord>, bool)> {
 
 /// As [`read_results`], each record with its 1-based line number.
 pub fn read_numbered(path: &Path) -> Result<(Vec<(usize, RunRecord)>, bool)> {
+    // Before opening: opening a FIFO for reading blocks until a writer comes.
+    match fs::metadata(path) {
+        Ok(m) if !m.is_file() => return Err(irregular(path)),
+        Ok(_) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok((Vec::new(), false)),
+        Err(e) => return Err(Error::io(path, e)),
+    }
     let file = match File::open(path) {
         Ok(f) => f,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok((Vec::new(), false)),
@@ -102,7 +153,7 @@ pub fn read_numbered(path: &Path) -> Result<(Vec<(usize, RunRecord)>, bool)> {
                 format!(
                     "not a complete run record ({e}); the line was damaged (an edit, or a \
                      copy cut short). Delete that line and rerun with --resume to redo its \
-                     run, or start over with --fresh"
+                     run, or start over with --fresh (which removes it)"
                 ),
             )
         })?;
@@ -120,12 +171,16 @@ pub fn refuse_irregular(path: &Path, file: &File) -> Result<()> {
     if meta.is_file() {
         return Ok(());
     }
-    Err(Error::Invalid {
-        path: path.to_path_buf(),
-        message: "is not a regular file (a device, directory or pipe); it must be the \
-                  file optbench wrote"
-            .into(),
-    })
+    Err(irregular(path))
+}
+
+/// The error of a path that is not a regular file.
+fn irregular(path: &Path) -> Error {
+    Error::invalid(
+        path,
+        "is not a regular file (a device, directory or pipe); it must be the file optbench \
+         wrote",
+    )
 }
 
 /// Removes the temporary files an interrupted [`write_atomic`] left behind (named
@@ -159,7 +214,7 @@ fn remove_temporaries_below(dir: &Path, depth: usize) -> usize {
 }
 
 /// Whether `name` is of the form `.<name>.tmp-<digits>-<digits>` ([`write_atomic`]'s).
-fn is_temporary(name: &str) -> bool {
+pub(crate) fn is_temporary(name: &str) -> bool {
     let Some(rest) = name.strip_prefix('.') else {
         return false;
     };
@@ -169,56 +224,6 @@ fn is_temporary(name: &str) -> bool {
     let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
     tail.split_once('-')
         .is_some_and(|(pid, n)| digits(pid) && digits(n))
-}
-
-/// Checks that `out` can be an output directory: a non-empty path that is a directory
-/// (or does not exist yet), and, unless `fresh`, either empty or one optbench wrote
-/// (holding its `experiment.toml` or `results.jsonl`), so a run never writes its report
-/// over somebody else's files.
-///
-/// # Errors
-/// [`Error::Invalid`] naming `out` and what is allowed.
-pub fn check_out_dir(out: &Path, fresh: bool) -> Result<()> {
-    let fail = |message: String| Error::Invalid {
-        path: out.to_path_buf(),
-        message,
-    };
-    if out.as_os_str().is_empty() {
-        return Err(Error::Invalid {
-            path: "out".into(),
-            message: "the output directory is empty (\"\"); name a directory, or leave \
-                      `out` out for reports/<name>"
-                .into(),
-        });
-    }
-    let meta = match fs::metadata(out) {
-        Ok(m) => m,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
-        Err(e) => return Err(Error::io(out, e)),
-    };
-    if !meta.is_dir() {
-        return Err(fail(
-            "exists and is not a directory; `out` (or --out) must name a directory".into(),
-        ));
-    }
-    let entries = fs::read_dir(out).map_err(|e| Error::io(out, e))?;
-    let mut foreign = None;
-    for entry in entries {
-        let name = entry.map_err(|e| Error::io(out, e))?.file_name();
-        if name == "experiment.toml" || name == "results.jsonl" {
-            return Ok(());
-        }
-        foreign.get_or_insert(name);
-    }
-    match foreign {
-        Some(name) if !fresh => Err(fail(format!(
-            "holds files optbench did not write (e.g. `{}`) and no experiment.toml; \
-             choose an empty or new directory for `out` (or --out), or pass --fresh to \
-             write there anyway",
-            name.to_string_lossy()
-        ))),
-        _ => Ok(()),
-    }
 }
 
 /// Appends records to `results.jsonl` (or items to another JSON-lines file such as

@@ -1,8 +1,8 @@
 //! The layout of a results directory: every file name optbench writes there, in one place.
 //!
 //! ```text
-//! OUT/.optbench.lock       the writer's lock (crate::lock)
-//! OUT/.optbench            the marker: optbench wrote this directory
+//! OUT/.optbench            the marker: optbench wrote this directory, and whether the
+//!                          last command that wrote it finished (see [`Marker`])
 //! OUT/experiment.toml      the experiment as run (resolved)
 //! OUT/inputs/              copies of the experiment's input files
 //! OUT/grid.json            what a record must match (crate::grid)
@@ -16,7 +16,9 @@
 
 use std::path::{Path, PathBuf};
 
-/// The lock a writing process holds.
+/// The marker of a directory optbench wrote ([`Marker`]).
+pub const MARKER_FILE: &str = ".optbench";
+/// The lock file of older versions (the lock is now the directory's: [`crate::lock`]).
 pub const LOCK_FILE: &str = ".optbench.lock";
 /// The experiment as run.
 pub const EXPERIMENT_FILE: &str = "experiment.toml";
@@ -46,6 +48,76 @@ pub const IOH_DIR: &str = "ioh";
 pub const COCO_DIR: &str = "coco";
 /// Per-run logs (the stderr of external plugins).
 pub const LOGS_DIR: &str = "logs";
+
+/// Every name optbench writes in a results directory (besides temporaries): what
+/// `--fresh` removes, and what a directory written before the marker existed may hold.
+pub const WRITTEN: &[&str] = &[
+    MARKER_FILE,
+    LOCK_FILE,
+    EXPERIMENT_FILE,
+    INPUTS_DIR,
+    GRID_FILE,
+    PROVENANCE_FILE,
+    RESULTS_FILE,
+    VALIDATION_FILE,
+    REPORT_MD,
+    REPORT_HTML,
+    SUMMARY_FILE,
+    TABLES_DIR,
+    CHARTS_DIR,
+    IOH_DIR,
+    COCO_DIR,
+    LOGS_DIR,
+];
+
+/// The state a directory's marker records: whether the last command that wrote into it
+/// finished. A command that writes marks the directory [`Marker::Writing`] first and
+/// [`Marker::Complete`] when it is done, so an interrupted one (a `kill -9` in a merge)
+/// leaves a directory the report can refuse or flag.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Marker {
+    /// Every command that wrote here finished.
+    Complete,
+    /// This command was writing and did not finish.
+    Writing(String),
+}
+
+impl Marker {
+    /// The marker's text.
+    fn text(&self) -> String {
+        match self {
+            Marker::Complete => "optbench results directory\ncomplete\n".to_owned(),
+            Marker::Writing(command) => {
+                format!("optbench results directory\nwriting {command}\n")
+            }
+        }
+    }
+
+    /// Reads `dir`'s marker: `None` when there is none (or it is not optbench's).
+    pub fn read(dir: &Path) -> Option<Self> {
+        let path = dir.join(MARKER_FILE);
+        let text = crate::io::read_text(&path, 4096).ok().flatten()?;
+        let mut lines = text.lines();
+        if lines.next() != Some("optbench results directory") {
+            return None;
+        }
+        match lines.next() {
+            Some("complete") => Some(Marker::Complete),
+            Some(w) => Some(Marker::Writing(
+                w.strip_prefix("writing ").unwrap_or(w).to_owned(),
+            )),
+            None => Some(Marker::Complete),
+        }
+    }
+
+    /// Writes it into `dir`, atomically.
+    ///
+    /// # Errors
+    /// The marker cannot be written.
+    pub fn write(&self, dir: &Path) -> crate::Result<()> {
+        crate::io::write_atomic(&dir.join(MARKER_FILE), self.text().as_bytes())
+    }
+}
 
 /// A results directory: its path and the paths of its files.
 ///

@@ -14,6 +14,7 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod best;
+pub mod claim;
 pub mod error;
 pub mod grid;
 pub mod hash;

@@ -162,13 +162,12 @@ impl Provenance {
     /// The file exists but cannot be read or parsed.
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join(PROVENANCE_FILE);
-        match std::fs::read_to_string(&path) {
-            Ok(text) => serde_json::from_str(&text).map_err(|e| Error::Invalid {
+        match crate::io::read_text(&path, crate::io::MAX_METADATA_FILE)? {
+            Some(text) => serde_json::from_str(&text).map_err(|e| Error::Invalid {
                 path,
                 message: format!("not a provenance file: {e}"),
             }),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(Provenance::default()),
-            Err(e) => Err(Error::io(&path, e)),
+            None => Ok(Provenance::default()),
         }
     }
 

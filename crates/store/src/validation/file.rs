@@ -1,9 +1,12 @@
 //! `validation.jsonl`: reading it leniently (a bad line is a note, never an abort).
 
 use super::stored::{Entry, ValidationSet};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::layout::VALIDATION_FILE as FILE;
 use std::path::Path;
+
+/// The largest validation file read (1 GiB: a suite's sweeps and series, with room).
+pub const MAX_VALIDATION_FILE: u64 = 1 << 30;
 
 /// Reads a validation file; later lines replace earlier ones with the same key.
 ///
@@ -15,18 +18,11 @@ use std::path::Path;
 /// An I/O error other than "not found", naming the file.
 pub fn read(path: &Path) -> Result<ValidationSet> {
     let mut set = ValidationSet::default();
-    let text = match std::fs::File::open(path) {
-        Ok(file) => {
-            crate::io::refuse_irregular(path, &file)?;
-            std::io::read_to_string(file).map_err(|e| Error::io(path, e))?
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            set.notes.push(format!(
-                "`{FILE}` not found: nothing was validated (`optbench validate DIR` computes it)"
-            ));
-            return Ok(set);
-        }
-        Err(e) => return Err(Error::io(path, e)),
+    let Some(text) = crate::io::read_text(path, MAX_VALIDATION_FILE)? else {
+        set.notes.push(format!(
+            "`{FILE}` not found: nothing was validated (`optbench validate DIR` computes it)"
+        ));
+        return Ok(set);
     };
     for (i, line) in text.split_inclusive('\n').enumerate() {
         if line.trim().is_empty() {
