@@ -57,6 +57,49 @@ fn overhead(c: &mut Criterion) {
             })
         });
     }
+    // The same loop on COCO's f1 in 10-D (the bbob sphere: shift and f_opt), and with a
+    // run observer attached that does nothing: what observing a run costs.
+    let problem = registry
+        .problem(&"bbob?function=1&dim=10&instance=1".parse::<Spec>().unwrap())
+        .unwrap();
+    let optimizer = registry
+        .optimizer(&"random".parse::<Spec>().unwrap())
+        .unwrap();
+    let budget = Budget {
+        evaluations: EVALS,
+        iterations: None,
+    };
+    group.bench_function("drive_bbob_f1/10", |b| {
+        b.iter(|| {
+            drive(
+                problem.problem.as_ref(),
+                optimizer.optimizer.as_ref(),
+                budget,
+                7,
+                None,
+            )
+        })
+    });
+    struct Nothing;
+    impl optbench::observe::Observer for Nothing {}
+    let info = optbench::observe::RunInfo {
+        view: "",
+        problem: "bbob",
+        optimizer: "random",
+        rep: 0,
+        seed: 7,
+    };
+    group.bench_function("drive_bbob_f1_observed/10", |b| {
+        b.iter(|| {
+            drive(
+                problem.problem.as_ref(),
+                optimizer.optimizer.as_ref(),
+                budget,
+                7,
+                Some((&Nothing, &info)),
+            )
+        })
+    });
     group.finish();
 }
 

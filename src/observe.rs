@@ -126,3 +126,91 @@ impl Observer for Fanout<'_> {
         self.0.iter().for_each(|o| o.on_run_end(run, record));
     }
 }
+
+/// An observer that writes every evaluation of every run as one JSON line
+/// (`{"view", "problem", "optimizer", "rep", "eval", "iter", "x", "f"}`; a non-finite `f`
+/// is `null`) to a writer shared by the runs. Lines of one run are in its order; runs in
+/// parallel interleave their lines (each line is whole). A write error is kept and
+/// reported by [`EvaluationLog::finish`], never a panic.
+///
+/// ```no_run
+/// use optbench::observe::EvaluationLog;
+/// use optbench::pipeline::RunOptions;
+/// let log = std::sync::Arc::new(EvaluationLog::create("evaluations.jsonl".as_ref())?);
+/// let options = RunOptions::default().observe(log.clone());
+/// // ... pipeline::run(&registry, &exp, &options)?; then:
+/// log.finish()?;
+/// # Ok::<(), optbench::Error>(())
+/// ```
+pub struct EvaluationLog {
+    out: std::sync::Mutex<(Box<dyn std::io::Write + Send>, Option<std::io::Error>)>,
+    path: std::path::PathBuf,
+}
+
+impl std::fmt::Debug for EvaluationLog {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EvaluationLog")
+            .field("path", &self.path)
+            .finish()
+    }
+}
+
+impl EvaluationLog {
+    /// A log written to a new file at `path`.
+    ///
+    /// # Errors
+    /// The file cannot be created.
+    pub fn create(path: &std::path::Path) -> crate::Result<Self> {
+        let file = std::fs::File::create(path).map_err(|e| crate::Error::io(path, e))?;
+        Ok(Self::to_writer(
+            Box::new(std::io::BufWriter::new(file)),
+            path,
+        ))
+    }
+
+    /// A log written to `out` (`name` names it in errors).
+    pub fn to_writer(out: Box<dyn std::io::Write + Send>, name: &std::path::Path) -> Self {
+        EvaluationLog {
+            out: std::sync::Mutex::new((out, None)),
+            path: name.to_path_buf(),
+        }
+    }
+
+    /// Flushes the log.
+    ///
+    /// # Errors
+    /// The first write error of any run, or the flush's.
+    pub fn finish(&self) -> crate::Result<()> {
+        let mut guard = self.out.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(e) = guard.1.take() {
+            return Err(crate::Error::io(&self.path, e));
+        }
+        guard.0.flush().map_err(|e| crate::Error::io(&self.path, e))
+    }
+}
+
+impl Observer for EvaluationLog {
+    fn on_generation(&self, run: &RunInfo<'_>, g: &Generation<'_>) {
+        let mut text = String::new();
+        for (i, f) in g.values.iter().enumerate() {
+            let line = serde_json::json!({
+                "view": run.view,
+                "problem": run.problem,
+                "optimizer": run.optimizer,
+                "rep": run.rep,
+                "eval": g.evaluations_before + i as u64 + 1,
+                "iter": g.iteration,
+                "x": g.point(i),
+                "f": f.is_finite().then_some(*f),
+            });
+            text.push_str(&line.to_string());
+            text.push('\n');
+        }
+        let mut guard = self.out.lock().unwrap_or_else(|e| e.into_inner());
+        if guard.1.is_none() {
+            if let Err(e) = guard.0.write_all(text.as_bytes()) {
+                guard.1 = Some(e);
+            }
+        }
+    }
+}

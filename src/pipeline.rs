@@ -222,9 +222,9 @@ pub fn render(
 /// The directory is locked by another process, its experiment or records do not load.
 pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<Finished> {
     let _lock = DirLock::acquire(dir)?;
-    claim::claim(dir, "validate", false)?;
     let layout = ResultsDir::new(dir);
     let mut exp = Experiment::load(&layout.experiment(), registry)?;
+    claim::claim(dir, "validate", false)?;
     exp.out = dir.to_path_buf();
     let grid = exp.grid();
     let (records, mut notes) = checked_records(dir, &grid)?;

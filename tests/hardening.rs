@@ -487,7 +487,7 @@ fn item10_messages_say_what_is_wrong_where_and_what_is_allowed() {
         (format!("out = \"\"\n{GOOD}"), "out = \"\": an empty path"),
         (
             format!("out = \"/\"\n{GOOD}"),
-            "/: holds files optbench did not write",
+            "which optbench did not write",
         ),
         (
             format!("out = \"/dev/null\"\n{GOOD}"),
@@ -511,7 +511,7 @@ fn item10_messages_say_what_is_wrong_where_and_what_is_allowed() {
         foreign.to_str().unwrap(),
     ]));
     assert!(
-        e.contains("holds files optbench did not write (e.g. `report.md`)"),
+        e.contains("holds `report.md`, which optbench did not write"),
         "{e}"
     );
     assert_eq!(

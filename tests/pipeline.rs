@@ -126,3 +126,49 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     pipeline::report(&registry, &path_out).unwrap();
     assert_eq!(std::fs::read(path_out.join("report.md")).unwrap(), before);
 }
+
+#[test]
+fn the_evaluation_log_writes_every_evaluation_as_a_json_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let exp = experiment(
+        &out,
+        "repetitions = 2\n[budget]\nevaluations = 120\n\
+         [[problems]]\nid = \"sphere\"\ndim = 3\n[[optimizers]]\nid = \"de\"\n",
+    );
+    let path = dir.path().join("evaluations.jsonl");
+    let log = std::sync::Arc::new(optbench::observe::EvaluationLog::create(&path).unwrap());
+    let done = pipeline::run(
+        &Registry::default(),
+        &exp,
+        &RunOptions::default().observe(log.clone()),
+    )
+    .unwrap();
+    log.finish().unwrap();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 240, "2 runs x 120 evaluations");
+    for r in &done.summary.records {
+        let mine: Vec<&serde_json::Value> = lines.iter().filter(|l| l["rep"] == r.rep).collect();
+        let evals: Vec<u64> = mine.iter().map(|l| l["eval"].as_u64().unwrap()).collect();
+        assert_eq!(evals, (1..=120).collect::<Vec<_>>());
+        // The lowest logged value and its point are the record's best.
+        let best = mine
+            .iter()
+            .min_by(|a, b| {
+                a["f"]
+                    .as_f64()
+                    .unwrap()
+                    .total_cmp(&b["f"].as_f64().unwrap())
+            })
+            .unwrap();
+        assert_eq!(best["f"].as_f64(), r.best_f);
+        let x: Vec<f64> = serde_json::from_value(best["x"].clone()).unwrap();
+        assert_eq!(x, r.best_x);
+        // ... and f is the sphere at x (an independent evaluation: sum of squares).
+        assert!((x.iter().map(|v| v * v).sum::<f64>() - r.best_f.unwrap()).abs() < 1e-12);
+    }
+}

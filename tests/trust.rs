@@ -172,7 +172,7 @@ fn a_second_writer_is_refused_at_once() {
         "the first run ended before the second started: make the experiment longer"
     );
     let err = fails(&second);
-    assert!(err.contains("another optbench process is writing"), "{err}");
+    assert!(err.contains("another optbench process is using"), "{err}");
     assert!(err.contains(&out.display().to_string()), "{err}");
     assert!(waited < Duration::from_secs(5), "refused after {waited:?}");
     assert!(first.wait().unwrap().success());
@@ -197,9 +197,13 @@ fn a_killed_writer_leaves_nothing_to_clean() {
     wait_for_a_record(&out);
     child.kill().unwrap(); // SIGKILL: no destructor runs.
     child.wait().unwrap();
-    assert!(out.join(".optbench.lock").exists());
+    // The marker still says a run was writing: the report covers what it finished, and
+    // says so.
+    let marker = std::fs::read_to_string(out.join(".optbench")).unwrap();
+    assert_eq!(marker, "optbench results directory\nwriting run\n");
     let err = ok(&optbench(&["report", out.to_str().unwrap()]));
     assert!(err.contains("runs are not in the results"), "{err}");
+    assert!(err.contains("an interrupted `run`"), "{err}");
 }
 
 /// Runs SMALL into `dir/out` and returns (experiment file, out dir).

@@ -3,11 +3,11 @@
 //!
 //! A command writes only into a directory that is new, empty, or optbench's: one that
 //! holds the marker ([`MARKER_FILE`]) or, written before the marker existed, nothing but
-//! the names optbench writes ([`WRITTEN`]) with its `experiment.toml` or
-//! `results.jsonl`. A directory that holds anything else (a user's notes, `/`, `/etc`) is
-//! never written to, `--fresh` or not. `--fresh` removes what optbench wrote there, all of
-//! it (records, validation, the report's charts and tables, the exports) and nothing
-//! else. The directory is then marked, as [`Marker::Writing`] until the command finishes.
+//! the names optbench writes ([`WRITTEN`]) with its `experiment.toml`, `results.jsonl` or
+//! `grid.json`. An unmarked directory that holds anything else (a user's notes, `/`,
+//! `/etc`) is never written to, `--fresh` or not. `--fresh` removes what optbench wrote
+//! there, all of it (records, validation, the report's charts and tables, the exports)
+//! and nothing else (a plugin output's files and a user's stay). The directory is then marked, as [`Marker::Writing`] until the command finishes.
 
 use crate::error::{Error, Result};
 use crate::layout::{MARKER_FILE, Marker, WRITTEN};
@@ -49,7 +49,11 @@ pub fn holds(dir: &Path) -> Result<Holds> {
     if names.is_empty() {
         return Ok(Holds::Nothing);
     }
-    let marked = names.iter().any(|n| n == MARKER_FILE);
+    // Marked: optbench's, whatever else a plugin's output or its user put beside (what
+    // `--fresh` removes is only optbench's own names).
+    if names.iter().any(|n| n == MARKER_FILE) {
+        return Ok(Holds::Optbench);
+    }
     let ours = |n: &OsString| {
         WRITTEN.iter().any(|w| n == w) || crate::io::is_temporary(&n.to_string_lossy())
     };
@@ -61,7 +65,7 @@ pub fn holds(dir: &Path) -> Result<Holds> {
     let legacy = names
         .iter()
         .any(|n| n == "experiment.toml" || n == "results.jsonl" || n == "grid.json");
-    if marked || legacy {
+    if legacy {
         Ok(Holds::Optbench)
     } else {
         Ok(Holds::Foreign(names.swap_remove(0)))

@@ -25,9 +25,15 @@ impl DirLock {
     /// Creates `dir` if needed and locks it for writing.
     ///
     /// # Errors
-    /// [`Error::Locked`] if another process holds a lock on it; [`Error::Io`] if the
-    /// directory cannot be created or opened.
+    /// [`Error::Locked`] if another process holds a lock on it; [`Error::Invalid`] if it
+    /// exists and is not a directory; [`Error::Io`] if it cannot be created or opened.
     pub fn acquire(dir: &Path) -> Result<Self> {
+        if dir.exists() && !dir.is_dir() {
+            return Err(Error::invalid(
+                dir,
+                "exists and is not a directory; `out` must name a directory",
+            ));
+        }
         std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
         Self::lock(dir, true)
     }
