@@ -207,10 +207,10 @@ impl Observer for EvaluationLog {
             text.push('\n');
         }
         let mut guard = self.out.lock().unwrap_or_else(|e| e.into_inner());
-        if guard.1.is_none() {
-            if let Err(e) = guard.0.write_all(text.as_bytes()) {
-                guard.1 = Some(e);
-            }
+        if guard.1.is_none()
+            && let Err(e) = guard.0.write_all(text.as_bytes())
+        {
+            guard.1 = Some(e);
         }
     }
 }
