@@ -172,3 +172,70 @@ fn the_evaluation_log_writes_every_evaluation_as_a_json_line() {
         assert!((x.iter().map(|v| v * v).sum::<f64>() - r.best_f.unwrap()).abs() < 1e-12);
     }
 }
+
+/// The report part of a results directory: (files, bytes) of report.md, report.html,
+/// charts/ and tables/.
+fn report_size(dir: &Path) -> (usize, u64) {
+    let mut files = 0;
+    let mut bytes = 0;
+    for name in ["report.md", "report.html"] {
+        files += 1;
+        bytes += std::fs::metadata(dir.join(name)).unwrap().len();
+    }
+    for sub in ["charts", "tables"] {
+        for e in std::fs::read_dir(dir.join(sub)).unwrap() {
+            files += 1;
+            bytes += e.unwrap().metadata().unwrap().len();
+        }
+    }
+    (files, bytes)
+}
+
+#[test]
+fn a_suite_report_grows_with_functions_and_dimensions_not_instances() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let suite = |instances: &str, dims: &str| {
+        format!(
+            "repetitions = 1\n[budget]\nevaluations_per_dim = 20\n\
+             [report]\nioh = false\ncoco = false\n\
+             [[suites]]\nid = \"bbob\"\nfunctions = \"1-3\"\ndimensions = {dims}\ninstances = \"{instances}\"\n\
+             [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n"
+        )
+    };
+    let mut sizes = Vec::new();
+    for (name, instances, dims) in [
+        ("i2", "1-2", "[2, 3]"),
+        ("i6", "1-6", "[2, 3]"),
+        ("i6d4", "1-6", "[2, 3, 5, 10]"),
+    ] {
+        let out = dir.path().join(name);
+        let exp = experiment(&out, &suite(instances, dims));
+        pipeline::run(&registry, &exp, &RunOptions::default()).unwrap();
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(md.contains("## Per function and dimension"), "{md}");
+        assert!(
+            !md.contains("## Final values"),
+            "no per-problem detail: {md}"
+        );
+        sizes.push(report_size(&out));
+    }
+    let [(f2, b2), (f6, b6), (f6d4, b6d4)] = sizes[..] else {
+        unreachable!()
+    };
+    // Three times the instances: the same files, about the same bytes.
+    assert_eq!(f6, f2, "files with 2 and 6 instances");
+    assert!((b6 as f64) < 1.15 * b2 as f64, "bytes {b2} -> {b6}");
+    // Twice the dimensions: more, since the report is per function and dimension.
+    assert!(
+        f6d4 > f6 && b6d4 > b6,
+        "{f6} files {b6} bytes -> {f6d4} files {b6d4} bytes"
+    );
+    // Per-problem detail on request.
+    let out = dir.path().join("detail");
+    let text = suite("1-2", "[2]").replace("[report]\n", "[report]\nper_problem = true\n");
+    let exp = experiment(&out, &text);
+    pipeline::run(&registry, &exp, &RunOptions::default()).unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Final values") && !md.contains("## Per function and dimension"));
+}
