@@ -29,7 +29,7 @@ use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// The file names [`write`] uses in its output directory.
+/// The file names [`write()`] uses in its output directory.
 pub const MARKDOWN_FILE: &str = "compare.md";
 /// The JSON file beside [`MARKDOWN_FILE`].
 pub const JSON_FILE: &str = "compare.json";

@@ -134,7 +134,7 @@ pub(crate) struct Claims {
 type ViewData<'a> = ViewInput<'a>;
 
 /// The report section "The paper's claims against this run", the path problem's: the
-/// [`Claims`] computed from the report's views and stored validation, and their blocks.
+/// claims computed from the report's views and stored validation, and their blocks.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct PaperClaims;
 

@@ -109,7 +109,7 @@ pub enum Block {
     List(Vec<String>),
     /// A table (written as CSV too, and linked).
     Table(Table),
-    /// A chart, as data: drawn by [`Document::draw`].
+    /// A chart, as data: drawn once when the document is assembled.
     Chart(Chart),
 }
 

@@ -40,7 +40,7 @@ pub struct ReportSettings {
     pub profile_tau: f64,
     /// Whether to run the one-at-a-time validation sweeps around the best point of each
     /// (view, problem, optimiser) (computed by the validation stage, see
-    /// [`crate::validate`]). Default `true`.
+    /// `optbench::validate`). Default `true`.
     pub sweeps: bool,
     /// Problems with more variables than this are not swept (two charts, full range and
     /// zoomed, per 3 variables). Default 12.

@@ -154,7 +154,7 @@ impl SweepVerdict {
 pub struct VariableSweep {
     /// 0-based index of the variable.
     pub index: usize,
-    /// Its name ([`Problem::variable_names`]).
+    /// Its name ([`Problem::variable_names`](optbench_core::Problem::variable_names)).
     pub name: String,
     /// x*_j.
     pub at: f64,

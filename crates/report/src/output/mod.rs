@@ -67,7 +67,7 @@ impl Context<'_> {
     }
 }
 
-/// One output format: the built-in ones (listed in [`all`]) and those a plugin brings
+/// One output format: the built-in ones (listed in `output::all`) and those a plugin brings
 /// ([`crate::Extensions::outputs`]).
 pub trait Output: Send + Sync {
     /// Writes its files; returns them in the order written.
