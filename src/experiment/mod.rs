@@ -428,17 +428,15 @@ impl Experiment {
                 .problems
                 .iter()
                 .map(|p| GridCell {
-                    label: p.label.clone(),
-                    params: p.params.clone(),
+                    dim: Some(p.problem.bounds().dim()),
+                    optimum: p.problem.optimum(),
+                    ..GridCell::new(p.label.clone(), p.params.clone())
                 })
                 .collect(),
             optimizers: exp
                 .optimizers
                 .iter()
-                .map(|o| GridCell {
-                    label: o.label.clone(),
-                    params: o.params.clone(),
-                })
+                .map(|o| GridCell::new(o.label.clone(), o.params.clone()))
                 .collect(),
             views: exp
                 .views

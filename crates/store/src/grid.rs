@@ -7,7 +7,15 @@
 //!    `repetitions`,
 //! 3. its seed is the one [`derive_seed`] gives for its cell,
 //! 4. it spent no more evaluations than the budget, and
-//! 5. no earlier line holds the same (view, problem, optimiser, repetition).
+//! 5. no earlier line holds the same (view, problem, optimiser, repetition), and
+//! 6. its values are possible for its problem and budget ([`impossible`]): `best_x` has
+//!    0 or the problem's dimension values, `optimum` is the problem's, `best_f` is not
+//!    below it beyond rounding ([`optimum_tolerance`]) and is the last trace entry's
+//!    best, the trace only improves (`eval` strictly increasing within the evaluations,
+//!    `best` strictly decreasing, `iter` non-decreasing within the iterations) and
+//!    `nonfinite` is at most `evaluations`. The problem's dimension and optimum come from
+//!    the grid's problem cells (known when the problem was built); a `grid.json` written
+//!    before they were stored skips the checks that need them.
 //!
 //! With `[[views]]`, a record's `view` must be one of the grid's views, its optimiser one
 //! of that view's, and its evaluations within that view's budget; without views a record
@@ -39,6 +47,27 @@ pub struct Cell {
     pub label: String,
     /// The resolved parameters (what the seed derivation hashes).
     pub params: serde_json::Value,
+    /// Problems: the number of variables (absent for optimisers and in grids written
+    /// before it was stored; then `best_x`, `optimum` and `best_f` are not checked against
+    /// the problem).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dim: Option<usize>,
+    /// Problems: the known optimal value, if any (only meaningful with `dim`: a problem
+    /// cell with `dim` and without `optimum` is a problem without a known optimum).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimum: Option<f64>,
+}
+
+impl Cell {
+    /// The cell of an optimiser, or of a problem whose dimension and optimum are unknown.
+    pub fn new(label: impl Into<String>, params: serde_json::Value) -> Self {
+        Cell {
+            label: label.into(),
+            params,
+            dim: None,
+            optimum: None,
+        }
+    }
 }
 
 /// What a record must match to belong to an experiment: derived from an experiment,
@@ -312,7 +341,144 @@ fn foreign(r: &RunRecord, exp: &Grid) -> Option<String> {
                 .unwrap_or_default()
         ));
     }
+    impossible(r, p).map(|why| format!("{why}: the line was edited or damaged; {remove}"))
+}
+
+/// How far below the known optimum `f*` a best value may lie and still be rounding:
+/// `1e-9 * max(1, |f*|)`.
+///
+/// ```
+/// assert_eq!(optbench_store::grid::optimum_tolerance(0.0), 1e-9);
+/// assert_eq!(optbench_store::grid::optimum_tolerance(-400.0), 4e-7);
+/// ```
+pub fn optimum_tolerance(optimum: f64) -> f64 {
+    1e-9 * optimum.abs().max(1.0)
+}
+
+/// Why the values of `r` are impossible for its problem `cell` (its dimension and known
+/// optimum, when the grid stores them) whatever the optimiser did, naming the field, its
+/// value and what is allowed; `None` if they are possible.
+///
+/// This is what the runner writes: a run that failed before it evaluated anything has no
+/// best, an empty trace and zero counts, and passes; a run whose post-processing failed
+/// keeps its consistent values.
+pub fn impossible(r: &RunRecord, cell: &Cell) -> Option<String> {
+    if r.nonfinite > r.evaluations {
+        return Some(format!(
+            "`nonfinite` = {} exceeds `evaluations` = {} (at most every evaluation is \
+             non-finite)",
+            r.nonfinite, r.evaluations
+        ));
+    }
+    if r.evaluations == 0 && r.best_f.is_some() {
+        return Some(format!(
+            "`best_f` = {} with `evaluations` = 0 (a run that evaluated nothing has \
+             `best_f` null)",
+            show(r.best_f)
+        ));
+    }
+    let mut previous: Option<&crate::record::TraceEntry> = None;
+    for (i, t) in r.trace.iter().enumerate() {
+        let at = format!("`trace[{i}]`");
+        if !t.best.is_finite() {
+            return Some(format!(
+                "{at}.best = {}: trace values are finite",
+                t.best
+            ));
+        }
+        if t.eval == 0 || t.eval > r.evaluations {
+            return Some(format!(
+                "{at}.eval = {} is not an evaluation of the run (1 to `evaluations` = {})",
+                t.eval, r.evaluations
+            ));
+        }
+        if t.iter == 0 || t.iter > r.iterations {
+            return Some(format!(
+                "{at}.iter = {} is not an iteration of the run (1 to `iterations` = {})",
+                t.iter, r.iterations
+            ));
+        }
+        if let Some(p) = previous {
+            if t.eval <= p.eval {
+                return Some(format!(
+                    "{at}.eval = {} after {}: evaluations of the trace strictly increase",
+                    t.eval, p.eval
+                ));
+            }
+            if t.iter < p.iter {
+                return Some(format!(
+                    "{at}.iter = {} after {}: iterations of the trace do not decrease",
+                    t.iter, p.iter
+                ));
+            }
+            if t.best >= p.best {
+                return Some(format!(
+                    "{at}.best = {} after {}: each trace entry is an improvement (strictly \
+                     lower)",
+                    t.best, p.best
+                ));
+            }
+        }
+        previous = Some(t);
+    }
+    let last = r.trace.last().map(|t| t.best);
+    if r.best_f.map(f64::to_bits) != last.map(f64::to_bits) {
+        return Some(match last {
+            Some(l) => format!(
+                "`best_f` = {} is not the last trace entry's best {l} (the best value is \
+                 the last improvement)",
+                show(r.best_f)
+            ),
+            None => format!(
+                "`best_f` = {} with an empty trace (a best value is an improvement of the \
+                 trace; without one `best_f` is null)",
+                show(r.best_f)
+            ),
+        });
+    }
+    if r.best_f.is_some() == r.best_x.is_empty() {
+        return Some(format!(
+            "`best_x` has {} values and `best_f` = {} (a best value has its point, and \
+             no best value none)",
+            r.best_x.len(),
+            show(r.best_f)
+        ));
+    }
+    let Some(dim) = cell.dim else {
+        return None;
+    };
+    if !r.best_x.is_empty() && r.best_x.len() != dim {
+        return Some(format!(
+            "`best_x` has {} values; problem `{}` has {dim} variables (allowed: {dim}, or 0 \
+             without a best point)",
+            r.best_x.len(),
+            cell.label
+        ));
+    }
+    if r.optimum.map(f64::to_bits) != cell.optimum.map(f64::to_bits) {
+        return Some(format!(
+            "`optimum` = {} is not problem `{}`'s known optimum {}",
+            show(r.optimum),
+            cell.label,
+            show(cell.optimum)
+        ));
+    }
+    if let (Some(f), Some(opt)) = (r.best_f, cell.optimum) {
+        let tol = optimum_tolerance(opt);
+        if f < opt - tol {
+            return Some(format!(
+                "`best_f` = {f} is below problem `{}`'s known optimum {opt} (allowed: at \
+                 least {opt} - {tol:e}, the rounding tolerance 1e-9 * max(1, |optimum|))",
+                cell.label
+            ));
+        }
+    }
     None
+}
+
+/// An optional value for messages: the number or `null`.
+fn show(v: Option<f64>) -> String {
+    v.map_or_else(|| "null".to_owned(), |v| v.to_string())
 }
 
 /// The grid's view names, comma-separated.
