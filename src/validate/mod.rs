@@ -41,8 +41,11 @@
 //! # Staleness
 //! The report compares each stored check with the current records and settings: a check
 //! computed with other settings, or on another point (the best run changed, e.g. after a
-//! resume that added runs), is rendered and marked stale; a missing one is a line.
-//! `optbench run FILE --resume` and `optbench validate DIR` recompute exactly those.
+//! resume that added runs), is rendered and marked stale; so is one whose result does not
+//! follow from what it stores (a sweep verdict or minimum that does not match its curves,
+//! a downstream verdict whose `passed` contradicts its failures: edited by hand); a
+//! missing one is a line. `optbench run FILE --resume` and `optbench validate DIR`
+//! recompute exactly those.
 
 pub use optbench_store::best::{best_run, final_value};
 pub use optbench_store::layout::VALIDATION_FILE as FILE;
@@ -225,18 +228,20 @@ fn compute(
             t.run.optimizer.as_str(),
         );
         let key = settings.key(t.kind);
+        // Reused: computed with these settings on this run's point, and its result
+        // follows from what it stores (an edited verdict is recomputed).
         match t.kind {
             Kind::Sweep => previous
                 .sweep(view, label, optimizer)
-                .filter(|c| c.stale(&key, t.run).is_none())
+                .filter(|c| c.stale(&key, t.run).is_none() && c.edited(settings).is_none())
                 .map(|c| Entry::Sweep(c.clone())),
             Kind::Downstream => previous
                 .downstream_of(view, label, optimizer, t.check)
-                .filter(|c| c.stale(&key, t.run).is_none())
+                .filter(|c| c.stale(&key, t.run).is_none() && c.edited(settings).is_none())
                 .map(|c| Entry::Downstream(c.clone())),
             Kind::Figure => previous
                 .figure_of(view, label, optimizer)
-                .filter(|c| c.stale(&key, t.run).is_none())
+                .filter(|c| c.stale(&key, t.run).is_none() && c.edited(settings).is_none())
                 .map(|c| Entry::Figure(c.clone())),
         }
     };

@@ -71,6 +71,15 @@ fn stale_note(what: &str, reason: &str) -> String {
     format!("{what}: stale ({reason}); `optbench validate DIR` or `run --resume` recomputes it")
 }
 
+/// The note on a stored check whose result does not follow from what it stores: treated
+/// like a stale one.
+fn edited_note(what: &str, reason: &str, wrong: &str) -> String {
+    format!(
+        "{what}: stale ({reason}: {wrong}); `optbench validate DIR` or `run --resume` \
+         recomputes it"
+    )
+}
+
 impl Checks {
     /// Looks up, for the analysed runs of `view` (`""` without `[[views]]`), every check
     /// `settings` ask for in `stored`.
@@ -124,6 +133,12 @@ impl Checks {
             if let Some(reason) = check.stale(&current.key(Kind::Sweep), run) {
                 self.sweep_notes
                     .push(stale_note(&format!("{what}: the stored sweep"), reason));
+            } else if let Some(wrong) = check.edited(current) {
+                self.sweep_notes.push(edited_note(
+                    &format!("{what}: the stored sweep"),
+                    "does not match its curves (edited?)",
+                    &wrong,
+                ));
             }
             match &check.outcome {
                 Outcome::Done(sweep) => self.sweeps.push(SweepResult {
@@ -179,6 +194,16 @@ impl Checks {
                                 g.optimizer, p.label
                             );
                             self.downstream_notes.push(stale_note(&what, reason));
+                        } else if let Some(wrong) = found.edited(current) {
+                            let what = format!(
+                                "`{id}` of `{}` on `{}`: the stored check",
+                                g.optimizer, p.label
+                            );
+                            self.downstream_notes.push(edited_note(
+                                &what,
+                                "its verdict does not match its failures (edited?)",
+                                &wrong,
+                            ));
                         }
                         match &found.outcome {
                             Outcome::Done(v) => Ok(v.clone()),

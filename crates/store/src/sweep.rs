@@ -197,4 +197,98 @@ impl Sweep {
     pub fn validated(&self) -> bool {
         self.variables.iter().all(|v| v.verdict.validated())
     }
+
+    /// Whether what this sweep concludes follows from its curves: see [`Sweep::mismatch`].
+    pub fn consistent(&self, rel_tol: f64) -> bool {
+        self.mismatch(rel_tol).is_none()
+    }
+
+    /// What in this sweep does not follow from its curves, if anything: the sweep of a
+    /// variable per coordinate of `x`, in order, at `x_j`; each curve holds x* (the point
+    /// `(x_j, f)`) and its `min` is the lowest of its `points` (x* on ties with it, else
+    /// the first); each verdict is [`SweepVerdict::of`] `f` and the lowest point of both
+    /// curves with `rel_tol`. Compared exactly: the stored floats round-trip, so a sweep
+    /// read back as written is consistent and one edited by hand (a verdict, a minimum, a
+    /// point) is not, unless the edit is itself consistent.
+    ///
+    /// ```
+    /// use optbench_store::sweep::{Curve, Sweep, SweepVerdict, VariableSweep};
+    /// let curve = Curve { window: (0.0, 1.0), points: vec![(0.0, 1.0), (0.5, 2.0)], min: (0.0, 1.0) };
+    /// let v = VariableSweep {
+    ///     index: 0, name: "x1".into(), at: 0.5, bounds: (0.0, 1.0),
+    ///     full: curve.clone(), zoom: curve,
+    ///     verdict: SweepVerdict::Improvable { at: 0.0, by: 1.0, relative: 0.5 },
+    /// };
+    /// let mut s = Sweep { x: vec![0.5], f: 2.0, variables: vec![v] };
+    /// assert!(s.consistent(1e-9));
+    /// s.variables[0].verdict = SweepVerdict::Validated;
+    /// assert!(s.mismatch(1e-9).unwrap().contains("verdict"));
+    /// ```
+    pub fn mismatch(&self, rel_tol: f64) -> Option<String> {
+        if self.variables.len() != self.x.len() {
+            return Some(format!(
+                "{} variables swept around a point of {}",
+                self.variables.len(),
+                self.x.len()
+            ));
+        }
+        for (j, v) in self.variables.iter().enumerate() {
+            let name = &v.name;
+            if v.index != j || v.at.to_bits() != self.x[j].to_bits() {
+                return Some(format!(
+                    "variable {name}: index {} at {} is not coordinate {j} of x* ({})",
+                    v.index, v.at, self.x[j]
+                ));
+            }
+            for (which, c) in [("full", &v.full), ("zoom", &v.zoom)] {
+                if !c.points.iter().any(|p| p.0 == v.at && same(p.1, self.f)) {
+                    return Some(format!(
+                        "variable {name}: the {which} curve does not hold x* ({}, {})",
+                        v.at, self.f
+                    ));
+                }
+                let min = c
+                    .points
+                    .iter()
+                    .copied()
+                    .fold((v.at, self.f), |m, p| if p.1 < m.1 { p } else { m });
+                if !same(min.0, c.min.0) || !same(min.1, c.min.1) {
+                    return Some(format!(
+                        "variable {name}: the {which} curve's min ({}, {}) is not the lowest of \
+                         its points ({}, {})",
+                        c.min.0, c.min.1, min.0, min.1
+                    ));
+                }
+            }
+            let verdict = SweepVerdict::of(self.f, v.min(), rel_tol);
+            if !same_verdict(&verdict, &v.verdict) {
+                return Some(format!(
+                    "variable {name}: the verdict {:?} is not the one its curves give ({verdict:?})",
+                    v.verdict
+                ));
+            }
+        }
+        None
+    }
+}
+
+/// Whether two stored floats are the same value (bit for bit but for the sign of zero).
+fn same(a: f64, b: f64) -> bool {
+    a == b || a.to_bits() == b.to_bits()
+}
+
+/// Whether two verdicts are the same, their floats compared with [`same`].
+fn same_verdict(a: &SweepVerdict, b: &SweepVerdict) -> bool {
+    match (a, b) {
+        (SweepVerdict::Validated, SweepVerdict::Validated) => true,
+        (
+            SweepVerdict::Improvable { at, by, relative },
+            SweepVerdict::Improvable {
+                at: a2,
+                by: b2,
+                relative: r2,
+            },
+        ) => same(*at, *a2) && same(*by, *b2) && same(*relative, *r2),
+        _ => false,
+    }
 }

@@ -1,5 +1,6 @@
 //! The stored validation: typed items, one per line of `validation.jsonl`.
 
+use super::ValidationSettings;
 use crate::record::RunRecord;
 use crate::sweep::Sweep;
 use optbench_core::{Figure, Verdict};
@@ -111,6 +112,53 @@ impl<T> Check<T> {
             Some("computed on another point: the best run changed")
         } else {
             None
+        }
+    }
+}
+
+/// A stored result whose conclusion can be re-derived from what else it stores, so that
+/// a hand-edited conclusion is recognised.
+pub trait Derived {
+    /// What does not follow from the rest of the result, if anything.
+    fn underived(&self, settings: &ValidationSettings) -> Option<String>;
+}
+
+impl Derived for Sweep {
+    /// The verdicts and minima must follow from the curves ([`Sweep::mismatch`]).
+    fn underived(&self, settings: &ValidationSettings) -> Option<String> {
+        self.mismatch(settings.sweep.rel_tol)
+    }
+}
+
+impl Derived for Verdict {
+    /// `passed` must say that no criterion failed: `failures` is empty exactly when the
+    /// check passed (the contract of [`Verdict`]). The criteria themselves are the
+    /// problem's code and are not re-judged here.
+    fn underived(&self, _: &ValidationSettings) -> Option<String> {
+        (self.passed != self.failures.is_empty()).then(|| {
+            format!(
+                "`passed` = {} with {} failed criteria",
+                self.passed,
+                self.failures.len()
+            )
+        })
+    }
+}
+
+impl Derived for Option<Figure> {
+    /// A figure is drawn by the problem's code: nothing in it can be re-derived.
+    fn underived(&self, _: &ValidationSettings) -> Option<String> {
+        None
+    }
+}
+
+impl<T: Derived> Check<T> {
+    /// Why this check's stored result does not follow from what it stores (edited by
+    /// hand?), if it does not; `None` for skipped and failed checks.
+    pub fn edited(&self, settings: &ValidationSettings) -> Option<String> {
+        match &self.outcome {
+            Outcome::Done(t) => t.underived(settings),
+            Outcome::Skipped(_) | Outcome::Failed(_) => None,
         }
     }
 }
