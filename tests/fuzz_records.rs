@@ -1,0 +1,194 @@
+//! Property tests of the record checks (issue 21, item 5): the records of a real small
+//! run, mutated at random in the fields a record's consistency depends on (`best_f`,
+//! `best_x`, `evaluations`, `iterations`, `nonfinite`, `optimum`, the trace), are accepted
+//! by [`read_checked`] exactly when they are still consistent, and refused with a message
+//! naming the line otherwise; never a panic.
+//!
+//! The consistency predicate ([`consistent`]) is written here from the record's schema and
+//! what the runner does, independently of the store's code.
+//!
+//! Case count: 512.
+
+use optbench::Registry;
+use optbench::experiment::Experiment;
+use optbench::record::{RunRecord, TraceEntry};
+use optbench::store::grid::{Grid, read_checked};
+use proptest::prelude::*;
+use std::path::Path;
+
+/// The run's budget and problem: `sphere?dim=2`, optimum 0, 40 evaluations.
+const BUDGET: u64 = 40;
+const DIM: usize = 2;
+const OPTIMUM: f64 = 0.0;
+
+/// The records and grid of a real run (2 reps, random search with batches of 10).
+fn real() -> (Vec<RunRecord>, Grid) {
+    static REAL: std::sync::OnceLock<(Vec<RunRecord>, Grid)> = std::sync::OnceLock::new();
+    REAL.get_or_init(|| {
+        let registry = Registry::default();
+        let dir = tempfile::tempdir().unwrap();
+        let text = format!(
+            "repetitions = 2\n[budget]\nevaluations = {BUDGET}\n\
+             [[problems]]\nid = \"sphere\"\ndim = {DIM}\n\
+             [[optimizers]]\nid = \"random\"\nbatch = 10\n\
+             [report]\nsweeps = false\ndownstream = false\nioh = false\n"
+        );
+        let mut exp = Experiment::parse(&text, Path::new("r.toml"), &registry).unwrap();
+        exp.out = dir.path().to_path_buf();
+        optbench::runner::Runner::new().run(&exp).unwrap();
+        let checked = read_checked(&dir.path().join("results.jsonl"), &exp.grid()).unwrap();
+        let grid = Grid::read(dir.path()).unwrap();
+        assert_eq!(grid, exp.grid());
+        (checked.into_records(), grid)
+    })
+    .clone()
+}
+
+/// Whether a record of the run (its identity untouched) is possible: the predicate the
+/// checks must implement.
+fn consistent(r: &RunRecord) -> bool {
+    let counts = r.evaluations <= BUDGET && r.nonfinite <= r.evaluations;
+    let point = match r.best_f {
+        None => r.best_x.is_empty(),
+        Some(_) => r.best_x.len() == DIM,
+    };
+    let optimum = r.optimum == Some(OPTIMUM);
+    let entries = r.trace.iter().all(|t| {
+        t.best.is_finite()
+            && (1..=r.evaluations).contains(&t.eval)
+            && (1..=r.iterations).contains(&t.iter)
+    });
+    let order = r
+        .trace
+        .windows(2)
+        .all(|w| w[0].eval < w[1].eval && w[0].iter <= w[1].iter && w[0].best > w[1].best);
+    let best = r.best_f == r.trace.last().map(|t| t.best);
+    let above = r.best_f.is_none_or(|f| f >= OPTIMUM - 1e-9);
+    counts && point && optimum && entries && order && best && above
+}
+
+/// One change to a record.
+#[derive(Debug, Clone)]
+enum Mutation {
+    BestF(Option<f64>),
+    BestFToLast,
+    BestX(usize),
+    Evaluations(u64),
+    Iterations(u64),
+    Nonfinite(u64),
+    Optimum(Option<f64>),
+    EntryEval(usize, u64),
+    EntryIter(usize, u64),
+    EntryBest(usize, f64),
+    Push(TraceEntry),
+    Remove(usize),
+    Truncate(usize),
+}
+
+/// A finite value: around the optimum, far below it, or an ordinary one.
+fn value() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -1e-8..1e-8f64,
+        Just(-1e9),
+        Just(-5e-10),
+        -20.0..60.0f64,
+        Just(0.0),
+    ]
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        proptest::option::of(value()).prop_map(Mutation::BestF),
+        Just(Mutation::BestFToLast),
+        (0..=4usize).prop_map(Mutation::BestX),
+        (0..=BUDGET + 5).prop_map(Mutation::Evaluations),
+        (0..=6u64).prop_map(Mutation::Iterations),
+        (0..=BUDGET + 5).prop_map(Mutation::Nonfinite),
+        prop_oneof![Just(None), Just(Some(0.0)), Just(Some(-1.0))].prop_map(Mutation::Optimum),
+        (0..12usize, 0..=BUDGET + 5).prop_map(|(i, v)| Mutation::EntryEval(i, v)),
+        (0..12usize, 0..=6u64).prop_map(|(i, v)| Mutation::EntryIter(i, v)),
+        (0..12usize, value()).prop_map(|(i, v)| Mutation::EntryBest(i, v)),
+        (0..=BUDGET + 5, 0..=6u64, value())
+            .prop_map(|(eval, iter, best)| Mutation::Push(TraceEntry { eval, iter, best })),
+        (0..12usize).prop_map(Mutation::Remove),
+        (0..12usize).prop_map(Mutation::Truncate),
+    ]
+}
+
+/// Applies `m` to `r` (entry indices wrap around the trace).
+fn apply(r: &mut RunRecord, m: &Mutation) {
+    let n = r.trace.len();
+    fn entry(r: &mut RunRecord, i: usize) -> Option<&mut TraceEntry> {
+        let n = r.trace.len().max(1);
+        r.trace.get_mut(i % n)
+    }
+    match *m {
+        Mutation::BestF(f) => r.best_f = f,
+        Mutation::BestFToLast => r.best_f = r.trace.last().map(|t| t.best),
+        Mutation::BestX(len) => r.best_x.resize(len, 0.25),
+        Mutation::Evaluations(v) => r.evaluations = v,
+        Mutation::Iterations(v) => r.iterations = v,
+        Mutation::Nonfinite(v) => r.nonfinite = v,
+        Mutation::Optimum(o) => r.optimum = o,
+        Mutation::EntryEval(i, v) => {
+            if let Some(t) = entry(r, i) {
+                t.eval = v;
+            }
+        }
+        Mutation::EntryIter(i, v) => {
+            if let Some(t) = entry(r, i) {
+                t.iter = v;
+            }
+        }
+        Mutation::EntryBest(i, v) => {
+            if let Some(t) = entry(r, i) {
+                t.best = v;
+            }
+        }
+        Mutation::Push(t) => r.trace.push(t),
+        Mutation::Remove(i) => {
+            if n > 0 {
+                r.trace.remove(i % n);
+            }
+        }
+        Mutation::Truncate(len) => r.trace.truncate(len),
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn mutated_records_are_accepted_exactly_when_consistent(
+        rep in 0..2usize,
+        mutations in proptest::collection::vec(mutation(), 1..4),
+    ) {
+        let (records, grid) = real();
+        prop_assert!(records.iter().all(consistent), "the real records are consistent");
+        let mut r = records[rep].clone();
+        for m in &mutations {
+            apply(&mut r, m);
+        }
+        let other = &records[1 - rep];
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("results.jsonl");
+        let text = format!(
+            "{}\n{}\n",
+            serde_json::to_string(other).unwrap(),
+            serde_json::to_string(&r).unwrap()
+        );
+        std::fs::write(&path, text).unwrap();
+        match read_checked(&path, &grid) {
+            Ok(checked) => {
+                prop_assert!(consistent(&r), "accepted an inconsistent record: {r:?}");
+                prop_assert_eq!(checked.records.len(), 2);
+            }
+            Err(e) => {
+                let message = e.to_string();
+                prop_assert!(!consistent(&r), "refused a consistent record: {message}");
+                prop_assert!(message.contains("results.jsonl:2"), "{message}");
+                prop_assert!(message.contains("delete the line"), "{message}");
+            }
+        }
+    }
+}
