@@ -348,8 +348,9 @@ fn foreign(r: &RunRecord, exp: &Grid) -> Option<String> {
 /// `1e-9 * max(1, |f*|)`.
 ///
 /// ```
-/// assert_eq!(optbench_store::grid::optimum_tolerance(0.0), 1e-9);
-/// assert_eq!(optbench_store::grid::optimum_tolerance(-400.0), 4e-7);
+/// use optbench_store::grid::optimum_tolerance;
+/// assert_eq!(optimum_tolerance(0.0), 1e-9);
+/// assert!((optimum_tolerance(-400.0) - 4e-7).abs() < 1e-20);
 /// ```
 pub fn optimum_tolerance(optimum: f64) -> f64 {
     1e-9 * optimum.abs().max(1.0)
