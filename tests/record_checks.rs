@@ -81,7 +81,10 @@ fn refused(dir: &Path, field: &str) -> String {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("results.jsonl:1"), "{err}");
     assert!(err.contains(field), "names `{field}`: {err}");
-    assert!(err.contains("delete the line"), "says how to recover: {err}");
+    assert!(
+        err.contains("delete the line"),
+        "says how to recover: {err}"
+    );
     err
 }
 
@@ -123,9 +126,13 @@ fn each_impossible_edit_is_refused_naming_the_field() {
             r["evaluations"] = json!(0);
         }),
         // And the rest of the invariants.
-        ("best_f_not_last_best", "`best_f` = 0.1 is not the last", |r| {
-            r["best_f"] = json!(0.1);
-        }),
+        (
+            "best_f_not_last_best",
+            "`best_f` = 0.1 is not the last",
+            |r| {
+                r["best_f"] = json!(0.1);
+            },
+        ),
         ("best_f_without_trace", "`best_f`", |r| {
             r["trace"] = json!([]);
         }),

@@ -382,10 +382,7 @@ pub fn impossible(r: &RunRecord, cell: &Cell) -> Option<String> {
     for (i, t) in r.trace.iter().enumerate() {
         let at = format!("`trace[{i}]`");
         if !t.best.is_finite() {
-            return Some(format!(
-                "{at}.best = {}: trace values are finite",
-                t.best
-            ));
+            return Some(format!("{at}.best = {}: trace values are finite", t.best));
         }
         if t.eval == 0 || t.eval > r.evaluations {
             return Some(format!(
@@ -445,9 +442,7 @@ pub fn impossible(r: &RunRecord, cell: &Cell) -> Option<String> {
             show(r.best_f)
         ));
     }
-    let Some(dim) = cell.dim else {
-        return None;
-    };
+    let dim = cell.dim?;
     if !r.best_x.is_empty() && r.best_x.len() != dim {
         return Some(format!(
             "`best_x` has {} values; problem `{}` has {dim} variables (allowed: {dim}, or 0 \
