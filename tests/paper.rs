@@ -287,10 +287,14 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     // faster and lower than GA everywhere (5 vs 5 runs: exact p = 2/252, x 3 by Holm, < 0.05).
     edit_results(&out, |r| {
         if r["optimizer"] == "coa@paper" {
-            for t in r["trace"].as_array_mut().unwrap() {
-                t["best"] = Value::from(-1.0);
-            }
-            r["best_f"] = Value::from(-1.0);
+            // From the first evaluation on, the known optimum (the lowest possible
+            // record), or -1 on a problem without one.
+            let best = match &r["optimum"] {
+                Value::Null => Value::from(-1.0),
+                known => known.clone(),
+            };
+            r["trace"] = serde_json::json!([{"eval": 1, "iter": 1, "best": best}]);
+            r["best_f"] = best;
         }
     });
     stock(&["report", out.to_str().unwrap()]);
@@ -298,9 +302,7 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     // And the other way round: COA always worst, the claim fails everywhere.
     edit_results(&out, |r| {
         if r["optimizer"] == "coa@paper" {
-            for t in r["trace"].as_array_mut().unwrap() {
-                t["best"] = Value::from(1e9);
-            }
+            r["trace"] = serde_json::json!([{"eval": 1, "iter": 1, "best": 1e9}]);
             r["best_f"] = Value::from(1e9);
         }
     });

@@ -32,9 +32,10 @@
 use super::analysis::{Analysis, ProblemAnalysis};
 use super::text::Slugs;
 use optbench_store::Result;
-use optbench_store::io::write_atomic;
+use optbench_store::io::write_derived;
 use optbench_store::record::RunRecord;
 use optbench_store::record::{label_sets, plugin_id};
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -359,11 +360,15 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
         let folder = slugs.make(optimizer);
         let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
         let base = dir.join("coco").join(&folder);
-        for (file, text) in files(&folder, &info, &runs) {
-            let path = base.join(file);
-            write_atomic(&path, text.as_bytes())?;
-            written.push(path);
-        }
+        // Written in parallel, listed in order.
+        let paths: Vec<PathBuf> = files(&folder, &info, &runs)
+            .into_par_iter()
+            .map(|(file, text)| {
+                let path = base.join(file);
+                write_derived(&path, |w| w.write_all(text.as_bytes())).map(|()| path)
+            })
+            .collect::<Result<_>>()?;
+        written.extend(paths);
     }
     Ok(written)
 }

@@ -36,8 +36,9 @@ use super::analysis::{Analysis, ProblemAnalysis};
 use super::text::{Slugs, num};
 use optbench_store::Result;
 use optbench_store::hash::{FNV_OFFSET, fnv1a};
-use optbench_store::io::write_atomic;
+use optbench_store::io::write_derived;
 use optbench_store::record::RunRecord;
+use rayon::prelude::*;
 use serde_json::json;
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -127,10 +128,17 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
         .map(|o| (o.clone(), slugs.make(o)))
         .collect();
     let ids = function_ids(analysis.problems.iter().map(|p| p.label.as_str()));
-    for (optimizer, folder) in &folders {
-        for p in &analysis.problems {
+    // One (optimiser, problem) a task, written in parallel (a suite has thousands); the
+    // files come back in the task order, whatever the thread count.
+    let tasks: Vec<(&String, &String, &ProblemAnalysis<'_>)> = folders
+        .iter()
+        .flat_map(|(o, f)| analysis.problems.iter().map(move |p| (o, f, p)))
+        .collect();
+    let written: Vec<Option<[PathBuf; 2]>> = tasks
+        .par_iter()
+        .map(|&(optimizer, folder, p)| -> Result<Option<[PathBuf; 2]>> {
             let Some(g) = p.groups.iter().find(|g| &g.optimizer == optimizer) else {
-                continue;
+                return Ok(None);
             };
             let runs: Vec<&RunRecord> = g
                 .runs
@@ -139,7 +147,7 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
                 .filter(|r| !r.trace.is_empty())
                 .collect();
             let Some(dim) = dimension(p).filter(|_| !runs.is_empty()) else {
-                continue;
+                return Ok(None);
             };
             let fid = ids
                 .get(p.label.as_str())
@@ -175,13 +183,13 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
             let base = dir.join("ioh").join(folder);
             let meta_path = base.join(format!("IOHprofiler_f{fid}_{name}.json"));
             let text = serde_json::to_string_pretty(&meta).unwrap_or_default();
-            write_atomic(&meta_path, text.as_bytes())?;
+            write_derived(&meta_path, |w| w.write_all(text.as_bytes()))?;
             let dat_path = base.join(&data_dir).join(&dat_name);
-            write_atomic(&dat_path, dat_text(&runs).as_bytes())?;
-            files.push(meta_path);
-            files.push(dat_path);
-        }
-    }
+            write_derived(&dat_path, |w| w.write_all(dat_text(&runs).as_bytes()))?;
+            Ok(Some([meta_path, dat_path]))
+        })
+        .collect::<Result<_>>()?;
+    files.extend(written.into_iter().flatten().flatten());
     Ok(files)
 }
 

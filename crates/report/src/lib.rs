@@ -15,7 +15,8 @@
 //! no plugin code, so any binary renders results made by any other.
 //!
 //! Statistics exclude failed runs (they are counted); a run without a finite value counts
-//! as `+inf`. Every file is written atomically ([`write_atomic`]). A chart that cannot
+//! as `+inf`. Every file is written atomically, temporary file then rename
+//! ([`optbench_store::io::write_derived`]: not synced, `report DIR` writes it again). A chart that cannot
 //! be drawn is reported (in the report and in [`Rendered::warnings`]) and the other files
 //! are still written.
 //!

@@ -26,7 +26,7 @@ use super::doc::Document;
 use super::model::Report;
 use super::settings::ReportSettings;
 use optbench_store::Result;
-use optbench_store::io::write_atomic;
+use optbench_store::io::write_derived;
 use std::path::{Path, PathBuf};
 
 /// What an output reads: the report directory, the drawn document and the model.
@@ -62,7 +62,7 @@ impl Context<'_> {
     /// the path written.
     pub fn write(&self, relative: &str, bytes: &[u8]) -> Result<PathBuf> {
         let path = self.dir.join(relative);
-        write_atomic(&path, bytes)?;
+        write_derived(&path, |w| w.write_all(bytes))?;
         Ok(path)
     }
 }

@@ -9,7 +9,11 @@ pub(crate) struct Json;
 
 impl Output for Json {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        let text = serde_json::to_string_pretty(cx.model).unwrap_or_default();
-        Ok(vec![cx.write("summary.json", text.as_bytes())?])
+        // Streamed: a suite's model is tens of megabytes, never held as text.
+        let path = cx.dir.join(optbench_store::layout::SUMMARY_FILE);
+        optbench_store::io::write_derived(&path, |w| {
+            serde_json::to_writer_pretty(w, cx.model).map_err(std::io::Error::other)
+        })?;
+        Ok(vec![path])
     }
 }
