@@ -39,6 +39,7 @@ fn overhead(c: &mut Criterion) {
                     budget,
                     7,
                     None,
+                    None,
                 )
             })
         });
@@ -77,6 +78,7 @@ fn overhead(c: &mut Criterion) {
                 budget,
                 7,
                 None,
+                None,
             )
         })
     });
@@ -97,6 +99,7 @@ fn overhead(c: &mut Criterion) {
                 budget,
                 7,
                 Some((&Nothing, &info)),
+                None,
             )
         })
     });

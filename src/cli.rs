@@ -178,6 +178,10 @@ struct RunArgs {
     /// Quick mode: an iteration limit per run.
     #[arg(long, conflicts_with = "file")]
     iterations: Option<u64>,
+    /// A wall-clock limit per run in seconds: a run past it fails with the reason (checked
+    /// after each generation, so one generation may overrun it).
+    #[arg(long, value_parser = positive_seconds)]
+    max_run_seconds: Option<f64>,
     /// Quick mode: master seed (default 1).
     #[arg(long, conflicts_with = "file")]
     seed: Option<u64>,
@@ -287,6 +291,16 @@ fn utf8_path() -> impl clap::builder::TypedValueParser<Value = PathBuf> {
             )
         })
     })
+}
+
+/// `--max-run-seconds`: a finite number of seconds > 0.
+fn positive_seconds(text: &str) -> std::result::Result<f64, String> {
+    let s = finite_number(text)?;
+    if s > 0.0 {
+        Ok(s)
+    } else {
+        Err(format!("`{text}`: a number of seconds > 0 is required"))
+    }
 }
 
 /// Reads one number of a numeric option: surrounding blanks allowed, finite only.
@@ -401,6 +415,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcom
         progress: !args.quiet,
         shard,
         producer: producer.clone(),
+        max_run_seconds: args.max_run_seconds,
         ..RunOptions::default()
     };
     let threads = threads_arg(args.threads)?;

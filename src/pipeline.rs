@@ -58,6 +58,8 @@ pub struct RunOptions {
     pub producer: Producer,
     /// Observers of every run, beside the framework's own.
     pub observers: Vec<Arc<dyn Observer>>,
+    /// A wall-clock limit per run, in seconds (`None`: none): a run past it fails.
+    pub max_run_seconds: Option<f64>,
 }
 
 impl Default for RunOptions {
@@ -70,6 +72,7 @@ impl Default for RunOptions {
             shard: None,
             producer: crate::build::producer(String::new()),
             observers: Vec::new(),
+            max_run_seconds: None,
         }
     }
 }
@@ -145,7 +148,8 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
         .fresh(options.fresh)
         .progress(options.progress)
         .shard(options.shard)
-        .producer(options.producer.clone());
+        .producer(options.producer.clone())
+        .max_run_seconds(options.max_run_seconds);
     for o in &options.observers {
         runner = runner.observer(Arc::clone(o));
     }

@@ -91,7 +91,14 @@ fn every_optimizer_asks_only_points_inside_the_bounds() {
                 let o = r.optimizer(&spec(&s)).unwrap();
                 for seed in 0..3 {
                     let out = catch(|| {
-                        drive(p.problem.as_ref(), o.optimizer.as_ref(), budget, seed, None)
+                        drive(
+                            p.problem.as_ref(),
+                            o.optimizer.as_ref(),
+                            budget,
+                            seed,
+                            None,
+                            None,
+                        )
                     })
                     .map(|run| run.map_err(|e| e.to_string()));
                     let out = out

@@ -208,3 +208,62 @@ fn devices_and_fifos_are_refused_not_read() {
     };
     assert_eq!(code, Some(1));
 }
+
+#[test]
+fn a_built_in_problem_slower_than_its_wall_clock_limit_fails_its_run_with_the_reason() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path().join("D");
+    // path@s1 with 5000 samples costs tens of microseconds an evaluation: a billion
+    // evaluations would take days; the limit stops each run after about 0.3 s.
+    let started = std::time::Instant::now();
+    let o = optbench(&[
+        "run",
+        "--problem",
+        "path@s1?nop=5000",
+        "--optimizer",
+        "random",
+        "--reps",
+        "2",
+        "--evals",
+        "1000000000",
+        "--max-run-seconds",
+        "0.3",
+        "--threads",
+        "1",
+        "--quiet",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    let took = started.elapsed().as_secs_f64();
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    let text = std::fs::read_to_string(d.join("results.jsonl")).unwrap();
+    let records: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(records.len(), 2);
+    for r in &records {
+        assert_eq!(r["status"], "failed");
+        let m = r["message"].as_str().unwrap();
+        assert!(m.contains("wall-clock limit of 0.3 s"), "{m}");
+    }
+    // Two runs one after the other, each within its limit and one generation.
+    assert!(took < 0.6 + 10.0, "took {took} s");
+    let o = optbench(&[
+        "run",
+        "--problem",
+        "sphere",
+        "--optimizer",
+        "random",
+        "--reps",
+        "1",
+        "--evals",
+        "10",
+        "--max-run-seconds",
+        "0",
+        "--quiet",
+        "--out",
+        t.path().join("E").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "a limit of 0 is a usage error");
+}

@@ -7,6 +7,27 @@ use optbench_core::{Batch, Optimizer, Problem, Rng};
 use optbench_store::record::{Stop, TraceEntry};
 use rand::SeedableRng;
 
+/// Why a run could not finish.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The optimiser could not start (its state does not fit the memory limit, ...).
+    #[error(transparent)]
+    Start(#[from] optbench_core::Error),
+    /// The run took longer than its wall-clock limit.
+    #[error(
+        "the run took longer than its wall-clock limit of {limit} s: stopped after {seconds:.2} s \
+         and {evaluations} evaluations (raise `max_run_seconds`, `--max-run-seconds`)"
+    )]
+    Deadline {
+        /// The limit, in seconds.
+        limit: f64,
+        /// When it was stopped.
+        seconds: f64,
+        /// Evaluations done by then.
+        evaluations: u64,
+    },
+}
+
 /// What the loop produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
@@ -34,19 +55,24 @@ pub struct Outcome {
 /// NaN and infinite values count as `+inf` (and are counted). An asked point outside the
 /// bounds, or a batch of the wrong dimension, breaks the optimiser's contract and panics
 /// (the run is recorded as failed). `observer` sees each evaluated generation and each
-/// improvement (see [`crate::observe`]); `None` costs nothing.
+/// improvement (see [`crate::observe`]); `None` costs nothing. With `max_seconds`, the
+/// wall-clock time is checked after each generation: a run past it fails. The check is
+/// between generations, so one generation (one batch of evaluations) may overrun it; a
+/// run never ends as a success because of the clock, so the records stay reproducible.
 ///
 /// # Errors
 /// The optimiser's state does not fit in the run's memory limit ([`RunLimits::from_env`],
 /// 2 GiB unless `OPTBENCH_MAX_RUN_MEMORY` raises it): [`optbench_core::Error::Memory`],
-/// before anything is allocated or evaluated.
+/// before anything is allocated or evaluated; [`RunError::Deadline`] past `max_seconds`.
 pub fn drive(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
     budget: Budget,
     seed: u64,
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
-) -> optbench_core::Result<Outcome> {
+    max_seconds: Option<f64>,
+) -> Result<Outcome, RunError> {
+    let started = std::time::Instant::now();
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
     let dim = bounds.dim();
@@ -131,6 +157,16 @@ pub fn drive(
                     values: &values,
                 },
             );
+        }
+        if let Some(limit) = max_seconds {
+            let seconds = started.elapsed().as_secs_f64();
+            if seconds > limit {
+                return Err(RunError::Deadline {
+                    limit,
+                    seconds,
+                    evaluations: out.evaluations,
+                });
+            }
         }
         if n < batch.len() {
             out.stop = Stop::Budget;

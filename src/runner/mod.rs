@@ -11,7 +11,7 @@
 mod drive;
 mod panic;
 
-pub use drive::{Outcome, drive};
+pub use drive::{Outcome, RunError, drive};
 pub use optbench_store::hash::derive_seed;
 pub use panic::catch;
 
@@ -48,6 +48,7 @@ pub struct Runner {
     shard: Option<Shard>,
     producer: Producer,
     observers: Vec<Arc<dyn Observer>>,
+    max_seconds: Option<f64>,
 }
 
 /// What a call to [`Runner::run`] did.
@@ -97,6 +98,7 @@ impl Default for Runner {
             shard: None,
             producer: crate::build::producer(String::new()),
             observers: Vec::new(),
+            max_seconds: None,
         }
     }
 }
@@ -142,6 +144,13 @@ impl Runner {
     /// unnamed).
     pub fn producer(mut self, producer: Producer) -> Self {
         self.producer = producer;
+        self
+    }
+
+    /// A wall-clock limit per run, in seconds: a run past it fails with the reason (checked
+    /// between generations; see [`drive`]).
+    pub fn max_run_seconds(mut self, seconds: Option<f64>) -> Self {
+        self.max_seconds = seconds;
         self
     }
 
@@ -220,7 +229,13 @@ impl Runner {
         observers.extend(self.observers.iter().cloned());
         pool.install(|| {
             pending().par_bridge().for_each(|job| {
-                execute(exp, &job, Fanout(&observers), !self.observers.is_empty());
+                execute(
+                    exp,
+                    &job,
+                    Fanout(&observers),
+                    !self.observers.is_empty(),
+                    self.max_seconds,
+                );
             });
         });
         bar.finish_and_clear();
@@ -429,7 +444,13 @@ impl Observer for ResultsSink {
 }
 
 /// Executes one run, telling `observers` (each generation too when `generations`).
-fn execute(exp: &Experiment, job: &Job, observers: Fanout<'_>, generations: bool) {
+fn execute(
+    exp: &Experiment,
+    job: &Job,
+    observers: Fanout<'_>,
+    generations: bool,
+    max_seconds: Option<f64>,
+) {
     let problem = job.problem.problem.as_ref();
     let seed = derive_seed(
         exp.seed,
@@ -455,6 +476,7 @@ fn execute(exp: &Experiment, job: &Job, observers: Fanout<'_>, generations: bool
             job.view.budget_for(job.problem),
             seed,
             generations.then_some((&observers as &dyn Observer, &info)),
+            max_seconds,
         )
         .map_err(|e| e.to_string())
     })
