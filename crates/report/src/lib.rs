@@ -83,6 +83,24 @@ pub fn series_svgs(
         .collect()
 }
 
+/// Removes the charts and tables of an earlier rendering that this one did not write
+/// (another experiment's, or of settings since changed): `charts/` and `tables/` hold
+/// exactly the report's. Best effort: a file that cannot be removed stays.
+fn remove_stale(dir: &Path, written: &[PathBuf]) {
+    use optbench_store::layout::{CHARTS_DIR, TABLES_DIR};
+    for sub in [CHARTS_DIR, TABLES_DIR] {
+        let Ok(entries) = std::fs::read_dir(dir.join(sub)) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let path = e.path();
+            if path.is_file() && !written.contains(&path) {
+                let _ = std::fs::remove_file(&path);
+            }
+        }
+    }
+}
+
 /// What [`render`] wrote.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Rendered {
@@ -250,5 +268,6 @@ pub fn render(
     for o in &extensions.outputs {
         out.files.extend(o.write(&cx)?);
     }
+    remove_stale(dir, &out.files);
     Ok(out)
 }

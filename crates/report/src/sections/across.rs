@@ -3,7 +3,7 @@
 //! correction and their CD-style diagram; Bayesian signed-rank tests with a rope and
 //! their simplex plots.
 
-use super::{Doc, code};
+use super::Doc;
 use crate::charts::ChartSpec;
 use crate::doc::Table;
 use crate::model::{RankingModel, ViewModel};
@@ -37,7 +37,7 @@ fn friedman(d: &mut Doc, r: &RankingModel, alpha: f64) {
          (Benavoli, Corani and Mangili, JMLR 2016); the pairwise signed-rank tests below do not.",
         f.n,
         f.k,
-        r.problems.iter().map(|p| code(p)).collect::<Vec<_>>().join(", "),
+        super::problem_list(&r.problems),
         short(f.chi2),
         short(f.p_chi2),
         short(f.iman_davenport),

@@ -78,6 +78,19 @@ impl Doc {
     }
 }
 
+/// A list of problem labels as inline code, the first [`LISTED`] and a count of the rest
+/// (a suite has thousands).
+pub(crate) fn problem_list(problems: &[String]) -> String {
+    let mut text: Vec<String> = problems.iter().take(LISTED).map(|p| code(p)).collect();
+    if problems.len() > LISTED {
+        text.push(format!("and {} more", problems.len() - LISTED));
+    }
+    text.join(", ")
+}
+
+/// At most this many problems are named in a sentence.
+const LISTED: usize = 12;
+
 /// Text as inline code.
 pub(crate) fn code(s: &str) -> String {
     format!("`{}`", s.replace('`', "'"))

@@ -39,6 +39,27 @@ pub(crate) fn experiment(d: &mut Doc, v: &ViewModel, settings: &ReportSettings) 
          that stopped before the budget because the optimiser ended them (its own iteration limit or a \
          convergence test): they had fewer evaluations than the others.",
     );
+    if let Some(agg) = &v.aggregate {
+        // A suite: the runs counted per cell are in the ERT tables; the failed ones below.
+        d.p(format!(
+            "{} runs of {} optimisers on {} problems ({} cells of a function in a dimension, \
+             their instances pooled: see \"Per function and dimension\"), {} failed. Target \
+             precisions Δf: {}.",
+            v.runs,
+            v.optimizers.len(),
+            v.problems.len(),
+            agg.cells.len(),
+            v.failed,
+            settings
+                .target_precisions
+                .iter()
+                .map(|x| short(*x))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        failed_runs(d, v);
+        return;
+    }
     let mut t = Table::new(
         "runs",
         &[
@@ -91,6 +112,11 @@ pub(crate) fn experiment(d: &mut Doc, v: &ViewModel, settings: &ReportSettings) 
             .collect::<Vec<_>>()
             .join(", ")
     ));
+    failed_runs(d, v);
+}
+
+/// The first failed runs, listed.
+fn failed_runs(d: &mut Doc, v: &ViewModel) {
     if !v.failed_runs.is_empty() {
         d.p("Failed runs (first 10):");
         d.list(

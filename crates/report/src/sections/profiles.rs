@@ -1,7 +1,7 @@
 //! Performance profiles (Dolan and Moré 2002) and data profiles (Moré and Wild 2009)
 //! across problems.
 
-use super::{Doc, code};
+use super::Doc;
 use crate::charts::{ChartSpec, Line};
 use crate::doc::Table;
 use crate::model::ViewModel;
@@ -24,18 +24,21 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel) {
          within a factor r of the cheapest; the data profile the fraction it solves within kappa \
          simplex gradients (kappa (n + 1) evaluations for n variables).",
         p.problems.len(),
-        p.problems.iter().map(|x| code(x)).collect::<Vec<_>>().join(", "),
+        super::problem_list(&p.problems),
         short(p.tau),
     ));
-    let mut headers = vec!["problem", "dim"];
-    headers.extend(p.optimizers.iter().map(String::as_str));
-    let mut t = Table::new("profile_costs", &headers);
-    for ((name, dim), row) in p.problems.iter().zip(&p.dims).zip(&p.costs) {
-        let mut cells = vec![name.as_str().into(), (*dim).into()];
-        cells.extend(row.iter().map(|&c| c.into()));
-        t.push(cells);
+    // The cost of every (problem, optimiser); a suite's thousands are in summary.json.
+    if v.aggregate.is_none() {
+        let mut headers = vec!["problem", "dim"];
+        headers.extend(p.optimizers.iter().map(String::as_str));
+        let mut t = Table::new("profile_costs", &headers);
+        for ((name, dim), row) in p.problems.iter().zip(&p.dims).zip(&p.costs) {
+            let mut cells = vec![name.as_str().into(), (*dim).into()];
+            cells.extend(row.iter().map(|&c| c.into()));
+            t.push(cells);
+        }
+        d.table(t);
     }
-    d.table(t);
     for (name, x, values) in [
         ("performance_profile", "ratio r", &p.performance_at),
         ("data_profile", "kappa", &p.data_at),
