@@ -84,17 +84,20 @@ pub fn series_svgs(
 }
 
 /// Removes the charts and tables of an earlier rendering that this one did not write
-/// (another experiment's, or of settings since changed): `charts/` and `tables/` hold
-/// exactly the report's. Best effort: a file that cannot be removed stays.
+/// (another experiment's, or of settings since changed): the `*.svg` of `charts/` and the
+/// `*.csv` of `tables/` are exactly the report's; any other file there stays. Best effort:
+/// a file that cannot be removed stays.
 fn remove_stale(dir: &Path, written: &[PathBuf]) {
     use optbench_store::layout::{CHARTS_DIR, TABLES_DIR};
-    for sub in [CHARTS_DIR, TABLES_DIR] {
+    for (sub, ext) in [(CHARTS_DIR, "svg"), (TABLES_DIR, "csv")] {
         let Ok(entries) = std::fs::read_dir(dir.join(sub)) else {
             continue;
         };
         for e in entries.flatten() {
             let path = e.path();
-            if path.is_file() && !written.contains(&path) {
+            let ours = path.extension().is_some_and(|x| x == ext)
+                && !e.file_name().to_string_lossy().starts_with('.');
+            if ours && path.is_file() && !written.contains(&path) {
                 let _ = std::fs::remove_file(&path);
             }
         }
