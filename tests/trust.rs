@@ -186,6 +186,34 @@ fn a_second_writer_is_refused_at_once() {
     ok(&optbench(&["report", out.to_str().unwrap()]));
 }
 
+/// The lock is the directory's own: deleting every file beside the records (the marker,
+/// the grid, the lock file of older versions) while a run writes lets no second writer
+/// in, and the first run's records stay whole.
+#[test]
+fn deleting_files_during_a_run_lets_no_second_writer_in() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = experiment(dir.path(), "long.toml", LONG);
+    let out = dir.path().join("out");
+    let mut first = spawn_run(&file, &out);
+    wait_for_a_record(&out);
+    for e in std::fs::read_dir(&out).unwrap() {
+        let path = e.unwrap().path();
+        if path.is_file() && !path.ends_with("results.jsonl") {
+            std::fs::remove_file(&path).unwrap();
+        }
+    }
+    let second = spawn_run(&file, &out).wait_with_output().unwrap();
+    assert!(
+        first.try_wait().unwrap().is_none(),
+        "the first run ended before the second started: make the experiment longer"
+    );
+    let err = fails(&second);
+    assert!(err.contains("another optbench process is using"), "{err}");
+    assert!(first.wait().unwrap().success());
+    let recs = records(&out);
+    assert_eq!(recs.len(), 40, "no duplicate, no lost line");
+}
+
 /// A killed writer leaves nothing to clean: the next process gets the lock at once and
 /// drops the torn line, if the kill left one.
 #[test]
