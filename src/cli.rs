@@ -199,7 +199,7 @@ pub const EXIT_WORSE: u8 = 4;
 
 /// Whether a command's work, once done, succeeded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Outcome {
+enum Exit {
     /// Everything passed.
     Passed,
     /// Done, but a run or a verdict failed.
@@ -256,9 +256,9 @@ where
     };
     let producer = registry.producer(&binary_name());
     match dispatch(cli.command, &registry, &producer) {
-        Ok(Outcome::Passed) => ExitCode::SUCCESS,
-        Ok(Outcome::Failed) => ExitCode::from(EXIT_FAILED),
-        Ok(Outcome::Worse) => ExitCode::from(EXIT_WORSE),
+        Ok(Exit::Passed) => ExitCode::SUCCESS,
+        Ok(Exit::Failed) => ExitCode::from(EXIT_FAILED),
+        Ok(Exit::Worse) => ExitCode::from(EXIT_WORSE),
         Err(e) if console::is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             console::note(&format!("error: {e}"));
@@ -314,22 +314,22 @@ fn finite_number(text: &str) -> std::result::Result<f64, String> {
     })
 }
 
-fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Result<Outcome> {
+fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Result<Exit> {
     match command {
-        Command::List { json } => list(registry, &producer.line, json).map(|()| Outcome::Passed),
+        Command::List { json } => list(registry, &producer.line, json).map(|()| Exit::Passed),
         Command::Run(args) => run(args, registry, producer),
         Command::Eval { point, json } => {
-            eval(registry, &point.problem, &point.at, json).map(|()| Outcome::Passed)
+            eval(registry, &point.problem, &point.at, json).map(|()| Exit::Passed)
         }
         Command::Validate { dir, threads } => {
-            validate(registry, &dir, threads_arg(threads)?).map(|()| Outcome::Passed)
+            validate(registry, &dir, threads_arg(threads)?).map(|()| Exit::Passed)
         }
-        Command::Report { dir } => report(registry, &dir).map(|()| Outcome::Passed),
+        Command::Report { dir } => report(registry, &dir).map(|()| Exit::Passed),
         Command::Merge {
             dirs,
             out,
             allow_partial,
-        } => merge(registry, &dirs, &out, allow_partial, producer).map(|()| Outcome::Passed),
+        } => merge(registry, &dirs, &out, allow_partial, producer).map(|()| Exit::Passed),
         Command::Compare {
             base,
             new,
@@ -350,11 +350,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
                 json,
                 out.as_deref(),
             )?;
-            Ok(if passed {
-                Outcome::Passed
-            } else {
-                Outcome::Failed
-            })
+            Ok(if passed { Exit::Passed } else { Exit::Failed })
         }
     }
 }
@@ -386,7 +382,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
     console::print(&text)
 }
 
-fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcome> {
+fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> {
     let mut exp = match &args.file {
         Some(path) => Experiment::load(path, registry)?,
         None => quick_experiment(&args, registry)?,
@@ -473,11 +469,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Outcom
         ));
     }
     let failed = summary.records.iter().any(|r| r.status == Status::Failed);
-    Ok(if failed {
-        Outcome::Failed
-    } else {
-        Outcome::Passed
-    })
+    Ok(if failed { Exit::Failed } else { Exit::Passed })
 }
 
 /// `--threads`: at least 1; more than [`MAX_THREADS`] is clamped, with a note.
@@ -574,7 +566,7 @@ fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<(
 }
 
 /// `optbench report DIR`.
-fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Outcome> {
+fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Exit> {
     let c = crate::compare::compare(base, new, alpha)?;
     match out {
         Some(dir) => {
@@ -585,9 +577,9 @@ fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Ou
         None => console::print(&c.markdown())?,
     }
     Ok(if c.any_worse() {
-        Outcome::Worse
+        Exit::Worse
     } else {
-        Outcome::Passed
+        Exit::Passed
     })
 }
 

@@ -1,4 +1,4 @@
-//! `experiments/baselines.toml` and `experiments/baselines-functions.toml` (issue 12): both
+//! `experiments/baselines.toml` and `experiments/baselines-functions.toml`: both
 //! hold every registered optimiser at the budget of their suite, and the claim of the first,
 //! cheaply: on the paper's scenario 2 at its fair budget of 76,200 evaluations, a standard
 //! DE (SciPy's defaults) ends below the paper's optimisers with the paper's settings.

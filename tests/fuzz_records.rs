@@ -1,4 +1,4 @@
-//! Property tests of the record checks (issue 21, item 5): the records of a real small
+//! Property tests of the record checks: the records of a real small
 //! run, mutated at random in the fields a record's consistency depends on (`best_f`,
 //! `best_x`, `evaluations`, `iterations`, `nonfinite`, `optimum`, the trace), are accepted
 //! by [`read_checked`] exactly when they are still consistent, and refused with a message

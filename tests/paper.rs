@@ -1,4 +1,4 @@
-//! The paper in one experiment (issue 14): two views in one report, the claims section
+//! The paper in one experiment: two views in one report, the claims section
 //! computed from the data (changing the data changes the verdicts), and the same seed
 //! giving the same summary.json.
 

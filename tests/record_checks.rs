@@ -1,4 +1,4 @@
-//! Records and stored checks are checked, not believed (issue 21, items 5 and 6).
+//! Records and stored checks are checked, not believed.
 //!
 //! - A `results.jsonl` line with values impossible for its problem or budget (a best value
 //!   below the known optimum, a trace entry beyond the evaluations, a point of the wrong

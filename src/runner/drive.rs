@@ -30,7 +30,7 @@ pub enum RunError {
 
 /// What the loop produced.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Outcome {
+pub struct RunTally {
     /// Why it stopped.
     pub stop: Stop,
     /// Best finite value, if any.
@@ -71,7 +71,7 @@ pub fn drive(
     seed: u64,
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
-) -> Result<Outcome, RunError> {
+) -> Result<RunTally, RunError> {
     let started = std::time::Instant::now();
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
@@ -79,7 +79,7 @@ pub fn drive(
     let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
     let mut batch = Batch::new(dim);
     let mut values: Vec<f64> = Vec::new();
-    let mut out = Outcome {
+    let mut out = RunTally {
         stop: Stop::Budget,
         best_f: None,
         best_x: Vec::new(),

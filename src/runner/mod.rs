@@ -11,7 +11,7 @@
 mod drive;
 mod panic;
 
-pub use drive::{Outcome, RunError, drive};
+pub use drive::{RunError, RunTally, drive};
 pub use optbench_store::hash::derive_seed;
 pub use panic::catch;
 

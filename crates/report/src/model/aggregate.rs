@@ -16,7 +16,7 @@ use serde::Serialize;
 
 /// One optimiser in one cell.
 #[derive(Debug, Clone, Serialize)]
-pub(crate) struct CellOptimizer {
+pub(crate) struct PooledOptimizer {
     /// Its label.
     pub(crate) optimizer: String,
     /// Finished runs over the instances.
@@ -31,7 +31,7 @@ pub(crate) struct CellOptimizer {
 
 /// A function in a dimension: the problems that differ only in `instance`.
 #[derive(Debug, Clone, Serialize)]
-pub(crate) struct Cell {
+pub(crate) struct PooledCell {
     /// The problems' label without `instance` (`bbob?function=3&dim=5`).
     pub(crate) cell: String,
     /// The dimension (0 when the validation does not know it).
@@ -39,7 +39,7 @@ pub(crate) struct Cell {
     /// The instances (problems) pooled.
     pub(crate) instances: usize,
     /// Per optimiser, by label.
-    pub(crate) optimizers: Vec<CellOptimizer>,
+    pub(crate) optimizers: Vec<PooledOptimizer>,
 }
 
 /// The aggregated view of a suite.
@@ -48,7 +48,7 @@ pub(crate) struct Aggregate {
     /// The target precisions Δf of the ERT columns (targets `f_ref + Δf`).
     pub(crate) precisions: Vec<f64>,
     /// The cells, in the order of their first problem.
-    pub(crate) cells: Vec<Cell>,
+    pub(crate) cells: Vec<PooledCell>,
 }
 
 /// A problem label without its `instance` parameter.
@@ -81,13 +81,13 @@ pub(crate) fn aggregated(a: &Analysis<'_>, per_problem: Option<bool>) -> bool {
 
 /// The aggregate of `a` over instances.
 pub(crate) fn build(a: &Analysis<'_>, precisions: &[f64]) -> Aggregate {
-    let mut cells: Vec<Cell> = Vec::new();
+    let mut cells: Vec<PooledCell> = Vec::new();
     for p in &a.problems {
         let key = cell_of(&p.label);
         let at = match cells.iter().position(|c| c.cell == key) {
             Some(i) => i,
             None => {
-                cells.push(Cell {
+                cells.push(PooledCell {
                     cell: key,
                     dim: p.info.map_or(0, |i| i.dim),
                     instances: 0,
@@ -106,7 +106,7 @@ pub(crate) fn build(a: &Analysis<'_>, precisions: &[f64]) -> Aggregate {
             {
                 Some(i) => i,
                 None => {
-                    cell.optimizers.push(CellOptimizer {
+                    cell.optimizers.push(PooledOptimizer {
                         optimizer: g.optimizer.clone(),
                         runs: 0,
                         failed: 0,

@@ -3,8 +3,8 @@
 use super::quality::quality;
 use super::{
     AtBudget, BestRun, DownstreamModel, FailedRun, FigureModel, MetricModel, Notes, OptimizerModel,
-    Outcome, PairModel, PassRate, ProblemModel, ProblemVerdict, RankingModel, ReferenceModel,
-    SweepModel, SweepVariable, TargetModel, Versus, ViewModel,
+    PairModel, PassRate, ProblemModel, ProblemOutcome, ProblemVerdict, RankingModel,
+    ReferenceModel, SweepModel, SweepVariable, TargetModel, Versus, ViewModel,
 };
 use crate::analysis::{self, Analysis, Group, Pair, ProblemAnalysis};
 use crate::checks::Checks;
@@ -238,15 +238,15 @@ fn optimizer(p: &ProblemAnalysis<'_>, g: &Group<'_>) -> OptimizerModel {
 fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -> ProblemVerdict {
     let ranking = p.ranking();
     let outcome = match ranking.as_slice() {
-        [] => Outcome::NoRuns,
+        [] => ProblemOutcome::NoRuns,
         [only] => {
             let g = &p.groups[*only];
             match g.summary {
-                Some(s) if s.best.is_finite() => Outcome::Only {
+                Some(s) if s.best.is_finite() => ProblemOutcome::Only {
                     optimizer: g.optimizer.clone(),
                     median: s.median,
                 },
-                _ => Outcome::NoFiniteValue {
+                _ => ProblemOutcome::NoFiniteValue {
                     optimizer: g.optimizer.clone(),
                 },
             }
@@ -268,7 +268,7 @@ fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -
                     })
                     .collect()
             };
-            Outcome::Ranked {
+            ProblemOutcome::Ranked {
                 winner: p.groups[*w].optimizer.clone(),
                 beats: pick(&|x| significant(x) && x.a_better > 0.5),
                 beaten_by: pick(&|x| significant(x) && x.a_better < 0.5),

@@ -276,7 +276,7 @@ pub(crate) struct PairModel {
 #[derive(Debug, Clone, Serialize)]
 pub(crate) struct ProblemVerdict {
     /// What the data allow to say.
-    pub(crate) outcome: Outcome,
+    pub(crate) outcome: ProblemOutcome,
     /// Optimisers all of whose runs failed, with their count.
     pub(crate) all_failed: Vec<(String, usize)>,
     /// Set when the optimisers' median evaluations differ by more than 1 %: each
@@ -287,7 +287,7 @@ pub(crate) struct ProblemVerdict {
 /// The comparison part of a [`ProblemVerdict`].
 #[derive(Debug, Clone, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
-pub(crate) enum Outcome {
+pub(crate) enum ProblemOutcome {
     /// No run finished.
     NoRuns,
     /// One optimiser has runs, none with a finite value.

@@ -3,7 +3,7 @@
 
 use super::{Doc, code};
 use crate::doc::{Block, Cell, Table};
-use crate::model::{Outcome, ProblemModel, Versus, ViewModel};
+use crate::model::{ProblemModel, ProblemOutcome, Versus, ViewModel};
 use crate::settings::ReportSettings;
 use crate::text::short;
 
@@ -169,17 +169,17 @@ pub(crate) fn verdict_line(p: &ProblemModel) -> String {
     };
     let mut parts: Vec<String> = Vec::new();
     match &p.verdict.outcome {
-        Outcome::NoRuns => parts.push(format!("on {label}, no run finished")),
-        Outcome::NoFiniteValue { optimizer } => parts.push(format!(
+        ProblemOutcome::NoRuns => parts.push(format!("on {label}, no run finished")),
+        ProblemOutcome::NoFiniteValue { optimizer } => parts.push(format!(
             "on {label}, {} has runs but none found a finite value",
             code(optimizer)
         )),
-        Outcome::Only { optimizer, median } => parts.push(format!(
+        ProblemOutcome::Only { optimizer, median } => parts.push(format!(
             "on {label}, only {} has runs (median final value {})",
             code(optimizer),
             short(*median)
         )),
-        Outcome::Ranked {
+        ProblemOutcome::Ranked {
             winner,
             beats,
             beaten_by,

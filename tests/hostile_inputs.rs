@@ -1,5 +1,6 @@
-//! Issue 11, one test per numbered item: each reproduces the failure as measured with
-//! the release binary of main (in the comment) and checks the fixed behaviour. The
+//! Hostile inputs, first round: one test per kind of failure a hostile user measured
+//! (the comment above each says what the release binary did before), each checking the
+//! fixed behaviour. The
 //! stream tests run the real binary with its stdout or stderr closed or on /dev/full.
 
 mod common;
@@ -71,10 +72,10 @@ fn run_file(dir: &Path, text: &str, extra: &[&str]) -> Output {
     optbench(&args)
 }
 
-// 1. main: `list | true` and `eval > /dev/full` exit 101 ("failed printing to stdout");
+// Before: `list | true` and `eval > /dev/full` exit 101 ("failed printing to stdout");
 //    `run 2>/dev/full` panics after the runs, before the report.
 #[test]
-fn item1_closed_or_full_output_never_panics_and_never_costs_the_report() {
+fn closed_or_full_output_never_panics_and_never_costs_the_report() {
     assert_eq!(
         with_streams(&["list"], closed_pipe(), Stdio::null()).code(),
         Some(0)
@@ -101,9 +102,9 @@ fn item1_closed_or_full_output_never_panics_and_never_costs_the_report() {
     }
 }
 
-// 2. main: these end in "memory allocation of N bytes failed" (exit 134) or run for ever.
+// Before: these end in "memory allocation of N bytes failed" (exit 134) or run for ever.
 #[test]
-fn item2_impossible_sizes_are_refused_up_front_naming_key_and_range() {
+fn impossible_sizes_are_refused_up_front_naming_key_and_range() {
     for (optimizer, key) in [
         (
             "random?batch=1000000000000",
@@ -169,9 +170,9 @@ fn item2_impossible_sizes_are_refused_up_front_naming_key_and_range() {
     );
 }
 
-// 3. main: `--threads 100000` for 2 runs spawned over 1,500 threads and never finished.
+// Before: `--threads 100000` for 2 runs spawned over 1,500 threads and never finished.
 #[test]
-fn item3_threads_are_clamped_to_the_runs_with_a_note() {
+fn threads_are_clamped_to_the_runs_with_a_note() {
     let dir = tempfile::tempdir().unwrap();
     let o = run_file(dir.path(), GOOD, &["--threads", "100000"]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -182,9 +183,9 @@ fn item3_threads_are_clamped_to_the_runs_with_a_note() {
     );
 }
 
-// 4. main: `--at -1.5,0.3` is refused ("unexpected argument '-1'").
+// Before: `--at -1.5,0.3` is refused ("unexpected argument '-1'").
 #[test]
-fn item4_negative_numbers_work_in_at_for_eval_and_track() {
+fn negative_numbers_work_in_at_for_eval_and_track() {
     let o = optbench(&["eval", "sphere?dim=2", "--at", "-1.5,0.3"]);
     assert!(o.status.success(), "{}", stderr(&o));
     // 1.5^2 + 0.3^2 = 2.34, within the rounding of the sum.
@@ -205,10 +206,10 @@ fn item4_negative_numbers_work_in_at_for_eval_and_track() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("FAILED"));
 }
 
-// 5. main: `phi_d = nan` becomes the default; `dim=2&dim=3` takes the last; a 3-element
+// Before: `phi_d = nan` becomes the default; `dim=2&dim=3` takes the last; a 3-element
 //    `start` is accepted with the extra value dropped.
 #[test]
-fn item5_non_finite_duplicate_and_wrong_length_values_are_refused() {
+fn non_finite_duplicate_and_wrong_length_values_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let text = GOOD.replace("id = \"sphere\"\ndim = 2", "id = \"path@s1\"\nphi_d = nan");
     let e = error_line(&run_file(dir.path(), &text, &[]));
@@ -267,10 +268,10 @@ fn item5_non_finite_duplicate_and_wrong_length_values_are_refused() {
     }
 }
 
-// 6. main: a ~250-character problem and optimiser spec runs every run, then "File name
+// Before: a ~250-character problem and optimiser spec runs every run, then "File name
 //    too long (os error 36)".
 #[test]
-fn item6_long_labels_get_bounded_file_names_and_keep_the_full_label_in_titles() {
+fn long_labels_get_bounded_file_names_and_keep_the_full_label_in_titles() {
     let optimizer = "coa@paper?cap=every_iteration&dedup_eggs=false&egg_count=inclusive&\
         eggs_max=12&eggs_min=3&elite=perturb&kill_frac=0.2&matlab_extra_iteration=true&\
         max_iter=3&motion_coeff=2.5&n_clusters=2&n_init=4&n_max=8&omega=0.5&\
@@ -314,10 +315,10 @@ fn item6_long_labels_get_bounded_file_names_and_keep_the_full_label_in_titles() 
     );
 }
 
-// 7. main: 20,000 circles run for minutes; `sweep = { points = 100000000 }` is taken;
+// Before: 20,000 circles run for minutes; `sweep = { points = 100000000 }` is taken;
 //    a results.jsonl that is a symlink to /dev/zero is read without bound.
 #[test]
-fn item7_unbounded_costs_are_refused() {
+fn unbounded_costs_are_refused() {
     let e = error_line(&optbench(&[
         "eval",
         "path?scenario=random&circles=20000",
@@ -354,9 +355,9 @@ fn item7_unbounded_costs_are_refused() {
     assert!(e.contains("validation.jsonl: is not a regular file"), "{e}");
 }
 
-// 8. main: `track` exits 0 when its verdict is FAILED; `run` exits 0 when every run failed.
+// Before: `track` exits 0 when its verdict is FAILED; `run` exits 0 when every run failed.
 #[test]
-fn item8_failed_verdicts_and_failed_runs_have_exit_code_3() {
+fn failed_verdicts_and_failed_runs_have_exit_code_3() {
     let o = optbench(&["track", "path@s1", "--at=-0.5,0.3,0.9,-0.9,0.5,0.5"]);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(String::from_utf8_lossy(&o.stdout).contains("FAILED"));
@@ -418,9 +419,9 @@ impl optbench::core::Optimizer for Panics {
     }
 }
 
-// 9. main: a kill during the report leaves `charts/.cd.svg.tmp-*` that later runs keep.
+// Before: a kill during the report leaves `charts/.cd.svg.tmp-*` that later runs keep.
 #[test]
-fn item9_temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
+fn temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
     let dir = tempfile::tempdir().unwrap();
     assert!(run_file(dir.path(), GOOD, &[]).status.success());
     let out = dir.path().join("o");
@@ -448,11 +449,11 @@ fn item9_temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
     assert!(!left[0].exists());
 }
 
-// 10. main: "EOF while parsing an object at line 2 column 0" with no hint; `alpha = nan`
+// Before: "EOF while parsing an object at line 2 column 0" with no hint; `alpha = nan`
 //     as `null`; 2^64 "as i128"; an empty file "`.`: missing field"; `out = "/"` and
 //     `""` write there, `/dev/null` says "File exists".
 #[test]
-fn item10_messages_say_what_is_wrong_where_and_what_is_allowed() {
+fn messages_say_what_is_wrong_where_and_what_is_allowed() {
     let dir = tempfile::tempdir().unwrap();
     assert!(run_file(dir.path(), GOOD, &[]).status.success());
     let results = dir.path().join("o/results.jsonl");
