@@ -23,10 +23,9 @@
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, ExperimentFile};
 use crate::merge::Merged;
-use crate::observe::Observer;
 use crate::registry::Registry;
+pub use crate::runner::RunOptions;
 use crate::runner::{RunSummary, Runner};
-use crate::shard::Shard;
 use crate::validate::Updated;
 use optbench_report::{Rendered, ReportSettings};
 use optbench_store::claim;
@@ -37,77 +36,6 @@ use optbench_store::provenance::Producer;
 use optbench_store::record::RunRecord;
 use optbench_store::validation::ValidationSet;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-
-/// How to run an experiment: threads, resume or fresh, a shard, the producer named in
-/// provenance, observers of every run.
-#[derive(Clone)]
-#[must_use]
-pub struct RunOptions {
-    /// Worker threads (`None`: one per core).
-    pub threads: Option<usize>,
-    /// Skip runs already in the results.
-    pub resume: bool,
-    /// Start over: remove what optbench wrote in the output directory.
-    pub fresh: bool,
-    /// A progress bar on stderr (only if it is a terminal).
-    pub progress: bool,
-    /// Run only this share of the grid (then no validation and no report).
-    pub shard: Option<Shard>,
-    /// Who writes (provenance).
-    pub producer: Producer,
-    /// Observers of every run, beside the framework's own.
-    pub observers: Vec<Arc<dyn Observer>>,
-    /// A wall-clock limit per run, in seconds (`None`: none): a run past it fails.
-    pub max_run_seconds: Option<f64>,
-}
-
-impl Default for RunOptions {
-    fn default() -> Self {
-        RunOptions {
-            threads: None,
-            resume: false,
-            fresh: false,
-            progress: false,
-            shard: None,
-            producer: crate::build::producer(String::new()),
-            observers: Vec::new(),
-            max_run_seconds: None,
-        }
-    }
-}
-
-impl std::fmt::Debug for RunOptions {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("RunOptions")
-            .field("threads", &self.threads)
-            .field("resume", &self.resume)
-            .field("fresh", &self.fresh)
-            .field("shard", &self.shard)
-            .field("observers", &self.observers.len())
-            .finish()
-    }
-}
-
-impl RunOptions {
-    /// Skip runs already in the results.
-    pub fn resume(mut self, yes: bool) -> Self {
-        self.resume = yes;
-        self
-    }
-
-    /// Worker threads.
-    pub fn threads(mut self, n: usize) -> Self {
-        self.threads = Some(n);
-        self
-    }
-
-    /// Attach an observer to every run.
-    pub fn observe(mut self, observer: impl Observer + 'static) -> Self {
-        self.observers.push(Arc::new(observer));
-        self
-    }
-}
 
 /// What the validation and the report of a finished set did.
 #[derive(Debug, Clone)]
@@ -143,19 +71,7 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
     let lock = DirLock::acquire(&exp.out)?;
     claim::claim(&exp.out, "run", options.fresh)?;
     optbench_store::io::remove_stale_temporaries(&exp.out);
-    let mut runner = Runner::new()
-        .resume(options.resume)
-        .fresh(options.fresh)
-        .progress(options.progress)
-        .shard(options.shard)
-        .producer(options.producer.clone())
-        .max_run_seconds(options.max_run_seconds);
-    for o in &options.observers {
-        runner = runner.observer(Arc::clone(o));
-    }
-    if let Some(n) = options.threads {
-        runner = runner.threads(n);
-    }
+    let runner = Runner::from(options.clone());
     let summary = runner.run_locked(exp, &lock)?;
     let notes = summary.notice.iter().cloned().collect();
     let finished = match options.shard {

@@ -16,8 +16,9 @@
 //! of `dim` variables, a `dim × dim` covariance) is capped by [`RunLimits`]: at most
 //! [`DEFAULT_MAX_RUN_MEMORY`] (2 GiB) of optimiser state per run unless the user sets
 //! [`MAX_RUN_MEMORY_ENV`] (`OPTBENCH_MAX_RUN_MEMORY=16GiB`). The framework passes the
-//! limits to [`Optimizer::try_start`](crate::Optimizer::try_start); an optimiser adds up
-//! what it will allocate and checks it there, so a run that cannot have its memory fails
+//! limits to [`Optimizer::try_start`](crate::Optimizer::try_start), which checks what the
+//! optimiser states it will allocate ([`Optimizer::state_size`](crate::Optimizer::state_size))
+//! before starting, so a run that cannot have its memory fails
 //! with [`Error::Memory`] (the runner records the run as failed) instead of aborting the
 //! process.
 
@@ -172,6 +173,28 @@ impl RunLimits {
                 needed: bytes,
                 limit: self.max_memory,
             })
+        }
+    }
+}
+
+/// The memory one run's state needs ([`crate::Optimizer::state_size`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StateSize {
+    /// What needs it, in words (`"de: a population of 300000 points of dimension 20000"`).
+    pub what: String,
+    /// The bytes (saturated at `u64::MAX`).
+    pub bytes: u64,
+}
+
+impl RunLimits {
+    /// Checks a stated size against the memory limit (nothing to check for `None`).
+    ///
+    /// # Errors
+    /// [`Error::Memory`] naming what needs the memory, the bytes and the limit.
+    pub fn check(&self, size: Option<StateSize>) -> Result<()> {
+        match size {
+            Some(s) => self.check_memory(|| s.what, s.bytes),
+            None => Ok(()),
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The optimiser traits: a factory ([`Optimizer`]) and the state of one run ([`Search`]).
 
-use crate::limits::RunLimits;
+use crate::limits::{RunLimits, StateSize};
 use crate::{Batch, Bounds, Result, Rng};
 
 /// A configured optimiser: a factory of [`Search`]es, one per run.
@@ -74,24 +74,18 @@ pub trait Optimizer: Send + Sync {
     /// [`try_start`](Optimizer::try_start).
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search>;
 
-    /// Begins one run on `bounds` as [`start`](Optimizer::start) does, after checking
-    /// that the run's state fits in `limits`. The framework starts every run with this.
+    /// The memory one run's state needs in dimension `dim`, and what needs it in words;
+    /// `None` (the default): not stated, not checked. [`try_start`](Optimizer::try_start)
+    /// checks it against the run's limit before anything is allocated.
     ///
     /// # Implementing
-    /// The default checks nothing and calls `start`: right for an optimiser whose state
-    /// does not grow with the dimension. Otherwise add up the bytes of every buffer that
-    /// `start` and the asks will hold (a population is `points × dim × 8` bytes, see
-    /// [`crate::limits::f64_bytes`]; count matrices, their decompositions and the
-    /// generation the framework's batch holds), check them with
-    /// [`RunLimits::check_memory`], and call `start` only when they fit. Draw nothing
-    /// from `rng` before the check, so that a run's points do not depend on the limit.
-    ///
-    /// # Errors
-    /// [`crate::Error::Memory`] when the state would exceed `limits`, naming what needs
-    /// the memory and the limit; the framework records the run as failed.
+    /// State it for an optimiser whose state grows with the dimension: add up the bytes of
+    /// every buffer that `start` and the asks will hold (a population is
+    /// `points × dim × 8` bytes, see [`crate::limits::f64_bytes`]; count matrices, their
+    /// decompositions and the generation the framework's batch holds).
     ///
     /// ```
-    /// use optbench_core::limits::{RunLimits, f64_bytes};
+    /// use optbench_core::limits::{RunLimits, StateSize, f64_bytes};
     /// use optbench_core::prelude::*;
     ///
     /// #[derive(Debug)]
@@ -108,15 +102,11 @@ pub trait Optimizer: Send + Sync {
     ///         # let _ = vec![0.0; 1000 * bounds.dim()];
     ///         Box::new(S)
     ///     }
-    ///     fn try_start(
-    ///         &self,
-    ///         bounds: &Bounds,
-    ///         rng: &mut Rng,
-    ///         limits: &RunLimits,
-    ///     ) -> optbench_core::Result<Box<dyn Search>> {
-    ///         let bytes = f64_bytes(&[1000, bounds.dim()]);
-    ///         limits.check_memory(|| format!("wide: 1000 points of dimension {}", bounds.dim()), bytes)?;
-    ///         Ok(self.start(bounds, rng))
+    ///     fn state_size(&self, dim: usize) -> Option<StateSize> {
+    ///         Some(StateSize {
+    ///             what: format!("wide: 1000 points of dimension {dim}"),
+    ///             bytes: f64_bytes(&[1000, dim]),
+    ///         })
     ///     }
     /// }
     ///
@@ -128,13 +118,27 @@ pub trait Optimizer: Send + Sync {
     /// assert!(e.to_string().contains("memory limit"), "{e}");
     /// # Ok::<(), optbench_core::Error>(())
     /// ```
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        let _ = dim;
+        None
+    }
+
+    /// Begins one run on `bounds` as [`start`](Optimizer::start) does, after checking
+    /// [`state_size`](Optimizer::state_size) against `limits`. The framework starts every
+    /// run with this; override it only to hand the limits to the run itself (an optimiser
+    /// that grows its state while it runs, such as CMA-ES's IPOP restarts). Nothing is
+    /// drawn from `rng` before the check, so a run's points do not depend on the limit.
+    ///
+    /// # Errors
+    /// [`crate::Error::Memory`] when the state would exceed `limits`, naming what needs
+    /// the memory and the limit; the framework records the run as failed.
     fn try_start(
         &self,
         bounds: &Bounds,
         rng: &mut Rng,
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
-        let _ = limits;
+        limits.check(self.state_size(bounds.dim()))?;
         Ok(self.start(bounds, rng))
     }
 }
@@ -210,6 +214,9 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
     }
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        (**self).state_size(dim)
+    }
     fn try_start(
         &self,
         bounds: &Bounds,
@@ -226,6 +233,9 @@ impl<O: Optimizer + ?Sized> Optimizer for &O {
     }
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
+    }
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        (**self).state_size(dim)
     }
     fn try_start(
         &self,

@@ -1,6 +1,6 @@
 //! Uniform random search: the baseline.
 
-use optbench_core::limits::{MAX_POINTS_PER_ASK, RunLimits, count, f64_bytes};
+use optbench_core::limits::{MAX_POINTS_PER_ASK, StateSize, count, f64_bytes};
 use optbench_core::{Batch, Bounds, Error, Optimizer, Result, Rng, Search};
 use rand::Rng as _;
 use serde::{Deserialize, Serialize};
@@ -75,19 +75,12 @@ impl Optimizer for RandomSearch {
         })
     }
 
-    /// Checks the asked batch, `batch × dim` numbers, against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let (batch, dim) = (self.params.batch, bounds.dim());
-        limits.check_memory(
-            || format!("random: a batch of {batch} points of dimension {dim}"),
-            f64_bytes(&[batch, dim]).saturating_add(f64_bytes(&[batch])),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        let batch = self.params.batch;
+        Some(StateSize {
+            what: format!("random: a batch of {batch} points of dimension {dim}"),
+            bytes: f64_bytes(&[batch, dim]).saturating_add(f64_bytes(&[batch])),
+        })
     }
 }
 

@@ -9,22 +9,23 @@
 //! ([`crate::shard`]).
 
 mod drive;
+mod options;
 mod panic;
 
 pub use drive::{RunError, RunTally, drive};
 pub use optbench_store::hash::derive_seed;
+pub use options::RunOptions;
 pub use panic::catch;
 
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
 use crate::observe::{Fanout, Observer, RunInfo};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
-use crate::shard::Shard;
 use optbench_core::{Measure, Problem};
 use optbench_store::grid::{Checked, read_checked};
 use optbench_store::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
 use optbench_store::lock::DirLock;
-use optbench_store::provenance::{Entry, Producer, Provenance};
+use optbench_store::provenance::{Entry, Provenance};
 use optbench_store::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
@@ -37,18 +38,17 @@ use std::time::Instant;
 /// CPU-bound, so more threads than cores only cost memory (a stack each).
 pub const MAX_THREADS: usize = 256;
 
-/// How to run an experiment (not what: that is the [`Experiment`]).
-#[derive(Clone)]
+/// Runs an experiment with its [`RunOptions`].
+#[derive(Debug, Clone, Default)]
 #[must_use]
 pub struct Runner {
-    threads: Option<usize>,
-    resume: bool,
-    fresh: bool,
-    progress: bool,
-    shard: Option<Shard>,
-    producer: Producer,
-    observers: Vec<Arc<dyn Observer>>,
-    max_seconds: Option<f64>,
+    options: RunOptions,
+}
+
+impl From<RunOptions> for Runner {
+    fn from(options: RunOptions) -> Self {
+        Runner { options }
+    }
 }
 
 /// What a call to [`Runner::run`] did.
@@ -76,87 +76,21 @@ struct Job<'a> {
     rep: u32,
 }
 
-impl std::fmt::Debug for Runner {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Runner")
-            .field("threads", &self.threads)
-            .field("resume", &self.resume)
-            .field("fresh", &self.fresh)
-            .field("shard", &self.shard)
-            .field("observers", &self.observers.len())
-            .finish_non_exhaustive()
-    }
-}
-
-impl Default for Runner {
-    fn default() -> Self {
-        Runner {
-            threads: None,
-            resume: false,
-            fresh: false,
-            progress: false,
-            shard: None,
-            producer: crate::build::producer(String::new()),
-            observers: Vec::new(),
-            max_seconds: None,
-        }
-    }
-}
-
 impl Runner {
-    /// A runner with rayon's default thread count, no resume and no progress bar.
+    /// A runner with the default options: rayon's thread count, no resume, no progress bar.
     pub fn new() -> Self {
         Runner::default()
     }
 
-    /// Number of worker threads (default: one per core), clamped to the runs left to do
-    /// and to [`MAX_THREADS`].
+    /// Number of worker threads ([`RunOptions::threads`]).
     pub fn threads(mut self, n: usize) -> Self {
-        self.threads = Some(n);
+        self.options = self.options.threads(n);
         self
     }
 
-    /// Skip runs already in the output's `results.jsonl`.
+    /// Skip runs already in the output's `results.jsonl` ([`RunOptions::resume`]).
     pub fn resume(mut self, yes: bool) -> Self {
-        self.resume = yes;
-        self
-    }
-
-    /// Discard an existing `results.jsonl` instead of refusing to overwrite it.
-    pub fn fresh(mut self, yes: bool) -> Self {
-        self.fresh = yes;
-        self
-    }
-
-    /// Show a progress bar on stderr (only if it is a terminal).
-    pub fn progress(mut self, yes: bool) -> Self {
-        self.progress = yes;
-        self
-    }
-
-    /// Run only this shard's share of the grid (see [`crate::shard`]).
-    pub fn shard(mut self, shard: Option<Shard>) -> Self {
-        self.shard = shard;
-        self
-    }
-
-    /// The binary and plugins the session's provenance names (default: this build,
-    /// unnamed).
-    pub fn producer(mut self, producer: Producer) -> Self {
-        self.producer = producer;
-        self
-    }
-
-    /// A wall-clock limit per run, in seconds: a run past it fails with the reason (checked
-    /// between generations; see [`drive`]).
-    pub fn max_run_seconds(mut self, seconds: Option<f64>) -> Self {
-        self.max_seconds = seconds;
-        self
-    }
-
-    /// Attaches an observer to every run (see [`crate::observe`]).
-    pub fn observer(mut self, observer: Arc<dyn Observer>) -> Self {
-        self.observers.push(observer);
+        self.options = self.options.resume(yes);
         self
     }
 
@@ -188,7 +122,7 @@ impl Runner {
             write_atomic(&results, &to_jsonl(&previous)?)?;
         }
         exp.store(&out)?;
-        let mut provenance = if self.fresh {
+        let mut provenance = if self.options.fresh {
             Provenance::default()
         } else {
             Provenance::read(&out)?
@@ -200,7 +134,7 @@ impl Runner {
         let total = pending().count();
         let pool = {
             let mut b = rayon::ThreadPoolBuilder::new();
-            if let Some(n) = self.threads {
+            if let Some(n) = self.options.threads {
                 b = b.num_threads(n.min(total).clamp(1, MAX_THREADS));
             }
             b.build().map_err(|e| Error::Experiment {
@@ -210,11 +144,11 @@ impl Runner {
         };
         let mut session = Entry::begin(
             "run",
-            self.shard.map(|s| s.to_string()),
+            self.options.shard.map(|s| s.to_string()),
             pool.current_num_threads(),
-            &self.producer,
+            &self.options.producer,
         );
-        let bar = crate::progress::bar(total as u64, self.progress);
+        let bar = crate::progress::bar(total as u64, self.options.progress);
         let sink = Arc::new(ResultsSink {
             writer: Mutex::new(ResultsWriter::append(&results)?),
             error: Mutex::new(None),
@@ -226,15 +160,15 @@ impl Runner {
             sink.clone(),
             Arc::new(crate::progress::RunsBar(bar.clone())),
         ];
-        observers.extend(self.observers.iter().cloned());
+        observers.extend(self.options.observers.iter().cloned());
         pool.install(|| {
             pending().par_bridge().for_each(|job| {
                 execute(
                     exp,
                     &job,
                     Fanout(&observers),
-                    !self.observers.is_empty(),
-                    self.max_seconds,
+                    !self.options.observers.is_empty(),
+                    self.options.max_run_seconds,
                 );
             });
         });
@@ -287,7 +221,7 @@ impl Runner {
             })
             .collect();
         let reps = exp.repetitions as usize;
-        let shard = self.shard;
+        let shard = self.options.shard;
         exp.views
             .iter()
             .zip(offsets)
@@ -343,11 +277,11 @@ impl Runner {
         if records.is_empty() && !torn {
             return Ok(empty);
         }
-        if self.fresh {
+        if self.options.fresh {
             std::fs::remove_file(results).map_err(|e| Error::io(results, e))?;
             return Ok(empty);
         }
-        if !self.resume {
+        if !self.options.resume {
             return Err(Error::Experiment {
                 file: results.to_path_buf(),
                 message: format!(

@@ -92,7 +92,7 @@ pub use params::{CmaesParams, Restarts};
 pub use run::CmaesRun;
 pub use stop::Termination;
 
-use optbench_core::limits::RunLimits;
+use optbench_core::limits::{RunLimits, StateSize};
 use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A validated CMA-ES configuration; built by [`CmaesParams::validate`].
@@ -137,24 +137,25 @@ impl Optimizer for Cmaes {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`Cmaes::state_bytes`] against `limits`, then starts a run that keeps
-    /// every IPOP restart within them too.
+    fn state_size(&self, n: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "cmaes: 6 matrices of {n} x {n} and a population of {} points of dimension {n}",
+                self.run_popsize(n)
+            ),
+            bytes: self.state_bytes(n),
+        })
+    }
+
+    /// Checks [`Optimizer::state_size`] against `limits`, then starts a run that keeps
+    /// them (its IPOP restarts stop rather than outgrow them).
     fn try_start(
         &self,
         bounds: &Bounds,
         _rng: &mut Rng,
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
-        let n = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "cmaes: 6 matrices of {n} x {n} and a population of {} points of dimension {n}",
-                    self.run_popsize(n)
-                )
-            },
-            self.state_bytes(n),
-        )?;
+        limits.check(self.state_size(bounds.dim()))?;
         Ok(Box::new(self.run(bounds).within(*limits)))
     }
 }

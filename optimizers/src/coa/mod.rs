@@ -53,8 +53,8 @@ mod run;
 pub use params::{CapPolicy, CoaParams, EggCount, ElitePolicy, Variant};
 pub use run::CoaRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated COA configuration; built by [`CoaParams::validate`].
 ///
@@ -79,7 +79,7 @@ pub struct Coa {
 
 impl Coa {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: four arrays of up to `n_max × (eggs_max + 1) + n_init` points of `dim` numbers (the eggs drawn and laid, the pool, the asked batch).
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         let p = &self.params;
         // At most `n_max` centres lay `eggs_max` eggs each: the drawn and laid eggs, the
@@ -114,23 +114,13 @@ impl Optimizer for Coa {
         Box::new(self.run(bounds, rng))
     }
 
-    /// Checks [`Coa::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "coa: up to {} cuckoos of {} eggs in dimension {dim}",
-                    self.params.n_max, self.params.eggs_max
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "coa: up to {} cuckoos of {} eggs in dimension {dim}",
+                self.params.n_max, self.params.eggs_max
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }

@@ -47,8 +47,8 @@ mod run;
 pub use params::CuckooParams;
 pub use run::CuckooRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated cuckoo search configuration; built by [`CuckooParams::validate`].
 #[derive(Debug, Clone)]
@@ -58,7 +58,7 @@ pub struct CuckooSearch {
 
 impl CuckooSearch {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: three `nests × dim` arrays (the nests, the candidates, the asked batch).
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         let n = self.params.nests;
         // The nests, the candidates and the asked batch.
@@ -87,23 +87,13 @@ impl Optimizer for CuckooSearch {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`CuckooSearch::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "cuckoo_search: {} nests of dimension {dim}",
-                    self.params.nests
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "cuckoo_search: {} nests of dimension {dim}",
+                self.params.nests
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }

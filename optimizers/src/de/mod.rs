@@ -44,8 +44,8 @@ mod run;
 pub use params::{DeParams, Init, MAX_DE_POPSIZE, Strategy, Updating};
 pub use run::DeRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated DE configuration; built by [`DeParams::validate`].
 ///
@@ -69,7 +69,7 @@ pub struct De {
 
 impl De {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: three generations of `NP × dim` numbers (the population, the trials, the asked batch).
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         let np = self.params.population(dim);
         // The population, the trials (capacity of a generation) and the asked generation
@@ -99,23 +99,13 @@ impl Optimizer for De {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`De::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "de: a population of {} points of dimension {dim}",
-                    self.params.population(dim)
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "de: a population of {} points of dimension {dim}",
+                self.params.population(dim)
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }

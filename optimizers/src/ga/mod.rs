@@ -28,8 +28,8 @@ mod run;
 pub use params::{Crossover, GaParams, Scheme};
 pub use run::GaRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated GA configuration; built by [`GaParams::validate`].
 ///
@@ -53,7 +53,7 @@ pub struct Ga {
 
 impl Ga {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: three generations of `pop_size × dim` numbers (the population, the next one, the asked batch).
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         let p = self.params.pop_size;
         // The population, the next generation and the asked batch; costs and indices.
@@ -82,23 +82,13 @@ impl Optimizer for Ga {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`Ga::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "ga: a population of {} points of dimension {dim}",
-                    self.params.pop_size
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "ga: a population of {} points of dimension {dim}",
+                self.params.pop_size
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }

@@ -32,8 +32,8 @@ mod run;
 pub use params::NelderMeadParams;
 pub use run::NelderMeadRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated Nelder-Mead configuration; built by [`NelderMeadParams::validate`].
 ///
@@ -57,7 +57,7 @@ pub struct NelderMead {
 
 impl NelderMead {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: two `(dim + 1) × dim` arrays (the simplex and the asked batch).
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         // The simplex and the asked batch (a shrink asks `dim` points): `(dim + 1) × dim`
         // numbers each.
@@ -84,23 +84,13 @@ impl Optimizer for NelderMead {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`NelderMead::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "nelder_mead: a simplex of {} points of dimension {dim}",
-                    dim.saturating_add(1)
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "nelder_mead: a simplex of {} points of dimension {dim}",
+                dim.saturating_add(1)
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }

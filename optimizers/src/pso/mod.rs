@@ -45,8 +45,8 @@ mod run;
 pub use params::{PsoParams, PsoUpdating};
 pub use run::PsoRun;
 
-use optbench_core::limits::{RunLimits, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::limits::{StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Rng, Search};
 
 /// A validated SPSO 2011 configuration; built by [`PsoParams::validate`].
 ///
@@ -70,7 +70,7 @@ pub struct Pso {
 
 impl Pso {
     /// The bytes one run on `dim` variables holds, 8 bytes a number: four `swarm × dim` arrays (positions, velocities, personal bests, the asked batch) and the `swarm × swarm` links.
-    /// What [`Optimizer::try_start`] checks against the run's memory limit.
+    /// The bytes [`Optimizer::state_size`] states (checked against the run's memory limit).
     pub fn state_bytes(&self, dim: usize) -> u64 {
         let s = self.params.swarm;
         // Positions, velocities, personal bests and the asked batch; the `S × S` links
@@ -101,23 +101,13 @@ impl Optimizer for Pso {
         Box::new(self.run(bounds))
     }
 
-    /// Checks [`Pso::state_bytes`] against `limits`, then starts.
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        let dim = bounds.dim();
-        limits.check_memory(
-            || {
-                format!(
-                    "pso: a swarm of {} particles of dimension {dim}",
-                    self.params.swarm
-                )
-            },
-            self.state_bytes(dim),
-        )?;
-        Ok(self.start(bounds, rng))
+    fn state_size(&self, dim: usize) -> Option<StateSize> {
+        Some(StateSize {
+            what: format!(
+                "pso: a swarm of {} particles of dimension {dim}",
+                self.params.swarm
+            ),
+            bytes: self.state_bytes(dim),
+        })
     }
 }
