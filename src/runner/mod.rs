@@ -5,7 +5,7 @@
 //! Each finished run is appended to `results.jsonl` as one complete line; `--resume`
 //! skips the runs a previous, interrupted invocation already wrote (after checking that
 //! each belongs, see [`optbench_store::grid`]). One process at a time writes into an output
-//! directory ([`optbench_store::lock`]); [`Runner::shard`] runs a share of the grid
+//! directory ([`optbench_store::lock`]); [`RunOptions::shard`] runs a share of the grid
 //! ([`crate::shard`]).
 
 mod drive;
