@@ -75,6 +75,8 @@ fn records(reps: u32) -> Vec<RunRecord> {
                 evaluations: 10_000,
                 iterations: 1_000,
                 nonfinite: 0,
+                failed_evaluations: 0,
+                plugin: None,
                 optimum: Some(0.0),
                 trace,
                 quality: Default::default(),

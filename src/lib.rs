@@ -3,7 +3,7 @@
 //! The plugin API lives in [`optbench_core`] (re-exported as [`core`]); this crate holds the
 //! framework: the [`registry`], experiment files ([`experiment`]), the seeded parallel
 //! [`runner`], the run [`record`]s, their stored [`validate`]ion, and the reports.
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 #![deny(missing_docs)]
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
@@ -23,6 +23,7 @@ pub mod merge;
 pub mod observe;
 pub mod paper;
 pub mod pipeline;
+pub mod plugin;
 mod progress;
 pub mod registry;
 pub mod runner;

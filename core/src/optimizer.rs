@@ -205,6 +205,44 @@ pub trait Search: Send {
 
     /// Receives the values of the points of the last `ask`, in order.
     fn tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng);
+
+    /// [`ask`](Search::ask) for a search that can fail (one that talks to another process,
+    /// say): the framework calls this one. An error fails the run with its message. The
+    /// default asks and cannot fail.
+    ///
+    /// # Errors
+    /// Whatever stops the search from producing points (the plugin crashed, timed out ...).
+    fn try_ask(&mut self, rng: &mut Rng, batch: &mut Batch) -> Result<()> {
+        self.ask(rng, batch);
+        Ok(())
+    }
+
+    /// [`tell`](Search::tell) for a search that can fail; the framework calls this one.
+    ///
+    /// # Errors
+    /// As [`try_ask`](Search::try_ask).
+    fn try_tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng) -> Result<()> {
+        self.tell(batch, values, rng);
+        Ok(())
+    }
+
+    /// The run has ended for `reason` (`"budget"`, `"iterations"` or `"optimizer"`): a
+    /// search that holds outside resources stops them here. The default does nothing.
+    ///
+    /// # Errors
+    /// The search could not stop cleanly (the run then fails).
+    fn finish(&mut self, reason: &str) -> Result<()> {
+        let _ = reason;
+        Ok(())
+    }
+
+    /// The configuration this run actually used, every option after defaults, as JSON
+    /// text, when it is not simply the optimiser's parameters (which every record holds):
+    /// an external plugin reports it at start ([`crate`]'s users store it in the run's
+    /// record). `None` (the default) for a search whose parameters say it all.
+    fn effective_configuration(&self) -> Option<String> {
+        None
+    }
 }
 
 impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
@@ -253,6 +291,18 @@ impl<S: Search + ?Sized> Search for Box<S> {
     }
     fn tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng) {
         (**self).tell(batch, values, rng)
+    }
+    fn try_ask(&mut self, rng: &mut Rng, batch: &mut Batch) -> Result<()> {
+        (**self).try_ask(rng, batch)
+    }
+    fn try_tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng) -> Result<()> {
+        (**self).try_tell(batch, values, rng)
+    }
+    fn finish(&mut self, reason: &str) -> Result<()> {
+        (**self).finish(reason)
+    }
+    fn effective_configuration(&self) -> Option<String> {
+        (**self).effective_configuration()
     }
 }
 

@@ -95,6 +95,19 @@ pub trait Problem: Send + Sync {
         }
     }
 
+    /// [`evaluate_batch`](Problem::evaluate_batch) for a problem that can fail (one that
+    /// runs in another process, say): the framework calls this one. Returns how many of
+    /// the points *failed* to evaluate (the problem could not compute a value, as opposed
+    /// to returning a bad one); their entries in `out` are NaN. The default evaluates and
+    /// reports none.
+    ///
+    /// # Errors
+    /// The problem as a whole broke (its process died, timed out ...): the run fails.
+    fn try_evaluate_batch(&self, xs: &Batch, out: &mut [f64]) -> crate::Result<u64> {
+        self.evaluate_batch(xs, out);
+        Ok(0)
+    }
+
     /// The known optimal value f*, if any (for targets and success rates).
     fn optimum(&self) -> Option<f64> {
         None
@@ -154,6 +167,7 @@ macro_rules! forward_problem {
             fn bounds(&self) -> &Bounds { (**self).bounds() }
             fn evaluate(&self, x: &[f64]) -> f64 { (**self).evaluate(x) }
             fn evaluate_batch(&self, xs: &Batch, out: &mut [f64]) { (**self).evaluate_batch(xs, out) }
+            fn try_evaluate_batch(&self, xs: &Batch, out: &mut [f64]) -> crate::Result<u64> { (**self).try_evaluate_batch(xs, out) }
             fn optimum(&self) -> Option<f64> { (**self).optimum() }
             fn optimum_location(&self) -> Option<Vec<f64>> { (**self).optimum_location() }
             fn variable_names(&self) -> Vec<String> { (**self).variable_names() }

@@ -7,6 +7,7 @@
 //! invalid values are errors that name the key and what is allowed.
 
 mod builtin;
+mod external;
 mod finite;
 mod rebox;
 mod sections;
@@ -25,9 +26,10 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
 
 /// What a factory turns resolved parameters into.
-type Build<T> = Box<dyn Fn(&Value) -> Result<T, String> + Send + Sync>;
+type Build<T> = Arc<dyn Fn(&Value) -> Result<T, String> + Send + Sync>;
 
 /// One registered plugin (problem or optimiser) of kind `T`.
+#[derive(Clone)]
 struct Entry<T> {
     summary: String,
     defaults: Value,
@@ -46,6 +48,9 @@ pub struct BuiltProblem {
     pub params: Value,
     /// The problem.
     pub problem: Arc<dyn Problem>,
+    /// An external plugin's identity (see [`crate::plugin::Plugin::identity`]); part of
+    /// the fingerprint.
+    pub plugin: Option<Value>,
 }
 
 /// An optimiser built from a specification, with its resolved parameters.
@@ -57,6 +62,8 @@ pub struct BuiltOptimizer {
     pub params: Value,
     /// The optimiser.
     pub optimizer: Arc<dyn Optimizer>,
+    /// An external plugin's identity, as for [`BuiltProblem::plugin`].
+    pub plugin: Option<Value>,
 }
 
 impl std::fmt::Debug for BuiltProblem {
@@ -109,6 +116,7 @@ pub struct Listing {
 /// assert!(registry.added().is_empty());
 /// # Ok::<(), optbench::Error>(())
 /// ```
+#[derive(Clone)]
 pub struct Registry {
     problems: BTreeMap<String, Entry<Arc<dyn Problem>>>,
     optimizers: BTreeMap<String, Entry<Arc<dyn Optimizer>>>,
@@ -116,6 +124,8 @@ pub struct Registry {
     stock: (BTreeSet<String>, BTreeSet<String>),
     /// Report sections and outputs.
     report: sections::ReportPlugins,
+    /// The identities of external plugins, by id.
+    identities: BTreeMap<String, Value>,
 }
 
 /// Problems and optimisers registered beyond the stock set, by id.
@@ -152,6 +162,7 @@ impl Registry {
             optimizers: BTreeMap::new(),
             stock: (BTreeSet::new(), BTreeSet::new()),
             report: sections::ReportPlugins::default(),
+            identities: BTreeMap::new(),
         }
     }
 
@@ -339,6 +350,7 @@ impl Registry {
             label: spec.label(),
             params,
             problem,
+            plugin: self.identities.get(&spec.id).cloned(),
         };
         let built = rebox::rebound(built, lower.as_ref(), upper.as_ref())?;
         let inputs = inputs
@@ -358,6 +370,7 @@ impl Registry {
             label: spec.label(),
             params,
             optimizer,
+            plugin: self.identities.get(&spec.id).cloned(),
         })
     }
 
@@ -390,7 +403,7 @@ where
             .map(|(name, p)| ((*name).to_owned(), table(p)))
             .collect(),
         file_params: Vec::new(),
-        build: Box::new(move |v: &Value| {
+        build: Arc::new(move |v: &Value| {
             let p: P = serde_path_to_error::deserialize(v).map_err(|e| {
                 let key = e.path().to_string();
                 format!("parameter `{key}`: {}", e.into_inner())

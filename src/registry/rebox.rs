@@ -28,6 +28,9 @@ impl Problem for Rebounded {
     fn evaluate_batch(&self, xs: &Batch, out: &mut [f64]) {
         self.inner.evaluate_batch(xs, out)
     }
+    fn try_evaluate_batch(&self, xs: &Batch, out: &mut [f64]) -> optbench_core::Result<u64> {
+        self.inner.try_evaluate_batch(xs, out)
+    }
     fn optimum(&self) -> Option<f64> {
         self.optimum_location().and(self.inner.optimum())
     }
@@ -106,5 +109,6 @@ pub fn rebound(
             inner: built.problem,
             bounds,
         }),
+        plugin: built.plugin,
     })
 }

@@ -13,6 +13,10 @@ pub enum RunError {
     /// The optimiser could not start (its state does not fit the memory limit, ...).
     #[error(transparent)]
     Start(#[from] optbench_core::Error),
+    /// The optimiser or the problem failed during the run (an external plugin crashed,
+    /// missed a deadline, broke the protocol ...).
+    #[error("{0}")]
+    Step(optbench_core::Error),
     /// The run took longer than its wall-clock limit.
     #[error(
         "the run took longer than its wall-clock limit of {limit} s: stopped after {seconds:.2} s \
@@ -41,8 +45,12 @@ pub struct RunTally {
     pub evaluations: u64,
     /// Iterations begun.
     pub iterations: u64,
-    /// Non-finite values seen.
+    /// Non-finite values seen (failed evaluations included).
     pub nonfinite: u64,
+    /// Evaluations that failed (see [`optbench_core::Problem::try_evaluate_batch`]).
+    pub failed: u64,
+    /// The search's effective configuration, as JSON text, when it reports one.
+    pub configuration: Option<String>,
     /// Improvements.
     pub trace: Vec<TraceEntry>,
 }
@@ -86,8 +94,11 @@ pub fn drive(
         evaluations: 0,
         iterations: 0,
         nonfinite: 0,
+        failed: 0,
+        configuration: None,
         trace: Vec::new(),
     };
+    out.configuration = search.effective_configuration();
     let mut best = f64::INFINITY;
     loop {
         if out.evaluations >= budget.evaluations {
@@ -99,7 +110,9 @@ pub fn drive(
             break;
         }
         batch.clear();
-        search.ask(&mut rng, &mut batch);
+        search
+            .try_ask(&mut rng, &mut batch)
+            .map_err(RunError::Step)?;
         if batch.is_empty() {
             out.stop = Stop::Optimizer;
             break;
@@ -124,7 +137,9 @@ pub fn drive(
         }
         values.clear();
         values.resize(n, 0.0);
-        problem.evaluate_batch(&batch, &mut values);
+        out.failed += problem
+            .try_evaluate_batch(&batch, &mut values)
+            .map_err(RunError::Step)?;
         let before = out.evaluations;
         for (i, v) in values.iter_mut().enumerate() {
             out.evaluations += 1;
@@ -172,8 +187,16 @@ pub fn drive(
             out.stop = Stop::Budget;
             break;
         }
-        search.tell(&batch, &values, &mut rng);
+        search
+            .try_tell(&batch, &values, &mut rng)
+            .map_err(RunError::Step)?;
     }
+    let reason = match out.stop {
+        Stop::Iterations => "iterations",
+        Stop::Optimizer => "optimizer",
+        _ => "budget",
+    };
+    search.finish(reason).map_err(RunError::Step)?;
     out.best_f = best.is_finite().then_some(best);
     Ok(out)
 }

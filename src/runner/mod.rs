@@ -433,6 +433,8 @@ fn execute(
         evaluations: 0,
         iterations: 0,
         nonfinite: 0,
+        failed_evaluations: 0,
+        plugin: None,
         optimum: problem.optimum(),
         trace: Vec::new(),
         quality: BTreeMap::new(),
@@ -447,6 +449,11 @@ fn execute(
             record.evaluations = o.evaluations;
             record.iterations = o.iterations;
             record.nonfinite = o.nonfinite;
+            record.failed_evaluations = o.failed;
+            record.plugin = o
+                .configuration
+                .as_deref()
+                .and_then(|c| serde_json::from_str(c).ok());
             record.trace = o.trace;
             if let Err(message) = postprocess(problem, exp, &mut record) {
                 record.status = Status::Failed;

@@ -500,6 +500,8 @@ mod tests {
                 evaluations: int("evaluations"),
                 iterations: int("evaluations"),
                 nonfinite: 0,
+                failed_evaluations: 0,
+                plugin: None,
                 optimum: Some(p.fopt),
                 trace,
                 quality: BTreeMap::new(),

@@ -127,6 +127,16 @@ pub struct RunRecord {
     pub iterations: u64,
     /// Evaluations that returned NaN or an infinity (counted as `+inf`).
     pub nonfinite: u64,
+    /// Evaluations that *failed* (an external problem could not compute a value): counted
+    /// as evaluations and in `nonfinite`, and told to the optimiser as `+inf`.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub failed_evaluations: u64,
+    /// What an external plugin reported it ran (see `docs/protocol.md`): `identity` (name,
+    /// version, libraries, command), `config` (the effective configuration, every option
+    /// after defaults) and `library_seed`. Absent for built-in optimisers, whose
+    /// parameters say it all.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plugin: Option<serde_json::Value>,
     /// The problem's known optimal value, if any.
     pub optimum: Option<f64>,
     /// Every improvement of the best-so-far value, in order.
@@ -227,6 +237,8 @@ mod tests {
             evaluations: 1,
             iterations: 1,
             nonfinite: 0,
+            failed_evaluations: 0,
+            plugin: None,
             optimum: None,
             trace: vec![],
             quality: BTreeMap::new(),
@@ -244,4 +256,10 @@ mod tests {
             .count();
         assert_eq!(differ, 0);
     }
+}
+
+/// For `skip_serializing_if`: a zero count is left out of a record.
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde passes a reference
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }

@@ -1,0 +1,324 @@
+//! `optbench plugin check CMD...`: a conformance probe of a plugin.
+//!
+//! For an optimiser, on a 5-D sphere in `[-5, 5]^5` with the given budget: the same seed
+//! gives the same trace (every point and value, bit for bit) in a reused process and in a
+//! fresh one, another seed another trace, every point within the bounds (a point outside
+//! fails the run), and the process exits cleanly when its channel is closed. For a
+//! problem: the same points give the same values in a fresh and a reused process, every
+//! value is finite or `null`, a clean exit. It also states the time per message.
+
+use super::optimizer::ExternalOptimizer;
+use super::problem::ExternalProblem;
+use super::{Kind, Plugin, PluginFile, context};
+use crate::observe::{Generation, Observer, RunInfo};
+use crate::runner::drive;
+use optbench_core::testing::Sphere;
+use optbench_core::{Batch, Problem};
+use optbench_store::record::Budget;
+use rand::{Rng as _, SeedableRng};
+use serde_json::Value;
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+/// What to probe with.
+#[derive(Debug, Clone)]
+pub struct CheckOptions {
+    /// Optimiser or problem.
+    pub kind: Kind,
+    /// The command.
+    pub command: Vec<String>,
+    /// Evaluations per optimiser run (default 200).
+    pub evaluations: u64,
+    /// The first seed (the other is `seed + 1`).
+    pub seed: u64,
+    /// Parameters for the plugin (its defaults where absent).
+    pub params: serde_json::Map<String, Value>,
+}
+
+/// One finding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Finding {
+    /// Whether it passed.
+    pub passed: bool,
+    /// What was checked and what was seen.
+    pub text: String,
+}
+
+/// The probe's findings.
+#[derive(Debug, Clone, Default)]
+pub struct Verdict {
+    /// In order.
+    pub findings: Vec<Finding>,
+}
+
+impl Verdict {
+    fn add(&mut self, passed: bool, text: impl Into<String>) {
+        self.findings.push(Finding {
+            passed,
+            text: text.into(),
+        });
+    }
+
+    /// Whether every finding passed.
+    pub fn passed(&self) -> bool {
+        !self.findings.is_empty() && self.findings.iter().all(|f| f.passed)
+    }
+}
+
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for x in &self.findings {
+            let mark = if x.passed { "pass" } else { "FAIL" };
+            writeln!(f, "{mark}  {}", x.text)?;
+        }
+        let verdict = if self.passed() {
+            "the plugin conforms"
+        } else {
+            "the plugin does not conform"
+        };
+        write!(f, "verdict: {verdict}")
+    }
+}
+
+/// Every point and value of a run, as bits.
+#[derive(Default)]
+struct Trace(Mutex<Vec<u64>>);
+
+impl Observer for Trace {
+    fn on_generation(&self, _: &RunInfo<'_>, g: &Generation<'_>) {
+        let mut t = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        for (i, v) in g.values.iter().enumerate() {
+            t.extend(g.point(i).iter().map(|x| x.to_bits()));
+            t.push(v.to_bits());
+        }
+    }
+}
+
+/// Probes the plugin `options` describe (started in `cwd`).
+pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
+    let mut verdict = Verdict::default();
+    let file = |reuse| PluginFile {
+        kind: options.kind,
+        command: options.command.clone(),
+        cwd: None,
+        env: Default::default(),
+        reuse,
+        memory: None,
+        deadlines: Default::default(),
+        summary: None,
+    };
+    let started = Instant::now();
+    let plugin = match Plugin::connect("checked", &file(true), cwd) {
+        Ok(p) => p,
+        Err(e) => {
+            verdict.add(false, format!("hello: {e}"));
+            return verdict;
+        }
+    };
+    let h = &plugin.hello;
+    verdict.add(
+        true,
+        format!(
+            "hello in {:.3} s: {} {} (protocol {}), libraries {:?}, parameters {}",
+            started.elapsed().as_secs_f64(),
+            h.name,
+            h.version,
+            h.protocol,
+            h.libraries,
+            Value::Object(h.params.clone())
+        ),
+    );
+    let mut params = h.params.clone();
+    for (k, v) in &options.params {
+        if !params.contains_key(k) {
+            let allowed: Vec<&String> = h.params.keys().collect();
+            verdict.add(false, format!("parameter `{k}` is not in hello's {allowed:?}"));
+            return verdict;
+        }
+        params.insert(k.clone(), v.clone());
+    }
+    let params = Value::Object(params);
+    let reusable = h.capabilities.reusable;
+    let plugin = Arc::new(plugin);
+    match options.kind {
+        Kind::Optimizer => check_optimizer(options, cwd, &plugin, &params, reusable, &mut verdict, &file),
+        Kind::Problem => check_problem(cwd, &plugin, &params, reusable, &mut verdict, &file),
+    }
+    clean_exit(plugin, &mut verdict);
+    verdict
+}
+
+/// One optimiser run: its trace, evaluations, iterations and seconds.
+fn run(
+    plugin: &Arc<Plugin>,
+    params: &Value,
+    seed: u64,
+    evaluations: u64,
+) -> Result<(Vec<u64>, u64, u64, f64), String> {
+    let problem = Sphere::new(5);
+    let optimizer = ExternalOptimizer::new(plugin.clone(), params.clone());
+    let trace = Trace::default();
+    let info = RunInfo {
+        view: "",
+        problem: "sphere",
+        optimizer: "checked",
+        rep: 0,
+        seed,
+    };
+    let started = Instant::now();
+    let ctx = context::RunContext {
+        run: "sphere/checked/0".into(),
+        evaluations: Some(evaluations),
+        ..Default::default()
+    };
+    let budget = Budget {
+        evaluations,
+        iterations: None,
+    };
+    let tally = context::scope(ctx, || {
+        crate::runner::catch(|| drive(&problem, &optimizer, budget, seed, Some((&trace, &info)), None))
+    })
+    .map_err(|panic| format!("panicked: {panic}"))?
+    .map_err(|e| e.to_string())?;
+    let seconds = started.elapsed().as_secs_f64();
+    let trace = trace.0.into_inner().unwrap_or_else(|e| e.into_inner());
+    Ok((trace, tally.evaluations, tally.iterations, seconds))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn check_optimizer(
+    options: &CheckOptions,
+    cwd: &Path,
+    plugin: &Arc<Plugin>,
+    params: &Value,
+    reusable: bool,
+    verdict: &mut Verdict,
+    file: &dyn Fn(bool) -> PluginFile,
+) {
+    let n = options.evaluations;
+    let (a, b) = (options.seed, options.seed.wrapping_add(1));
+    let first = match run(plugin, params, a, n) {
+        Ok(r) => r,
+        Err(e) => {
+            verdict.add(false, format!("run with seed {a}: {e}"));
+            return;
+        }
+    };
+    verdict.add(
+        first.1 == n || first.1 > 0,
+        format!(
+            "run with seed {a}: {} evaluations in {} asks, every point within the bounds; \
+             {:.1} us per ask/tell round trip",
+            first.1,
+            first.2,
+            first.3 * 1e6 / (first.2.max(1) as f64)
+        ),
+    );
+    let compare = |label: &str, other: Result<(Vec<u64>, u64, u64, f64), String>, verdict: &mut Verdict, same: bool| match other {
+        Ok(o) => {
+            let equal = o.0 == first.0;
+            let text = match (same, equal) {
+                (true, true) => format!("{label}: the same trace, bit for bit"),
+                (true, false) => format!("{label}: another trace (the plugin is not deterministic)"),
+                (false, false) => format!("{label}: another trace"),
+                (false, true) => format!("{label}: the same trace (the plugin ignores its seed)"),
+            };
+            verdict.add(equal == same, text);
+        }
+        Err(e) => verdict.add(false, format!("{label}: {e}")),
+    };
+    if reusable {
+        compare(&format!("seed {a} again, reused process"), run(plugin, params, a, n), verdict, true);
+    } else {
+        verdict.add(true, "the plugin is not reusable: no reused-process check");
+    }
+    compare(&format!("seed {b}"), run(plugin, params, b, n), verdict, false);
+    match Plugin::connect("checked", &file(false), cwd) {
+        Ok(fresh) => {
+            let fresh = Arc::new(fresh);
+            // Without reuse, the run's own process is closed at its end and must exit
+            // cleanly, or the run fails.
+            compare(&format!("seed {a}, fresh process"), run(&fresh, params, a, n), verdict, true);
+        }
+        Err(e) => verdict.add(false, format!("a fresh process: {e}")),
+    }
+}
+
+fn check_problem(
+    cwd: &Path,
+    plugin: &Arc<Plugin>,
+    params: &Value,
+    reusable: bool,
+    verdict: &mut Verdict,
+    file: &dyn Fn(bool) -> PluginFile,
+) {
+    let evaluate = |plugin: &Arc<Plugin>| -> Result<(Vec<u64>, usize, f64), String> {
+        let problem = ExternalProblem::new(plugin.clone(), params.clone())?;
+        let bounds = problem.bounds().clone();
+        let mut rng = optbench_core::Rng::seed_from_u64(1);
+        let mut batch = Batch::new(bounds.dim());
+        for _ in 0..20 {
+            batch.push_with(|j| bounds.from_unit(j, rng.random()));
+        }
+        let mut out = vec![0.0; batch.len()];
+        let started = Instant::now();
+        crate::runner::catch(|| problem.try_evaluate_batch(&batch, &mut out))
+            .map_err(|p| format!("panicked: {p}"))?
+            .map_err(|e| e.to_string())?;
+        let seconds = started.elapsed().as_secs_f64();
+        problem.close().map_err(|e| e.to_string())?;
+        let finite = out.iter().filter(|v| v.is_finite()).count();
+        Ok((out.iter().map(|v| v.to_bits()).collect(), finite, seconds))
+    };
+    let first = match evaluate(plugin) {
+        Ok(r) => r,
+        Err(e) => {
+            verdict.add(false, format!("define and evaluate 20 points: {e}"));
+            return;
+        }
+    };
+    verdict.add(
+        true,
+        format!(
+            "20 points evaluated in one batch in {:.1} ms, {} finite values",
+            first.2 * 1e3,
+            first.1
+        ),
+    );
+    if reusable {
+        match evaluate(plugin) {
+            Ok(o) => verdict.add(o.0 == first.0, if o.0 == first.0 {
+                "the same points again: the same values"
+            } else {
+                "the same points again: other values (not deterministic)"
+            }),
+            Err(e) => verdict.add(false, format!("again: {e}")),
+        }
+    }
+    match Plugin::connect("checked", &file(false), cwd) {
+        Ok(fresh) => {
+            let fresh = Arc::new(fresh);
+            match evaluate(&fresh) {
+                Ok(o) => verdict.add(o.0 == first.0, if o.0 == first.0 {
+                    "a fresh process: the same values"
+                } else {
+                    "a fresh process: other values"
+                }),
+                Err(e) => verdict.add(false, format!("a fresh process: {e}")),
+            }
+        }
+        Err(e) => verdict.add(false, format!("a fresh process: {e}")),
+    }
+}
+
+/// Closes a plugin's idle processes and checks that they exit with status 0.
+fn clean_exit(plugin: Arc<Plugin>, verdict: &mut Verdict) {
+    match Arc::try_unwrap(plugin) {
+        Ok(p) => match p.close_idle() {
+            Ok(()) => verdict.add(true, "exits with status 0 when its channel is closed"),
+            Err(e) => verdict.add(false, format!("exit: {e}")),
+        },
+        Err(_) => verdict.add(false, "internal: the plugin is still in use"),
+    }
+}

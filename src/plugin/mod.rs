@@ -1,0 +1,350 @@
+//! Optimisers and problems in any language: child processes that speak the protocol of
+//! `docs/protocol.md` (JSON lines on descriptors 3 and 4), configured in experiment files
+//! (`[plugins.<id>]`) and registered like built-in plugins.
+//!
+//! - [`Plugin`]: a configured plugin after its `hello`: how to start it, its deadlines,
+//!   its identity (name, version, libraries), and its idle processes when reused.
+//! - [`optimizer::ExternalOptimizer`] and [`problem::ExternalProblem`] implement the
+//!   core traits over it; every fault ([`Fault`]) kills the process group and fails the
+//!   run with its reason.
+//! - [`check`]: the conformance probe behind `optbench plugin check`.
+//!
+//! Assumptions: a POSIX system (process groups, `RLIMIT_AS`); a plugin's descendants stay
+//! in its process group (one that calls `setsid` escapes the kill); the memory limit is
+//! on address space, so a runtime that reserves much virtual memory (the JVM, some
+//! JavaScript engines) may need a larger `memory`.
+
+pub mod check;
+pub mod context;
+mod fault;
+pub mod message;
+pub mod optimizer;
+pub mod problem;
+mod process;
+mod sys;
+
+pub use fault::{Failure, Fault};
+pub use process::{DETERMINISM_ENV, Launch, MAX_LINE, Process, Wait, log_path};
+
+use message::Hello;
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Whether a plugin is an optimiser or a problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    /// An optimiser (`start`, `ask`, `tell`, `stop`).
+    Optimizer,
+    /// A problem (`define`, `evaluate`).
+    Problem,
+}
+
+impl Kind {
+    /// The role named in `hello`.
+    pub fn role(self) -> &'static str {
+        match self {
+            Kind::Optimizer => "optimizer",
+            Kind::Problem => "problem",
+        }
+    }
+}
+
+/// The default address-space limit of a plugin process: 8 GiB.
+pub const DEFAULT_MEMORY: &str = "8GiB";
+
+/// One `[plugins.<id>]` table of an experiment file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PluginFile {
+    /// `optimizer` or `problem`.
+    pub kind: Kind,
+    /// The program and its arguments.
+    pub command: Vec<String>,
+    /// The working directory; default the experiment file's folder (a relative path is
+    /// relative to it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cwd: Option<PathBuf>,
+    /// Variables added to the environment.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub env: BTreeMap<String, String>,
+    /// Keep a process between runs (if the plugin says it is reusable). Default false: a
+    /// fresh process per run.
+    #[serde(default)]
+    pub reuse: bool,
+    /// The address-space limit of the process (`"8GiB"`, `"512MiB"`, bytes); default
+    /// [`DEFAULT_MEMORY`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub memory: Option<String>,
+    /// Deadlines in seconds.
+    #[serde(default)]
+    pub deadlines: Deadlines,
+    /// One line for `optbench list`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub summary: Option<String>,
+}
+
+/// How long a plugin may take, in seconds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Deadlines {
+    /// From spawn to the `hello` reply (imports are slow). Default 60.
+    pub startup: f64,
+    /// Each other reply. Default 60.
+    pub message: f64,
+    /// The whole run (default: none, or the run's `max_run_seconds`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub run: Option<f64>,
+    /// From `stop` or closing the channel to the exit. Default 5.
+    pub stop: f64,
+}
+
+impl Default for Deadlines {
+    fn default() -> Self {
+        Deadlines {
+            startup: 60.0,
+            message: 60.0,
+            run: None,
+            stop: 5.0,
+        }
+    }
+}
+
+impl Deadlines {
+    /// Checks that every deadline is a positive finite number of seconds.
+    ///
+    /// # Errors
+    /// The first that is not, named `deadlines.<key>`.
+    pub fn check(&self) -> Result<(), String> {
+        let all = [
+            ("startup", Some(self.startup)),
+            ("message", Some(self.message)),
+            ("run", self.run),
+            ("stop", Some(self.stop)),
+        ];
+        for (key, v) in all {
+            if let Some(v) = v
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(format!(
+                    "deadlines.{key} = {v}: a number of seconds > 0 is required"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A configured plugin after its first `hello`.
+pub struct Plugin {
+    /// The id experiments use.
+    pub id: String,
+    /// Optimiser or problem.
+    pub kind: Kind,
+    /// How to start it.
+    pub launch: Launch,
+    /// Keep processes between runs.
+    pub reuse: bool,
+    /// Its deadlines.
+    pub deadlines: Deadlines,
+    /// What it said of itself.
+    pub hello: Hello,
+    /// `[plugins.<id>] summary`.
+    pub summary: Option<String>,
+    idle: Mutex<Vec<Process>>,
+}
+
+impl std::fmt::Debug for Plugin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Plugin")
+            .field("id", &self.id)
+            .field("kind", &self.kind)
+            .field("command", &self.launch.command)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Plugin {
+    /// Starts `file`'s command once (in `base`, the experiment file's folder, unless
+    /// `cwd` says otherwise) and reads its `hello`: its identity and parameters.
+    ///
+    /// # Errors
+    /// An invalid setting (named by key), or the plugin failing its `hello`.
+    pub fn connect(id: &str, file: &PluginFile, base: &Path) -> Result<Plugin, String> {
+        if file.command.is_empty() || file.command[0].is_empty() {
+            return Err("command: give the program and its arguments, e.g. \
+                 [\"python3\", \"-m\", \"optbench_plugin.adapters.random_search\"]"
+                .into());
+        }
+        file.deadlines.check()?;
+        let memory = file.memory.as_deref().unwrap_or(DEFAULT_MEMORY);
+        let memory = optbench_core::limits::RunLimits::parse(memory)
+            .map_err(|_| {
+                format!(
+                    "memory = {memory:?}: a byte count or an integer with KiB, MiB, GiB or TiB"
+                )
+            })?
+            .max_memory();
+        let cwd = match &file.cwd {
+            Some(c) => base.join(c),
+            None => base.to_path_buf(),
+        };
+        let cwd = if cwd.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            cwd
+        };
+        let launch = Launch {
+            command: file.command.clone(),
+            cwd,
+            env: file.env.clone(),
+            memory: Some(memory),
+        };
+        let (process, hello) =
+            open(&launch, file.kind, &file.deadlines, None).map_err(|f| f.to_string())?;
+        let plugin = Plugin {
+            id: id.to_owned(),
+            kind: file.kind,
+            launch,
+            reuse: file.reuse,
+            deadlines: file.deadlines,
+            hello,
+            summary: file.summary.clone(),
+            idle: Mutex::new(Vec::new()),
+        };
+        plugin.put_back(process);
+        Ok(plugin)
+    }
+
+    /// Its identity, as it enters the fingerprint and every record: the command as
+    /// written, the protocol version, its name, version and libraries.
+    pub fn identity(&self) -> Value {
+        json!({
+            "command": self.launch.command,
+            "protocol": self.hello.protocol,
+            "name": self.hello.name,
+            "version": self.hello.version,
+            "libraries": self.hello.libraries,
+        })
+    }
+
+    /// A process ready for `start` (or `define`): an idle one, else a new one after its
+    /// `hello`, which must say what the first one said.
+    ///
+    /// # Errors
+    /// The plugin fails to start or to answer `hello`, or says something else of itself.
+    pub fn take(&self, log: Option<PathBuf>) -> Result<Process, Failure> {
+        let idle = self.idle.lock().unwrap_or_else(|e| e.into_inner()).pop();
+        if let Some(p) = idle {
+            p.set_log(log);
+            return Ok(p);
+        }
+        let (mut process, hello) = open(&self.launch, self.kind, &self.deadlines, log)?;
+        let now = (&hello.name, &hello.version, &hello.libraries, hello.protocol);
+        let first = (
+            &self.hello.name,
+            &self.hello.version,
+            &self.hello.libraries,
+            self.hello.protocol,
+        );
+        if now != first {
+            return Err(process.fail(Fault::Identity(format!(
+                "this process says {} {} {:?}, the first said {} {} {:?}",
+                now.0, now.1, now.2, first.0, first.1, first.2
+            ))));
+        }
+        Ok(process)
+    }
+
+    /// Returns a process after a clean `stopped` (or `hello`): kept when reused, else
+    /// closed (an unclean exit then is in the log, not an error: nothing is lost).
+    pub fn put_back(&self, process: Process) {
+        if self.reuse && self.hello.capabilities.reusable {
+            self.idle
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push(process);
+        } else {
+            // An unclean exit after a complete conversation loses nothing; the log has it.
+            let _ = process.close(self.deadlines.stop);
+        }
+    }
+
+    /// The same, but a failed exit is an error (for a run's own process).
+    ///
+    /// # Errors
+    /// The process does not exit with status 0 within the stop deadline.
+    pub fn finish(&self, process: Process) -> Result<(), Failure> {
+        if self.reuse && self.hello.capabilities.reusable {
+            self.put_back(process);
+            Ok(())
+        } else {
+            process.close(self.deadlines.stop)
+        }
+    }
+
+    /// The wait for an ordinary reply: the message deadline, or what is left of the run.
+    pub fn wait(&self, run_deadline: Option<std::time::Instant>) -> Wait {
+        let message = Wait {
+            seconds: self.deadlines.message,
+            deadline: "message",
+        };
+        match run_deadline {
+            Some(d) => {
+                let left = d
+                    .saturating_duration_since(std::time::Instant::now())
+                    .as_secs_f64();
+                if left < message.seconds {
+                    Wait {
+                        seconds: left,
+                        deadline: "run",
+                    }
+                } else {
+                    message
+                }
+            }
+            None => message,
+        }
+    }
+}
+
+impl Plugin {
+    /// Closes the idle processes, each of which must exit with status 0.
+    ///
+    /// # Errors
+    /// The first that does not.
+    pub fn close_idle(mut self) -> Result<(), Failure> {
+        let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
+        idle.into_iter().try_for_each(|p| p.close(self.deadlines.stop))
+    }
+}
+
+impl Drop for Plugin {
+    fn drop(&mut self) {
+        let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
+        for p in idle {
+            let _ = p.close(self.deadlines.stop);
+        }
+    }
+}
+
+/// Spawns `launch` and exchanges `hello` (within the startup deadline).
+fn open(
+    launch: &Launch,
+    kind: Kind,
+    deadlines: &Deadlines,
+    log: Option<PathBuf>,
+) -> Result<(Process, Hello), Failure> {
+    let mut process = Process::spawn(launch, log)?;
+    let wait = Wait {
+        seconds: deadlines.startup,
+        deadline: "startup",
+    };
+    let reply = process.request("hello", &message::hello(kind.role()), "hello", wait)?;
+    let hello: Hello = message::read("hello", reply).map_err(|f| process.fail(f))?;
+    message::check_version(&hello).map_err(|f| process.fail(f))?;
+    Ok((process, hello))
+}

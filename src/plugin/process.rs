@@ -1,0 +1,472 @@
+//! One plugin process: spawned as a process-group leader with the protocol on descriptors
+//! 3 and 4, its stdout and stderr captured into a log, every request answered within a
+//! deadline or the whole group killed.
+
+use super::fault::{Failure, Fault};
+use super::sys::{self, Ended};
+use serde_json::Value;
+use std::collections::{BTreeMap, VecDeque};
+use std::fs::File;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::os::fd::AsRawFd;
+use std::os::unix::process::CommandExt;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc::{Receiver, RecvTimeoutError, SyncSender, sync_channel};
+use std::sync::{Arc, Condvar, Mutex};
+use std::time::{Duration, Instant};
+
+/// The longest protocol line read (a longer one is a protocol fault).
+pub const MAX_LINE: usize = 64 << 20;
+
+/// How long a process has between SIGTERM and SIGKILL.
+const GRACE: Duration = Duration::from_secs(2);
+
+/// The most of the plugin's output kept for error messages, in bytes.
+const TAIL_BYTES: usize = 4096;
+
+/// The environment every plugin gets (besides the protocol descriptors): no hash
+/// randomisation, one thread per numerical library, so runs reproduce.
+pub const DETERMINISM_ENV: [(&str, &str); 5] = [
+    ("PYTHONHASHSEED", "0"),
+    ("OMP_NUM_THREADS", "1"),
+    ("MKL_NUM_THREADS", "1"),
+    ("OPENBLAS_NUM_THREADS", "1"),
+    ("PYTHONUNBUFFERED", "1"),
+];
+
+/// How to start a plugin.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Launch {
+    /// The program and its arguments (the program found on `PATH` unless it has a `/`,
+    /// then relative to `cwd`).
+    pub command: Vec<String>,
+    /// Its working directory.
+    pub cwd: PathBuf,
+    /// Variables added to optbench's environment.
+    pub env: BTreeMap<String, String>,
+    /// Its address-space limit in bytes (`RLIMIT_AS`), if any.
+    pub memory: Option<u64>,
+}
+
+/// How long to wait for one reply, and which deadline that is.
+#[derive(Debug, Clone, Copy)]
+pub struct Wait {
+    /// Seconds.
+    pub seconds: f64,
+    /// `startup`, `message` or `run`.
+    pub deadline: &'static str,
+}
+
+/// A line from the plugin's reply channel.
+enum Line {
+    Text(Vec<u8>),
+    TooLong,
+    Eof,
+    Failed(String),
+}
+
+/// What the plugin printed: the current log file (opened at the first byte) and a tail.
+#[derive(Default)]
+struct Log {
+    state: Mutex<LogState>,
+    done: Condvar,
+}
+
+#[derive(Default)]
+struct LogState {
+    path: Option<PathBuf>,
+    file: Option<File>,
+    tail: VecDeque<u8>,
+    eof: bool,
+}
+
+impl Log {
+    fn write(&self, bytes: &[u8]) {
+        let mut s = self.state.lock().unwrap_or_else(|e| e.into_inner());
+        if s.file.is_none()
+            && let Some(path) = s.path.clone()
+        {
+            if let Some(dir) = path.parent() {
+                let _ = std::fs::create_dir_all(dir);
+            }
+            s.file = File::options().create(true).append(true).open(path).ok();
+        }
+        if let Some(f) = s.file.as_mut() {
+            let _ = f.write_all(bytes);
+        }
+        s.tail.extend(bytes);
+        let excess = s.tail.len().saturating_sub(TAIL_BYTES);
+        s.tail.drain(..excess);
+    }
+
+    fn finish(&self) {
+        self.state.lock().unwrap_or_else(|e| e.into_inner()).eof = true;
+        self.done.notify_all();
+    }
+}
+
+/// A running plugin. Dropping it kills its process group.
+pub struct Process {
+    child: Child,
+    requests: Option<SyncSender<Vec<u8>>>,
+    replies: Receiver<Line>,
+    log: Arc<Log>,
+    reaped: bool,
+    /// Wall-clock time of the last reply.
+    pub last_reply: Duration,
+}
+
+impl std::fmt::Debug for Process {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Process")
+            .field("pid", &self.child.id())
+            .finish_non_exhaustive()
+    }
+}
+
+impl Process {
+    /// Starts `launch` with the protocol on descriptors 3 (requests) and 4 (replies), its
+    /// stdout and stderr into `log` (a file created at the plugin's first byte of output).
+    ///
+    /// # Errors
+    /// [`Fault::Spawn`]: no such program, no pipes.
+    pub fn spawn(launch: &Launch, log: Option<PathBuf>) -> Result<Process, Failure> {
+        let fail = |m: String| Fault::Spawn(m).with_log(String::new(), None);
+        let (program, args) = launch
+            .command
+            .split_first()
+            .ok_or_else(|| fail("the command is empty".into()))?;
+        let pipe = || std::io::pipe().map_err(|e| fail(format!("no pipe: {e}")));
+        let (req_r, req_w) = pipe()?;
+        let (rep_r, rep_w) = pipe()?;
+        let (log_r, log_w) = pipe()?;
+        let log_w2 = log_w
+            .try_clone()
+            .map_err(|e| fail(format!("no pipe: {e}")))?;
+        let mut cmd = Command::new(program);
+        cmd.args(args)
+            .current_dir(&launch.cwd)
+            .envs(DETERMINISM_ENV)
+            .envs(&launch.env)
+            .env("OPTBENCH_PROTOCOL_IN", "3")
+            .env("OPTBENCH_PROTOCOL_OUT", "4")
+            .stdin(Stdio::null())
+            .stdout(log_w)
+            .stderr(log_w2)
+            .process_group(0);
+        let (rfd, wfd, memory) = (req_r.as_raw_fd(), rep_w.as_raw_fd(), launch.memory);
+        // SAFETY: the closure only calls async-signal-safe functions (see `sys`).
+        #[allow(unsafe_code)]
+        unsafe {
+            cmd.pre_exec(move || sys::child_setup(rfd, wfd, memory));
+        }
+        let child = cmd.spawn().map_err(|e| {
+            fail(format!(
+                "cannot start `{program}` (in {}): {e}",
+                launch.cwd.display()
+            ))
+        })?;
+        // Close the parent's copies of the child's ends, so end of file is seen.
+        drop(cmd);
+        drop(req_r);
+        drop(rep_w);
+
+        let sink = Arc::new(Log::default());
+        sink.state.lock().unwrap_or_else(|e| e.into_inner()).path = log;
+        let log_sink = sink.clone();
+        std::thread::spawn(move || {
+            let mut r = log_r;
+            let mut buf = [0u8; 8192];
+            while let Ok(n @ 1..) = r.read(&mut buf) {
+                log_sink.write(&buf[..n]);
+            }
+            log_sink.finish();
+        });
+        let (req_tx, req_rx) = sync_channel::<Vec<u8>>(1);
+        std::thread::spawn(move || {
+            let mut w = req_w;
+            for line in req_rx {
+                if w.write_all(&line).and_then(|()| w.flush()).is_err() {
+                    break;
+                }
+            }
+        });
+        let (rep_tx, rep_rx) = sync_channel::<Line>(1);
+        std::thread::spawn(move || read_lines(rep_r, &rep_tx));
+        Ok(Process {
+            child,
+            requests: Some(req_tx),
+            replies: rep_rx,
+            log: sink,
+            reaped: false,
+            last_reply: Duration::ZERO,
+        })
+    }
+
+    /// Where the plugin's output goes from now on (a new file at its first byte); the
+    /// tail starts afresh.
+    pub fn set_log(&self, path: Option<PathBuf>) {
+        let mut s = self.log.state.lock().unwrap_or_else(|e| e.into_inner());
+        s.path = path;
+        s.file = None;
+        s.tail.clear();
+    }
+
+    /// Sends `message` (for the `phase` it is named in faults) and waits for a reply of
+    /// type `expect` within `wait`.
+    ///
+    /// # Errors
+    /// Any fault (timeout, end of file, not JSON, an `error` reply, another type); the
+    /// process group is then killed.
+    pub fn request(
+        &mut self,
+        phase: &str,
+        message: &Value,
+        expect: &str,
+        wait: Wait,
+    ) -> Result<Value, Failure> {
+        let started = Instant::now();
+        let reply = self.exchange(phase, message, expect, wait);
+        self.last_reply = started.elapsed();
+        reply.map_err(|fault| self.fail(fault))
+    }
+
+    fn exchange(
+        &mut self,
+        phase: &str,
+        message: &Value,
+        expect: &str,
+        wait: Wait,
+    ) -> Result<Value, Fault> {
+        let mut line = message.to_string().into_bytes();
+        line.push(b'\n');
+        if let Some(tx) = &self.requests {
+            // A writer that is gone means a dead child: the reply side tells how it died.
+            let _ = tx.send(line);
+        }
+        let timeout = Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX);
+        let bytes = match self.replies.recv_timeout(timeout) {
+            Ok(Line::Text(bytes)) => bytes,
+            Ok(Line::TooLong) => {
+                return Err(Fault::protocol(
+                    phase,
+                    format!("a reply line longer than {} MiB", MAX_LINE >> 20),
+                ));
+            }
+            Ok(Line::Failed(e)) => return Err(Fault::protocol(phase, e)),
+            Ok(Line::Eof) | Err(RecvTimeoutError::Disconnected) => {
+                return Err(self.ended_fault(phase));
+            }
+            Err(RecvTimeoutError::Timeout) => {
+                return Err(Fault::Timeout {
+                    phase: phase.to_owned(),
+                    seconds: wait.seconds,
+                    deadline: wait.deadline,
+                });
+            }
+        };
+        let value: Value = serde_json::from_slice(&bytes).map_err(|e| {
+            Fault::protocol(phase, format!("not JSON ({e}): {}", excerpt(&bytes)))
+        })?;
+        let kind = value.get("type").and_then(Value::as_str).ok_or_else(|| {
+            Fault::protocol(
+                phase,
+                format!("not an object with a \"type\": {}", excerpt(&bytes)),
+            )
+        })?;
+        if kind == "error" {
+            let text = |k: &str| {
+                value
+                    .get(k)
+                    .and_then(Value::as_str)
+                    .unwrap_or("(none given)")
+                    .to_owned()
+            };
+            return Err(Fault::Plugin {
+                kind: text("kind"),
+                message: text("message"),
+            });
+        }
+        if kind != expect {
+            return Err(Fault::protocol(
+                phase,
+                format!("expected a reply of type `{expect}`, got `{kind}`"),
+            ));
+        }
+        Ok(value)
+    }
+
+    /// The fault of a plugin whose channel ended: how it exited, if it did within a
+    /// second, else that it closed the channel and kept running.
+    fn ended_fault(&mut self, phase: &str) -> Fault {
+        let until = Instant::now() + Duration::from_secs(1);
+        loop {
+            match sys::ended_unreaped(self.child.id()) {
+                Some(Ended::Code(code)) => {
+                    return Fault::Exited {
+                        phase: phase.to_owned(),
+                        code,
+                    };
+                }
+                Some(Ended::Signal(signal)) => {
+                    return Fault::Signal {
+                        phase: phase.to_owned(),
+                        signal,
+                    };
+                }
+                None if Instant::now() >= until => {
+                    return Fault::Closed {
+                        phase: phase.to_owned(),
+                    };
+                }
+                None => std::thread::sleep(Duration::from_millis(5)),
+            }
+        }
+    }
+
+    /// Kills the group, then pairs `fault` with what the plugin printed.
+    pub fn fail(&mut self, fault: Fault) -> Failure {
+        self.kill();
+        let (tail, path) = self.tail(Duration::from_millis(300));
+        fault.with_log(tail, path.as_deref())
+    }
+
+    /// The last lines the plugin printed (waiting up to `settle` for its output to end)
+    /// and the log file, if one was written.
+    fn tail(&self, settle: Duration) -> (String, Option<PathBuf>) {
+        let s = self.log.state.lock().unwrap_or_else(|e| e.into_inner());
+        let (s, _) = self
+            .log
+            .done
+            .wait_timeout_while(s, settle, |s| !s.eof)
+            .unwrap_or_else(|e| e.into_inner());
+        let bytes: Vec<u8> = s.tail.iter().copied().collect();
+        let text = String::from_utf8_lossy(&bytes);
+        let lines: Vec<&str> = text.lines().collect();
+        let tail = lines[lines.len().saturating_sub(12)..].join("\n");
+        (tail, s.file.as_ref().and(s.path.clone()))
+    }
+
+    /// Ends the conversation cleanly: closes descriptor 3 and waits up to `seconds` for
+    /// the plugin to exit with status 0; anything left of its group is then killed.
+    ///
+    /// # Errors
+    /// It did not exit in time, or exited with another status.
+    pub fn close(mut self, seconds: f64) -> Result<(), Failure> {
+        self.requests = None;
+        let until = Instant::now() + Duration::try_from_secs_f64(seconds).unwrap_or(GRACE);
+        let ended = loop {
+            if let Some(e) = sys::ended_unreaped(self.child.id()) {
+                break Some(e);
+            }
+            if Instant::now() >= until {
+                break None;
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        };
+        match ended {
+            Some(Ended::Code(0)) => {
+                self.kill();
+                Ok(())
+            }
+            Some(Ended::Code(code)) => Err(self.fail(Fault::Exited {
+                phase: "close".into(),
+                code,
+            })),
+            Some(Ended::Signal(signal)) => Err(self.fail(Fault::Signal {
+                phase: "close".into(),
+                signal,
+            })),
+            None => Err(self.fail(Fault::Timeout {
+                phase: "close".into(),
+                seconds,
+                deadline: "stop",
+            })),
+        }
+    }
+
+    /// SIGTERM to the group, up to [`GRACE`] for the leader to end, SIGKILL to the group
+    /// (whatever else of it is left), then reaps the leader. The leader is reaped last, so
+    /// the group's id cannot be reused by another process while it is signalled.
+    pub fn kill(&mut self) {
+        if self.reaped {
+            return;
+        }
+        self.requests = None;
+        let pid = self.child.id();
+        if sys::ended_unreaped(pid).is_none() {
+            sys::signal_group(pid, libc::SIGTERM);
+            let until = Instant::now() + GRACE;
+            while sys::ended_unreaped(pid).is_none() && Instant::now() < until {
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
+        sys::signal_group(pid, libc::SIGKILL);
+        let _ = self.child.wait();
+        self.reaped = true;
+    }
+
+    /// The process id (also its process-group id).
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+}
+
+impl Drop for Process {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+/// Reads reply lines of at most [`MAX_LINE`] bytes into `tx` until end of file.
+fn read_lines(pipe: std::io::PipeReader, tx: &SyncSender<Line>) {
+    let mut r = BufReader::with_capacity(1 << 16, pipe);
+    loop {
+        let mut buf = Vec::new();
+        let line = match (&mut r)
+            .take(MAX_LINE as u64 + 1)
+            .read_until(b'\n', &mut buf)
+        {
+            Ok(0) => Line::Eof,
+            Ok(_) if buf.last() == Some(&b'\n') => {
+                buf.pop();
+                Line::Text(buf)
+            }
+            Ok(_) if buf.len() > MAX_LINE => Line::TooLong,
+            // The last line, without its newline.
+            Ok(_) => Line::Text(buf),
+            Err(e) => Line::Failed(format!("reading the reply: {e}")),
+        };
+        let last = matches!(line, Line::Eof | Line::TooLong | Line::Failed(_));
+        if tx.send(line).is_err() || last {
+            return;
+        }
+    }
+}
+
+/// The start of a reply, for an error message.
+fn excerpt(bytes: &[u8]) -> String {
+    let text = String::from_utf8_lossy(&bytes[..bytes.len().min(120)]).into_owned();
+    if bytes.len() > 120 {
+        format!("{text:?}...")
+    } else {
+        format!("{text:?}")
+    }
+}
+
+/// The log file of one run of a plugin: `<out>/plugins/<run>.log` with every character
+/// that is not a letter, digit, `.`, `_` or `-` in the run's name replaced by `_`.
+pub fn log_path(out: &Path, run: &str) -> PathBuf {
+    let name: String = run
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "._-".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    out.join("plugins").join(format!("{name}.log"))
+}
