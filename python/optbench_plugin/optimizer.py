@@ -1,0 +1,222 @@
+"""The optimiser role: the ask/tell base class and the session that speaks for it."""
+
+import math
+import platform
+
+from .errors import PluginError
+from .session import (
+    Session,
+    call_hook,
+    check_box,
+    check_in_box,
+    field,
+    finite_vector,
+    is_real,
+    resolve_params,
+)
+from .util import seed_everything
+
+
+class Optimizer:
+    """Base class of an ask/tell optimiser served over the protocol.
+
+    Set the class attributes ``name``, ``version`` and ``params`` (every
+    parameter with its default, ``None`` for "the library decides") and
+    override ``start``, ``ask`` and, if the optimiser learns, ``tell`` and
+    ``stop``. The base class does the protocol: it assigns the point ids (0, 1,
+    ... per run), keeps the outstanding points, checks that a ``tell`` carries
+    exactly the ids of the last generation, turns ``null`` values into
+    ``float('inf')``, checks every point before sending it (``dim`` finite
+    coordinates within the box; anything else becomes an ``error`` of kind
+    ``internal``) and turns an exception in these methods into an ``error``
+    reply (kind ``library``; raise ``InvalidParams`` for a bad parameter).
+
+    Before each ``start`` it seeds ``random`` (and numpy's global generator if
+    numpy is imported) with ``seed32`` and sets ``self.library_seed = seed32``;
+    set ``library_seed`` in ``start`` if the library gets another seed.
+
+    An instance is reused: after ``stop`` the next ``start`` must reset every
+    piece of state, so that a reused process gives the points of a fresh one.
+    """
+
+    role = "optimizer"
+    name = "python-optimizer"
+    version = "0.0.0"
+    params = {}
+    reusable = True
+    """Whether ``start`` may come again after ``stop`` (``capabilities.reusable``)."""
+    library_seed = None
+
+    def libraries(self):
+        """Versions of every library the results depend on (the runtime included)."""
+        return {"python": platform.python_version()}
+
+    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Begin a run; return the effective configuration (a JSON-safe dict).
+
+        ``lower``, ``upper`` and ``x0`` are lists of ``dim`` floats, ``seed`` a
+        64-bit int, ``seed32`` its non-zero 32-bit fold, ``budget`` the dict
+        ``{"evaluations": int or None, "iterations": int or None}`` and
+        ``params`` the resolved parameters (every key of ``self.params``).
+        The default returns ``params``.
+        """
+        return dict(params)
+
+    def ask(self, remaining):
+        """Return the next generation: a list of points (lists of ``dim`` floats).
+
+        ``remaining`` is the number of evaluations left (``None`` if the budget
+        counts only iterations). Return ``[]`` when the optimiser has finished.
+        A generation larger than ``remaining`` is never told.
+        """
+        raise NotImplementedError("%s does not implement ask" % type(self).__name__)
+
+    def tell(self, points, values, failed):
+        """Learn the values of the last generation, in the order it was asked.
+
+        ``values`` are floats, ``float('inf')`` where the evaluation gave no
+        finite value; ``failed`` is a list of bools, True where the evaluation
+        failed (its value is ``inf`` too).
+        """
+
+    def stop(self, reason):
+        """End the run (``reason``: budget, iterations, optimizer, cancelled)."""
+
+
+def _is_count(value):
+    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
+
+
+def _is_list(value):
+    return isinstance(value, list)
+
+
+def _ids_text(ids, limit=8):
+    """A short text for a list of ids (the first ``limit`` of them)."""
+    if not isinstance(ids, list):
+        return repr(ids)
+    shown = ", ".join(map(repr, ids[:limit]))
+    return "[%s%s]" % (shown, ", ..." if len(ids) > limit else "")
+
+
+class OptimizerSession(Session):
+    """The protocol state of one optimiser process: the current run, its ids."""
+
+    role = "optimizer"
+
+    def __init__(self, plugin):
+        super().__init__(plugin)
+        self.handlers.update(start=self.start, ask=self.ask, tell=self.tell, stop=self.stop)
+        self.active = False
+        self.box = None
+        self.next_id = 0
+        self.outstanding_ids = []
+        self.outstanding_points = []
+
+    def start(self, message):
+        """Reply ``started`` with the plugin's effective configuration."""
+        dim = field(message, "dim", lambda v: _is_count(v) and v >= 1, "an integer >= 1")
+        lower = finite_vector(field(message, "lower", _is_list, "a list"), dim, "lower")
+        upper = finite_vector(field(message, "upper", _is_list, "a list"), dim, "upper")
+        check_box(lower, upper, "start")
+        x0 = finite_vector(field(message, "x0", _is_list, "a list"), dim, "x0")
+        check_in_box(x0, lower, upper, "x0")
+        seed = field(message, "seed", _is_count, "an integer >= 0")
+        seed32 = field(message, "seed32", lambda v: _is_count(v) and 1 <= v < 2**32, "in 1..2^32-1")
+        budget = message.get("budget") or {}
+        if not isinstance(budget, dict):
+            raise PluginError("start: field 'budget' must be an object, got %r" % (budget,))
+        budget = {"evaluations": budget.get("evaluations"), "iterations": budget.get("iterations")}
+        given = message.get("params") or {}
+        if not isinstance(given, dict):
+            raise PluginError("start: field 'params' must be an object, got %r" % (given,))
+        params = resolve_params(self.plugin.params, given)
+
+        if self.active:  # a start without a stop: end the old run first
+            self._end("cancelled")
+        self.box = (dim, lower, upper)
+        self.next_id = 0
+        self.outstanding_ids, self.outstanding_points = [], []
+        seed_everything(seed32, import_numpy=False)
+        self.plugin.library_seed = seed32
+        config = call_hook(
+            "start", self.plugin.start, dim, list(lower), list(upper), x0, seed, seed32, budget, params
+        )
+        if not isinstance(config, dict):
+            raise PluginError("start returned %r, not a dict (the effective config)" % (config,))
+        library_seed = self.plugin.library_seed
+        if library_seed is not None and not _is_count(library_seed):
+            raise PluginError("library_seed is %r, not an integer >= 0 or None" % (library_seed,))
+        self.active = True
+        return {"type": "started", "config": config, "library_seed": library_seed}
+
+    def _require_run(self, kind):
+        if not self.active:
+            raise PluginError("%s outside a run (no start, or after stop or an error)" % kind)
+
+    def ask(self, message):
+        """Reply ``points``: the plugin's next generation, with fresh ids."""
+        self._require_run("ask")
+        if self.outstanding_ids:
+            raise PluginError(
+                "ask while the %d points of the last generation are not told"
+                % len(self.outstanding_ids)
+            )
+        remaining = message.get("remaining")
+        if remaining is not None and not _is_count(remaining):
+            raise PluginError("ask: field 'remaining' must be an integer >= 0, got %r" % (remaining,))
+        generation = call_hook("ask", self.plugin.ask, remaining)
+        dim, lower, upper = self.box
+        try:
+            generation = list(generation)
+        except TypeError:
+            raise PluginError("ask returned %r, not a list of points" % (generation,)) from None
+        points = []
+        for i, p in enumerate(generation):
+            what = "ask: point %d" % i
+            point = finite_vector(p, dim, what)
+            check_in_box(point, lower, upper, what)
+            points.append(point)
+        ids = list(range(self.next_id, self.next_id + len(points)))
+        self.next_id += len(points)
+        self.outstanding_ids, self.outstanding_points = ids, points
+        return {"type": "points", "ids": ids, "points": points}
+
+    def tell(self, message):
+        """Pass the values of the last generation to the plugin; reply ``ok``."""
+        self._require_run("tell")
+        ids = message.get("ids")
+        if ids != self.outstanding_ids or not self.outstanding_ids:
+            raise PluginError(
+                "tell ids %s are not the ids of the last generation %s"
+                % (_ids_text(ids), _ids_text(self.outstanding_ids))
+            )
+        raw = message.get("values")
+        if not isinstance(raw, list) or len(raw) != len(ids):
+            raise PluginError("tell: expected %d values, got %r" % (len(ids), raw))
+        values = []
+        for v in raw:
+            if v is not None and not is_real(v):
+                raise PluginError("tell: value %r is not a number or null" % (v,))
+            values.append(float(v) if v is not None and math.isfinite(v) else math.inf)
+        failed_ids = message.get("failed") or []
+        if not isinstance(failed_ids, list) or not set(failed_ids) <= set(ids):
+            raise PluginError("tell: 'failed' %r is not a list of the told ids" % (failed_ids,))
+        failed_set = set(failed_ids)
+        failed = [i in failed_set for i in ids]
+        points = self.outstanding_points
+        self.outstanding_ids, self.outstanding_points = [], []
+        call_hook("tell", self.plugin.tell, points, values, failed)
+        return {"type": "ok"}
+
+    def stop(self, message):
+        """End the run (if one is active); reply ``stopped``."""
+        if self.active:
+            self._end(str(message.get("reason", "cancelled")))
+        return {"type": "stopped"}
+
+    def _end(self, reason):
+        self.active = False
+        self.outstanding_ids, self.outstanding_points = [], []
+        call_hook("stop", self.plugin.stop, reason)
+

@@ -1,0 +1,173 @@
+"""What both roles share: parsing a request, ``hello``, errors as replies.
+
+A session turns one request line into exactly one reply (a dict). It never
+raises for a bad request or a failing plugin: those become ``error`` replies
+(protocol section 5), and the traceback goes to stderr.
+"""
+
+import json
+import math
+import numbers
+import sys
+import traceback
+
+from .channel import MAX_LINE, encode
+from .errors import PluginError, Unsupported, InvalidParams, one_line
+
+PROTOCOL_VERSION = 1
+"""The one protocol version this package speaks."""
+
+
+class HookFailed(PluginError):
+    """Plugin code (a subclass's ``start``, ``ask``, ...) raised an exception."""
+
+    kind = "library"
+
+
+def call_hook(hook_name, function, *args):
+    """Call plugin code; a ``PluginError`` passes, any other exception becomes HookFailed."""
+    try:
+        return function(*args)
+    except PluginError:
+        raise
+    except Exception as e:
+        traceback.print_exc(file=sys.stderr)
+        raise HookFailed("in %s: %s: %s" % (hook_name, type(e).__name__, e)) from e
+
+
+def is_real(value):
+    """True for an int or float (numpy's too), not a bool."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def finite_vector(value, dim, what):
+    """Return ``value`` as a list of ``dim`` finite floats, or raise PluginError(internal)."""
+    try:
+        coords = list(value)
+    except TypeError:
+        raise PluginError("%s is %r, not a list of numbers" % (what, value)) from None
+    if len(coords) != dim:
+        raise PluginError("%s has %d coordinates, expected %d" % (what, len(coords), dim))
+    out = []
+    for i, c in enumerate(coords):
+        if not is_real(c) or not math.isfinite(c):
+            raise PluginError("%s coordinate %d is %r, not a finite number" % (what, i, c))
+        out.append(float(c))
+    return out
+
+
+def check_box(lower, upper, what):
+    """Raise PluginError(internal) unless ``lower[i] <= upper[i]`` for every i."""
+    for i, (lo, hi) in enumerate(zip(lower, upper)):
+        if not lo <= hi:
+            raise PluginError("%s: lower[%d] = %r > upper[%d] = %r" % (what, i, lo, i, hi))
+
+
+def check_in_box(point, lower, upper, what):
+    """Raise PluginError(internal) if ``point`` leaves the box."""
+    for i, (c, lo, hi) in enumerate(zip(point, lower, upper)):
+        if not lo <= c <= hi:
+            raise PluginError("%s coordinate %d = %r is outside [%r, %r]" % (what, i, c, lo, hi))
+
+
+def field(message, name, check, what):
+    """Return ``message[name]`` if ``check`` accepts it, else raise PluginError(internal)."""
+    if name not in message or not check(message[name]):
+        raise PluginError(
+            "%s: field %r must be %s, got %r" % (message.get("type"), name, what, message.get(name))
+        )
+    return message[name]
+
+
+def resolve_params(defaults, given):
+    """Defaults overridden by ``given``; an unknown key raises InvalidParams."""
+    unknown = sorted(set(given) - set(defaults))
+    if unknown:
+        raise InvalidParams(
+            "unknown parameter%s %s (allowed: %s)"
+            % (
+                "s" if len(unknown) > 1 else "",
+                ", ".join(map(repr, unknown)),
+                ", ".join(sorted(defaults)) or "none",
+            )
+        )
+    resolved = dict(defaults)
+    resolved.update(given)
+    return resolved
+
+
+class Session:
+    """One plugin's side of the exchange; subclasses add the role's messages.
+
+    ``respond(line)`` turns one request line into one encoded reply line.
+
+    ``handlers`` maps a message ``type`` (other than ``hello``) to a method
+    taking the request and returning the reply.
+    """
+
+    role = None
+
+    def __init__(self, plugin):
+        self.plugin = plugin
+        self.handlers = {}
+
+    def respond(self, line):
+        """Return the encoded reply (one line, bytes) to one request line."""
+        try:
+            data = encode(self._dispatch(line))
+            if len(data) > MAX_LINE:
+                raise PluginError("the reply is longer than 64 MiB")
+            return data
+        except PluginError as e:
+            kind, message = e.kind, one_line(e)
+        except Exception as e:  # a bug in this package: say so rather than die
+            traceback.print_exc(file=sys.stderr)
+            kind, message = "internal", one_line("%s: %s" % (type(e).__name__, e))
+        sys.stderr.write("optbench_plugin: error(%s): %s\n" % (kind, message))
+        sys.stderr.flush()
+        return encode({"type": "error", "kind": kind, "message": message})
+
+    def _dispatch(self, line):
+        try:
+            message = json.loads(line)
+        except ValueError as e:
+            raise PluginError("request is not JSON: %s" % e) from None
+        if not isinstance(message, dict):
+            raise PluginError("request is not a JSON object")
+        kind = message.get("type")
+        if kind == "hello":
+            return self.hello(message)
+        handler = self.handlers.get(kind)
+        if handler is None:
+            raise Unsupported("unknown message type %r for a %s plugin" % (kind, self.role))
+        return handler(message)
+
+    def hello(self, message):
+        """Negotiate the protocol version and the role; reply with the identity."""
+        span = message.get("protocol")
+        if not (
+            isinstance(span, list)
+            and len(span) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in span)
+        ):
+            raise PluginError("hello: field 'protocol' must be [min, max], got %r" % (span,))
+        low, high = span
+        if not low <= PROTOCOL_VERSION <= high:
+            raise Unsupported(
+                "plugin speaks %d, optbench supports %d..%d" % (PROTOCOL_VERSION, low, high)
+            )
+        role = message.get("role", self.role)
+        if role != self.role:
+            raise PluginError(
+                "this plugin is a %s, not a %s" % (self.role, one_line(role, 40)), kind="role"
+            )
+        plugin = self.plugin
+        return {
+            "type": "hello",
+            "protocol": PROTOCOL_VERSION,
+            "name": plugin.name,
+            "version": plugin.version,
+            "libraries": call_hook("libraries", plugin.libraries),
+            "params": plugin.params,
+            "capabilities": {"reusable": bool(plugin.reusable)},
+        }
