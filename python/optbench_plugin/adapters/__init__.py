@@ -1,0 +1,1 @@
+"""Adapters: library optimisers served as optbench plugins (``python -m`` each module)."""

@@ -1,0 +1,1 @@
+"""Example problems served as optbench plugins (``python -m`` each module)."""
