@@ -1,0 +1,130 @@
+"""pycma's CMA-ES as an optbench optimiser.
+
+``python -m optbench_plugin.adapters.cma`` (``pip install './python[cma]'``).
+
+Parameters:
+
+- ``sigma0`` (0.25): the initial step size, in unit-cube units (a quarter of
+  the box's width in every coordinate).
+- ``popsize`` (None: pycma's ``4 + 3 ln(dim)``).
+- ``restarts`` ("none"): when ``es.stop()`` is truthy, "none" ends the run
+  (``points: []``); "ipop" doubles the population and restarts from a point
+  drawn uniformly in the box, with a new pycma seed, both drawn from
+  ``random.Random(seed32)``.
+- ``map`` ("unit"): "unit" runs pycma on ``[0, 1]^dim`` and maps its points
+  affinely to the box, so that the isotropic ``sigma0`` and pycma's
+  tolerances (``tolx``, ``tolfun`` are absolute) mean the same on every box
+  and every coordinate has the same scale; "raw" runs pycma in the box itself
+  (``bounds = [lower, upper]``) with ``CMA_stds`` the box widths, so the
+  initial step is ``sigma0`` times the width of each coordinate, as when
+  pycma is called directly on the problem's own coordinates.
+- ``options`` ({}): more pycma options (``cma.CMAOptions()``), except
+  ``seed``, ``bounds`` and ``popsize``, which the adapter sets.
+
+pycma gets ``{'bounds': ..., 'seed': seed32, 'verbose': -9}`` (no output, no
+``outcmaes/`` files). Its ``seed`` option seeds numpy's global generator,
+which pycma samples from. The effective configuration is all of ``es.opts``
+after pycma applied its defaults (JSON-safe, sorted), with ``popsize`` the
+population actually used.
+"""
+
+import random
+import sys
+
+import cma
+import numpy
+
+from .. import __version__, main
+from ..errors import InvalidParams, Unsupported
+from ..optimizer import Optimizer
+from ..util import choice, clip, integer, json_safe, real
+
+SET_BY_ADAPTER = ("bounds", "popsize", "seed")
+
+
+class Cma(Optimizer):
+    """pycma's ``CMAEvolutionStrategy`` stepped by ask/tell, with optional IPOP restarts."""
+
+    name = "pycma"
+    version = __version__
+    params = {"sigma0": 0.25, "popsize": None, "restarts": "none", "map": "unit", "options": {}}
+
+    def libraries(self):
+        return dict(super().libraries(), cma=cma.__version__, numpy=numpy.__version__)
+
+    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        sigma0 = real(params, "sigma0", positive=True)
+        popsize = integer(params, "popsize", 2, allow_none=True)
+        self.restarts = choice(params, "restarts", ("none", "ipop"))
+        self.map = choice(params, "map", ("unit", "raw"))
+        extra = params["options"]
+        if not isinstance(extra, dict):
+            raise InvalidParams("options must be an object of pycma options, not %r" % (extra,))
+        fixed = sorted(set(extra) & set(SET_BY_ADAPTER))
+        if fixed:
+            raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(fixed))
+        unknown = sorted(set(extra) - set(cma.CMAOptions()))
+        if unknown:
+            raise InvalidParams("unknown pycma options: %s" % ", ".join(unknown))
+        widths = [hi - lo for lo, hi in zip(lower, upper)]
+        if min(widths) <= 0:
+            raise Unsupported("pycma needs lower < upper; coordinate %d has width 0" % widths.index(min(widths)))
+
+        self.lower, self.upper, self.widths = lower, upper, widths
+        self.opts = {"verbose": -9}
+        if self.map == "unit":
+            self.opts["bounds"] = [0, 1]
+            mean = clip([(x - lo) / w for x, lo, w in zip(x0, lower, widths)], [0.0] * dim, [1.0] * dim)
+        else:
+            self.opts["bounds"] = [list(lower), list(upper)]
+            self.opts["CMA_stds"] = widths
+            mean = list(x0)
+        self.opts.update(extra)
+        self.sigma0 = sigma0
+        self.restart_rng = random.Random(seed32)
+        self.es = self._new_es(mean, popsize, seed32)
+        self.solutions = None
+        config = dict(json_safe(dict(self.es.opts)))
+        config.update(popsize=self.es.popsize, sigma0=sigma0, map=self.map, restarts=self.restarts)
+        return dict(sorted(config.items()))
+
+    def _new_es(self, mean, popsize, seed):
+        opts = dict(self.opts, seed=seed)
+        if popsize is not None:
+            opts["popsize"] = popsize
+        return cma.CMAEvolutionStrategy(mean, self.sigma0, opts)
+
+    def _restart(self):
+        dim = len(self.lower)
+        u = [self.restart_rng.random() for _ in range(dim)]
+        mean = u if self.map == "unit" else clip(
+            [lo + w * v for lo, w, v in zip(self.lower, self.widths, u)], self.lower, self.upper
+        )
+        seed = self.restart_rng.randrange(1, 2**32)
+        popsize = 2 * self.es.popsize
+        sys.stderr.write("pycma: IPOP restart with popsize %d after %r\n" % (popsize, dict(self.es.stop())))
+        self.es = self._new_es(mean, popsize, seed)
+
+    def _to_box(self, x):
+        if self.map == "unit":
+            x = [lo + w * v for lo, w, v in zip(self.lower, self.widths, x)]
+        return clip(x, self.lower, self.upper)
+
+    def ask(self, remaining):
+        if self.es.stop():
+            if self.restarts == "none":
+                return []
+            self._restart()
+        self.solutions = self.es.ask()
+        return [self._to_box(x) for x in self.solutions]
+
+    def tell(self, points, values, failed):
+        self.es.tell(self.solutions, values)
+        self.solutions = None
+
+    def stop(self, reason):
+        self.es = self.solutions = None
+
+
+if __name__ == "__main__":
+    main(Cma())
