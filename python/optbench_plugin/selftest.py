@@ -155,6 +155,7 @@ class Child:
         finally:
             extra = self._buffer + self._drain()
             os.close(self._rep_r)
+            self._rep_r = None
         if extra:
             raise CheckFailed("unsolicited output on the reply pipe: %r" % extra[:200])
         self.status = status
@@ -183,6 +184,15 @@ class Child:
                 break
             except subprocess.TimeoutExpired:
                 continue
+
+    def release(self):
+        """Kill the process if it still runs; close the pipes and the log."""
+        self.kill()
+        for fd in (self._req_w, self._rep_r):
+            if fd is not None:
+                os.close(fd)
+        self._req_w = self._rep_r = None
+        self.log.close()
 
     def log_tail(self, lines=15):
         """The last lines of the child's stdout and stderr."""
@@ -406,7 +416,10 @@ def check_problem(command, first_hello, child_a, args, report):
     fresh_eval = evaluate_problem(child_b, params)
     report.check(first == fresh_eval, "same definition and values in two fresh processes")
     report.check(again == fresh_eval, "reused process equals fresh process")
-    report.check(True, "values finite or null, quality as announced, f(optimum_location) = optimum")
+    report.check(True, "values finite or null, quality as announced (checked on every reply)")
+    defined = first[0]
+    if defined.get("optimum") is not None and defined.get("optimum_location") is not None:
+        report.check(True, "f(optimum_location) = optimum (checked in every definition)")
     return [child_a, child_b]
 
 
@@ -479,10 +492,11 @@ def main(argv=None):
         print("     %d messages, %.3f ms per reply on average" % (messages, 1e3 * seconds / max(messages, 1)))
     except CheckFailed as e:
         report.check(False, "protocol", str(e))
-        for c in children:
-            c.kill()
         if children:
             print("---- log tail ----\n%s\n------------------" % children[-1].log_tail())
+    finally:
+        for c in children:
+            c.release()
     verdict = "conforming" if report.failures == 0 else "NOT conforming (%d failed)" % report.failures
     print("verdict: %s" % verdict)
     return 0 if report.failures == 0 else 1
