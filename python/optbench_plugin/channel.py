@@ -58,7 +58,7 @@ class Channel:
     """A request/reply channel over two file descriptors.
 
     ``recv()`` returns the next line (bytes, without the newline) or ``None``
-    at end of file; ``send(message)`` writes one message and flushes.
+    at end of file; ``send_line(data)`` writes one encoded line and flushes.
     The channel keeps its own duplicate of an output descriptor that is 0, 1
     or 2, so that redirecting stdout to stderr cannot redirect the channel.
     """
@@ -89,10 +89,6 @@ class Channel:
         """Write one encoded line (bytes ending in a newline) and flush it."""
         self._out.write(data)
         self._out.flush()
-
-    def send(self, message):
-        """Write ``message`` (a dict) as one line and flush it."""
-        self.send_line(encode(message))
 
 
 def open_or_exit():

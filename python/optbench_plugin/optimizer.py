@@ -152,7 +152,7 @@ class OptimizerSession(Session):
 
     def _require_run(self, kind):
         if not self.active:
-            raise PluginError("%s outside a run (no start, or after stop or an error)" % kind)
+            raise PluginError("%s outside a run (no successful start, or after stop)" % kind)
 
     def ask(self, message):
         """Reply ``points``: the plugin's next generation, with fresh ids."""

@@ -1,6 +1,6 @@
 """What both roles share: parsing a request, ``hello``, errors as replies.
 
-A session turns one request line into exactly one reply (a dict). It never
+A session turns one request line into exactly one reply line. It never
 raises for a bad request or a failing plugin: those become ``error`` replies
 (protocol section 5), and the traceback goes to stderr.
 """
@@ -12,7 +12,7 @@ import sys
 import traceback
 
 from .channel import MAX_LINE, encode
-from .errors import PluginError, Unsupported, InvalidParams, one_line
+from .errors import InvalidParams, PluginError, Unsupported, one_line
 
 PROTOCOL_VERSION = 1
 """The one protocol version this package speaks."""
@@ -114,7 +114,11 @@ class Session:
     def respond(self, line):
         """Return the encoded reply (one line, bytes) to one request line."""
         try:
-            data = encode(self._dispatch(line))
+            reply = self._dispatch(line)
+            try:
+                data = encode(reply)
+            except (TypeError, ValueError) as e:  # NaN, or an object json cannot write
+                raise PluginError("the %s reply is not JSON: %s" % (reply.get("type"), e)) from None
             if len(data) > MAX_LINE:
                 raise PluginError("the reply is longer than 64 MiB")
             return data
