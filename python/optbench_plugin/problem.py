@@ -84,12 +84,15 @@ class _FunctionProblem(Problem):
         self.version = version
 
     def define(self, params):
+        """The fixed definition given to ``function_problem``."""
         return dict(self._definition)
 
     def evaluate(self, x):
+        """``f(x)``."""
         return self._f(x)
 
     def quality(self, x):
+        """Every measure given to ``function_problem`` at ``x``."""
         return {name: measure(x) for name, measure in self._quality.items()}
 
 

@@ -78,7 +78,8 @@ class Child:
         if fds == "optbench":
             env[IN_VAR], env[OUT_VAR] = "3", "4"
 
-            def remap():  # in the child: the pipes become 3 and 4, a new process group
+            def remap():
+                """In the child: a new process group, the pipes on descriptors 3 and 4."""
                 import fcntl
 
                 os.setpgid(0, 0)
@@ -236,13 +237,14 @@ def box(dim):
 
 
 def objective(x, k):
-    """A shifted ellipsoid; evaluation ``k`` fails when k % 11 == 7, is NaN when k % 13 == 5."""
+    """A shifted ellipsoid as ``(value, failed)``; evaluation ``k`` fails when
+    k % 11 == 7 and has no finite value (``None``) when k % 13 == 5."""
     if k % 11 == 7:
-        return "failed"
+        return None, True
     if k % 13 == 5:
-        return None
+        return None, False
     d = len(x)
-    return sum(10 ** (i / max(d - 1, 1)) * (v - (0.3 * i - 1)) ** 2 for i, v in enumerate(x))
+    return sum(10 ** (i / max(d - 1, 1)) * (v - (0.3 * i - 1)) ** 2 for i, v in enumerate(x)), False
 
 
 def check_point(p, dim, lower, upper, what):
@@ -293,11 +295,10 @@ def run_optimizer(child, defaults, seed, args):
             break  # a truncated generation is never told
         values, failed = [], []
         for j, (pid, p) in enumerate(zip(ids, points)):
-            v = objective(p, k0 + j)
-            if v == "failed":
+            value, fault = objective(p, k0 + j)
+            values.append(value)
+            if fault:
                 failed.append(pid)
-                v = None
-            values.append(v)
         expect(child.request({"type": "tell", "ids": ids, "values": values, "failed": failed}),
                "ok", "tell")
     expect(child.request({"type": "stop", "reason": reason}), "stopped", "stop")
@@ -337,6 +338,7 @@ def check_optimizer(command, first_hello, child_a, args, report):
     children = [child_a]
 
     def fresh():
+        """A new process that has said hello."""
         child = Child(command, args.fds)
         children.append(child)
         check_hello(hello(child, "optimizer"))

@@ -50,9 +50,11 @@ class Cma(Optimizer):
     params = {"sigma0": 0.25, "popsize": None, "restarts": "none", "map": "unit", "options": {}}
 
     def libraries(self):
+        """Python, pycma and numpy versions."""
         return dict(super().libraries(), cma=cma.__version__, numpy=numpy.__version__)
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Check the parameters, build the first ``CMAEvolutionStrategy``; return ``es.opts``."""
         sigma0 = real(params, "sigma0", positive=True)
         popsize = integer(params, "popsize", 2, allow_none=True)
         self.restarts = choice(params, "restarts", ("none", "ipop"))
@@ -111,6 +113,7 @@ class Cma(Optimizer):
         return clip(x, self.lower, self.upper)
 
     def ask(self, remaining):
+        """One pycma generation in the box; ``[]`` or an IPOP restart once ``es.stop()``."""
         if self.es.stop():
             if self.restarts == "none":
                 return []
@@ -119,10 +122,12 @@ class Cma(Optimizer):
         return [self._to_box(x) for x in self.solutions]
 
     def tell(self, points, values, failed):
+        """Tell pycma the values of its own (unit-cube or raw) solutions."""
         self.es.tell(self.solutions, values)
         self.solutions = None
 
     def stop(self, reason):
+        """Drop the strategy."""
         self.es = self.solutions = None
 
 

@@ -63,9 +63,11 @@ class Nevergrad(Optimizer):
         self.threads_before = set()
 
     def libraries(self):
+        """Python, nevergrad and numpy versions."""
         return dict(super().libraries(), nevergrad=ng.__version__, numpy=numpy.__version__)
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Seed everything, build the optimiser; return its name, class, configuration."""
         name = params["optimizer"]
         factory = _registered(name)
         workers = integer(params, "num_workers", 1)
@@ -102,15 +104,18 @@ class Nevergrad(Optimizer):
         return config
 
     def ask(self, remaining):
+        """``num_workers`` candidates, kept for tell."""
         self.candidates = [self.opt.ask() for _ in range(self.workers)]
         return [clip(c.value, self.lower, self.upper) for c in self.candidates]
 
     def tell(self, points, values, failed):
+        """Tell each kept candidate its loss (``inf`` for none)."""
         for candidate, value in zip(self.candidates, values):
             self.opt.tell(candidate, value)
         self.candidates = []
 
     def stop(self, reason, timeout=5.0):
+        """Drop the optimiser and join the threads the run started (at most ``timeout`` s)."""
         self.opt = None
         self.candidates = []
         gc.collect()  # runs the recast optimisers' __del__, which tells their thread to end

@@ -20,12 +20,14 @@ class RandomSearch(Optimizer):
     params = {"batch": 10}
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """A new ``random.Random(seed32)`` and the box."""
         self.batch = integer(params, "batch", 1)
         self.rng = random.Random(seed32)
         self.box = list(zip(lower, [hi - lo for lo, hi in zip(lower, upper)], upper))
         return {"batch": self.batch, "generator": "random.Random (MT19937)", "seed": seed32}
 
     def ask(self, remaining):
+        """``batch`` uniform points."""
         r = self.rng.random
         return [[min(lo + w * r(), hi) for lo, w, hi in self.box] for _ in range(self.batch)]
 

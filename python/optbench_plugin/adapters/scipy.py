@@ -82,9 +82,11 @@ class Scipy(Optimizer):
         self._inverted = None
 
     def libraries(self):
+        """Python, SciPy and numpy versions."""
         return dict(super().libraries(), scipy=scipy.__version__, numpy=numpy.__version__)
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Check the parameters, prepare the inverted run; return every option used."""
         self.lower, self.upper = lower, upper
         bounds = list(zip(lower, upper))
         method = choice(params, "method", METHODS)
@@ -120,6 +122,7 @@ class Scipy(Optimizer):
             restarts = random.Random(seed32)
 
             def run(f):
+                """Nelder-Mead from x0, then from uniform restarts, until stopped."""
                 x = x0
                 while True:
                     minimize(f, x, method="Nelder-Mead", bounds=bounds, options=options)
@@ -135,12 +138,15 @@ class Scipy(Optimizer):
         return dict(sorted(config.items()))
 
     def ask(self, remaining):
+        """The points of SciPy's next call of f (a DE generation, or one point)."""
         return [clip(p, self.lower, self.upper) for p in self._inverted.ask()]
 
     def tell(self, points, values, failed):
+        """Return the values to SciPy."""
         self._inverted.tell(values)
 
     def stop(self, reason):
+        """End SciPy's thread."""
         self._inverted.stop()
         self._inverted = None
 

@@ -22,6 +22,7 @@ class Quadratic(Problem):
     params = {"dim": 10, "center": 0.5}
 
     def define(self, params):
+        """The box ``[-5, 5]^dim`` and the optimum at ``(center, ...)``."""
         dim = integer(params, "dim", 1)
         self.center = real(params, "center", LOWER, UPPER)
         return {
@@ -35,10 +36,12 @@ class Quadratic(Problem):
         }
 
     def evaluate(self, x):
+        """``sum((x_i - center)^2)``, summed exactly (``math.fsum``)."""
         c = self.center
         return math.fsum((v - c) ** 2 for v in x)
 
     def quality(self, x):
+        """``norm``: the distance to the optimum."""
         return {"norm": math.sqrt(self.evaluate(x))}
 
 
