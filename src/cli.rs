@@ -1,4 +1,4 @@
-//! The command line: `optbench list | run | validate | report | merge | compare | eval | track`.
+//! The command line: `optbench list | run | validate | report | merge | compare | eval | track | plugin check`.
 //!
 //! The only module that knows about clap. [`main`] takes the registry, so a crate that
 //! adds its own plugins runs the same CLI from its own `main`.
@@ -9,7 +9,7 @@
 //! | 0 | success (also when stdout is a pipe whose reader stopped reading, as with `\| head`) |
 //! | 1 | an error: bad input, a file that cannot be read or written, a full device; one line on stderr |
 //! | 2 | a usage error: an unknown option or a malformed argument (clap's message) |
-//! | 3 | the work was done but failed: `run` with at least one failed run (the results and the report are written), `track` with the verdict FAILED |
+//! | 3 | the work was done but failed: `run` with at least one failed run (the results and the report are written), `track` with the verdict FAILED, `plugin check` with a plugin that does not conform |
 //! | 4 | `compare`: NEW is significantly worse than BASE somewhere (the summary is written) |
 //!
 //! Results and reports are written before anything is printed; text goes through one
@@ -118,6 +118,36 @@ enum Command {
         #[arg(long, value_parser = utf8_path())]
         out: Option<PathBuf>,
     },
+    /// External plugins (see docs/protocol.md).
+    #[command(subcommand)]
+    Plugin(PluginCommand),
+}
+
+#[derive(Debug, Subcommand)]
+enum PluginCommand {
+    /// Probe a plugin: same seed same trace (fresh and reused process), another seed
+    /// another trace, points within bounds, a clean exit, time per message; prints a
+    /// verdict and exits 3 when it does not conform.
+    Check {
+        /// `optimizer` or `problem`.
+        #[arg(long, default_value = "optimizer", value_parser = ["optimizer", "problem"])]
+        role: String,
+        /// Evaluations per optimiser run.
+        #[arg(long, default_value_t = 200)]
+        evaluations: u64,
+        /// The dimension of the optimiser's test problem (a sphere in [-5, 5]^DIM).
+        #[arg(long, default_value_t = 5)]
+        dim: usize,
+        /// The first seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// A parameter for the plugin, `key=value` (value read as JSON, else as a string).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// The command and its arguments (after `--`).
+        #[arg(required = true, last = true)]
+        command: Vec<String>,
+    },
 }
 
 /// A problem and a point in its space (`eval`, `track`).
@@ -185,6 +215,44 @@ struct RunArgs {
     /// Quick mode: master seed (default 1).
     #[arg(long, conflicts_with = "file")]
     seed: Option<u64>,
+    /// Quick mode: an external plugin, `ID=KIND:COMMAND ARGS...` (KIND `optimizer` or
+    /// `problem`; the command split at spaces), usable by `--optimizer ID` / `--problem ID`.
+    #[arg(long = "plugin", conflicts_with = "file")]
+    plugins: Vec<String>,
+}
+
+/// Reads `--plugin ID=KIND:COMMAND ARGS...`.
+fn plugin_flag(text: &str) -> Result<(String, crate::plugin::PluginFile)> {
+    use crate::plugin::{Kind, PluginFile};
+    let fail = || Error::Experiment {
+        file: "<command line>".into(),
+        message: format!(
+            "--plugin {text:?}: write ID=KIND:COMMAND ARGS..., KIND optimizer or problem, \
+             e.g. --plugin 'js-es=optimizer:node plugins/js/one_plus_one.mjs'"
+        ),
+    };
+    let (id, rest) = text.split_once('=').ok_or_else(fail)?;
+    let (kind, command) = rest.split_once(':').ok_or_else(fail)?;
+    let kind = match kind.trim() {
+        "optimizer" => Kind::Optimizer,
+        "problem" => Kind::Problem,
+        _ => return Err(fail()),
+    };
+    let command: Vec<String> = command.split_whitespace().map(str::to_owned).collect();
+    if command.is_empty() {
+        return Err(fail());
+    }
+    let file = PluginFile {
+        kind,
+        command,
+        cwd: None,
+        env: Default::default(),
+        reuse: false,
+        memory: None,
+        deadlines: Default::default(),
+        summary: None,
+    };
+    Ok((id.trim().to_owned(), file))
 }
 
 /// Exit code of a command that did its work but whose outcome failed: `run` with a failed
@@ -352,6 +420,14 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             )?;
             Ok(if passed { Exit::Passed } else { Exit::Failed })
         }
+        Command::Plugin(PluginCommand::Check {
+            role,
+            evaluations,
+            dim,
+            seed,
+            params,
+            command,
+        }) => plugin_check(&role, (evaluations, dim), seed, &params, command),
     }
 }
 
@@ -590,6 +666,45 @@ fn report(registry: &Registry, dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// `optbench plugin check`.
+fn plugin_check(
+    role: &str,
+    (evaluations, dim): (u64, usize),
+    seed: u64,
+    params: &[String],
+    command: Vec<String>,
+) -> Result<Exit> {
+    use crate::plugin::{Kind, check};
+    let mut map = serde_json::Map::new();
+    for p in params {
+        let (k, v) = p.split_once('=').ok_or_else(|| Error::Experiment {
+            file: "<command line>".into(),
+            message: format!("--param {p:?}: write key=value"),
+        })?;
+        let v = serde_json::from_str(v).unwrap_or_else(|_| json!(v));
+        map.insert(k.to_owned(), v);
+    }
+    let options = check::CheckOptions {
+        kind: if role == "problem" {
+            Kind::Problem
+        } else {
+            Kind::Optimizer
+        },
+        command,
+        evaluations: evaluations.max(1),
+        dim,
+        seed,
+        params: map,
+    };
+    let verdict = check::check(&options, Path::new("."));
+    console::print(&format!("{verdict}\n"))?;
+    Ok(if verdict.passed() {
+        Exit::Passed
+    } else {
+        Exit::Failed
+    })
+}
+
 /// Builds an experiment from `--problem/--optimizer/--reps/--evals`.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
     let missing = |flag: &str| Error::Experiment {
@@ -626,6 +741,11 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
         optimizers: args.optimizers.iter().map(plugin).collect::<Result<_>>()?,
         views: Vec::new(),
         suites: Vec::new(),
+        plugins: args
+            .plugins
+            .iter()
+            .map(|p| plugin_flag(p))
+            .collect::<Result<_>>()?,
         downstream: Default::default(),
         report: Default::default(),
         inputs: Default::default(),

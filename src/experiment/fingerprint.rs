@@ -28,6 +28,9 @@
 //! - `budget.evaluations_per_dim` is present only when the file sets it (then
 //!   `budget.evaluations` is the largest per-run budget of the grid);
 //! - `record_format` is [`RECORD_FORMAT`];
+//! - `plugin` is present in a problem or optimiser entry only for an external plugin: its
+//!   identity (the command as written, the protocol version, the name, version and
+//!   libraries its `hello` reported), so a library upgrade changes the fingerprint;
 //! - `views` is present only when the file has `[[views]]` (so the document of an
 //!   experiment without views is unchanged): one object per view in file order,
 //!   `{"budget":{"evaluations":..,"iterations":..},"name":"fair","optimizers":[labels]}`
@@ -83,13 +86,23 @@ impl Identity<'_> {
                     .filter(|f| f.problem == p.label)
                     .map(|f| json!({"param": f.param, "value": f.value, "sha256": f.sha256}))
                     .collect();
-                json!({"label": p.label, "params": p.params, "files": files})
+                let mut entry = json!({"label": p.label, "params": p.params, "files": files});
+                if let Some(identity) = &p.plugin {
+                    entry["plugin"] = identity.clone();
+                }
+                entry
             })
             .collect();
         let mut optimizers: Vec<Value> = self
             .optimizers
             .iter()
-            .map(|o| json!({"label": o.label, "params": o.params}))
+            .map(|o| {
+                let mut entry = json!({"label": o.label, "params": o.params});
+                if let Some(identity) = &o.plugin {
+                    entry["plugin"] = identity.clone();
+                }
+                entry
+            })
             .collect();
         let by_label = |v: &Value| v["label"].as_str().unwrap_or_default().to_owned();
         problems.sort_by_key(by_label);

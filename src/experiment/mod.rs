@@ -151,6 +151,10 @@ pub struct ExperimentFile {
     pub suites: Vec<suite::SuiteFile>,
     /// Optimisers, each `id` (or `id@preset`) plus parameters.
     pub optimizers: Vec<PluginFile>,
+    /// External plugins by id (`[plugins.<id>]`, see [`crate::plugin`] and
+    /// `docs/protocol.md`), usable in `problems` and `optimizers` like built-in ids.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub plugins: BTreeMap<String, crate::plugin::PluginFile>,
     /// Comparisons at their own budgets (see the module docs); empty: one comparison of
     /// every optimiser at `[budget]`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -579,6 +583,20 @@ impl Experiment {
             ));
         }
         let report = file.report_settings(&name)?;
+        let mut file = file;
+        let owned;
+        let registry = if file.plugins.is_empty() {
+            registry
+        } else {
+            // Working directories become absolute, so the stored experiment.toml starts
+            // the plugins from anywhere.
+            for plugin in file.plugins.values_mut() {
+                let cwd = files.base().join(plugin.cwd.take().unwrap_or_default());
+                plugin.cwd = Some(std::path::absolute(&cwd).unwrap_or(cwd));
+            }
+            owned = registry.with_plugins(&file.plugins, files.base())?;
+            &owned
+        };
         let built = if file.problems.is_empty() && !file.suites.is_empty() {
             Vec::new()
         } else {

@@ -1,6 +1,6 @@
 //! `optbench plugin check CMD...`: a conformance probe of a plugin.
 //!
-//! For an optimiser, on a 5-D sphere in `[-5, 5]^5` with the given budget: the same seed
+//! For an optimiser, on the sphere in `[-5, 5]^dim` (5-D unless asked) with the given budget: the same seed
 //! gives the same trace (every point and value, bit for bit) in a reused process and in a
 //! fresh one, another seed another trace, every point within the bounds (a point outside
 //! fails the run), and the process exits cleanly when its channel is closed. For a
@@ -30,6 +30,8 @@ pub struct CheckOptions {
     pub command: Vec<String>,
     /// Evaluations per optimiser run (default 200).
     pub evaluations: u64,
+    /// The optimiser's problem dimension (default 5).
+    pub dim: usize,
     /// The first seed (the other is `seed + 1`).
     pub seed: u64,
     /// Parameters for the plugin (its defaults where absent).
@@ -155,8 +157,9 @@ fn run(
     params: &Value,
     seed: u64,
     evaluations: u64,
+    dim: usize,
 ) -> Result<(Vec<u64>, u64, u64, f64), String> {
-    let problem = Sphere::new(5);
+    let problem = Sphere::new(dim);
     let optimizer = ExternalOptimizer::new(plugin.clone(), params.clone());
     let trace = Trace::default();
     let info = RunInfo {
@@ -196,9 +199,9 @@ fn check_optimizer(
     verdict: &mut Verdict,
     file: &dyn Fn(bool) -> PluginFile,
 ) {
-    let n = options.evaluations;
+    let (n, d) = (options.evaluations, options.dim.max(1));
     let (a, b) = (options.seed, options.seed.wrapping_add(1));
-    let first = match run(plugin, params, a, n) {
+    let first = match run(plugin, params, a, n, d) {
         Ok(r) => r,
         Err(e) => {
             verdict.add(false, format!("run with seed {a}: {e}"));
@@ -229,17 +232,17 @@ fn check_optimizer(
         Err(e) => verdict.add(false, format!("{label}: {e}")),
     };
     if reusable {
-        compare(&format!("seed {a} again, reused process"), run(plugin, params, a, n), verdict, true);
+        compare(&format!("seed {a} again, reused process"), run(plugin, params, a, n, d), verdict, true);
     } else {
         verdict.add(true, "the plugin is not reusable: no reused-process check");
     }
-    compare(&format!("seed {b}"), run(plugin, params, b, n), verdict, false);
+    compare(&format!("seed {b}"), run(plugin, params, b, n, d), verdict, false);
     match Plugin::connect("checked", &file(false), cwd) {
         Ok(fresh) => {
             let fresh = Arc::new(fresh);
             // Without reuse, the run's own process is closed at its end and must exit
             // cleanly, or the run fails.
-            compare(&format!("seed {a}, fresh process"), run(&fresh, params, a, n), verdict, true);
+            compare(&format!("seed {a}, fresh process"), run(&fresh, params, a, n, d), verdict, true);
         }
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
     }

@@ -44,7 +44,17 @@ impl Optimizer for ExternalOptimizer {
     /// Draws the run's plugin seed (`rng.next_u64()`), then `x0` (one uniform draw per
     /// coordinate, [`Bounds::from_unit`]), takes a process and sends `start`.
     fn try_start(&self, bounds: &Bounds, rng: &mut Rng, _: &RunLimits) -> Result<Box<dyn Search>> {
-        let ctx = context::current();
+        let mut ctx = context::current();
+        // The plugin's own run deadline, if it is sooner than the run's.
+        if let Some(run) = self.plugin.deadlines.run {
+            let own = std::time::Duration::try_from_secs_f64(run)
+                .ok()
+                .and_then(|d| std::time::Instant::now().checked_add(d));
+            ctx.deadline = match (ctx.deadline, own) {
+                (Some(a), Some(b)) => Some(a.min(b)),
+                (a, b) => a.or(b),
+            };
+        }
         let seed: u64 = rng.next_u64();
         let x0: Vec<f64> = (0..bounds.dim())
             .map(|j| bounds.from_unit(j, rng.random()))

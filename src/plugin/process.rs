@@ -113,6 +113,8 @@ pub struct Process {
     replies: Receiver<Line>,
     log: Arc<Log>,
     reaped: bool,
+    /// Its address-space limit, named in the fault of a process that died.
+    memory: Option<u64>,
     /// Wall-clock time of the last reply.
     pub last_reply: Duration,
 }
@@ -200,6 +202,7 @@ impl Process {
             replies: rep_rx,
             log: sink,
             reaped: false,
+            memory: launch.memory,
             last_reply: Duration::ZERO,
         })
     }
@@ -245,8 +248,7 @@ impl Process {
             // A writer that is gone means a dead child: the reply side tells how it died.
             let _ = tx.send(line);
         }
-        let timeout = Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX);
-        let bytes = match self.replies.recv_timeout(timeout) {
+        let bytes = match self.receive(wait) {
             Ok(Line::Text(bytes)) => bytes,
             Ok(Line::TooLong) => {
                 return Err(Fault::protocol(
@@ -297,6 +299,31 @@ impl Process {
         Ok(value)
     }
 
+    /// The next reply line within `wait`. The plugin's exit is watched meanwhile: one that
+    /// exits while a descendant still holds its reply channel open would otherwise look
+    /// like a hang until the deadline.
+    fn receive(&mut self, wait: Wait) -> Result<Line, RecvTimeoutError> {
+        let timeout = Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX);
+        let until = Instant::now().checked_add(timeout);
+        let mut slice = Duration::from_millis(1);
+        loop {
+            let left = until.map_or(Duration::MAX, |u| u.saturating_duration_since(Instant::now()));
+            match self.replies.recv_timeout(slice.min(left)) {
+                Err(RecvTimeoutError::Timeout) if !left.is_zero() => {
+                    if sys::ended_unreaped(self.child.id()).is_some() {
+                        // One more look: a reply written just before the exit counts.
+                        return self
+                            .replies
+                            .recv_timeout(Duration::from_millis(20))
+                            .or(Ok(Line::Eof));
+                    }
+                    slice = (slice * 2).min(Duration::from_millis(50));
+                }
+                other => return other,
+            }
+        }
+    }
+
     /// The fault of a plugin whose channel ended: how it exited, if it did within a
     /// second, else that it closed the channel and kept running.
     fn ended_fault(&mut self, phase: &str) -> Fault {
@@ -328,7 +355,11 @@ impl Process {
     /// Kills the group, then pairs `fault` with what the plugin printed.
     pub fn fail(&mut self, fault: Fault) -> Failure {
         self.kill();
-        let (tail, path) = self.tail(Duration::from_millis(300));
+        let (mut tail, path) = self.tail(Duration::from_millis(300));
+        if let (Fault::Exited { .. } | Fault::Signal { .. }, Some(bytes)) = (&fault, self.memory) {
+            let limit = optbench_core::limits::Bytes(bytes);
+            tail = format!("{tail}\n(optbench: the process ran under a memory limit of {limit}, `memory`)");
+        }
         fault.with_log(tail, path.as_deref())
     }
 

@@ -20,6 +20,7 @@ pub use panic::catch;
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
 use crate::observe::{Fanout, Observer, RunInfo};
+use crate::plugin::context::RunContext;
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use optbench_core::{Measure, Problem};
 use optbench_store::grid::{Checked, read_checked};
@@ -281,6 +282,16 @@ impl Runner {
             std::fs::remove_file(results).map_err(|e| Error::io(results, e))?;
             return Ok(empty);
         }
+        if let Some(change) = plugin_change(&records, exp) {
+            return Err(Error::Experiment {
+                file: results.to_path_buf(),
+                message: format!(
+                    "{change}: the records were made by another plugin build, so resuming \
+                     would mix two algorithms; start over (`fresh`, `run --fresh`) or \
+                     write to another directory (`out`, `--out`)"
+                ),
+            });
+        }
         if !self.options.resume {
             return Err(Error::Experiment {
                 file: results.to_path_buf(),
@@ -333,6 +344,41 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
             )
         })
         .collect()
+}
+
+/// The first external plugin whose identity (command, version, libraries) differs
+/// between `records` and the experiment now, in words.
+fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<String> {
+    let now = exp
+        .optimizers
+        .iter()
+        .filter_map(|o| Some((o.label.as_str(), o.plugin.as_ref()?)));
+    for (label, identity) in now {
+        let before = records
+            .iter()
+            .filter(|(_, r)| r.optimizer == label)
+            .find_map(|(_, r)| r.plugin.as_ref()?.get("identity"));
+        if let Some(before) = before
+            && before != identity
+        {
+            let fields = ["command", "protocol", "name", "version", "libraries"];
+            let changed: Vec<String> = fields
+                .iter()
+                .filter(|k| before.get(**k) != identity.get(**k))
+                .map(|k| {
+                    let show = |v: Option<&serde_json::Value>| {
+                        v.map_or_else(|| "(none)".into(), ToString::to_string)
+                    };
+                    format!("{k} {} -> {}", show(before.get(*k)), show(identity.get(*k)))
+                })
+                .collect();
+            return Some(format!(
+                "optimizer `{label}` changed since its records were written ({})",
+                changed.join("; ")
+            ));
+        }
+    }
+    None
 }
 
 /// Sorts records into the experiment's order: problems, optimisers, repetitions.
@@ -403,16 +449,33 @@ fn execute(
     };
     observers.on_run_start(&info);
     let started = Instant::now();
-    let outcome = catch(|| {
-        drive(
-            problem,
-            job.optimizer.optimizer.as_ref(),
-            job.view.budget_for(job.problem),
-            seed,
-            generations.then_some((&observers as &dyn Observer, &info)),
-            max_seconds,
-        )
-        .map_err(|e| e.to_string())
+    let budget = job.view.budget_for(job.problem);
+    let run = match job.view.name.as_str() {
+        "" => format!("{}/{}/{}", job.problem.label, job.optimizer.label, job.rep),
+        v => format!("{v}:{}/{}/{}", job.problem.label, job.optimizer.label, job.rep),
+    };
+    // What an external plugin needs of the run (its log file, budget and deadline).
+    let context = RunContext {
+        log: Some(crate::plugin::log_path(&exp.out, &run)),
+        run,
+        evaluations: Some(budget.evaluations),
+        iterations: budget.iterations,
+        deadline: max_seconds
+            .and_then(|s| std::time::Duration::try_from_secs_f64(s).ok())
+            .map(|d| started + d),
+    };
+    let outcome = crate::plugin::context::scope(context, || {
+        catch(|| {
+            drive(
+                problem,
+                job.optimizer.optimizer.as_ref(),
+                budget,
+                seed,
+                generations.then_some((&observers as &dyn Observer, &info)),
+                max_seconds,
+            )
+            .map_err(|e| e.to_string())
+        })
     })
     .and_then(|run| run);
     let mut record = RunRecord {

@@ -58,6 +58,11 @@ impl Locator {
         Locator::default()
     }
 
+    /// The directory relative paths start from (empty: the current directory).
+    pub fn base(&self) -> &Path {
+        &self.base
+    }
+
     /// Relative to the directory of `file`, with `copies` (`[inputs]`: value as written
     /// to a path relative to `file`'s directory).
     pub fn beside(file: &Path, copies: &BTreeMap<String, PathBuf>) -> Self {

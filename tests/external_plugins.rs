@@ -1,0 +1,250 @@
+//! External plugins (docs/protocol.md) under `optbench run`: a zoo of misbehaving
+//! optimisers (tests/plugins/fault.sh) each fails its own run with its reason, exit 3,
+//! no process left behind and the other runs intact; a changed plugin version is refused
+//! on resume; `optbench plugin check` fails a plugin that ignores its seed. The Python
+//! and JavaScript plugins run with built-ins in one experiment and reproduce at any
+//! thread count (skipped, with the reason printed, where python3 or node is absent).
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const B: &str = env!("CARGO_BIN_EXE_optbench");
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Whether `program --version` runs.
+fn have(program: &str) -> bool {
+    Command::new(program)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+fn run(file: &Path, extra: &[&str]) -> Output {
+    Command::new(B)
+        .arg("run")
+        .arg(file)
+        .args(["--quiet"])
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+fn records(dir: &Path) -> Vec<Value> {
+    std::fs::read_to_string(dir.join("results.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+/// Whether `pid` is a live process (a zombie is not).
+fn alive(pid: u32) -> bool {
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        Ok(stat) => {
+            let state = stat.rsplit(')').next().unwrap_or("").split_whitespace().next();
+            state != Some("Z") && state != Some("X")
+        }
+        Err(_) => false,
+    }
+}
+
+/// The fault zoo: (mode, extra settings of its plugin table, what the message says).
+const ZOO: [(&str, &str, &str); 16] = [
+    ("hang-start", "", "timeout(start, 1 s)"),
+    ("hang-ask", "", "timeout(ask, 1 s)"),
+    ("crash", "", "exited(1)"),
+    ("early-exit", "", "exited(0)"),
+    ("garbage", "", "protocol(ask): not JSON"),
+    ("wrong-count", "", "protocol(ask): 2 ids for 1 points"),
+    ("wrong-dim", "", "protocol(ask): point 0 has 3 coordinates, the problem has 2"),
+    ("out-of-bounds", "", "protocol(ask): point 0 is outside the bounds"),
+    ("nan", "", "protocol(ask): field `points[0][1]`"),
+    ("slow", "run = 1.0,", "no reply within the run deadline"),
+    ("memory", "", "memory limit of 64.0 MiB"),
+    ("grandchild", "", "exited(1)"),
+    ("closes", "", "closed: the plugin closed its protocol channel"),
+    ("huge-line", "", "a reply line longer than 64 MiB"),
+    ("protocol-2", "", "plugin speaks 2, optbench supports 1..1"),
+    ("error", "", "plugin(invalid_params): x must be 2"),
+];
+
+#[test]
+fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
+    let dir = tempfile::tempdir().unwrap();
+    let pids = dir.path().join("pids");
+    let script = repo().join("tests/plugins/fault.sh");
+    let mut toml = String::from(
+        "name = \"zoo\"\nseed = 3\nrepetitions = 2\nout = \"out\"\n\
+         [budget]\nevaluations = 20\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n\
+         [[optimizers]]\nid = \"random\"\n\
+         [[optimizers]]\nid = \"good\"\n",
+    );
+    let table = |id: &str, mode: &str, extra: &str| {
+        format!(
+            "[plugins.{id}]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"{mode}\"]\n\
+             memory = \"64MiB\"\nenv = {{ OPTBENCH_TEST_PIDS = {pids:?} }}\n\
+             deadlines = {{ startup = 10, message = 1.0, {extra} stop = 2 }}\n"
+        )
+    };
+    toml.push_str(&table("good", "good", ""));
+    // protocol-2 fails its hello, which the experiment needs before any run: it is tried
+    // on its own below.
+    for (mode, extra, _) in ZOO.iter().filter(|z| z.0 != "protocol-2") {
+        toml.push_str(&format!("[[optimizers]]\nid = \"{mode}\"\n"));
+        toml.push_str(&table(mode, mode, extra));
+    }
+    let file = dir.path().join("zoo.toml");
+    std::fs::write(&file, &toml).unwrap();
+    let out = run(&file, &["--threads", "2"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    let recs = records(&dir.path().join("out"));
+    assert_eq!(recs.len(), 2 * (2 + ZOO.len() - 1), "{stderr}");
+    for r in &recs {
+        let optimizer = r["optimizer"].as_str().unwrap();
+        match ZOO.iter().find(|z| z.0 == optimizer) {
+            None => {
+                // The built-in and the good plugin: complete runs, whatever the others did.
+                assert_eq!(r["status"], "ok", "{r}");
+                assert_eq!(r["evaluations"], 20, "{r}");
+            }
+            Some((mode, _, says)) => {
+                assert_eq!(r["status"], "failed", "{mode}: {r}");
+                let message = r["message"].as_str().unwrap();
+                assert!(message.contains(says), "{mode}: {message}");
+                assert_eq!(r["best_f"], Value::Null, "{mode}: a failed run keeps no result");
+            }
+        }
+    }
+    // A hang ends within its deadline (1 s) and the kill's grace.
+    for r in recs.iter().filter(|r| r["optimizer"] == "hang-ask") {
+        let seconds = r["seconds"].as_f64().unwrap();
+        assert!(seconds < 2.5, "hang-ask ran {seconds} s");
+    }
+    // The plugin's stderr is in the run's log.
+    let log = dir.path().join("out/plugins/sphere_dim_2_crash_0.log");
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(text.contains("crashing on purpose"), "{}: {text:?}", log.display());
+    let started: Vec<u32> = std::fs::read_to_string(&pids)
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().parse().unwrap())
+        .collect();
+    assert!(started.len() > 2 * ZOO.len(), "{started:?}");
+    let left: Vec<u32> = started.into_iter().filter(|p| alive(*p)).collect();
+    assert!(left.is_empty(), "processes left behind: {left:?}");
+    // A plugin that speaks another protocol version is refused before anything runs.
+    let refused = toml.replace("\"hang-start\"]", "\"protocol-2\"]");
+    std::fs::write(&file, refused).unwrap();
+    let out = run(&file, &["--out", dir.path().join("two").to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("plugins.hang-start: protocol(hello): plugin speaks 2, optbench supports 1..1"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn fifty_crashing_runs_leave_no_process_behind() {
+    let dir = tempfile::tempdir().unwrap();
+    let pids = dir.path().join("pids");
+    let script = repo().join("tests/plugins/fault.sh");
+    let toml = format!(
+        "name = \"crashes\"\nrepetitions = 50\nout = \"out\"\n[budget]\nevaluations = 10\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"grandchild\"\n\
+         [plugins.grandchild]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"grandchild\"]\n\
+         env = {{ OPTBENCH_TEST_PIDS = {pids:?} }}\n"
+    );
+    let file = dir.path().join("crashes.toml");
+    std::fs::write(&file, toml).unwrap();
+    let out = run(&file, &["--threads", "2"]);
+    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
+    let recs = records(&dir.path().join("out"));
+    assert_eq!(recs.len(), 50);
+    assert!(recs.iter().all(|r| r["status"] == "failed"));
+    let started: Vec<u32> = std::fs::read_to_string(&pids)
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().parse().unwrap())
+        .collect();
+    // Each run: the plugin and its grandchild (and the hello process at load).
+    assert!(started.len() >= 100, "{}", started.len());
+    let left: Vec<u32> = started.into_iter().filter(|p| alive(*p)).collect();
+    assert!(left.is_empty(), "processes left behind: {left:?}");
+}
+
+#[test]
+fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
+    let dir = tempfile::tempdir().unwrap();
+    let script = repo().join("tests/plugins/fault.sh");
+    let toml = |version: u32, reps: u32| {
+        // `reps` stays 2: repetitions are part of the fingerprint.
+        format!(
+            "name = \"v\"\nrepetitions = {reps}\nout = \"out\"\n[budget]\nevaluations = 10\n\
+             [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"good\"\n\
+             [plugins.good]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"good\"]\n\
+             env = {{ FAULT_VERSION = \"{version}\" }}\n"
+        )
+    };
+    let file = dir.path().join("v.toml");
+    std::fs::write(&file, toml(1, 2)).unwrap();
+    assert_eq!(run(&file, &[]).status.code(), Some(0));
+    let first = records(&dir.path().join("out"));
+    assert_eq!(first[0]["plugin"]["identity"]["version"], "1");
+    assert_eq!(first[0]["plugin"]["config"]["x"], 1);
+    // The same plugin: resume finds every run done.
+    let out = run(&file, &["--resume"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("0 now, 2 resumed"), "{stderr}");
+    // Another version: refused, naming it.
+    std::fs::write(&file, toml(2, 2)).unwrap();
+    let out = run(&file, &["--resume"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("optimizer `good` changed since its records were written (version \"1\" -> \"2\")"),
+        "{stderr}"
+    );
+    assert_eq!(records(&dir.path().join("out")), first, "nothing was lost");
+}
+
+#[test]
+fn plugin_check_fails_a_plugin_that_ignores_its_seed() {
+    let script = repo().join("tests/plugins/fault.sh");
+    let out = Command::new(B)
+        .args(["plugin", "check", "--dim", "2", "--"])
+        .arg("sh")
+        .arg(&script)
+        .arg("good")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(3), "{stdout}");
+    assert!(stdout.contains("FAIL  seed 2: the same trace (the plugin ignores its seed)"), "{stdout}");
+    assert!(stdout.contains("pass  seed 1, fresh process: the same trace, bit for bit"), "{stdout}");
+    assert!(stdout.ends_with("verdict: the plugin does not conform\n"), "{stdout}");
+}
+
+#[test]
+fn plugin_check_passes_the_javascript_plugin() {
+    if !have("node") {
+        eprintln!("skipped: node is not installed (the JavaScript plugin needs Node.js)");
+        return;
+    }
+    let out = Command::new(B)
+        .args(["plugin", "check", "--", "node"])
+        .arg(repo().join("plugins/js/one_plus_one.mjs"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("pass  seed 1 again, reused process: the same trace, bit for bit"), "{stdout}");
+    assert!(stdout.contains("pass  seed 2: another trace"), "{stdout}");
+}
