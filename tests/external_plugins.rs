@@ -248,3 +248,161 @@ fn plugin_check_passes_the_javascript_plugin() {
     assert!(stdout.contains("pass  seed 1 again, reused process: the same trace, bit for bit"), "{stdout}");
     assert!(stdout.contains("pass  seed 2: another trace"), "{stdout}");
 }
+
+/// The Python of the plugin adapters: `OPTBENCH_PLUGINS_PYTHON`, else `.venv/plugins`
+/// (made by `.ci/run`), if it imports cma, nevergrad and scipy.
+fn adapters_python() -> Option<PathBuf> {
+    let python = std::env::var_os("OPTBENCH_PLUGINS_PYTHON")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join(".venv/plugins/bin/python"));
+    let ok = Command::new(&python)
+        .args(["-c", "import cma, nevergrad, scipy, optbench_plugin"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    ok.then_some(python)
+}
+
+/// Records without their only non-reproducible field.
+fn reproducible(dir: &Path) -> Vec<Value> {
+    let mut recs = records(dir);
+    for r in &mut recs {
+        r.as_object_mut().unwrap().remove("seconds");
+    }
+    recs.sort_by_key(|r| (r["problem"].to_string(), r["optimizer"].to_string(), r["rep"].as_u64()));
+    recs
+}
+
+/// An experiment with built-in, Python and JavaScript plugins side by side (and the
+/// pycma, nevergrad and SciPy adapters when `adapters` names their Python).
+fn mixed_experiment(adapters: Option<&Path>) -> String {
+    let python_path = repo().join("python");
+    let env = format!("env = {{ PYTHONPATH = {python_path:?} }}");
+    let mut toml = format!(
+        "name = \"mixed\"\nseed = 11\nrepetitions = 2\nout = \"out\"\n[budget]\nevaluations = 300\n\
+         [[problems]]\nid = \"sphere\"\ndim = 4\n\
+         [[problems]]\nid = \"py-quadratic\"\ndim = 4\ncenter = 0.25\n\
+         [plugins.py-quadratic]\nkind = \"problem\"\n\
+         command = [\"python3\", \"-m\", \"optbench_plugin.problems.quadratic\"]\n{env}\n\
+         [[optimizers]]\nid = \"random\"\n\
+         [[optimizers]]\nid = \"py-random\"\nbatch = 7\n\
+         [plugins.py-random]\nkind = \"optimizer\"\nreuse = true\n\
+         command = [\"python3\", \"-m\", \"optbench_plugin.adapters.random_search\"]\n{env}\n"
+    );
+    if have("node") {
+        let js = repo().join("plugins/js/one_plus_one.mjs");
+        toml.push_str(&format!(
+            "[[optimizers]]\nid = \"js-es\"\n[plugins.js-es]\nkind = \"optimizer\"\nreuse = true\n\
+             command = [\"node\", {js:?}]\n"
+        ));
+    }
+    if let Some(py) = adapters {
+        for (id, module, params) in [
+            ("py-cma", "cma", "popsize = 8\n"),
+            ("ng-de", "nevergrad", "optimizer = \"TwoPointsDE\"\nnum_workers = 5\n"),
+            ("scipy-de", "scipy", "method = \"differential_evolution\"\n"),
+        ] {
+            toml.push_str(&format!(
+                "[[optimizers]]\nid = \"{id}\"\n{params}[plugins.{id}]\nkind = \"optimizer\"\nreuse = true\n\
+                 command = [{py:?}, \"-m\", \"optbench_plugin.adapters.{module}\"]\n"
+            ));
+        }
+    }
+    toml
+}
+
+#[test]
+fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_thread_count() {
+    if !have("python3") {
+        eprintln!("skipped: python3 is not installed (the Python plugins need it)");
+        return;
+    }
+    let adapters = adapters_python();
+    if adapters.is_none() {
+        eprintln!(
+            "pycma, nevergrad and SciPy adapters skipped: no .venv/plugins with them \
+             (python3 -m venv .venv/plugins && .venv/plugins/bin/pip install './python[all]')"
+        );
+    }
+    if !have("node") {
+        eprintln!("JavaScript plugin skipped: node is not installed");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mixed.toml");
+    std::fs::write(&file, mixed_experiment(adapters.as_deref())).unwrap();
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let out_dir = dir.path().join(format!("t{threads}"));
+        let out = run(&file, &["--threads", threads, "--out", out_dir.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        outs.push(out_dir);
+    }
+    let one = reproducible(&outs[0]);
+    assert_eq!(one, reproducible(&outs[1]), "records differ between 1 and 2 threads");
+    let optimizers = if adapters.is_some() { 6 } else { 3 } - usize::from(!have("node"));
+    assert_eq!(one.len(), 2 * 2 * optimizers);
+    for r in &one {
+        assert_eq!(r["status"], "ok", "{r}");
+        assert_eq!(r["evaluations"], 300, "{r}");
+        let external = r["optimizer"] != "random";
+        assert_eq!(r["plugin"].is_object(), external, "{r}");
+        if r["problem"].as_str().unwrap().starts_with("py-quadratic") {
+            // The Python problem's value and quality measure, from the closed form
+            // f = |x - c|^2 (Python sums with math.fsum, so within an ulp or two).
+            let x: Vec<f64> = r["best_x"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let f: f64 = x.iter().map(|v| (v - 0.25) * (v - 0.25)).sum();
+            let best = r["best_f"].as_f64().unwrap();
+            assert!((best - f).abs() <= 4.0 * f64::EPSILON * f, "{best} vs {f}: {r}");
+            assert_eq!(r["optimum"], 0.0);
+            let norm = r["quality"]["norm"].as_f64().unwrap();
+            assert!((norm - f.sqrt()).abs() <= 1e-12 * (1.0 + norm), "{r}");
+        }
+    }
+    // Another repetition is another run: the Python random search draws other points.
+    let py: Vec<&Value> = one
+        .iter()
+        .filter(|r| r["optimizer"].as_str().unwrap().starts_with("py-random"))
+        .collect();
+    assert_ne!(py[0]["best_x"], py[1]["best_x"]);
+    assert_eq!(py[0]["plugin"]["config"]["batch"], 7);
+    // Resume: drop the last three records, resume, and the directory is whole again.
+    let results = outs[0].join("results.jsonl");
+    let text = std::fs::read_to_string(&results).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    std::fs::write(&results, lines[..lines.len() - 3].join("\n") + "\n").unwrap();
+    let out = run(&file, &["--resume", "--out", outs[0].to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("3 now"), "{stderr}");
+    assert_eq!(reproducible(&outs[0]), one, "a resumed run differs");
+}
+
+#[test]
+fn plugin_check_passes_the_python_adapters() {
+    let Some(python) = adapters_python() else {
+        eprintln!(
+            "skipped: no .venv/plugins with cma, nevergrad and scipy \
+             (python3 -m venv .venv/plugins && .venv/plugins/bin/pip install './python[all]')"
+        );
+        return;
+    };
+    for (module, params) in [
+        ("random_search", vec![]),
+        ("cma", vec![]),
+        ("nevergrad", vec!["--param", "optimizer=TwoPointsDE"]),
+        ("scipy", vec![]),
+    ] {
+        let out = Command::new(B)
+            .args(["plugin", "check"])
+            .args(&params)
+            .arg("--")
+            .arg(&python)
+            .args(["-m", &format!("optbench_plugin.adapters.{module}")])
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{module}: {stdout}");
+        assert!(stdout.contains("pass  seed 1 again, reused process: the same trace"), "{module}: {stdout}");
+        assert!(stdout.contains("pass  seed 2: another trace"), "{module}: {stdout}");
+    }
+}
