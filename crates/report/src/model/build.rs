@@ -116,6 +116,7 @@ pub(crate) fn build(
             figures: checks.figure_notes.clone(),
         },
         suite: crate::suite_ecdf::cells(a),
+        plugins: super::plugins::plugins(records),
         aggregate: super::aggregate::aggregated(a, settings.per_problem)
             .then(|| super::aggregate::build(a, &settings.target_precisions)),
         problems,

@@ -15,6 +15,7 @@
 mod across;
 pub(crate) mod aggregate;
 mod build;
+mod plugins;
 mod quality;
 
 pub(crate) use across::{BayesRow, ProfilesModel, SignedRankModel};
@@ -75,6 +76,9 @@ pub(crate) struct ViewModel {
     /// The view's name (empty without views).
     #[serde(skip)]
     pub(crate) view: String,
+    /// What each external plugin ran (none for built-in optimisers).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub(crate) plugins: Vec<plugins::PluginModel>,
     /// Records of the view.
     pub(crate) runs: usize,
     /// Of which failed.

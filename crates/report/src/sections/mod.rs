@@ -16,6 +16,7 @@ mod aggregate;
 mod downstream;
 mod figures;
 mod overview;
+mod plugins;
 mod power;
 mod profiles;
 mod quality;
@@ -137,6 +138,7 @@ pub(crate) fn view(
         figures::section(&mut d, v);
     }
     suite::section(&mut d, v);
+    plugins::section(&mut d, v);
     d.blocks
 }
 
