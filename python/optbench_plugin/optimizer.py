@@ -196,6 +196,9 @@ class OptimizerSession(Session):
             raise PluginError("tell: expected %d values, got %r" % (len(ids), raw))
         values = []
         for v in raw:
+            if type(v) is float:
+                values.append(v if math.isfinite(v) else math.inf)
+                continue
             if v is not None and not is_real(v):
                 raise PluginError("tell: value %r is not a number or null" % (v,))
             values.append(float(v) if v is not None and math.isfinite(v) else math.inf)

@@ -7,6 +7,7 @@ raises for a bad request or a failing plugin: those become ``error`` replies
 
 import json
 import math
+import operator
 import numbers
 import sys
 import traceback
@@ -48,6 +49,10 @@ def finite_vector(value, dim, what):
         raise PluginError("%s is %r, not a list of numbers" % (what, value)) from None
     if len(coords) != dim:
         raise PluginError("%s has %d coordinates, expected %d" % (what, len(coords), dim))
+    # The common case, plain floats, checked at C speed; anything else coordinate by
+    # coordinate (numpy scalars, ints, and the error messages).
+    if all(type(c) is float for c in coords) and all(map(math.isfinite, coords)):
+        return coords
     out = []
     for i, c in enumerate(coords):
         if not is_real(c) or not math.isfinite(c):
@@ -65,6 +70,8 @@ def check_box(lower, upper, what):
 
 def check_in_box(point, lower, upper, what):
     """Raise PluginError(internal) if ``point`` leaves the box."""
+    if all(map(operator.le, lower, point)) and all(map(operator.le, point, upper)):
+        return
     for i, (c, lo, hi) in enumerate(zip(point, lower, upper)):
         if not lo <= c <= hi:
             raise PluginError("%s coordinate %d = %r is outside [%r, %r]" % (what, i, c, lo, hi))

@@ -7,12 +7,12 @@ use super::sys::{self, Ended};
 use serde_json::Value;
 use std::collections::{BTreeMap, VecDeque};
 use std::fs::File;
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
 use std::os::fd::AsRawFd;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::mpsc::{Receiver, RecvTimeoutError, SyncSender, sync_channel};
+use std::sync::mpsc::RecvTimeoutError;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
 
@@ -109,8 +109,14 @@ impl Log {
 /// A running plugin. Dropping it kills its process group.
 pub struct Process {
     child: Child,
-    requests: Option<SyncSender<Vec<u8>>>,
-    replies: Receiver<Line>,
+    /// Our end of the child's descriptor 3 (non-blocking); `None` once closed.
+    requests: Option<std::io::PipeWriter>,
+    /// Our end of the child's descriptor 4 (non-blocking).
+    replies: std::io::PipeReader,
+    /// Bytes read from `replies` and not yet returned as lines.
+    pending: Vec<u8>,
+    /// Set once `replies` reached end of file or failed.
+    ended: Option<Line>,
     log: Arc<Log>,
     reaped: bool,
     /// Its address-space limit, named in the fault of a process that died.
@@ -185,21 +191,17 @@ impl Process {
             }
             log_sink.finish();
         });
-        let (req_tx, req_rx) = sync_channel::<Vec<u8>>(1);
-        std::thread::spawn(move || {
-            let mut w = req_w;
-            for line in req_rx {
-                if w.write_all(&line).and_then(|()| w.flush()).is_err() {
-                    break;
-                }
-            }
-        });
-        let (rep_tx, rep_rx) = sync_channel::<Line>(1);
-        std::thread::spawn(move || read_lines(rep_r, &rep_tx));
+        let nonblocking = |fd| {
+            sys::set_nonblocking(fd).map_err(|e| Fault::Spawn(format!("no pipe: {e}")).with_log(String::new(), None))
+        };
+        nonblocking(req_w.as_raw_fd())?;
+        nonblocking(rep_r.as_raw_fd())?;
         Ok(Process {
             child,
-            requests: Some(req_tx),
-            replies: rep_rx,
+            requests: Some(req_w),
+            replies: rep_r,
+            pending: Vec::new(),
+            ended: None,
             log: sink,
             reaped: false,
             memory: launch.memory,
@@ -244,11 +246,16 @@ impl Process {
     ) -> Result<Value, Fault> {
         let mut line = message.to_string().into_bytes();
         line.push(b'\n');
-        if let Some(tx) = &self.requests {
-            // A writer that is gone means a dead child: the reply side tells how it died.
-            let _ = tx.send(line);
+        let until = Instant::now()
+            .checked_add(Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX));
+        if !self.send(&line, until) {
+            return Err(Fault::Timeout {
+                phase: phase.to_owned(),
+                seconds: wait.seconds,
+                deadline: wait.deadline,
+            });
         }
-        let bytes = match self.receive(wait) {
+        let bytes = match self.receive(until) {
             Ok(Line::Text(bytes)) => bytes,
             Ok(Line::TooLong) => {
                 return Err(Fault::protocol(
@@ -299,27 +306,75 @@ impl Process {
         Ok(value)
     }
 
-    /// The next reply line within `wait`. The plugin's exit is watched meanwhile: one that
-    /// exits while a descendant still holds its reply channel open would otherwise look
-    /// like a hang until the deadline.
-    fn receive(&mut self, wait: Wait) -> Result<Line, RecvTimeoutError> {
-        let timeout = Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX);
-        let until = Instant::now().checked_add(timeout);
+    /// Writes `line` before `until`; false if the plugin did not take it in time. A
+    /// plugin that is gone (a broken pipe) takes it: the reply side then tells how it died.
+    fn send(&mut self, mut line: &[u8], until: Option<Instant>) -> bool {
+        let Some(w) = self.requests.as_mut() else {
+            return true;
+        };
+        while !line.is_empty() {
+            match w.write(line) {
+                Ok(n) => line = &line[n..],
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+                    let left = until.map_or(Duration::from_millis(50), |u| {
+                        u.saturating_duration_since(Instant::now())
+                    });
+                    if left.is_zero() {
+                        return false;
+                    }
+                    sys::wait_ready(w.as_raw_fd(), true, millis(left.min(Duration::from_millis(50))));
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(_) => return true,
+            }
+        }
+        true
+    }
+
+    /// The next reply line before `until`. The plugin's exit is watched meanwhile: one
+    /// that exits while a descendant still holds its reply channel open would otherwise
+    /// look like a hang until the deadline.
+    fn receive(&mut self, until: Option<Instant>) -> Result<Line, RecvTimeoutError> {
         let mut slice = Duration::from_millis(1);
+        let mut chunk = [0u8; 1 << 16];
         loop {
-            let left = until.map_or(Duration::MAX, |u| u.saturating_duration_since(Instant::now()));
-            match self.replies.recv_timeout(slice.min(left)) {
-                Err(RecvTimeoutError::Timeout) if !left.is_zero() => {
-                    if sys::ended_unreaped(self.child.id()).is_some() {
+            if let Some(i) = self.pending.iter().position(|&b| b == b'\n') {
+                let mut line: Vec<u8> = self.pending.drain(..=i).collect();
+                line.pop();
+                return Ok(Line::Text(line));
+            }
+            if self.pending.len() > MAX_LINE {
+                return Ok(Line::TooLong);
+            }
+            if let Some(end) = self.ended.take() {
+                return Ok(match end {
+                    Line::Eof if !self.pending.is_empty() => {
+                        self.ended = Some(Line::Eof);
+                        Line::Text(std::mem::take(&mut self.pending))
+                    }
+                    other => other,
+                });
+            }
+            match self.replies.read(&mut chunk) {
+                Ok(0) => self.ended = Some(Line::Eof),
+                Ok(n) => self.pending.extend_from_slice(&chunk[..n]),
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+                    let left = until.map_or(Duration::MAX, |u| u.saturating_duration_since(Instant::now()));
+                    if left.is_zero() {
+                        return Err(RecvTimeoutError::Timeout);
+                    }
+                    if !sys::wait_ready(self.replies.as_raw_fd(), false, millis(slice.min(left)))
+                        && sys::ended_unreaped(self.child.id()).is_some()
+                    {
                         // One more look: a reply written just before the exit counts.
-                        return self
-                            .replies
-                            .recv_timeout(Duration::from_millis(20))
-                            .or(Ok(Line::Eof));
+                        if !sys::wait_ready(self.replies.as_raw_fd(), false, 20) {
+                            return Ok(Line::Eof);
+                        }
                     }
                     slice = (slice * 2).min(Duration::from_millis(50));
                 }
-                other => return other,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => self.ended = Some(Line::Failed(format!("reading the reply: {e}"))),
             }
         }
     }
@@ -450,30 +505,9 @@ impl Drop for Process {
     }
 }
 
-/// Reads reply lines of at most [`MAX_LINE`] bytes into `tx` until end of file.
-fn read_lines(pipe: std::io::PipeReader, tx: &SyncSender<Line>) {
-    let mut r = BufReader::with_capacity(1 << 16, pipe);
-    loop {
-        let mut buf = Vec::new();
-        let line = match (&mut r)
-            .take(MAX_LINE as u64 + 1)
-            .read_until(b'\n', &mut buf)
-        {
-            Ok(0) => Line::Eof,
-            Ok(_) if buf.last() == Some(&b'\n') => {
-                buf.pop();
-                Line::Text(buf)
-            }
-            Ok(_) if buf.len() > MAX_LINE => Line::TooLong,
-            // The last line, without its newline.
-            Ok(_) => Line::Text(buf),
-            Err(e) => Line::Failed(format!("reading the reply: {e}")),
-        };
-        let last = matches!(line, Line::Eof | Line::TooLong | Line::Failed(_));
-        if tx.send(line).is_err() || last {
-            return;
-        }
-    }
+/// `d` in whole milliseconds for poll (at least 1, at most `i32::MAX`).
+fn millis(d: Duration) -> i32 {
+    i32::try_from(d.as_millis().max(1)).unwrap_or(i32::MAX)
 }
 
 /// The start of a reply, for an error message.

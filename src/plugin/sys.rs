@@ -74,3 +74,29 @@ pub(super) fn ended_unreaped(pid: u32) -> Option<Ended> {
         })
     }
 }
+
+/// Makes `fd` non-blocking (so a read or write never waits: the host polls instead).
+pub(super) fn set_nonblocking(fd: RawFd) -> io::Result<()> {
+    // SAFETY: fcntl on a descriptor this process owns; no memory is touched.
+    unsafe {
+        let flags = libc::fcntl(fd, libc::F_GETFL);
+        if flags < 0 || libc::fcntl(fd, libc::F_SETFL, flags | libc::O_NONBLOCK) < 0 {
+            return Err(io::Error::last_os_error());
+        }
+    }
+    Ok(())
+}
+
+/// Waits up to `millis` for `fd` to be readable (`out` false) or writable (`out` true);
+/// whether it is (a hang-up or error counts as ready: the next read or write says which).
+pub(super) fn wait_ready(fd: RawFd, out: bool, millis: i32) -> bool {
+    let events = if out { libc::POLLOUT } else { libc::POLLIN };
+    let mut p = libc::pollfd {
+        fd,
+        events,
+        revents: 0,
+    };
+    // SAFETY: poll reads and writes only `p`, which lives for the call.
+    let n = unsafe { libc::poll(&mut p, 1, millis) };
+    n > 0
+}
