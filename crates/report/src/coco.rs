@@ -359,7 +359,7 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
         }
         let folder = slugs.make(optimizer);
         let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
-        let base = dir.join("coco").join(&folder);
+        let base = dir.join(optbench_store::layout::COCO_DIR).join(&folder);
         // Written in parallel, listed in order.
         let paths: Vec<PathBuf> = files(&folder, &info, &runs)
             .into_par_iter()

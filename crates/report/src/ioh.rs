@@ -180,7 +180,7 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
                     }).collect::<Vec<_>>(),
                 }],
             });
-            let base = dir.join("ioh").join(folder);
+            let base = dir.join(optbench_store::layout::IOH_DIR).join(folder);
             let meta_path = base.join(format!("IOHprofiler_f{fid}_{name}.json"));
             let text = serde_json::to_string_pretty(&meta).unwrap_or_default();
             write_derived(&meta_path, |w| w.write_all(text.as_bytes()))?;

@@ -260,6 +260,7 @@ pub fn render(
         model: &report,
         doc: &document,
         first: analyses.first(),
+        export_inputs: std::sync::OnceLock::new(),
     };
     let mut out = Rendered {
         warnings: document.warnings.clone(),

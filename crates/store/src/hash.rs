@@ -72,6 +72,41 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
         .collect()
 }
 
+/// SHA-256 fed piece by piece, for a hash of contents that are never one buffer (the
+/// inputs of an export: see the report's exports).
+///
+/// ```
+/// let mut h = optbench_store::hash::Sha256Stream::default();
+/// h.update(b"a");
+/// h.update(b"bc");
+/// assert_eq!(h.hex(), optbench_store::hash::sha256_hex(b"abc"));
+/// ```
+#[derive(Debug, Clone, Default)]
+pub struct Sha256Stream(Sha256);
+
+impl Sha256Stream {
+    /// Feeds `bytes`.
+    pub fn update(&mut self, bytes: &[u8]) {
+        self.0.update(bytes);
+    }
+
+    /// Feeds `bytes` prefixed with their length (so no two sequences of parts share an
+    /// encoding).
+    pub fn part(&mut self, bytes: &[u8]) {
+        self.0.update((bytes.len() as u64).to_le_bytes());
+        self.0.update(bytes);
+    }
+
+    /// The hash as 64 lower-case hex digits.
+    pub fn hex(self) -> String {
+        self.0
+            .finalize()
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,9 +1,21 @@
 //! The interoperable exports of the first view's runs: IOHprofiler (IOHanalyzer,
 //! iohinspector) and COCO (cocopp). See the `ioh` and `coco` modules.
+//!
+//! Each export is rewritten only when its inputs changed: a stamp in its folder holds the
+//! hash of what it reads and the files it wrote (see the `stamp` module for the rule).
 
-use super::{Context, Output};
+use super::{Context, Output, stamp};
 use optbench_store::Result;
+use optbench_store::layout::{COCO_DIR, IOH_DIR};
 use std::path::PathBuf;
+
+/// The IOH export's format version, in its stamp: bump it when `ioh::export` writes
+/// other bytes for the same inputs.
+const IOH_FORMAT: u32 = 1;
+
+/// The COCO export's format version, in its stamp: bump it when `coco::export` writes
+/// other bytes for the same inputs.
+const COCO_FORMAT: u32 = 1;
 
 /// `ioh/`: the runs in the IOHprofiler format.
 pub(crate) struct Ioh;
@@ -11,16 +23,37 @@ pub(crate) struct Ioh;
 /// `coco/`: the bbob runs in the COCO format.
 pub(crate) struct Coco;
 
+/// A stamp's format line: the export, its format version and this crate's version.
+fn format(export: &str, version: u32) -> String {
+    format!("{export} {version} optbench {}", env!("CARGO_PKG_VERSION"))
+}
+
 impl Output for Ioh {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        cx.first
-            .map_or_else(|| Ok(Vec::new()), |a| crate::ioh::export(cx.dir, a))
+        let Some(a) = cx.first else {
+            return Ok(Vec::new());
+        };
+        let inputs = cx.export_inputs();
+        stamp::write_or_keep(
+            &cx.dir.join(IOH_DIR),
+            &format("ioh", IOH_FORMAT),
+            &inputs,
+            || crate::ioh::export(cx.dir, a),
+        )
     }
 }
 
 impl Output for Coco {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        cx.first
-            .map_or_else(|| Ok(Vec::new()), |a| crate::coco::export(cx.dir, a))
+        let Some(a) = cx.first else {
+            return Ok(Vec::new());
+        };
+        let inputs = cx.export_inputs();
+        stamp::write_or_keep(
+            &cx.dir.join(COCO_DIR),
+            &format("coco", COCO_FORMAT),
+            &inputs,
+            || crate::coco::export(cx.dir, a),
+        )
     }
 }

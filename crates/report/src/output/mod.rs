@@ -4,7 +4,8 @@
 //! [`all`] lists the outputs a report writes, in order; [`super::render`] fans the
 //! document out to each. An output reads the [`Context`] only: the model, the drawn
 //! document and, for the exports that need every run's trace (IOH, COCO), the analysis
-//! of the first view. None runs plugin code.
+//! of the first view. None runs plugin code. The exports are rewritten only when their
+//! inputs changed (a stamp in `ioh/` and `coco/`; the rule is in the `stamp` module).
 //!
 //! # Adding an output format
 //! 1. Write a unit struct implementing [`Output`] in a module of its own here (see
@@ -18,6 +19,7 @@ mod charts;
 mod exports;
 mod html;
 mod markdown;
+mod stamp;
 mod summary;
 mod tables;
 
@@ -40,6 +42,8 @@ pub struct Context<'a> {
     pub(crate) doc: &'a Document,
     /// The analysis of the first view (the exports need every run's trace).
     pub(crate) first: Option<&'a Analysis<'a>>,
+    /// The hash of the exports' inputs, computed once for both (see `stamp`).
+    pub(crate) export_inputs: std::sync::OnceLock<String>,
 }
 
 impl Context<'_> {
@@ -64,6 +68,13 @@ impl Context<'_> {
         let path = self.dir.join(relative);
         write_derived(&path, |w| w.write_all(bytes))?;
         Ok(path)
+    }
+
+    /// The hash of what the exports read of the first view (`stamp::inputs`).
+    pub(crate) fn export_inputs(&self) -> String {
+        self.export_inputs
+            .get_or_init(|| self.first.map(stamp::inputs).unwrap_or_default())
+            .clone()
     }
 }
 
