@@ -10,8 +10,8 @@ use optbench_stats::{
 use optbench_store::best::best_run;
 pub use optbench_store::best::final_value;
 use optbench_store::record::{RunRecord, Status};
-use optbench_store::validation::{ProblemInfo, ValidationSet};
-use std::collections::BTreeSet;
+use optbench_store::validation::{ProblemInfo, ValidationIndex, ValidationSet};
+use std::collections::{BTreeSet, HashMap, HashSet};
 
 /// The reference value targets are measured from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -258,10 +258,11 @@ pub fn analyse<'a>(
         .iter()
         .map(|p| p.problem.clone())
         .collect();
+    let listed: HashSet<&str> = labels.iter().map(String::as_str).collect();
     let others: BTreeSet<&str> = records
         .iter()
         .map(|r| r.problem.as_str())
-        .filter(|l| !labels.iter().any(|k| k == l))
+        .filter(|l| !listed.contains(l))
         .collect();
     labels.extend(others.into_iter().map(str::to_owned));
     let optimizers: Vec<String> = records
@@ -271,12 +272,18 @@ pub fn analyse<'a>(
         .into_iter()
         .map(str::to_owned)
         .collect();
+    // Each problem's records, in the records' order.
+    let mut by_problem: HashMap<&str, Vec<&'a RunRecord>> = HashMap::new();
+    for r in records {
+        by_problem.entry(r.problem.as_str()).or_default().push(r);
+    }
+    let index = ValidationIndex::new(validation);
     let problems: Vec<ProblemAnalysis<'a>> = labels
         .iter()
-        .filter(|l| records.iter().any(|r| &r.problem == *l))
-        .map(|label| {
-            let info = validation.problem(label);
-            analyse_problem(label, info, records, &optimizers, settings)
+        .filter_map(|label| {
+            let mine = by_problem.get(label.as_str())?.clone();
+            let info = index.problem(label);
+            Some(analyse_problem(label, info, mine, &optimizers, settings))
         })
         .collect();
     let ranking = rank_across(&problems, &optimizers, settings);
@@ -292,11 +299,10 @@ pub fn analyse<'a>(
 fn analyse_problem<'a>(
     label: &str,
     info: Option<&'a ProblemInfo>,
-    records: &'a [RunRecord],
+    mine: Vec<&'a RunRecord>,
     optimizers: &[String],
     settings: &ReportSettings,
 ) -> ProblemAnalysis<'a> {
-    let mine: Vec<&RunRecord> = records.iter().filter(|r| r.problem == label).collect();
     let ok = || mine.iter().filter(|r| r.status == Status::Ok);
     let max_evals = ok().map(|r| r.evaluations).max().unwrap_or(0);
     let max_iters = ok().map(|r| r.iterations).max().unwrap_or(0);

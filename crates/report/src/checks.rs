@@ -7,7 +7,9 @@ use optbench_core::{Figure, Verdict};
 use optbench_store::layout::VALIDATION_FILE as FILE;
 use optbench_store::record::RunRecord;
 use optbench_store::sweep::Sweep;
-use optbench_store::validation::{Kind, Outcome, ValidationSet, ValidationSettings};
+use optbench_store::validation::{
+    Kind, Outcome, ValidationIndex, ValidationSet, ValidationSettings,
+};
 
 /// The sweep around the best point of one optimiser on one problem.
 #[derive(Debug, Clone)]
@@ -94,14 +96,15 @@ impl Checks {
             notes: stored.notes.clone(),
             ..Checks::default()
         };
+        let index = ValidationIndex::new(stored);
         for (i, p) in analysis.problems.iter().enumerate() {
             if settings.sweeps {
-                c.sweeps(i, p, stored, view, &current);
+                c.sweeps(i, p, &index, view, &current);
             }
             if settings.downstream {
-                c.downstream(i, p, stored, view, &current);
+                c.downstream(i, p, stored, &index, view, &current);
             }
-            c.figures(i, p, stored, view, &current);
+            c.figures(i, p, &index, view, &current);
         }
         c
     }
@@ -110,7 +113,7 @@ impl Checks {
         &mut self,
         i: usize,
         p: &ProblemAnalysis<'_>,
-        stored: &ValidationSet,
+        stored: &ValidationIndex<'_>,
         view: &str,
         current: &ValidationSettings,
     ) {
@@ -163,6 +166,7 @@ impl Checks {
         i: usize,
         p: &ProblemAnalysis<'_>,
         stored: &ValidationSet,
+        index: &ValidationIndex<'_>,
         view: &str,
         current: &ValidationSettings,
     ) {
@@ -185,7 +189,7 @@ impl Checks {
                     .collect(),
             };
             for id in ids {
-                let outcome = match stored.downstream_of(view, &p.label, &g.optimizer, id) {
+                let outcome = match index.downstream_of(view, &p.label, &g.optimizer, id) {
                     None => Err(format!("not checked (no check `{id}` in `{FILE}`)")),
                     Some(found) => {
                         if let Some(reason) = found.stale(&current.key(Kind::Downstream), run) {
@@ -225,7 +229,7 @@ impl Checks {
         &mut self,
         i: usize,
         p: &ProblemAnalysis<'_>,
-        stored: &ValidationSet,
+        stored: &ValidationIndex<'_>,
         view: &str,
         current: &ValidationSettings,
     ) {

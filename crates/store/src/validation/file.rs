@@ -24,6 +24,7 @@ pub fn read(path: &Path) -> Result<ValidationSet> {
         ));
         return Ok(set);
     };
+    let mut entries = Vec::new();
     for (i, line) in text.split_inclusive('\n').enumerate() {
         if line.trim().is_empty() {
             continue;
@@ -36,12 +37,13 @@ pub fn read(path: &Path) -> Result<ValidationSet> {
             continue;
         }
         match serde_json::from_str::<Entry>(line) {
-            Ok(entry) => set.insert(entry),
+            Ok(entry) => entries.push(entry),
             Err(e) => set.notes.push(format!(
                 "`{FILE}` line {}: unreadable ({e}), ignored",
                 i + 1
             )),
         }
     }
+    set.extend(entries);
     Ok(set)
 }

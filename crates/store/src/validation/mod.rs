@@ -9,4 +9,4 @@ mod stored;
 
 pub use file::read;
 pub use settings::{Kind, ValidationSettings};
-pub use stored::{Check, Entry, Outcome, ProblemInfo, Source, ValidationSet};
+pub use stored::{Check, Entry, Outcome, ProblemInfo, Source, ValidationIndex, ValidationSet};

@@ -5,6 +5,7 @@ use crate::record::RunRecord;
 use crate::sweep::Sweep;
 use optbench_core::{Figure, Verdict};
 use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
 
 /// What the report needs to know about a problem without building it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -249,6 +250,68 @@ impl ValidationSet {
         }
     }
 
+    /// [`insert`](Self::insert)s every entry, in order, each in constant time (a suite's
+    /// file has thousands of lines).
+    pub fn extend(&mut self, entries: impl IntoIterator<Item = Entry>) {
+        type Owned = (String, String, String, String);
+        fn owned<T>(c: &Check<T>) -> Owned {
+            (
+                c.source.view.clone(),
+                c.problem.clone(),
+                c.source.optimizer.clone(),
+                c.check.clone(),
+            )
+        }
+        fn put_at<T>(list: &mut Vec<Check<T>>, at: &mut HashMap<Owned, usize>, c: Check<T>) {
+            let k = owned(&c);
+            match at.get(&k) {
+                Some(&i) => list[i] = c,
+                None => {
+                    at.insert(k, list.len());
+                    list.push(c);
+                }
+            }
+        }
+        let mut problems: HashMap<String, usize> = HashMap::new();
+        let (mut sweeps, mut downstream, mut figures) =
+            (HashMap::new(), HashMap::new(), HashMap::new());
+        for (i, p) in self.problems.iter().enumerate() {
+            problems.entry(p.problem.clone()).or_insert(i);
+        }
+        for (i, c) in self.sweeps.iter().enumerate() {
+            sweeps.entry(owned(c)).or_insert(i);
+        }
+        for (i, c) in self.downstream.iter().enumerate() {
+            downstream.entry(owned(c)).or_insert(i);
+        }
+        for (i, c) in self.figures.iter().enumerate() {
+            figures.entry(owned(c)).or_insert(i);
+        }
+        for entry in entries {
+            match entry {
+                Entry::Problem(p) => match problems.get(&p.problem) {
+                    Some(&i) => self.problems[i] = p,
+                    None => {
+                        problems.insert(p.problem.clone(), self.problems.len());
+                        self.problems.push(p);
+                    }
+                },
+                Entry::Sweep(c) => put_at(&mut self.sweeps, &mut sweeps, c),
+                Entry::Downstream(mut c) => {
+                    if c.check.is_empty()
+                        && let Some(main) = problems
+                            .get(&c.problem)
+                            .and_then(|&i| self.problems[i].downstream.first())
+                    {
+                        c.check = main.clone();
+                    }
+                    put_at(&mut self.downstream, &mut downstream, c);
+                }
+                Entry::Figure(c) => put_at(&mut self.figures, &mut figures, c),
+            }
+        }
+    }
+
     /// Every entry: problems, then sweeps, downstream checks and figures, each in the
     /// order held (the file's canonical order).
     pub fn entries(&self) -> Vec<Entry> {
@@ -299,6 +362,85 @@ impl ValidationSet {
     }
 }
 
+/// The key of a check: (view, problem, optimiser, check id).
+type Key<'a> = (&'a str, &'a str, &'a str, &'a str);
+
+/// Map from key to the first check of `list` with it (what the linear lookups find);
+/// without `by_id` the check id is left out of the key (sweeps, figures).
+fn first_of<T>(list: &[Check<T>], by_id: bool) -> HashMap<Key<'_>, &Check<T>> {
+    let mut map = HashMap::with_capacity(list.len());
+    for c in list {
+        let id = if by_id { c.check.as_str() } else { "" };
+        map.entry((
+            c.source.view.as_str(),
+            c.problem.as_str(),
+            c.source.optimizer.as_str(),
+            id,
+        ))
+        .or_insert(c);
+    }
+    map
+}
+
+/// A [`ValidationSet`] indexed for lookups: the same answers as its methods, each in
+/// constant time (a suite's report looks up thousands of problems and checks).
+#[derive(Debug)]
+pub struct ValidationIndex<'a> {
+    problems: HashMap<&'a str, &'a ProblemInfo>,
+    sweeps: HashMap<Key<'a>, &'a Check<Sweep>>,
+    downstream: HashMap<Key<'a>, &'a Check<Verdict>>,
+    figures: HashMap<Key<'a>, &'a Check<Option<Figure>>>,
+}
+
+impl<'a> ValidationIndex<'a> {
+    /// Indexes `set`.
+    pub fn new(set: &'a ValidationSet) -> Self {
+        let mut problems = HashMap::with_capacity(set.problems.len());
+        for p in &set.problems {
+            problems.entry(p.problem.as_str()).or_insert(p);
+        }
+        ValidationIndex {
+            problems,
+            sweeps: first_of(&set.sweeps, false),
+            downstream: first_of(&set.downstream, true),
+            figures: first_of(&set.figures, false),
+        }
+    }
+
+    /// As [`ValidationSet::problem`].
+    pub fn problem(&self, problem: &str) -> Option<&'a ProblemInfo> {
+        self.problems.get(problem).copied()
+    }
+
+    /// As [`ValidationSet::sweep`].
+    pub fn sweep(&self, view: &str, problem: &str, optimizer: &str) -> Option<&'a Check<Sweep>> {
+        self.sweeps.get(&(view, problem, optimizer, "")).copied()
+    }
+
+    /// As [`ValidationSet::downstream_of`].
+    pub fn downstream_of(
+        &self,
+        view: &str,
+        problem: &str,
+        optimizer: &str,
+        check: &str,
+    ) -> Option<&'a Check<Verdict>> {
+        self.downstream
+            .get(&(view, problem, optimizer, check))
+            .copied()
+    }
+
+    /// As [`ValidationSet::figure_of`].
+    pub fn figure_of(
+        &self,
+        view: &str,
+        problem: &str,
+        optimizer: &str,
+    ) -> Option<&'a Check<Option<Figure>>> {
+        self.figures.get(&(view, problem, optimizer, "")).copied()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -309,6 +451,37 @@ mod tests {
         r#"{"kind":"downstream","problem":"p","source":{"optimizer":"ga","rep":1,"seed":9,"x":[0.5,0.25]},"settings":"0011223344556677","outcome":{"done":{"passed":true,"metrics":[],"failures":[],"series":[]}}}"#,
         r#"{"kind":"figure","problem":"p","source":{"optimizer":"ga","rep":1,"seed":9,"x":[0.5,0.25]},"settings":"8899aabbccddeeff","outcome":{"done":null}}"#,
     ];
+
+    /// `extend` gives the set one `insert` per entry gives, and the index answers as the
+    /// set's linear lookups, replaced lines included.
+    #[test]
+    fn extend_and_the_index_agree_with_insert_and_the_lookups() {
+        let mut lines: Vec<Entry> = OLD
+            .iter()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        lines.extend(lines.clone());
+        let mut one_by_one = ValidationSet::default();
+        for e in lines.clone() {
+            one_by_one.insert(e);
+        }
+        let mut bulk = ValidationSet::default();
+        bulk.extend(lines);
+        assert_eq!(bulk, one_by_one);
+        assert_eq!(bulk.figures.len(), 1);
+        let index = ValidationIndex::new(&bulk);
+        assert_eq!(index.problem("p"), bulk.problem("p"));
+        assert_eq!(
+            index.figure_of("", "p", "ga"),
+            bulk.figure_of("", "p", "ga")
+        );
+        assert_eq!(
+            index.downstream_of("", "p", "ga", "c"),
+            bulk.downstream_of("", "p", "ga", "c")
+        );
+        assert!(index.downstream_of("", "p", "ga", "").is_none());
+        assert!(index.sweep("", "p", "ga").is_none() && index.problem("q").is_none());
+    }
 
     #[test]
     fn lines_written_before_views_read_as_the_unnamed_view() {
