@@ -89,6 +89,10 @@ enum Command {
         /// results.jsonl and validation.jsonl).
         #[arg(value_parser = utf8_path())]
         dir: PathBuf,
+        /// Show the per-problem sections of this problem (a label as in results.jsonl),
+        /// also in a suite's report; repeatable or a comma-separated list.
+        #[arg(long = "problem", value_name = "ID", value_delimiter = ',')]
+        problems: Vec<String>,
     },
     /// Compare two results directories run group by run group (rank-sum, Holm, A12):
     /// exit 0 when NEW is nowhere worse than BASE, 4 when it is worse somewhere.
@@ -324,7 +328,9 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
         Command::Validate { dir, threads } => {
             validate(registry, &dir, threads_arg(threads)?).map(|()| Exit::Passed)
         }
-        Command::Report { dir } => report(registry, &dir).map(|()| Exit::Passed),
+        Command::Report { dir, problems } => {
+            report(registry, &dir, &problems).map(|()| Exit::Passed)
+        }
         Command::Merge {
             dirs,
             out,
@@ -583,8 +589,8 @@ fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Ex
     })
 }
 
-fn report(registry: &Registry, dir: &Path) -> Result<()> {
-    let (report, n) = pipeline::report(registry, dir)?;
+fn report(registry: &Registry, dir: &Path, problems: &[String]) -> Result<()> {
+    let (report, n) = pipeline::report(registry, dir, problems)?;
     notes(&n);
     rendered(dir, &report);
     Ok(())

@@ -158,11 +158,18 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
 
 /// `optbench report DIR`: renders `dir` from its files alone (experiment.toml for the
 /// settings, grid.json to check every record, results.jsonl, validation.jsonl); builds no
-/// plugin and runs no plugin code.
+/// plugin and runs no plugin code. `problems` (labels as in `results.jsonl`) are shown
+/// in per-problem detail besides those of `[report] problems` (see
+/// [`ReportSettings::problems`]).
 ///
 /// # Errors
-/// The directory is locked, a file is missing or malformed, no record belongs.
-pub fn report(registry: &Registry, dir: &Path) -> Result<(Rendered, Vec<String>)> {
+/// The directory is locked, a file is missing or malformed, no record belongs, one of
+/// `problems` is not a problem of the results.
+pub fn report(
+    registry: &Registry,
+    dir: &Path,
+    problems: &[String],
+) -> Result<(Rendered, Vec<String>)> {
     let _lock = DirLock::acquire(dir)?;
     let mut notes = Vec::new();
     match (claim::holds(dir)?, Marker::read(dir)) {
@@ -195,13 +202,18 @@ pub fn report(registry: &Registry, dir: &Path) -> Result<(Rendered, Vec<String>)
     let path = layout.experiment();
     let file = ExperimentFile::read(&path)?;
     let name = file.name.clone().unwrap_or_else(|| "experiment".to_owned());
-    let settings = file.report_settings(&name).map_err(|e| match e {
+    let mut settings = file.report_settings(&name).map_err(|e| match e {
         Error::Experiment { message, .. } => Error::Experiment {
             file: path.clone(),
             message,
         },
         other => other,
     })?;
+    for p in problems {
+        if !settings.problems.contains(p) {
+            settings.problems.push(p.clone());
+        }
+    }
     let grid = Grid::read(dir)?;
     let (records, mut checked) = checked_records(dir, &grid)?;
     notes.append(&mut checked);

@@ -123,7 +123,7 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     );
     // `optbench report DIR` from the library gives the same report.
     let before = std::fs::read(path_out.join("report.md")).unwrap();
-    pipeline::report(&registry, &path_out).unwrap();
+    pipeline::report(&registry, &path_out, &[]).unwrap();
     assert_eq!(std::fs::read(path_out.join("report.md")).unwrap(), before);
 }
 
@@ -238,4 +238,77 @@ fn a_suite_report_grows_with_functions_and_dimensions_not_instances() {
     pipeline::run(&registry, &exp, &RunOptions::default()).unwrap();
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Final values") && !md.contains("## Per function and dimension"));
+}
+
+/// The part of `md` from the heading `from` to the heading `to`.
+fn between<'a>(md: &'a str, from: &str, to: &str) -> &'a str {
+    let start = md
+        .find(from)
+        .unwrap_or_else(|| panic!("no `{from}` in {md}"));
+    let end = md[start..].find(to).map_or(md.len(), |i| start + i);
+    &md[start..end]
+}
+
+#[test]
+fn a_suite_report_shows_the_detail_of_the_problems_asked_for_only() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("suite");
+    let exp = experiment(
+        &out,
+        "repetitions = 1\n[budget]\nevaluations_per_dim = 20\n\
+         [report]\nioh = false\ncoco = false\n\
+         [[suites]]\nid = \"bbob\"\nfunctions = \"1-3\"\ndimensions = [2]\ninstances = \"1-2\"\n\
+         [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+    );
+    pipeline::run(&registry, &exp, &RunOptions::default()).unwrap();
+    let labels: Vec<String> = exp.problems.iter().map(|p| p.label.clone()).collect();
+    assert_eq!(labels.len(), 6);
+    let asked = &labels[3];
+    let detail_of = |md: &str| -> Vec<String> {
+        let detail = between(md, "## Final values", "## Across problems");
+        labels
+            .iter()
+            .filter(|l| detail.contains(&format!("`{l}`")))
+            .cloned()
+            .collect()
+    };
+
+    pipeline::report(&registry, &out, std::slice::from_ref(asked)).unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Per function and dimension"), "{md}");
+    assert_eq!(detail_of(&md), [asked.clone()], "{md}");
+    let charts: Vec<String> = std::fs::read_dir(out.join("charts"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains("instance"))
+        .collect();
+    assert!(!charts.is_empty(), "the asked problem's charts");
+    assert!(
+        charts.iter().all(|n| n.contains("function_2_instance_2")),
+        "{charts:?}"
+    );
+
+    // The same from the command line, two problems as a comma list; a problem that is not
+    // in the results is an error naming the setting.
+    let cli = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_optbench"))
+            .arg("report")
+            .arg(&out)
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let two = format!("{},{}", labels[0], labels[5]);
+    assert!(cli(&["--problem", &two]).status.success());
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert_eq!(detail_of(&md), [labels[0].clone(), labels[5].clone()]);
+    let bad = cli(&["--problem", "bbob?dim=7&function=1&instance=1"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("`problems`"));
+
+    // Without it, no per-problem detail again.
+    pipeline::report(&registry, &out, &[]).unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!md.contains("## Final values"), "{md}");
 }

@@ -146,6 +146,25 @@ pub fn render(
     extensions: &Extensions,
 ) -> Result<Rendered> {
     settings.validate()?;
+    if !settings.problems.is_empty() {
+        let have: std::collections::HashSet<&str> =
+            records.iter().map(|r| r.problem.as_str()).collect();
+        if let Some(unknown) = settings
+            .problems
+            .iter()
+            .find(|p| !have.contains(p.as_str()))
+        {
+            let example = records.first().map_or_else(String::new, |r| {
+                format!(" (labels as in `results.jsonl`, such as `{}`)", r.problem)
+            });
+            return Err(Error::Param {
+                target: "[report]".into(),
+                message: format!(
+                    "`problems`: `{unknown}` is not a problem of these results{example}"
+                ),
+            });
+        }
+    }
     let name = if settings.name.is_empty() {
         dir.file_name().map_or_else(
             || "experiment".to_owned(),

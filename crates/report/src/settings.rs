@@ -70,6 +70,13 @@ pub struct ReportSettings {
     /// over instances), absent: pooled when the experiment varies instances (a suite).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub per_problem: Option<bool>,
+    /// The problems (labels, as in `results.jsonl`) whose per-problem detail the report
+    /// shows, and only theirs: in a suite's report, below the results pooled per function
+    /// and dimension (`optbench report DIR --problem ID` sets it too). Default `[]`: the
+    /// detail of every problem or of none, as `per_problem` says. Each must be a problem of
+    /// the results.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub problems: Vec<String>,
 }
 
 impl Default for ReportSettings {
@@ -91,6 +98,7 @@ impl Default for ReportSettings {
             views: Vec::new(),
             sections: Vec::new(),
             per_problem: None,
+            problems: Vec::new(),
         }
     }
 }

@@ -108,6 +108,74 @@ pub(crate) struct ViewModel {
     pub(crate) aggregate: Option<aggregate::Aggregate>,
 }
 
+impl ViewModel {
+    /// The per-problem part of the view for just the problems `labels` (in the view's
+    /// order): their results, sweeps, downstream checks, figures and the notes that name
+    /// them; nothing across problems (no ranking, profiles, suite cells or aggregate).
+    pub(crate) fn only(&self, labels: &[String]) -> ViewModel {
+        let keep = |p: &str| labels.iter().any(|l| l == p);
+        let mentions = |notes: &[String]| -> Vec<String> {
+            notes
+                .iter()
+                .filter(|n| labels.iter().any(|l| n.contains(&format!("`{l}`"))))
+                .cloned()
+                .collect()
+        };
+        ViewModel {
+            view: self.view.clone(),
+            runs: self.runs,
+            failed: self.failed,
+            optimizers: self.optimizers.clone(),
+            problems: self
+                .problems
+                .iter()
+                .filter(|p| keep(&p.problem))
+                .cloned()
+                .collect(),
+            ranking: None,
+            profiles: None,
+            failed_runs: self
+                .failed_runs
+                .iter()
+                .filter(|r| keep(&r.problem))
+                .cloned()
+                .collect(),
+            sweeps: self
+                .sweeps
+                .iter()
+                .filter(|s| keep(&s.problem))
+                .cloned()
+                .collect(),
+            downstream: self
+                .downstream
+                .iter()
+                .filter(|c| keep(&c.problem))
+                .cloned()
+                .collect(),
+            downstream_runs: self
+                .downstream_runs
+                .iter()
+                .filter(|c| keep(&c.problem))
+                .cloned()
+                .collect(),
+            figures: self
+                .figures
+                .iter()
+                .filter(|f| keep(&f.problem))
+                .cloned()
+                .collect(),
+            notes: Notes {
+                validation: Vec::new(),
+                sweeps: mentions(&self.notes.sweeps),
+                downstream: mentions(&self.notes.downstream),
+                figures: mentions(&self.notes.figures),
+            },
+            suite: Vec::new(),
+            aggregate: None,
+        }
+    }
+}
+
 /// Lines on the stored validation, by the section they belong to.
 #[derive(Debug, Clone, Default, Serialize)]
 pub(crate) struct Notes {

@@ -107,21 +107,38 @@ pub(crate) fn view(
     let mut d = Doc::default();
     overview::intro(&mut d, v, name, title, producer);
     overview::experiment(&mut d, v, settings);
+    // The per-problem detail: of every problem unless the view is aggregated, or of the
+    // problems `settings.problems` names.
+    let only;
+    let detail = if !settings.problems.is_empty() {
+        only = v.only(&settings.problems);
+        Some(&only)
+    } else {
+        v.aggregate.is_none().then_some(v)
+    };
     if let Some(agg) = &v.aggregate {
         aggregate::section(&mut d, v, agg);
-    } else {
-        overview::verdicts(&mut d, v, settings.alpha);
-        results::final_values(&mut d, v);
-        results::convergence(&mut d, v);
-        results::fixed_budget(&mut d, v);
-        results::fixed_target(&mut d, v, settings);
-        results::pairwise(&mut d, v);
-        power::section(&mut d, v, settings.alpha);
+    }
+    if let Some(dv) = detail {
+        if !settings.problems.is_empty() {
+            d.p(format!(
+                "The per-problem sections below are of {} only (`[report] problems`, \
+                 `optbench report DIR --problem ID`).",
+                problem_list(&settings.problems)
+            ));
+        }
+        overview::verdicts(&mut d, dv, settings.alpha);
+        results::final_values(&mut d, dv);
+        results::convergence(&mut d, dv);
+        results::fixed_budget(&mut d, dv);
+        results::fixed_target(&mut d, dv, settings);
+        results::pairwise(&mut d, dv);
+        power::section(&mut d, dv, settings.alpha);
     }
     across::section(&mut d, v, settings.alpha);
     profiles::section(&mut d, v);
-    if v.aggregate.is_none() {
-        quality::section(&mut d, v);
+    if let Some(dv) = detail {
+        quality::section(&mut d, dv);
     }
     if !v.notes.validation.is_empty() {
         d.h(2, "Validation");
@@ -131,10 +148,10 @@ pub(crate) fn view(
         );
         d.list(v.notes.validation.clone());
     }
-    if v.aggregate.is_none() {
-        sweeps::section(&mut d, v, settings);
-        downstream::section(&mut d, v);
-        figures::section(&mut d, v);
+    if let Some(dv) = detail {
+        sweeps::section(&mut d, dv, settings);
+        downstream::section(&mut d, dv);
+        figures::section(&mut d, dv);
     }
     suite::section(&mut d, v);
     d.blocks
