@@ -96,6 +96,11 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     let md = std::fs::read_to_string(bbob_out.join("report.md")).unwrap();
     assert!(!md.contains("The paper's claims"), "{md}");
     assert!(!md.contains("Tracking"), "{md}");
+    // Nor the path problem's figures and tracking (downstream) figures: the sections that
+    // draw a problem's figures and checks are generic, and bbob draws none.
+    assert!(!md.contains("## Problem figures"), "{md}");
+    assert!(!md.contains("## Downstream checks"), "{md}");
+    assert!(charts_named(&bbob_out, &["figure_", "downstream_"]).is_empty());
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(bbob_out.join("summary.json")).unwrap())
             .unwrap();
@@ -113,6 +118,14 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     assert!(
         md.contains("## The paper's claims against this run"),
         "{md}"
+    );
+    assert!(md.contains("## Problem figures"), "{md}");
+    assert!(md.contains("## Downstream checks"), "{md}");
+    let figures = charts_named(&path_out, &["figure_"]);
+    let tracking = charts_named(&path_out, &["downstream_"]);
+    assert!(
+        !figures.is_empty() && !tracking.is_empty(),
+        "{figures:?} {tracking:?}"
     );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path_out.join("summary.json")).unwrap())
@@ -311,4 +324,15 @@ fn a_suite_report_shows_the_detail_of_the_problems_asked_for_only() {
     pipeline::report(&registry, &out, &[]).unwrap();
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(!md.contains("## Final values"), "{md}");
+}
+
+/// The charts of `dir` whose file name starts with one of `prefixes`.
+fn charts_named(dir: &Path, prefixes: &[&str]) -> Vec<String> {
+    let Ok(entries) = std::fs::read_dir(dir.join("charts")) else {
+        return Vec::new();
+    };
+    entries
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| prefixes.iter().any(|p| n.starts_with(p)))
+        .collect()
 }
