@@ -36,7 +36,7 @@ pub use optbench_store::sweep::{
 /// assert!(off.variables[1].verdict.validated());
 /// ```
 pub fn sweep(problem: &dyn Problem, x: &[f64], settings: &SweepSettings) -> Result<Sweep> {
-    settings.validate()?;
+    settings.check()?;
     let bounds = problem.bounds();
     if x.len() != bounds.dim() || !bounds.contains(x) {
         return Err(Error::Param {
@@ -283,7 +283,7 @@ mod tests {
         assert!(sweep(&p, &[0.0], &SweepSettings::default()).is_err());
         assert!(sweep(&p, &[0.0, 9.0], &SweepSettings::default()).is_err());
         let bad = |s: SweepSettings, key: &str| {
-            let e = s.validate().unwrap_err().to_string();
+            let e = s.check().unwrap_err().to_string();
             assert!(
                 e.contains("[report.sweep]") && e.contains(&format!("`{key}`")),
                 "{e}"

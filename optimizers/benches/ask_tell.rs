@@ -112,7 +112,7 @@ fn benches(c: &mut Criterion) {
         ("coa@paper", CoaParams::paper()),
         ("coa@paper_text", CoaParams::paper_text()),
     ] {
-        let coa = p.validate().unwrap_or_else(|e| panic!("{e}"));
+        let coa = p.check().unwrap_or_else(|e| panic!("{e}"));
         let mut rng = Rng::seed_from_u64(1);
         let run = coa.run(&bounds, &mut rng);
         // After 10 iterations N = 10 (small generation); after 11, N ≈ 120 under the
@@ -124,19 +124,19 @@ fn benches(c: &mut Criterion) {
         ("ga@paper", GaParams::paper()),
         ("ga@textbook", GaParams::textbook()),
     ] {
-        let ga = p.validate().unwrap_or_else(|e| panic!("{e}"));
+        let ga = p.check().unwrap_or_else(|e| panic!("{e}"));
         bench_generation(c, name, ga.run(&bounds), Rng::seed_from_u64(1), 10);
     }
     for (name, p) in [
         ("de", DeParams::default()),
         ("de@storn_price", DeParams::storn_price()),
     ] {
-        let de = p.validate().unwrap_or_else(|e| panic!("{e}"));
+        let de = p.check().unwrap_or_else(|e| panic!("{e}"));
         // Past the initial population: one trial (immediate) or one generation.
         bench_generation(c, name, de.run(&bounds), Rng::seed_from_u64(1), 200);
     }
     let nm = NelderMeadParams::default()
-        .validate()
+        .check()
         .unwrap_or_else(|e| panic!("{e}"));
     // A mid-descent step (mostly one point: reflection, expansion or contraction).
     bench_generation(c, "nelder_mead", nm.run(&bounds), Rng::seed_from_u64(1), 50);
@@ -144,7 +144,7 @@ fn benches(c: &mut Criterion) {
         ("pso", PsoParams::default(), 10),
         ("pso@async", PsoParams::asynchronous(), 400),
     ] {
-        let pso = p.validate().unwrap_or_else(|e| panic!("{e}"));
+        let pso = p.check().unwrap_or_else(|e| panic!("{e}"));
         bench_generation(c, name, pso.run(&bounds), Rng::seed_from_u64(1), warmup);
     }
     // CMA-ES: the default population (9 in 6-D) and a large one, after 10 generations
@@ -156,11 +156,11 @@ fn benches(c: &mut Criterion) {
             popsize,
             ..CmaesParams::default()
         };
-        let cma = p.validate().unwrap_or_else(|e| panic!("{e}"));
+        let cma = p.check().unwrap_or_else(|e| panic!("{e}"));
         bench_generation(c, name, cma.run(&bounds), Rng::seed_from_u64(1), 10);
     }
     let cs = CuckooParams::default()
-        .validate()
+        .check()
         .unwrap_or_else(|e| panic!("{e}"));
     bench_generation(
         c,
@@ -177,7 +177,7 @@ fn benches(c: &mut Criterion) {
         11,
     );
     let random = RandomParams::paper()
-        .validate()
+        .check()
         .unwrap_or_else(|e| panic!("{e}"));
     let mut group = c.benchmark_group("ask_tell");
     group.throughput(Throughput::Elements(200));

@@ -47,7 +47,7 @@ impl RandomParams {
     }
 
     /// Checks the parameters.
-    pub fn validate(self) -> Result<RandomSearch> {
+    pub fn check(self) -> Result<RandomSearch> {
         count("batch", self.batch, 1, MAX_POINTS_PER_ASK)?;
         if self.max_iter == Some(0) {
             return Err(Error::param("max_iter", 0, "an integer >= 1, or absent"));

@@ -1,6 +1,6 @@
 //! CMA-ES: convergence on shifted sphere, ellipsoid and Rosenbrock against stated
 //! budgets and against pycma's evaluation counts; IPOP restarts; bounds; determinism;
-//! golden first asks; parameter validation.
+//! golden first asks; parameter checks.
 
 mod common;
 
@@ -60,7 +60,7 @@ fn median(c: &[Option<usize>]) -> f64 {
 }
 
 fn default() -> optbench_optimizers::cmaes::Cmaes {
-    CmaesParams::default().validate().unwrap()
+    CmaesParams::default().check().unwrap()
 }
 
 fn successes(c: &[Option<usize>]) -> usize {
@@ -103,7 +103,7 @@ fn ten_d_within_one_and_a_half_times_pycma() {
 fn ten_d_ellipsoid_solved_where_random_search_cannot() {
     let c = counts(&default(), 10, 6_000, ellipsoid, 1e-8);
     assert_eq!(successes(&c), 20, "{c:?}");
-    let random = RandomParams::default().validate().unwrap();
+    let random = RandomParams::default().check().unwrap();
     let bounds = Bounds::uniform(10, -5.0, 5.0).unwrap();
     for seed in 1..=5 {
         let best = drive(&random, &bounds, seed, 50_000, ellipsoid).best;
@@ -138,7 +138,7 @@ fn five_d_tolerances_within_budgets() {
 /// (lambda = 8) stops in a local minimum in every one of the 20 runs.
 #[test]
 fn ipop_restarts_solve_multimodal_problems() {
-    let ipop = CmaesParams::ipop().validate().unwrap();
+    let ipop = CmaesParams::ipop().check().unwrap();
     let c = counts(&ipop, 5, 6_000, rosenbrock, 1e-8);
     assert_eq!(successes(&c), 20, "{c:?}");
     let rastrigin = |x: &[f64]| {
@@ -164,7 +164,7 @@ fn ipop_restarts_solve_multimodal_problems() {
 fn ipop_doubles_the_population() {
     let bounds = Bounds::uniform(5, -5.0, 5.0).unwrap();
     let o = drive(
-        &CmaesParams::ipop().validate().unwrap(),
+        &CmaesParams::ipop().check().unwrap(),
         &bounds,
         1,
         8_000,
@@ -225,7 +225,7 @@ fn every_ask_inside_the_box() {
 fn deterministic_for_a_seed() {
     let bounds = Bounds::uniform(4, -2.0, 3.0).unwrap();
     for p in [CmaesParams::default(), CmaesParams::ipop()] {
-        let cma = p.validate().unwrap();
+        let cma = p.check().unwrap();
         let trace = |seed| asks(&cma, &bounds, seed, 30, sphere);
         assert_eq!(trace(1), trace(1));
         assert_ne!(trace(1), trace(2));
@@ -242,7 +242,7 @@ fn positive_weights_variant_solves_the_ellipsoid() {
         active: false,
         ..CmaesParams::default()
     };
-    let c = counts(&p.validate().unwrap(), 10, 9_000, ellipsoid, 1e-8);
+    let c = counts(&p.check().unwrap(), 10, 9_000, ellipsoid, 1e-8);
     assert!(successes(&c) >= 19, "{c:?}");
     let m = median(&c);
     // Active CMA learns the small eigenvalues faster: at least 15% fewer evaluations.
@@ -259,7 +259,7 @@ fn max_iter_limits_the_asks() {
         ..CmaesParams::ipop()
     };
     let bounds = Bounds::uniform(3, -1.0, 1.0).unwrap();
-    let o = drive(&p.validate().unwrap(), &bounds, 1, usize::MAX, sphere);
+    let o = drive(&p.check().unwrap(), &bounds, 1, usize::MAX, sphere);
     assert_eq!(o.per_ask, [7; 7]);
     let _: Option<&dyn Search> = None;
 }

@@ -17,7 +17,7 @@ fn step_through(
     f: impl Fn(&[f64]) -> f64,
     mut check: impl FnMut(usize, usize, &optbench_optimizers::coa::CoaRun, &Batch),
 ) {
-    let coa = p.validate().unwrap();
+    let coa = p.check().unwrap();
     let mut rng = Rng::seed_from_u64(seed);
     let mut run = coa.run(bounds, &mut rng);
     let mut batch = Batch::new(bounds.dim());
@@ -109,7 +109,7 @@ fn paper_preset_evaluations_per_iteration() {
 #[test]
 fn paper_preset_spends_about_844_per_iteration() {
     let bounds = Bounds::uniform(6, -5.0, 5.0).unwrap();
-    let coa = CoaParams::paper().validate().unwrap();
+    let coa = CoaParams::paper().check().unwrap();
     for seed in 0..2 {
         let o = drive(&coa, &bounds, seed, usize::MAX, sphere(1.7));
         assert_eq!(o.per_ask.len(), 400);
@@ -124,7 +124,7 @@ fn paper_preset_spends_about_844_per_iteration() {
 #[test]
 fn known_points_are_not_asked_again() {
     let bounds = Bounds::uniform(3, -2.0, 2.0).unwrap();
-    let coa = CoaParams::paper().validate().unwrap();
+    let coa = CoaParams::paper().check().unwrap();
     let mut rng = Rng::seed_from_u64(9);
     let mut run = coa.run(&bounds, &mut rng);
     assert_eq!(run.known_centres(), 0);
@@ -157,7 +157,7 @@ fn iteration_limit_is_exact() {
             matlab_extra_iteration: extra,
             ..CoaParams::default()
         };
-        let o = drive(&p.validate().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
+        let o = drive(&p.check().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
         assert_eq!(o.per_ask.len(), expect);
     }
 }
@@ -172,13 +172,13 @@ fn stop_tests_end_the_run() {
         var_tol: 100.0,
         ..CoaParams::default()
     };
-    let o = drive(&p.validate().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
+    let o = drive(&p.check().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
     assert_eq!(o.per_ask.len(), 1);
     let p = CoaParams {
         accuracy: Some(10.0),
         ..CoaParams::default()
     };
-    let o = drive(&p.validate().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
+    let o = drive(&p.check().unwrap(), &bounds, 1, usize::MAX, sphere(0.3));
     assert_eq!(o.per_ask.len(), 1, "every cost on this box is < 10");
 }
 
@@ -196,7 +196,7 @@ fn original_elite_favours_the_origin() {
             max_iter: Some(20),
             ..CoaParams::paper()
         };
-        let coa = p.validate().unwrap();
+        let coa = p.check().unwrap();
         let best = |c: f64| {
             median(
                 (0..5)
@@ -241,7 +241,7 @@ fn every_point_within_bounds() {
         },
     ];
     for p in variants {
-        let coa = p.validate().unwrap();
+        let coa = p.check().unwrap();
         let o = drive(&coa, &bounds, 4, 20_000, sphere(0.0));
         assert!(o.evals > 0 && o.best.is_finite());
     }
@@ -251,7 +251,7 @@ fn every_point_within_bounds() {
 #[test]
 fn deterministic_for_a_seed() {
     let bounds = Bounds::uniform(3, -1.0, 1.0).unwrap();
-    let coa = CoaParams::paper_text().validate().unwrap();
+    let coa = CoaParams::paper_text().check().unwrap();
     let trace = |seed| asks(&coa, &bounds, seed, 6, sphere(0.2));
     assert_eq!(trace(1), trace(1));
     assert_ne!(trace(1), trace(2));
@@ -267,7 +267,7 @@ fn several_clusters_work() {
         motion_coeff: 2.0,
         ..CoaParams::paper()
     };
-    let coa = p.validate().unwrap();
+    let coa = p.check().unwrap();
     let a = drive(&coa, &bounds, 2, 10_000, sphere(1.7));
     let b = drive(&coa, &bounds, 2, 10_000, sphere(1.7));
     assert_eq!(a.best, b.best);
@@ -288,7 +288,7 @@ fn paper_text_kills_the_worst_tenth() {
             dedup_eggs: false,
             ..CoaParams::paper_text()
         };
-        let coa = p.validate().unwrap();
+        let coa = p.check().unwrap();
         let mut rng = Rng::seed_from_u64(8);
         let mut run = coa.run(&bounds, &mut rng);
         let mut batch = Batch::new(3);

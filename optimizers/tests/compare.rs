@@ -35,10 +35,10 @@ fn reaches(opt: &dyn Optimizer, tol: f64) {
 /// ga@textbook 1e-2 (7e-4).
 #[test]
 fn each_reaches_tolerance_on_shifted_sphere() {
-    reaches(&CoaParams::paper().validate().unwrap(), 1e-3);
-    reaches(&CoaParams::paper_text().validate().unwrap(), 1e-4);
-    reaches(&GaParams::paper().validate().unwrap(), 5e-2);
-    reaches(&GaParams::textbook().validate().unwrap(), 1e-2);
+    reaches(&CoaParams::paper().check().unwrap(), 1e-3);
+    reaches(&CoaParams::paper_text().check().unwrap(), 1e-4);
+    reaches(&GaParams::paper().check().unwrap(), 5e-2);
+    reaches(&GaParams::textbook().check().unwrap(), 1e-2);
 }
 
 /// Random search, against a closed form: the optimum's ball of squared radius t = 2
@@ -50,7 +50,7 @@ fn each_reaches_tolerance_on_shifted_sphere() {
 fn random_reaches_the_closed_form_rate() {
     let p = 8.0 * std::f64::consts::PI.powi(2) / 15.0 * 2f64.powf(2.5) / 1e5;
     assert!((p - 2.978e-4).abs() < 1e-6);
-    reaches(&RandomParams::paper().validate().unwrap(), 2.0);
+    reaches(&RandomParams::paper().check().unwrap(), 2.0);
 }
 
 /// Shifted Rastrigin at equal budget (20,000 evaluations): each optimiser's median best
@@ -58,20 +58,17 @@ fn random_reaches_the_closed_form_rate() {
 #[test]
 fn each_beats_random_on_shifted_rastrigin() {
     let f = rastrigin(1.7);
-    let random = bests(&RandomParams::paper().validate().unwrap(), &f);
+    let random = bests(&RandomParams::paper().check().unwrap(), &f);
     let others: [(&str, Box<dyn Optimizer>); 4] = [
-        (
-            "coa@paper",
-            Box::new(CoaParams::paper().validate().unwrap()),
-        ),
+        ("coa@paper", Box::new(CoaParams::paper().check().unwrap())),
         (
             "coa@paper_text",
-            Box::new(CoaParams::paper_text().validate().unwrap()),
+            Box::new(CoaParams::paper_text().check().unwrap()),
         ),
-        ("ga@paper", Box::new(GaParams::paper().validate().unwrap())),
+        ("ga@paper", Box::new(GaParams::paper().check().unwrap())),
         (
             "ga@textbook",
-            Box::new(GaParams::textbook().validate().unwrap()),
+            Box::new(GaParams::textbook().check().unwrap()),
         ),
     ];
     for (name, opt) in others {

@@ -1,6 +1,6 @@
 //! Cuckoo search: convergence on shifted sphere, ellipsoid and Rosenbrock against stated
 //! budgets; the asks of one generation; greedy replacement; bounds; determinism; golden
-//! first asks; parameter validation.
+//! first asks; parameter checks.
 
 mod common;
 
@@ -11,7 +11,7 @@ use optbench_optimizers::cuckoo_search::CuckooParams;
 use rand::SeedableRng;
 
 fn default() -> optbench_optimizers::cuckoo_search::CuckooSearch {
-    CuckooParams::default().validate().unwrap()
+    CuckooParams::default().check().unwrap()
 }
 
 /// 5-D on [-5, 5]^5, 20 seeds, default parameters. Cuckoo search converges linearly
@@ -132,7 +132,7 @@ fn max_iter_limits_the_asks() {
         ..CuckooParams::default()
     };
     let bounds = Bounds::uniform(2, -1.0, 1.0).unwrap();
-    let o = drive(&p.validate().unwrap(), &bounds, 1, usize::MAX, sphere);
+    let o = drive(&p.check().unwrap(), &bounds, 1, usize::MAX, sphere);
     assert_eq!(o.per_ask.len(), 5);
     let _: Option<&dyn Search> = None;
 }

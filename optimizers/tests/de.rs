@@ -25,7 +25,7 @@ fn most_reach(opt: &dyn Optimizer, f: &dyn Fn(&[f64]) -> f64, tol: f64, what: &s
 /// 1.8e-13, 15th best 7.4e-13, one seed stuck at 3.9 near the local minimum): 1e-8.
 #[test]
 fn default_reaches_tolerances_in_5d() {
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     most_reach(&de, &sphere(1.7), 1e-20, "sphere");
     most_reach(&de, &ellipsoid(1.7), 1e-16, "ellipsoid");
     most_reach(&de, &rosenbrock(1.7), 1e-8, "rosenbrock");
@@ -37,7 +37,7 @@ fn default_reaches_tolerances_in_5d() {
 /// valley); tolerances 1e-20, 1e-16 and 0.5.
 #[test]
 fn storn_price_reaches_tolerances_in_5d() {
-    let de = DeParams::storn_price().validate().unwrap();
+    let de = DeParams::storn_price().check().unwrap();
     most_reach(&de, &sphere(1.7), 1e-20, "sphere");
     most_reach(&de, &ellipsoid(1.7), 1e-16, "ellipsoid");
     most_reach(&de, &rosenbrock(1.7), 0.5, "rosenbrock");
@@ -55,7 +55,7 @@ fn storn_price_reaches_tolerances_in_5d() {
 /// 1.96.
 #[test]
 fn default_matches_scipy_medians_in_10d() {
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     type Objective<'a> = &'a dyn Fn(&[f64]) -> f64;
     let cases: [(&str, Objective, f64, f64); 3] = [
         ("sphere", &sphere(1.7), 2.197e-11, 10.0),
@@ -76,7 +76,7 @@ fn default_matches_scipy_medians_in_10d() {
 #[test]
 fn asks_hold_a_population_then_trials() {
     let bounds = Bounds::uniform(4, -1.0, 1.0).unwrap();
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     let o = drive(&de, &bounds, 1, 1_000, sphere(0.3));
     assert_eq!(o.per_ask[0], 60);
     assert!(o.per_ask[1..].iter().all(|&n| n == 1));
@@ -85,7 +85,7 @@ fn asks_hold_a_population_then_trials() {
         updating: Updating::Deferred,
         ..DeParams::default()
     };
-    let o = drive(&deferred.validate().unwrap(), &bounds, 1, 600, sphere(0.3));
+    let o = drive(&deferred.check().unwrap(), &bounds, 1, 600, sphere(0.3));
     assert_eq!(o.per_ask, vec![60; 10]);
     let tiny = DeParams {
         strategy: Strategy::Rand2bin,
@@ -94,7 +94,7 @@ fn asks_hold_a_population_then_trials() {
     };
     let one = Bounds::uniform(1, 0.0, 1.0).unwrap();
     assert_eq!(
-        drive(&tiny.validate().unwrap(), &one, 1, 50, sphere(0.3)).per_ask[0],
+        drive(&tiny.check().unwrap(), &one, 1, 50, sphere(0.3)).per_ask[0],
         6
     );
 }
@@ -104,7 +104,7 @@ fn asks_hold_a_population_then_trials() {
 #[test]
 fn latin_hypercube_fills_every_slice() {
     let bounds = Bounds::new(vec![-2.0, 10.0, 0.0], vec![3.0, 11.0, 0.5]).unwrap();
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     let b = &asks(&de, &bounds, 9, 1, sphere(0.0))[0];
     let np = b.len();
     assert_eq!(np, 45);
@@ -128,7 +128,7 @@ fn best_member_is_best_told() {
             updating,
             ..DeParams::default()
         };
-        let mut run = de.validate().unwrap().run(&bounds);
+        let mut run = de.check().unwrap().run(&bounds);
         common::assert_keeps_best_told(&mut run, 3, 4, 300, |r| r.best().map(|b| b.1));
     }
 }
@@ -157,7 +157,7 @@ fn every_point_within_bounds() {
                 mutation: [1.2, 1.9],
                 ..DeParams::default()
             };
-            let o = drive(&p.validate().unwrap(), &bounds, 3, 2_000, sphere(0.0));
+            let o = drive(&p.check().unwrap(), &bounds, 3, 2_000, sphere(0.0));
             assert_eq!(o.evals, 2_000);
         }
     }
@@ -167,14 +167,14 @@ fn every_point_within_bounds() {
 #[test]
 fn deterministic_for_a_seed() {
     for p in [DeParams::default(), DeParams::storn_price()] {
-        common::assert_deterministic(&p.validate().unwrap(), 50);
+        common::assert_deterministic(&p.check().unwrap(), 50);
     }
 }
 
 /// Each invalid value is refused with an error naming its key; the boundary values are
 /// accepted; the TOML/JSON spelling is snake_case and unknown keys are refused.
 #[test]
-fn params_are_validated() {
+fn params_are_checked() {
     let base = DeParams::default;
     for (p, key) in [
         (
@@ -227,7 +227,7 @@ fn params_are_validated() {
             "recombination",
         ),
     ] {
-        assert_eq!(common::rejected_key(p.validate()), key);
+        assert_eq!(common::rejected_key(p.check()), key);
     }
     for p in [
         DeParams {
@@ -242,7 +242,7 @@ fn params_are_validated() {
             ..base()
         },
     ] {
-        assert!(p.validate().is_ok());
+        assert!(p.check().is_ok());
     }
     let p: DeParams = serde_json::from_str(
         r#"{"strategy":"currenttobest1bin","init":"random","updating":"deferred","mutation":[0.4,0.9]}"#,

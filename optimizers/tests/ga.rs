@@ -13,7 +13,7 @@ use rand::SeedableRng;
 #[test]
 fn paper_preset_uses_76200_evaluations() {
     let bounds = Bounds::uniform(6, -5.0, 5.0).unwrap();
-    let ga = GaParams::paper().validate().unwrap();
+    let ga = GaParams::paper().check().unwrap();
     let o = drive(&ga, &bounds, 1, usize::MAX, sphere(1.7));
     assert_eq!(o.evals, 76_200);
     assert_eq!(o.per_ask.len(), 401);
@@ -25,7 +25,7 @@ fn paper_preset_uses_76200_evaluations() {
 #[test]
 fn textbook_preset_uses_79400_evaluations() {
     let bounds = Bounds::uniform(2, -5.0, 5.0).unwrap();
-    let ga = GaParams::textbook().validate().unwrap();
+    let ga = GaParams::textbook().check().unwrap();
     let o = drive(&ga, &bounds, 1, usize::MAX, sphere(1.7));
     assert_eq!(o.evals, 79_400);
 }
@@ -35,7 +35,7 @@ fn textbook_preset_uses_79400_evaluations() {
 fn elites_keep_the_best() {
     let bounds = Bounds::uniform(3, -5.0, 5.0).unwrap();
     for p in [GaParams::default(), GaParams::textbook()] {
-        let ga = p.validate().unwrap();
+        let ga = p.check().unwrap();
         let mut rng = Rng::seed_from_u64(3);
         let mut run = ga.run(&bounds);
         let mut batch = Batch::new(3);
@@ -66,7 +66,7 @@ fn every_point_within_bounds() {
                     pop_size: 31,
                     ..base.clone()
                 };
-                let o = drive(&p.validate().unwrap(), &bounds, 7, usize::MAX, sphere(0.0));
+                let o = drive(&p.check().unwrap(), &bounds, 7, usize::MAX, sphere(0.0));
                 assert!(o.evals > 31);
             }
         }
@@ -78,7 +78,7 @@ fn every_point_within_bounds() {
 fn deterministic_for_a_seed() {
     let bounds = Bounds::uniform(3, -1.0, 1.0).unwrap();
     for p in [GaParams::default(), GaParams::textbook()] {
-        let ga = p.validate().unwrap();
+        let ga = p.check().unwrap();
         let trace = |seed| asks(&ga, &bounds, seed, 4, sphere(0.2));
         assert_eq!(trace(1), trace(1));
         assert_ne!(trace(1), trace(2));

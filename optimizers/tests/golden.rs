@@ -47,21 +47,21 @@ const FIRST: [f64; 3] = [0.9965578514538587, -2.4602717875050306, -4.57777340725
 
 #[test]
 fn coa_default_first_ask() {
-    let b = ask(&CoaParams::default().validate().unwrap(), 1);
+    let b = ask(&CoaParams::default().check().unwrap(), 1);
     let last = [2.9384503681939607, -2.257722511585329, 4.9108428995005395];
     pin(&b, 18, FIRST, last, 12.598195143196993);
 }
 
 #[test]
 fn coa_paper_first_ask() {
-    let b = ask(&CoaParams::paper().validate().unwrap(), 1);
+    let b = ask(&CoaParams::paper().check().unwrap(), 1);
     let last = [3.760876382725675, -3.7521324721476392, 3.416432938938229];
     pin(&b, 68, FIRST, last, -1.8001441937559033);
 }
 
 #[test]
 fn ga_paper_first_two_asks() {
-    let ga = GaParams::paper().validate().unwrap();
+    let ga = GaParams::paper().check().unwrap();
     let last = [-4.937615522171975, -1.617515696511088, 2.2277593880347846];
     pin(&ask(&ga, 1), 200, FIRST, last, 56.8234105407799);
     let first = [4.458746427413882, -1.34521022156737, -3.4574940640139284];
@@ -71,7 +71,7 @@ fn ga_paper_first_two_asks() {
 
 #[test]
 fn ga_textbook_second_ask() {
-    let b = ask(&GaParams::textbook().validate().unwrap(), 2);
+    let b = ask(&GaParams::textbook().check().unwrap(), 2);
     let first = [3.760663597011643, -1.5061103856390687, 2.6418194870575507];
     let last = [3.974587777459684, 2.327259891973396, 1.245439519037303];
     pin(&b, 198, first, last, 120.84583087346273);
@@ -79,7 +79,7 @@ fn ga_textbook_second_ask() {
 
 #[test]
 fn random_paper_first_ask() {
-    let b = ask(&RandomParams::paper().validate().unwrap(), 1);
+    let b = ask(&RandomParams::paper().check().unwrap(), 1);
     let last = [-4.937615522171975, -1.617515696511088, 2.2277593880347846];
     pin(&b, 200, FIRST, last, 56.8234105407799);
 }
@@ -87,7 +87,7 @@ fn random_paper_first_ask() {
 /// DE: the Latin hypercube population (NP = 45), then the first immediate trial.
 #[test]
 fn de_default_first_two_asks() {
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     let first = [1.7804886307598693, -0.8546870506969135, -2.846842076026383];
     let last = [1.9870757260677472, 3.6813311231643766, 0.9417838109673005];
     pin(&ask(&de, 1), 45, first, last, -0.11749283436115565);
@@ -98,7 +98,7 @@ fn de_default_first_two_asks() {
 /// DE `storn_price`: the first deferred generation of 30 trials.
 #[test]
 fn de_storn_price_second_ask() {
-    let b = ask(&DeParams::storn_price().validate().unwrap(), 2);
+    let b = ask(&DeParams::storn_price().check().unwrap(), 2);
     let first = [4.64892737101178, -0.5815923269513545, -1.5514057933998773];
     let last = [-1.8083989888298562, -0.0846717442099898, 3.736188281646406];
     pin(&b, 30, first, last, 20.91984300010293);
@@ -108,7 +108,7 @@ fn de_storn_price_second_ask() {
 /// uniforms, as random search's first point), then the first reflection.
 #[test]
 fn nelder_mead_first_two_asks() {
-    let nm = NelderMeadParams::default().validate().unwrap();
+    let nm = NelderMeadParams::default().check().unwrap();
     let last = [0.9965578514538587, -2.4602717875050306, -4.806662077614476];
     pin(&ask(&nm, 1), 4, FIRST, last, -24.46802374037737);
     let xr = [1.0297764465023205, -2.5422808470885316, -4.348884736889287];
@@ -118,7 +118,7 @@ fn nelder_mead_first_two_asks() {
 /// PSO: the initial swarm (positions and velocities drawn in turn), then the first move.
 #[test]
 fn pso_first_two_asks() {
-    let pso = PsoParams::default().validate().unwrap();
+    let pso = PsoParams::default().check().unwrap();
     let first = [0.9965578514538587, -4.577773407251882, -2.5031360520645074];
     let last = [2.9069501961662914, 2.2498511828971024, -1.1513646727338545];
     pin(&ask(&pso, 1), 40, first, last, -21.079263260465773);
@@ -132,7 +132,7 @@ fn pso_first_two_asks() {
 /// sphere's values.
 #[test]
 fn cmaes_first_two_asks() {
-    let cma = CmaesParams::default().validate().unwrap();
+    let cma = CmaesParams::default().check().unwrap();
     let first = [1.0003634681488989, -0.5289201639071508, -0.0943176123065177];
     let last = [4.480022553473454, -1.2318246736926133, -4.330586760484349];
     pin(&ask(&cma, 1), 7, first, last, -27.465661643029982);
@@ -145,7 +145,7 @@ fn cmaes_first_two_asks() {
 /// first points); ask 2 their Levy flights, the best nest's left out.
 #[test]
 fn cuckoo_search_first_two_asks() {
-    let cs = CuckooParams::default().validate().unwrap();
+    let cs = CuckooParams::default().check().unwrap();
     let last = [-4.75968228551829, -4.9081559776066195, 1.012699671330724];
     pin(&ask(&cs, 1), 25, FIRST, last, -0.6900314222914758);
     let first = [0.9978230120822377, -2.449164906524775, -4.565635481791144];

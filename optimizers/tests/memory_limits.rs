@@ -17,15 +17,15 @@ use rand::SeedableRng;
 
 fn all() -> Vec<Box<dyn Optimizer>> {
     vec![
-        Box::new(CmaesParams::default().validate().unwrap()),
-        Box::new(CmaesParams::ipop().validate().unwrap()),
-        Box::new(CoaParams::default().validate().unwrap()),
-        Box::new(CuckooParams::default().validate().unwrap()),
-        Box::new(DeParams::default().validate().unwrap()),
-        Box::new(GaParams::default().validate().unwrap()),
-        Box::new(NelderMeadParams::default().validate().unwrap()),
-        Box::new(PsoParams::default().validate().unwrap()),
-        Box::new(RandomParams::default().validate().unwrap()),
+        Box::new(CmaesParams::default().check().unwrap()),
+        Box::new(CmaesParams::ipop().check().unwrap()),
+        Box::new(CoaParams::default().check().unwrap()),
+        Box::new(CuckooParams::default().check().unwrap()),
+        Box::new(DeParams::default().check().unwrap()),
+        Box::new(GaParams::default().check().unwrap()),
+        Box::new(NelderMeadParams::default().check().unwrap()),
+        Box::new(PsoParams::default().check().unwrap()),
+        Box::new(RandomParams::default().check().unwrap()),
     ]
 }
 
@@ -55,12 +55,12 @@ fn a_state_beyond_the_limit_is_refused_before_allocating() {
 fn the_issues_cases_fail_under_the_default_limit() {
     let limits = RunLimits::default();
     let mut rng = Rng::seed_from_u64(1);
-    let de = DeParams::default().validate().unwrap();
+    let de = DeParams::default().check().unwrap();
     let at = Bounds::uniform(20_000, -5.0, 5.0).unwrap();
     // 15 x 20,000 points of 20,000 variables: 48 GB a generation.
     assert!(de.state_bytes(20_000) > 48_000_000_000);
     assert!(de.try_start(&at, &mut rng, &limits).is_err());
-    let cma = CmaesParams::default().validate().unwrap();
+    let cma = CmaesParams::default().check().unwrap();
     let at = Bounds::uniform(10_000, -5.0, 5.0).unwrap();
     assert!(cma.state_bytes(10_000) >= 6 * 8 * 10_000 * 10_000);
     assert!(cma.try_start(&at, &mut rng, &limits).is_err());
@@ -109,7 +109,7 @@ fn asks_until_the_end(o: &dyn Optimizer, limits: &RunLimits, max: usize) -> Opti
 
 #[test]
 fn ipop_restarts_stay_within_the_limit() {
-    let ipop = CmaesParams::ipop().validate().unwrap();
+    let ipop = CmaesParams::ipop().check().unwrap();
     // Unlimited, IPOP restarts after every flat run (population 8, 16, 32, ...) until the
     // population would exceed MAX_POINTS_PER_ASK (8 x 2^14 > 100,000).
     let unlimited = asks_until_the_end(&ipop, &RunLimits::unlimited(), 1_000).unwrap();
@@ -121,7 +121,7 @@ fn ipop_restarts_stay_within_the_limit() {
         (1..unlimited).contains(&limited),
         "{limited} of {unlimited}"
     );
-    let plain = CmaesParams::default().validate().unwrap();
+    let plain = CmaesParams::default().check().unwrap();
     assert_eq!(
         asks_until_the_end(&plain, &RunLimits::unlimited(), 1_000),
         Some(limited)

@@ -17,7 +17,7 @@ use rand::SeedableRng;
 #[test]
 fn reaches_tolerances_in_5d() {
     for p in [NelderMeadParams::default(), NelderMeadParams::classic()] {
-        let nm = p.validate().unwrap();
+        let nm = p.check().unwrap();
         let b = Bounds::uniform(5, -5.0, 5.0).unwrap();
         most_reach(&nm, &b, 5_000, &sphere(1.7), 1e-7, "sphere");
         most_reach(&nm, &b, 5_000, &ellipsoid(1.7), 1e-7, "ellipsoid");
@@ -31,7 +31,7 @@ fn reaches_tolerances_in_5d() {
 #[test]
 fn first_asks_are_scipys_simplex_and_reflection() {
     let bounds = Bounds::uniform(3, -50.0, 50.0).unwrap();
-    let nm = NelderMeadParams::default().validate().unwrap();
+    let nm = NelderMeadParams::default().check().unwrap();
     let b = asks(&nm, &bounds, 5, 2, sphere(0.0));
     let s = &b[0];
     assert_eq!(s.len(), 4);
@@ -63,7 +63,7 @@ fn every_point_within_bounds() {
     let bounds = Bounds::new(vec![2.0, -3.0, 10.0], vec![7.0, -1.0, 10.001]).unwrap();
     let corner = |x: &[f64]| (x[0] - 9.0).powi(2) + (x[1] + 5.0).powi(2) + x[2];
     for p in [NelderMeadParams::default(), NelderMeadParams::classic()] {
-        let o = drive(&p.validate().unwrap(), &bounds, 2, 3_000, corner);
+        let o = drive(&p.check().unwrap(), &bounds, 2, 3_000, corner);
         assert_eq!(o.evals, 3_000);
     }
 }
@@ -77,7 +77,7 @@ fn every_point_within_bounds() {
 #[test]
 fn restarts_after_convergence() {
     let bounds = Bounds::uniform(2, -5.0, 5.0).unwrap();
-    let nm = NelderMeadParams::default().validate().unwrap();
+    let nm = NelderMeadParams::default().check().unwrap();
     let mut run = nm.run(&bounds);
     let mut rng = Rng::seed_from_u64(1);
     let f = sphere(1.7);
@@ -101,14 +101,14 @@ fn restarts_after_convergence() {
 /// Same seed, same points; another seed, other points.
 #[test]
 fn deterministic_for_a_seed() {
-    common::assert_deterministic(&NelderMeadParams::default().validate().unwrap(), 60);
+    common::assert_deterministic(&NelderMeadParams::default().check().unwrap(), 60);
 }
 
 /// Each invalid value is refused with an error naming its key; the coefficients are
 /// Gao and Han's `1, 1 + 2/n, 0.75 - 1/(2n), 1 - 1/n` (n = 4: 1, 1.5, 0.625, 0.75) or
 /// Nelder and Mead's; unknown keys are refused.
 #[test]
-fn params_are_validated() {
+fn params_are_checked() {
     let base = NelderMeadParams::default;
     for (p, key) in [
         (
@@ -140,7 +140,7 @@ fn params_are_validated() {
             "zdelt",
         ),
     ] {
-        assert_eq!(common::rejected_key(p.validate()), key);
+        assert_eq!(common::rejected_key(p.check()), key);
     }
     assert!(
         NelderMeadParams {
@@ -148,7 +148,7 @@ fn params_are_validated() {
             fatol: 0.0,
             ..base()
         }
-        .validate()
+        .check()
         .is_ok()
     );
     assert_eq!(base().coefficients(4), (1.0, 1.5, 0.625, 0.75));

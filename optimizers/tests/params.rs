@@ -1,4 +1,4 @@
-//! Parameter validation: one test per invariant, each checking that the error names the
+//! Parameter checks: one test per invariant, each checking that the error names the
 //! offending parameter; presets; serde spelling (snake_case enums, unknown keys refused).
 
 use optbench_core::Error;
@@ -15,13 +15,13 @@ fn key_of(e: Error) -> String {
     }
 }
 
-/// `invalid!(test_name, Params { field: value, ..base }, "key")`: validation fails
+/// `invalid!(test_name, Params { field: value, ..base }, "key")`: the check fails
 /// naming `key`.
 macro_rules! invalid {
     ($name:ident, $params:expr, $key:literal) => {
         #[test]
         fn $name() {
-            let err = $params.validate().map(|_| ()).unwrap_err();
+            let err = $params.check().map(|_| ()).unwrap_err();
             assert!(err.to_string().contains($key), "{err}");
             assert_eq!(key_of(err), $key);
         }
@@ -205,7 +205,7 @@ fn boundary_values_are_accepted() {
             eggs_min: 3,
             ..coa()
         }
-        .validate()
+        .check()
         .is_ok()
     );
     assert!(
@@ -215,7 +215,7 @@ fn boundary_values_are_accepted() {
             var_tol: 0.0,
             ..coa()
         }
-        .validate()
+        .check()
         .is_ok()
     );
     assert!(
@@ -225,7 +225,7 @@ fn boundary_values_are_accepted() {
             mutation_rate: 0.0,
             ..ga()
         }
-        .validate()
+        .check()
         .is_ok()
     );
     assert!(
@@ -234,7 +234,7 @@ fn boundary_values_are_accepted() {
             crossover_fraction: 0.0,
             ..ga()
         }
-        .validate()
+        .check()
         .is_ok()
     );
 }
@@ -284,10 +284,10 @@ fn presets_match_the_paper() {
         CoaParams::paper(),
         CoaParams::paper_text(),
     ] {
-        p.validate().unwrap();
+        p.check().unwrap();
     }
     for p in [GaParams::default(), GaParams::paper(), GaParams::textbook()] {
-        p.validate().unwrap();
+        p.check().unwrap();
     }
 }
 
@@ -471,7 +471,7 @@ fn cmaes_and_cuckoo_defaults_presets_and_spelling() {
         tolconditioncov: f64::INFINITY,
         ..cmaes()
     }
-    .validate()
+    .check()
     .unwrap();
     let c = cuckoo();
     assert_eq!(
@@ -484,14 +484,14 @@ fn cmaes_and_cuckoo_defaults_presets_and_spelling() {
         beta: 0.3,
         ..cuckoo()
     }
-    .validate()
+    .check()
     .unwrap();
     CuckooParams {
         pa: 1.0,
         beta: 1.99,
         ..cuckoo()
     }
-    .validate()
+    .check()
     .unwrap();
     let p: CmaesParams = serde_json::from_str(r#"{"restarts":"ipop","popsize":12}"#).unwrap();
     assert_eq!((p.restarts, p.popsize), (Restarts::Ipop, Some(12)));

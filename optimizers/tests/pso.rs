@@ -27,12 +27,12 @@ fn most_reach(opt: &dyn Optimizer, f: &dyn Fn(&[f64]) -> f64, tol: f64, what: &s
 #[test]
 fn reaches_tolerances_in_5d() {
     for p in [PsoParams::default(), PsoParams::asynchronous()] {
-        let pso = p.validate().unwrap();
+        let pso = p.check().unwrap();
         most_reach(&pso, &sphere(1.7), 1e-20, "sphere");
         most_reach(&pso, &ellipsoid(1.7), 100.0, "ellipsoid");
         most_reach(&pso, &rosenbrock(1.7), 1.0, "rosenbrock");
     }
-    let random = RandomParams::default().validate().unwrap();
+    let random = RandomParams::default().check().unwrap();
     let b = Bounds::uniform(5, -5.0, 5.0).unwrap();
     let v = bests20(&random, &b, 20_000, &ellipsoid(1.7));
     assert!(v.iter().all(|&v| v > 100.0), "{v:?}");
@@ -43,10 +43,10 @@ fn reaches_tolerances_in_5d() {
 #[test]
 fn one_ask_is_one_swarm_move_or_one_particle() {
     let bounds = Bounds::uniform(3, -1.0, 1.0).unwrap();
-    let pso = PsoParams::default().validate().unwrap();
+    let pso = PsoParams::default().check().unwrap();
     let o = drive(&pso, &bounds, 1, 4_000, sphere(0.3));
     assert_eq!(o.per_ask, vec![40; 100]);
-    let pso = PsoParams::asynchronous().validate().unwrap();
+    let pso = PsoParams::asynchronous().check().unwrap();
     let o = drive(&pso, &bounds, 1, 4_000, sphere(0.3));
     assert_eq!(o.per_ask[0], 40);
     assert!(o.per_ask[1..].iter().all(|&n| n == 1));
@@ -58,10 +58,10 @@ fn one_ask_is_one_swarm_move_or_one_particle() {
 #[test]
 fn best_previous_position_is_best_told() {
     let bounds = Bounds::uniform(4, -5.0, 5.0).unwrap();
-    let mut run = PsoParams::default().validate().unwrap().run(&bounds);
+    let mut run = PsoParams::default().check().unwrap().run(&bounds);
     common::assert_keeps_best_told(&mut run, 4, 8, 100, |r| r.best().map(|b| b.1));
     assert_eq!(run.moves(), 99);
-    let mut run = PsoParams::asynchronous().validate().unwrap().run(&bounds);
+    let mut run = PsoParams::asynchronous().check().unwrap().run(&bounds);
     common::assert_keeps_best_told(&mut run, 4, 8, 1 + 40 * 25, |r| r.best().map(|b| b.1));
     assert_eq!(run.moves(), 25);
 }
@@ -84,7 +84,7 @@ fn every_point_within_bounds() {
             updating,
             ..PsoParams::default()
         };
-        let o = drive(&p.validate().unwrap(), &bounds, 5, 4_000, sphere(100.0));
+        let o = drive(&p.check().unwrap(), &bounds, 5, 4_000, sphere(100.0));
         assert_eq!(o.evals, 4_000);
         // The optimum of the box is its upper corner, where confinement puts particles
         // exactly: a swarm of 40 finds it.
@@ -98,14 +98,14 @@ fn every_point_within_bounds() {
 /// Same seed, same points; another seed, other points.
 #[test]
 fn deterministic_for_a_seed() {
-    common::assert_deterministic(&PsoParams::default().validate().unwrap(), 10);
-    common::assert_deterministic(&PsoParams::asynchronous().validate().unwrap(), 200);
+    common::assert_deterministic(&PsoParams::default().check().unwrap(), 10);
+    common::assert_deterministic(&PsoParams::asynchronous().check().unwrap(), 200);
 }
 
 /// Each invalid value is refused with an error naming its key; the defaults are SPSO
 /// 2011's `w = 1/(2 ln 2) = 0.72135`, `c = 0.5 + ln 2 = 1.19315`, S = 40, K = 3.
 #[test]
-fn params_are_validated() {
+fn params_are_checked() {
     let base = PsoParams::default;
     for (p, key) in [
         (PsoParams { swarm: 1, ..base() }, "swarm"),
@@ -131,7 +131,7 @@ fn params_are_validated() {
             "informants",
         ),
     ] {
-        assert_eq!(common::rejected_key(p.validate()), key);
+        assert_eq!(common::rejected_key(p.check()), key);
     }
     let d = base();
     approx::assert_relative_eq!(d.inertia, 0.721_347_520_444_481_7, max_relative = 1e-15);

@@ -94,11 +94,11 @@ fn steady_state_rounds_of_de_nelder_mead_and_pso_allocate_nothing() {
         ..DeParams::default()
     };
     let optimizers: Vec<Box<dyn Optimizer>> = vec![
-        Box::new(DeParams::default().validate().unwrap()),
-        Box::new(deferred.validate().unwrap()),
-        Box::new(NelderMeadParams::default().validate().unwrap()),
-        Box::new(PsoParams::default().validate().unwrap()),
-        Box::new(PsoParams::asynchronous().validate().unwrap()),
+        Box::new(DeParams::default().check().unwrap()),
+        Box::new(deferred.check().unwrap()),
+        Box::new(NelderMeadParams::default().check().unwrap()),
+        Box::new(PsoParams::default().check().unwrap()),
+        Box::new(PsoParams::asynchronous().check().unwrap()),
     ];
     for opt in optimizers {
         let counts = allocations_of(&*opt, 6, rastrigin, 5, 2_000);
@@ -118,7 +118,7 @@ fn steady_state_rounds_of_de_nelder_mead_and_pso_allocate_nothing() {
 
 #[test]
 fn steady_state_asks_of_cmaes_allocate_nothing() {
-    let cma = CmaesParams::default().validate().unwrap();
+    let cma = CmaesParams::default().check().unwrap();
     for dim in [3, 10] {
         let counts = allocations_of(&cma, dim, sphere, 20, 40);
         assert!(
@@ -131,7 +131,7 @@ fn steady_state_asks_of_cmaes_allocate_nothing() {
 
 #[test]
 fn steady_state_rounds_of_cuckoo_search_allocate_nothing() {
-    let cs = CuckooParams::default().validate().unwrap();
+    let cs = CuckooParams::default().check().unwrap();
     let counts = allocations_of(&cs, 10, sphere, 20, 40);
     assert!(
         counts.warm_up > 0,

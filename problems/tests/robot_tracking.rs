@@ -370,7 +370,7 @@ fn config_parses_with_defaults_and_rejects_unknown_or_invalid_values() {
     assert!(serde_json::from_str::<TrackingConfig>(r#"{"plant": {"mass": 1}}"#).is_err());
 
     let invalid = |c: TrackingConfig, key: &str| {
-        let e = c.validate().unwrap_err().to_string();
+        let e = c.check().unwrap_err().to_string();
         assert!(e.contains(&format!("`{key}`")), "{key}: {e}");
     };
     let d = TrackingConfig::default;
@@ -435,5 +435,5 @@ fn config_parses_with_defaults_and_rejects_unknown_or_invalid_values() {
     let mut c = d();
     c.thresholds.max_position_error = 1e-5;
     invalid(c, "thresholds.max_position_error");
-    assert!(d().validate().is_ok());
+    assert!(d().check().is_ok());
 }

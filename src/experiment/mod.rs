@@ -266,7 +266,7 @@ impl ExperimentFile {
             report.name = name.to_owned();
         }
         report.views = self.views.iter().map(|v| v.name.clone()).collect();
-        report.validate().map_err(|e| fail(e.to_string()))?;
+        report.check().map_err(|e| fail(e.to_string()))?;
         Ok(report)
     }
 }

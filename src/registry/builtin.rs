@@ -47,7 +47,7 @@ impl Default for Registry {
                 ("paper", CoaParams::paper()),
                 ("paper_text", CoaParams::paper_text()),
             ],
-            CoaParams::validate,
+            CoaParams::check,
         );
         r.add_optimizer(
             "ga",
@@ -56,7 +56,7 @@ impl Default for Registry {
                 ("paper", GaParams::paper()),
                 ("textbook", GaParams::textbook()),
             ],
-            GaParams::validate,
+            GaParams::check,
         );
         r.add_optimizer(
             "de",
@@ -65,31 +65,31 @@ impl Default for Registry {
                 ("storn_price", DeParams::storn_price()),
                 ("storn_price_fast", DeParams::storn_price_fast()),
             ],
-            DeParams::validate,
+            DeParams::check,
         );
         r.add_optimizer(
             "nelder_mead",
             "Nelder-Mead simplex, SciPy's with adaptive coefficients, clipping and restarts",
             vec![("classic", NelderMeadParams::classic())],
-            NelderMeadParams::validate,
+            NelderMeadParams::check,
         );
         r.add_optimizer(
             "pso",
             "Standard PSO 2011 (Clerc), adaptive random topology",
             vec![("async", PsoParams::asynchronous())],
-            PsoParams::validate,
+            PsoParams::check,
         );
         r.add_optimizer(
             "cmaes",
             "CMA-ES as in Hansen's tutorial (2016), pycma's bound transform, IPOP as a preset",
             vec![("ipop", CmaesParams::ipop())],
-            CmaesParams::validate,
+            CmaesParams::check,
         );
         r.add_optimizer(
             "cuckoo_search",
             "Yang and Deb's cuckoo search (2009), Levy flights by Mantegna",
             vec![],
-            CuckooParams::validate,
+            CuckooParams::check,
         );
         r.add_optimizer(
             "random",
@@ -98,7 +98,7 @@ impl Default for Registry {
                 ("paper", RandomParams::paper()),
                 ("coa_paper", RandomParams::coa_paper()),
             ],
-            RandomParams::validate,
+            RandomParams::check,
         );
         r.mark_stock();
         r

@@ -145,7 +145,7 @@ pub fn render(
     settings: &ReportSettings,
     extensions: &Extensions,
 ) -> Result<Rendered> {
-    settings.validate()?;
+    settings.check()?;
     if !settings.problems.is_empty() {
         let have: std::collections::HashSet<&str> =
             records.iter().map(|r| r.problem.as_str()).collect();

@@ -119,11 +119,11 @@ impl ReportSettings {
     ///
     /// ```
     /// let mut s = optbench_report::ReportSettings::default();
-    /// assert!(s.validate().is_ok());
+    /// assert!(s.check().is_ok());
     /// s.alpha = 1.5;
-    /// assert!(s.validate().unwrap_err().to_string().contains("alpha"));
+    /// assert!(s.check().unwrap_err().to_string().contains("alpha"));
     /// ```
-    pub fn validate(&self) -> Result<()> {
+    pub fn check(&self) -> Result<()> {
         let bad = |key: &str, value: String, allowed: &str| Error::Param {
             target: "[report]".into(),
             message: format!("`{key}` = {value}: {allowed}"),
@@ -163,6 +163,6 @@ impl ReportSettings {
                 "a number in (0, 1)",
             ));
         }
-        self.sweep.validate()
+        self.sweep.check()
     }
 }

@@ -52,9 +52,9 @@ impl SweepSettings {
     /// let mut s = optbench_store::sweep::SweepSettings::default();
     /// assert_eq!((s.points, s.zoom), (201, 0.02));
     /// s.zoom = 0.0;
-    /// assert!(s.validate().unwrap_err().to_string().contains("`zoom` = 0"));
+    /// assert!(s.check().unwrap_err().to_string().contains("`zoom` = 0"));
     /// ```
-    pub fn validate(&self) -> Result<()> {
+    pub fn check(&self) -> Result<()> {
         let bad = |key: &str, value: String, allowed: &str| Error::Param {
             target: "[report.sweep]".into(),
             message: format!("`{key}` = {value}: {allowed}"),

@@ -34,7 +34,7 @@ struct OnePlusOne {
 }
 
 impl EsParams {
-    fn validate(self) -> Result<OnePlusOne, Error> {
+    fn check(self) -> Result<OnePlusOne, Error> {
         if !(self.sigma0 > 0.0 && self.sigma0 <= 1.0) {
             return Err(Error::param("sigma0", self.sigma0, "a number in (0, 1]"));
         }
@@ -167,7 +167,7 @@ fn main() -> ExitCode {
         "one_plus_one",
         "(1+1)-ES with the 1/5th success rule (out-of-tree example)",
         vec![("cautious", EsParams { sigma0: 0.01 })],
-        EsParams::validate,
+        EsParams::check,
     );
     optbench::cli::main(registry)
 }

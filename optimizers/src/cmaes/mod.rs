@@ -71,7 +71,7 @@
 //! use optbench_optimizers::cmaes::CmaesParams;
 //! use rand::SeedableRng;
 //!
-//! let cma = CmaesParams::default().validate().unwrap();
+//! let cma = CmaesParams::default().check().unwrap();
 //! let bounds = Bounds::uniform(10, -5.0, 5.0).unwrap();
 //! let mut rng = Rng::seed_from_u64(1);
 //! let mut search = cma.start(&bounds, &mut rng);
@@ -95,7 +95,7 @@ pub use stop::Termination;
 use optbench_core::limits::{RunLimits, StateSize};
 use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
-/// A validated CMA-ES configuration; built by [`CmaesParams::validate`].
+/// A checked CMA-ES configuration; built by [`CmaesParams::check`].
 #[derive(Debug, Clone)]
 pub struct Cmaes {
     params: CmaesParams,
@@ -117,7 +117,7 @@ impl Cmaes {
             .unwrap_or(4 + (3.0 * (dim as f64).ln()).floor() as usize)
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &CmaesParams {
         &self.params
     }

@@ -1,4 +1,4 @@
-//! The parameters of CMA-ES, their presets and their validation.
+//! The parameters of CMA-ES, their presets and their checks.
 
 use super::Cmaes;
 use optbench_core::limits::MAX_POINTS_PER_ASK;
@@ -79,7 +79,7 @@ impl CmaesParams {
     }
 
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<Cmaes> {
+    pub fn check(self) -> Result<Cmaes> {
         if let Some(l) = self.popsize
             && !(2..=MAX_POINTS_PER_ASK).contains(&l)
         {

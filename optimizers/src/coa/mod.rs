@@ -56,14 +56,14 @@ pub use run::CoaRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated COA configuration; built by [`CoaParams::validate`].
+/// A checked COA configuration; built by [`CoaParams::check`].
 ///
 /// ```
 /// use optbench_core::{Batch, Bounds, Optimizer, Rng};
 /// use optbench_optimizers::coa::CoaParams;
 /// use rand::SeedableRng;
 ///
-/// let coa = CoaParams::paper().validate().unwrap();
+/// let coa = CoaParams::paper().check().unwrap();
 /// let bounds = Bounds::uniform(2, -1.0, 1.0).unwrap();
 /// let mut rng = Rng::seed_from_u64(1);
 /// let mut search = coa.start(&bounds, &mut rng);
@@ -94,7 +94,7 @@ impl Coa {
             .saturating_add(f64_bytes(&[points]).saturating_mul(4))
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &CoaParams {
         &self.params
     }

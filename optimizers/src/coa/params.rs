@@ -1,4 +1,4 @@
-//! The parameters of COA, their presets and their validation.
+//! The parameters of COA, their presets and their checks.
 
 use super::Coa;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
@@ -170,7 +170,7 @@ impl CoaParams {
     }
 
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<Coa> {
+    pub fn check(self) -> Result<Coa> {
         let p = &self;
         count("n_init", p.n_init, 1, MAX_POINTS_PER_ASK)?;
         count("n_max", p.n_max, p.n_init, MAX_POINTS_PER_ASK)

@@ -31,7 +31,7 @@
 //! use optbench_optimizers::cuckoo_search::CuckooParams;
 //! use rand::SeedableRng;
 //!
-//! let cs = CuckooParams::default().validate().unwrap();
+//! let cs = CuckooParams::default().check().unwrap();
 //! let bounds = Bounds::uniform(5, -5.0, 5.0).unwrap();
 //! let mut rng = Rng::seed_from_u64(1);
 //! let mut search = cs.start(&bounds, &mut rng);
@@ -50,7 +50,7 @@ pub use run::CuckooRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated cuckoo search configuration; built by [`CuckooParams::validate`].
+/// A checked cuckoo search configuration; built by [`CuckooParams::check`].
 #[derive(Debug, Clone)]
 pub struct CuckooSearch {
     params: CuckooParams,
@@ -67,7 +67,7 @@ impl CuckooSearch {
             .saturating_add(f64_bytes(&[n]).saturating_mul(2))
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &CuckooParams {
         &self.params
     }

@@ -1,4 +1,4 @@
-//! The parameters of cuckoo search and their validation.
+//! The parameters of cuckoo search and their checks.
 
 use super::CuckooSearch;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
@@ -40,7 +40,7 @@ impl Default for CuckooParams {
 
 impl CuckooParams {
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<CuckooSearch> {
+    pub fn check(self) -> Result<CuckooSearch> {
         count("nests", self.nests, 2, MAX_POINTS_PER_ASK)?;
         if !(0.0..=1.0).contains(&self.pa) {
             return Err(Error::param("pa", self.pa, "a number in [0, 1]"));

@@ -47,14 +47,14 @@ pub use run::DeRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated DE configuration; built by [`DeParams::validate`].
+/// A checked DE configuration; built by [`DeParams::check`].
 ///
 /// ```
 /// use optbench_core::{Batch, Bounds, Optimizer, Rng};
 /// use optbench_optimizers::de::DeParams;
 /// use rand::SeedableRng;
 ///
-/// let de = DeParams::default().validate().unwrap();
+/// let de = DeParams::default().check().unwrap();
 /// let bounds = Bounds::uniform(3, 0.0, 1.0).unwrap();
 /// let mut rng = Rng::seed_from_u64(1);
 /// let mut search = de.start(&bounds, &mut rng);
@@ -79,7 +79,7 @@ impl De {
             .saturating_add(f64_bytes(&[np]).saturating_mul(2))
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &DeParams {
         &self.params
     }

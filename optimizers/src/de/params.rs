@@ -1,4 +1,4 @@
-//! The parameters of DE, their presets and their validation.
+//! The parameters of DE, their presets and their checks.
 
 use super::De;
 use optbench_core::limits::count;
@@ -139,7 +139,7 @@ impl DeParams {
 
     /// Checks every invariant (`popsize` at most [`MAX_DE_POPSIZE`]); the error names the
     /// first offending parameter.
-    pub fn validate(self) -> Result<De> {
+    pub fn check(self) -> Result<De> {
         // Per variable: popsize × dim points per generation, so a tighter bound.
         count("popsize", self.popsize, 1, MAX_DE_POPSIZE)?;
         let [lo, hi] = self.mutation;

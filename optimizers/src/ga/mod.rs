@@ -31,14 +31,14 @@ pub use run::GaRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated GA configuration; built by [`GaParams::validate`].
+/// A checked GA configuration; built by [`GaParams::check`].
 ///
 /// ```
 /// use optbench_core::{Batch, Bounds, Optimizer, Rng};
 /// use optbench_optimizers::ga::GaParams;
 /// use rand::SeedableRng;
 ///
-/// let ga = GaParams::paper().validate().unwrap();
+/// let ga = GaParams::paper().check().unwrap();
 /// let bounds = Bounds::uniform(3, 0.0, 1.0).unwrap();
 /// let mut rng = Rng::seed_from_u64(1);
 /// let mut search = ga.start(&bounds, &mut rng);
@@ -62,7 +62,7 @@ impl Ga {
             .saturating_add(f64_bytes(&[p]).saturating_mul(5))
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &GaParams {
         &self.params
     }

@@ -1,4 +1,4 @@
-//! The parameters of the GA, their presets and their validation.
+//! The parameters of the GA, their presets and their checks.
 
 use super::Ga;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
@@ -112,7 +112,7 @@ impl GaParams {
     }
 
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<Ga> {
+    pub fn check(self) -> Result<Ga> {
         count("pop_size", self.pop_size, 2, MAX_POINTS_PER_ASK)?;
         if self.max_iter == Some(0) {
             return Err(Error::param("max_iter", 0, "an integer >= 1, or absent"));

@@ -35,14 +35,14 @@ pub use run::NelderMeadRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated Nelder-Mead configuration; built by [`NelderMeadParams::validate`].
+/// A checked Nelder-Mead configuration; built by [`NelderMeadParams::check`].
 ///
 /// ```
 /// use optbench_core::{Batch, Bounds, Optimizer, Rng};
 /// use optbench_optimizers::nelder_mead::NelderMeadParams;
 /// use rand::SeedableRng;
 ///
-/// let nm = NelderMeadParams::default().validate().unwrap();
+/// let nm = NelderMeadParams::default().check().unwrap();
 /// let bounds = Bounds::uniform(3, 0.0, 1.0).unwrap();
 /// let mut rng = Rng::seed_from_u64(1);
 /// let mut search = nm.start(&bounds, &mut rng);
@@ -64,7 +64,7 @@ impl NelderMead {
         f64_bytes(&[dim.saturating_add(1), dim]).saturating_mul(2)
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &NelderMeadParams {
         &self.params
     }

@@ -1,4 +1,4 @@
-//! The parameters of Nelder-Mead, their presets and their validation.
+//! The parameters of Nelder-Mead, their presets and their checks.
 
 use super::NelderMead;
 use optbench_core::{Error, Result};
@@ -59,7 +59,7 @@ impl NelderMeadParams {
     }
 
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<NelderMead> {
+    pub fn check(self) -> Result<NelderMead> {
         for (key, v) in [("xatol", self.xatol), ("fatol", self.fatol)] {
             if !(v >= 0.0 && v.is_finite()) {
                 return Err(Error::param(key, v, "a finite number >= 0"));

@@ -48,14 +48,14 @@ pub use run::PsoRun;
 use optbench_core::limits::{StateSize, f64_bytes};
 use optbench_core::{Bounds, Optimizer, Rng, Search};
 
-/// A validated SPSO 2011 configuration; built by [`PsoParams::validate`].
+/// A checked SPSO 2011 configuration; built by [`PsoParams::check`].
 ///
 /// ```
 /// use optbench_core::{Batch, Bounds, Optimizer, Rng};
 /// use optbench_optimizers::pso::PsoParams;
 /// use rand::SeedableRng;
 ///
-/// let pso = PsoParams::default().validate().unwrap();
+/// let pso = PsoParams::default().check().unwrap();
 /// let bounds = Bounds::uniform(3, 0.0, 1.0).unwrap();
 /// let mut rng = Rng::seed_from_u64(1);
 /// let mut search = pso.start(&bounds, &mut rng);
@@ -81,7 +81,7 @@ impl Pso {
             .saturating_add(f64_bytes(&[s]))
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &PsoParams {
         &self.params
     }

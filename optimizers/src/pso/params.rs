@@ -1,4 +1,4 @@
-//! The parameters of SPSO 2011, their presets and their validation.
+//! The parameters of SPSO 2011, their presets and their checks.
 
 use super::Pso;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
@@ -62,7 +62,7 @@ impl PsoParams {
     }
 
     /// Checks every invariant; the error names the first offending parameter.
-    pub fn validate(self) -> Result<Pso> {
+    pub fn check(self) -> Result<Pso> {
         count("swarm", self.swarm, 2, MAX_POINTS_PER_ASK)?;
         if !self.inertia.is_finite() {
             return Err(Error::param("inertia", self.inertia, "a finite number"));

@@ -105,7 +105,7 @@ impl PathParams {
     ///
     /// # Errors
     /// [`Error::Param`] naming the key, its value and what is allowed.
-    pub fn validate(&self) -> Result<()> {
+    pub fn check(&self) -> Result<()> {
         if !(1..=MAX_N).contains(&self.n) {
             return Err(Error::param("n", self.n, "an integer in 1..=64"));
         }
@@ -148,7 +148,7 @@ impl PathParams {
     /// # Errors
     /// Invalid parameters, or the scenario's [`super::ScenarioError`] (file and key).
     pub fn load_scenario(&self) -> Result<Scenario> {
-        self.validate()?;
+        self.check()?;
         let scenario = match self.scenario.as_str() {
             "random" => RandomScenario {
                 seed: self.seed,
@@ -225,7 +225,7 @@ impl PathProblem {
     /// # Errors
     /// As [`PathProblem::new`].
     pub fn with_scenario(scenario: Scenario, params: PathParams) -> Result<Self> {
-        params.validate()?;
+        params.check()?;
         scenario.check_clear(params.tool_radius)?;
         let n = params.n;
         let grown: Vec<Obstacle> = scenario
@@ -281,7 +281,7 @@ impl PathProblem {
             .collect()
     }
 
-    /// The validated parameters.
+    /// The checked parameters.
     pub fn params(&self) -> &PathParams {
         &self.params
     }

@@ -102,7 +102,7 @@ impl From<ScenarioError> for optbench_core::Error {
     }
 }
 
-/// The file's layout, before validation.
+/// The file's layout, before its checks.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawScenario {
@@ -176,7 +176,7 @@ fn pair<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error> {
 /// **\[reconstruction, PAPER.md section 2\]**.
 pub const PAPER_BOX: [f64; 2] = [0.0, 0.1];
 
-/// A validated scenario: start, goal, the box of the control points, the obstacles
+/// A checked scenario: start, goal, the box of the control points, the obstacles
 /// (circles first, then rectangles, each in file order) and the provenance notes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -193,7 +193,7 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// Builds and validates a scenario from its parts; `file` labels it in errors.
+    /// Builds and checks a scenario from its parts; `file` labels it in errors.
     ///
     /// # Errors
     /// As [`Scenario::from_toml`], for the same invariants.
@@ -222,7 +222,7 @@ impl Scenario {
             provenance: BTreeMap::new(),
             tracking: TrackingConfig::default(),
         };
-        s.validate()?;
+        s.check()?;
         Ok(s)
     }
 
@@ -255,7 +255,7 @@ impl Scenario {
         Self::from_toml(&text, &file)
     }
 
-    /// Parses and validates the TOML text of a scenario; `file` labels it in errors and
+    /// Parses and checks the TOML text of a scenario; `file` labels it in errors and
     /// gives the default name (its stem).
     ///
     /// # Errors
@@ -306,7 +306,7 @@ impl Scenario {
         )?;
         s.description = raw.description.unwrap_or_default();
         if let Some(tracking) = raw.tracking {
-            tracking.validate().map_err(|e| match e {
+            tracking.check().map_err(|e| match e {
                 optbench_core::Error::Param {
                     key,
                     value,
@@ -387,7 +387,7 @@ impl Scenario {
         }
     }
 
-    fn validate(&self) -> Result<(), ScenarioError> {
+    fn check(&self) -> Result<(), ScenarioError> {
         if self.obstacles.len() > MAX_OBSTACLES {
             return Err(self.error(
                 "obstacles",

@@ -321,7 +321,7 @@ impl PartialOrd for Queued {
 }
 
 /// The shortest path from `start` to `goal` avoiding the open `obstacles` (already grown
-/// by the tool radius). Start and goal must be outside every obstacle (as validated
+/// by the tool radius). Start and goal must be outside every obstacle (as checked
 /// scenarios are).
 ///
 /// Tolerance: a segment or arc may enter an obstacle by at most `1e-9` times the size of

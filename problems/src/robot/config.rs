@@ -223,7 +223,7 @@ impl TrackingConfig {
     }
 
     /// Checks every invariant, naming the offending key.
-    pub fn validate(&self) -> Result<()> {
+    pub fn check(&self) -> Result<()> {
         if !self.phi_d.is_finite() {
             return Err(Error::param("phi_d", self.phi_d, "a finite number"));
         }
@@ -255,8 +255,8 @@ impl TrackingConfig {
                 positive(&format!("switching.boundary_layer.phi[{i}]"), phi[i])?;
             }
         }
-        self.nominal.validate("nominal")?;
-        self.plant.validate("plant")?;
+        self.nominal.check("nominal")?;
+        self.plant.check("plant")?;
         let t = &self.thresholds;
         positive("thresholds.settling_band", t.settling_band)?;
         non_negative("thresholds.max_settling_time", t.max_settling_time)?;
@@ -320,20 +320,20 @@ mod tests {
             ..TrackingConfig::default()
         };
         for bad in [0, MAX_SUBSTEPS + 1, 1_000_000_000] {
-            let e = with(bad, None).validate().unwrap_err().to_string();
+            let e = with(bad, None).check().unwrap_err().to_string();
             assert!(
                 e.contains("`substeps`") && e.contains("from 1 to 1000"),
                 "{e}"
             );
         }
-        assert!(with(MAX_SUBSTEPS, None).validate().is_ok());
+        assert!(with(MAX_SUBSTEPS, None).check().is_ok());
         // 1000 substeps over 100 s at 1 kHz: 1e8 plant steps.
         let e = with(MAX_SUBSTEPS, Some(100.0))
-            .validate()
+            .check()
             .unwrap_err()
             .to_string();
         assert!(e.contains("`substeps`") && e.contains("at most 2e7"), "{e}");
-        assert!(with(10, Some(100.0)).validate().is_ok());
+        assert!(with(10, Some(100.0)).check().is_ok());
     }
 
     #[test]

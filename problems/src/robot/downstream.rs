@@ -79,10 +79,10 @@ impl std::fmt::Debug for SmcTracking {
 }
 
 impl SmcTracking {
-    /// The check [`ID`] with `config` (validated here), the path of a decision vector
+    /// The check [`ID`] with `config` (checked here), the path of a decision vector
     /// `curve_of`, and the obstacles' `clearance`.
     pub fn new(config: TrackingConfig, curve_of: CurveOf, clearance: Clearance) -> Result<Self> {
-        config.validate()?;
+        config.check()?;
         Ok(SmcTracking {
             id: ID.to_owned(),
             config,

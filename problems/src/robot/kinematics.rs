@@ -77,7 +77,7 @@ pub(super) fn perp(v: &Vector2<f64>) -> Vector2<f64> {
 impl Robot {
     /// Builds the robot; fails with the offending key if `params` is invalid.
     pub fn new(params: RobotParams) -> Result<Self> {
-        params.validate("robot")?;
+        params.check("robot")?;
         let big_r = params.base_side / 3f64.sqrt();
         let small_r = params.platform_side / 3f64.sqrt();
         let centre = Vector2::from(params.base_center);

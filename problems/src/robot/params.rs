@@ -78,7 +78,7 @@ impl RobotParams {
 
     /// Checks every invariant; `prefix` names the parameter block in errors
     /// (`"plant"` gives keys such as `plant.platform_mass`).
-    pub fn validate(&self, prefix: &str) -> Result<()> {
+    pub fn check(&self, prefix: &str) -> Result<()> {
         let positive = [
             ("base_side", self.base_side),
             ("platform_side", self.platform_side),

@@ -98,7 +98,7 @@ impl std::fmt::Debug for ConstantSpeed<'_> {
 
 impl<'a> ConstantSpeed<'a> {
     /// The reference along `curve` at `speed` (m/s, > 0) sampled every `dt` (s, > 0);
-    /// both checked by the caller ([`super::TrackingConfig::validate`]).
+    /// both checked by the caller ([`super::TrackingConfig::check`]).
     pub fn new(curve: &'a dyn Curve, speed: f64, dt: f64) -> Self {
         ConstantSpeed {
             curve,

@@ -50,7 +50,7 @@ pub fn track(
     clearance: &dyn Fn([f64; 2]) -> f64,
     config: &TrackingConfig,
 ) -> Result<Tracking> {
-    config.validate()?;
+    config.check()?;
     let plant = Robot::new(config.plant.clone())?;
     let model = Robot::new(config.nominal.clone())?;
     let path_time = path_time(curve, config.speed);
