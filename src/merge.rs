@@ -18,7 +18,7 @@ use optbench_store::grid::Grid;
 use optbench_store::grid::{read_checked, short};
 use optbench_store::io::{to_jsonl, write_atomic};
 use optbench_store::lock::DirLock;
-use optbench_store::provenance::{Entry, Producer, Provenance};
+use optbench_store::provenance::{Producer, Provenance, Session};
 use optbench_store::record::RunKey;
 use optbench_store::record::RunRecord;
 use std::collections::{BTreeSet, HashMap};
@@ -158,7 +158,7 @@ pub fn merge(
     }
     drop(input_locks);
     exp.out = out.to_path_buf();
-    let mut session = Entry::begin("merge", None, 1, producer);
+    let mut session = Session::begin("merge", None, 1, producer);
     exp.store(out)?;
     sort_records(&mut records, &exp);
     write_atomic(&out.join("results.jsonl"), &to_jsonl(&records)?)?;

@@ -107,7 +107,7 @@ use crate::registry::{
 };
 use crate::report::ReportSettings;
 use fingerprint::Identity;
-use optbench_store::grid::{Cell as GridCell, Grid, GridView};
+use optbench_store::grid::{Grid, GridView, Member};
 use optbench_store::inputs::{InputFile, Locator};
 pub use optbench_store::record::Budget;
 use serde::{Deserialize, Serialize};
@@ -441,16 +441,16 @@ impl Experiment {
             problems: exp
                 .problems
                 .iter()
-                .map(|p| GridCell {
+                .map(|p| Member {
                     dim: Some(p.problem.bounds().dim()),
                     optimum: p.problem.optimum(),
-                    ..GridCell::new(p.label.clone(), p.params.clone())
+                    ..Member::new(p.label.clone(), p.params.clone())
                 })
                 .collect(),
             optimizers: exp
                 .optimizers
                 .iter()
-                .map(|o| GridCell::new(o.label.clone(), o.params.clone()))
+                .map(|o| Member::new(o.label.clone(), o.params.clone()))
                 .collect(),
             views: exp
                 .views

@@ -25,7 +25,7 @@ use optbench_core::{Measure, Problem};
 use optbench_store::grid::{Checked, read_checked};
 use optbench_store::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
 use optbench_store::lock::DirLock;
-use optbench_store::provenance::{Entry, Provenance};
+use optbench_store::provenance::{Provenance, Session};
 use optbench_store::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
@@ -142,7 +142,7 @@ impl Runner {
                 message: format!("threads (the number of worker threads): {e}"),
             })?
         };
-        let mut session = Entry::begin(
+        let mut session = Session::begin(
             "run",
             self.options.shard.map(|s| s.to_string()),
             pool.current_num_threads(),

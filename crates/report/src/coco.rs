@@ -287,13 +287,13 @@ pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
 }
 
 /// The runs of one function and dimension, by instance then repetition.
-type Cell<'a> = Vec<(BbobProblem, &'a RunRecord)>;
+type Runs<'a> = Vec<(BbobProblem, &'a RunRecord)>;
 
 /// The files of one optimiser: `(path relative to its folder, text)`.
 pub(crate) fn files(
     algorithm: &str,
     info: &str,
-    runs: &BTreeMap<(u64, u64), Cell<'_>>,
+    runs: &BTreeMap<(u64, u64), Runs<'_>>,
 ) -> Vec<(String, String)> {
     let mut out = Vec::new();
     let mut infos: BTreeMap<u64, String> = BTreeMap::new();
@@ -341,7 +341,7 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
     let mut written = Vec::new();
     let mut slugs = Slugs::default();
     for optimizer in &analysis.optimizers {
-        let mut runs: BTreeMap<(u64, u64), Cell<'_>> = BTreeMap::new();
+        let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
         let mut params = None;
         for (b, p) in &bbob {
             for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
@@ -508,7 +508,7 @@ mod tests {
             };
             records.push((p, record));
         }
-        let mut runs: BTreeMap<(u64, u64), Cell<'_>> = BTreeMap::new();
+        let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
         for (p, r) in &records {
             runs.entry((p.function, p.dim)).or_default().push((*p, r));
         }

@@ -14,7 +14,7 @@
 //!    best, the trace only improves (`eval` strictly increasing within the evaluations,
 //!    `best` strictly decreasing, `iter` non-decreasing within the iterations) and
 //!    `nonfinite` is at most `evaluations`. The problem's dimension and optimum come from
-//!    the grid's problem cells (known when the problem was built); a `grid.json` written
+//!    the grid's problems (known when the problem was built); a `grid.json` written
 //!    before they were stored skips the checks that need them.
 //!
 //! With `[[views]]`, a record's `view` must be one of the grid's views, its optimiser one
@@ -42,7 +42,7 @@ use crate::layout::GRID_FILE;
 
 /// One problem or optimiser of the grid: its label and resolved parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Cell {
+pub struct Member {
     /// The label records carry.
     pub label: String,
     /// The resolved parameters (what the seed derivation hashes).
@@ -52,16 +52,16 @@ pub struct Cell {
     /// the problem).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dim: Option<usize>,
-    /// Problems: the known optimal value, if any (only meaningful with `dim`: a problem
-    /// cell with `dim` and without `optimum` is a problem without a known optimum).
+    /// Problems: the known optimal value, if any (only meaningful with `dim`: a
+    /// problem with `dim` and without `optimum` is a problem without a known optimum).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimum: Option<f64>,
 }
 
-impl Cell {
-    /// The cell of an optimiser, or of a problem whose dimension and optimum are unknown.
+impl Member {
+    /// The member for an optimiser, or for a problem whose dimension and optimum are unknown.
     pub fn new(label: impl Into<String>, params: serde_json::Value) -> Self {
-        Cell {
+        Member {
             label: label.into(),
             params,
             dim: None,
@@ -83,9 +83,9 @@ pub struct Grid {
     /// The largest per-run budget in evaluations.
     pub evaluations: u64,
     /// The problems, in the experiment's order.
-    pub problems: Vec<Cell>,
+    pub problems: Vec<Member>,
     /// The optimisers, in the experiment's order.
-    pub optimizers: Vec<Cell>,
+    pub optimizers: Vec<Member>,
     /// The experiment's `[[views]]` in file order (absent without views).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub views: Vec<GridView>,
@@ -162,7 +162,7 @@ impl Grid {
     /// Sorts records by the grid's view order, problem order, optimiser order, then
     /// repetition.
     pub fn sort(&self, records: &mut [RunRecord]) {
-        let pos = |cells: &[Cell], l: &str| cells.iter().position(|c| c.label == l);
+        let pos = |cells: &[Member], l: &str| cells.iter().position(|c| c.label == l);
         records.sort_by_key(|r| {
             (
                 self.views.iter().position(|v| v.name == r.view_name()),
@@ -357,14 +357,14 @@ pub fn optimum_tolerance(optimum: f64) -> f64 {
     1e-9 * optimum.abs().max(1.0)
 }
 
-/// Why the values of `r` are impossible for its problem `cell` (its dimension and known
+/// Why the values of `r` are impossible for its problem `member` (its dimension and known
 /// optimum, when the grid stores them) whatever the optimiser did, naming the field, its
 /// value and what is allowed; `None` if they are possible.
 ///
 /// This is what the runner writes: a run that failed before it evaluated anything has no
 /// best, an empty trace and zero counts, and passes; a run whose post-processing failed
 /// keeps its consistent values.
-pub fn impossible(r: &RunRecord, cell: &Cell) -> Option<String> {
+pub fn impossible(r: &RunRecord, member: &Member) -> Option<String> {
     if r.nonfinite > r.evaluations {
         return Some(format!(
             "`nonfinite` = {} exceeds `evaluations` = {} (at most every evaluation is \
@@ -443,30 +443,30 @@ pub fn impossible(r: &RunRecord, cell: &Cell) -> Option<String> {
             show(r.best_f)
         ));
     }
-    let dim = cell.dim?;
+    let dim = member.dim?;
     if !r.best_x.is_empty() && r.best_x.len() != dim {
         return Some(format!(
             "`best_x` has {} values; problem `{}` has {dim} variables (allowed: {dim}, or 0 \
              without a best point)",
             r.best_x.len(),
-            cell.label
+            member.label
         ));
     }
-    if r.optimum.map(f64::to_bits) != cell.optimum.map(f64::to_bits) {
+    if r.optimum.map(f64::to_bits) != member.optimum.map(f64::to_bits) {
         return Some(format!(
             "`optimum` = {} is not problem `{}`'s known optimum {}",
             show(r.optimum),
-            cell.label,
-            show(cell.optimum)
+            member.label,
+            show(member.optimum)
         ));
     }
-    if let (Some(f), Some(opt)) = (r.best_f, cell.optimum) {
+    if let (Some(f), Some(opt)) = (r.best_f, member.optimum) {
         let tol = optimum_tolerance(opt);
         if f < opt - tol {
             return Some(format!(
                 "`best_f` = {f} is below problem `{}`'s known optimum {opt} (allowed: at \
                  least {opt} - {tol:e}, the rounding tolerance 1e-9 * max(1, |optimum|))",
-                cell.label
+                member.label
             ));
         }
     }

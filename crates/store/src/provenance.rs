@@ -25,7 +25,7 @@ use std::time::{SystemTime, UNIX_EPOCH};
 /// The file's name in a results directory.
 pub use crate::layout::PROVENANCE_FILE;
 
-/// The binary that writes an entry: its version and build (supplied by the application,
+/// The binary that writes a session: its version and build (supplied by the application,
 /// which knows them at compile time) and the line naming it and its plugins.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Producer {
@@ -62,12 +62,12 @@ impl Provenance {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Provenance {
     /// In the order they ran.
-    pub entries: Vec<Entry>,
+    pub entries: Vec<Session>,
 }
 
 /// One session: the build, the machine, the command, the times.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Entry {
+pub struct Session {
     /// `run` or `merge`.
     pub role: String,
     /// The shard `K/N` this session ran, if any.
@@ -111,12 +111,12 @@ pub struct Entry {
     pub missing_runs: Vec<String>,
 }
 
-impl Entry {
-    /// An entry for this process, written by `producer` and started now; [`Entry::finish`]
+impl Session {
+    /// The session of this process, written by `producer` and started now; [`Session::finish`]
     /// sets the end and counts.
     pub fn begin(role: &str, shard: Option<String>, threads: usize, producer: &Producer) -> Self {
         let now = utc_now();
-        Entry {
+        Session {
             role: role.to_owned(),
             shard,
             optbench_version: producer.version.clone(),

@@ -78,7 +78,7 @@ fn label_of(s: &Shape) -> &str {
 const LEGEND_WIDTH: u32 = 270;
 
 /// One legend entry: label, colour, and whether the shape is filled (else a line).
-type Entry = (String, RGBColor, bool);
+type LegendEntry = (String, RGBColor, bool);
 
 /// Draws an overlay with equal scales on both axes (circles stay round), the legend in a
 /// column right of the plot, outside the scene.
@@ -108,7 +108,7 @@ pub(crate) fn figure(o: &Overlay) -> ChartResult {
     let y = Axis::new(y0, y1, Scale::Linear, &o.axes.1);
     svg((plot + LEGEND_WIDTH, height), |root| {
         let (left, right) = root.split_horizontally(plot);
-        let mut entries: Vec<Entry> = Vec::new();
+        let mut entries: Vec<LegendEntry> = Vec::new();
         cartesian!(&left, o.title.as_str(), &x, &y, |chart| {
             let grey = RGBColor(110, 110, 110);
             for s in &o.background {
@@ -146,7 +146,7 @@ fn is_filled(s: &Shape) -> bool {
 /// Draws the legend entries top to bottom in `area`, starting `top` pixels down.
 fn legend_column<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
-    entries: &[Entry],
+    entries: &[LegendEntry],
     top: i32,
 ) -> ChartResult<()> {
     let style =
