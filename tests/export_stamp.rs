@@ -41,10 +41,11 @@ fn settings() -> ReportSettings {
     }
 }
 
-/// The runs of the experiment and their stored validation.
-fn runs() -> (Vec<RunRecord>, ValidationSet) {
+/// The runs of the experiment (run into `out`) and their stored validation.
+fn runs(out: &Path) -> (Vec<RunRecord>, ValidationSet) {
     let registry = Registry::default();
-    let exp = Experiment::parse(EXPERIMENT, Path::new("stamp.toml"), &registry).unwrap();
+    let mut exp = Experiment::parse(EXPERIMENT, Path::new("stamp.toml"), &registry).unwrap();
+    exp.out = out.to_path_buf();
     let records = Runner::new().threads(2).run(&exp).unwrap().records;
     let validation =
         optbench::validate::run(&exp.problems, &records, &settings().validation(), Some(2))
@@ -95,9 +96,9 @@ fn scribble(dir: &Path, files: &[PathBuf]) -> Vec<PathBuf> {
 
 #[test]
 fn unchanged_inputs_keep_the_exports_and_changed_ones_rewrite_them() {
-    let (mut records, validation) = runs();
     let dir = tempfile::tempdir().unwrap();
-    let d = dir.path();
+    let (mut records, validation) = runs(&dir.path().join("run"));
+    let d = &dir.path().join("report");
     let first = render(d, &records, &validation);
     for sub in ["ioh", "coco"] {
         let stamp = std::fs::read_to_string(d.join(sub).join(".optbench-stamp")).unwrap();
