@@ -290,7 +290,7 @@ fn a_suite_report_shows_the_detail_of_the_problems_asked_for_only() {
     pipeline::report(&registry, &out, std::slice::from_ref(asked)).unwrap();
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("## Per function and dimension"), "{md}");
-    assert_eq!(detail_of(&md), [asked.clone()], "{md}");
+    assert_eq!(detail_of(&md), std::slice::from_ref(asked), "{md}");
     let charts: Vec<String> = std::fs::read_dir(out.join("charts"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())

@@ -10,6 +10,8 @@
 //! ioh/             the runs in the IOHprofiler format (see the `ioh` module docs)
 //! coco/            bbob runs in the COCO format cocopp reads (see the `coco` module docs)
 //! ```
+//! `ioh/` and `coco/` are rewritten only when what they are made of changed (a stamp in
+//! each holds the hash of their inputs; the rule is in the `output::stamp` module docs).
 //! The report is a pure function of files: the records and the stored validation
 //! ([`optbench_store::validation`]: sweeps, downstream checks, figures, problem information). It runs
 //! no plugin code, so any binary renders results made by any other.
@@ -107,7 +109,8 @@ fn remove_stale(dir: &Path, written: &[PathBuf]) {
 /// What [`render`] wrote.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Rendered {
-    /// Every file written, in order.
+    /// Every file of the report, in order: those written and those of an export kept
+    /// because its inputs did not change (see the `ioh` and `coco` settings).
     pub files: Vec<PathBuf>,
     /// Charts that could not be drawn (each names its file and the reason).
     pub warnings: Vec<String>,

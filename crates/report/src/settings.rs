@@ -52,9 +52,12 @@ pub struct ReportSettings {
     /// optimiser. Default `true`.
     pub downstream: bool,
     /// Whether to export the runs in the IOHprofiler format under `ioh/`. Default `true`.
+    /// The export is written again only when its inputs changed (its stamp,
+    /// `ioh/.optbench-stamp`, says what they were).
     pub ioh: bool,
     /// Whether to export the runs of bbob problems in the COCO format under `coco/`, for
-    /// cocopp. Default `true`.
+    /// cocopp. Default `true`. Written again only when its inputs changed
+    /// (`coco/.optbench-stamp`).
     pub coco: bool,
     /// The experiment's view names in file order (from `[[views]]`, not a `[report]`
     /// key): the report renders one comparison per view in this order, each with the
