@@ -149,3 +149,36 @@ fn unchanged_inputs_keep_the_exports_and_changed_ones_rewrite_them() {
         assert!(!std::fs::read(f).unwrap().contains(&b'#'));
     }
 }
+
+#[test]
+fn a_rewrite_removes_the_files_of_the_old_stamp_it_no_longer_writes_and_nothing_else() {
+    let dir = tempfile::tempdir().unwrap();
+    let (records, validation) = runs(&dir.path().join("run"));
+    let d = &dir.path().join("report");
+    render(d, &records, &validation);
+    assert!(d.join("ioh/ga").is_dir() && d.join("coco/ga").is_dir());
+    std::fs::write(d.join("ioh/notes.txt"), "mine").unwrap();
+    std::fs::create_dir_all(d.join("coco/ga/mine")).unwrap();
+    std::fs::write(d.join("coco/ga/mine/x.txt"), "mine").unwrap();
+    // Without ga: its files go, and its folders where nothing else is in them.
+    let random: Vec<RunRecord> = records
+        .iter()
+        .filter(|r| r.optimizer == "random")
+        .cloned()
+        .collect();
+    render(d, &random, &validation);
+    assert!(!d.join("ioh/ga").exists());
+    assert_eq!(
+        std::fs::read_to_string(d.join("ioh/notes.txt")).unwrap(),
+        "mine"
+    );
+    assert_eq!(
+        std::fs::read_to_string(d.join("coco/ga/mine/x.txt")).unwrap(),
+        "mine"
+    );
+    std::fs::remove_file(d.join("ioh/notes.txt")).unwrap();
+    std::fs::remove_dir_all(d.join("coco/ga")).unwrap();
+    let fresh = tempfile::tempdir().unwrap();
+    render(fresh.path(), &random, &validation);
+    assert_eq!(exports(d), exports(fresh.path()));
+}

@@ -14,9 +14,11 @@
 //! ```
 //! The next rendering keeps the export, writing nothing, when the stamp's format and inputs
 //! equal its own and every file the stamp lists exists with its size; otherwise it removes
-//! the stamp, writes every file of the export again and then a new stamp (an interrupted
-//! rewrite leaves no stamp, so the next rendering writes everything). An export that
-//! writes no file (no bbob problem for COCO) leaves no stamp.
+//! the stamp, writes every file of the export again, removes the files the old stamp
+//! listed that this export no longer writes (and the folders that leaves empty; no other
+//! file), and then writes a new stamp (an interrupted rewrite leaves no stamp, so the
+//! next rendering writes everything). An export that writes no file (no bbob problem for
+//! COCO) leaves no stamp.
 //!
 //! The rule for maintainers: a change of what an export writes for the same inputs bumps
 //! its format version (`IOH_FORMAT` or `COCO_FORMAT` in `output::exports`), and a change of
@@ -104,7 +106,9 @@ fn run(h: &mut Sha256Stream, r: &RunRecord) {
 }
 
 /// The export under `root` (its folder): the files a valid stamp lists, kept, or those
-/// `export` writes, then stamped. `format` names the export's format version.
+/// `export` writes, then stamped; on a rewrite, the files the old stamp listed that
+/// `export` no longer writes are removed (an optimiser or problem since left out), and
+/// the folders that leaves empty. `format` names the export's format version.
 ///
 /// # Errors
 /// As `export`; a stamp that cannot be removed or written.
@@ -115,7 +119,11 @@ pub(crate) fn write_or_keep(
     export: impl FnOnce() -> Result<Vec<PathBuf>>,
 ) -> Result<Vec<PathBuf>> {
     let stamp = root.join(STAMP_FILE);
-    if let Some(files) = kept(root, &stamp, format, inputs) {
+    let old = read_text(&stamp, MAX_METADATA_FILE)
+        .ok()
+        .flatten()
+        .and_then(|text| Stamp::parse(&text));
+    if let Some(files) = old.as_ref().and_then(|s| s.kept(root, format, inputs)) {
         return Ok(files);
     }
     match std::fs::remove_file(&stamp) {
@@ -123,6 +131,15 @@ pub(crate) fn write_or_keep(
         _ => {}
     }
     let files = export()?;
+    if let Some(old) = old {
+        let now: std::collections::HashSet<&PathBuf> = files.iter().collect();
+        for (_, rel) in &old.files {
+            let path = root.join(rel);
+            if !now.contains(&path) && remove_file(&path) {
+                remove_empty_parents(root, &path);
+            }
+        }
+    }
     let mut text = format!("{HEADER}\nformat {format}\ninputs {inputs}\n");
     for f in &files {
         let Some(rel) = f.strip_prefix(root).ok().and_then(Path::to_str) else {
@@ -140,32 +157,69 @@ pub(crate) fn write_or_keep(
     Ok(files)
 }
 
-/// The files of a stamp that matches `format` and `inputs` and whose files all exist with
-/// their sizes; `None` otherwise (no stamp, another format, other inputs, a file missing
-/// or of another size, a line that does not parse).
-fn kept(root: &Path, stamp: &Path, format: &str, inputs: &str) -> Option<Vec<PathBuf>> {
-    let text = read_text(stamp, MAX_METADATA_FILE).ok()??;
-    let mut lines = text.lines();
-    if lines.next()? != HEADER
-        || lines.next()?.strip_prefix("format ")? != format
-        || lines.next()?.strip_prefix("inputs ")? != inputs
-    {
-        return None;
+/// Removes `path` if it is a regular file; whether it did.
+fn remove_file(path: &Path) -> bool {
+    std::fs::symlink_metadata(path).is_ok_and(|m| m.is_file()) && std::fs::remove_file(path).is_ok()
+}
+
+/// Removes the folders between `path` and `root` that are empty (best effort).
+fn remove_empty_parents(root: &Path, path: &Path) {
+    let mut at = path.parent();
+    while let Some(dir) = at {
+        if dir == root || !dir.starts_with(root) || std::fs::remove_dir(dir).is_err() {
+            break;
+        }
+        at = dir.parent();
     }
-    let mut files = Vec::new();
-    for line in lines {
-        let (len, rel) = line.split_once(' ')?;
-        let len: u64 = len.parse().ok()?;
-        let rel = Path::new(rel);
-        if !rel.components().all(|c| matches!(c, Component::Normal(_))) {
+}
+
+/// A stamp as read: its format and inputs lines and the files it lists (size, path
+/// relative to the export's folder, made of plain names only).
+#[derive(Debug)]
+struct Stamp {
+    format: String,
+    inputs: String,
+    files: Vec<(u64, PathBuf)>,
+}
+
+impl Stamp {
+    /// `None` for a text that is not a stamp or has a line that does not parse.
+    fn parse(text: &str) -> Option<Stamp> {
+        let mut lines = text.lines();
+        if lines.next()? != HEADER {
             return None;
         }
-        let path = root.join(rel);
-        let meta = std::fs::symlink_metadata(&path).ok()?;
-        if !meta.is_file() || meta.len() != len {
+        let format = lines.next()?.strip_prefix("format ")?.to_owned();
+        let inputs = lines.next()?.strip_prefix("inputs ")?.to_owned();
+        let mut files = Vec::new();
+        for line in lines {
+            let (len, rel) = line.split_once(' ')?;
+            let rel = PathBuf::from(rel);
+            if !rel.components().all(|c| matches!(c, Component::Normal(_))) {
+                return None;
+            }
+            files.push((len.parse().ok()?, rel));
+        }
+        Some(Stamp {
+            format,
+            inputs,
+            files,
+        })
+    }
+
+    /// The files listed, when the stamp is of `format` and `inputs` and every file it
+    /// lists exists with its size; `None` otherwise.
+    fn kept(&self, root: &Path, format: &str, inputs: &str) -> Option<Vec<PathBuf>> {
+        if self.format != format || self.inputs != inputs || self.files.is_empty() {
             return None;
         }
-        files.push(path);
+        self.files
+            .iter()
+            .map(|(len, rel)| {
+                let path = root.join(rel);
+                let meta = std::fs::symlink_metadata(&path).ok()?;
+                (meta.is_file() && meta.len() == *len).then_some(path)
+            })
+            .collect()
     }
-    (!files.is_empty()).then_some(files)
 }
