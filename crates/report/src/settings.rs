@@ -52,9 +52,12 @@ pub struct ReportSettings {
     /// optimiser. Default `true`.
     pub downstream: bool,
     /// Whether to export the runs in the IOHprofiler format under `ioh/`. Default `true`.
+    /// The export is written again only when its inputs changed (its stamp,
+    /// `ioh/.optbench-stamp`, says what they were).
     pub ioh: bool,
     /// Whether to export the runs of bbob problems in the COCO format under `coco/`, for
-    /// cocopp. Default `true`.
+    /// cocopp. Default `true`. Written again only when its inputs changed
+    /// (`coco/.optbench-stamp`).
     pub coco: bool,
     /// The experiment's view names in file order (from `[[views]]`, not a `[report]`
     /// key): the report renders one comparison per view in this order, each with the
@@ -70,6 +73,13 @@ pub struct ReportSettings {
     /// over instances), absent: pooled when the experiment varies instances (a suite).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub per_problem: Option<bool>,
+    /// The problems (labels, as in `results.jsonl`) whose per-problem detail the report
+    /// shows, and only theirs: in a suite's report, below the results pooled per function
+    /// and dimension (`optbench report DIR --problem ID` sets it too). Default `[]`: the
+    /// detail of every problem or of none, as `per_problem` says. Each must be a problem of
+    /// the results.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub problems: Vec<String>,
 }
 
 impl Default for ReportSettings {
@@ -91,6 +101,7 @@ impl Default for ReportSettings {
             views: Vec::new(),
             sections: Vec::new(),
             per_problem: None,
+            problems: Vec::new(),
         }
     }
 }
@@ -111,11 +122,11 @@ impl ReportSettings {
     ///
     /// ```
     /// let mut s = optbench_report::ReportSettings::default();
-    /// assert!(s.validate().is_ok());
+    /// assert!(s.check().is_ok());
     /// s.alpha = 1.5;
-    /// assert!(s.validate().unwrap_err().to_string().contains("alpha"));
+    /// assert!(s.check().unwrap_err().to_string().contains("alpha"));
     /// ```
-    pub fn validate(&self) -> Result<()> {
+    pub fn check(&self) -> Result<()> {
         let bad = |key: &str, value: String, allowed: &str| Error::Param {
             target: "[report]".into(),
             message: format!("`{key}` = {value}: {allowed}"),
@@ -155,6 +166,6 @@ impl ReportSettings {
                 "a number in (0, 1)",
             ));
         }
-        self.sweep.validate()
+        self.sweep.check()
     }
 }
