@@ -29,7 +29,11 @@ fn random_search() -> Option<Arc<Plugin>> {
             .map(String::from)
             .to_vec(),
         cwd: None,
-        env: [("PYTHONPATH".into(), repo.join("python").display().to_string())].into(),
+        env: [(
+            "PYTHONPATH".into(),
+            repo.join("python").display().to_string(),
+        )]
+        .into(),
         reuse: true,
         memory: None,
         deadlines: Default::default(),

@@ -45,7 +45,12 @@ fn records(dir: &Path) -> Vec<Value> {
 fn alive(pid: u32) -> bool {
     match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
         Ok(stat) => {
-            let state = stat.rsplit(')').next().unwrap_or("").split_whitespace().next();
+            let state = stat
+                .rsplit(')')
+                .next()
+                .unwrap_or("")
+                .split_whitespace()
+                .next();
             state != Some("Z") && state != Some("X")
         }
         Err(_) => false,
@@ -60,13 +65,25 @@ const ZOO: [(&str, &str, &str); 16] = [
     ("early-exit", "", "exited(0)"),
     ("garbage", "", "protocol(ask): not JSON"),
     ("wrong-count", "", "protocol(ask): 2 ids for 1 points"),
-    ("wrong-dim", "", "protocol(ask): point 0 has 3 coordinates, the problem has 2"),
-    ("out-of-bounds", "", "protocol(ask): point 0 is outside the bounds"),
+    (
+        "wrong-dim",
+        "",
+        "protocol(ask): point 0 has 3 coordinates, the problem has 2",
+    ),
+    (
+        "out-of-bounds",
+        "",
+        "protocol(ask): point 0 is outside the bounds",
+    ),
     ("nan", "", "protocol(ask): field `points[0][1]`"),
     ("slow", "run = 1.0,", "no reply within the run deadline"),
     ("memory", "", "memory limit of 64.0 MiB"),
     ("grandchild", "", "exited(1)"),
-    ("closes", "", "closed: the plugin closed its protocol channel"),
+    (
+        "closes",
+        "",
+        "closed: the plugin closed its protocol channel",
+    ),
     ("huge-line", "", "a reply line longer than 64 MiB"),
     ("protocol-2", "", "plugin speaks 2, optbench supports 1..1"),
     ("error", "", "plugin(invalid_params): x must be 2"),
@@ -117,7 +134,11 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
                 assert_eq!(r["status"], "failed", "{mode}: {r}");
                 let message = r["message"].as_str().unwrap();
                 assert!(message.contains(says), "{mode}: {message}");
-                assert_eq!(r["best_f"], Value::Null, "{mode}: a failed run keeps no result");
+                assert_eq!(
+                    r["best_f"],
+                    Value::Null,
+                    "{mode}: a failed run keeps no result"
+                );
             }
         }
     }
@@ -129,7 +150,11 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
     // The plugin's stderr is in the run's log.
     let log = dir.path().join("out/plugins/sphere_dim_2_crash_0.log");
     let text = std::fs::read_to_string(&log).unwrap_or_default();
-    assert!(text.contains("crashing on purpose"), "{}: {text:?}", log.display());
+    assert!(
+        text.contains("crashing on purpose"),
+        "{}: {text:?}",
+        log.display()
+    );
     let started: Vec<u32> = std::fs::read_to_string(&pids)
         .unwrap()
         .lines()
@@ -145,7 +170,9 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(
-        stderr.contains("plugins.hang-start: protocol(hello): plugin speaks 2, optbench supports 1..1"),
+        stderr.contains(
+            "plugins.hang-start: protocol(hello): plugin speaks 2, optbench supports 1..1"
+        ),
         "{stderr}"
     );
 }
@@ -164,7 +191,12 @@ fn fifty_crashing_runs_leave_no_process_behind() {
     let file = dir.path().join("crashes.toml");
     std::fs::write(&file, toml).unwrap();
     let out = run(&file, &["--threads", "2"]);
-    assert_eq!(out.status.code(), Some(3), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let recs = records(&dir.path().join("out"));
     assert_eq!(recs.len(), 50);
     assert!(recs.iter().all(|r| r["status"] == "failed"));
@@ -209,7 +241,9 @@ fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(
-        stderr.contains("optimizer `good` changed since its records were written (version \"1\" -> \"2\")"),
+        stderr.contains(
+            "optimizer `good` changed since its records were written (version \"1\" -> \"2\")"
+        ),
         "{stderr}"
     );
     assert_eq!(records(&dir.path().join("out")), first, "nothing was lost");
@@ -227,9 +261,18 @@ fn plugin_check_fails_a_plugin_that_ignores_its_seed() {
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(3), "{stdout}");
-    assert!(stdout.contains("FAIL  seed 2: the same trace (the plugin ignores its seed)"), "{stdout}");
-    assert!(stdout.contains("pass  seed 1, fresh process: the same trace, bit for bit"), "{stdout}");
-    assert!(stdout.ends_with("verdict: the plugin does not conform\n"), "{stdout}");
+    assert!(
+        stdout.contains("FAIL  seed 2: the same trace (the plugin ignores its seed)"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("pass  seed 1, fresh process: the same trace, bit for bit"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.ends_with("verdict: the plugin does not conform\n"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -245,7 +288,10 @@ fn plugin_check_passes_the_javascript_plugin() {
         .unwrap();
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(0), "{stdout}");
-    assert!(stdout.contains("pass  seed 1 again, reused process: the same trace, bit for bit"), "{stdout}");
+    assert!(
+        stdout.contains("pass  seed 1 again, reused process: the same trace, bit for bit"),
+        "{stdout}"
+    );
     assert!(stdout.contains("pass  seed 2: another trace"), "{stdout}");
 }
 
@@ -268,7 +314,13 @@ fn reproducible(dir: &Path) -> Vec<Value> {
     for r in &mut recs {
         r.as_object_mut().unwrap().remove("seconds");
     }
-    recs.sort_by_key(|r| (r["problem"].to_string(), r["optimizer"].to_string(), r["rep"].as_u64()));
+    recs.sort_by_key(|r| {
+        (
+            r["problem"].to_string(),
+            r["optimizer"].to_string(),
+            r["rep"].as_u64(),
+        )
+    });
     recs
 }
 
@@ -298,7 +350,11 @@ fn mixed_experiment(adapters: Option<&Path>) -> String {
     if let Some(py) = adapters {
         for (id, module, params) in [
             ("py-cma", "cma", "popsize = 8\n"),
-            ("ng-de", "nevergrad", "optimizer = \"TwoPointsDE\"\nnum_workers = 5\n"),
+            (
+                "ng-de",
+                "nevergrad",
+                "optimizer = \"TwoPointsDE\"\nnum_workers = 5\n",
+            ),
             ("scipy-de", "scipy", "method = \"differential_evolution\"\n"),
         ] {
             toml.push_str(&format!(
@@ -332,13 +388,20 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
     let mut outs = Vec::new();
     for threads in ["1", "2"] {
         let out_dir = dir.path().join(format!("t{threads}"));
-        let out = run(&file, &["--threads", threads, "--out", out_dir.to_str().unwrap()]);
+        let out = run(
+            &file,
+            &["--threads", threads, "--out", out_dir.to_str().unwrap()],
+        );
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{stderr}");
         outs.push(out_dir);
     }
     let one = reproducible(&outs[0]);
-    assert_eq!(one, reproducible(&outs[1]), "records differ between 1 and 2 threads");
+    assert_eq!(
+        one,
+        reproducible(&outs[1]),
+        "records differ between 1 and 2 threads"
+    );
     let optimizers = if adapters.is_some() { 6 } else { 3 } - usize::from(!have("node"));
     assert_eq!(one.len(), 2 * 2 * optimizers);
     for r in &one {
@@ -349,10 +412,18 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
         if r["problem"].as_str().unwrap().starts_with("py-quadratic") {
             // The Python problem's value and quality measure, from the closed form
             // f = |x - c|^2 (Python sums with math.fsum, so within an ulp or two).
-            let x: Vec<f64> = r["best_x"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+            let x: Vec<f64> = r["best_x"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect();
             let f: f64 = x.iter().map(|v| (v - 0.25) * (v - 0.25)).sum();
             let best = r["best_f"].as_f64().unwrap();
-            assert!((best - f).abs() <= 4.0 * f64::EPSILON * f, "{best} vs {f}: {r}");
+            assert!(
+                (best - f).abs() <= 4.0 * f64::EPSILON * f,
+                "{best} vs {f}: {r}"
+            );
             assert_eq!(r["optimum"], 0.0);
             let norm = r["quality"]["norm"].as_f64().unwrap();
             assert!((norm - f.sqrt()).abs() <= 1e-12 * (1.0 + norm), "{r}");
@@ -375,6 +446,35 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     assert!(stderr.contains("3 now"), "{stderr}");
     assert_eq!(reproducible(&outs[0]), one, "a resumed run differs");
+    // Provenance names what ran, and the report shows it.
+    let provenance: Value =
+        serde_json::from_str(&std::fs::read_to_string(outs[0].join("provenance.json")).unwrap())
+            .unwrap();
+    let session = &provenance["entries"][0];
+    let py = session["plugins"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["id"] == "py-random")
+        .unwrap();
+    assert_eq!(py["identity"]["name"], "random-search", "{py}");
+    assert!(
+        py["program"].as_str().unwrap().ends_with("/python3"),
+        "{py}"
+    );
+    assert_eq!(
+        py["env"]["PYTHONPATH"],
+        repo().join("python").display().to_string()
+    );
+    let report = std::fs::read_to_string(outs[0].join("report.md")).unwrap();
+    assert!(
+        report.contains("## What the external plugins ran"),
+        "{report}"
+    );
+    assert!(
+        report.contains("Command `python3 -m optbench_plugin.adapters.random_search`, protocol 1"),
+        "{report}"
+    );
 }
 
 #[test]
@@ -402,7 +502,13 @@ fn plugin_check_passes_the_python_adapters() {
             .unwrap();
         let stdout = String::from_utf8_lossy(&out.stdout);
         assert_eq!(out.status.code(), Some(0), "{module}: {stdout}");
-        assert!(stdout.contains("pass  seed 1 again, reused process: the same trace"), "{module}: {stdout}");
-        assert!(stdout.contains("pass  seed 2: another trace"), "{module}: {stdout}");
+        assert!(
+            stdout.contains("pass  seed 1 again, reused process: the same trace"),
+            "{module}: {stdout}"
+        );
+        assert!(
+            stdout.contains("pass  seed 2: another trace"),
+            "{module}: {stdout}"
+        );
     }
 }

@@ -708,6 +708,38 @@ impl Experiment {
         Ok(self.grid().write(out)?)
     }
 
+    /// What `provenance.json` keeps of each external plugin: id, kind, command as
+    /// written, the program it resolves to, working directory, added environment and the
+    /// identity its `hello` reported.
+    pub fn plugin_provenance(&self) -> Vec<serde_json::Value> {
+        // A label is `id`, `id@preset` or `id?key=value...`.
+        let of = |label: &str, id: &str| label.split(['@', '?']).next() == Some(id);
+        let identity = |id: &str| {
+            let o = self.optimizers.iter().map(|o| (&o.label, &o.plugin));
+            let p = self.problems.iter().map(|p| (&p.label, &p.plugin));
+            o.chain(p)
+                .find(|(label, plugin)| plugin.is_some() && of(label, id))
+                .and_then(|(_, plugin)| plugin.clone())
+        };
+        self.file
+            .plugins
+            .iter()
+            .map(|(id, p)| {
+                let cwd = p.cwd.clone().unwrap_or_default();
+                serde_json::json!({
+                    "id": id,
+                    "kind": p.kind,
+                    "command": p.command,
+                    "program": crate::plugin::resolve_program(&p.command[0], &cwd)
+                        .map(|path| path.display().to_string()),
+                    "cwd": cwd,
+                    "env": p.env,
+                    "identity": identity(id),
+                })
+            })
+            .collect()
+    }
+
     /// The number of runs the experiment holds.
     pub fn run_count(&self) -> usize {
         let per_problem: usize = self.views.iter().map(|v| v.optimizers.len()).sum();

@@ -135,7 +135,10 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     for (k, v) in &options.params {
         if !params.contains_key(k) {
             let allowed: Vec<&String> = h.params.keys().collect();
-            verdict.add(false, format!("parameter `{k}` is not in hello's {allowed:?}"));
+            verdict.add(
+                false,
+                format!("parameter `{k}` is not in hello's {allowed:?}"),
+            );
             return verdict;
         }
         params.insert(k.clone(), v.clone());
@@ -144,7 +147,15 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     let reusable = h.capabilities.reusable;
     let plugin = Arc::new(plugin);
     match options.kind {
-        Kind::Optimizer => check_optimizer(options, cwd, &plugin, &params, reusable, &mut verdict, &file),
+        Kind::Optimizer => check_optimizer(
+            options,
+            cwd,
+            &plugin,
+            &params,
+            reusable,
+            &mut verdict,
+            &file,
+        ),
         Kind::Problem => check_problem(cwd, &plugin, &params, reusable, &mut verdict, &file),
     }
     clean_exit(plugin, &mut verdict);
@@ -180,7 +191,16 @@ fn run(
         iterations: None,
     };
     let tally = context::scope(ctx, || {
-        crate::runner::catch(|| drive(&problem, &optimizer, budget, seed, Some((&trace, &info)), None))
+        crate::runner::catch(|| {
+            drive(
+                &problem,
+                &optimizer,
+                budget,
+                seed,
+                Some((&trace, &info)),
+                None,
+            )
+        })
     })
     .map_err(|panic| format!("panicked: {panic}"))?
     .map_err(|e| e.to_string())?;
@@ -218,12 +238,17 @@ fn check_optimizer(
             first.3 * 1e6 / (first.2.max(1) as f64)
         ),
     );
-    let compare = |label: &str, other: Result<(Vec<u64>, u64, u64, f64), String>, verdict: &mut Verdict, same: bool| match other {
+    let compare = |label: &str,
+                   other: Result<(Vec<u64>, u64, u64, f64), String>,
+                   verdict: &mut Verdict,
+                   same: bool| match other {
         Ok(o) => {
             let equal = o.0 == first.0;
             let text = match (same, equal) {
                 (true, true) => format!("{label}: the same trace, bit for bit"),
-                (true, false) => format!("{label}: another trace (the plugin is not deterministic)"),
+                (true, false) => {
+                    format!("{label}: another trace (the plugin is not deterministic)")
+                }
                 (false, false) => format!("{label}: another trace"),
                 (false, true) => format!("{label}: the same trace (the plugin ignores its seed)"),
             };
@@ -232,17 +257,32 @@ fn check_optimizer(
         Err(e) => verdict.add(false, format!("{label}: {e}")),
     };
     if reusable {
-        compare(&format!("seed {a} again, reused process"), run(plugin, params, a, n, d), verdict, true);
+        compare(
+            &format!("seed {a} again, reused process"),
+            run(plugin, params, a, n, d),
+            verdict,
+            true,
+        );
     } else {
         verdict.add(true, "the plugin is not reusable: no reused-process check");
     }
-    compare(&format!("seed {b}"), run(plugin, params, b, n, d), verdict, false);
+    compare(
+        &format!("seed {b}"),
+        run(plugin, params, b, n, d),
+        verdict,
+        false,
+    );
     match Plugin::connect("checked", &file(false), cwd) {
         Ok(fresh) => {
             let fresh = Arc::new(fresh);
             // Without reuse, the run's own process is closed at its end and must exit
             // cleanly, or the run fails.
-            compare(&format!("seed {a}, fresh process"), run(&fresh, params, a, n, d), verdict, true);
+            compare(
+                &format!("seed {a}, fresh process"),
+                run(&fresh, params, a, n, d),
+                verdict,
+                true,
+            );
         }
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
     }
@@ -291,11 +331,14 @@ fn check_problem(
     );
     if reusable {
         match evaluate(plugin) {
-            Ok(o) => verdict.add(o.0 == first.0, if o.0 == first.0 {
-                "the same points again: the same values"
-            } else {
-                "the same points again: other values (not deterministic)"
-            }),
+            Ok(o) => verdict.add(
+                o.0 == first.0,
+                if o.0 == first.0 {
+                    "the same points again: the same values"
+                } else {
+                    "the same points again: other values (not deterministic)"
+                },
+            ),
             Err(e) => verdict.add(false, format!("again: {e}")),
         }
     }
@@ -303,11 +346,14 @@ fn check_problem(
         Ok(fresh) => {
             let fresh = Arc::new(fresh);
             match evaluate(&fresh) {
-                Ok(o) => verdict.add(o.0 == first.0, if o.0 == first.0 {
-                    "a fresh process: the same values"
-                } else {
-                    "a fresh process: other values"
-                }),
+                Ok(o) => verdict.add(
+                    o.0 == first.0,
+                    if o.0 == first.0 {
+                        "a fresh process: the same values"
+                    } else {
+                        "a fresh process: other values"
+                    },
+                ),
                 Err(e) => verdict.add(false, format!("a fresh process: {e}")),
             }
         }

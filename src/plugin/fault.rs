@@ -87,7 +87,10 @@ impl fmt::Display for Fault {
                 "timeout({phase}, {seconds} s): no reply within the {deadline} deadline"
             ),
             Fault::Exited { phase, code } => {
-                write!(f, "exited({code}): the plugin exited before answering `{phase}`")
+                write!(
+                    f,
+                    "exited({code}): the plugin exited before answering `{phase}`"
+                )
             }
             Fault::Signal { phase, signal } => write!(
                 f,

@@ -167,7 +167,10 @@ mod tests {
         )
         .unwrap();
         let e = check_version(&h).unwrap_err().to_string();
-        assert_eq!(e, "protocol(hello): plugin speaks 2, optbench supports 1..1");
+        assert_eq!(
+            e,
+            "protocol(hello): plugin speaks 2, optbench supports 1..1"
+        );
     }
 
     #[test]
@@ -175,6 +178,9 @@ mod tests {
         let e = read::<Points>("ask", json!({"type":"points","points":[[1.0]]}))
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with("protocol(ask): field `.`: missing field `ids`"), "{e}");
+        assert!(
+            e.starts_with("protocol(ask): field `.`: missing field `ids`"),
+            "{e}"
+        );
     }
 }

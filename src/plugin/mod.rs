@@ -183,9 +183,7 @@ impl Plugin {
         let memory = file.memory.as_deref().unwrap_or(DEFAULT_MEMORY);
         let memory = optbench_core::limits::RunLimits::parse(memory)
             .map_err(|_| {
-                format!(
-                    "memory = {memory:?}: a byte count or an integer with KiB, MiB, GiB or TiB"
-                )
+                format!("memory = {memory:?}: a byte count or an integer with KiB, MiB, GiB or TiB")
             })?
             .max_memory();
         let cwd = match &file.cwd {
@@ -243,7 +241,12 @@ impl Plugin {
             return Ok(p);
         }
         let (mut process, hello) = open(&self.launch, self.kind, &self.deadlines, log)?;
-        let now = (&hello.name, &hello.version, &hello.libraries, hello.protocol);
+        let now = (
+            &hello.name,
+            &hello.version,
+            &hello.libraries,
+            hello.protocol,
+        );
         let first = (
             &self.hello.name,
             &self.hello.version,
@@ -318,7 +321,8 @@ impl Plugin {
     /// The first that does not.
     pub fn close_idle(mut self) -> Result<(), Failure> {
         let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
-        idle.into_iter().try_for_each(|p| p.close(self.deadlines.stop))
+        idle.into_iter()
+            .try_for_each(|p| p.close(self.deadlines.stop))
     }
 }
 
@@ -329,6 +333,24 @@ impl Drop for Plugin {
             let _ = p.close(self.deadlines.stop);
         }
     }
+}
+
+/// The file `program` runs: itself if it names a path (relative to `cwd`), else the
+/// first executable of that name on `PATH`; `None` if there is none.
+pub fn resolve_program(program: &str, cwd: &Path) -> Option<PathBuf> {
+    use std::os::unix::fs::PermissionsExt;
+    let runnable = |p: &Path| {
+        p.metadata()
+            .is_ok_and(|m| m.is_file() && m.permissions().mode() & 0o111 != 0)
+    };
+    if program.contains('/') {
+        let p = cwd.join(program);
+        return runnable(&p).then(|| std::path::absolute(&p).unwrap_or(p));
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|dir| dir.join(program))
+        .find(|p| runnable(p))
 }
 
 /// Spawns `launch` and exchanges `hello` (within the startup deadline).

@@ -210,7 +210,11 @@ impl Search for ExternalSearch {
     }
 
     fn finish(&mut self, reason: &str) -> Result<()> {
-        self.request("stop", &json!({"type": "stop", "reason": reason}), "stopped")?;
+        self.request(
+            "stop",
+            &json!({"type": "stop", "reason": reason}),
+            "stopped",
+        )?;
         if let Some(p) = self.process.take() {
             self.plugin.finish(p)?;
         }

@@ -67,7 +67,8 @@ impl ExternalProblem {
         }
         let mut p = self.plugin.take(log)?;
         let d = define(&self.plugin, &mut p, &self.params)?;
-        if (d.dim, &d.lower, &d.upper) != (self.defined.dim, &self.defined.lower, &self.defined.upper)
+        if (d.dim, &d.lower, &d.upper)
+            != (self.defined.dim, &self.defined.lower, &self.defined.upper)
         {
             return Err(p.fail(Fault::protocol(
                 "define",
@@ -93,14 +94,16 @@ impl ExternalProblem {
             let m = format!("failed index {i} of {} points", points.len());
             return Err(p.fail(Fault::protocol("evaluate", m)));
         }
-        if quality && values.quality.as_ref().is_none_or(|q| q.len() != points.len()) {
+        if quality
+            && values
+                .quality
+                .as_ref()
+                .is_none_or(|q| q.len() != points.len())
+        {
             let m = "no quality measure per point, although asked";
             return Err(p.fail(Fault::protocol("evaluate", m)));
         }
-        self.idle
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push(p);
+        self.idle.lock().unwrap_or_else(|e| e.into_inner()).push(p);
         Ok(values)
     }
 }

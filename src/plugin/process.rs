@@ -192,7 +192,8 @@ impl Process {
             log_sink.finish();
         });
         let nonblocking = |fd| {
-            sys::set_nonblocking(fd).map_err(|e| Fault::Spawn(format!("no pipe: {e}")).with_log(String::new(), None))
+            sys::set_nonblocking(fd)
+                .map_err(|e| Fault::Spawn(format!("no pipe: {e}")).with_log(String::new(), None))
         };
         nonblocking(req_w.as_raw_fd())?;
         nonblocking(rep_r.as_raw_fd())?;
@@ -246,8 +247,9 @@ impl Process {
     ) -> Result<Value, Fault> {
         let mut line = message.to_string().into_bytes();
         line.push(b'\n');
-        let until = Instant::now()
-            .checked_add(Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX));
+        let until = Instant::now().checked_add(
+            Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX),
+        );
         if !self.send(&line, until) {
             return Err(Fault::Timeout {
                 phase: phase.to_owned(),
@@ -275,9 +277,8 @@ impl Process {
                 });
             }
         };
-        let value: Value = serde_json::from_slice(&bytes).map_err(|e| {
-            Fault::protocol(phase, format!("not JSON ({e}): {}", excerpt(&bytes)))
-        })?;
+        let value: Value = serde_json::from_slice(&bytes)
+            .map_err(|e| Fault::protocol(phase, format!("not JSON ({e}): {}", excerpt(&bytes))))?;
         let kind = value.get("type").and_then(Value::as_str).ok_or_else(|| {
             Fault::protocol(
                 phase,
@@ -322,7 +323,11 @@ impl Process {
                     if left.is_zero() {
                         return false;
                     }
-                    sys::wait_ready(w.as_raw_fd(), true, millis(left.min(Duration::from_millis(50))));
+                    sys::wait_ready(
+                        w.as_raw_fd(),
+                        true,
+                        millis(left.min(Duration::from_millis(50))),
+                    );
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
                 Err(_) => return true,
@@ -359,7 +364,9 @@ impl Process {
                 Ok(0) => self.ended = Some(Line::Eof),
                 Ok(n) => self.pending.extend_from_slice(&chunk[..n]),
                 Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
-                    let left = until.map_or(Duration::MAX, |u| u.saturating_duration_since(Instant::now()));
+                    let left = until.map_or(Duration::MAX, |u| {
+                        u.saturating_duration_since(Instant::now())
+                    });
                     if left.is_zero() {
                         return Err(RecvTimeoutError::Timeout);
                     }
@@ -413,7 +420,9 @@ impl Process {
         let (mut tail, path) = self.tail(Duration::from_millis(300));
         if let (Fault::Exited { .. } | Fault::Signal { .. }, Some(bytes)) = (&fault, self.memory) {
             let limit = optbench_core::limits::Bytes(bytes);
-            tail = format!("{tail}\n(optbench: the process ran under a memory limit of {limit}, `memory`)");
+            tail = format!(
+                "{tail}\n(optbench: the process ran under a memory limit of {limit}, `memory`)"
+            );
         }
         fault.with_log(tail, path.as_deref())
     }

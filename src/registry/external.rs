@@ -36,7 +36,8 @@ impl Registry {
             Kind::Optimizer => {
                 let p = plugin.clone();
                 let entry = external_entry(summary, defaults, move |v| {
-                    Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone())) as Arc<dyn Optimizer>)
+                    Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone()))
+                        as Arc<dyn Optimizer>)
                 });
                 let fresh = self.optimizers.insert(id.clone(), entry).is_none();
                 assert!(fresh, "optimizer `{id}` registered twice");
@@ -44,7 +45,8 @@ impl Registry {
             Kind::Problem => {
                 let p = plugin.clone();
                 let entry = external_entry(summary, defaults, move |v| {
-                    ExternalProblem::new(p.clone(), v.clone()).map(|e| Arc::new(e) as Arc<dyn Problem>)
+                    ExternalProblem::new(p.clone(), v.clone())
+                        .map(|e| Arc::new(e) as Arc<dyn Problem>)
                 });
                 let fresh = self.problems.insert(id.clone(), entry).is_none();
                 assert!(fresh, "problem `{id}` registered twice");
@@ -59,7 +61,11 @@ impl Registry {
     /// # Errors
     /// An id already registered, an invalid setting or a plugin that fails its `hello`,
     /// each naming `plugins.<id>`.
-    pub fn with_plugins(&self, plugins: &BTreeMap<String, PluginFile>, base: &Path) -> Result<Registry> {
+    pub fn with_plugins(
+        &self,
+        plugins: &BTreeMap<String, PluginFile>,
+        base: &Path,
+    ) -> Result<Registry> {
         let mut registry = self.clone();
         for (id, file) in plugins {
             let fail = |message: String| Error::Experiment {
@@ -76,8 +82,14 @@ impl Registry {
                     file.kind.role()
                 )));
             }
-            if id.is_empty() || !id.chars().all(|c| c.is_ascii_alphanumeric() || "_-.".contains(c)) {
-                return Err(fail("use letters, digits, `_`, `-` and `.` in a plugin id".into()));
+            if id.is_empty()
+                || !id
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "_-.".contains(c))
+            {
+                return Err(fail(
+                    "use letters, digits, `_`, `-` and `.` in a plugin id".into(),
+                ));
             }
             let plugin = Plugin::connect(id, file, base).map_err(fail)?;
             registry.add_plugin(Arc::new(plugin));

@@ -149,6 +149,7 @@ impl Runner {
             pool.current_num_threads(),
             &self.options.producer,
         );
+        session.plugins = exp.plugin_provenance();
         let bar = crate::progress::bar(total as u64, self.options.progress);
         let sink = Arc::new(ResultsSink {
             writer: Mutex::new(ResultsWriter::append(&results)?),
@@ -452,7 +453,10 @@ fn execute(
     let budget = job.view.budget_for(job.problem);
     let run = match job.view.name.as_str() {
         "" => format!("{}/{}/{}", job.problem.label, job.optimizer.label, job.rep),
-        v => format!("{v}:{}/{}/{}", job.problem.label, job.optimizer.label, job.rep),
+        v => format!(
+            "{v}:{}/{}/{}",
+            job.problem.label, job.optimizer.label, job.rep
+        ),
     };
     // What an external plugin needs of the run (its log file, budget and deadline).
     let context = RunContext {

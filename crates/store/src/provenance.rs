@@ -109,6 +109,10 @@ pub struct Session {
     /// `problem / optimizer / rep`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub missing_runs: Vec<String>,
+    /// The external plugins this session started: id, kind, command as written, the
+    /// program it resolved to, working directory, added environment, identity.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub plugins: Vec<serde_json::Value>,
 }
 
 impl Session {
@@ -137,6 +141,7 @@ impl Session {
             producer: producer.line.clone(),
             runs: 0,
             missing_runs: Vec::new(),
+            plugins: Vec::new(),
         }
     }
 

@@ -201,6 +201,12 @@ impl RunRecord {
     }
 }
 
+/// For `skip_serializing_if`: a zero count is left out of a record.
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde passes a reference
+fn is_zero(n: &u64) -> bool {
+    *n == 0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -256,10 +262,4 @@ mod tests {
             .count();
         assert_eq!(differ, 0);
     }
-}
-
-/// For `skip_serializing_if`: a zero count is left out of a record.
-#[allow(clippy::trivially_copy_pass_by_ref)] // serde passes a reference
-fn is_zero(n: &u64) -> bool {
-    *n == 0
 }

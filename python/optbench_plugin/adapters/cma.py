@@ -87,7 +87,9 @@ class Cma(Optimizer):
         self.es = self._new_es(mean, popsize, seed32)
         self.solutions = None
         config = dict(json_safe(dict(self.es.opts)))
-        config.update(popsize=self.es.popsize, sigma0=sigma0, map=self.map, restarts=self.restarts)
+        config.update(
+            popsize=self.es.popsize, sigma0=sigma0, map=self.map, restarts=self.restarts, x0=mean
+        )
         return dict(sorted(config.items()))
 
     def _new_es(self, mean, popsize, seed):

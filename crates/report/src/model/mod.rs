@@ -127,6 +127,7 @@ impl ViewModel {
         };
         ViewModel {
             view: self.view.clone(),
+            plugins: Vec::new(),
             runs: self.runs,
             failed: self.failed,
             optimizers: self.optimizers.clone(),

@@ -25,7 +25,12 @@ pub(super) fn section(d: &mut Doc, v: &ViewModel) {
         let text = |k: &str| id[k].as_str().unwrap_or("?").to_owned();
         let command: Vec<String> = id["command"]
             .as_array()
-            .map(|a| a.iter().filter_map(Value::as_str).map(str::to_owned).collect())
+            .map(|a| {
+                a.iter()
+                    .filter_map(Value::as_str)
+                    .map(str::to_owned)
+                    .collect()
+            })
             .unwrap_or_default();
         let libraries: Vec<String> = id["libraries"]
             .as_object()
@@ -38,9 +43,20 @@ pub(super) fn section(d: &mut Doc, v: &ViewModel) {
         let same = if p.configurations == 1 {
             "every run with the same configuration (its `seed` aside)".to_owned()
         } else {
-            format!("{} distinct configurations (their `seed` aside)", p.configurations)
+            format!(
+                "{} distinct configurations (their `seed` aside)",
+                p.configurations
+            )
         };
-        d.h(3, format!("{} ({} {})", code(&p.optimizer), text("name"), text("version")));
+        d.h(
+            3,
+            format!(
+                "{} ({} {})",
+                code(&p.optimizer),
+                text("name"),
+                text("version")
+            ),
+        );
         d.p(format!(
             "Command {}, protocol {}; libraries: {}. {} runs, {same}, {} distinct library seeds. \
              The first run's configuration:",
