@@ -420,9 +420,12 @@ impl Process {
         let (mut tail, path) = self.tail(Duration::from_millis(300));
         if let (Fault::Exited { .. } | Fault::Signal { .. }, Some(bytes)) = (&fault, self.memory) {
             let limit = optbench_core::limits::Bytes(bytes);
-            tail = format!(
-                "{tail}\n(optbench: the process ran under a memory limit of {limit}, `memory`)"
-            );
+            let note = format!("(optbench: it ran under a memory limit of {limit}, `memory`)");
+            tail = if tail.trim().is_empty() {
+                note
+            } else {
+                format!("{tail}\n{note}")
+            };
         }
         fault.with_log(tail, path.as_deref())
     }
@@ -481,7 +484,7 @@ impl Process {
         }
     }
 
-    /// SIGTERM to the group, up to [`GRACE`] for the leader to end, SIGKILL to the group
+    /// SIGTERM to the group, up to 2 s for the leader to end, SIGKILL to the group
     /// (whatever else of it is left), then reaps the leader. The leader is reaped last, so
     /// the group's id cannot be reused by another process while it is signalled.
     pub fn kill(&mut self) {
