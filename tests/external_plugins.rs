@@ -215,13 +215,14 @@ fn fifty_crashing_runs_leave_no_process_behind() {
 fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
     let dir = tempfile::tempdir().unwrap();
     let script = repo().join("tests/plugins/fault.sh");
+    let requests = dir.path().join("requests.jsonl");
     let toml = |version: u32, reps: u32| {
         // `reps` stays 2: repetitions are part of the fingerprint.
         format!(
             "name = \"v\"\nrepetitions = {reps}\nout = \"out\"\n[budget]\nevaluations = 10\n\
              [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"good\"\n\
              [plugins.good]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"good\"]\n\
-             env = {{ FAULT_VERSION = \"{version}\" }}\n"
+             env = {{ FAULT_VERSION = \"{version}\", OPTBENCH_TEST_REQUESTS = {requests:?} }}\n"
         )
     };
     let file = dir.path().join("v.toml");
@@ -247,6 +248,28 @@ fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
         "{stderr}"
     );
     assert_eq!(records(&dir.path().join("out")), first, "nothing was lost");
+    // Every request optbench sent has the fields the protocol's JSON Schema requires.
+    let schema: Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("docs/protocol.schema.json")).unwrap())
+            .unwrap();
+    let sent = std::fs::read_to_string(&requests).unwrap();
+    let mut types = std::collections::BTreeSet::new();
+    for line in sent.lines() {
+        let m: Value = serde_json::from_str(line).unwrap();
+        let kind = m["type"].as_str().unwrap();
+        let def = match kind {
+            "hello" => "hello_request",
+            k => k,
+        };
+        let required = schema["$defs"][def]["required"].as_array().unwrap_or_else(|| panic!("{def}"));
+        for field in required {
+            let field = field.as_str().unwrap();
+            assert!(m.get(field).is_some(), "{kind} lacks `{field}`: {line}");
+        }
+        types.insert(kind.to_owned());
+    }
+    let all: Vec<&str> = ["ask", "hello", "start", "stop", "tell"].to_vec();
+    assert_eq!(types.iter().map(String::as_str).collect::<Vec<_>>(), all);
 }
 
 #[test]

@@ -21,7 +21,8 @@
 #   error           answers `start` with an error message of kind invalid_params
 # With $OPTBENCH_TEST_PIDS set, every process it starts (itself included) appends its pid
 # there, so a test can check that none is left behind. $FAULT_VERSION is the version its
-# hello reports (default 1). It ignores its seed: `optbench plugin check` must say so.
+# hello reports (default 1). With $OPTBENCH_TEST_REQUESTS set, it appends every request
+# there. It ignores its seed: `optbench plugin check` must say so.
 mode=$1
 n=0
 pids=${OPTBENCH_TEST_PIDS:-/dev/null}
@@ -29,6 +30,7 @@ echo $$ >> "$pids"
 reply() { printf '%s\n' "$1" >&4; }
 pause() { sleep 600 & echo $! >> "$pids"; wait $!; }
 while IFS= read -r line <&3; do
+  [ -n "$OPTBENCH_TEST_REQUESTS" ] && printf '%s\n' "$line" >> "$OPTBENCH_TEST_REQUESTS"
   case "$line" in
     *'"type":"hello"'*)
       v=1; [ "$mode" = protocol-2 ] && v=2
