@@ -53,7 +53,8 @@ import json, os, sys, warnings
 import cocopp
 cocopp.genericsettings.verbose = False
 deltas = json.loads(sys.argv[2])
-for alg in sorted(os.listdir(sys.argv[1])):
+# The export folders, as the shell glob `coco/*` gives them (no dot files: the stamp).
+for alg in sorted(a for a in os.listdir(sys.argv[1]) if not a.startswith(".")):
   with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always")
     dsl = cocopp.pproc.DataSetList(os.path.join(sys.argv[1], alg))
