@@ -249,9 +249,10 @@ fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
     );
     assert_eq!(records(&dir.path().join("out")), first, "nothing was lost");
     // Every request optbench sent has the fields the protocol's JSON Schema requires.
-    let schema: Value =
-        serde_json::from_str(&std::fs::read_to_string(repo().join("docs/protocol.schema.json")).unwrap())
-            .unwrap();
+    let schema: Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("docs/protocol.schema.json")).unwrap(),
+    )
+    .unwrap();
     let sent = std::fs::read_to_string(&requests).unwrap();
     let mut types = std::collections::BTreeSet::new();
     for line in sent.lines() {
@@ -261,7 +262,9 @@ fn resuming_after_the_plugin_changed_version_is_refused_naming_the_change() {
             "hello" => "hello_request",
             k => k,
         };
-        let required = schema["$defs"][def]["required"].as_array().unwrap_or_else(|| panic!("{def}"));
+        let required = schema["$defs"][def]["required"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{def}"));
         for field in required {
             let field = field.as_str().unwrap();
             assert!(m.get(field).is_some(), "{kind} lacks `{field}`: {line}");

@@ -12,7 +12,6 @@ use std::os::fd::AsRawFd;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::mpsc::RecvTimeoutError;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
 
@@ -258,18 +257,18 @@ impl Process {
             });
         }
         let bytes = match self.receive(until) {
-            Ok(Line::Text(bytes)) => bytes,
-            Ok(Line::TooLong) => {
+            Some(Line::Text(bytes)) => bytes,
+            Some(Line::TooLong) => {
                 return Err(Fault::protocol(
                     phase,
                     format!("a reply line longer than {} MiB", MAX_LINE >> 20),
                 ));
             }
-            Ok(Line::Failed(e)) => return Err(Fault::protocol(phase, e)),
-            Ok(Line::Eof) | Err(RecvTimeoutError::Disconnected) => {
+            Some(Line::Failed(e)) => return Err(Fault::protocol(phase, e)),
+            Some(Line::Eof) => {
                 return Err(self.ended_fault(phase));
             }
-            Err(RecvTimeoutError::Timeout) => {
+            None => {
                 return Err(Fault::Timeout {
                     phase: phase.to_owned(),
                     seconds: wait.seconds,
@@ -336,23 +335,23 @@ impl Process {
         true
     }
 
-    /// The next reply line before `until`. The plugin's exit is watched meanwhile: one
+    /// The next reply line before `until` (`None`: the deadline passed). The plugin's exit is watched meanwhile: one
     /// that exits while a descendant still holds its reply channel open would otherwise
     /// look like a hang until the deadline.
-    fn receive(&mut self, until: Option<Instant>) -> Result<Line, RecvTimeoutError> {
+    fn receive(&mut self, until: Option<Instant>) -> Option<Line> {
         let mut slice = Duration::from_millis(1);
         let mut chunk = [0u8; 1 << 16];
         loop {
             if let Some(i) = self.pending.iter().position(|&b| b == b'\n') {
                 let mut line: Vec<u8> = self.pending.drain(..=i).collect();
                 line.pop();
-                return Ok(Line::Text(line));
+                return Some(Line::Text(line));
             }
             if self.pending.len() > MAX_LINE {
-                return Ok(Line::TooLong);
+                return Some(Line::TooLong);
             }
             if let Some(end) = self.ended.take() {
-                return Ok(match end {
+                return Some(match end {
                     Line::Eof if !self.pending.is_empty() => {
                         self.ended = Some(Line::Eof);
                         Line::Text(std::mem::take(&mut self.pending))
@@ -368,14 +367,14 @@ impl Process {
                         u.saturating_duration_since(Instant::now())
                     });
                     if left.is_zero() {
-                        return Err(RecvTimeoutError::Timeout);
+                        return None;
                     }
                     if !sys::wait_ready(self.replies.as_raw_fd(), false, millis(slice.min(left)))
                         && sys::ended_unreaped(self.child.id()).is_some()
                     {
                         // One more look: a reply written just before the exit counts.
                         if !sys::wait_ready(self.replies.as_raw_fd(), false, 20) {
-                            return Ok(Line::Eof);
+                            return Some(Line::Eof);
                         }
                     }
                     slice = (slice * 2).min(Duration::from_millis(50));
