@@ -680,7 +680,8 @@ fn plugin_check(
     params: &[String],
     command: Vec<String>,
 ) -> Result<Exit> {
-    use crate::plugin::{Kind, check};
+    use crate::conformance as check;
+    use crate::plugin::Kind;
     let mut map = serde_json::Map::new();
     for p in params {
         let (k, v) = p.split_once('=').ok_or_else(|| Error::Experiment {

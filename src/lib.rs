@@ -16,6 +16,7 @@ pub use optbench_store::record;
 pub mod build;
 pub mod cli;
 pub mod compare;
+pub mod conformance;
 mod console;
 pub mod error;
 pub mod experiment;

@@ -7,14 +7,13 @@
 //! - [`optimizer::ExternalOptimizer`] and [`problem::ExternalProblem`] implement the
 //!   core traits over it; every fault ([`Fault`]) kills the process group and fails the
 //!   run with its reason.
-//! - [`check`]: the conformance probe behind `optbench plugin check`.
+//! - [`crate::conformance`]: the probe behind `optbench plugin check`.
 //!
 //! Assumptions: a POSIX system (process groups, `RLIMIT_AS`); a plugin's descendants stay
 //! in its process group (one that calls `setsid` escapes the kill); the memory limit is
 //! on address space, so a runtime that reserves much virtual memory (the JVM, some
 //! JavaScript engines) may need a larger `memory`.
 
-pub mod check;
 pub mod context;
 mod fault;
 pub mod message;

@@ -1,4 +1,5 @@
-//! `optbench plugin check CMD...`: a conformance probe of a plugin.
+//! `optbench plugin check CMD...`: a conformance probe of an external plugin
+//! ([`crate::plugin`]).
 //!
 //! For an optimiser, on the sphere in `[-5, 5]^dim` (5-D unless asked) with the given budget: the same seed
 //! gives the same trace (every point and value, bit for bit) in a reused process and in a
@@ -7,10 +8,10 @@
 //! problem: the same points give the same values in a fresh and a reused process, every
 //! value is finite or `null`, a clean exit. It also states the time per message.
 
-use super::optimizer::ExternalOptimizer;
-use super::problem::ExternalProblem;
-use super::{Kind, Plugin, PluginFile, context};
 use crate::observe::{Generation, Observer, RunInfo};
+use crate::plugin::optimizer::ExternalOptimizer;
+use crate::plugin::problem::ExternalProblem;
+use crate::plugin::{Kind, Plugin, PluginFile, context};
 use crate::runner::drive;
 use optbench_core::testing::Sphere;
 use optbench_core::{Batch, Problem};
