@@ -428,6 +428,27 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
         reproducible(&outs[1]),
         "records differ between 1 and 2 threads"
     );
+    // A fresh process per run gives the same records as processes reused across runs
+    // (the fingerprint aside: `reuse` is not part of it, so it is equal too).
+    let fresh_file = dir.path().join("fresh.toml");
+    let text = std::fs::read_to_string(&file).unwrap();
+    std::fs::write(&fresh_file, text.replace("reuse = true", "reuse = false")).unwrap();
+    let fresh = dir.path().join("fresh");
+    let out = run(
+        &fresh_file,
+        &["--threads", "2", "--out", fresh.to_str().unwrap()],
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        one,
+        reproducible(&fresh),
+        "records differ between reused and fresh processes"
+    );
     let optimizers = if adapters.is_some() { 6 } else { 3 } - usize::from(!have("node"));
     assert_eq!(one.len(), 2 * 2 * optimizers);
     for r in &one {
