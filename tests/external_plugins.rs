@@ -559,3 +559,24 @@ fn plugin_check_passes_the_python_adapters() {
         );
     }
 }
+
+#[test]
+fn plugin_check_passes_the_python_problem() {
+    if !have("python3") {
+        eprintln!("skipped: python3 is not installed (the Python problem needs it)");
+        return;
+    }
+    let out = Command::new(B)
+        .args(["plugin", "check", "--role", "problem", "--"])
+        .args(["python3", "-m", "optbench_plugin.problems.quadratic"])
+        .env("PYTHONPATH", repo().join("python"))
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(stdout.contains("20 finite values"), "{stdout}");
+    assert!(
+        stdout.contains("pass  a fresh process: the same values"),
+        "{stdout}"
+    );
+}
