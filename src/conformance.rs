@@ -163,14 +163,18 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     verdict
 }
 
-/// One optimiser run: its trace, evaluations, iterations and seconds.
+/// One optimiser run: its trace (bits), evaluations, iterations, seconds, and whether the
+/// optimiser ended it (`points: []`) before the budget.
+type Run = (Vec<u64>, u64, u64, f64, bool);
+
+/// One optimiser run (see [`Run`]).
 fn run(
     plugin: &Arc<Plugin>,
     params: &Value,
     seed: u64,
     evaluations: u64,
     dim: usize,
-) -> Result<(Vec<u64>, u64, u64, f64), String> {
+) -> Result<Run, String> {
     let problem = Sphere::new(dim);
     let optimizer = ExternalOptimizer::new(plugin.clone(), params.clone());
     let trace = Trace::default();
@@ -207,7 +211,14 @@ fn run(
     .map_err(|e| e.to_string())?;
     let seconds = started.elapsed().as_secs_f64();
     let trace = trace.0.into_inner().unwrap_or_else(|e| e.into_inner());
-    Ok((trace, tally.evaluations, tally.iterations, seconds))
+    let finished = tally.stop == optbench_store::record::Stop::Optimizer;
+    Ok((
+        trace,
+        tally.evaluations,
+        tally.iterations,
+        seconds,
+        finished,
+    ))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -230,7 +241,7 @@ fn check_optimizer(
         }
     };
     verdict.add(
-        first.1 == n || first.1 > 0,
+        first.1 == n || first.4,
         format!(
             "run with seed {a}: {} evaluations in {} asks, every point within the bounds; \
              {:.1} us per ask/tell round trip",
@@ -239,24 +250,24 @@ fn check_optimizer(
             first.3 * 1e6 / (first.2.max(1) as f64)
         ),
     );
-    let compare = |label: &str,
-                   other: Result<(Vec<u64>, u64, u64, f64), String>,
-                   verdict: &mut Verdict,
-                   same: bool| match other {
-        Ok(o) => {
-            let equal = o.0 == first.0;
-            let text = match (same, equal) {
-                (true, true) => format!("{label}: the same trace, bit for bit"),
-                (true, false) => {
-                    format!("{label}: another trace (the plugin is not deterministic)")
-                }
-                (false, false) => format!("{label}: another trace"),
-                (false, true) => format!("{label}: the same trace (the plugin ignores its seed)"),
-            };
-            verdict.add(equal == same, text);
-        }
-        Err(e) => verdict.add(false, format!("{label}: {e}")),
-    };
+    let compare =
+        |label: &str, other: Result<Run, String>, verdict: &mut Verdict, same: bool| match other {
+            Ok(o) => {
+                let equal = o.0 == first.0;
+                let text = match (same, equal) {
+                    (true, true) => format!("{label}: the same trace, bit for bit"),
+                    (true, false) => {
+                        format!("{label}: another trace (the plugin is not deterministic)")
+                    }
+                    (false, false) => format!("{label}: another trace"),
+                    (false, true) => {
+                        format!("{label}: the same trace (the plugin ignores its seed)")
+                    }
+                };
+                verdict.add(equal == same, text);
+            }
+            Err(e) => verdict.add(false, format!("{label}: {e}")),
+        };
     if reusable {
         compare(
             &format!("seed {a} again, reused process"),
@@ -330,34 +341,20 @@ fn check_problem(
             first.1
         ),
     );
+    // The same 20 points again, in the reused process and in a fresh one.
+    let again =
+        |label: &str, other: Result<(Vec<u64>, usize, f64), String>, verdict: &mut Verdict| {
+            match other {
+                Ok(o) if o.0 == first.0 => verdict.add(true, format!("{label}: the same values")),
+                Ok(_) => verdict.add(false, format!("{label}: other values (not deterministic)")),
+                Err(e) => verdict.add(false, format!("{label}: {e}")),
+            }
+        };
     if reusable {
-        match evaluate(plugin) {
-            Ok(o) => verdict.add(
-                o.0 == first.0,
-                if o.0 == first.0 {
-                    "the same points again: the same values"
-                } else {
-                    "the same points again: other values (not deterministic)"
-                },
-            ),
-            Err(e) => verdict.add(false, format!("again: {e}")),
-        }
+        again("the same points again", evaluate(plugin), verdict);
     }
     match Plugin::connect("checked", &file(false), cwd) {
-        Ok(fresh) => {
-            let fresh = Arc::new(fresh);
-            match evaluate(&fresh) {
-                Ok(o) => verdict.add(
-                    o.0 == first.0,
-                    if o.0 == first.0 {
-                        "a fresh process: the same values"
-                    } else {
-                        "a fresh process: other values"
-                    },
-                ),
-                Err(e) => verdict.add(false, format!("a fresh process: {e}")),
-            }
-        }
+        Ok(fresh) => again("a fresh process", evaluate(&Arc::new(fresh)), verdict),
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
     }
 }

@@ -120,8 +120,6 @@ pub struct Process {
     reaped: bool,
     /// Its address-space limit, named in the fault of a process that died.
     memory: Option<u64>,
-    /// Wall-clock time of the last reply.
-    pub last_reply: Duration,
 }
 
 impl std::fmt::Debug for Process {
@@ -205,7 +203,6 @@ impl Process {
             log: sink,
             reaped: false,
             memory: launch.memory,
-            last_reply: Duration::ZERO,
         })
     }
 
@@ -231,10 +228,8 @@ impl Process {
         expect: &str,
         wait: Wait,
     ) -> Result<Value, Failure> {
-        let started = Instant::now();
-        let reply = self.exchange(phase, message, expect, wait);
-        self.last_reply = started.elapsed();
-        reply.map_err(|fault| self.fail(fault))
+        self.exchange(phase, message, expect, wait)
+            .map_err(|fault| self.fail(fault))
     }
 
     fn exchange(
