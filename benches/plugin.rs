@@ -38,6 +38,7 @@ fn random_search() -> Option<Arc<Plugin>> {
         memory: None,
         deadlines: Default::default(),
         summary: None,
+        features: None,
     };
     match Plugin::connect("py-random", &file, repo) {
         Ok(p) => Some(Arc::new(p)),

@@ -255,6 +255,7 @@ fn plugin_flag(text: &str) -> Result<(String, crate::plugin::PluginFile)> {
         memory: None,
         deadlines: Default::default(),
         summary: None,
+        features: None,
     };
     Ok((id.trim().to_owned(), file))
 }

@@ -6,7 +6,9 @@
 //! fresh one, another seed another trace, every point within the bounds (a point outside
 //! fails the run), and the process exits cleanly when its channel is closed. For a
 //! problem: the same points give the same values in a fresh and a reused process, every
-//! value is finite or `null`, a clean exit. It also states the time per message.
+//! value is finite or `null`, a clean exit. A plugin that takes an optional protocol
+//! feature (packed vectors, `tell_ask`) must give the same results in plain JSON. It also
+//! states the time per message.
 
 use crate::observe::{Generation, Observer, RunInfo};
 use crate::plugin::optimizer::ExternalOptimizer;
@@ -101,7 +103,8 @@ impl Observer for Trace {
 /// Probes the plugin `options` describe (started in `cwd`).
 pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     let mut verdict = Verdict::default();
-    let file = |reuse| PluginFile {
+    // `plain`: offer no optional feature (plain JSON, one exchange per message).
+    let file = |reuse, plain: bool| PluginFile {
         kind: options.kind,
         command: options.command.clone(),
         cwd: None,
@@ -110,9 +113,10 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
         memory: None,
         deadlines: Default::default(),
         summary: None,
+        features: plain.then(Vec::new),
     };
     let started = Instant::now();
-    let plugin = match Plugin::connect("checked", &file(true), cwd) {
+    let plugin = match Plugin::connect("checked", &file(true, false), cwd) {
         Ok(p) => p,
         Err(e) => {
             verdict.add(false, format!("hello: {e}"));
@@ -123,11 +127,12 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     verdict.add(
         true,
         format!(
-            "hello in {:.3} s: {} {} (protocol {}), libraries {:?}, parameters {}",
+            "hello in {:.3} s: {} {} (protocol {}, features {:?}), libraries {:?}, parameters {}",
             started.elapsed().as_secs_f64(),
             h.name,
             h.version,
             h.protocol,
+            features(&plugin),
             h.libraries,
             Value::Object(h.params.clone())
         ),
@@ -229,7 +234,7 @@ fn check_optimizer(
     params: &Value,
     reusable: bool,
     verdict: &mut Verdict,
-    file: &dyn Fn(bool) -> PluginFile,
+    file: &dyn Fn(bool, bool) -> PluginFile,
 ) {
     let (n, d) = (options.evaluations, options.dim.max(1));
     let (a, b) = (options.seed, options.seed.wrapping_add(1));
@@ -284,7 +289,7 @@ fn check_optimizer(
         verdict,
         false,
     );
-    match Plugin::connect("checked", &file(false), cwd) {
+    match Plugin::connect("checked", &file(false, false), cwd) {
         Ok(fresh) => {
             let fresh = Arc::new(fresh);
             // Without reuse, the run's own process is closed at its end and must exit
@@ -298,6 +303,23 @@ fn check_optimizer(
         }
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
     }
+    if !features(plugin).is_empty() {
+        match Plugin::connect("checked", &file(false, true), cwd) {
+            Ok(plain) => compare(
+                &format!("seed {a}, plain JSON (no optional feature)"),
+                run(&Arc::new(plain), params, a, n, d),
+                verdict,
+                true,
+            ),
+            Err(e) => verdict.add(false, format!("plain JSON: {e}")),
+        }
+    }
+}
+
+/// The optional protocol features the plugin took.
+fn features(plugin: &Plugin) -> Vec<&'static str> {
+    let taken = [("packed", plugin.packed()), ("tell_ask", plugin.tell_ask())];
+    taken.iter().filter(|f| f.1).map(|f| f.0).collect()
 }
 
 fn check_problem(
@@ -306,7 +328,7 @@ fn check_problem(
     params: &Value,
     reusable: bool,
     verdict: &mut Verdict,
-    file: &dyn Fn(bool) -> PluginFile,
+    file: &dyn Fn(bool, bool) -> PluginFile,
 ) {
     let evaluate = |plugin: &Arc<Plugin>| -> Result<(Vec<u64>, usize, f64), String> {
         let problem = ExternalProblem::new(plugin.clone(), params.clone())?;
@@ -353,9 +375,15 @@ fn check_problem(
     if reusable {
         again("the same points again", evaluate(plugin), verdict);
     }
-    match Plugin::connect("checked", &file(false), cwd) {
+    match Plugin::connect("checked", &file(false, false), cwd) {
         Ok(fresh) => again("a fresh process", evaluate(&Arc::new(fresh)), verdict),
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
+    }
+    if !features(plugin).is_empty() {
+        match Plugin::connect("checked", &file(false, true), cwd) {
+            Ok(plain) => again("plain JSON", evaluate(&Arc::new(plain)), verdict),
+            Err(e) => verdict.add(false, format!("plain JSON: {e}")),
+        }
     }
 }
 

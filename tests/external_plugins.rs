@@ -449,6 +449,35 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
         reproducible(&fresh),
         "records differ between reused and fresh processes"
     );
+    // The optional protocol features (packed vectors, tell_ask) change how numbers
+    // cross the channel, never the records: offering none gives the same ones.
+    let plain_file = dir.path().join("plain.toml");
+    let plain_text = text
+        .replace(
+            "kind = \"optimizer\"\n",
+            "kind = \"optimizer\"\nfeatures = []\n",
+        )
+        .replace(
+            "kind = \"problem\"\n",
+            "kind = \"problem\"\nfeatures = []\n",
+        );
+    std::fs::write(&plain_file, plain_text).unwrap();
+    let plain = dir.path().join("plain");
+    let out = run(
+        &plain_file,
+        &["--threads", "2", "--out", plain.to_str().unwrap()],
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        one,
+        reproducible(&plain),
+        "records differ between plain JSON and the optional features"
+    );
     let optimizers = if adapters.is_some() { 6 } else { 3 } - usize::from(!have("node"));
     assert_eq!(one.len(), 2 * 2 * optimizers);
     for r in &one {
@@ -557,6 +586,15 @@ fn plugin_check_passes_the_python_adapters() {
             stdout.contains("pass  seed 2: another trace"),
             "{module}: {stdout}"
         );
+        // The package takes both optional features, and plain JSON gives the same trace.
+        assert!(
+            stdout.contains("features [\"packed\", \"tell_ask\"]"),
+            "{module}: {stdout}"
+        );
+        assert!(
+            stdout.contains("pass  seed 1, plain JSON (no optional feature): the same trace"),
+            "{module}: {stdout}"
+        );
     }
 }
 
@@ -577,6 +615,11 @@ fn plugin_check_passes_the_python_problem() {
     assert!(stdout.contains("20 finite values"), "{stdout}");
     assert!(
         stdout.contains("pass  a fresh process: the same values"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("features [\"packed\"]"), "{stdout}");
+    assert!(
+        stdout.contains("pass  plain JSON: the same values"),
         "{stdout}"
     );
 }

@@ -1,9 +1,11 @@
 """The optimiser role: the ask/tell base class and the session that speaks for it."""
 
 import math
+import operator
 import platform
 
 from .errors import PluginError
+from .packed import pack
 from .session import (
     Session,
     call_hook,
@@ -81,6 +83,9 @@ class Optimizer:
 
     def stop(self, reason):
         """End the run (``reason``: budget, iterations, optimizer, cancelled)."""
+
+
+_FLOAT = frozenset([float])
 
 
 def _is_count(value):
@@ -162,28 +167,56 @@ class OptimizerSession(Session):
                 "ask while the %d points of the last generation are not told"
                 % len(self.outstanding_ids)
             )
-        remaining = message.get("remaining")
+        return self._generation(message.get("remaining"), "ask")
+
+    def _generation(self, remaining, kind):
+        """Ask the plugin for a generation; the ``points`` reply, packed if taken."""
         if remaining is not None and not _is_count(remaining):
-            raise PluginError("ask: field 'remaining' must be an integer >= 0, got %r" % (remaining,))
+            raise PluginError(
+                "%s: field 'remaining' must be an integer >= 0, got %r" % (kind, remaining)
+            )
         generation = call_hook("ask", self.plugin.ask, remaining)
-        dim, lower, upper = self.box
         try:
             generation = list(generation)
         except TypeError:
             raise PluginError("ask returned %r, not a list of points" % (generation,)) from None
+        points = self._checked(generation)
+        ids = list(range(self.next_id, self.next_id + len(points)))
+        self.next_id += len(points)
+        self.outstanding_ids, self.outstanding_points = ids, points
+        if "packed" in self.taken:
+            return {"type": "points", "ids": ids, "packed": pack([c for p in points for c in p])}
+        return {"type": "points", "ids": ids, "points": points}
+
+    def _checked(self, generation):
+        """The points as lists of ``dim`` finite floats in the box, or PluginError."""
+        dim, lower, upper = self.box
+        # The common case, lists of plain floats inside the box, checked at C speed;
+        # anything else point by point (numpy rows, ints, and the error messages).
+        if all(type(p) is list and len(p) == dim for p in generation):
+            flat = [c for p in generation for c in p]
+            n = len(generation)
+            if (
+                set(map(type, flat)) <= _FLOAT
+                and all(map(math.isfinite, flat))
+                and all(map(operator.le, lower * n, flat))
+                and all(map(operator.le, flat, upper * n))
+            ):
+                return [p[:] for p in generation]
         points = []
         for i, p in enumerate(generation):
             what = "ask: point %d" % i
             point = finite_vector(p, dim, what)
             check_in_box(point, lower, upper, what)
             points.append(point)
-        ids = list(range(self.next_id, self.next_id + len(points)))
-        self.next_id += len(points)
-        self.outstanding_ids, self.outstanding_points = ids, points
-        return {"type": "points", "ids": ids, "points": points}
+        return points
 
     def tell(self, message):
-        """Pass the values of the last generation to the plugin; reply ``ok``."""
+        """Pass the values of the last generation to the plugin; reply ``ok``.
+
+        With ``tell_ask`` taken, a ``tell`` that carries ``ask`` is answered by
+        the next generation's ``points`` instead.
+        """
         self._require_run("tell")
         ids = message.get("ids")
         if ids != self.outstanding_ids or not self.outstanding_ids:
@@ -191,7 +224,13 @@ class OptimizerSession(Session):
                 "tell ids %s are not the ids of the last generation %s"
                 % (_ids_text(ids), _ids_text(self.outstanding_ids))
             )
-        raw = message.get("values")
+        ask = message.get("ask")
+        if ask is not None and ("tell_ask" not in self.taken or not isinstance(ask, dict)):
+            raise PluginError("tell: field 'ask' %r, but tell_ask was not offered" % (ask,))
+        if "packed_values" in message and "packed" in self.taken:
+            raw = self.unpack(message, "packed_values", "tell: packed_values")
+        else:
+            raw = message.get("values")
         if not isinstance(raw, list) or len(raw) != len(ids):
             raise PluginError("tell: expected %d values, got %r" % (len(ids), raw))
         values = []
@@ -210,6 +249,8 @@ class OptimizerSession(Session):
         points = self.outstanding_points
         self.outstanding_ids, self.outstanding_points = [], []
         call_hook("tell", self.plugin.tell, points, values, failed)
+        if ask is not None:
+            return self._generation(ask.get("remaining"), "tell: ask")
         return {"type": "ok"}
 
     def stop(self, message):

@@ -6,6 +6,7 @@ import sys
 import traceback
 
 from .errors import PluginError
+from .packed import pack
 from .session import (
     Session,
     call_hook,
@@ -142,6 +143,7 @@ class ProblemSession(Session):
     """The protocol state of a problem process: the last definition."""
 
     role = "problem"
+    features = ("packed",)
 
     def __init__(self, plugin):
         super().__init__(plugin)
@@ -193,7 +195,16 @@ class ProblemSession(Session):
         """Reply ``values`` (and ``quality`` if asked) for a batch of points."""
         if self.dim is None:
             raise PluginError("evaluate before a successful define")
-        raw = message.get("points")
+        if "packed_points" in message and "packed" in self.taken:
+            flat = self.unpack(message, "packed_points", "evaluate: packed_points")
+            if len(flat) % self.dim:
+                raise PluginError(
+                    "evaluate: packed_points holds %d numbers, not points of %d"
+                    % (len(flat), self.dim)
+                )
+            raw = [flat[i : i + self.dim] for i in range(0, len(flat), self.dim)]
+        else:
+            raw = message.get("points")
         if not isinstance(raw, list):
             raise PluginError("evaluate: field 'points' must be a list, got %r" % (raw,))
         points = [finite_vector(p, self.dim, "evaluate: point %d" % i) for i, p in enumerate(raw)]
@@ -213,7 +224,11 @@ class ProblemSession(Session):
             elif not is_real(r):
                 raise PluginError("evaluate: value %d is %r, not a number" % (i, r))
             values.append(_optional_number(r))
-        reply = {"type": "values", "values": values, "failed": failed}
+        if "packed" in self.taken:
+            packed = pack([math.nan if v is None else v for v in values])
+            reply = {"type": "values", "packed": packed, "failed": failed}
+        else:
+            reply = {"type": "values", "values": values, "failed": failed}
         if message.get("quality"):
             failed_set = set(failed)
             reply["quality"] = [

@@ -9,11 +9,16 @@ import json
 import math
 import operator
 import numbers
+import os
 import sys
 import traceback
 
 from .channel import MAX_LINE, encode
 from .errors import InvalidParams, PluginError, Unsupported, one_line
+from .packed import FEATURES, unpack
+
+PLAIN_VAR = "OPTBENCH_PLUGIN_PLAIN"
+"""Set to 1 to take no optional protocol feature (plain JSON), whatever optbench offers."""
 
 PROTOCOL_VERSION = 1
 """The one protocol version this package speaks."""
@@ -113,10 +118,21 @@ class Session:
     """
 
     role = None
+    features = FEATURES
+    """The optional features this role can take."""
 
     def __init__(self, plugin):
         self.plugin = plugin
         self.handlers = {}
+        self.taken = frozenset()
+        """The optional features taken at ``hello``: offered, known, not turned off."""
+
+    def unpack(self, message, name, what):
+        """The floats of the packed field ``name``, or PluginError(internal) naming it."""
+        try:
+            return unpack(message.get(name), what)
+        except ValueError as e:
+            raise PluginError(str(e)) from None
 
     def respond(self, line):
         """Return the encoded reply (one line, bytes) to one request line."""
@@ -172,7 +188,13 @@ class Session:
             raise PluginError(
                 "this plugin is a %s, not a %s" % (self.role, one_line(role, 40)), kind="role"
             )
+        offered = message.get("features")
+        if not isinstance(offered, list) or os.environ.get(PLAIN_VAR) == "1":
+            offered = []
+        self.taken = frozenset(f for f in self.features if f in offered)
         plugin = self.plugin
+        capabilities = {"reusable": bool(plugin.reusable)}
+        capabilities.update((f, True) for f in sorted(self.taken))
         return {
             "type": "hello",
             "protocol": PROTOCOL_VERSION,
@@ -180,5 +202,5 @@ class Session:
             "version": plugin.version,
             "libraries": call_hook("libraries", plugin.libraries),
             "params": plugin.params,
-            "capabilities": {"reusable": bool(plugin.reusable)},
+            "capabilities": capabilities,
         }

@@ -10,6 +10,11 @@ use std::collections::BTreeMap;
 /// The protocol versions this build speaks: `[min, max]`.
 pub const PROTOCOL: [u32; 2] = [1, 1];
 
+/// The optional features of version 1 this build offers in `hello` (`docs/protocol.md`
+/// §1): `packed` (vectors of floats as base64 of their little-endian bytes) and
+/// `tell_ask` (a `tell` that also asks for the next generation).
+pub const FEATURES: [&str; 2] = ["packed", "tell_ask"];
+
 /// A plugin's `hello` reply.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Hello {
@@ -31,11 +36,18 @@ pub struct Hello {
 }
 
 /// `hello.capabilities`.
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Deserialize)]
 pub struct Capabilities {
     /// The process may be started again after `stopped`.
     #[serde(default)]
     pub reusable: bool,
+    /// It reads and writes packed vectors (only when optbench offered `packed`).
+    #[serde(default)]
+    pub packed: bool,
+    /// It answers a `tell` that carries `ask` with the next `points` (only when optbench
+    /// offered `tell_ask`).
+    #[serde(default)]
+    pub tell_ask: bool,
 }
 
 /// `started`.
@@ -48,13 +60,111 @@ pub struct Started {
     pub library_seed: Value,
 }
 
-/// `points`.
-#[derive(Debug, Clone, Deserialize)]
+/// `points`, read by [`points`].
+#[derive(Debug, Clone, PartialEq)]
 pub struct Points {
     /// One id per point.
     pub ids: Vec<u64>,
-    /// The generation.
-    pub points: Vec<Vec<f64>>,
+    /// The generation, row after row of `dim` coordinates.
+    pub coords: Vec<f64>,
+}
+
+/// `points` as it comes: nested lists, or packed.
+#[derive(Deserialize)]
+struct PointsWire {
+    ids: Vec<u64>,
+    #[serde(default)]
+    points: Option<Vec<Vec<f64>>>,
+    #[serde(default)]
+    packed: Option<String>,
+}
+
+/// Reads a `points` reply of `phase` for a problem of `dim` coordinates: `points` (one
+/// list per id) or `packed` (ids x dim floats).
+///
+/// # Errors
+/// A missing or malformed field, both forms or neither, or a point of another
+/// dimension, as a protocol fault naming it.
+pub fn points(phase: &str, reply: Value, dim: usize) -> Result<Points, Fault> {
+    let wire: PointsWire = read(phase, reply)?;
+    let coords = match (wire.points, wire.packed) {
+        (Some(rows), None) => {
+            if rows.len() != wire.ids.len() {
+                return Err(Fault::protocol(
+                    phase,
+                    format!("{} ids for {} points", wire.ids.len(), rows.len()),
+                ));
+            }
+            if let Some((i, x)) = rows.iter().enumerate().find(|(_, x)| x.len() != dim) {
+                return Err(Fault::protocol(
+                    phase,
+                    format!(
+                        "point {i} has {} coordinates, the problem has {dim}",
+                        x.len()
+                    ),
+                ));
+            }
+            rows.concat()
+        }
+        (None, Some(text)) => {
+            let coords = unpack(&text).map_err(|e| Fault::protocol(phase, e))?;
+            if coords.len() != wire.ids.len() * dim {
+                return Err(Fault::protocol(
+                    phase,
+                    format!(
+                        "packed holds {} numbers, {} ids x {dim} coordinates are {}",
+                        coords.len(),
+                        wire.ids.len(),
+                        wire.ids.len() * dim
+                    ),
+                ));
+            }
+            coords
+        }
+        (Some(_), Some(_)) => {
+            return Err(Fault::protocol(phase, "both `points` and `packed`"));
+        }
+        (None, None) => {
+            return Err(Fault::protocol(phase, "neither `points` nor `packed`"));
+        }
+    };
+    Ok(Points {
+        ids: wire.ids,
+        coords,
+    })
+}
+
+/// Floats in the packed form: base64 (standard alphabet, padded) of their little-endian
+/// IEEE 754 bytes, 8 per float, so every bit crosses the channel.
+pub fn pack(values: impl IntoIterator<Item = f64>) -> String {
+    use base64::Engine as _;
+    let bytes: Vec<u8> = values.into_iter().flat_map(f64::to_le_bytes).collect();
+    base64::engine::general_purpose::STANDARD.encode(bytes)
+}
+
+/// The floats of a packed string.
+///
+/// # Errors
+/// Not base64, or a length that is not a multiple of 8 bytes.
+pub fn unpack(text: &str) -> Result<Vec<f64>, String> {
+    use base64::Engine as _;
+    let bytes = base64::engine::general_purpose::STANDARD
+        .decode(text)
+        .map_err(|e| format!("packed is not base64: {e}"))?;
+    if bytes.len() % 8 != 0 {
+        return Err(format!(
+            "packed holds {} bytes, not a whole number of 8-byte floats",
+            bytes.len()
+        ));
+    }
+    Ok(bytes
+        .chunks_exact(8)
+        .map(|c| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(c);
+            f64::from_le_bytes(b)
+        })
+        .collect())
 }
 
 /// `defined`.
@@ -80,17 +190,43 @@ pub struct Defined {
     pub quality: Vec<String>,
 }
 
-/// `values`.
+/// `values`, read by [`values`].
 #[derive(Debug, Clone, Deserialize)]
 pub struct Values {
     /// One per point: a finite number, or `null`.
+    #[serde(default)]
     pub values: Vec<Option<f64>>,
+    /// The same, packed (a non-finite float is `null`); read into `values`.
+    #[serde(default)]
+    packed: Option<String>,
     /// The indices that failed.
     #[serde(default)]
     pub failed: Vec<usize>,
     /// Quality measures per point, when asked for.
     #[serde(default)]
     pub quality: Option<Vec<BTreeMap<String, Option<f64>>>>,
+}
+
+/// Reads a `values` reply of `phase`: `values`, or `packed` in its place.
+///
+/// # Errors
+/// A missing or malformed field, or both forms, as a protocol fault naming it.
+pub fn values(phase: &str, reply: Value) -> Result<Values, Fault> {
+    let has_values = reply.get("values").is_some();
+    let mut v: Values = read(phase, reply)?;
+    match (has_values, v.packed.take()) {
+        (true, Some(_)) => Err(Fault::protocol(phase, "both `values` and `packed`")),
+        (false, None) => Err(Fault::protocol(phase, "neither `values` nor `packed`")),
+        (true, None) => Ok(v),
+        (false, Some(text)) => {
+            let floats = unpack(&text).map_err(|e| Fault::protocol(phase, e))?;
+            v.values = floats
+                .into_iter()
+                .map(|x| x.is_finite().then_some(x))
+                .collect();
+            Ok(v)
+        }
+    }
 }
 
 /// Reads a reply of `phase` into `T`.
@@ -104,13 +240,15 @@ pub fn read<T: DeserializeOwned>(phase: &str, reply: Value) -> Result<T, Fault> 
     })
 }
 
-/// `hello` for `role` (`"optimizer"` or `"problem"`).
-pub fn hello(role: &str) -> Value {
+/// `hello` for `role` (`"optimizer"` or `"problem"`), offering `features` (some of
+/// [`FEATURES`]).
+pub fn hello(role: &str, features: &[String]) -> Value {
     json!({
         "type": "hello",
         "protocol": PROTOCOL,
         "framework": format!("optbench {}", env!("CARGO_PKG_VERSION")),
         "role": role,
+        "features": features,
     })
 }
 
@@ -175,12 +313,66 @@ mod tests {
 
     #[test]
     fn a_missing_field_is_named() {
-        let e = read::<Points>("ask", json!({"type":"points","points":[[1.0]]}))
+        let e = points("ask", json!({"type":"points","points":[[1.0]]}), 1)
             .unwrap_err()
             .to_string();
         assert!(
             e.starts_with("protocol(ask): field `.`: missing field `ids`"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn packed_is_base64_of_little_endian_bytes() {
+        // 1.0 is 0x3ff0000000000000: bytes 00 00 00 00 00 00 f0 3f, "AAAAAAAA8D8=" in
+        // base64 (RFC 4648, checked with Python's base64.b64encode(struct.pack("<d", 1))).
+        assert_eq!(pack([1.0]), "AAAAAAAA8D8=");
+        // -2.5 is 0xc004000000000000.
+        assert_eq!(pack([1.0, -2.5]), "AAAAAAAA8D8AAAAAAAAEwA==");
+        let odd = [0.1, -0.0, f64::MIN_POSITIVE / 3.0, f64::MAX, f64::NAN];
+        let back = unpack(&pack(odd)).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&back), bits(&odd));
+        assert!(unpack("AAAA").unwrap_err().contains("3 bytes"));
+        assert!(unpack("not base64!").unwrap_err().contains("not base64"));
+    }
+
+    #[test]
+    fn packed_and_nested_points_read_alike_and_shapes_are_checked() {
+        let nested = json!({"type":"points","ids":[4,5],"points":[[1.0,-2.5],[0.5,3.0]]});
+        let packed = json!({"type":"points","ids":[4,5],"packed":pack([1.0,-2.5,0.5,3.0])});
+        let a = points("ask", nested, 2).unwrap();
+        assert_eq!(a, points("ask", packed.clone(), 2).unwrap());
+        assert_eq!(a.coords, [1.0, -2.5, 0.5, 3.0]);
+        let e = points("ask", packed, 3).unwrap_err().to_string();
+        assert!(
+            e.contains("packed holds 4 numbers, 2 ids x 3 coordinates are 6"),
+            "{e}"
+        );
+        let both = json!({"type":"points","ids":[],"points":[],"packed":""});
+        assert!(
+            points("ask", both, 2)
+                .unwrap_err()
+                .to_string()
+                .contains("both")
+        );
+        let short = json!({"type":"points","ids":[0],"points":[[1.0]]});
+        let e = points("ask", short, 2).unwrap_err().to_string();
+        assert!(
+            e.contains("point 0 has 1 coordinates, the problem has 2"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn packed_values_map_non_finite_floats_to_null() {
+        let r = json!({"type":"values","packed":pack([2.5, f64::NAN, f64::INFINITY]),"failed":[1]});
+        let v = values("evaluate", r).unwrap();
+        assert_eq!(v.values, [Some(2.5), None, None]);
+        assert_eq!(v.failed, [1]);
+        let plain = values("evaluate", json!({"type":"values","values":[1.0,null]})).unwrap();
+        assert_eq!(plain.values, [Some(1.0), None]);
+        let none = values("evaluate", json!({"type":"values"})).unwrap_err();
+        assert!(none.to_string().contains("neither"), "{none}");
     }
 }

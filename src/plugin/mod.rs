@@ -84,6 +84,33 @@ pub struct PluginFile {
     /// One line for `optbench list`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub summary: Option<String>,
+    /// The optional protocol features optbench offers the plugin (default: all of
+    /// [`message::FEATURES`]; `[]` speaks plain JSON only). They change how numbers
+    /// cross the channel, never the results.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub features: Option<Vec<String>>,
+}
+
+impl PluginFile {
+    /// The features to offer: the configured ones, checked, or all.
+    ///
+    /// # Errors
+    /// An unknown feature, named with the allowed ones.
+    pub fn offered_features(&self) -> Result<Vec<String>, String> {
+        let Some(given) = &self.features else {
+            return Ok(message::FEATURES.map(String::from).to_vec());
+        };
+        match given
+            .iter()
+            .find(|f| !message::FEATURES.contains(&f.as_str()))
+        {
+            Some(f) => Err(format!(
+                "features: unknown feature {f:?} (allowed: {})",
+                message::FEATURES.join(", ")
+            )),
+            None => Ok(given.clone()),
+        }
+    }
 }
 
 /// How long a plugin may take, in seconds.
@@ -153,6 +180,8 @@ pub struct Plugin {
     pub hello: Hello,
     /// `[plugins.<id>] summary`.
     pub summary: Option<String>,
+    /// The optional features offered in `hello`.
+    pub features: Vec<String>,
     idle: Mutex<Vec<Process>>,
 }
 
@@ -179,6 +208,7 @@ impl Plugin {
                 .into());
         }
         file.deadlines.check()?;
+        let features = file.offered_features()?;
         let memory = file.memory.as_deref().unwrap_or(DEFAULT_MEMORY);
         let memory = optbench_core::limits::RunLimits::parse(memory)
             .map_err(|_| {
@@ -200,8 +230,8 @@ impl Plugin {
             env: file.env.clone(),
             memory: Some(memory),
         };
-        let (process, hello) =
-            open(&launch, file.kind, &file.deadlines, None).map_err(|f| f.to_string())?;
+        let (process, hello) = open(&launch, file.kind, &file.deadlines, &features, None)
+            .map_err(|f| f.to_string())?;
         let plugin = Plugin {
             id: id.to_owned(),
             kind: file.kind,
@@ -210,6 +240,7 @@ impl Plugin {
             deadlines: file.deadlines,
             hello,
             summary: file.summary.clone(),
+            features,
             idle: Mutex::new(Vec::new()),
         };
         plugin.put_back(process);
@@ -228,6 +259,20 @@ impl Plugin {
         })
     }
 
+    /// Whether vectors cross the channel packed: offered and taken.
+    pub fn packed(&self) -> bool {
+        self.uses("packed", self.hello.capabilities.packed)
+    }
+
+    /// Whether a `tell` also asks for the next generation: offered and taken.
+    pub fn tell_ask(&self) -> bool {
+        self.uses("tell_ask", self.hello.capabilities.tell_ask)
+    }
+
+    fn uses(&self, feature: &str, taken: bool) -> bool {
+        taken && self.features.iter().any(|f| f == feature)
+    }
+
     /// A process ready for `start` (or `define`): an idle one, else a new one after its
     /// `hello`, which must say what the first one said.
     ///
@@ -239,23 +284,31 @@ impl Plugin {
             p.set_log(log);
             return Ok(p);
         }
-        let (mut process, hello) = open(&self.launch, self.kind, &self.deadlines, log)?;
+        let (mut process, hello) = open(
+            &self.launch,
+            self.kind,
+            &self.deadlines,
+            &self.features,
+            log,
+        )?;
         let now = (
             &hello.name,
             &hello.version,
             &hello.libraries,
             hello.protocol,
+            &hello.capabilities,
         );
         let first = (
             &self.hello.name,
             &self.hello.version,
             &self.hello.libraries,
             self.hello.protocol,
+            &self.hello.capabilities,
         );
         if now != first {
             return Err(process.fail(Fault::Identity(format!(
-                "this process says {} {} {:?}, the first said {} {} {:?}",
-                now.0, now.1, now.2, first.0, first.1, first.2
+                "this process says {} {} {:?} {:?}, the first said {} {} {:?} {:?}",
+                now.0, now.1, now.2, now.4, first.0, first.1, first.2, first.4
             ))));
         }
         Ok(process)
@@ -352,11 +405,13 @@ pub fn resolve_program(program: &str, cwd: &Path) -> Option<PathBuf> {
         .find(|p| runnable(p))
 }
 
-/// Spawns `launch` and exchanges `hello` (within the startup deadline).
+/// Spawns `launch` and exchanges `hello` (within the startup deadline), offering
+/// `features`.
 fn open(
     launch: &Launch,
     kind: Kind,
     deadlines: &Deadlines,
+    features: &[String],
     log: Option<PathBuf>,
 ) -> Result<(Process, Hello), Failure> {
     let mut process = Process::spawn(launch, log)?;
@@ -364,7 +419,8 @@ fn open(
         seconds: deadlines.startup,
         deadline: "startup",
     };
-    let reply = process.request("hello", &message::hello(kind.role()), "hello", wait)?;
+    let request = message::hello(kind.role(), features);
+    let reply = process.request("hello", &request, "hello", wait)?;
     let hello: Hello = message::read("hello", reply).map_err(|f| process.fail(f))?;
     message::check_version(&hello).map_err(|f| process.fail(f))?;
     Ok((process, hello))

@@ -85,6 +85,7 @@ impl Optimizer for ExternalOptimizer {
             process: Some(process),
             bounds: bounds.clone(),
             ids: Vec::new(),
+            next: None,
             told: 0,
             budget: ctx.evaluations,
             deadline: ctx.deadline,
@@ -101,6 +102,8 @@ struct ExternalSearch {
     bounds: Bounds,
     /// The ids of the last `points`, in order.
     ids: Vec<u64>,
+    /// The next generation, when the last `tell` asked for it (`tell_ask`).
+    next: Option<Points>,
     /// Evaluations told so far.
     told: u64,
     budget: Option<u64>,
@@ -140,33 +143,32 @@ impl ExternalSearch {
         }
     }
 
-    /// Checks a generation against the problem: one id per point, ids unique, `dim`
-    /// finite coordinates within the bounds.
-    fn check(&self, points: &Points) -> std::result::Result<(), String> {
-        if points.ids.len() != points.points.len() {
-            return Err(format!(
-                "{} ids for {} points",
-                points.ids.len(),
-                points.points.len()
-            ));
-        }
-        let mut seen = HashSet::new();
-        if let Some(id) = points.ids.iter().find(|id| !seen.insert(**id)) {
-            return Err(format!("id {id} appears twice"));
-        }
+    /// Reads a `points` reply of `phase` and checks it against the problem: ids
+    /// unique, one point of `dim` finite coordinates within the bounds per id.
+    fn points(&mut self, phase: &str, reply: Value) -> std::result::Result<Points, Failure> {
         let dim = self.bounds.dim();
-        for (i, x) in points.points.iter().enumerate() {
-            if x.len() != dim {
-                return Err(format!(
-                    "point {i} has {} coordinates, the problem has {dim}",
-                    x.len()
-                ));
+        let checked = message::points(phase, reply, dim).and_then(|points| {
+            let mut seen = HashSet::new();
+            if let Some(id) = points.ids.iter().find(|id| !seen.insert(**id)) {
+                return Err(Fault::protocol(phase, format!("id {id} appears twice")));
             }
-            if !self.bounds.contains(x) {
-                return Err(format!("point {i} is outside the bounds: {x:?}"));
+            let outside = points
+                .coords
+                .chunks_exact(dim)
+                .enumerate()
+                .find(|(_, x)| !self.bounds.contains(x));
+            if let Some((i, x)) = outside {
+                let m = format!("point {i} is outside the bounds: {x:?}");
+                return Err(Fault::protocol(phase, m));
             }
-        }
-        Ok(())
+            Ok(points)
+        });
+        checked.map_err(|f| self.fail(f))
+    }
+
+    /// Evaluations left in the budget.
+    fn remaining(&self) -> Option<u64> {
+        self.budget.map(|b| b.saturating_sub(self.told))
     }
 }
 
@@ -184,28 +186,40 @@ impl Search for ExternalSearch {
     }
 
     fn try_ask(&mut self, _: &mut Rng, batch: &mut Batch) -> Result<()> {
-        let remaining = self.budget.map(|b| b.saturating_sub(self.told));
-        let request = json!({"type": "ask", "remaining": remaining});
-        let reply = self.request("ask", &request, "points")?;
-        let points: Points = match message::read("ask", reply) {
-            Ok(p) => p,
-            Err(f) => return Err(self.fail(f).into()),
+        let points = match self.next.take() {
+            Some(p) => p,
+            None => {
+                let request = json!({"type": "ask", "remaining": self.remaining()});
+                let reply = self.request("ask", &request, "points")?;
+                self.points("ask", reply)?
+            }
         };
-        if let Err(m) = self.check(&points) {
-            return Err(self.fail(Fault::protocol("ask", m)).into());
-        }
-        for x in &points.points {
+        for x in points.coords.chunks_exact(self.bounds.dim()) {
             batch.push(x);
         }
         self.ids = points.ids;
         Ok(())
     }
 
+    /// With `tell_ask`, the tell also asks for the next generation (unless the budget is
+    /// spent), which the next [`Search::try_ask`] takes; a generation the run never asks
+    /// for is dropped unseen, as the points of a budget cut are.
     fn try_tell(&mut self, _: &Batch, values: &[f64], _: &mut Rng) -> Result<()> {
-        let values: Vec<Value> = values.iter().map(|v| wire_value(*v)).collect();
         self.told += values.len() as u64;
-        let request = json!({"type": "tell", "ids": self.ids, "values": values});
-        self.request("tell", &request, "ok")?;
+        let mut request = json!({"type": "tell", "ids": self.ids});
+        if self.plugin.packed() {
+            request["packed_values"] = json!(message::pack(values.iter().copied()));
+        } else {
+            request["values"] = values.iter().map(|v| wire_value(*v)).collect();
+        }
+        let remaining = self.remaining();
+        if self.plugin.tell_ask() && remaining != Some(0) {
+            request["ask"] = json!({"remaining": remaining});
+            let reply = self.request("tell", &request, "points")?;
+            self.next = Some(self.points("tell", reply)?);
+        } else {
+            self.request("tell", &request, "ok")?;
+        }
         Ok(())
     }
 

@@ -82,10 +82,16 @@ impl ExternalProblem {
     /// shape.
     fn evaluate_points(&self, points: &[&[f64]], quality: bool) -> Result<Values, Failure> {
         let mut p = self.take()?;
-        let request = json!({"type": "evaluate", "points": points, "quality": quality});
+        let mut request = json!({"type": "evaluate", "quality": quality});
+        if self.plugin.packed() {
+            let flat = points.iter().flat_map(|x| x.iter().copied());
+            request["packed_points"] = json!(message::pack(flat));
+        } else {
+            request["points"] = json!(points);
+        }
         let wait = self.plugin.wait(context::current().deadline);
         let reply = p.request("evaluate", &request, "values", wait)?;
-        let values: Values = message::read("evaluate", reply).map_err(|f| p.fail(f))?;
+        let values = message::values("evaluate", reply).map_err(|f| p.fail(f))?;
         if values.values.len() != points.len() {
             let m = format!("{} values for {} points", values.values.len(), points.len());
             return Err(p.fail(Fault::protocol("evaluate", m)));
