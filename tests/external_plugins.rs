@@ -428,31 +428,30 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
         reproducible(&outs[1]),
         "records differ between 1 and 2 threads"
     );
+    // A variant of the experiment (its text edited), run at 2 threads: its records.
+    let text = std::fs::read_to_string(&file).unwrap();
+    let variant = |name: &str, edited: String| {
+        let variant_file = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&variant_file, edited).unwrap();
+        let out_dir = dir.path().join(name);
+        let out = run(
+            &variant_file,
+            &["--threads", "2", "--out", out_dir.to_str().unwrap()],
+        );
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{name}: {stderr}");
+        reproducible(&out_dir)
+    };
     // A fresh process per run gives the same records as processes reused across runs
     // (the fingerprint aside: `reuse` is not part of it, so it is equal too).
-    let fresh_file = dir.path().join("fresh.toml");
-    let text = std::fs::read_to_string(&file).unwrap();
-    std::fs::write(&fresh_file, text.replace("reuse = true", "reuse = false")).unwrap();
-    let fresh = dir.path().join("fresh");
-    let out = run(
-        &fresh_file,
-        &["--threads", "2", "--out", fresh.to_str().unwrap()],
-    );
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert_eq!(
         one,
-        reproducible(&fresh),
+        variant("fresh", text.replace("reuse = true", "reuse = false")),
         "records differ between reused and fresh processes"
     );
     // The optional protocol features (packed vectors, tell_ask) change how numbers
     // cross the channel, never the records: offering none gives the same ones.
-    let plain_file = dir.path().join("plain.toml");
-    let plain_text = text
+    let plain = text
         .replace(
             "kind = \"optimizer\"\n",
             "kind = \"optimizer\"\nfeatures = []\n",
@@ -461,21 +460,9 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
             "kind = \"problem\"\n",
             "kind = \"problem\"\nfeatures = []\n",
         );
-    std::fs::write(&plain_file, plain_text).unwrap();
-    let plain = dir.path().join("plain");
-    let out = run(
-        &plain_file,
-        &["--threads", "2", "--out", plain.to_str().unwrap()],
-    );
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert_eq!(
         one,
-        reproducible(&plain),
+        variant("plain", plain),
         "records differ between plain JSON and the optional features"
     );
     let optimizers = if adapters.is_some() { 6 } else { 3 } - usize::from(!have("node"));
