@@ -10,10 +10,6 @@ import base64
 import binascii
 import struct
 
-FEATURES = ("packed", "tell_ask")
-"""The optional protocol features this package speaks (``docs/protocol.md`` section 1)."""
-
-
 def pack(floats):
     """Return the packed string of a sequence of floats."""
     return base64.b64encode(struct.pack("<%dd" % len(floats), *floats)).decode("ascii")

@@ -15,13 +15,16 @@ import traceback
 
 from .channel import MAX_LINE, encode
 from .errors import InvalidParams, PluginError, Unsupported, one_line
-from .packed import FEATURES, unpack
+from .packed import unpack
 
 PLAIN_VAR = "OPTBENCH_PLUGIN_PLAIN"
 """Set to 1 to take no optional protocol feature (plain JSON), whatever optbench offers."""
 
 PROTOCOL_VERSION = 1
 """The one protocol version this package speaks."""
+
+FEATURES = ("packed", "tell_ask")
+"""The optional protocol features this package speaks (``docs/protocol.md`` section 1)."""
 
 
 class HookFailed(PluginError):

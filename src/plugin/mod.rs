@@ -425,3 +425,42 @@ fn open(
     message::check_version(&hello).map_err(|f| process.fail(f))?;
     Ok((process, hello))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(features: Option<&[&str]>) -> PluginFile {
+        PluginFile {
+            kind: Kind::Optimizer,
+            command: vec!["true".into()],
+            cwd: None,
+            env: BTreeMap::new(),
+            reuse: false,
+            memory: None,
+            deadlines: Deadlines::default(),
+            summary: None,
+            features: features.map(|f| f.iter().map(|s| s.to_string()).collect()),
+        }
+    }
+
+    #[test]
+    fn features_default_to_all_and_an_unknown_one_is_named_with_the_allowed() {
+        assert_eq!(
+            file(None).offered_features().unwrap(),
+            ["packed", "tell_ask"]
+        );
+        assert!(file(Some(&[])).offered_features().unwrap().is_empty());
+        assert_eq!(
+            file(Some(&["packed"])).offered_features().unwrap(),
+            ["packed"]
+        );
+        let e = file(Some(&["packed", "zstd"]))
+            .offered_features()
+            .unwrap_err();
+        assert_eq!(
+            e,
+            "features: unknown feature \"zstd\" (allowed: packed, tell_ask)"
+        );
+    }
+}
