@@ -18,7 +18,7 @@
 
 use crate::console;
 use crate::error::{Error, Result};
-use crate::experiment::{BudgetFile, Experiment, ExperimentFile, PluginFile};
+use crate::experiment::{BudgetFile, Experiment, ExperimentFile, Overrides, PluginFile};
 use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::{Registry, Spec};
 use crate::runner::MAX_THREADS;
@@ -466,27 +466,25 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
 }
 
 fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> {
-    let mut exp = match &args.file {
-        Some(path) => Experiment::load(path, registry)?,
-        None => quick_experiment(&args, registry)?,
+    if args.reps == Some(0) {
+        return Err(Error::Experiment {
+            file: "<command line>".into(),
+            message: "--reps 0: must be >= 1".into(),
+        });
+    }
+    let exp = match &args.file {
+        Some(path) => {
+            let overrides = Overrides {
+                repetitions: args.reps,
+                out: args.out.clone(),
+            };
+            Experiment::load_with(path, registry, &overrides)?
+        }
+        None => match &args.out {
+            Some(out) => quick_experiment(&args, registry)?.with_out(out),
+            None => quick_experiment(&args, registry)?,
+        },
     };
-    if let (Some(_), Some(n)) = (&args.file, args.reps) {
-        if n == 0 {
-            return Err(Error::Experiment {
-                file: "<command line>".into(),
-                message: "--reps 0: must be >= 1".into(),
-            });
-        }
-        if n != exp.repetitions {
-            exp.repetitions = n;
-            exp.file.repetitions = n;
-            let stem = format!("{}-reps{n}", exp.out.display());
-            exp.out = PathBuf::from(stem);
-        }
-    }
-    if let Some(out) = args.out {
-        exp.out = out;
-    }
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let mut options = RunOptions {
         resume: args.resume,
@@ -511,7 +509,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
     let done = pipeline::run(registry, &exp, &options)?;
     notes(&done.notes);
     if let Some(f) = &done.finished {
-        finished(&exp.out, f);
+        finished(&exp.out(), f);
     }
     let summary = done.summary;
     console::note(&format!(
@@ -524,8 +522,8 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
     ));
     let early = crate::runner::ended_early(&summary.records, &exp);
     if !early.is_empty() {
-        let budget = if exp.views.len() == 1 && exp.evaluations_per_dim.is_none() {
-            format!("the budget of {} evaluations", exp.budget.evaluations)
+        let budget = if exp.views().len() == 1 && exp.evaluations_per_dim().is_none() {
+            format!("the budget of {} evaluations", exp.budget().evaluations)
         } else {
             "their budget".to_owned()
         };

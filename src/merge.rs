@@ -74,13 +74,13 @@ pub fn merge(
         // Merging into an existing results directory replaces its records: only those of
         // the same experiment (a merge repeated).
         let merged = Experiment::load(&first.join("experiment.toml"), registry)?;
-        if there.fingerprint != merged.fingerprint {
+        if there.fingerprint != merged.fingerprint() {
             return Err(cli(format!(
                 "out {}: holds the results of another experiment (fingerprint {}; the shards' \
                  is {}); merge into a new directory",
                 out.display(),
                 short(&there.fingerprint),
-                short(&merged.fingerprint)
+                short(merged.fingerprint())
             )));
         }
     }
@@ -88,7 +88,7 @@ pub fn merge(
     optbench_store::io::remove_stale_temporaries(out);
     let mut input_locks = Vec::new();
     let mut locked: Vec<PathBuf> = Vec::new();
-    let mut exp = Experiment::load(&first.join("experiment.toml"), registry)?;
+    let exp = Experiment::load(&first.join("experiment.toml"), registry)?;
     let mut seen: HashMap<RunKey, (PathBuf, usize)> = HashMap::new();
     let mut records = Vec::new();
     let mut notices = Vec::new();
@@ -103,15 +103,15 @@ pub fn merge(
             locked.push(canonical);
         }
         let this = Experiment::load(&dir.join("experiment.toml"), registry)?;
-        if this.fingerprint != exp.fingerprint {
+        if this.fingerprint() != exp.fingerprint() {
             return Err(Error::Experiment {
                 file: dir.join("experiment.toml"),
                 message: format!(
                     "is another experiment (fingerprint {}; {}'s is {}): merge only the shards \
                      of one experiment",
-                    short(&this.fingerprint),
+                    short(this.fingerprint()),
                     first.display(),
-                    short(&exp.fingerprint)
+                    short(exp.fingerprint())
                 ),
             });
         }
@@ -157,7 +157,7 @@ pub fn merge(
         )));
     }
     drop(input_locks);
-    exp.out = out.to_path_buf();
+    let exp = exp.with_out(out);
     let mut session = Session::begin("merge", None, 1, producer);
     exp.store(out)?;
     sort_records(&mut records, &exp);
@@ -190,10 +190,10 @@ fn view_part(view: &str, sep: &str) -> String {
 /// The grid's cells not in `present`, in the experiment's order.
 fn missing_cells<T>(exp: &Experiment, present: &HashMap<RunKey, T>) -> Vec<RunKey> {
     let mut out = Vec::new();
-    for v in &exp.views {
-        for p in &exp.problems {
-            for o in v.optimizers.iter().filter_map(|&i| exp.optimizers.get(i)) {
-                for rep in 0..exp.repetitions {
+    for v in exp.views() {
+        for p in exp.problems() {
+            for o in v.optimizers.iter().filter_map(|&i| exp.optimizers().get(i)) {
+                for rep in 0..exp.repetitions() {
                     let key = (v.name.clone(), p.label.clone(), o.label.clone(), rep);
                     if !present.contains_key(&key) {
                         out.push(key);
@@ -219,8 +219,8 @@ fn missing_shards(exp: &Experiment, provenance: &Provenance, missing: &[RunKey])
     let grid = exp.grid();
     let order = stable_order(
         &grid.view_cells(),
-        exp.problems.iter().map(|p| p.label.as_str()),
-        exp.repetitions,
+        exp.problems().iter().map(|p| p.label.as_str()),
+        exp.repetitions(),
     );
     let index: HashMap<&RunKey, usize> = order.iter().enumerate().map(|(i, c)| (c, i)).collect();
     let shards: BTreeSet<usize> = missing

@@ -59,31 +59,49 @@ pub struct RunOutcome {
     pub notes: Vec<String>,
 }
 
-/// Runs `exp` into `exp.out` (locked), then, unless a shard was asked for, validates and
-/// renders ([`finish`]).
+/// Runs `exp` into `exp.out()` (locked), then, unless a shard was asked for, validates
+/// and renders ([`finish`]).
 ///
 /// # Errors
 /// An output directory optbench may not write to, a record that does not belong, an
 /// invalid setting, a file that cannot be written.
 pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Result<RunOutcome> {
-    // The directory's lock first (it writes nothing), then the rule of what may be
-    // written to (see `optbench_store::claim`).
-    let lock = DirLock::acquire(&exp.out)?;
-    claim::claim(&exp.out, "run", options.fresh)?;
-    optbench_store::io::remove_stale_temporaries(&exp.out);
-    let runner = Runner::from(options.clone());
-    let summary = runner.run_locked(exp, &lock)?;
+    let lock = DirLock::acquire(exp.out())?;
+    let summary = runs(exp, options, &lock)?;
     let notes = summary.notice.iter().cloned().collect();
     let finished = match options.shard {
         Some(_) => None,
         None => Some(finish(registry, exp, &summary.records, options.threads)?),
     };
-    claim::finish(&exp.out)?;
+    claim::finish(exp.out())?;
     Ok(RunOutcome {
         summary,
         finished,
         notes,
     })
+}
+
+/// The runs of `exp` alone, into `exp.out()` (locked, under the same write rule as
+/// [`run`]), without the validation and the report: what a shard does, and what a caller
+/// that only wants the records asks for ([`finish`] or `optbench validate DIR` completes
+/// the directory later).
+///
+/// # Errors
+/// As [`run`].
+pub fn run_records(exp: &Experiment, options: &RunOptions) -> Result<RunSummary> {
+    let lock = DirLock::acquire(exp.out())?;
+    let summary = runs(exp, options, &lock)?;
+    claim::finish(exp.out())?;
+    Ok(summary)
+}
+
+/// The one way into the runner: the rule of what may be written to (see
+/// `optbench_store::claim`) under the directory's lock (taken first: it writes nothing),
+/// the temporaries of an interrupted write removed, then the runs.
+fn runs(exp: &Experiment, options: &RunOptions, lock: &DirLock) -> Result<RunSummary> {
+    claim::claim(exp.out(), "run", options.fresh)?;
+    optbench_store::io::remove_stale_temporaries(exp.out());
+    Runner::from(options.clone()).run_locked(exp, lock)
 }
 
 /// The last step of run, merge and validate: the validation stage on the finished set
@@ -100,9 +118,16 @@ pub fn finish(
     let mut notes: Vec<String> = missing_note(exp.run_count(), records.len())
         .into_iter()
         .collect();
-    let settings = exp.report.validation();
-    let validation = crate::validate::update(&exp.out, &exp.problems, records, &settings, threads)?;
-    let report = render(registry, &exp.out, records, &validation.set, &exp.report)?;
+    let settings = exp.report().validation();
+    let validation =
+        crate::validate::update(&exp.out(), &exp.problems(), records, &settings, threads)?;
+    let report = render(
+        registry,
+        &exp.out(),
+        records,
+        &validation.set,
+        &exp.report(),
+    )?;
     notes.extend(report.warnings.iter().map(|w| format!("warning: {w}")));
     Ok(Finished {
         validation,
@@ -143,9 +168,8 @@ pub fn render(
 pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<Finished> {
     let _lock = DirLock::acquire(dir)?;
     let layout = ResultsDir::new(dir);
-    let mut exp = Experiment::load(&layout.experiment(), registry)?;
+    let exp = Experiment::load(&layout.experiment(), registry)?.with_out(dir);
     claim::claim(dir, "validate", false)?;
-    exp.out = dir.to_path_buf();
     let grid = exp.grid();
     let (records, mut notes) = checked_records(dir, &grid)?;
     grid.write(dir)?;

@@ -11,7 +11,6 @@
 use optbench::Registry;
 use optbench::experiment::Experiment;
 use optbench::record::Status;
-use optbench::runner::Runner;
 use std::collections::BTreeSet;
 use std::path::Path;
 
@@ -25,7 +24,7 @@ fn load(name: &str) -> Experiment {
 
 /// The optimiser labels of `exp`, in file order.
 fn labels(exp: &Experiment) -> Vec<&str> {
-    exp.optimizers.iter().map(|o| o.label.as_str()).collect()
+    exp.optimizers().iter().map(|o| o.label.as_str()).collect()
 }
 
 #[test]
@@ -33,15 +32,15 @@ fn both_files_hold_every_optimiser_at_their_suites_budget() {
     let paths = load("baselines.toml");
     let functions = load("baselines-functions.toml");
     // The budgets of paper.toml (ga@paper's 200 + 400 x 190) and functions.toml.
-    assert_eq!(paths.budget.evaluations, 76_200);
-    assert_eq!(functions.budget.evaluations, 20_000);
-    assert_eq!(load("paper.toml").budget.evaluations, 76_200);
-    assert_eq!(load("functions.toml").budget.evaluations, 20_000);
-    let problems: Vec<&str> = paths.problems.iter().map(|p| p.label.as_str()).collect();
+    assert_eq!(paths.budget().evaluations, 76_200);
+    assert_eq!(functions.budget().evaluations, 20_000);
+    assert_eq!(load("paper.toml").budget().evaluations, 76_200);
+    assert_eq!(load("functions.toml").budget().evaluations, 20_000);
+    let problems: Vec<&str> = paths.problems().iter().map(|p| p.label.as_str()).collect();
     assert_eq!(problems, ["path@s1", "path@s2", "path@s3"]);
     assert_eq!(
-        functions.problems.len(),
-        load("functions.toml").problems.len()
+        functions.problems().len(),
+        load("functions.toml").problems().len()
     );
     assert_eq!(labels(&paths), labels(&functions), "the same optimisers");
     let bases: BTreeSet<&str> = labels(&paths)
@@ -98,7 +97,11 @@ id = "ga@paper"
         dir.path().to_str().unwrap()
     );
     let exp = Experiment::parse(&text, Path::new("claim.toml"), &Registry::default()).unwrap();
-    let summary = Runner::new().threads(2).run(&exp).unwrap();
+    let summary = optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
     let finals = |optimizer: &str| -> Vec<f64> {
         let v: Vec<f64> = summary
             .records

@@ -10,7 +10,6 @@
 use optbench::experiment::Experiment;
 use optbench::record::{RunRecord, Status};
 use optbench::report::ReportSettings;
-use optbench::runner::Runner;
 use optbench::{Registry, stats};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -85,14 +84,19 @@ fn ert(runs: &[&RunRecord], delta: f64) -> Option<f64> {
 fn cocopp_reads_the_export_and_agrees_on_ert() {
     let registry = Registry::default();
     let dir = tempfile::tempdir().unwrap();
-    let mut exp = Experiment::parse(EXPERIMENT, Path::new("bbob-small.toml"), &registry).unwrap();
-    exp.out = dir.path().join("out");
+    let exp = Experiment::parse(EXPERIMENT, Path::new("bbob-small.toml"), &registry)
+        .unwrap()
+        .with_out(dir.path().join("out"));
     // 3 functions x 2 dimensions x 3 instances, 2 optimisers, one run per instance.
-    assert_eq!(exp.problems.len(), 18);
+    assert_eq!(exp.problems().len(), 18);
     assert_eq!(exp.run_count(), 36);
-    assert_eq!(exp.problems[0].label, "bbob?dim=2&function=1&instance=1");
-    assert_eq!(exp.budget_for(&exp.problems[17]).evaluations, 450);
-    let summary = Runner::new().threads(2).run(&exp).unwrap();
+    assert_eq!(exp.problems()[0].label, "bbob?dim=2&function=1&instance=1");
+    assert_eq!(exp.budget_for(&exp.problems()[17]).evaluations, 450);
+    let summary = optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
     assert!(summary.records.iter().all(|r| r.status == Status::Ok));
     let settings = ReportSettings {
         sweeps: false,
@@ -100,7 +104,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         ..ReportSettings::default()
     };
     let validation = optbench::validate::run(
-        &exp.problems,
+        &exp.problems(),
         &summary.records,
         &settings.validation(),
         Some(2),
@@ -108,13 +112,13 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
     .unwrap();
     let out = optbench::pipeline::render(
         &optbench::Registry::default(),
-        &exp.out,
+        &exp.out(),
         &summary.records,
         &validation,
         &settings,
     )
     .unwrap();
-    let coco = exp.out.join("coco");
+    let coco = exp.out().join("coco");
     for folder in ["random", "ga"] {
         for f in [1, 2, 8] {
             assert!(coco.join(format!("{folder}/bbobexp_f{f}.info")).is_file());
@@ -125,7 +129,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             }
         }
     }
-    let report = std::fs::read_to_string(exp.out.join("report.md")).unwrap();
+    let report = std::fs::read_to_string(exp.out().join("report.md")).unwrap();
     assert!(report.contains("bbob suite: aggregated runtime ECDFs"));
     assert!(
         out.files

@@ -6,7 +6,6 @@
 use optbench::experiment::Experiment;
 use optbench::record::RunRecord;
 use optbench::report::ReportSettings;
-use optbench::runner::Runner;
 use optbench::store::validation::ValidationSet;
 use optbench::{Registry, pipeline};
 use std::collections::BTreeMap;
@@ -44,11 +43,17 @@ fn settings() -> ReportSettings {
 /// The runs of the experiment (run into `out`) and their stored validation.
 fn runs(out: &Path) -> (Vec<RunRecord>, ValidationSet) {
     let registry = Registry::default();
-    let mut exp = Experiment::parse(EXPERIMENT, Path::new("stamp.toml"), &registry).unwrap();
-    exp.out = out.to_path_buf();
-    let records = Runner::new().threads(2).run(&exp).unwrap().records;
+    let exp = Experiment::parse(EXPERIMENT, Path::new("stamp.toml"), &registry)
+        .unwrap()
+        .with_out(out.to_path_buf());
+    let records = optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap()
+    .records;
     let validation =
-        optbench::validate::run(&exp.problems, &records, &settings().validation(), Some(2))
+        optbench::validate::run(&exp.problems(), &records, &settings().validation(), Some(2))
             .unwrap();
     (records, validation)
 }

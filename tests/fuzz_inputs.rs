@@ -274,9 +274,11 @@ fn good_lines() -> Vec<String> {
             let text = "repetitions = 2\n[budget]\nevaluations = 30\n\
                         [[problems]]\nid = \"sphere\"\ndim = 2\n\
                         [[optimizers]]\nid = \"random\"\nbatch = 10\n";
-            let mut exp = Experiment::parse(text, Path::new("r.toml"), &registry).unwrap();
-            exp.out = dir.path().to_path_buf();
-            optbench::runner::Runner::new().run(&exp).unwrap();
+            let exp = Experiment::parse(text, Path::new("r.toml"), &registry)
+                .unwrap()
+                .with_out(dir.path().to_path_buf());
+            optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default())
+                .unwrap();
             let jsonl = std::fs::read_to_string(dir.path().join("results.jsonl")).unwrap();
             jsonl.lines().map(str::to_owned).collect()
         })

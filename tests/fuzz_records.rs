@@ -33,12 +33,13 @@ fn real() -> (Vec<RunRecord>, Grid) {
              [[optimizers]]\nid = \"random\"\nbatch = 10\n\
              [report]\nsweeps = false\ndownstream = false\nioh = false\n"
         );
-        let mut exp = Experiment::parse(&text, Path::new("r.toml"), &registry).unwrap();
-        exp.out = dir.path().to_path_buf();
-        optbench::runner::Runner::new().run(&exp).unwrap();
+        let exp = Experiment::parse(&text, Path::new("r.toml"), &registry)
+            .unwrap()
+            .with_out(dir.path().to_path_buf());
+        optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default()).unwrap();
         let checked = read_checked(&dir.path().join("results.jsonl"), &exp.grid()).unwrap();
         let grid = Grid::read(dir.path()).unwrap();
-        assert_eq!(grid, exp.grid());
+        assert_eq!(&grid, exp.grid());
         (checked.into_records(), grid)
     })
     .clone()

@@ -275,7 +275,7 @@ fn a_suite_report_shows_the_detail_of_the_problems_asked_for_only() {
          [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
     );
     pipeline::run(&registry, &exp, &RunOptions::default()).unwrap();
-    let labels: Vec<String> = exp.problems.iter().map(|p| p.label.clone()).collect();
+    let labels: Vec<String> = exp.problems().iter().map(|p| p.label.clone()).collect();
     assert_eq!(labels.len(), 6);
     let asked = &labels[3];
     let detail_of = |md: &str| -> Vec<String> {

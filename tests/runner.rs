@@ -4,7 +4,6 @@
 use optbench::Registry;
 use optbench::experiment::Experiment;
 use optbench::record::{Status, Stop};
-use optbench::runner::Runner;
 use optbench_core::{Batch, Bounds, Error, Optimizer, Problem, Rng, Search};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -108,7 +107,8 @@ fn registry() -> Registry {
 fn run(text: &str, out: &Path) -> optbench::runner::RunSummary {
     let text = format!("out = {:?}\n{text}", out.to_str().unwrap());
     let exp = Experiment::parse(&text, Path::new("test.toml"), &registry()).unwrap();
-    Runner::new().threads(2).run(&exp).unwrap()
+    optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default().threads(2))
+        .unwrap()
 }
 
 #[test]

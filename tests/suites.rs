@@ -3,7 +3,6 @@
 
 use optbench::Registry;
 use optbench::experiment::Experiment;
-use optbench::runner::Runner;
 use std::path::Path;
 
 const GOOD: &str = r#"
@@ -40,19 +39,25 @@ fn error_of(from: &str, to: &str) -> String {
 fn a_suite_expands_after_the_problems_in_cocos_order() {
     let exp = parse(GOOD).unwrap();
     // sphere, then 2 dimensions x 2 functions x 15 instances (2010: 1-15).
-    assert_eq!(exp.problems.len(), 1 + 2 * 2 * 15);
-    assert_eq!(exp.problems[0].label, "sphere?dim=4");
-    assert_eq!(exp.problems[1].label, "bbob?dim=3&function=1&instance=1");
-    assert_eq!(exp.problems[16].label, "bbob?dim=3&function=24&instance=1");
-    assert_eq!(exp.problems[31].label, "bbob?dim=2&function=1&instance=1");
-    assert_eq!(exp.problems[60].label, "bbob?dim=2&function=24&instance=15");
-    assert_eq!(exp.problems[1].problem.id(), "bbob_f001_i01_d03");
+    assert_eq!(exp.problems().len(), 1 + 2 * 2 * 15);
+    assert_eq!(exp.problems()[0].label, "sphere?dim=4");
+    assert_eq!(exp.problems()[1].label, "bbob?dim=3&function=1&instance=1");
+    assert_eq!(
+        exp.problems()[16].label,
+        "bbob?dim=3&function=24&instance=1"
+    );
+    assert_eq!(exp.problems()[31].label, "bbob?dim=2&function=1&instance=1");
+    assert_eq!(
+        exp.problems()[60].label,
+        "bbob?dim=2&function=24&instance=15"
+    );
+    assert_eq!(exp.problems()[1].problem.id(), "bbob_f001_i01_d03");
     // 10 evaluations per variable; the largest is the experiment's budget.
     let budgets: Vec<u64> = [0, 1, 31]
-        .map(|i| exp.budget_for(&exp.problems[i]).evaluations)
+        .map(|i| exp.budget_for(&exp.problems()[i]).evaluations)
         .into();
     assert_eq!(budgets, [40, 30, 20]);
-    assert_eq!(exp.budget.evaluations, 40);
+    assert_eq!(exp.budget().evaluations, 40);
 }
 
 #[test]
@@ -64,7 +69,7 @@ fn the_2009_set_needs_three_repetitions() {
         "{e}"
     );
     let exp = parse(&text.replace("repetitions = 1", "repetitions = 3")).unwrap();
-    assert_eq!(exp.problems.len(), 1 + 2 * 2 * 5);
+    assert_eq!(exp.problems().len(), 1 + 2 * 2 * 5);
     assert_eq!(exp.run_count(), 3 * (1 + 2 * 2 * 5));
 }
 
@@ -101,25 +106,33 @@ fn bad_suites_and_budgets_name_their_key() {
 fn a_suite_experiment_resumes_from_its_stored_file() {
     let dir = tempfile::tempdir().unwrap();
     let text = GOOD.replace("dimensions = [3, 2]", "dimensions = 2\nfunctions = \"3-4\"");
-    let mut exp = parse(&text.replace("functions = [1, 24]\n", "")).unwrap();
-    exp.out = dir.path().join("out");
-    let first = Runner::new().threads(2).run(&exp).unwrap();
+    let exp = parse(&text.replace("functions = [1, 24]\n", ""))
+        .unwrap()
+        .with_out(dir.path().join("out"));
+    let first = optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
     assert_eq!(first.executed, 31);
     let evals: Vec<u64> = first.records.iter().map(|r| r.evaluations).collect();
     assert_eq!(evals[0], 40);
     assert!(evals[1..].iter().all(|&e| e == 20), "{evals:?}");
     // The stored experiment.toml parses back to the same grid, and a resume runs nothing.
-    let stored = std::fs::read_to_string(exp.out.join("experiment.toml")).unwrap();
-    let mut again = parse(&stored).unwrap();
-    again.out = exp.out.clone();
+    let stored = std::fs::read_to_string(exp.out().join("experiment.toml")).unwrap();
+    let again = parse(&stored).unwrap().with_out(exp.out());
     let labels = |e: &Experiment| {
-        e.problems
+        e.problems()
             .iter()
             .map(|p| p.label.clone())
             .collect::<Vec<_>>()
     };
     assert_eq!(labels(&again), labels(&exp));
-    let second = Runner::new().resume(true).run(&again).unwrap();
+    let second = optbench::pipeline::run_records(
+        &again,
+        &optbench::pipeline::RunOptions::default().resume(true),
+    )
+    .unwrap();
     assert_eq!((second.executed, second.skipped), (0, 31));
 }
 
@@ -131,32 +144,32 @@ fn a_view_without_budget_scales_by_dimension_and_one_with_budget_does_not() {
     let exp = parse(&format!("{GOOD}{views}")).unwrap();
     let budgets = |v: usize| -> Vec<u64> {
         [0, 1, 31]
-            .map(|i| exp.views[v].budget_for(&exp.problems[i]).evaluations)
+            .map(|i| exp.views()[v].budget_for(&exp.problems()[i]).evaluations)
             .into()
     };
     // `scaled` runs at `[budget]`: 10 per variable of 4, 3 and 2 variables.
     assert_eq!(budgets(0), [40, 30, 20]);
     assert_eq!(budgets(1), [7, 7, 7]);
     assert_eq!(
-        exp.views[1].budget_for(&exp.problems[0]).iterations,
+        exp.views()[1].budget_for(&exp.problems()[0]).iterations,
         Some(3)
     );
     // 61 problems x 2 views of one optimiser x 1 repetition.
     assert_eq!(exp.run_count(), 122);
     // The views enter the fingerprint; without views the document has no `views` key.
     let plain = parse(GOOD).unwrap();
-    assert_ne!(plain.fingerprint, exp.fingerprint);
+    assert_ne!(plain.fingerprint(), exp.fingerprint());
     let doc = |e: &Experiment| {
         optbench::fingerprint::Identity {
-            seed: e.seed,
-            repetitions: e.repetitions,
-            budget: e.budget,
-            evaluations_per_dim: e.evaluations_per_dim,
-            downstream_every_run: e.downstream.every_run,
-            problems: &e.problems,
-            optimizers: &e.optimizers,
-            inputs: &e.inputs,
-            views: &e.views,
+            seed: e.seed(),
+            repetitions: e.repetitions(),
+            budget: e.budget(),
+            evaluations_per_dim: e.evaluations_per_dim(),
+            downstream_every_run: e.downstream().every_run,
+            problems: &e.problems(),
+            optimizers: &e.optimizers(),
+            inputs: &e.inputs(),
+            views: &e.views(),
         }
         .document()
     };

@@ -8,7 +8,6 @@ use optbench::core::{Bounds, BoxError, Downstream, Figure, Problem, Verdict};
 use optbench::experiment::Experiment;
 use optbench::record::RunRecord;
 use optbench::registry::Registry;
-use optbench::runner::Runner;
 use optbench::validate::{self, Outcome, ValidationSettings};
 use std::path::Path;
 use std::process::Command;
@@ -89,18 +88,24 @@ id = "ga"
 "#;
 
 fn experiment(text: &str, registry: &Registry, out: &Path) -> Experiment {
-    let mut exp = Experiment::parse(text, Path::new("plugin.toml"), registry).unwrap();
-    exp.out = out.to_path_buf();
-    exp
+    Experiment::parse(text, Path::new("plugin.toml"), registry)
+        .unwrap()
+        .with_out(out)
 }
 
 /// What `optbench run` does, in process: runs, validation, report. Returns the records.
 fn run_all(exp: &Experiment, resume: bool) -> (Vec<RunRecord>, usize, validate::Updated) {
-    let summary = Runner::new().threads(2).resume(resume).run(exp).unwrap();
-    let settings = exp.report.validation();
+    let summary = optbench::pipeline::run_records(
+        exp,
+        &optbench::pipeline::RunOptions::default()
+            .threads(2)
+            .resume(resume),
+    )
+    .unwrap();
+    let settings = exp.report().validation();
     let done = validate::update(
-        &exp.out,
-        &exp.problems,
+        &exp.out(),
+        &exp.problems(),
         &summary.records,
         &settings,
         Some(2),
@@ -109,10 +114,10 @@ fn run_all(exp: &Experiment, resume: bool) -> (Vec<RunRecord>, usize, validate::
     let registry = optbench::Registry::default();
     optbench::pipeline::render(
         &registry,
-        &exp.out,
+        &exp.out(),
         &summary.records,
         &done.set,
-        &exp.report,
+        &exp.report(),
     )
     .unwrap();
     (summary.records, summary.executed, done)
@@ -249,8 +254,11 @@ fn changed_sweep_settings_recompute_only_the_sweeps_and_no_run() {
 
     // A coarser grid: no run repeats, the four sweeps (2 problems x 2 optimisers) are
     // recomputed, the checks and figures are reused.
-    let mut coarse = exp.clone();
-    coarse.report.sweep.points = 11;
+    let coarse = experiment(
+        &format!("{PLUGIN_EXPERIMENT}\n[report.sweep]\npoints = 11\n"),
+        &registry,
+        dir.path(),
+    );
     let (_, executed, done) = run_all(&coarse, true);
     assert_eq!(
         (executed, done.computed, done.reused),
@@ -284,7 +292,7 @@ fn changed_sweep_settings_recompute_only_the_sweeps_and_no_run() {
     assert_eq!(x, &best.best_x);
 
     // Rendering the old settings against the new validation: stale, rendered, said so.
-    let settings = exp.report.clone();
+    let settings = exp.report().clone();
     let registry = optbench::Registry::default();
     optbench::pipeline::render(&registry, dir.path(), &records, &done.set, &settings).unwrap();
     let md = read(dir.path(), "report.md");
@@ -350,11 +358,15 @@ fn the_file_is_the_same_bytes_at_any_thread_count_and_reads_back() {
     for threads in [1, 2] {
         let dir = tempfile::tempdir().unwrap();
         let exp = experiment(PLUGIN_EXPERIMENT, &registry, dir.path());
-        let summary = Runner::new().threads(threads).run(&exp).unwrap();
+        let summary = optbench::pipeline::run_records(
+            &exp,
+            &optbench::pipeline::RunOptions::default().threads(threads),
+        )
+        .unwrap();
         let settings = ValidationSettings::default();
         let done = validate::update(
             dir.path(),
-            &exp.problems,
+            &exp.problems(),
             &summary.records,
             &settings,
             Some(threads),
@@ -387,8 +399,8 @@ fn an_interrupted_validation_resumes_from_what_it_stored() {
         "{:?}",
         stored.notes
     );
-    let settings = exp.report.validation();
-    let done = validate::update(dir.path(), &exp.problems, &records, &settings, Some(2)).unwrap();
+    let settings = exp.report().validation();
+    let done = validate::update(dir.path(), &exp.problems(), &records, &settings, Some(2)).unwrap();
     assert_eq!((done.computed, done.reused), (first.computed - 3, 3));
     assert_eq!(read(dir.path(), "validation.jsonl"), full);
 }

@@ -396,97 +396,225 @@ fn read_file(path: &Path) -> Result<String> {
     })
 }
 
-/// A validated experiment: every plugin built, every value checked.
+/// Settings given beside an experiment file (the command line's `--reps` and `--out`),
+/// applied to the file's settings *before* validation, so that everything derived from
+/// them (the fingerprint, the grid, the paths) is derived once, from the values that run.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Overrides {
+    /// Runs per (problem, optimiser) instead of the file's. When it differs from the
+    /// file's and `out` is not given, the output directory gains `-reps<N>`, so a quick
+    /// look at fewer repetitions never lands in (or refuses) the file's own directory.
+    pub repetitions: Option<u32>,
+    /// The output directory instead of the file's `out` (or `reports/<name>`).
+    pub out: Option<PathBuf>,
+}
+
+/// A validated experiment: every plugin built, every value checked, everything derived
+/// (fingerprint, grid, output directory) computed once. It cannot be edited afterwards:
+/// settings that change the records go through [`Overrides`] before validation, and the
+/// only change allowed after it is the output directory ([`Experiment::with_out`]), which
+/// no record depends on.
 #[derive(Debug, Clone)]
 pub struct Experiment {
-    /// Name (used for the default output directory).
-    pub name: String,
-    /// Master seed.
-    pub seed: u64,
-    /// Runs per (problem, optimiser).
-    pub repetitions: u32,
-    /// Per-run budget. With `evaluations_per_dim`, `budget.evaluations` is the largest
-    /// per-run budget (that of the problem with the most variables); a run's own is
-    /// [`Experiment::budget_for`].
-    pub budget: Budget,
-    /// `[budget] evaluations_per_dim`, when the budget scales with the dimension.
-    pub evaluations_per_dim: Option<u64>,
-    /// Output directory.
-    pub out: PathBuf,
-    /// Problems, in file order.
-    pub problems: Vec<BuiltProblem>,
-    /// Optimisers, in file order.
-    pub optimizers: Vec<BuiltOptimizer>,
-    /// The comparisons, each with its optimisers and budget (one implicit view of every
-    /// optimiser at `budget` when the file has no `[[views]]`).
-    pub views: Vec<View>,
-    /// Downstream options.
-    pub downstream: DownstreamOptions,
-    /// Report settings (the `[report]` table), validated; `name` defaults to the
-    /// experiment's.
-    pub report: ReportSettings,
-    /// The file as parsed (written to the output directory as `experiment.toml`).
-    pub file: ExperimentFile,
-    /// The files the problems read (scenario files), with their content hashes.
-    pub inputs: Vec<InputFile>,
-    /// The experiment's identity (see [`crate::fingerprint`]).
-    pub fingerprint: String,
+    name: String,
+    seed: u64,
+    repetitions: u32,
+    budget: Budget,
+    evaluations_per_dim: Option<u64>,
+    out: PathBuf,
+    problems: Vec<BuiltProblem>,
+    optimizers: Vec<BuiltOptimizer>,
+    views: Vec<View>,
+    downstream: DownstreamOptions,
+    report: ReportSettings,
+    file: ExperimentFile,
+    inputs: Vec<InputFile>,
+    fingerprint: String,
+    grid: Grid,
 }
 
 impl Experiment {
-    /// The grid every record of this experiment must match (stored as `grid.json`).
-    pub fn grid(&self) -> Grid {
-        let exp = self;
-        Grid {
-            fingerprint: exp.fingerprint.clone(),
-            seed: exp.seed.to_string(),
-            repetitions: exp.repetitions,
-            evaluations: exp.budget.evaluations,
-            problems: exp
-                .problems
-                .iter()
-                .map(|p| Member {
-                    dim: Some(p.problem.bounds().dim()),
-                    optimum: p.problem.optimum(),
-                    ..Member::new(p.label.clone(), p.params.clone())
-                })
-                .collect(),
-            optimizers: exp
-                .optimizers
-                .iter()
-                .map(|o| Member::new(o.label.clone(), o.params.clone()))
-                .collect(),
-            views: exp
-                .views
-                .iter()
-                .filter(|v| !v.name.is_empty())
-                .map(|v| GridView {
-                    name: v.name.clone(),
-                    evaluations: v.budget.evaluations,
-                    iterations: v.budget.iterations,
-                    optimizers: v
-                        .optimizers
-                        .iter()
-                        .filter_map(|&i| exp.optimizers.get(i).map(|o| o.label.clone()))
-                        .collect(),
-                })
-                .collect(),
-        }
+    /// Name (used for the default output directory).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Master seed.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Runs per (problem, optimiser).
+    pub fn repetitions(&self) -> u32 {
+        self.repetitions
+    }
+
+    /// Per-run budget. With `evaluations_per_dim`, its `evaluations` is the largest
+    /// per-run budget (that of the problem with the most variables); a run's own is
+    /// [`Experiment::budget_for`].
+    pub fn budget(&self) -> Budget {
+        self.budget
+    }
+
+    /// `[budget] evaluations_per_dim`, when the budget scales with the dimension.
+    pub fn evaluations_per_dim(&self) -> Option<u64> {
+        self.evaluations_per_dim
+    }
+
+    /// Output directory.
+    pub fn out(&self) -> &Path {
+        &self.out
+    }
+
+    /// Problems, in file order (suites expanded after them).
+    pub fn problems(&self) -> &[BuiltProblem] {
+        &self.problems
+    }
+
+    /// Optimisers, in file order.
+    pub fn optimizers(&self) -> &[BuiltOptimizer] {
+        &self.optimizers
+    }
+
+    /// The comparisons, each with its optimisers and budget (one implicit view of every
+    /// optimiser at [`Experiment::budget`] when the file has no `[[views]]`).
+    pub fn views(&self) -> &[View] {
+        &self.views
+    }
+
+    /// Downstream options.
+    pub fn downstream(&self) -> DownstreamOptions {
+        self.downstream
+    }
+
+    /// Report settings (the `[report]` table), validated; `name` defaults to the
+    /// experiment's.
+    pub fn report(&self) -> &ReportSettings {
+        &self.report
+    }
+
+    /// The file as validated (overrides applied; written to the output directory as
+    /// `experiment.toml`, see [`Experiment::resolved`]).
+    pub fn file(&self) -> &ExperimentFile {
+        &self.file
+    }
+
+    /// The files the problems read (scenario files), with their content hashes.
+    pub fn inputs(&self) -> &[InputFile] {
+        &self.inputs
+    }
+
+    /// The experiment's identity (see [`crate::fingerprint`]).
+    pub fn fingerprint(&self) -> &str {
+        &self.fingerprint
+    }
+
+    /// The grid every record of this experiment must match (stored as `grid.json`),
+    /// built once at validation.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The same experiment writing into `out`. The output directory is the one setting no
+    /// record depends on (it is not in the fingerprint), so nothing else changes.
+    pub fn with_out(mut self, out: impl Into<PathBuf>) -> Self {
+        self.out = out.into();
+        self
     }
 
     /// Reads, parses and validates an experiment file; the paths in it are relative to it.
+    ///
+    /// # Errors
+    /// The file cannot be read, does not parse, or a setting is invalid (naming the file
+    /// and the key).
     pub fn load(path: &Path, registry: &Registry) -> Result<Self> {
-        Self::parse(&read_file(path)?, path, registry)
+        Self::load_with(path, registry, &Overrides::default())
     }
 
+    /// [`Experiment::load`] with `overrides` applied to the file's settings before
+    /// validation.
+    ///
+    /// # Errors
+    /// As [`Experiment::load`]; an override out of range names its setting.
+    pub fn load_with(path: &Path, registry: &Registry, overrides: &Overrides) -> Result<Self> {
+        Self::parse_with(&read_file(path)?, path, registry, overrides)
+    }
+}
+
+/// The grid of a validated experiment (see [`Experiment::grid`]), from its identity and
+/// its parts.
+fn build_grid(
+    fingerprint: &str,
+    seed: u64,
+    repetitions: u32,
+    budget: Budget,
+    problems: &[BuiltProblem],
+    optimizers: &[BuiltOptimizer],
+    views: &[View],
+) -> Grid {
+    Grid {
+        fingerprint: fingerprint.to_owned(),
+        seed: seed.to_string(),
+        repetitions,
+        evaluations: budget.evaluations,
+        problems: problems
+            .iter()
+            .map(|p| Member {
+                dim: Some(p.problem.bounds().dim()),
+                optimum: p.problem.optimum(),
+                ..Member::new(p.label.clone(), p.params.clone())
+            })
+            .collect(),
+        optimizers: optimizers
+            .iter()
+            .map(|o| Member::new(o.label.clone(), o.params.clone()))
+            .collect(),
+        views: views
+            .iter()
+            .filter(|v| !v.name.is_empty())
+            .map(|v| GridView {
+                name: v.name.clone(),
+                evaluations: v.budget.evaluations,
+                iterations: v.budget.iterations,
+                optimizers: v
+                    .optimizers
+                    .iter()
+                    .filter_map(|&i| optimizers.get(i).map(|o| o.label.clone()))
+                    .collect(),
+            })
+            .collect(),
+    }
+}
+
+impl Experiment {
     /// Parses and validates experiment text; `origin` names it in errors, and the paths in
     /// it are relative to `origin`'s directory.
+    ///
+    /// # Errors
+    /// As [`Experiment::load`].
     pub fn parse(text: &str, origin: &Path, registry: &Registry) -> Result<Self> {
+        Self::parse_with(text, origin, registry, &Overrides::default())
+    }
+
+    /// [`Experiment::parse`] with `overrides` applied before validation.
+    ///
+    /// # Errors
+    /// As [`Experiment::load`].
+    pub fn parse_with(
+        text: &str,
+        origin: &Path,
+        registry: &Registry,
+        overrides: &Overrides,
+    ) -> Result<Self> {
         let fail = |message: String| Error::Experiment {
             file: origin.to_path_buf(),
             message,
         };
-        let file = ExperimentFile::parse(text, origin)?;
+        let mut file = ExperimentFile::parse(text, origin)?;
+        let more_or_fewer = overrides.repetitions.filter(|&n| n != file.repetitions);
+        if let Some(n) = overrides.repetitions {
+            file.repetitions = n;
+        }
         let stem = origin
             .file_stem()
             .and_then(|s| s.to_str())
@@ -506,6 +634,11 @@ impl Experiment {
         })?;
         if let Some(out) = &exp.file.out {
             exp.out = base.join(out);
+        }
+        match (&overrides.out, more_or_fewer) {
+            (Some(out), _) => exp.out.clone_from(out),
+            (None, Some(n)) => exp.out = PathBuf::from(format!("{}-reps{n}", exp.out.display())),
+            (None, None) => {}
         }
         Ok(exp)
     }
@@ -655,6 +788,15 @@ impl Experiment {
             views: &views,
         }
         .fingerprint();
+        let grid = build_grid(
+            &fingerprint,
+            file.seed,
+            file.repetitions,
+            budget,
+            &problems,
+            &optimizers,
+            &views,
+        );
         Ok(Experiment {
             name,
             seed: file.seed,
@@ -670,6 +812,7 @@ impl Experiment {
             file,
             inputs,
             fingerprint,
+            grid,
         })
     }
 
@@ -705,7 +848,7 @@ impl Experiment {
             message: e.to_string(),
         })?;
         optbench_store::io::write_atomic(&out.join("experiment.toml"), spec.as_bytes())?;
-        Ok(self.grid().write(out)?)
+        Ok(self.grid.write(out)?)
     }
 
     /// What `provenance.json` keeps of each external plugin: id, kind, command as

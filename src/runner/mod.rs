@@ -35,14 +35,16 @@ use std::sync::Arc;
 use std::sync::Mutex;
 use std::time::Instant;
 
-/// The most worker threads a run uses, whatever [`Runner::threads`] asks: runs are
+/// The most worker threads a run uses, whatever [`RunOptions::threads`] asks: runs are
 /// CPU-bound, so more threads than cores only cost memory (a stack each).
 pub const MAX_THREADS: usize = 256;
 
-/// Runs an experiment with its [`RunOptions`].
+/// Runs an experiment with its [`RunOptions`]; reached only through the pipeline
+/// ([`crate::pipeline::run`], [`crate::pipeline::run_records`]), which applies the rule of
+/// what may be written to first.
 #[derive(Debug, Clone, Default)]
 #[must_use]
-pub struct Runner {
+pub(crate) struct Runner {
     options: RunOptions,
 }
 
@@ -52,7 +54,7 @@ impl From<RunOptions> for Runner {
     }
 }
 
-/// What a call to [`Runner::run`] did.
+/// What the runs of an experiment did ([`crate::pipeline::run_records`]).
 #[derive(Debug, Clone)]
 pub struct RunSummary {
     /// The output directory.
@@ -78,36 +80,12 @@ struct Job<'a> {
 }
 
 impl Runner {
-    /// A runner with the default options: rayon's thread count, no resume, no progress bar.
-    pub fn new() -> Self {
-        Runner::default()
-    }
-
-    /// Number of worker threads ([`RunOptions::threads`]).
-    pub fn threads(mut self, n: usize) -> Self {
-        self.options = self.options.threads(n);
-        self
-    }
-
-    /// Skip runs already in the output's `results.jsonl` ([`RunOptions::resume`]).
-    pub fn resume(mut self, yes: bool) -> Self {
-        self.options = self.options.resume(yes);
-        self
-    }
-
-    /// Locks `exp.out` (see [`optbench_store::lock`]) and runs the experiment; see
-    /// [`Runner::run_locked`].
-    pub fn run(&self, exp: &Experiment) -> Result<RunSummary> {
-        let lock = DirLock::acquire(&exp.out)?;
-        self.run_locked(exp, &lock)
-    }
-
     /// Runs every (problem, optimiser, repetition) of `exp` (of the shard, if one is set)
     /// not already done, writing `experiment.toml` (the resolved experiment),
-    /// `inputs/`, `results.jsonl` and `provenance.json` into `exp.out`, which `lock` must
+    /// `inputs/`, `results.jsonl` and `provenance.json` into `exp.out()`, which `lock` must
     /// hold. Records already there are checked with [`optbench_store::grid::read_checked`].
-    pub fn run_locked(&self, exp: &Experiment, lock: &DirLock) -> Result<RunSummary> {
-        let out = exp.out.clone();
+    pub(crate) fn run_locked(&self, exp: &Experiment, lock: &DirLock) -> Result<RunSummary> {
+        let out = exp.out().to_path_buf();
         if lock.dir() != out {
             return Err(Error::Experiment {
                 file: out,
@@ -211,40 +189,41 @@ impl Runner {
         exp: &'a Experiment,
         done: &'a HashSet<RunKey>,
     ) -> impl Iterator<Item = Job<'a>> + Send + 'a {
-        let rank_p = sorted_ranks(exp.problems.iter().map(|p| p.label.as_str()));
+        let rank_p = sorted_ranks(exp.problems().iter().map(|p| p.label.as_str()));
         // Each view's first index: the views sorted by name, each of P x O_v x R cells.
-        let cells = |v: &View| exp.problems.len() * v.optimizers.len() * exp.repetitions as usize;
-        let ranks_v = sorted_ranks(exp.views.iter().map(|v| v.name.as_str()));
+        let cells =
+            |v: &View| exp.problems().len() * v.optimizers.len() * exp.repetitions() as usize;
+        let ranks_v = sorted_ranks(exp.views().iter().map(|v| v.name.as_str()));
         let offsets: Vec<usize> = ranks_v
             .iter()
             .map(|&r| {
-                let before = exp.views.iter().zip(&ranks_v).filter(|&(_, &q)| q < r);
+                let before = exp.views().iter().zip(&ranks_v).filter(|&(_, &q)| q < r);
                 before.map(|(v, _)| cells(v)).sum()
             })
             .collect();
-        let reps = exp.repetitions as usize;
+        let reps = exp.repetitions() as usize;
         let shard = self.options.shard;
-        exp.views
+        exp.views()
             .iter()
             .zip(offsets)
             .flat_map(move |(view, offset)| {
                 let rank_o = sorted_ranks(
                     view.optimizers
                         .iter()
-                        .filter_map(|&i| exp.optimizers.get(i))
+                        .filter_map(|&i| exp.optimizers().get(i))
                         .map(|o| o.label.as_str()),
                 );
                 let n_o = rank_o.len();
-                exp.problems
+                exp.problems()
                     .iter()
                     .zip(rank_p.clone())
                     .flat_map(move |(p, rp)| {
                         view.optimizers
                             .iter()
-                            .filter_map(|&i| exp.optimizers.get(i))
+                            .filter_map(|&i| exp.optimizers().get(i))
                             .zip(rank_o.clone())
                             .flat_map(move |(o, ro)| {
-                                (0..exp.repetitions).map(move |rep| {
+                                (0..exp.repetitions()).map(move |rep| {
                                     let index = offset + (rp * n_o + ro) * reps + rep as usize;
                                     let job = Job {
                                         view,
@@ -316,8 +295,8 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
     type Counts = (usize, usize, u64, u64);
     let mut groups: BTreeMap<(&str, &str, &str), Counts> = BTreeMap::new();
     for r in records.iter().filter(|r| r.status == Status::Ok) {
-        let view = exp.views.iter().find(|v| v.name == r.view_name());
-        let problem = exp.problems.iter().find(|p| p.label == r.problem);
+        let view = exp.views().iter().find(|v| v.name == r.view_name());
+        let problem = exp.problems().iter().find(|p| p.label == r.problem);
         let (Some(view), Some(problem)) = (view, problem) else {
             continue;
         };
@@ -351,7 +330,7 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
 /// between `records` and the experiment now, in words.
 fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<String> {
     let now = exp
-        .optimizers
+        .optimizers()
         .iter()
         .filter_map(|o| Some((o.label.as_str(), o.plugin.as_ref()?)));
     for (label, identity) in now {
@@ -434,7 +413,7 @@ fn execute(
 ) {
     let problem = job.problem.problem.as_ref();
     let seed = derive_seed(
-        exp.seed,
+        exp.seed(),
         &job.problem.label,
         &job.problem.params.to_string(),
         &job.optimizer.label,
@@ -460,7 +439,7 @@ fn execute(
     };
     // What an external plugin needs of the run (its log file, budget and deadline).
     let context = RunContext {
-        log: Some(crate::plugin::log_path(&exp.out, &run)),
+        log: Some(crate::plugin::log_path(&exp.out(), &run)),
         run,
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
@@ -483,7 +462,7 @@ fn execute(
     })
     .and_then(|run| run);
     let mut record = RunRecord {
-        fingerprint: exp.fingerprint.clone(),
+        fingerprint: exp.fingerprint().to_owned(),
         problem: job.problem.label.clone(),
         problem_params: job.problem.params.clone(),
         optimizer: job.optimizer.label.clone(),
@@ -547,7 +526,7 @@ fn postprocess(
     }
     let x = record.best_x.clone();
     record.quality = catch(|| problem.quality(&x)).map(measures_to_map)?;
-    if exp.downstream.every_run
+    if exp.downstream().every_run
         && let Some(check) = problem.downstream()
     {
         record.downstream = Some(downstream_record(check, &x));
