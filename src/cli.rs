@@ -509,7 +509,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
     let done = pipeline::run(registry, &exp, &options)?;
     notes(&done.notes);
     if let Some(f) = &done.finished {
-        finished(&exp.out(), f);
+        finished(exp.out(), f);
     }
     let summary = done.summary;
     console::note(&format!(

@@ -115,7 +115,7 @@ pub fn merge(
                 ),
             });
         }
-        let checked = read_checked(&dir.join("results.jsonl"), &grid)?;
+        let checked = read_checked(&dir.join("results.jsonl"), grid)?;
         notices.extend(checked.torn_notice());
         for (line, r) in checked.records {
             if let Some((other, other_line)) = seen.get(&r.key()) {

@@ -120,14 +120,8 @@ pub fn finish(
         .collect();
     let settings = exp.report().validation();
     let validation =
-        crate::validate::update(&exp.out(), &exp.problems(), records, &settings, threads)?;
-    let report = render(
-        registry,
-        &exp.out(),
-        records,
-        &validation.set,
-        &exp.report(),
-    )?;
+        crate::validate::update(exp.out(), exp.problems(), records, &settings, threads)?;
+    let report = render(registry, exp.out(), records, &validation.set, exp.report())?;
     notes.extend(report.warnings.iter().map(|w| format!("warning: {w}")));
     Ok(Finished {
         validation,
@@ -171,7 +165,7 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
     let exp = Experiment::load(&layout.experiment(), registry)?.with_out(dir);
     claim::claim(dir, "validate", false)?;
     let grid = exp.grid();
-    let (records, mut notes) = checked_records(dir, &grid)?;
+    let (records, mut notes) = checked_records(dir, grid)?;
     grid.write(dir)?;
     let mut done = finish(registry, &exp, &records, threads)?;
     claim::finish(dir)?;

@@ -104,7 +104,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         ..ReportSettings::default()
     };
     let validation = optbench::validate::run(
-        &exp.problems(),
+        exp.problems(),
         &summary.records,
         &settings.validation(),
         Some(2),
@@ -112,7 +112,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
     .unwrap();
     let out = optbench::pipeline::render(
         &optbench::Registry::default(),
-        &exp.out(),
+        exp.out(),
         &summary.records,
         &validation,
         &settings,

@@ -53,7 +53,7 @@ fn runs(out: &Path) -> (Vec<RunRecord>, ValidationSet) {
     .unwrap()
     .records;
     let validation =
-        optbench::validate::run(&exp.problems(), &records, &settings().validation(), Some(2))
+        optbench::validate::run(exp.problems(), &records, &settings().validation(), Some(2))
             .unwrap();
     (records, validation)
 }

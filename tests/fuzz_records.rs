@@ -37,7 +37,7 @@ fn real() -> (Vec<RunRecord>, Grid) {
             .unwrap()
             .with_out(dir.path().to_path_buf());
         optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default()).unwrap();
-        let checked = read_checked(&dir.path().join("results.jsonl"), &exp.grid()).unwrap();
+        let checked = read_checked(&dir.path().join("results.jsonl"), exp.grid()).unwrap();
         let grid = Grid::read(dir.path()).unwrap();
         assert_eq!(&grid, exp.grid());
         (checked.into_records(), grid)

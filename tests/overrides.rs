@@ -97,12 +97,24 @@ fn out_and_threads_on_the_command_line_make_a_directory_validate_report_and_resu
         "--quiet",
     ]));
     assert_eq!(normalised_lines(&elsewhere.join("results.jsonl")).len(), 6);
-    whole(&elsewhere, &file, &["--out", e, "--reps", "3", "--threads", "2"]);
+    whole(
+        &elsewhere,
+        &file,
+        &["--out", e, "--reps", "3", "--threads", "2"],
+    );
     // The same overrides at 2 threads give the same records (bytes but for `seconds`).
     let two = tmp.path().join("two");
     let t = two.to_str().unwrap();
     ok(&optbench(&[
-        "run", &file, "--out", t, "--threads", "2", "--reps", "3", "--quiet",
+        "run",
+        &file,
+        "--out",
+        t,
+        "--threads",
+        "2",
+        "--reps",
+        "3",
+        "--quiet",
     ]));
     assert_eq!(
         normalised_lines(&two.join("results.jsonl")),

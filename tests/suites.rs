@@ -166,10 +166,10 @@ fn a_view_without_budget_scales_by_dimension_and_one_with_budget_does_not() {
             budget: e.budget(),
             evaluations_per_dim: e.evaluations_per_dim(),
             downstream_every_run: e.downstream().every_run,
-            problems: &e.problems(),
-            optimizers: &e.optimizers(),
-            inputs: &e.inputs(),
-            views: &e.views(),
+            problems: e.problems(),
+            optimizers: e.optimizers(),
+            inputs: e.inputs(),
+            views: e.views(),
         }
         .document()
     };

@@ -104,8 +104,8 @@ fn run_all(exp: &Experiment, resume: bool) -> (Vec<RunRecord>, usize, validate::
     .unwrap();
     let settings = exp.report().validation();
     let done = validate::update(
-        &exp.out(),
-        &exp.problems(),
+        exp.out(),
+        exp.problems(),
         &summary.records,
         &settings,
         Some(2),
@@ -114,10 +114,10 @@ fn run_all(exp: &Experiment, resume: bool) -> (Vec<RunRecord>, usize, validate::
     let registry = optbench::Registry::default();
     optbench::pipeline::render(
         &registry,
-        &exp.out(),
+        exp.out(),
         &summary.records,
         &done.set,
-        &exp.report(),
+        exp.report(),
     )
     .unwrap();
     (summary.records, summary.executed, done)
@@ -366,7 +366,7 @@ fn the_file_is_the_same_bytes_at_any_thread_count_and_reads_back() {
         let settings = ValidationSettings::default();
         let done = validate::update(
             dir.path(),
-            &exp.problems(),
+            exp.problems(),
             &summary.records,
             &settings,
             Some(threads),
@@ -400,7 +400,7 @@ fn an_interrupted_validation_resumes_from_what_it_stored() {
         stored.notes
     );
     let settings = exp.report().validation();
-    let done = validate::update(dir.path(), &exp.problems(), &records, &settings, Some(2)).unwrap();
+    let done = validate::update(dir.path(), exp.problems(), &records, &settings, Some(2)).unwrap();
     assert_eq!((done.computed, done.reused), (first.computed - 3, 3));
     assert_eq!(read(dir.path(), "validation.jsonl"), full);
 }

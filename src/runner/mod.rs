@@ -281,7 +281,7 @@ impl Runner {
                 ),
             });
         }
-        Ok(read_checked(results, &exp.grid())?)
+        Ok(read_checked(results, exp.grid())?)
     }
 }
 
@@ -439,7 +439,7 @@ fn execute(
     };
     // What an external plugin needs of the run (its log file, budget and deadline).
     let context = RunContext {
-        log: Some(crate::plugin::log_path(&exp.out(), &run)),
+        log: Some(crate::plugin::log_path(exp.out(), &run)),
         run,
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
