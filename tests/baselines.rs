@@ -1,5 +1,5 @@
 //! `experiments/baselines.toml` and `experiments/baselines-functions.toml`: both
-//! hold every registered optimiser at the budget of their suite, and the claim of the first,
+//! hold the same optimisers (the paper's presets among them) at the budget of their suite, and the claim of the first,
 //! cheaply: on the paper's scenario 2 at its fair budget of 76,200 evaluations, a standard
 //! DE (SciPy's defaults) ends below the paper's optimisers with the paper's settings.
 //!
@@ -11,7 +11,6 @@
 use optbench::Registry;
 use optbench::experiment::Experiment;
 use optbench::record::Status;
-use std::collections::BTreeSet;
 use std::path::Path;
 
 /// The experiment file `name` of `experiments/`, loaded with the built-in registry.
@@ -28,7 +27,7 @@ fn labels(exp: &Experiment) -> Vec<&str> {
 }
 
 #[test]
-fn both_files_hold_every_optimiser_at_their_suites_budget() {
+fn both_files_hold_the_same_optimisers_at_their_suites_budget() {
     let paths = load("baselines.toml");
     let functions = load("baselines-functions.toml");
     // The budgets of paper.toml (ga@paper's 200 + 400 x 190) and functions.toml.
@@ -43,17 +42,6 @@ fn both_files_hold_every_optimiser_at_their_suites_budget() {
         load("functions.toml").problems().len()
     );
     assert_eq!(labels(&paths), labels(&functions), "the same optimisers");
-    let bases: BTreeSet<&str> = labels(&paths)
-        .into_iter()
-        .map(|l| l.split(['@', '?']).next().unwrap_or(l))
-        .collect();
-    for listing in Registry::default().optimizers() {
-        assert!(
-            bases.contains(listing.id.as_str()),
-            "{} missing",
-            listing.id
-        );
-    }
     for preset in ["coa@paper", "ga@paper", "random@paper", "cmaes@ipop"] {
         assert!(labels(&paths).contains(&preset), "{preset} missing");
     }

@@ -1,5 +1,6 @@
-//! The built-in registry: every id and preset builds, parameters resolve in layers, and
-//! bad specifications are errors naming what is allowed.
+//! The registry: every id and preset builds, every optimiser (built in, or registered by a
+//! newcomer in one line) has the properties the runner relies on, parameters resolve in
+//! layers, and bad specifications are errors naming what is allowed.
 
 use optbench::Registry;
 use optbench::registry::Spec;
@@ -8,27 +9,212 @@ fn spec(s: &str) -> Spec {
     s.parse().unwrap()
 }
 
+/// What every registered optimiser must show, whoever registered it: its id and every
+/// preset build, it has a summary, and at its defaults and every preset it asks only
+/// points inside the bounds (the runner checks each point and fails the run otherwise) on
+/// boxes that are asymmetric, exclude the origin and differ per variable, spends no more
+/// than the budget, and gives the same run for the same seed. Expectations are derived
+/// from the registry, so a new optimiser passes without editing this file.
+fn optimizer_properties(r: &Registry) {
+    use optbench::experiment::Budget;
+    use optbench::runner::{catch, drive};
+    let boxes = [
+        "sphere?dim=3&lower=[1,-4,0.5]&upper=[1.5,-3.9,5]",
+        "rastrigin?dim=6&instance=2&lower=-0.01&upper=4",
+    ];
+    let budget = Budget {
+        evaluations: 3_000,
+        iterations: None,
+    };
+    for l in r.optimizers() {
+        assert!(!l.summary.trim().is_empty(), "{}: no summary", l.id);
+        let specs =
+            std::iter::once(l.id.clone()).chain(l.presets.keys().map(|k| format!("{}@{k}", l.id)));
+        for s in specs {
+            let o = r.optimizer(&spec(&s)).unwrap();
+            assert_eq!(o.label, s);
+            for problem in boxes {
+                let p = r.problem(&spec(problem)).unwrap();
+                let run = |seed| {
+                    catch(|| {
+                        drive(
+                            p.problem.as_ref(),
+                            o.optimizer.as_ref(),
+                            budget,
+                            seed,
+                            None,
+                            None,
+                        )
+                        .map_err(|e| e.to_string())
+                    })
+                    .and_then(|run| run)
+                    .unwrap_or_else(|e| panic!("{s} on {problem}: {e}"))
+                };
+                for seed in 0..3 {
+                    let out = run(seed);
+                    assert!(out.evaluations > 0, "{s} on {problem}");
+                    assert!(out.evaluations <= budget.evaluations, "{s} on {problem}");
+                    assert!(p.problem.bounds().contains(&out.best_x), "{s} on {problem}");
+                    assert_eq!(out, run(seed), "{s} on {problem}: seed {seed} twice");
+                }
+            }
+        }
+    }
+}
+
 #[test]
-fn every_id_and_preset_builds() {
+fn every_problem_id_and_preset_builds() {
     let r = Registry::default();
-    let mut built = 0;
     for l in r.problems() {
         r.problem(&spec(&l.id)).unwrap();
         for p in l.presets.keys() {
             r.problem(&spec(&format!("{}@{p}", l.id))).unwrap();
-            built += 1;
         }
     }
-    for l in r.optimizers() {
-        r.optimizer(&spec(&l.id)).unwrap();
-        for p in l.presets.keys() {
-            r.optimizer(&spec(&format!("{}@{p}", l.id))).unwrap();
-            built += 1;
+}
+
+/// The default registry holds every optimiser the optimizers crate lists, and each has
+/// the properties.
+#[test]
+fn every_built_in_optimizer_has_the_properties() {
+    struct Ids(Vec<&'static str>);
+    impl optbench_optimizers::builtin::Visitor for Ids {
+        fn visit<P: optbench_optimizers::builtin::Builtin>(&mut self) {
+            self.0.push(P::ID);
         }
     }
-    // 12 functions x 2 presets + path's 3 + coa's 2 + ga's 2 + random's 2
-    // + de's 2 + nelder_mead's 1 + pso's 1 + cmaes's 1.
-    assert_eq!(built, 12 * 2 + 3 + 2 + 2 + 2 + 2 + 1 + 1 + 1);
+    let mut listed = Ids(Vec::new());
+    optbench_optimizers::for_each(&mut listed);
+    let r = Registry::default();
+    let mut held: Vec<String> = r.optimizers().into_iter().map(|l| l.id).collect();
+    let mut listed: Vec<String> = listed.0.into_iter().map(str::to_owned).collect();
+    held.sort();
+    listed.sort();
+    assert_eq!(held, listed);
+    optimizer_properties(&r);
+}
+
+/// A newcomer's optimiser (here a (1+1)-ES with the 1/5th success rule, Rechenberg 1973)
+/// states its registry entry beside itself and registers with one line; the registry's
+/// properties then hold for it untouched.
+mod newcomer {
+    use optbench_core::prelude::*;
+    use serde::{Deserialize, Serialize};
+
+    /// Parameters of the (1+1)-ES.
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    pub struct EsParams {
+        /// Initial step size as a fraction of each variable's range.
+        sigma0: f64,
+    }
+
+    impl Default for EsParams {
+        fn default() -> Self {
+            EsParams { sigma0: 0.1 }
+        }
+    }
+
+    impl optbench_optimizers::builtin::Builtin for EsParams {
+        type Optimizer = OnePlusOne;
+        const ID: &'static str = "one_plus_one";
+        const SUMMARY: &'static str = "(1+1)-ES with the 1/5th success rule";
+        fn presets() -> Vec<(&'static str, Self)> {
+            vec![("wide", EsParams { sigma0: 0.5 })]
+        }
+        fn build(self) -> Result<OnePlusOne, Error> {
+            if !(self.sigma0 > 0.0 && self.sigma0 <= 1.0) {
+                return Err(Error::param("sigma0", self.sigma0, "a number in (0, 1]"));
+            }
+            Ok(OnePlusOne {
+                sigma0: self.sigma0,
+            })
+        }
+    }
+
+    /// The configured optimiser.
+    #[derive(Debug)]
+    pub struct OnePlusOne {
+        sigma0: f64,
+    }
+
+    impl Optimizer for OnePlusOne {
+        fn id(&self) -> &str {
+            "one_plus_one"
+        }
+        fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
+            let parent = (0..bounds.dim())
+                .map(|j| bounds.from_unit(j, rng.random()))
+                .collect();
+            Box::new(EsRun {
+                bounds: bounds.clone(),
+                parent,
+                parent_f: f64::INFINITY,
+                sigma: self.sigma0,
+            })
+        }
+    }
+
+    struct EsRun {
+        bounds: Bounds,
+        parent: Vec<f64>,
+        parent_f: f64,
+        sigma: f64,
+    }
+
+    impl Search for EsRun {
+        fn ask(&mut self, rng: &mut Rng, batch: &mut Batch) {
+            if self.parent_f.is_infinite() {
+                batch.push(&self.parent);
+                return;
+            }
+            batch.push_with(|j| {
+                let (u1, u2): (f64, f64) = (1.0 - rng.random::<f64>(), rng.random());
+                let n = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
+                self.parent[j] + self.sigma * self.bounds.width(j) * n
+            });
+            self.bounds.clip(batch.row_mut(0));
+        }
+
+        fn tell(&mut self, batch: &Batch, values: &[f64], _: &mut Rng) {
+            let success = values[0] < self.parent_f;
+            if success {
+                self.parent.copy_from_slice(batch.row(0));
+                self.parent_f = values[0];
+            }
+            self.sigma *= if success { 1.5 } else { 1.5f64.powf(-0.25) };
+        }
+    }
+}
+
+#[test]
+fn an_optimizer_registered_with_one_line_has_the_properties() {
+    let mut r = Registry::default();
+    r.add_builtin::<newcomer::EsParams>();
+    assert!(r.optimizers().iter().any(|l| l.id == "one_plus_one"));
+    optimizer_properties(&r);
+    // On the sphere it improves on its first point (the 1/5th rule works).
+    let es = r.optimizer(&spec("one_plus_one")).unwrap();
+    let p = r.problem(&spec("sphere?dim=4")).unwrap();
+    let budget = optbench::experiment::Budget {
+        evaluations: 2_000,
+        iterations: None,
+    };
+    let out = optbench::runner::drive(
+        p.problem.as_ref(),
+        es.optimizer.as_ref(),
+        budget,
+        5,
+        None,
+        None,
+    )
+    .unwrap();
+    let first = out.trace.first().unwrap().best;
+    assert!(
+        out.best_f.unwrap() < 1e-3 * first,
+        "{} from {first}",
+        out.best_f.unwrap()
+    );
 }
 
 #[test]
@@ -64,52 +250,6 @@ fn bad_specifications_say_what_is_allowed() {
     assert!(e.contains("unknown parameter `population`"), "{e}");
     assert!("coa@".parse::<Spec>().is_err());
     assert!("coa?eggs".parse::<Spec>().is_err());
-}
-
-/// Every registered optimiser, at its defaults and every preset, asks only points inside
-/// the bounds (the runner checks each point and fails the run otherwise), on boxes that
-/// are asymmetric, exclude the origin and differ per variable, for several seeds.
-#[test]
-fn every_optimizer_asks_only_points_inside_the_bounds() {
-    use optbench::experiment::Budget;
-    use optbench::runner::{catch, drive};
-    let r = Registry::default();
-    let boxes = [
-        "sphere?dim=3&lower=[1,-4,0.5]&upper=[1.5,-3.9,5]",
-        "rastrigin?dim=6&instance=2&lower=-0.01&upper=4",
-    ];
-    let budget = Budget {
-        evaluations: 3_000,
-        iterations: None,
-    };
-    for problem in boxes {
-        let p = r.problem(&spec(problem)).unwrap();
-        for l in r.optimizers() {
-            let specs = std::iter::once(l.id.clone())
-                .chain(l.presets.keys().map(|k| format!("{}@{k}", l.id)));
-            for s in specs {
-                let o = r.optimizer(&spec(&s)).unwrap();
-                for seed in 0..3 {
-                    let out = catch(|| {
-                        drive(
-                            p.problem.as_ref(),
-                            o.optimizer.as_ref(),
-                            budget,
-                            seed,
-                            None,
-                            None,
-                        )
-                    })
-                    .map(|run| run.map_err(|e| e.to_string()));
-                    let out = out
-                        .and_then(|run| run)
-                        .unwrap_or_else(|e| panic!("{s} on {problem}: {e}"));
-                    assert!(out.evaluations > 0, "{s} on {problem}");
-                    assert!(p.problem.bounds().contains(&out.best_x), "{s} on {problem}");
-                }
-            }
-        }
-    }
 }
 
 /// Every plugin type is `Send + Sync` (the runner shares problems and optimisers across

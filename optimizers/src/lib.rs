@@ -40,13 +40,19 @@
 #![deny(missing_docs)]
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
-pub mod cmaes;
-pub mod coa;
-pub mod cuckoo_search;
-pub mod de;
-pub mod ga;
+pub mod builtin;
 mod kmeans;
-pub mod nelder_mead;
 mod normal;
-pub mod pso;
-pub mod random;
+
+// Every optimiser of the default registry: its module and its parameters' type
+// (`builtin::Builtin`). Adding one is its folder (or file) and one line here.
+builtin::optimizers! {
+    cmaes::CmaesParams,
+    coa::CoaParams,
+    cuckoo_search::CuckooParams,
+    de::DeParams,
+    ga::GaParams,
+    nelder_mead::NelderMeadParams,
+    pso::PsoParams,
+    random::RandomParams,
+}

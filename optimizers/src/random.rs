@@ -56,6 +56,23 @@ impl RandomParams {
     }
 }
 
+impl crate::builtin::Builtin for RandomParams {
+    type Optimizer = RandomSearch;
+    const ID: &'static str = "random";
+    const SUMMARY: &'static str = "uniform random search (baseline)";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("paper", Self::paper()),
+            ("coa_paper", Self::coa_paper()),
+        ]
+    }
+
+    fn build(self) -> Result<RandomSearch> {
+        self.check()
+    }
+}
+
 /// Uniform random search: every generation draws `batch` points independently and
 /// uniformly in the bounds (each coordinate `lower + U (upper - lower)`, `U` in `[0, 1)`).
 #[derive(Debug, Clone)]

@@ -1,14 +1,8 @@
-//! The built-in plugins: one line per problem or optimiser.
+//! The built-in plugins: one line per problem; the optimisers as the optimizers crate
+//! lists them (`optbench_optimizers::for_each`, one line each there).
 
 use super::Registry;
-use optbench_optimizers::cmaes::CmaesParams;
-use optbench_optimizers::coa::CoaParams;
-use optbench_optimizers::cuckoo_search::CuckooParams;
-use optbench_optimizers::de::DeParams;
-use optbench_optimizers::ga::GaParams;
-use optbench_optimizers::nelder_mead::NelderMeadParams;
-use optbench_optimizers::pso::PsoParams;
-use optbench_optimizers::random::RandomParams;
+use optbench_optimizers::builtin::{Builtin, Visitor};
 use optbench_problems::bbob::{BbobParams, BbobProblem};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
@@ -39,68 +33,19 @@ impl Default for Registry {
         );
         r.file_param("path", "scenario");
         r.add_section(crate::paper::PaperClaims, &["path"]);
-        // Optimizers.
-        r.add_optimizer(
-            "coa",
-            "Cuckoo Optimization Algorithm, Rajabioun's original script (COA.md §2)",
-            vec![
-                ("paper", CoaParams::paper()),
-                ("paper_text", CoaParams::paper_text()),
-            ],
-            CoaParams::check,
-        );
-        r.add_optimizer(
-            "ga",
-            "real-coded genetic algorithm, MATLAB `ga` semantics (COA.md §10)",
-            vec![
-                ("paper", GaParams::paper()),
-                ("textbook", GaParams::textbook()),
-            ],
-            GaParams::check,
-        );
-        r.add_optimizer(
-            "de",
-            "differential evolution, SciPy `differential_evolution` defaults (best1bin, immediate)",
-            vec![
-                ("storn_price", DeParams::storn_price()),
-                ("storn_price_fast", DeParams::storn_price_fast()),
-            ],
-            DeParams::check,
-        );
-        r.add_optimizer(
-            "nelder_mead",
-            "Nelder-Mead simplex, SciPy's with adaptive coefficients, clipping and restarts",
-            vec![("classic", NelderMeadParams::classic())],
-            NelderMeadParams::check,
-        );
-        r.add_optimizer(
-            "pso",
-            "Standard PSO 2011 (Clerc), adaptive random topology",
-            vec![("async", PsoParams::asynchronous())],
-            PsoParams::check,
-        );
-        r.add_optimizer(
-            "cmaes",
-            "CMA-ES as in Hansen's tutorial (2016), pycma's bound transform, IPOP as a preset",
-            vec![("ipop", CmaesParams::ipop())],
-            CmaesParams::check,
-        );
-        r.add_optimizer(
-            "cuckoo_search",
-            "Yang and Deb's cuckoo search (2009), Levy flights by Mantegna",
-            vec![],
-            CuckooParams::check,
-        );
-        r.add_optimizer(
-            "random",
-            "uniform random search (baseline)",
-            vec![
-                ("paper", RandomParams::paper()),
-                ("coa_paper", RandomParams::coa_paper()),
-            ],
-            RandomParams::check,
-        );
+        // Optimizers: every one the optimizers crate lists (`optbench_optimizers::for_each`).
+        optbench_optimizers::for_each(&mut AddOptimizer(&mut r));
         r.mark_stock();
         r
+    }
+}
+
+/// Registers each optimiser the optimizers crate hands it.
+struct AddOptimizer<'a>(&'a mut Registry);
+
+impl Visitor for AddOptimizer<'_> {
+    fn visit<P: Builtin>(&mut self) {
+        self.0
+            .add_optimizer(P::ID, P::SUMMARY, P::presets(), P::build);
     }
 }

@@ -309,6 +309,16 @@ impl Registry {
         self
     }
 
+    /// Registers the optimiser that `P` states ([`optbench_optimizers::builtin::Builtin`]:
+    /// its id, summary, presets and how it builds): the one line an optimiser needs, in
+    /// this crate's default registry as in a crate of one's own.
+    ///
+    /// # Panics
+    /// As [`Registry::add_optimizer`].
+    pub fn add_builtin<P: optbench_optimizers::builtin::Builtin>(&mut self) -> &mut Self {
+        self.add_optimizer(P::ID, P::SUMMARY, P::presets(), P::build)
+    }
+
     /// Declares that parameter `key` of problem `id` may name a file (a scenario file):
     /// such a value is found relative to the experiment file, its content enters the
     /// experiment's fingerprint and the file is copied with the results

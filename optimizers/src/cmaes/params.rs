@@ -117,3 +117,19 @@ impl CmaesParams {
         Ok(Cmaes { params: self })
     }
 }
+
+impl crate::builtin::Builtin for CmaesParams {
+    type Optimizer = Cmaes;
+    const ID: &'static str = "cmaes";
+    const SUMMARY: &'static str = "CMA-ES as in Hansen's tutorial (2016), pycma's bound transform, IPOP as a preset";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("ipop", Self::ipop()),
+        ]
+    }
+
+    fn build(self) -> Result<Cmaes> {
+        self.check()
+    }
+}

@@ -227,6 +227,23 @@ impl CoaParams {
     }
 }
 
+impl crate::builtin::Builtin for CoaParams {
+    type Optimizer = Coa;
+    const ID: &'static str = "coa";
+    const SUMMARY: &'static str = "Cuckoo Optimization Algorithm, Rajabioun's original script (COA.md §2)";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("paper", Self::paper()),
+            ("paper_text", Self::paper_text()),
+        ]
+    }
+
+    fn build(self) -> Result<Coa> {
+        self.check()
+    }
+}
+
 /// "an integer from `min` (the value of `key`) to the maximum".
 fn within(key: &str, min: usize) -> String {
     format!("an integer from {key} ({min}) to {MAX_POINTS_PER_ASK}")

@@ -57,3 +57,13 @@ impl CuckooParams {
         Ok(CuckooSearch { params: self })
     }
 }
+
+impl crate::builtin::Builtin for CuckooParams {
+    type Optimizer = CuckooSearch;
+    const ID: &'static str = "cuckoo_search";
+    const SUMMARY: &'static str = "Yang and Deb's cuckoo search (2009), Levy flights by Mantegna";
+
+    fn build(self) -> Result<CuckooSearch> {
+        self.check()
+    }
+}

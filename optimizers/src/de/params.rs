@@ -160,3 +160,20 @@ impl DeParams {
         Ok(De { params: self })
     }
 }
+
+impl crate::builtin::Builtin for DeParams {
+    type Optimizer = De;
+    const ID: &'static str = "de";
+    const SUMMARY: &'static str = "differential evolution, SciPy `differential_evolution` defaults (best1bin, immediate)";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("storn_price", Self::storn_price()),
+            ("storn_price_fast", Self::storn_price_fast()),
+        ]
+    }
+
+    fn build(self) -> Result<De> {
+        self.check()
+    }
+}

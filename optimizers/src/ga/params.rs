@@ -135,3 +135,20 @@ impl GaParams {
         Ok(Ga { params: self })
     }
 }
+
+impl crate::builtin::Builtin for GaParams {
+    type Optimizer = Ga;
+    const ID: &'static str = "ga";
+    const SUMMARY: &'static str = "real-coded genetic algorithm, MATLAB `ga` semantics (COA.md §10)";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("paper", Self::paper()),
+            ("textbook", Self::textbook()),
+        ]
+    }
+
+    fn build(self) -> Result<Ga> {
+        self.check()
+    }
+}

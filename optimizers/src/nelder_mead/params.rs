@@ -73,3 +73,19 @@ impl NelderMeadParams {
         Ok(NelderMead { params: self })
     }
 }
+
+impl crate::builtin::Builtin for NelderMeadParams {
+    type Optimizer = NelderMead;
+    const ID: &'static str = "nelder_mead";
+    const SUMMARY: &'static str = "Nelder-Mead simplex, SciPy's with adaptive coefficients, clipping and restarts";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("classic", Self::classic()),
+        ]
+    }
+
+    fn build(self) -> Result<NelderMead> {
+        self.check()
+    }
+}

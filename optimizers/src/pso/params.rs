@@ -84,3 +84,19 @@ impl PsoParams {
         Ok(Pso { params: self })
     }
 }
+
+impl crate::builtin::Builtin for PsoParams {
+    type Optimizer = Pso;
+    const ID: &'static str = "pso";
+    const SUMMARY: &'static str = "Standard PSO 2011 (Clerc), adaptive random topology";
+
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![
+            ("async", Self::asynchronous()),
+        ]
+    }
+
+    fn build(self) -> Result<Pso> {
+        self.check()
+    }
+}
