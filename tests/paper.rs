@@ -76,7 +76,7 @@ fn summary(out: &Path) -> Value {
 }
 
 fn verdict(s: &Value, id: &str) -> String {
-    s["claims"]["claims"]
+    s["sections"]["claims"]["claims"]
         .as_array()
         .unwrap()
         .iter()
@@ -139,7 +139,7 @@ fn edit_tracking(out: &Path, check: &str, numbers: &[(&str, f64)]) {
 }
 
 fn condition(s: &Value, id: &str) -> String {
-    let c = s["claims"]["claims"].as_array().unwrap();
+    let c = s["sections"]["claims"]["claims"].as_array().unwrap();
     let c = c.iter().find(|c| c["id"] == id).unwrap();
     c["condition"].as_str().unwrap_or_default().to_owned()
 }
@@ -263,7 +263,7 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     // The claims hold numbers from the run: one COA iteration costs more evaluations
     // than one GA generation (GA@paper: 190 per generation after the first 200).
     let s = summary(&out);
-    let claims = s["claims"]["claims"].as_array().unwrap();
+    let claims = s["sections"]["claims"]["claims"].as_array().unwrap();
     assert_eq!(claims.len(), 4);
     let notes = claims[0]["notes"].as_array().unwrap();
     assert!(

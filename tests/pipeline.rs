@@ -104,7 +104,7 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(bbob_out.join("summary.json")).unwrap())
             .unwrap();
-    assert!(summary.get("claims").is_none());
+    assert!(summary.get("sections").is_none() && summary.get("claims").is_none());
 
     let path_out = dir.path().join("path");
     let path = experiment(
@@ -131,7 +131,9 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
         serde_json::from_str(&std::fs::read_to_string(path_out.join("summary.json")).unwrap())
             .unwrap();
     assert_eq!(
-        summary["claims"]["claims"].as_array().map(Vec::len),
+        summary["sections"]["claims"]["claims"]
+            .as_array()
+            .map(Vec::len),
         Some(4)
     );
     // `optbench report DIR` from the library gives the same report.
@@ -335,4 +337,41 @@ fn charts_named(dir: &Path, prefixes: &[&str]) -> Vec<String> {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .filter(|n| prefixes.iter().any(|p| n.starts_with(p)))
         .collect()
+}
+
+/// A plugin section named like a built-in key of `summary.json` (`runs`).
+struct Shadow;
+
+impl optbench::report::Section for Shadow {
+    fn id(&self) -> &str {
+        "runs"
+    }
+    fn render(&self, _: &optbench::report::SectionInput<'_>) -> optbench::report::SectionOutput {
+        optbench::report::SectionOutput {
+            blocks: Vec::new(),
+            model: Some(serde_json::json!({"shadow": true})),
+        }
+    }
+}
+
+#[test]
+fn a_section_named_like_a_built_in_key_cannot_shadow_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = "repetitions = 3\n[budget]\nevaluations = 50\n\
+                [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"random\"\n";
+    let out = dir.path().join("out");
+    let mut registry = Registry::default();
+    registry.add_section(Shadow, &["sphere"]);
+    let exp = experiment(&out, body);
+    pipeline::run(&registry, &exp, &RunOptions::default().threads(2)).unwrap();
+    let text = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    let summary: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // The built-in key keeps the report's count of runs (3): with a second top-level
+    // `runs` key, a JSON reader takes the last one, the section's. The section's model is
+    // under its own namespace.
+    assert_eq!(summary["runs"], 3, "{text}");
+    assert_eq!(
+        summary["sections"]["runs"],
+        serde_json::json!({"shadow": true})
+    );
 }

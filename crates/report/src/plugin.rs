@@ -48,7 +48,7 @@ pub struct SectionInput<'a> {
 pub struct SectionOutput {
     /// Its blocks (headings, paragraphs, lists, tables), placed after the introduction.
     pub blocks: Vec<Block>,
-    /// Its model, stored in `summary.json` under the section's id (`None`: nothing).
+    /// Its model, stored in `summary.json` under `sections.<id>` (`None`: nothing).
     pub model: Option<serde_json::Value>,
 }
 

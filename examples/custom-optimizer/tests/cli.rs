@@ -96,7 +96,10 @@ fn runs_and_beats_random_search_on_the_sphere() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
             .unwrap();
-    assert_eq!(summary["leaderboard"][0]["leader"], "one_plus_one");
+    assert_eq!(
+        summary["sections"]["leaderboard"][0]["leader"],
+        "one_plus_one"
+    );
     let plain = std::fs::read_to_string(dir.path().join("report.txt")).unwrap();
     assert!(
         plain.starts_with("Benchmark report: ") && plain.contains("\nLeaderboard\n"),
