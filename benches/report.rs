@@ -70,6 +70,7 @@ fn records(reps: u32) -> Vec<RunRecord> {
                 status: Status::Ok,
                 stop: Stop::Budget,
                 message: None,
+                limit: None,
                 best_f: trace.last().map(|t| t.best),
                 best_x: vec![0.01, -0.02],
                 evaluations: 10_000,

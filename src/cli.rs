@@ -522,6 +522,24 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         summary.failed,
         ResultsDir::new(&summary.out).results().display()
     ));
+    let by_limit = summary
+        .records
+        .iter()
+        .filter(|r| r.status == Status::Failed && r.limit.is_some())
+        .count();
+    if summary.retried > 0 {
+        console::note(&format!(
+            "note: {} runs that had failed by a resource limit ran again (the limit is raised)",
+            summary.retried
+        ));
+    }
+    if by_limit > 0 {
+        console::note(&format!(
+            "note: {by_limit} runs failed by a resource limit (the memory limit \
+             OPTBENCH_MAX_RUN_MEMORY or --max-run-seconds); `--resume` with the limit raised \
+             runs them again"
+        ));
+    }
     let early = crate::runner::ended_early(&summary.records, &exp);
     if !early.is_empty() {
         let budget = if exp.views.len() == 1 && exp.evaluations_per_dim.is_none() {

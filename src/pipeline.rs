@@ -101,7 +101,9 @@ pub fn finish(
         .into_iter()
         .collect();
     let settings = exp.report.validation();
+    refuse_refuted(exp, records, threads)?;
     let validation = crate::validate::update(&exp.out, &exp.problems, records, &settings, threads)?;
+    notes.extend(validation.notes.iter().cloned());
     let report = render(registry, &exp.out, records, &validation.set, &exp.report)?;
     notes.extend(report.warnings.iter().map(|w| format!("warning: {w}")));
     Ok(Finished {
@@ -109,6 +111,35 @@ pub fn finish(
         report,
         notes,
     })
+}
+
+/// An error naming `results.jsonl` and the line of the first record whose `best_f` the
+/// problem does not give at its `best_x` ([`crate::validate::refuted`]), if any.
+fn refuse_refuted(exp: &Experiment, records: &[RunRecord], threads: Option<usize>) -> Result<()> {
+    let Some(wrong) = crate::validate::refuted(&exp.problems, records, threads)?
+        .into_iter()
+        .next()
+    else {
+        return Ok(());
+    };
+    let path = ResultsDir::new(&exp.out).results();
+    let (numbered, _) = optbench_store::io::read_numbered(&path)?;
+    let line = numbered
+        .iter()
+        .rev()
+        .find(|(_, r)| r.key() == wrong.key)
+        .map_or(0, |(l, _)| *l);
+    let (_, problem, optimizer, rep) = &wrong.key;
+    Err(optbench_store::Error::Results {
+        path,
+        line,
+        message: format!(
+            "{} (problem `{problem}`, optimizer `{optimizer}`, rep {rep}): the line was edited \
+             or damaged; delete the line (`--resume` then repeats the run)",
+            wrong.message
+        ),
+    }
+    .into())
 }
 
 /// Renders the report of `records` into `dir` with the sections and outputs `registry`

@@ -103,6 +103,86 @@ pub fn sweep(problem: &dyn Problem, x: &[f64], settings: &SweepSettings) -> Resu
     })
 }
 
+/// How many points of each stored curve [`reevaluated`] evaluates again (evenly spaced,
+/// besides x* and the curve's lowest point).
+pub const REEVALUATED_PER_CURVE: usize = 16;
+
+/// Two values of the objective at the same point agree: equal, or within
+/// `1e-9 * max(1, |a|, |b|)` (another machine's rounding; never a real difference).
+///
+/// ```
+/// assert!(optbench::sweep::agree(1.0, 1.0 + 1e-12));
+/// assert!(!optbench::sweep::agree(1e-12, 1.29));
+/// ```
+pub fn agree(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// What in a stored sweep `s` the problem does not confirm, if anything: its bounds and
+/// the grid of each curve must be those [`sweep`] makes with `settings`, and `f(x*)`,
+/// the lowest point of each curve and [`REEVALUATED_PER_CURVE`] evenly spaced points of
+/// it, evaluated again, must give the stored values ([`agree`]). A sweep whose curves
+/// were forged consistently with its verdict (which [`Sweep::mismatch`] cannot see) is
+/// caught here, at about `2 × 18` evaluations per variable.
+pub fn reevaluated(problem: &dyn Problem, s: &Sweep, settings: &SweepSettings) -> Option<String> {
+    let bounds = problem.bounds();
+    if s.x.len() != bounds.dim() || s.variables.len() != s.x.len() {
+        return Some(format!(
+            "{} variables swept around a point of {}; the problem has {}",
+            s.variables.len(),
+            s.x.len(),
+            bounds.dim()
+        ));
+    }
+    let f = problem.evaluate_finite(&s.x);
+    if !agree(f, s.f) {
+        return Some(format!("f(x*) is stored as {} but the problem gives {f}", s.f));
+    }
+    let mut point = s.x.clone();
+    for (j, v) in s.variables.iter().enumerate() {
+        let (lo, hi) = (bounds.lower()[j], bounds.upper()[j]);
+        if v.bounds != (lo, hi) {
+            return Some(format!(
+                "variable {}: bounds stored as {:?}, the problem's are {:?}",
+                v.name,
+                v.bounds,
+                (lo, hi)
+            ));
+        }
+        for (which, c, fraction) in [
+            ("full", &v.full, settings.window),
+            ("zoom", &v.zoom, Some(settings.zoom)),
+        ] {
+            let window = window(lo, hi, s.x[j], fraction);
+            let xs = grid(window, settings.points, s.x[j]);
+            let same_grid = c.window == window
+                && xs.len() == c.points.len()
+                && xs.iter().zip(&c.points).all(|(a, p)| a.to_bits() == p.0.to_bits());
+            if !same_grid {
+                return Some(format!(
+                    "variable {}: the {which} curve's grid is not the one of the settings",
+                    v.name
+                ));
+            }
+            let step = (c.points.len() / REEVALUATED_PER_CURVE).max(1);
+            let sample = c.points.iter().step_by(step).chain(c.points.last());
+            for &(xj, stored) in sample.chain(std::iter::once(&c.min)) {
+                point[j] = xj;
+                let fv = problem.evaluate_finite(&point);
+                point[j] = s.x[j];
+                if !agree(fv, stored) {
+                    return Some(format!(
+                        "variable {}: the {which} curve stores f = {stored} at {} = {xj}, the \
+                         problem gives {fv}",
+                        v.name, v.name
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
+
 /// `points` evenly spaced values on `[lo, hi]` with `at` among them: a grid value within
 /// `1e-9 (hi - lo)` of `at` (the centre of an odd grid, up to rounding) is replaced by
 /// `at`, else `at` is inserted in order.

@@ -71,6 +71,31 @@ impl Batch {
         self.data.extend((0..self.dim).map(&mut f));
     }
 
+    /// Room for `points` more points, reserved exactly and fallibly: an optimiser that
+    /// knows the size of its generation reserves it first, so the batch holds what its
+    /// memory estimate counts (not the up to twice as much of amortised growth).
+    ///
+    /// # Panics
+    /// When memory runs out, with a message: a failed run, never an abort.
+    ///
+    /// ```
+    /// let mut b = optbench_core::Batch::new(3);
+    /// b.reserve(10);
+    /// b.push(&[1.0, 2.0, 3.0]);
+    /// assert_eq!(b.len(), 1);
+    /// ```
+    pub fn reserve(&mut self, points: usize) {
+        let values = points.saturating_mul(self.dim);
+        if let Err(e) = self.data.try_reserve_exact(values) {
+            panic!(
+                "a batch of {} points of dimension {} does not fit in memory ({e}): ask fewer \
+                 points per generation",
+                self.len().saturating_add(points),
+                self.dim
+            );
+        }
+    }
+
     /// Room for one more point, reserved fallibly (amortised growth): a batch larger than
     /// memory is a panic with a message, which the framework records as a failed run,
     /// never an allocation abort of the whole process.

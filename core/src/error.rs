@@ -44,6 +44,21 @@ pub enum Error {
         /// The limit, in bytes.
         limit: u64,
     },
+    /// The machine could not give one run the memory it needs now (a fallible
+    /// allocation failed): the run fails, the process and the other runs go on.
+    #[error(
+        "{what} needs {bytes} for one run, and the machine could not allocate it now (the \
+         memory limit {env} allows it; lower the population or the dimension, or run on a \
+         machine with more memory)",
+        bytes = crate::limits::Bytes(*.bytes),
+        env = crate::limits::MAX_RUN_MEMORY_ENV
+    )]
+    Allocation {
+        /// What needs it, in words.
+        what: String,
+        /// The bytes it needs (saturated at `u64::MAX`).
+        bytes: u64,
+    },
     /// A plugin-specific failure (a scenario file that does not parse, ...).
     #[error(transparent)]
     Plugin(#[from] BoxError),

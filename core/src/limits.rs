@@ -187,16 +187,56 @@ pub struct StateSize {
 }
 
 impl RunLimits {
-    /// Checks a stated size against the memory limit (nothing to check for `None`).
+    /// Checks a stated size against the memory limit, then that the machine can give it
+    /// now: the bytes are reserved fallibly and released at once (address space only,
+    /// no page is touched), so a state within the limit but beyond the machine is an
+    /// error of its run, not an allocation abort of the process when `start` allocates.
+    /// Nothing to check for `None`.
     ///
     /// # Errors
-    /// [`Error::Memory`] naming what needs the memory, the bytes and the limit.
+    /// [`Error::Memory`] naming what needs the memory, the bytes and the limit;
+    /// [`Error::Allocation`] when the machine cannot allocate them.
+    ///
+    /// ```
+    /// use optbench_core::limits::{RunLimits, StateSize};
+    /// let size = |bytes| Some(StateSize { what: "a state".into(), bytes });
+    /// assert!(RunLimits::unlimited().check(size(1 << 20)).is_ok());
+    /// // 2^62 bytes: within the limit, beyond any machine's address space.
+    /// let e = RunLimits::unlimited().check(size(1 << 62)).unwrap_err();
+    /// assert!(matches!(e, optbench_core::Error::Allocation { .. }), "{e}");
+    /// ```
     pub fn check(&self, size: Option<StateSize>) -> Result<()> {
-        match size {
-            Some(s) => self.check_memory(|| s.what, s.bytes),
-            None => Ok(()),
-        }
+        let Some(s) = size else {
+            return Ok(());
+        };
+        self.check_memory(|| s.what.clone(), s.bytes)?;
+        let bytes = usize::try_from(s.bytes).unwrap_or(usize::MAX);
+        try_with_capacity::<u8>(bytes, || s.what).map(drop)
     }
+}
+
+/// An empty vector with room for `n` values, allocated fallibly: when the machine cannot
+/// give the memory, [`Error::Allocation`] naming `what` (called only then) instead of an
+/// abort of the whole process. For the buffers of a run that grow with the problem.
+///
+/// # Errors
+/// [`Error::Allocation`] with `what` and the bytes asked for.
+///
+/// ```
+/// use optbench_core::limits::try_with_capacity;
+/// let v: Vec<f64> = try_with_capacity(1000, || unreachable!())?;
+/// assert!(v.capacity() >= 1000 && v.is_empty());
+/// let e = try_with_capacity::<f64>(usize::MAX / 8, || "a population".into()).unwrap_err();
+/// assert!(e.to_string().starts_with("a population needs"), "{e}");
+/// # Ok::<(), optbench_core::Error>(())
+/// ```
+pub fn try_with_capacity<T>(n: usize, what: impl FnOnce() -> String) -> Result<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| Error::Allocation {
+        what: what(),
+        bytes: (n as u64).saturating_mul(std::mem::size_of::<T>() as u64),
+    })?;
+    Ok(v)
 }
 
 fn memory_syntax(value: &str) -> Error {

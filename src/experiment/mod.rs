@@ -107,7 +107,8 @@ use crate::registry::{
 };
 use crate::report::ReportSettings;
 use fingerprint::Identity;
-use optbench_store::grid::{Grid, GridView, Member};
+use optbench_store::consistency::BoxSide;
+use optbench_store::grid::{BudgetRules, Grid, GridView, Member};
 use optbench_store::inputs::{InputFile, Locator};
 pub use optbench_store::record::Budget;
 use serde::{Deserialize, Serialize};
@@ -445,10 +446,15 @@ impl Experiment {
             problems: exp
                 .problems
                 .iter()
-                .map(|p| Member {
-                    dim: Some(p.problem.bounds().dim()),
-                    optimum: p.problem.optimum(),
-                    ..Member::new(p.label.clone(), p.params.clone())
+                .map(|p| {
+                    let bounds = p.problem.bounds();
+                    Member {
+                        dim: Some(bounds.dim()),
+                        optimum: p.problem.optimum(),
+                        lower: Some(BoxSide::of(bounds.lower())),
+                        upper: Some(BoxSide::of(bounds.upper())),
+                        ..Member::new(p.label.clone(), p.params.clone())
+                    }
                 })
                 .collect(),
             optimizers: exp
@@ -464,6 +470,7 @@ impl Experiment {
                     name: v.name.clone(),
                     evaluations: v.budget.evaluations,
                     iterations: v.budget.iterations,
+                    evaluations_per_dim: v.evaluations_per_dim,
                     optimizers: v
                         .optimizers
                         .iter()
@@ -471,6 +478,10 @@ impl Experiment {
                         .collect(),
                 })
                 .collect(),
+            budget: Some(BudgetRules {
+                evaluations_per_dim: exp.evaluations_per_dim,
+                iterations: exp.budget.iterations,
+            }),
         }
     }
 

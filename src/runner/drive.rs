@@ -4,7 +4,7 @@ use crate::experiment::Budget;
 use crate::observe::{Generation, Observer, RunInfo};
 use optbench_core::limits::RunLimits;
 use optbench_core::{Batch, Optimizer, Problem, Rng};
-use optbench_store::record::{Stop, TraceEntry};
+use optbench_store::record::{Limit, Stop, TraceEntry};
 use rand::SeedableRng;
 
 /// Why a run could not finish.
@@ -30,6 +30,33 @@ pub enum RunError {
         /// Evaluations done by then.
         evaluations: u64,
     },
+}
+
+impl RunError {
+    /// The resource limit this error is, if it is one (the memory limit of the
+    /// optimiser's state, the wall-clock limit): stored in the record so that `--resume`
+    /// runs it again once the limit is raised.
+    pub fn limit(&self) -> Option<Limit> {
+        match self {
+            RunError::Start(optbench_core::Error::Memory { needed, limit, .. }) => {
+                Some(Limit::Memory {
+                    limit: *limit,
+                    needed: *needed,
+                })
+            }
+            RunError::Deadline { limit, .. } => Some(Limit::Seconds { limit: *limit }),
+            _ => None,
+        }
+    }
+
+    /// The message stored in the record: the error, and for a [`limit`](Self::limit) how
+    /// the run is repeated.
+    pub fn message(&self) -> String {
+        match self.limit() {
+            Some(_) => format!("{self}; `--resume` with the limit raised runs it again"),
+            None => self.to_string(),
+        }
+    }
 }
 
 /// What the loop produced.
@@ -136,6 +163,7 @@ pub fn drive(
             );
         }
         values.clear();
+        values = fallible_values(values, n)?;
         values.resize(n, 0.0);
         out.failed += problem
             .try_evaluate_batch(&batch, &mut values)
@@ -199,4 +227,18 @@ pub fn drive(
     search.finish(reason).map_err(RunError::Step)?;
     out.best_f = best.is_finite().then_some(best);
     Ok(out)
+}
+
+/// `values` with room for `n` values, grown fallibly: a generation whose values do not
+/// fit in memory fails its run ([`optbench_core::Error::Allocation`]), never the process.
+fn fallible_values(mut values: Vec<f64>, n: usize) -> Result<Vec<f64>, RunError> {
+    values
+        .try_reserve(n)
+        .map_err(|_| {
+            RunError::Step(optbench_core::Error::Allocation {
+                what: format!("the values of a generation of {n} points"),
+                bytes: optbench_core::limits::f64_bytes(&[n]),
+            })
+        })
+        .map(|()| values)
 }

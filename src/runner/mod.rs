@@ -63,6 +63,9 @@ pub struct RunSummary {
     pub executed: usize,
     /// Of those, runs that failed.
     pub failed: usize,
+    /// Of those, runs whose earlier record (failed by a resource limit that is now
+    /// raised) was dropped to run them again.
+    pub retried: usize,
     /// Every record of the experiment (old and new), in a canonical order.
     pub records: Vec<RunRecord>,
     /// The one-line notice of a torn last line that was dropped, if any.
@@ -75,6 +78,18 @@ struct Job<'a> {
     problem: &'a BuiltProblem,
     optimizer: &'a BuiltOptimizer,
     rep: u32,
+}
+
+impl Job<'_> {
+    /// The run's key, as its record's.
+    fn key(&self) -> RunKey {
+        (
+            self.view.name.clone(),
+            self.problem.label.clone(),
+            self.optimizer.label.clone(),
+            self.rep,
+        )
+    }
 }
 
 impl Runner {
@@ -117,9 +132,10 @@ impl Runner {
         let results = out.join("results.jsonl");
         let previous = self.previous_records(&results, exp)?;
         let notice = previous.torn_notice();
-        let previous = previous.into_records();
-        if notice.is_some() {
-            // Drop the torn last line of an interrupted write before appending.
+        let (previous, retried) = self.retry_raised(exp, previous.into_records());
+        if notice.is_some() || retried > 0 {
+            // Drop the torn last line of an interrupted write, and the records of the
+            // runs to retry, before appending.
             write_atomic(&results, &to_jsonl(&previous)?)?;
         }
         exp.store(&out)?;
@@ -198,9 +214,47 @@ impl Runner {
             skipped,
             executed,
             failed,
+            retried,
             records,
             notice,
         })
+    }
+
+    /// `records` without the failed runs this invocation runs again, and their number:
+    /// those failed by a resource limit ([`Limit`](optbench_store::record::Limit)) that is now raised (a memory limit
+    /// below `OPTBENCH_MAX_RUN_MEMORY`, a time limit below `max_run_seconds` or none), of
+    /// this invocation's share of the grid.
+    fn retry_raised(&self, exp: &Experiment, records: Vec<RunRecord>) -> (Vec<RunRecord>, usize) {
+        let memory = optbench_core::limits::RunLimits::from_env()
+            .unwrap_or_default()
+            .max_memory();
+        let seconds = self.options.max_run_seconds;
+        let raised = |r: &RunRecord| {
+            r.status == Status::Failed && r.limit.is_some_and(|l| l.raised(memory, seconds))
+        };
+        if !records.iter().any(raised) {
+            return (records, 0);
+        }
+        let (candidates, kept): (Vec<RunRecord>, Vec<RunRecord>) =
+            records.into_iter().partition(|r| raised(r));
+        // Only the runs of this shard are run again; the others stay as they are.
+        let done: HashSet<RunKey> = kept.iter().map(RunRecord::key).collect();
+        let wanted: HashSet<RunKey> = candidates.iter().map(RunRecord::key).collect();
+        let owned: HashSet<RunKey> = self
+            .pending(exp, &done)
+            .map(|j| j.key())
+            .filter(|k| wanted.contains(k))
+            .collect();
+        let mut records = kept;
+        let mut retried = 0;
+        for r in candidates {
+            if owned.contains(&r.key()) {
+                retried += 1;
+            } else {
+                records.push(r);
+            }
+        }
+        (records, retried)
     }
 
     /// The runs to execute, walked lazily: the shard's cells (all without a shard) not in
@@ -257,15 +311,7 @@ impl Runner {
                             })
                     })
             })
-            .filter(move |(index, j)| {
-                shard.is_none_or(|s| s.owns(*index))
-                    && !done.contains(&(
-                        j.view.name.clone(),
-                        j.problem.label.clone(),
-                        j.optimizer.label.clone(),
-                        j.rep,
-                    ))
-            })
+            .filter(move |(index, j)| shard.is_none_or(|s| s.owns(*index)) && !done.contains(&j.key()))
             .map(|(_, job)| job)
     }
 
@@ -478,10 +524,10 @@ fn execute(
                 generations.then_some((&observers as &dyn Observer, &info)),
                 max_seconds,
             )
-            .map_err(|e| e.to_string())
+            .map_err(|e| (e.message(), e.limit()))
         })
     })
-    .and_then(|run| run);
+    .unwrap_or_else(|panic| Err((panic, None)));
     let mut record = RunRecord {
         fingerprint: exp.fingerprint.clone(),
         problem: job.problem.label.clone(),
@@ -495,6 +541,7 @@ fn execute(
         status: Status::Ok,
         stop: Stop::Failed,
         message: None,
+        limit: None,
         best_f: None,
         best_x: Vec::new(),
         evaluations: 0,
@@ -527,9 +574,10 @@ fn execute(
                 record.message = Some(message);
             }
         }
-        Err(message) => {
+        Err((message, limit)) => {
             record.status = Status::Failed;
             record.message = Some(message);
+            record.limit = limit;
         }
     }
     record.seconds = started.elapsed().as_secs_f64();

@@ -56,10 +56,10 @@ pub use optbench_store::validation::{
 use crate::error::{Error, Result};
 use crate::registry::BuiltProblem;
 use crate::runner::catch;
-use crate::sweep::sweep;
-use optbench_core::Problem;
+use crate::sweep::{agree, reevaluated, sweep};
+use optbench_core::{Problem, ProblemExt};
 use optbench_store::io::{ResultsWriter, to_jsonl, write_atomic};
-use optbench_store::record::RunRecord;
+use optbench_store::record::{RunKey, RunRecord};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -74,6 +74,12 @@ pub struct Updated {
     pub computed: usize,
     /// Checks reused from the file (their source and settings still match).
     pub reused: usize,
+    /// What the user should read: each stored sweep the problem did not confirm (see
+    /// [`crate::sweep::reevaluated`]), with the file and line it was read from; it was
+    /// recomputed.
+    pub notes: Vec<String>,
+    /// The stored sweeps the problem did not confirm: (view, problem, optimiser) and why.
+    unconfirmed: Vec<(SweepKey, String)>,
 }
 
 /// One check to make: its kind, problem and the run whose best point it examines (and
@@ -135,10 +141,29 @@ pub fn update(
 ) -> Result<Updated> {
     let path = dir.join(FILE);
     let previous = read(&path)?;
+    // The line each stored sweep was read from (the last of its key), for the notes.
+    let at = optbench_store::validation::sweep_lines(&path)?;
     let log = Mutex::new(ResultsWriter::append(&path)?);
-    let done = compute(problems, records, settings, threads, &previous, |entry| {
+    let mut done = compute(problems, records, settings, threads, &previous, |entry| {
         Ok(log.lock().unwrap_or_else(|e| e.into_inner()).write(entry)?)
     })?;
+    done.notes = std::mem::take(&mut done.unconfirmed)
+        .into_iter()
+        .map(|(key, why)| {
+            let line = at.get(&key).map_or_else(String::new, |l| format!(":{l}"));
+            let (view, problem, optimizer) = key;
+            let view = if view.is_empty() {
+                String::new()
+            } else {
+                format!(" in view `{view}`")
+            };
+            format!(
+                "warning: {}{line}: the stored sweep of `{optimizer}` on `{problem}`{view} is \
+                 not what the problem gives ({why}): edited or damaged; recomputed",
+                path.display()
+            )
+        })
+        .collect();
     write_atomic(&path, &to_jsonl(&done.set.entries())?)?;
     Ok(done)
 }
@@ -154,19 +179,7 @@ fn plan<'a>(
 ) -> Vec<Task<'a>> {
     let mut tasks = Vec::new();
     for (problem, info) in problems.iter().zip(infos) {
-        let mut cells: BTreeMap<(&str, &str), Vec<&RunRecord>> = BTreeMap::new();
-        for r in records.iter().filter(|r| r.problem == problem.label) {
-            cells
-                .entry((r.view_name(), &r.optimizer))
-                .or_default()
-                .push(r);
-        }
-        let mut by_view: BTreeMap<&str, Vec<&RunRecord>> = BTreeMap::new();
-        for ((view, _), runs) in cells {
-            if let Some(best) = best_run(runs).filter(|r| !r.best_x.is_empty()) {
-                by_view.entry(view).or_default().push(best);
-            }
-        }
+        let by_view = best_runs(problem, records);
         let checks = info.as_ref().map_or(&[][..], |i| &i.downstream[..]);
         let task = |kind, run| Task {
             kind,
@@ -190,6 +203,82 @@ fn plan<'a>(
         }
     }
     tasks
+}
+
+/// The best run with a point of each optimiser on `problem`, per view (by name), the
+/// optimisers by label: the runs whose points the validation examines.
+fn best_runs<'a>(
+    problem: &BuiltProblem,
+    records: &'a [RunRecord],
+) -> BTreeMap<&'a str, Vec<&'a RunRecord>> {
+    let mut cells: BTreeMap<(&str, &str), Vec<&RunRecord>> = BTreeMap::new();
+    for r in records.iter().filter(|r| r.problem == problem.label) {
+        cells
+            .entry((r.view_name(), &r.optimizer))
+            .or_default()
+            .push(r);
+    }
+    let mut by_view: BTreeMap<&str, Vec<&RunRecord>> = BTreeMap::new();
+    for ((view, _), runs) in cells {
+        if let Some(best) = best_run(runs).filter(|r| !r.best_x.is_empty()) {
+            by_view.entry(view).or_default().push(best);
+        }
+    }
+    by_view
+}
+
+/// A record whose `best_f` the problem does not give at its `best_x`.
+#[derive(Debug, Clone)]
+pub struct Refuted {
+    /// The run.
+    pub key: RunKey,
+    /// What differs, in words.
+    pub message: String,
+}
+
+/// Evaluates the problem at the point of every run the validation examines (the best run
+/// of each optimiser on each problem in each view) and returns the runs whose `best_f`
+/// does not [`agree`] with it: a best value lowered by hand (with its trace) is found
+/// here, before anything is validated around it. One evaluation per best run, in
+/// parallel, each under the runs' panic isolation (a panic is a refutation).
+///
+/// # Errors
+/// Only if the thread pool cannot be built.
+pub fn refuted(
+    problems: &[BuiltProblem],
+    records: &[RunRecord],
+    threads: Option<usize>,
+) -> Result<Vec<Refuted>> {
+    let runs: Vec<(&BuiltProblem, &RunRecord)> = problems
+        .iter()
+        .flat_map(|p| {
+            best_runs(p, records)
+                .into_values()
+                .flatten()
+                .map(move |r| (p, r))
+        })
+        .collect();
+    let wrong = pool(threads)?.install(|| {
+        runs.par_iter()
+            .filter_map(|&(p, r)| {
+                let f = catch(|| p.problem.evaluate_finite(&r.best_x));
+                let message = match (f, r.best_f) {
+                    (Ok(f), Some(best)) if agree(f, best) => return None,
+                    (Ok(f), best) => format!(
+                        "`best_f` = {} but the problem gives f(best_x) = {f} (allowed: \
+                         within 1e-9 * max(1, |f|))",
+                        best.map_or_else(|| "null".to_owned(), |b| b.to_string())
+                    ),
+                    (Err(m), _) => format!("evaluating f(best_x) panicked: {m}"),
+                };
+                Some(Refuted {
+                    key: r.key(),
+                    message,
+                })
+            })
+            .collect()
+    });
+    Ok(wrong)
 }
 
 /// The information on a problem (plugin code, so caught).
@@ -221,6 +310,7 @@ fn compute(
 ) -> Result<Updated> {
     let infos: Vec<Option<ProblemInfo>> = problems.iter().map(info).collect();
     let tasks = plan(problems, &infos, records, settings);
+    let unconfirmed_sweeps: Mutex<Vec<(SweepKey, String)>> = Mutex::new(Vec::new());
     let stored = |t: &Task<'_>| -> Option<Entry> {
         let (view, label, optimizer) = (
             t.run.view_name(),
@@ -234,6 +324,14 @@ fn compute(
             Kind::Sweep => previous
                 .sweep(view, label, optimizer)
                 .filter(|c| c.stale(&key, t.run).is_none() && c.edited(settings).is_none())
+                .filter(|c| match unconfirmed(t.problem, c, settings) {
+                    None => true,
+                    Some(why) => {
+                        let at = (view.to_owned(), label.to_owned(), optimizer.to_owned());
+                        lock(&unconfirmed_sweeps).push((at, why));
+                        false
+                    }
+                })
                 .map(|c| Entry::Sweep(c.clone())),
             Kind::Downstream => previous
                 .downstream_of(view, label, optimizer, t.check)
@@ -277,11 +375,42 @@ fn compute(
     for (e, _) in entries {
         set.insert(e);
     }
+    let mut unconfirmed = unconfirmed_sweeps
+        .into_inner()
+        .unwrap_or_else(|e| e.into_inner());
+    unconfirmed.sort();
     Ok(Updated {
         reused,
         computed,
         set,
+        notes: Vec::new(),
+        unconfirmed,
     })
+}
+
+/// A sweep's (view, problem, optimiser).
+type SweepKey = (String, String, String);
+
+/// The mutex's value, even if a thread panicked while holding it.
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Why the problem does not confirm a stored sweep ([`reevaluated`]: its grid and a
+/// sample of every curve evaluated again), if it does not; a panic of the problem is a
+/// reason too. Skipped and failed sweeps are not re-evaluated.
+fn unconfirmed(
+    problem: &BuiltProblem,
+    c: &Check<crate::sweep::Sweep>,
+    settings: &ValidationSettings,
+) -> Option<String> {
+    let Outcome::Done(s) = &c.outcome else {
+        return None;
+    };
+    match catch(|| reevaluated(problem.problem.as_ref(), s, &settings.sweep)) {
+        Ok(why) => why,
+        Err(m) => Some(format!("re-evaluating it panicked: {m}")),
+    }
 }
 
 /// Makes one check, catching the plugin's panics into the outcome.

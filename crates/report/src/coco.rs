@@ -495,6 +495,7 @@ mod tests {
                 status: optbench_store::record::Status::Ok,
                 stop: optbench_store::record::Stop::Budget,
                 message: None,
+                limit: None,
                 best_f: None,
                 best_x: vec![],
                 evaluations: int("evaluations"),

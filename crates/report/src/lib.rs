@@ -50,6 +50,7 @@ mod environment;
 mod ioh;
 mod model;
 mod output;
+mod partial;
 mod plugin;
 mod sections;
 mod settings;
@@ -252,6 +253,14 @@ pub fn render(
         head.append(&mut blocks);
         blocks = head;
     }
+    // Runs of the grid missing from the results: said at the top, before any number.
+    let partial = optbench_store::grid::Grid::read(dir)
+        .ok()
+        .and_then(|grid| partial::partial(&grid, records));
+    if let Some(p) = &partial {
+        let at = blocks.len().min(1);
+        blocks.splice(at..at, partial::blocks(p));
+    }
     sections::files(&mut blocks, settings);
     environment::section(&mut blocks, &provenance);
 
@@ -273,6 +282,7 @@ pub fn render(
         title,
         producer,
         settings: settings.clone(),
+        partial,
         body,
         sections: plugin_models,
     };

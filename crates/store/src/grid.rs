@@ -6,16 +6,22 @@
 //! 2. its problem and optimiser are in the experiment and its repetition is below
 //!    `repetitions`,
 //! 3. its seed is the one [`derive_seed`] gives for its cell,
-//! 4. it spent no more evaluations than the budget, and
-//! 5. no earlier line holds the same (view, problem, optimiser, repetition), and
-//! 6. its values are possible for its problem and budget ([`impossible`]): `best_x` has
-//!    0 or the problem's dimension values, `optimum` is the problem's, `best_f` is not
-//!    below it beyond rounding ([`optimum_tolerance`]) and is the last trace entry's
-//!    best, the trace only improves (`eval` strictly increasing within the evaluations,
-//!    `best` strictly decreasing, `iter` non-decreasing within the iterations) and
-//!    `nonfinite` is at most `evaluations`. The problem's dimension and optimum come from
-//!    the grid's problems (known when the problem was built); a `grid.json` written
-//!    before they were stored skips the checks that need them.
+//! 4. it spent no more evaluations than the budget,
+//! 5. no earlier line holds the same (view, problem, optimiser, repetition),
+//! 6. its `problem_params` and `params` are the grid's parameters of its problem and
+//!    optimiser, and
+//! 7. its values are possible for its problem and budget ([`impossible`] and
+//!    [`crate::consistency`]): `best_x` has 0 or the problem's dimension values, each
+//!    inside the problem's box, `optimum` is the problem's, `best_f` is not below it
+//!    beyond rounding ([`optimum_tolerance`]) and is the last trace entry's best, the
+//!    trace only improves (`eval` strictly increasing within the evaluations, `best`
+//!    strictly decreasing, `iter` non-decreasing within the iterations), `nonfinite` is
+//!    at most `evaluations`, `iterations` at most `evaluations` and the iteration limit,
+//!    `stop` follows from the counts and the run's budget ([`Grid::run_budget`]: `budget`
+//!    exactly when all evaluations are spent, ...), `seconds` is finite and >= 0. The
+//!    problem's dimension, box and optimum and the budget rules come from the grid (known
+//!    when the problem was built); a `grid.json` written before they were stored skips
+//!    the checks that need them.
 //!
 //! With `[[views]]`, a record's `view` must be one of the grid's views, its optimiser one
 //! of that view's, and its evaluations within that view's budget; without views a record
@@ -33,7 +39,8 @@
 use crate::error::{Error, Result};
 use crate::hash::derive_seed;
 use crate::io::read_numbered;
-use crate::record::RunRecord;
+use crate::consistency::{BoxSide, impossible_counts, inconsistent_stop, outside_box};
+use crate::record::{Budget, RunRecord};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -56,6 +63,13 @@ pub struct Member {
     /// problem with `dim` and without `optimum` is a problem without a known optimum).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub optimum: Option<f64>,
+    /// Problems: the lower bounds of the box (absent for optimisers and in grids written
+    /// before the box was stored; then `best_x` is not checked against it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<BoxSide>,
+    /// Problems: the upper bounds of the box, as `lower`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub upper: Option<BoxSide>,
 }
 
 impl Member {
@@ -66,6 +80,8 @@ impl Member {
             params,
             dim: None,
             optimum: None,
+            lower: None,
+            upper: None,
         }
     }
 }
@@ -89,6 +105,23 @@ pub struct Grid {
     /// The experiment's `[[views]]` in file order (absent without views).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub views: Vec<GridView>,
+    /// How each run's budget follows from the largest one (absent in grids written before
+    /// it was stored: then a record's stop is not checked against its budget).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub budget: Option<BudgetRules>,
+}
+
+/// How the budget of one run of the grid (outside `[[views]]`) follows from the grid:
+/// `evaluations_per_dim` times the problem's dimension when set, else the grid's
+/// `evaluations`, and the iteration limit. Written as `{}` when neither is set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct BudgetRules {
+    /// `[budget] evaluations_per_dim`, when the budget scales with the dimension.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub evaluations_per_dim: Option<u64>,
+    /// The iteration limit of a run, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u64>,
 }
 
 /// One view of the grid: what a record of it must match.
@@ -101,6 +134,10 @@ pub struct GridView {
     /// The view's iteration limit, if any.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub iterations: Option<u64>,
+    /// `[budget] evaluations_per_dim` when the view runs at `[budget]` and it scales with
+    /// the dimension (read only with the grid's [`Grid::budget`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub evaluations_per_dim: Option<u64>,
     /// The labels of the view's optimisers, in the view's order.
     pub optimizers: Vec<String>,
 }
@@ -171,6 +208,25 @@ impl Grid {
                 r.rep,
             )
         });
+    }
+
+    /// The budget of a run of `view` (`None` without `[[views]]`) on `problem`, when the
+    /// grid states how budgets follow ([`Grid::budget`]) and, for a budget per dimension,
+    /// the problem's dimension.
+    pub fn run_budget(&self, view: Option<&GridView>, problem: &Member) -> Option<Budget> {
+        let rules = self.budget?;
+        let (evaluations, per_dim, iterations) = match view {
+            Some(v) => (v.evaluations, v.evaluations_per_dim, v.iterations),
+            None => (self.evaluations, rules.evaluations_per_dim, rules.iterations),
+        };
+        let evaluations = match per_dim {
+            Some(e) => e.saturating_mul(problem.dim? as u64),
+            None => evaluations,
+        };
+        Some(Budget {
+            evaluations,
+            iterations,
+        })
     }
 
     /// The number of runs the grid holds.
@@ -301,8 +357,20 @@ fn foreign(r: &RunRecord, exp: &Grid) -> Option<String> {
             r.seed, r.problem, r.optimizer, r.rep
         ));
     }
-    let budget = match (r.view.as_deref(), exp.views.is_empty()) {
-        (None, true) => exp.evaluations,
+    if r.problem_params != p.params {
+        return Some(format!(
+            "`problem_params` = {} is not problem `{}`'s parameters in the grid ({}); {remove}",
+            r.problem_params, p.label, p.params
+        ));
+    }
+    if r.params != o.params {
+        return Some(format!(
+            "`params` = {} is not optimizer `{}`'s parameters in the grid ({}); {remove}",
+            r.params, o.label, o.params
+        ));
+    }
+    let view = match (r.view.as_deref(), exp.views.is_empty()) {
+        (None, true) => None,
         (Some(v), true) => {
             return Some(format!(
                 "view `{v}`: the experiment has no [[views]]; {remove}"
@@ -329,20 +397,42 @@ fn foreign(r: &RunRecord, exp: &Grid) -> Option<String> {
                     view.optimizers.join(", ")
                 ));
             }
-            view.evaluations
+            Some(view)
         }
     };
+    let run_budget = exp.run_budget(view, p);
+    let budget = run_budget.map_or_else(
+        || view.map_or(exp.evaluations, |v| v.evaluations),
+        |b| b.evaluations,
+    );
+    let of_view = r
+        .view
+        .as_deref()
+        .map(|v| format!(" of view `{v}`"))
+        .unwrap_or_default();
     if r.evaluations > budget {
         return Some(format!(
-            "{} evaluations exceed the budget of {budget}{}; {remove}",
+            "{} evaluations exceed the budget of {budget}{of_view}; {remove}",
             r.evaluations,
-            r.view
-                .as_deref()
-                .map(|v| format!(" of view `{v}`"))
-                .unwrap_or_default()
         ));
     }
-    impossible(r, p).map(|why| format!("{why}: the line was edited or damaged; {remove}"))
+    let edited = |why: String| format!("{why}: the line was edited or damaged; {remove}");
+    if let Some(b) = run_budget {
+        if view.is_some() && r.budget != Some(b) {
+            return Some(edited(format!(
+                "`budget` = {} is not the budget of this run{of_view} ({})",
+                show_budget(r.budget),
+                show_budget(Some(b))
+            )));
+        }
+        if let Some(why) = inconsistent_stop(r, b) {
+            return Some(edited(why));
+        }
+    }
+    if let Some(why) = impossible_counts(r) {
+        return Some(edited(why));
+    }
+    impossible(r, p).map(edited)
 }
 
 /// How far below the known optimum `f*` a best value may lie and still be rounding:
@@ -452,6 +542,11 @@ pub fn impossible(r: &RunRecord, member: &Member) -> Option<String> {
             member.label
         ));
     }
+    if let (Some(lower), Some(upper)) = (&member.lower, &member.upper)
+        && let Some(why) = outside_box(r, lower, upper)
+    {
+        return Some(why);
+    }
     if r.optimum.map(f64::to_bits) != member.optimum.map(f64::to_bits) {
         return Some(format!(
             "`optimum` = {} is not problem `{}`'s known optimum {}",
@@ -476,6 +571,11 @@ pub fn impossible(r: &RunRecord, member: &Member) -> Option<String> {
 /// An optional value for messages: the number or `null`.
 fn show(v: Option<f64>) -> String {
     v.map_or_else(|| "null".to_owned(), |v| v.to_string())
+}
+
+/// A record's budget for messages: `{"evaluations": 500, "iterations": 10}` or `null`.
+fn show_budget(b: Option<Budget>) -> String {
+    serde_json::to_string(&b).unwrap_or_default()
 }
 
 /// The grid's view names, comma-separated.

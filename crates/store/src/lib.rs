@@ -15,6 +15,7 @@
 
 pub mod best;
 pub mod claim;
+pub mod consistency;
 pub mod error;
 pub mod grid;
 pub mod hash;

@@ -44,6 +44,44 @@ pub enum Status {
     Failed,
 }
 
+/// A resource limit a run failed by, with the value it had.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Limit {
+    /// The memory limit of one run's optimiser state (`OPTBENCH_MAX_RUN_MEMORY`), in
+    /// bytes, and what the state needed.
+    Memory {
+        /// The limit, in bytes.
+        limit: u64,
+        /// The bytes the state needed.
+        needed: u64,
+    },
+    /// The wall-clock limit of one run (`--max-run-seconds`), in seconds.
+    Seconds {
+        /// The limit, in seconds.
+        limit: f64,
+    },
+}
+
+impl Limit {
+    /// Whether the limits now (`memory` bytes, `seconds` or none) are above the one this
+    /// run failed by, so that running it again may succeed.
+    ///
+    /// ```
+    /// use optbench_store::record::Limit;
+    /// let m = Limit::Memory { limit: 1 << 30, needed: 3 << 30 };
+    /// assert!(!m.raised(1 << 30, None) && m.raised(4 << 30, None));
+    /// let s = Limit::Seconds { limit: 1.0 };
+    /// assert!(!s.raised(0, Some(1.0)) && s.raised(0, Some(2.0)) && s.raised(0, None));
+    /// ```
+    pub fn raised(&self, memory: u64, seconds: Option<f64>) -> bool {
+        match *self {
+            Limit::Memory { limit, .. } => memory > limit,
+            Limit::Seconds { limit } => seconds.is_none_or(|s| s > limit),
+        }
+    }
+}
+
 /// Why a run stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -117,6 +155,10 @@ pub struct RunRecord {
     /// The panic message of a failed run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub message: Option<String>,
+    /// The resource limit that failed the run, when one did: `--resume` runs it again
+    /// once the limit is raised ([`Limit::raised`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limit: Option<Limit>,
     /// Best value found (`null` if no finite value was seen).
     pub best_f: Option<f64>,
     /// The point of `best_f` (empty if none).
@@ -238,6 +280,7 @@ mod tests {
             status: Status::Ok,
             stop: Stop::Budget,
             message: None,
+            limit: None,
             best_f: Some(0.1 + 0.2),
             best_x: xs.clone(),
             evaluations: 1,

@@ -44,8 +44,8 @@ mod run;
 pub use params::{DeParams, Init, MAX_DE_POPSIZE, Strategy, Updating};
 pub use run::DeRun;
 
-use optbench_core::limits::{StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::limits::{RunLimits, StateSize, f64_bytes};
+use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
 
 /// A checked DE configuration; built by [`DeParams::check`].
 ///
@@ -86,8 +86,20 @@ impl De {
 
     /// Begins a run; as [`Optimizer::start`] with the concrete run type. Draws nothing:
     /// the initial population is drawn by the first ask.
+    ///
+    /// # Panics
+    /// When the machine cannot allocate the population (a failed run in the framework,
+    /// which starts runs with [`Optimizer::try_start`] and gets the error instead).
     pub fn run(&self, bounds: &Bounds) -> DeRun {
-        DeRun::new(self.params.clone(), bounds)
+        self.try_run(bounds).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// As [`De::run`], with an allocation failure as an error.
+    ///
+    /// # Errors
+    /// [`optbench_core::Error::Allocation`] naming the buffer that did not fit.
+    pub fn try_run(&self, bounds: &Bounds) -> Result<DeRun> {
+        DeRun::try_new(self.params.clone(), bounds)
     }
 }
 
@@ -107,5 +119,16 @@ impl Optimizer for De {
             ),
             bytes: self.state_bytes(dim),
         })
+    }
+
+    /// Checks the state against `limits`, then allocates it fallibly ([`De::try_run`]).
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        _rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        limits.check(self.state_size(bounds.dim()))?;
+        Ok(Box::new(self.try_run(bounds)?))
     }
 }

@@ -1,6 +1,7 @@
 //! The state of one DE run and its ask/tell loop.
 
 use super::params::{DeParams, Init, Strategy, Updating};
+use optbench_core::limits::try_with_capacity;
 use optbench_core::{Batch, Bounds, Rng, Search};
 use rand::Rng as _;
 
@@ -9,8 +10,10 @@ fn to_box(bounds: &Bounds, j: usize, t: f64) -> f64 {
     bounds.from_unit(j, t).min(bounds.upper()[j])
 }
 
-/// Appends the rows of unit coordinates `rows`, mapped to the box.
+/// Appends the rows of unit coordinates `rows`, mapped to the box (the batch's room for
+/// them reserved exactly first).
 fn push_rows(bounds: &Bounds, rows: &[f64], batch: &mut Batch) {
+    batch.reserve(rows.len() / bounds.dim().max(1));
     for row in rows.chunks_exact(bounds.dim()) {
         batch.push_with(|j| to_box(bounds, j, row[j]));
     }
@@ -46,21 +49,32 @@ pub struct DeRun {
 }
 
 impl DeRun {
-    pub(super) fn new(p: DeParams, bounds: &Bounds) -> Self {
+    /// A run whose population, values and trials are allocated fallibly: a population
+    /// the machine cannot hold is an [`optbench_core::Error::Allocation`], not an abort.
+    pub(super) fn try_new(p: DeParams, bounds: &Bounds) -> optbench_core::Result<Self> {
         let np = p.population(bounds.dim());
-        DeRun {
+        let values = np.saturating_mul(bounds.dim());
+        let what = |buffer: &'static str| {
+            move || {
+                format!(
+                    "de: the {buffer} of a population of {np} points of dimension {}",
+                    bounds.dim()
+                )
+            }
+        };
+        Ok(DeRun {
             bounds: bounds.clone(),
             np,
             pending: Pending::Nothing,
-            pop: Vec::with_capacity(np * bounds.dim()),
-            energy: Vec::with_capacity(np),
-            trials: Vec::with_capacity(np * bounds.dim()),
+            pop: try_with_capacity(values, what("members"))?,
+            energy: try_with_capacity(np, what("values"))?,
+            trials: try_with_capacity(values, what("trials"))?,
             candidate: 0,
             scale: p.mutation[0],
             generation: 0,
             samples: [0; 5],
             p,
-        }
+        })
     }
 
     /// The population size `NP`.

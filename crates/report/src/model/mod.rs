@@ -39,6 +39,9 @@ pub(crate) struct Report {
     pub(crate) producer: String,
     /// The settings the report was computed with.
     pub(crate) settings: ReportSettings,
+    /// The runs of the experiment's grid missing from the results (absent when none is).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) partial: Option<crate::partial::Partial>,
     /// The comparisons. Serialised flat (the view's fields at the top level) when the
     /// experiment has no views, else as `views: [{view, summary}]`.
     #[serde(flatten)]

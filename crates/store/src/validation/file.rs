@@ -3,6 +3,7 @@
 use super::stored::{Entry, ValidationSet};
 use crate::error::Result;
 use crate::layout::VALIDATION_FILE as FILE;
+use std::collections::HashMap;
 use std::path::Path;
 
 /// The largest validation file read (1 GiB: a suite's sweeps and series, with room).
@@ -46,4 +47,23 @@ pub fn read(path: &Path) -> Result<ValidationSet> {
     }
     set.extend(entries);
     Ok(set)
+}
+
+/// The line (1-based) of each sweep in a validation file, by (view, problem, optimiser):
+/// the last line of each, the one [`read`] keeps. Lines that do not parse are skipped; a
+/// missing file has none.
+///
+/// # Errors
+/// As [`read`].
+pub fn sweep_lines(path: &Path) -> Result<HashMap<(String, String, String), usize>> {
+    let mut at = HashMap::new();
+    let Some(text) = crate::io::read_text(path, MAX_VALIDATION_FILE)? else {
+        return Ok(at);
+    };
+    for (i, line) in text.lines().enumerate() {
+        if let Ok(Entry::Sweep(c)) = serde_json::from_str::<Entry>(line) {
+            at.insert((c.source.view, c.problem, c.source.optimizer), i + 1);
+        }
+    }
+    Ok(at)
 }

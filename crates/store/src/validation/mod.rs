@@ -7,6 +7,6 @@ mod file;
 mod settings;
 mod stored;
 
-pub use file::read;
+pub use file::{read, sweep_lines};
 pub use settings::{Kind, ValidationSettings};
 pub use stored::{Check, Entry, Outcome, ProblemInfo, Source, ValidationIndex, ValidationSet};
