@@ -44,10 +44,15 @@ fn real() -> (Vec<RunRecord>, Grid) {
     .clone()
 }
 
-/// Whether a record of the run (its identity untouched) is possible: the predicate the
-/// checks must implement.
+/// Whether a record of the run (its identity untouched, its point inside the box
+/// [-5.12, 5.12]^2: the mutations only resize it with 0.25) is possible: the predicate
+/// the checks must implement.
 fn consistent(r: &RunRecord) -> bool {
-    let counts = r.evaluations <= BUDGET && r.nonfinite <= r.evaluations;
+    // The real runs stop for their budget (`stop = "budget"`): exactly when all of it is
+    // spent. Every iteration evaluates at least one point.
+    let counts = r.evaluations == BUDGET
+        && r.nonfinite <= r.evaluations
+        && r.iterations <= r.evaluations;
     let point = match r.best_f {
         None => r.best_x.is_empty(),
         Some(_) => r.best_x.len() == DIM,
