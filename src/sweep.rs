@@ -136,7 +136,10 @@ pub fn reevaluated(problem: &dyn Problem, s: &Sweep, settings: &SweepSettings) -
     }
     let f = problem.evaluate_finite(&s.x);
     if !agree(f, s.f) {
-        return Some(format!("f(x*) is stored as {} but the problem gives {f}", s.f));
+        return Some(format!(
+            "f(x*) is stored as {} but the problem gives {f}",
+            s.f
+        ));
     }
     let mut point = s.x.clone();
     for (j, v) in s.variables.iter().enumerate() {
@@ -157,7 +160,10 @@ pub fn reevaluated(problem: &dyn Problem, s: &Sweep, settings: &SweepSettings) -
             let xs = grid(window, settings.points, s.x[j]);
             let same_grid = c.window == window
                 && xs.len() == c.points.len()
-                && xs.iter().zip(&c.points).all(|(a, p)| a.to_bits() == p.0.to_bits());
+                && xs
+                    .iter()
+                    .zip(&c.points)
+                    .all(|(a, p)| a.to_bits() == p.0.to_bits());
             if !same_grid {
                 return Some(format!(
                     "variable {}: the {which} curve's grid is not the one of the settings",

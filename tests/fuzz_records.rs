@@ -50,9 +50,8 @@ fn real() -> (Vec<RunRecord>, Grid) {
 fn consistent(r: &RunRecord) -> bool {
     // The real runs stop for their budget (`stop = "budget"`): exactly when all of it is
     // spent. Every iteration evaluates at least one point.
-    let counts = r.evaluations == BUDGET
-        && r.nonfinite <= r.evaluations
-        && r.iterations <= r.evaluations;
+    let counts =
+        r.evaluations == BUDGET && r.nonfinite <= r.evaluations && r.iterations <= r.evaluations;
     let point = match r.best_f {
         None => r.best_x.is_empty(),
         Some(_) => r.best_x.len() == DIM,

@@ -54,7 +54,15 @@ fn run_with(
 /// evaluations (5 iterations of 100 points each).
 fn sphere(dir: &Path, name: &str) -> PathBuf {
     let out = dir.join(name);
-    ok(&run_with(&out, "sphere?dim=3", &["random"], "3", "500", &[], &[]));
+    ok(&run_with(
+        &out,
+        "sphere?dim=3",
+        &["random"],
+        "3",
+        "500",
+        &[],
+        &[],
+    ));
     out
 }
 
@@ -155,9 +163,13 @@ fn records_outside_the_box_or_the_grid_are_refused_by_report_validate_and_resume
                 r["iterations"] = json!(3);
             },
         ),
-        ("stop_optimizer_at_the_budget", "`stop` = \"optimizer\"", |r| {
-            r["stop"] = json!("optimizer");
-        }),
+        (
+            "stop_optimizer_at_the_budget",
+            "`stop` = \"optimizer\"",
+            |r| {
+                r["stop"] = json!("optimizer");
+            },
+        ),
         ("stop_failed_of_an_ok_run", "`stop` = \"failed\"", |r| {
             r["stop"] = json!("failed");
         }),
@@ -169,7 +181,12 @@ fn records_outside_the_box_or_the_grid_are_refused_by_report_validate_and_resume
         let dir = copy(&good, tmp.path(), name);
         edit_line(&dir, 2, edit);
         let d = dir.to_str().unwrap();
-        refused_at(&optbench(&["report", d]), 2, field, &format!("{name}: report"));
+        refused_at(
+            &optbench(&["report", d]),
+            2,
+            field,
+            &format!("{name}: report"),
+        );
         refused_at(
             &optbench(&["validate", d]),
             2,
@@ -185,12 +202,21 @@ fn records_outside_the_box_or_the_grid_are_refused_by_report_validate_and_resume
     ok(&optbench(&["report", d]));
     ok(&optbench(&["validate", d]));
     let toml = good.join("experiment.toml");
-    ok(&optbench(&["run", toml.to_str().unwrap(), "--out", d, "--resume"]));
+    ok(&optbench(&[
+        "run",
+        toml.to_str().unwrap(),
+        "--out",
+        d,
+        "--resume",
+    ]));
 }
 
 /// The number after `key` in `text` (up to the next blank, `)` or `,`).
 fn number_after(text: &str, key: &str) -> f64 {
-    let at = text.find(key).unwrap_or_else(|| panic!("no `{key}` in {text}")) + key.len();
+    let at = text
+        .find(key)
+        .unwrap_or_else(|| panic!("no `{key}` in {text}"))
+        + key.len();
     let end = text[at..]
         .find([' ', ')', ','])
         .map_or(text.len(), |e| at + e);
@@ -218,7 +244,10 @@ fn validate_refuses_a_best_value_the_problem_does_not_give_naming_the_line() {
     refused_at(&out, 1, "`best_f` = 0.000000000001", "validate");
     let err = fails(&out);
     let given = number_after(&err, "f(best_x) = ");
-    assert!((given - f).abs() <= 1e-12 * f.max(1.0), "{given} vs {f}: {err}");
+    assert!(
+        (given - f).abs() <= 1e-12 * f.max(1.0),
+        "{given} vs {f}: {err}"
+    );
     assert!(err.contains("delete the line"), "{err}");
 }
 
@@ -295,7 +324,13 @@ fn a_report_with_runs_of_the_grid_missing_says_how_many_in_every_output() {
                 [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n";
     let file = common::experiment(tmp.path(), "partial.toml", text);
     let out = tmp.path().join("out");
-    ok(&optbench(&["run", &file, "--quiet", "--out", out.to_str().unwrap()]));
+    ok(&optbench(&[
+        "run",
+        &file,
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]));
     let d = out.to_str().unwrap();
     // Complete: no mark.
     let summary = common::json_file(&out, "summary.json");
@@ -324,7 +359,9 @@ fn a_report_with_runs_of_the_grid_missing_says_how_many_in_every_output() {
     );
     assert_eq!(p["incomplete_cells"], 3, "{p}");
     // Resumed to completion, the mark is gone.
-    ok(&optbench(&["run", &file, "--quiet", "--out", d, "--resume"]));
+    ok(&optbench(&[
+        "run", &file, "--quiet", "--out", d, "--resume",
+    ]));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(!md.contains("Partial results"), "{md}");
 }
@@ -353,7 +390,10 @@ fn resume_runs_again_what_failed_by_a_limit_once_the_limit_is_raised() {
     assert_eq!(r["status"], "failed");
     assert_eq!(r["limit"]["memory"]["limit"], json!(1 << 20), "{r}");
     assert!(
-        r["message"].as_str().unwrap().contains("`--resume` with the limit raised"),
+        r["message"]
+            .as_str()
+            .unwrap()
+            .contains("`--resume` with the limit raised"),
         "{r}"
     );
     // Not raised: nothing to run again, still failed, and the note says how.
@@ -361,14 +401,23 @@ fn resume_runs_again_what_failed_by_a_limit_once_the_limit_is_raised() {
     assert_eq!(same.status.code(), Some(3));
     let err = String::from_utf8_lossy(&same.stderr);
     assert!(err.contains("(0 now, 1 resumed, 0 failed)"), "{err}");
-    assert!(err.contains("`--resume` with the limit raised runs them again"), "{err}");
+    assert!(
+        err.contains("`--resume` with the limit raised runs them again"),
+        "{err}"
+    );
     // Raised (the default 2 GiB): run again, and it succeeds.
     let raised = run(&[], &["--resume"]);
     let err = ok(&raised);
     assert!(err.contains("(1 now, 0 resumed, 0 failed)"), "{err}");
-    assert!(err.contains("1 runs that had failed by a resource limit ran again"), "{err}");
+    assert!(
+        err.contains("1 runs that had failed by a resource limit ran again"),
+        "{err}"
+    );
     let r = only_record(&out);
-    assert_eq!((&r["status"], &r["evaluations"]), (&json!("ok"), &json!(10)));
+    assert_eq!(
+        (&r["status"], &r["evaluations"]),
+        (&json!("ok"), &json!(10))
+    );
     assert!(r.get("limit").is_none(), "{r}");
 
     // The time limit: 1 ns, past after the first generation.
@@ -405,11 +454,20 @@ fn a_state_the_machine_cannot_allocate_fails_its_run_alone() {
     assert_eq!(run.status.code(), Some(3), "{err}");
     assert!(!err.contains("memory allocation of"), "{err}");
     let records = lines(&out.join("results.jsonl"));
-    let de = records.iter().find(|r| r["optimizer"] == "de?popsize=1000").unwrap();
+    let de = records
+        .iter()
+        .find(|r| r["optimizer"] == "de?popsize=1000")
+        .unwrap();
     assert_eq!(de["status"], "failed", "{de}");
     let msg = de["message"].as_str().unwrap();
     assert!(msg.contains("the machine could not allocate it"), "{msg}");
-    assert!(msg.starts_with("de: a population of 100000000 points"), "{msg}");
+    assert!(
+        msg.starts_with("de: a population of 100000000 points"),
+        "{msg}"
+    );
     let random = records.iter().find(|r| r["optimizer"] == "random").unwrap();
-    assert_eq!((&random["status"], &random["evaluations"]), (&json!("ok"), &json!(10)));
+    assert_eq!(
+        (&random["status"], &random["evaluations"]),
+        (&json!("ok"), &json!(10))
+    );
 }

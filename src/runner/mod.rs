@@ -311,7 +311,9 @@ impl Runner {
                             })
                     })
             })
-            .filter(move |(index, j)| shard.is_none_or(|s| s.owns(*index)) && !done.contains(&j.key()))
+            .filter(move |(index, j)| {
+                shard.is_none_or(|s| s.owns(*index)) && !done.contains(&j.key())
+            })
             .map(|(_, job)| job)
     }
 

@@ -36,10 +36,10 @@
 //! `merge` store it as `OUT/grid.json`, so `report DIR` checks every record without
 //! building a plugin (the stock binary checks results made by a plugin binary).
 
+use crate::consistency::{BoxSide, impossible_counts, inconsistent_stop, outside_box};
 use crate::error::{Error, Result};
 use crate::hash::derive_seed;
 use crate::io::read_numbered;
-use crate::consistency::{BoxSide, impossible_counts, inconsistent_stop, outside_box};
 use crate::record::{Budget, RunRecord};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -217,7 +217,11 @@ impl Grid {
         let rules = self.budget?;
         let (evaluations, per_dim, iterations) = match view {
             Some(v) => (v.evaluations, v.evaluations_per_dim, v.iterations),
-            None => (self.evaluations, rules.evaluations_per_dim, rules.iterations),
+            None => (
+                self.evaluations,
+                rules.evaluations_per_dim,
+                rules.iterations,
+            ),
         };
         let evaluations = match per_dim {
             Some(e) => e.saturating_mul(problem.dim? as u64),
