@@ -19,7 +19,9 @@
 
 mod common;
 
-use common::{fails, ok, optbench};
+use common::{
+    copy_files as copy, fails, json_lines as lines, ok, optbench, write_json_lines as write_lines,
+};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -64,38 +66,6 @@ fn sphere(dir: &Path, name: &str) -> PathBuf {
         &[],
     ));
     out
-}
-
-/// A copy of the files of results directory `from` (not its folders) as `dir/name`.
-fn copy(from: &Path, dir: &Path, name: &str) -> PathBuf {
-    let to = dir.join(name);
-    std::fs::create_dir_all(&to).unwrap();
-    for e in std::fs::read_dir(from).unwrap() {
-        let e = e.unwrap();
-        if e.file_type().unwrap().is_file() {
-            std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
-        }
-    }
-    let inputs = from.join("inputs");
-    if inputs.is_dir() {
-        std::fs::create_dir_all(to.join("inputs")).unwrap();
-    }
-    to
-}
-
-/// The lines of a JSON-lines file, parsed.
-fn lines(path: &Path) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect()
-}
-
-/// Writes JSON lines.
-fn write_lines(path: &Path, lines: &[Value]) {
-    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
-    std::fs::write(path, text).unwrap();
 }
 
 /// Edits the record on line `line` (1-based) of `dir/results.jsonl`.

@@ -106,3 +106,31 @@ pub fn assert_same_results(a: &Path, b: &Path) {
     );
     assert_eq!(json_file(a, "summary.json"), json_file(b, "summary.json"));
 }
+
+/// A copy of the files (not the folders) of results directory `from` as `dir/name`.
+pub fn copy_files(from: &Path, dir: &Path, name: &str) -> std::path::PathBuf {
+    let to = dir.join(name);
+    std::fs::create_dir_all(&to).expect("create the copy");
+    for e in std::fs::read_dir(from).expect("read the directory") {
+        let e = e.expect("read an entry");
+        if e.file_type().expect("its type").is_file() {
+            std::fs::copy(e.path(), to.join(e.file_name())).expect("copy a file");
+        }
+    }
+    to
+}
+
+/// The lines of a JSON-lines file, parsed.
+pub fn json_lines(path: &Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(path)
+        .expect("read a JSON-lines file")
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("a JSON line"))
+        .collect()
+}
+
+/// Writes `lines` as a JSON-lines file.
+pub fn write_json_lines(path: &Path, lines: &[serde_json::Value]) {
+    let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
+    std::fs::write(path, text).expect("write a JSON-lines file");
+}
