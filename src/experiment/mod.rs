@@ -107,7 +107,8 @@ use crate::registry::{
 };
 use crate::report::ReportSettings;
 use fingerprint::Identity;
-use optbench_store::grid::{Grid, GridView, Member};
+use optbench_store::consistency::BoxSide;
+use optbench_store::grid::{BudgetRules, Grid, GridView, Member};
 use optbench_store::inputs::{InputFile, Locator};
 pub use optbench_store::record::Budget;
 use serde::{Deserialize, Serialize};
@@ -542,47 +543,52 @@ impl Experiment {
 }
 
 /// The grid of a validated experiment (see [`Experiment::grid`]), from its identity and
-/// its parts.
-fn build_grid(
-    fingerprint: &str,
-    seed: u64,
-    repetitions: u32,
-    budget: Budget,
-    problems: &[BuiltProblem],
-    optimizers: &[BuiltOptimizer],
-    views: &[View],
-) -> Grid {
+/// its fingerprint.
+fn build_grid(id: &Identity<'_>, fingerprint: &str) -> Grid {
     Grid {
         fingerprint: fingerprint.to_owned(),
-        seed: seed.to_string(),
-        repetitions,
-        evaluations: budget.evaluations,
-        problems: problems
+        seed: id.seed.to_string(),
+        repetitions: id.repetitions,
+        evaluations: id.budget.evaluations,
+        problems: id
+            .problems
             .iter()
-            .map(|p| Member {
-                dim: Some(p.problem.bounds().dim()),
-                optimum: p.problem.optimum(),
-                ..Member::new(p.label.clone(), p.params.clone())
+            .map(|p| {
+                let bounds = p.problem.bounds();
+                Member {
+                    dim: Some(bounds.dim()),
+                    optimum: p.problem.optimum(),
+                    lower: Some(BoxSide::of(bounds.lower())),
+                    upper: Some(BoxSide::of(bounds.upper())),
+                    ..Member::new(p.label.clone(), p.params.clone())
+                }
             })
             .collect(),
-        optimizers: optimizers
+        optimizers: id
+            .optimizers
             .iter()
             .map(|o| Member::new(o.label.clone(), o.params.clone()))
             .collect(),
-        views: views
+        views: id
+            .views
             .iter()
             .filter(|v| !v.name.is_empty())
             .map(|v| GridView {
                 name: v.name.clone(),
                 evaluations: v.budget.evaluations,
                 iterations: v.budget.iterations,
+                evaluations_per_dim: v.evaluations_per_dim,
                 optimizers: v
                     .optimizers
                     .iter()
-                    .filter_map(|&i| optimizers.get(i).map(|o| o.label.clone()))
+                    .filter_map(|&i| id.optimizers.get(i).map(|o| o.label.clone()))
                     .collect(),
             })
             .collect(),
+        budget: Some(BudgetRules {
+            evaluations_per_dim: id.evaluations_per_dim,
+            iterations: id.budget.iterations,
+        }),
     }
 }
 
@@ -776,7 +782,7 @@ impl Experiment {
                 file.repetitions
             )));
         }
-        let fingerprint = Identity {
+        let identity = Identity {
             seed: file.seed,
             repetitions: file.repetitions,
             budget,
@@ -786,17 +792,9 @@ impl Experiment {
             optimizers: &optimizers,
             inputs: &inputs,
             views: &views,
-        }
-        .fingerprint();
-        let grid = build_grid(
-            &fingerprint,
-            file.seed,
-            file.repetitions,
-            budget,
-            &problems,
-            &optimizers,
-            &views,
-        );
+        };
+        let fingerprint = identity.fingerprint();
+        let grid = build_grid(&identity, &fingerprint);
         Ok(Experiment {
             name,
             seed: file.seed,
