@@ -356,24 +356,25 @@ impl CompareReport {
 }
 
 /// Writes [`MARKDOWN_FILE`] and [`JSON_FILE`] into `out` (created if missing); returns
-/// their paths.
+/// their paths. `out` follows the rule of what a command may write to
+/// ([`optbench_store::claim::open`]: a new or empty directory, or one optbench wrote; a
+/// file there it did not write, a user's `compare.md`, is never overwritten, a link never
+/// followed), locked while written, each file written atomically.
 ///
 /// # Errors
-/// A file or the directory cannot be written.
+/// A directory or file optbench may not write to, or that cannot be written.
 pub fn write(report: &CompareReport, out: &Path) -> Result<Vec<PathBuf>> {
-    let io = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| Error::Io { path, source }
-    };
-    std::fs::create_dir_all(out).map_err(io(out))?;
+    let _lock = optbench_store::lock::DirLock::acquire(out)?;
+    let owned = optbench_store::claim::open(out)?;
     let md = out.join(MARKDOWN_FILE);
-    std::fs::write(&md, report.markdown()).map_err(io(&md))?;
+    optbench_store::io::write_atomic(&md, report.markdown().as_bytes())?;
     let json = out.join(JSON_FILE);
     let mut text = serde_json::to_string_pretty(report).map_err(|e| Error::Io {
         path: json.clone(),
         source: std::io::Error::other(e),
     })?;
     text.push('\n');
-    std::fs::write(&json, text).map_err(io(&json))?;
+    optbench_store::io::write_atomic(&json, text.as_bytes())?;
+    owned.close()?;
     Ok(vec![md, json])
 }

@@ -15,6 +15,7 @@
 //! [`Error::Output`].
 
 use crate::error::{Error, Result};
+use std::fmt::Write as _;
 use std::io::Write;
 
 /// Writes `text` to stdout and flushes it.
@@ -73,12 +74,39 @@ fn write_to(w: &mut impl Write, stream: &'static str, text: &str) -> Result<()> 
         .map_err(|source| Error::Output { stream, source })
 }
 
-/// Writes `line` and a newline to stderr, best effort: a failure is ignored.
+/// The longest line [`note`] writes, in bytes: a 10 MB name in an error is cut here.
+pub(crate) const MAX_NOTE_LINE: usize = 2000;
+
+/// Writes `line` and a newline to stderr, best effort: a failure is ignored. Each line is
+/// cut at [`MAX_NOTE_LINE`] bytes (saying how much was left out), and control characters
+/// (a plugin's ANSI escapes) are shown escaped, never sent to the terminal.
 pub(crate) fn note(line: &str) {
-    let mut text = String::with_capacity(line.len() + 1);
-    text.push_str(line);
+    let mut text = String::with_capacity(line.len().min(4 * MAX_NOTE_LINE) + 1);
+    for (i, l) in line.split('\n').enumerate() {
+        if i > 0 {
+            text.push('\n');
+        }
+        text.push_str(&capped(l));
+    }
     text.push('\n');
     let _ = write_to(&mut std::io::stderr().lock(), "stderr", &text);
+}
+
+/// `line` with control characters escaped, cut at [`MAX_NOTE_LINE`] bytes.
+fn capped(line: &str) -> String {
+    let mut out = String::new();
+    for (at, c) in line.char_indices() {
+        if out.len() >= MAX_NOTE_LINE {
+            let _ = write!(out, "... ({} more bytes)", line.len() - at);
+            break;
+        }
+        if c.is_control() && c != '\t' {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// Whether `e` is a write to a pipe whose reader has gone: the quiet end of a filter.
@@ -124,6 +152,16 @@ mod tests {
         };
         assert!(!is_broken_pipe(&e));
         assert!(e.to_string().contains("stdout is closed"), "{e}");
+    }
+
+    #[test]
+    fn an_error_line_is_capped_and_its_escapes_shown() {
+        let long = "x".repeat(10_000_000);
+        let line = capped(&format!("error: `{long}`"));
+        assert!(line.len() < MAX_NOTE_LINE + 40, "{}", line.len());
+        // 8 + 10^7 + 1 bytes, of which MAX_NOTE_LINE are shown.
+        assert!(line.ends_with(&format!("... ({} more bytes)", 10_000_009 - MAX_NOTE_LINE)));
+        assert_eq!(capped("a\u{1b}[31mred"), "a\\u{1b}[31mred");
     }
 
     #[test]

@@ -6,7 +6,10 @@
 //! that no input holds are named (with the shards they belong to, when the inputs were
 //! written by `--shard K/N`); they are an error unless partial merges are allowed. The
 //! output gets the resolved `experiment.toml`, `inputs/`, the records in the experiment's
-//! order and a `provenance.json` with every input's entries plus the merge's own.
+//! order and a `provenance.json` with every input's entries plus the merge's own. An
+//! existing `out` must hold the results of the same experiment (its grid read and its
+//! fingerprint compared; a grid that cannot be read is an error), none of which the
+//! merge would drop.
 
 use crate::error::{Error, Result};
 use crate::experiment::Experiment;
@@ -35,6 +38,8 @@ pub struct Merged {
     pub missing: Vec<RunKey>,
     /// One-line notices (torn last lines dropped).
     pub notices: Vec<String>,
+    /// `out` held by the rule of what may be written to, until this is dropped.
+    pub owned: optbench_store::manifest::Owned,
     /// The lock on `out`, held until this is dropped.
     pub lock: DirLock,
 }
@@ -70,22 +75,9 @@ pub fn merge(
         )));
     }
     let lock = DirLock::acquire(out)?;
-    if let (claim::Holds::Optbench, Ok(there)) = (claim::holds(out)?, Grid::read(out)) {
-        // Merging into an existing results directory replaces its records: only those of
-        // the same experiment (a merge repeated).
-        let merged = Experiment::load(&first.join("experiment.toml"), registry)?;
-        if there.fingerprint != merged.fingerprint {
-            return Err(cli(format!(
-                "out {}: holds the results of another experiment (fingerprint {}; the shards' \
-                 is {}); merge into a new directory",
-                out.display(),
-                short(&there.fingerprint),
-                short(&merged.fingerprint)
-            )));
-        }
-    }
-    claim::claim(out, "merge", false)?;
-    optbench_store::io::remove_stale_temporaries(out);
+    // What `out` holds already, checked before anything is written: the records of the
+    // same experiment, or none.
+    let there = records_there(out, &Experiment::load(&first.join("experiment.toml"), registry)?)?;
     let mut input_locks = Vec::new();
     let mut locked: Vec<PathBuf> = Vec::new();
     let mut exp = Experiment::load(&first.join("experiment.toml"), registry)?;
@@ -156,7 +148,24 @@ pub fn merge(
                 .join(", ")
         )));
     }
+    if let Some((line, r)) = there.iter().find(|(_, r)| !seen.contains_key(&r.key())) {
+        return Err(optbench_store::Error::Results {
+            path: out.join("results.jsonl"),
+            line: *line,
+            message: format!(
+                "out holds the run ({}problem `{}`, optimizer `{}`, rep {}) that no input \
+                 holds: merging would remove it; add the input that holds it, or merge into a \
+                 new directory",
+                optbench_store::grid::view_prefix(r),
+                r.problem,
+                r.optimizer,
+                r.rep
+            ),
+        }
+        .into());
+    }
     drop(input_locks);
+    let owned = claim::claim(out, "merge", false, &[])?;
     exp.out = out.to_path_buf();
     let mut session = Session::begin("merge", None, 1, producer);
     exp.store(out)?;
@@ -174,8 +183,49 @@ pub fn merge(
         records,
         missing,
         notices,
+        owned,
         lock,
     })
+}
+
+/// The records `out` holds already (with their line numbers), refusing an `out` that is
+/// not optbench's or holds another experiment's results; a grid that cannot be read
+/// where there are records or a grid is an error, never a skipped check.
+fn records_there(out: &Path, merged: &Experiment) -> Result<Vec<(usize, RunRecord)>> {
+    let cli = |message: String| Error::Experiment {
+        file: PathBuf::from("<command line>"),
+        message,
+    };
+    if let claim::Holds::Foreign(name) = claim::holds(out)? {
+        return Err(cli(format!(
+            "out {}: holds `{}`, which optbench did not write; merge into a new directory",
+            out.display(),
+            name.to_string_lossy()
+        )));
+    }
+    let layout = optbench_store::layout::ResultsDir::new(out);
+    let results = layout.results();
+    let has = |p: &Path| std::fs::symlink_metadata(p).is_ok();
+    if !has(&results) && !has(&layout.grid()) {
+        return Ok(Vec::new());
+    }
+    let there = Grid::read(out).map_err(|e| {
+        cli(format!(
+            "out {}: holds results whose grid cannot be read ({e}), so they cannot be checked \
+             to be of this experiment; merge into a new directory",
+            out.display()
+        ))
+    })?;
+    if there.fingerprint != merged.fingerprint {
+        return Err(cli(format!(
+            "out {}: holds the results of another experiment (fingerprint {}; the shards' \
+             is {}); merge into a new directory",
+            out.display(),
+            short(&there.fingerprint),
+            short(&merged.fingerprint)
+        )));
+    }
+    Ok(read_checked(&results, &there)?.records)
 }
 
 /// `view` followed by `sep`, or nothing for the unnamed view (messages).

@@ -69,8 +69,9 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
     // The directory's lock first (it writes nothing), then the rule of what may be
     // written to (see `optbench_store::claim`).
     let lock = DirLock::acquire(&exp.out)?;
-    claim::claim(&exp.out, "run", options.fresh)?;
-    optbench_store::io::remove_stale_temporaries(&exp.out);
+    // `--fresh` keeps the input copies the new run reads (rerunning `OUT/experiment.toml`).
+    let keep: Vec<&Path> = exp.inputs.iter().map(|f| f.path.as_path()).collect();
+    let owned = claim::claim(&exp.out, "run", options.fresh, &keep)?;
     let runner = Runner::from(options.clone());
     let summary = runner.run_locked(exp, &lock)?;
     let notes = summary.notice.iter().cloned().collect();
@@ -78,7 +79,7 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
         Some(_) => None,
         None => Some(finish(registry, exp, &summary.records, options.threads)?),
     };
-    claim::finish(&exp.out)?;
+    claim::finish(&owned)?;
     Ok(RunOutcome {
         summary,
         finished,
@@ -144,13 +145,26 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
     let _lock = DirLock::acquire(dir)?;
     let layout = ResultsDir::new(dir);
     let mut exp = Experiment::load(&layout.experiment(), registry)?;
-    claim::claim(dir, "validate", false)?;
+    let owned = claim::claim(dir, "validate", false, &[])?;
     exp.out = dir.to_path_buf();
     let grid = exp.grid();
     let (records, mut notes) = checked_records(dir, &grid)?;
+    let session = optbench_store::provenance::Session::begin(
+        "validate",
+        None,
+        threads.unwrap_or(1),
+        &registry.producer("optbench"),
+    );
+    if let Some(reason) = optbench_store::provenance::Provenance::rebuild(dir, session)? {
+        notes.push(format!(
+            "warning: {}: was damaged ({reason}); rebuilt, marked `rebuilt`: the sessions \
+             that wrote the records are unknown",
+            ResultsDir::new(dir).provenance().display()
+        ));
+    }
     grid.write(dir)?;
     let mut done = finish(registry, &exp, &records, threads)?;
-    claim::finish(dir)?;
+    claim::finish(&owned)?;
     notes.append(&mut done.notes);
     done.notes = notes;
     Ok(done)
@@ -172,19 +186,10 @@ pub fn report(
 ) -> Result<(Rendered, Vec<String>)> {
     let _lock = DirLock::acquire(dir)?;
     let mut notes = Vec::new();
-    match (claim::holds(dir)?, Marker::read(dir)) {
-        (claim::Holds::Foreign(name), None) => {
-            return Err(optbench_store::Error::invalid(
-                dir,
-                format!(
-                    "holds `{}` and is not a results directory optbench wrote; report only \
-                     into one",
-                    name.to_string_lossy()
-                ),
-            )
-            .into());
-        }
-        (_, Some(Marker::Writing(command))) if command == "merge" => {
+    // Refuses a directory that is not optbench's (naming a file it did not write).
+    let owned = claim::open(dir)?;
+    match Marker::read(dir) {
+        Some(Marker::Writing(command)) if command == "merge" => {
             return Err(optbench_store::Error::invalid(
                 dir,
                 "an interrupted `merge` left it incomplete (its validation and report may be \
@@ -192,7 +197,7 @@ pub fn report(
             )
             .into());
         }
-        (_, Some(Marker::Writing(command))) => notes.push(format!(
+        Some(Marker::Writing(command)) => notes.push(format!(
             "warning: an interrupted `{command}` wrote this directory last; the report covers \
              what it finished (`optbench run FILE --resume` or `optbench validate DIR` completes it)"
         )),
@@ -221,6 +226,7 @@ pub fn report(
     let validation = optbench_store::validation::read(&layout.validation())?;
     notes.extend(validation.notes.iter().map(|n| format!("warning: {n}")));
     let rendered = render(registry, dir, &records, &validation, &settings)?;
+    owned.close()?;
     notes.extend(rendered.warnings.iter().map(|w| format!("warning: {w}")));
     Ok((rendered, notes))
 }
@@ -239,7 +245,7 @@ pub fn merge(
 ) -> Result<(Merged, Finished)> {
     let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
     let finished = finish(registry, &merged.experiment, &merged.records, None)?;
-    claim::finish(out)?;
+    claim::finish(&merged.owned)?;
     Ok((merged, finished))
 }
 

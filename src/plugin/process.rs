@@ -86,10 +86,7 @@ impl Log {
         if s.file.is_none()
             && let Some(path) = s.path.clone()
         {
-            if let Some(dir) = path.parent() {
-                let _ = std::fs::create_dir_all(dir);
-            }
-            s.file = File::options().create(true).append(true).open(path).ok();
+            s.file = optbench_store::io::append_file(&path).ok();
         }
         if let Some(f) = s.file.as_mut() {
             let _ = f.write_all(bytes);
@@ -526,7 +523,8 @@ fn excerpt(bytes: &[u8]) -> String {
     }
 }
 
-/// The log file of one run of a plugin: `<out>/plugins/<run>.log` with every character
+/// The log file of one run of a plugin: `<out>/plugins/<run>.log`
+/// ([`optbench_store::layout::ResultsDir::logs`]) with every character
 /// that is not a letter, digit, `.`, `_` or `-` in the run's name replaced by `_`.
 pub fn log_path(out: &Path, run: &str) -> PathBuf {
     let name: String = run
@@ -539,5 +537,7 @@ pub fn log_path(out: &Path, run: &str) -> PathBuf {
             }
         })
         .collect();
-    out.join("plugins").join(format!("{name}.log"))
+    optbench_store::layout::ResultsDir::new(out)
+        .logs()
+        .join(format!("{name}.log"))
 }

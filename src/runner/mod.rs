@@ -95,11 +95,15 @@ impl Runner {
         self
     }
 
-    /// Locks `exp.out` (see [`optbench_store::lock`]) and runs the experiment; see
+    /// Locks `exp.out` (see [`optbench_store::lock`]), holds it by the rule of what may be
+    /// written to ([`optbench_store::claim::open`]) and runs the experiment; see
     /// [`Runner::run_locked`].
     pub fn run(&self, exp: &Experiment) -> Result<RunSummary> {
         let lock = DirLock::acquire(&exp.out)?;
-        self.run_locked(exp, &lock)
+        let held = optbench_store::claim::open(&exp.out)?;
+        let summary = self.run_locked(exp, &lock)?;
+        held.close()?;
+        Ok(summary)
     }
 
     /// Runs every (problem, optimiser, repetition) of `exp` (of the shard, if one is set)
@@ -280,7 +284,7 @@ impl Runner {
             return Ok(empty);
         }
         if self.options.fresh {
-            std::fs::remove_file(results).map_err(|e| Error::io(results, e))?;
+            optbench_store::manifest::remove(results)?;
             return Ok(empty);
         }
         if let Some(change) = plugin_change(&records, exp) {

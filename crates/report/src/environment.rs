@@ -25,6 +25,7 @@ pub(crate) fn section(blocks: &mut Vec<Block>, provenance: &Provenance) {
     if provenance.entries.is_empty() {
         return;
     }
+    let rebuilt = provenance.entries.iter().find_map(|e| e.rebuilt.as_deref());
     let mut t = Table::new(
         "environment",
         &[
@@ -78,4 +79,11 @@ pub(crate) fn section(blocks: &mut Vec<Block>, provenance: &Provenance) {
         Block::Table(t),
     ];
     blocks.splice(at..at, section);
+    if let Some(reason) = rebuilt {
+        let note = Block::Para(format!(
+            "**Provenance rebuilt**: `provenance.json` was damaged ({reason}) and rebuilt by \
+             `optbench validate`; the sessions that wrote these records are unknown."
+        ));
+        blocks.insert(at + 2, note);
+    }
 }

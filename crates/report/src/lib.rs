@@ -86,24 +86,23 @@ pub fn series_svgs(
 }
 
 /// Removes the charts and tables of an earlier rendering that this one did not write
-/// (another experiment's, or of settings since changed): the `*.svg` of `charts/` and the
-/// `*.csv` of `tables/` are exactly the report's; any other file there stays. Best effort:
-/// a file that cannot be removed stays.
-fn remove_stale(dir: &Path, written: &[PathBuf]) {
+/// (another experiment's, or of settings since changed): the files of `charts/` and
+/// `tables/` that the directory's manifest lists (optbench wrote them) and this rendering
+/// did not write; a user's file there stays, a link is never followed (see
+/// [`optbench_store::manifest`]).
+///
+/// # Errors
+/// A listed file that cannot be removed.
+fn remove_stale(dir: &Path, written: &[PathBuf]) -> Result<()> {
     use optbench_store::layout::{CHARTS_DIR, TABLES_DIR};
-    for (sub, ext) in [(CHARTS_DIR, "svg"), (TABLES_DIR, "csv")] {
-        let Ok(entries) = std::fs::read_dir(dir.join(sub)) else {
-            continue;
-        };
-        for e in entries.flatten() {
-            let path = e.path();
-            let ours = path.extension().is_some_and(|x| x == ext)
-                && !e.file_name().to_string_lossy().starts_with('.');
-            if ours && path.is_file() && !written.contains(&path) {
-                let _ = std::fs::remove_file(&path);
+    for sub in [CHARTS_DIR, TABLES_DIR] {
+        for path in optbench_store::manifest::listed_in(&dir.join(sub)) {
+            if !written.contains(&path) {
+                optbench_store::manifest::remove(&path)?;
             }
         }
     }
+    Ok(())
 }
 
 /// What [`render`] wrote.
@@ -149,6 +148,13 @@ pub fn render(
     extensions: &Extensions,
 ) -> Result<Rendered> {
     settings.check()?;
+    // A caller that does not hold `dir` (a library render): held for this rendering, so
+    // it writes and removes only what the manifest allows.
+    let held = if optbench_store::manifest::held(dir) {
+        None
+    } else {
+        Some(optbench_store::claim::open(dir)?)
+    };
     if !settings.problems.is_empty() {
         let have: std::collections::HashSet<&str> =
             records.iter().map(|r| r.problem.as_str()).collect();
@@ -294,6 +300,9 @@ pub fn render(
     for o in &extensions.outputs {
         out.files.extend(o.write(&cx)?);
     }
-    remove_stale(dir, &out.files);
+    remove_stale(dir, &out.files)?;
+    if let Some(held) = held {
+        held.close()?;
+    }
     Ok(out)
 }

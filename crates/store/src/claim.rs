@@ -1,16 +1,24 @@
-//! What a command may write to: one rule for `run`, `--fresh`, `merge`, `validate` and
-//! `report`.
+//! What a command may write to: one rule for `run`, `--fresh`, `merge`, `validate`,
+//! `report` and `compare --out`.
 //!
 //! A command writes only into a directory that is new, empty, or optbench's: one that
-//! holds the marker ([`MARKER_FILE`]) or, written before the marker existed, nothing but
-//! the names optbench writes ([`WRITTEN`]) with its `experiment.toml`, `results.jsonl` or
-//! `grid.json`. An unmarked directory that holds anything else (a user's notes, `/`,
-//! `/etc`) is never written to, `--fresh` or not. `--fresh` removes what optbench wrote
-//! there, all of it (records, validation, the report's charts and tables, the exports)
-//! and nothing else (a plugin output's files and a user's stay). The directory is then marked, as [`Marker::Writing`] until the command finishes.
+//! holds its manifest ([`MANIFEST_FILE`], see [`crate::manifest`]: every file and folder
+//! optbench created there). Only what the manifest lists is ever overwritten or removed;
+//! a file it does not list is a user's (or a plugin's), whatever its name, and stays; a
+//! symbolic link is never followed. A directory without a manifest is refused when it
+//! holds anything optbench did not write, naming one such file (`/`, `/etc`, a user's
+//! notes); one written by an older optbench (its marker, or only the names optbench writes
+//! ([`WRITTEN`]) with `experiment.toml`, `results.jsonl` or `grid.json`) is adopted, its
+//! manifest built from those names, only when its records check against its own
+//! `grid.json`. `--fresh` removes what the manifest lists (records, validation, report,
+//! exports, plugin logs) but the inputs the new run reads, and nothing else. The
+//! directory is then marked, as [`Marker::Writing`] until the command finishes.
 
 use crate::error::{Error, Result};
-use crate::layout::{MARKER_FILE, Marker, WRITTEN};
+use crate::layout::{
+    GRID_FILE, LOCK_FILE, MANIFEST_FILE, MARKER_FILE, Marker, RESULTS_FILE, WRITTEN,
+};
+use crate::manifest::{Entries, Entry, Owned};
 use std::ffi::OsString;
 use std::fs;
 use std::path::Path;
@@ -20,9 +28,11 @@ use std::path::Path;
 pub enum Holds {
     /// Nothing (or it does not exist).
     Nothing,
-    /// Only what optbench writes (marked, or written before the marker).
+    /// A manifest: optbench's, the manifest says what of it.
     Optbench,
-    /// A name optbench does not write (the first one found).
+    /// No manifest, but what an older optbench wrote (adopted if its records check).
+    Older,
+    /// A name optbench does not write, and no manifest (the first one found).
     Foreign(OsString),
 }
 
@@ -46,13 +56,16 @@ pub fn holds(dir: &Path) -> Result<Holds> {
     for entry in entries {
         names.push(entry.map_err(|e| Error::io(dir, e))?.file_name());
     }
+    names.sort();
     if names.is_empty() {
         return Ok(Holds::Nothing);
     }
-    // Marked: optbench's, whatever else a plugin's output or its user put beside (what
-    // `--fresh` removes is only optbench's own names).
-    if names.iter().any(|n| n == MARKER_FILE) {
+    if names.iter().any(|n| n == MANIFEST_FILE) {
         return Ok(Holds::Optbench);
+    }
+    // Marked by an older optbench: its names are adopted, a user's files beside stay.
+    if names.iter().any(|n| n == MARKER_FILE) {
+        return Ok(Holds::Older);
     }
     let ours = |n: &OsString| {
         WRITTEN.iter().any(|w| n == w) || crate::io::is_temporary(&n.to_string_lossy())
@@ -60,25 +73,26 @@ pub fn holds(dir: &Path) -> Result<Holds> {
     if let Some(foreign) = names.iter().find(|n| !ours(n)) {
         return Ok(Holds::Foreign(foreign.clone()));
     }
-    // Unmarked, it is optbench's only if it holds what a run wrote before the marker
-    // existed; a lone `report.md` may be a user's notes.
+    // Unmarked, it is an older optbench's only if it holds what a run wrote; a lone
+    // `report.md` may be a user's notes.
     let legacy = names
         .iter()
-        .any(|n| n == "experiment.toml" || n == "results.jsonl" || n == "grid.json");
+        .any(|n| n == "experiment.toml" || n == RESULTS_FILE || n == GRID_FILE);
     if legacy {
-        Ok(Holds::Optbench)
+        Ok(Holds::Older)
     } else {
         Ok(Holds::Foreign(names.swap_remove(0)))
     }
 }
 
-/// Claims `out` for `command` (`"run"`, `"merge"`, ...): refuses a directory that holds
-/// anything optbench did not write; with `fresh`, removes everything optbench wrote
-/// there; then marks it [`Marker::Writing`]. Call it holding the directory's lock.
+/// Claims `out` for `command` (`"run"`, `"merge"`, ...) as [`open`] does; with `fresh`,
+/// removes everything the manifest lists but `keep` (the input copies the new run
+/// reads); then marks it [`Marker::Writing`]. Call it holding the directory's lock; hold
+/// what it returns until the command ends ([`finish`]).
 ///
 /// # Errors
 /// [`Error::Invalid`] naming `out` and what is allowed, or an I/O error.
-pub fn claim(out: &Path, command: &str, fresh: bool) -> Result<()> {
+pub fn claim(out: &Path, command: &str, fresh: bool, keep: &[&Path]) -> Result<Owned> {
     if out.as_os_str().is_empty() {
         return Err(Error::invalid(
             "out",
@@ -86,49 +100,142 @@ pub fn claim(out: &Path, command: &str, fresh: bool) -> Result<()> {
              reports/<name>",
         ));
     }
-    match holds(out)? {
-        Holds::Foreign(name) => {
-            return Err(Error::invalid(
-                out,
-                format!(
-                    "holds `{}`, which optbench did not write: optbench writes only into a new \
-                     or empty directory or one it wrote (marked by `{MARKER_FILE}`); choose \
-                     another `out` (--out)",
-                    name.to_string_lossy()
-                ),
-            ));
-        }
-        Holds::Optbench if fresh => clear(out)?,
-        Holds::Optbench | Holds::Nothing => {}
+    // The marker must be writable before anything is removed.
+    let marker = out.join(MARKER_FILE);
+    if fs::symlink_metadata(&marker).is_ok_and(|m| !m.is_file()) {
+        return Err(Error::invalid(
+            &marker,
+            "is not a regular file (a folder or a link): optbench marks its directories with \
+             this file; move it away or choose another `out`",
+        ));
     }
-    fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
-    Marker::Writing(command.to_owned()).write(out)
+    let owned = open(out)?;
+    if fresh {
+        owned.clear(keep)?;
+    }
+    Marker::Writing(command.to_owned()).write(out)?;
+    Ok(owned)
 }
 
-/// Marks `out` complete: the command that claimed it finished.
+/// Holds `dir` for writing without marking it (`report`, `compare --out`): refuses a
+/// directory without a manifest that holds anything optbench did not write; adopts one
+/// an older optbench wrote when its records check against its grid; creates the
+/// manifest of a new or empty one. Call it holding the directory's lock.
 ///
 /// # Errors
-/// The marker cannot be written.
-pub fn finish(out: &Path) -> Result<()> {
-    Marker::Complete.write(out)
+/// [`Error::Invalid`] naming `dir` and one file optbench did not write, or an I/O error.
+pub fn open(dir: &Path) -> Result<Owned> {
+    match holds(dir)? {
+        Holds::Foreign(name) => Err(foreign(dir, &name.to_string_lossy(), "")),
+        Holds::Nothing => {
+            fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+            crate::manifest::hold(dir, Entries::new())
+        }
+        Holds::Optbench => {
+            let entries = crate::manifest::read(dir)?.unwrap_or_default();
+            let owned = crate::manifest::hold(dir, entries)?;
+            crate::io::remove_stale_temporaries(dir);
+            Ok(owned)
+        }
+        Holds::Older => {
+            adoptable(dir)?;
+            let owned = crate::manifest::hold(dir, older(dir))?;
+            crate::io::remove_stale_temporaries(dir);
+            Ok(owned)
+        }
+    }
 }
 
-/// Removes every name optbench writes from `dir` (links themselves, never their targets).
-fn clear(dir: &Path) -> Result<()> {
-    for name in WRITTEN.iter().filter(|n| **n != MARKER_FILE) {
-        let path = dir.join(name);
-        let Ok(meta) = fs::symlink_metadata(&path) else {
-            continue;
-        };
-        let removed = if meta.is_dir() {
-            fs::remove_dir_all(&path)
-        } else {
-            fs::remove_file(&path)
-        };
-        removed.map_err(|e| Error::io(&path, e))?;
+/// The refusal of `dir`, naming `name`.
+fn foreign(dir: &Path, name: &str, why: &str) -> Error {
+    Error::invalid(
+        dir,
+        format!(
+            "holds `{name}`, which optbench did not write{why}: optbench writes only into a new \
+             or empty directory or one it wrote (listed in its manifest `{MANIFEST_FILE}`); \
+             choose another `out` (--out)"
+        ),
+    )
+}
+
+/// An older optbench's directory is adopted only when its records check against its
+/// own grid; otherwise it is refused, naming the file that does not check.
+fn adoptable(dir: &Path) -> Result<()> {
+    let not = |name: &str, why: String| foreign(dir, name, &why);
+    let grid = match crate::grid::Grid::read(dir) {
+        Ok(g) => g,
+        Err(e) => {
+            let name = if dir.join(RESULTS_FILE).exists() { RESULTS_FILE } else { GRID_FILE };
+            return Err(not(name, format!(" (no manifest, and no readable grid to check it: {})", brief(&e))));
+        }
+    };
+    match crate::grid::read_checked(&dir.join(RESULTS_FILE), &grid) {
+        Ok(_) => Ok(()),
+        Err(e) => Err(not(
+            RESULTS_FILE,
+            format!(" (no manifest, and it does not check against its grid: {})", brief(&e)),
+        )),
     }
-    crate::io::remove_stale_temporaries(dir);
-    Ok(())
+}
+
+/// Where an error is, without its advice (which may name `--fresh`).
+fn brief(e: &Error) -> String {
+    match e {
+        Error::Results { path, line, .. } => format!("{}:{line}", path.display()),
+        Error::Invalid { path, message } => format!(
+            "{} {}",
+            path.display(),
+            message.split([':', ';']).next().unwrap_or_default()
+        ),
+        Error::Io { path, source } => format!("{}: {source}", path.display()),
+        other => other.to_string(),
+    }
+}
+
+/// The manifest of an older optbench's directory: what is under the names optbench
+/// writes, folders and regular files (a link is not followed, so not listed).
+fn older(dir: &Path) -> Entries {
+    let mut entries = Entries::new();
+    for name in WRITTEN {
+        if [MARKER_FILE, MANIFEST_FILE, LOCK_FILE].contains(name) {
+            continue;
+        }
+        walk(dir, name, &mut entries);
+    }
+    for entry in fs::read_dir(dir).into_iter().flatten().flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if crate::io::is_temporary(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
+            entries.insert(name, Entry::Pending);
+        }
+    }
+    entries
+}
+
+fn walk(dir: &Path, rel: &str, entries: &mut Entries) {
+    let path = dir.join(rel);
+    let Ok(meta) = fs::symlink_metadata(&path) else {
+        return;
+    };
+    if meta.is_file() {
+        entries.insert(rel.to_owned(), Entry::Pending);
+    } else if meta.is_dir() {
+        entries.insert(rel.to_owned(), Entry::Dir);
+        for e in fs::read_dir(&path).into_iter().flatten().flatten() {
+            if let Some(name) = e.file_name().to_str() {
+                walk(dir, &format!("{rel}/{name}"), entries);
+            }
+        }
+    }
+}
+
+/// Marks `owned`'s directory complete and closes its manifest: the command that claimed
+/// it finished.
+///
+/// # Errors
+/// The marker or the manifest cannot be written.
+pub fn finish(owned: &Owned) -> Result<()> {
+    owned.close()?;
+    Marker::Complete.write(owned.root())
 }
 
 #[cfg(test)]
@@ -141,13 +248,13 @@ mod tests {
         fs::write(d.path().join("report.md"), "my notes").unwrap();
         // A lone file of one of optbench's names, unmarked, is the user's.
         for fresh in [false, true] {
-            let e = claim(d.path(), "run", fresh).unwrap_err().to_string();
+            let e = claim(d.path(), "run", fresh, &[]).unwrap_err().to_string();
             assert!(e.contains("report.md") && !e.contains("--fresh"), "{e}");
         }
         fs::write(d.path().join("notes.txt"), "mine").unwrap();
         fs::write(d.path().join("results.jsonl"), "").unwrap();
         for fresh in [false, true] {
-            let e = claim(d.path(), "run", fresh).unwrap_err().to_string();
+            let e = claim(d.path(), "run", fresh, &[]).unwrap_err().to_string();
             assert!(e.contains("notes.txt") && !e.contains("--fresh"), "{e}");
         }
         assert_eq!(
@@ -158,31 +265,44 @@ mod tests {
     }
 
     #[test]
-    fn fresh_removes_all_optbench_wrote_and_marks_the_directory() {
+    fn fresh_removes_what_the_manifest_lists_and_nothing_else() {
         let d = tempfile::tempdir().unwrap();
-        claim(d.path(), "run", false).unwrap();
+        let owned = claim(d.path(), "run", false, &[]).unwrap();
         assert_eq!(Marker::read(d.path()), Some(Marker::Writing("run".into())));
-        fs::create_dir_all(d.path().join("charts")).unwrap();
-        fs::write(d.path().join("charts/old.svg"), "<svg/>").unwrap();
-        fs::create_dir_all(d.path().join("ioh/x")).unwrap();
-        fs::write(d.path().join("results.jsonl"), "{}\n").unwrap();
-        finish(d.path()).unwrap();
+        crate::io::write_atomic(&d.path().join("charts/old.svg"), b"<svg/>").unwrap();
+        crate::io::write_atomic(&d.path().join("ioh/x/a.dat"), b"1").unwrap();
+        crate::io::write_atomic(&d.path().join("results.jsonl"), b"{}\n").unwrap();
+        // A user's files, in optbench's folders and of optbench's names.
+        fs::write(d.path().join("charts/mine.svg"), "mine").unwrap();
+        fs::create_dir(d.path().join("logs")).unwrap();
+        fs::write(d.path().join("logs/a.log"), "mine").unwrap();
+        finish(&owned).unwrap();
+        drop(owned);
         assert_eq!(Marker::read(d.path()), Some(Marker::Complete));
-        claim(d.path(), "run", true).unwrap();
-        let left: Vec<_> = fs::read_dir(d.path())
+        let owned = claim(d.path(), "run", true, &[]).unwrap();
+        let mut left: Vec<_> = fs::read_dir(d.path())
             .unwrap()
-            .map(|e| e.unwrap().file_name())
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
-        assert_eq!(left, [MARKER_FILE]);
+        left.sort();
+        assert_eq!(left, [MARKER_FILE, MANIFEST_FILE, "charts", "logs"]);
+        assert_eq!(fs::read_to_string(d.path().join("charts/mine.svg")).unwrap(), "mine");
+        assert_eq!(fs::read_to_string(d.path().join("logs/a.log")).unwrap(), "mine");
+        // And a user's file is never written over, nor through a link.
+        let e = crate::io::write_atomic(&d.path().join("charts/mine.svg"), b"x").unwrap_err();
+        assert!(e.to_string().contains("did not write"), "{e}");
+        drop(owned);
     }
 
     #[test]
-    fn a_directory_written_before_the_marker_is_optbench_s() {
+    fn an_older_directory_is_adopted_only_when_its_records_check() {
         let d = tempfile::tempdir().unwrap();
         fs::write(d.path().join("experiment.toml"), "").unwrap();
         fs::write(d.path().join(".optbench.lock"), "").unwrap();
-        assert_eq!(holds(d.path()).unwrap(), Holds::Optbench);
-        claim(d.path(), "report", false).unwrap();
-        assert!(d.path().join(MARKER_FILE).is_file());
+        assert_eq!(holds(d.path()).unwrap(), Holds::Older);
+        let e = claim(d.path(), "report", false, &[]).unwrap_err().to_string();
+        assert!(e.contains("grid"), "{e}");
+        assert!(!d.path().join(MARKER_FILE).exists());
+        assert!(!d.path().join(MANIFEST_FILE).exists());
     }
 }

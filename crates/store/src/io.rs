@@ -9,7 +9,13 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Writes `bytes` to `path` atomically: to a temporary file in the same directory, synced,
 /// then renamed over `path`. A reader sees the old file or the new one, never a part.
+/// Under a directory a command holds, only a new path or a file optbench wrote is
+/// written, and never through a link (see [`crate::manifest`]).
+///
+/// # Errors
+/// The path is not optbench's to write, or the file cannot be written (naming it).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    crate::manifest::before_write(path)?;
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -32,14 +38,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 /// then renamed over `path`, so a reader sees the old file or the new one, never a part;
 /// unlike [`write_atomic`] not synced to disk, since `optbench report DIR` writes it
 /// again from the records (syncing each of a suite's thousands of export files is most
-/// of a report's time). `fill` writes the bytes.
+/// of a report's time). `fill` writes the bytes. Follows the manifest as [`write_atomic`].
 ///
 /// # Errors
-/// The file cannot be written (naming it).
+/// The path is not optbench's to write, or the file cannot be written (naming it).
 pub fn write_derived(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<()> {
+    crate::manifest::before_write(path)?;
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -219,10 +226,29 @@ fn irregular(path: &Path) -> Error {
     )
 }
 
+/// Opens `path` for appending (creating it and its folders), following the manifest as
+/// [`write_atomic`] does: the logs of plugins, the records.
+///
+/// # Errors
+/// The path is not optbench's to write, or it cannot be opened (naming it).
+pub fn append_file(path: &Path) -> Result<File> {
+    crate::manifest::before_write(path)?;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    }
+    OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(path)
+        .map_err(|e| Error::io(path, e))
+}
+
 /// Removes the temporary files an interrupted [`write_atomic`] left behind (named
 /// `.<name>.tmp-<pid>-<n>`) in `dir` and its subdirectories (three levels deep, as the
-/// report's `charts/`, `tables/` and `ioh/` are). Best effort: a file that cannot be
-/// removed stays (it is never read). Returns how many were removed.
+/// report's `charts/`, `tables/` and `ioh/` are), when `dir` is held and its manifest
+/// lists the file the temporary was for (so a user's file of that form stays). Best
+/// effort: a file that cannot be removed stays (it is never read). Returns how many were
+/// removed.
 pub fn remove_stale_temporaries(dir: &Path) -> usize {
     remove_temporaries_below(dir, 3)
 }
@@ -240,7 +266,8 @@ fn remove_temporaries_below(dir: &Path, depth: usize) -> usize {
         if kind.is_dir() && depth > 0 {
             removed += remove_temporaries_below(&entry.path(), depth - 1);
         } else if kind.is_file()
-            && is_temporary(&name.to_string_lossy())
+            && temporary_of(&name.to_string_lossy())
+                .is_some_and(|target| crate::manifest::is_listed(&dir.join(target)))
             && fs::remove_file(entry.path()).is_ok()
         {
             removed += 1;
@@ -251,15 +278,17 @@ fn remove_temporaries_below(dir: &Path, depth: usize) -> usize {
 
 /// Whether `name` is of the form `.<name>.tmp-<digits>-<digits>` ([`write_atomic`]'s).
 pub(crate) fn is_temporary(name: &str) -> bool {
-    let Some(rest) = name.strip_prefix('.') else {
-        return false;
-    };
-    let Some((_, tail)) = rest.rsplit_once(".tmp-") else {
-        return false;
-    };
+    temporary_of(name).is_some()
+}
+
+/// The file a temporary named `.<name>.tmp-<digits>-<digits>` was for: `<name>`.
+fn temporary_of(name: &str) -> Option<&str> {
+    let rest = name.strip_prefix('.')?;
+    let (target, tail) = rest.rsplit_once(".tmp-")?;
     let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
     tail.split_once('-')
         .is_some_and(|(pid, n)| digits(pid) && digits(n))
+        .then_some(target)
 }
 
 /// Appends records to `results.jsonl` (or items to another JSON-lines file such as
@@ -271,13 +300,12 @@ pub struct ResultsWriter {
 }
 
 impl ResultsWriter {
-    /// Opens `path` for appending (creating it).
+    /// Opens `path` for appending (creating it; see [`append_file`]).
+    ///
+    /// # Errors
+    /// As [`append_file`].
     pub fn append(path: &Path) -> Result<Self> {
-        let file = OpenOptions::new()
-            .create(true)
-            .append(true)
-            .open(path)
-            .map_err(|e| Error::io(path, e))?;
+        let file = append_file(path)?;
         Ok(ResultsWriter {
             file,
             path: path.to_path_buf(),

@@ -3,6 +3,7 @@
 //! ```text
 //! OUT/.optbench            the marker: optbench wrote this directory, and whether the
 //!                          last command that wrote it finished (see [`Marker`])
+//! OUT/.optbench-manifest   every file and folder optbench created here (crate::manifest)
 //! OUT/experiment.toml      the experiment as run (resolved)
 //! OUT/inputs/              copies of the experiment's input files
 //! OUT/grid.json            what a record must match (crate::grid)
@@ -11,13 +12,15 @@
 //! OUT/validation.jsonl     sweeps, downstream checks, figures (crate::validation)
 //! OUT/report.md, report.html, summary.json, tables/, charts/   the report
 //! OUT/ioh/, OUT/coco/      the exports for IOHanalyzer and cocopp
-//! OUT/logs/                per-run logs of external plugins
+//! OUT/plugins/             per-run logs of external plugins
 //! ```
 
 use std::path::{Path, PathBuf};
 
 /// The marker of a directory optbench wrote ([`Marker`]).
 pub const MARKER_FILE: &str = ".optbench";
+/// The manifest: every file and folder optbench created ([`crate::manifest`]).
+pub const MANIFEST_FILE: &str = ".optbench-manifest";
 /// The lock file of older versions (the lock is now the directory's: [`crate::lock`]).
 pub const LOCK_FILE: &str = ".optbench.lock";
 /// The experiment as run.
@@ -47,12 +50,14 @@ pub const IOH_DIR: &str = "ioh";
 /// The cocopp export.
 pub const COCO_DIR: &str = "coco";
 /// Per-run logs (the stderr of external plugins).
-pub const LOGS_DIR: &str = "logs";
+pub const LOGS_DIR: &str = "plugins";
 
-/// Every name optbench writes in a results directory (besides temporaries): what
-/// `--fresh` removes, and what a directory written before the marker existed may hold.
+/// Every name optbench writes at the top of a results directory (besides temporaries):
+/// what a directory written by an older optbench (before the manifest) may hold, and what
+/// is adopted of it (see [`crate::claim`]).
 pub const WRITTEN: &[&str] = &[
     MARKER_FILE,
+    MANIFEST_FILE,
     LOCK_FILE,
     EXPERIMENT_FILE,
     INPUTS_DIR,
@@ -177,7 +182,7 @@ impl ResultsDir {
         self.root.join(REPORT_MD)
     }
 
-    /// `logs/`.
+    /// `plugins/`: the logs of external plugins.
     pub fn logs(&self) -> PathBuf {
         self.root.join(LOGS_DIR)
     }

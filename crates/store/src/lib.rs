@@ -2,7 +2,8 @@
 //!
 //! The run records ([`record`]) and their budget, the directory's layout ([`layout`]:
 //! every file name once), atomic writes and line-by-line reads ([`io`]), the writer's lock
-//! ([`lock`]), the grid every record must match and the check of each line against it
+//! ([`lock`]), what a command may write to ([`claim`]) and the manifest of every file
+//! optbench wrote, the only ones it overwrites or removes ([`manifest`]), the grid every record must match and the check of each line against it
 //! ([`grid`]), provenance ([`provenance`]), copied input files ([`inputs`]), the stored
 //! validation ([`validation`], [`sweep`]) and every hash the framework stores ([`hash`]).
 //!
@@ -22,6 +23,7 @@ pub mod inputs;
 pub mod io;
 pub mod layout;
 pub mod lock;
+pub mod manifest;
 pub mod provenance;
 pub mod record;
 pub mod sweep;

@@ -113,6 +113,10 @@ pub struct Session {
     /// program it resolved to, working directory, added environment, identity.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub plugins: Vec<serde_json::Value>,
+    /// Set when this entry replaced a damaged `provenance.json` ([`Provenance::rebuild`]):
+    /// what was wrong with it; the sessions before this one are unknown.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rebuilt: Option<String>,
 }
 
 impl Session {
@@ -142,6 +146,7 @@ impl Session {
             runs: 0,
             missing_runs: Vec::new(),
             plugins: Vec::new(),
+            rebuilt: None,
         }
     }
 
@@ -170,9 +175,34 @@ impl Provenance {
         match crate::io::read_text(&path, crate::io::MAX_METADATA_FILE)? {
             Some(text) => serde_json::from_str(&text).map_err(|e| Error::Invalid {
                 path,
-                message: format!("not a provenance file: {e}"),
+                message: format!(
+                    "not a provenance file: {e}; `optbench validate DIR` rebuilds it (marked \
+                     as rebuilt: the sessions it listed are lost)"
+                ),
             }),
             None => Ok(Provenance::default()),
+        }
+    }
+
+    /// Rebuilds a damaged `DIR/provenance.json` (a regular file that does not parse): one
+    /// entry of `session`, marked [`Session::rebuilt`] with what was wrong. Returns that
+    /// reason, or `None` when the file reads (or is missing) and is kept as it is.
+    ///
+    /// # Errors
+    /// The file cannot be read (not a regular file, too large) or written.
+    pub fn rebuild(dir: &Path, mut session: Session) -> Result<Option<String>> {
+        match Self::read(dir) {
+            Ok(_) => Ok(None),
+            Err(Error::Invalid { message, .. }) if message.starts_with("not a provenance") => {
+                let reason = message.split(';').next().unwrap_or_default().to_owned();
+                session.rebuilt = Some(reason.clone());
+                Provenance {
+                    entries: vec![session],
+                }
+                .write(dir)?;
+                Ok(Some(reason))
+            }
+            Err(e) => Err(e),
         }
     }
 

@@ -25,23 +25,23 @@ pub(crate) fn markdown(blocks: &[Block]) -> String {
             Block::Heading(level, text) => {
                 out.push_str(&"#".repeat(usize::from(*level).clamp(1, 6)));
                 out.push(' ');
-                out.push_str(text);
+                out.push_str(&esc(text));
                 out.push_str("\n\n");
             }
             Block::Para(text) => {
-                out.push_str(text);
+                out.push_str(&esc(text));
                 out.push_str("\n\n");
             }
             Block::List(items) => {
                 for item in items {
                     out.push_str("- ");
-                    out.push_str(item);
+                    out.push_str(&esc(item));
                     out.push('\n');
                 }
                 out.push('\n');
             }
             Block::Table(t) => {
-                let cell = |s: String| s.replace('|', "\\|").replace('\n', " ");
+                let cell = |s: String| esc(&s).replace('|', "\\|").replace('\n', " ");
                 out.push_str(&format!(
                     "| {} |\n",
                     t.headers
@@ -66,8 +66,27 @@ pub(crate) fn markdown(blocks: &[Block]) -> String {
                 ));
             }
             Block::Chart(c) => {
-                out.push_str(&format!("![{0}]({1})\n\n*{0}*\n\n", c.title, c.file));
+                let title = esc(&c.title).replace('[', "\\[").replace(']', "\\]");
+                out.push_str(&format!("![{title}]({})\n\n*{title}*\n\n", c.file));
             }
+        }
+    }
+    out
+}
+
+/// Text for Markdown, escaped as report.html escapes it: `<` and `>` as entities (so a
+/// name or a plugin's message never becomes HTML, even in a code span a hostile backtick
+/// could end), control characters (ANSI escapes) shown escaped; the section's own
+/// Markdown (backticks, emphasis) is kept.
+fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '\n' => out.push('\n'),
+            c if c.is_control() => out.extend(c.escape_default()),
+            c => out.push(c),
         }
     }
     out
@@ -85,5 +104,18 @@ mod tests {
         let md = markdown(&[Block::Table(t)]);
         assert!(md.contains("| p\\|q \"r\" | 0.5 |"), "{md}");
         assert!(md.contains("(CSV: [tables/t.csv](tables/t.csv))"), "{md}");
+    }
+
+    #[test]
+    fn html_and_escapes_from_names_are_escaped() {
+        let md = markdown(&[
+            Block::Heading(2, "<img src=x onerror=alert(1)>".into()),
+            Block::Para("plugin `a` said `` <script>`\u{1b}[31m".into()),
+            Block::List(vec!["<b>x</b>".into()]),
+        ]);
+        assert!(!md.contains('<') && !md.contains('\u{1b}'), "{md}");
+        assert!(md.contains("## &lt;img src=x onerror=alert(1)&gt;"), "{md}");
+        assert!(md.contains("\\u{1b}[31m"), "{md}");
+        assert!(md.contains("plugin `a` said"), "{md}");
     }
 }

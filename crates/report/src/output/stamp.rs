@@ -15,8 +15,9 @@
 //! The next rendering keeps the export, writing nothing, when the stamp's format and inputs
 //! equal its own and every file the stamp lists exists with its size; otherwise it removes
 //! the stamp, writes every file of the export again, removes the files the old stamp
-//! listed that this export no longer writes (and the folders that leaves empty; no other
-//! file), and then writes a new stamp (an interrupted rewrite leaves no stamp, so the
+//! listed that this export no longer writes and the directory's manifest lists (and the
+//! folders that leaves empty; no other file: see [`optbench_store::manifest`]), and then
+//! writes a new stamp (an interrupted rewrite leaves no stamp, so the
 //! next rendering writes everything). An export that writes no file (no bbob problem for
 //! COCO) leaves no stamp.
 //!
@@ -126,16 +127,13 @@ pub(crate) fn write_or_keep(
     if let Some(files) = old.as_ref().and_then(|s| s.kept(root, format, inputs)) {
         return Ok(files);
     }
-    match std::fs::remove_file(&stamp) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(Error::io(&stamp, e)),
-        _ => {}
-    }
+    optbench_store::manifest::remove(&stamp)?;
     let files = export()?;
     if let Some(old) = old {
         let now: std::collections::HashSet<&PathBuf> = files.iter().collect();
         for (_, rel) in &old.files {
             let path = root.join(rel);
-            if !now.contains(&path) && remove_file(&path) {
+            if !now.contains(&path) && optbench_store::manifest::remove(&path)? {
                 remove_empty_parents(root, &path);
             }
         }
@@ -155,11 +153,6 @@ pub(crate) fn write_or_keep(
         write_derived(&stamp, |w| w.write_all(text.as_bytes()))?;
     }
     Ok(files)
-}
-
-/// Removes `path` if it is a regular file; whether it did.
-fn remove_file(path: &Path) -> bool {
-    std::fs::symlink_metadata(path).is_ok_and(|m| m.is_file()) && std::fs::remove_file(path).is_ok()
 }
 
 /// Removes the folders between `path` and `root` that are empty (best effort).
