@@ -20,7 +20,9 @@
 //! the next one opens the directory, the log is reconciled and rewritten compactly
 //! (atomically): an intent whose file exists becomes `f` with the file's size and hash,
 //! one whose file does not exist is dropped, as is an entry whose path no longer holds
-//! what it listed (a file turned into a link or a folder is not optbench's).
+//! what it listed (a file turned into a link or a folder is not optbench's); an entry
+//! behind a folder since replaced by a link is kept as it is (never reached through the
+//! link; found again when the folder is back).
 //!
 //! Crash safety follows from the order: the intent is in the log (one `write` with
 //! `O_APPEND`, which a `kill -9` does not tear) before the file exists, so a file optbench
@@ -193,6 +195,9 @@ fn reconcile(root: &Path, entries: &mut Entries) {
     let old = std::mem::take(entries);
     for (rel, e) in old {
         if through_link(root, &rel) {
+            // Out of sight (a folder on its way replaced by a link): kept as listed, never
+            // reached through the link, and found again when the folder is back.
+            entries.insert(rel, e);
             continue;
         }
         let path = root.join(&rel);
@@ -327,8 +332,10 @@ impl Owned {
             if keep.contains(&path) {
                 continue;
             }
-            let file = fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
-            if file && !through_link(&root, rel) {
+            if through_link(&root, rel) {
+                continue;
+            }
+            if fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
                 fs::remove_file(&path).map_err(|e| Error::io(&path, e))?;
             }
             st.entries.remove(rel);
