@@ -425,8 +425,14 @@ fn temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
     let dir = tempfile::tempdir().unwrap();
     assert!(run_file(dir.path(), GOOD, &[]).status.success());
     let out = dir.path().join("o");
+    // Temporaries of files optbench writes (listed in its manifest): a chart, the report.
+    let chart = std::fs::read_dir(out.join("charts"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .find(|n| n.ends_with(".svg"))
+        .unwrap();
     let left = [
-        out.join("charts/.cd.svg.tmp-4242-0"),
+        out.join(format!("charts/.{chart}.tmp-4242-0")),
         out.join(".report.md.tmp-1-3"),
     ];
     for t in &left {
@@ -434,12 +440,16 @@ fn temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
     }
     let keep = out.join("charts/.notes.tmp-x");
     std::fs::write(&keep, "not ours").unwrap();
+    // Of the temporary's form, but of a file optbench did not write: a user's.
+    let users = out.join("charts/.notes.txt.tmp-1-2");
+    std::fs::write(&users, "not ours").unwrap();
     let o = run_file(dir.path(), GOOD, &["--resume"]);
     assert!(o.status.success(), "{}", stderr(&o));
     for t in &left {
         assert!(!t.exists(), "{} is left", t.display());
     }
     assert!(keep.exists(), "a file of another shape is kept");
+    assert!(users.exists(), "a temporary of a file optbench did not write is kept");
     std::fs::write(&left[0], "partial").unwrap();
     assert!(
         optbench(&["report", out.to_str().unwrap()])

@@ -133,15 +133,11 @@ pub fn open(dir: &Path) -> Result<Owned> {
         }
         Holds::Optbench => {
             let entries = crate::manifest::read(dir)?.unwrap_or_default();
-            let owned = crate::manifest::hold(dir, entries)?;
-            crate::io::remove_stale_temporaries(dir);
-            Ok(owned)
+            crate::manifest::hold(dir, entries)
         }
         Holds::Older => {
             adoptable(dir)?;
-            let owned = crate::manifest::hold(dir, older(dir))?;
-            crate::io::remove_stale_temporaries(dir);
-            Ok(owned)
+            crate::manifest::hold(dir, older(dir))
         }
     }
 }

@@ -276,17 +276,24 @@ fn compact(dir: &Path, entries: &Entries) -> Result<File> {
         .map_err(|e| Error::io(&path, e))
 }
 
-/// Holds `dir` with `entries` (reconciled first), its manifest rewritten.
-pub(crate) fn hold(dir: &Path, mut entries: Entries) -> Result<Owned> {
-    reconcile(dir, &mut entries);
-    let log = compact(dir, &entries)?;
+/// Holds `dir` with `entries`: the temporaries an interrupted write left of the files
+/// they list are removed, then they are reconciled and the manifest rewritten.
+pub(crate) fn hold(dir: &Path, entries: Entries) -> Result<Owned> {
     let root = std::path::absolute(dir).map_err(|e| Error::io(dir, e))?;
+    let path = dir.join(MANIFEST_FILE);
+    let log = match OpenOptions::new().append(true).create(true).open(&path) {
+        Ok(f) => f,
+        Err(e) => return Err(Error::io(&path, e)),
+    };
     let open = Arc::new(Open {
         root,
         state: Mutex::new(State { entries, log }),
     });
     registry().push(open.clone());
-    Ok(Owned { open })
+    let owned = Owned { open };
+    crate::io::remove_stale_temporaries(dir);
+    owned.close()?;
+    Ok(owned)
 }
 
 impl Owned {
