@@ -282,6 +282,103 @@ fn compare_out_never_overwrites_a_user_file_nor_follows_a_link() {
     assert_eq!(std::fs::read_to_string(&target).unwrap(), "precious");
 }
 
+/// Item 18: a scenario file named like HTML, and a plugin's ANSI escapes, reach
+/// report.md escaped, as report.html has them.
+#[test]
+fn report_md_carries_no_html_nor_escapes_from_names() {
+    let t = tempfile::tempdir().unwrap();
+    let name = "<img src=x onerror=alert(1)>\u{7}.toml";
+    std::fs::write(
+        t.path().join(name),
+        "start = [0.01, 0.01]\ngoal = [0.038, 0.084]\n\
+         [[obstacles.circles]]\ncentre = [0.03, 0.05]\nradius = 0.01\n",
+    )
+    .unwrap();
+    let file = experiment(
+        t.path(),
+        "path.toml",
+        &format!(
+            "seed = 5\nrepetitions = 2\nout = \"OUT\"\n[budget]\nevaluations = 100\n\
+             [[problems]]\nid = \"path\"\nscenario = \"<img src=x onerror=alert(1)>\\u0007.toml\"\nnop = 20\n\
+             [[optimizers]]\nid = \"random\"\nbatch = 20\n\
+             [report]\nsweeps = false\nioh = false\ndownstream = false\n"
+        ),
+    );
+    ok(&optbench(&["run", &file, "--quiet"]));
+    let md = std::fs::read_to_string(t.path().join("OUT/report.md")).unwrap();
+    assert!(md.contains("&lt;img src=x onerror=alert(1)&gt;"), "{md}");
+    assert!(!md.contains("<img") && !md.contains('\u{7}'), "{md}");
+}
+
+/// Item 18: an error about a 10 MB name is one short line.
+#[test]
+fn an_error_line_is_capped() {
+    let t = tempfile::tempdir().unwrap();
+    let long = "x".repeat(10_000_000);
+    let file = experiment(
+        t.path(),
+        "e.toml",
+        &format!(
+            "repetitions = 1\n[budget]\nevaluations = 10\n[[problems]]\nid = \"{long}\"\n\
+             [[optimizers]]\nid = \"random\"\n"
+        ),
+    );
+    let e = fails(&optbench(&["run", &file, "--quiet"]));
+    assert_eq!(e.lines().count(), 1, "{}", &e[..200]);
+    assert!(e.len() < 2100 && e.contains("more bytes"), "{} bytes", e.len());
+}
+
+/// Item 18: a damaged provenance.json blocks nothing for good: `validate` rebuilds it,
+/// marked, and the report says so.
+#[test]
+fn a_damaged_provenance_is_rebuilt_by_validate_and_marked() {
+    let t = tempfile::tempdir().unwrap();
+    let d = t.path().join("D");
+    ok(&q(&d, &[]));
+    std::fs::write(d.join("provenance.json"), "{\"entries\": [").unwrap();
+    let e = fails(&optbench(&["report", s(&d)]));
+    assert!(e.contains("provenance.json") && e.contains("optbench validate"), "{e}");
+    let e = ok(&optbench(&["validate", s(&d)]));
+    assert!(e.contains("rebuilt"), "{e}");
+    let p: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("provenance.json")).unwrap())
+            .unwrap();
+    assert_eq!(p["entries"].as_array().unwrap().len(), 1);
+    assert!(p["entries"][0]["rebuilt"].as_str().unwrap().contains("not a provenance"));
+    ok(&optbench(&["report", s(&d)]));
+    let md = std::fs::read_to_string(d.join("report.md")).unwrap();
+    assert!(md.contains("**Provenance rebuilt**"), "{md}");
+    ok(&q(&d, &["--resume"]));
+}
+
+/// Item 18: the same problem spelled twice (equal once defaults are filled in).
+#[test]
+fn the_same_problem_spelled_twice_is_refused_naming_both() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("O");
+    let e = fails(&optbench(&[
+        "run",
+        "--problem",
+        "sphere?dim=2",
+        "--problem",
+        "sphere?dim=2&instance=0",
+        "--optimizer",
+        "random",
+        "--reps",
+        "1",
+        "--evals",
+        "10",
+        "--quiet",
+        "--out",
+        s(&out),
+    ]));
+    assert!(
+        e.contains("`sphere?dim=2&instance=0` is the same problem as `sphere?dim=2`"),
+        "{e}"
+    );
+    assert!(!out.join("results.jsonl").exists());
+}
+
 /// One random user entry: a file, a folder or a link to outside the directory, at a path
 /// of a name optbench writes or not.
 #[derive(Debug, Clone)]

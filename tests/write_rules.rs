@@ -103,13 +103,22 @@ fn fresh_removes_everything_the_previous_experiment_wrote() {
     let t = tempfile::tempdir().unwrap();
     let d = t.path().join("D");
     assert!(quick(&d, "sphere?dim=2", &[]).status.success());
-    // A chart and an IOH file of the previous experiment that the new one would not write.
-    std::fs::write(d.join("charts").join("old_problem.svg"), "<svg/>").unwrap();
-    std::fs::create_dir_all(d.join("ioh").join("old")).unwrap();
+    // The charts and IOH files of the previous experiment, which the new one does not write.
+    let old: Vec<std::path::PathBuf> = ["charts", "ioh"]
+        .iter()
+        .flat_map(|sub| std::fs::read_dir(d.join(sub)).unwrap())
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.to_string_lossy().contains("sphere"))
+        .collect();
+    assert!(old.len() >= 2, "{old:?}");
+    // A file of the user's among them stays (optbench did not write it).
+    std::fs::write(d.join("charts").join("mine.svg"), "<svg/>").unwrap();
     let o = quick(&d, "rastrigin?dim=2", &["--fresh"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(!d.join("charts").join("old_problem.svg").exists());
-    assert!(!d.join("ioh").join("old").exists());
+    for p in &old {
+        assert!(!p.exists(), "{} stayed", p.display());
+    }
+    assert!(d.join("charts").join("mine.svg").exists());
     let results = std::fs::read_to_string(d.join("results.jsonl")).unwrap();
     assert!(
         results.lines().all(|l| l.contains("rastrigin")),
