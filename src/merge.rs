@@ -77,7 +77,10 @@ pub fn merge(
     let lock = DirLock::acquire(out)?;
     // What `out` holds already, checked before anything is written: the records of the
     // same experiment, or none.
-    let there = records_there(out, &Experiment::load(&first.join("experiment.toml"), registry)?)?;
+    let there = records_there(
+        out,
+        &Experiment::load(&first.join("experiment.toml"), registry)?,
+    )?;
     let mut input_locks = Vec::new();
     let mut locked: Vec<PathBuf> = Vec::new();
     let mut exp = Experiment::load(&first.join("experiment.toml"), registry)?;

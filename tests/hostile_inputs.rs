@@ -449,7 +449,10 @@ fn temporaries_of_an_interrupted_write_are_removed_by_the_next_run() {
         assert!(!t.exists(), "{} is left", t.display());
     }
     assert!(keep.exists(), "a file of another shape is kept");
-    assert!(users.exists(), "a temporary of a file optbench did not write is kept");
+    assert!(
+        users.exists(),
+        "a temporary of a file optbench did not write is kept"
+    );
     std::fs::write(&left[0], "partial").unwrap();
     assert!(
         optbench(&["report", out.to_str().unwrap()])

@@ -157,7 +157,12 @@ fn report_never_removes_through_a_link_nor_a_user_s_file_in_its_folders() {
         std::fs::rename(&saved, d.join(sub)).unwrap();
     }
     // A user's files inside optbench's folders, of optbench's extensions.
-    let mine = ["charts/mine.svg", "tables/mine.csv", "inputs/mine.toml", "ioh/mine.json"];
+    let mine = [
+        "charts/mine.svg",
+        "tables/mine.csv",
+        "inputs/mine.toml",
+        "ioh/mine.json",
+    ];
     std::fs::create_dir_all(d.join("inputs")).unwrap();
     std::fs::create_dir_all(d.join("ioh")).unwrap();
     for m in mine {
@@ -193,10 +198,24 @@ fn fresh_rerun_of_the_stored_experiment_keeps_its_inputs() {
     let inputs = snapshot(&out.join("inputs"));
     assert_eq!(inputs.len(), 1);
     let stored = out.join("experiment.toml");
-    ok(&optbench(&["run", s(&stored), "--out", s(&out), "--fresh", "--quiet"]));
+    ok(&optbench(&[
+        "run",
+        s(&stored),
+        "--out",
+        s(&out),
+        "--fresh",
+        "--quiet",
+    ]));
     assert_eq!(snapshot(&out.join("inputs")), inputs);
     ok(&optbench(&["validate", s(&out)]));
-    ok(&optbench(&["run", s(&stored), "--out", s(&out), "--resume", "--quiet"]));
+    ok(&optbench(&[
+        "run",
+        s(&stored),
+        "--out",
+        s(&out),
+        "--resume",
+        "--quiet",
+    ]));
 }
 
 /// Item 6: a partial merge into the complete results of the same experiment.
@@ -211,10 +230,24 @@ fn a_partial_merge_never_drops_runs_the_output_holds() {
     );
     let (f, f1) = (t.path().join("F"), t.path().join("F1"));
     ok(&optbench(&["run", &file, "--out", s(&f), "--quiet"]));
-    ok(&optbench(&["run", &file, "--out", s(&f1), "--shard", "1/2", "--quiet"]));
+    ok(&optbench(&[
+        "run",
+        &file,
+        "--out",
+        s(&f1),
+        "--shard",
+        "1/2",
+        "--quiet",
+    ]));
     assert_eq!(lines(&f.join("results.jsonl")), 3);
     let before = std::fs::read(f.join("results.jsonl")).unwrap();
-    let e = fails(&optbench(&["merge", s(&f1), "--out", s(&f), "--allow-partial"]));
+    let e = fails(&optbench(&[
+        "merge",
+        s(&f1),
+        "--out",
+        s(&f),
+        "--allow-partial",
+    ]));
     assert!(e.contains("no input") && e.contains("remove"), "{e}");
     assert_eq!(std::fs::read(f.join("results.jsonl")).unwrap(), before);
     ok(&optbench(&["report", s(&f)]));
@@ -237,7 +270,12 @@ fn plugin_logs_are_where_the_layout_says_and_fresh_keeps_a_user_s_logs() {
     );
     let out = t.path().join("OUT");
     let o = optbench(&["run", &file, "--quiet"]);
-    assert_eq!(o.status.code(), Some(3), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let logs: Vec<_> = std::fs::read_dir(out.join("plugins")).unwrap().collect();
     assert_eq!(logs.len(), 1);
     let log = logs[0].as_ref().unwrap().path();
@@ -250,7 +288,10 @@ fn plugin_logs_are_where_the_layout_says_and_fresh_keeps_a_user_s_logs() {
     std::fs::write(out.join("logs/mine.log"), "mine").unwrap();
     ok(&q(&out, &["--fresh"]));
     assert!(!log.exists(), "the previous experiment's plugin log stayed");
-    assert_eq!(std::fs::read_to_string(out.join("logs/mine.log")).unwrap(), "mine");
+    assert_eq!(
+        std::fs::read_to_string(out.join("logs/mine.log")).unwrap(),
+        "mine"
+    );
 }
 
 /// Item 7: `compare --out` writes only into a new directory or its own, never over a
@@ -272,7 +313,10 @@ fn compare_out_never_overwrites_a_user_file_nor_follows_a_link() {
     std::fs::create_dir_all(&u).unwrap();
     std::fs::write(u.join("compare.md"), "my notes").unwrap();
     fails(&compare(&u));
-    assert_eq!(std::fs::read_to_string(u.join("compare.md")).unwrap(), "my notes");
+    assert_eq!(
+        std::fs::read_to_string(u.join("compare.md")).unwrap(),
+        "my notes"
+    );
     let target = t.path().join("target.json");
     std::fs::write(&target, "precious").unwrap();
     std::fs::remove_file(c.join("compare.json")).unwrap();
@@ -297,12 +341,10 @@ fn report_md_carries_no_html_nor_escapes_from_names() {
     let file = experiment(
         t.path(),
         "path.toml",
-        &format!(
-            "seed = 5\nrepetitions = 2\nout = \"OUT\"\n[budget]\nevaluations = 100\n\
-             [[problems]]\nid = \"path\"\nscenario = \"<img src=x onerror=alert(1)>\\u0007.toml\"\nnop = 20\n\
-             [[optimizers]]\nid = \"random\"\nbatch = 20\n\
-             [report]\nsweeps = false\nioh = false\ndownstream = false\n"
-        ),
+        "seed = 5\nrepetitions = 2\nout = \"OUT\"\n[budget]\nevaluations = 100\n\
+         [[problems]]\nid = \"path\"\nscenario = \"<img src=x onerror=alert(1)>\\u0007.toml\"\nnop = 20\n\
+         [[optimizers]]\nid = \"random\"\nbatch = 20\n\
+         [report]\nsweeps = false\nioh = false\ndownstream = false\n",
     );
     ok(&optbench(&["run", &file, "--quiet"]));
     let md = std::fs::read_to_string(t.path().join("OUT/report.md")).unwrap();
@@ -325,7 +367,11 @@ fn an_error_line_is_capped() {
     );
     let e = fails(&optbench(&["run", &file, "--quiet"]));
     assert_eq!(e.lines().count(), 1, "{}", &e[..200]);
-    assert!(e.len() < 2100 && e.contains("more bytes"), "{} bytes", e.len());
+    assert!(
+        e.len() < 2100 && e.contains("more bytes"),
+        "{} bytes",
+        e.len()
+    );
 }
 
 /// Item 18: a damaged provenance.json blocks nothing for good: `validate` rebuilds it,
@@ -337,14 +383,21 @@ fn a_damaged_provenance_is_rebuilt_by_validate_and_marked() {
     ok(&q(&d, &[]));
     std::fs::write(d.join("provenance.json"), "{\"entries\": [").unwrap();
     let e = fails(&optbench(&["report", s(&d)]));
-    assert!(e.contains("provenance.json") && e.contains("optbench validate"), "{e}");
+    assert!(
+        e.contains("provenance.json") && e.contains("optbench validate"),
+        "{e}"
+    );
     let e = ok(&optbench(&["validate", s(&d)]));
     assert!(e.contains("rebuilt"), "{e}");
     let p: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("provenance.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(d.join("provenance.json")).unwrap()).unwrap();
     assert_eq!(p["entries"].as_array().unwrap().len(), 1);
-    assert!(p["entries"][0]["rebuilt"].as_str().unwrap().contains("not a provenance"));
+    assert!(
+        p["entries"][0]["rebuilt"]
+            .as_str()
+            .unwrap()
+            .contains("not a provenance")
+    );
     ok(&optbench(&["report", s(&d)]));
     let md = std::fs::read_to_string(d.join("report.md")).unwrap();
     assert!(md.contains("**Provenance rebuilt**"), "{md}");
@@ -428,7 +481,8 @@ fn user_entry() -> impl Strategy<Value = UserEntry> {
 /// out), the links pointing at `outside`.
 fn place(dir: &Path, entries: &[UserEntry], outside: &Path) {
     for e in entries {
-        let (rel, make): (&str, Box<dyn Fn(&Path) -> std::io::Result<()>>) = match e {
+        type Make<'a> = Box<dyn Fn(&Path) -> std::io::Result<()> + 'a>;
+        let (rel, make): (&str, Make<'_>) = match e {
             UserEntry::File(p, b) => (p, Box::new(move |at| std::fs::write(at, b))),
             UserEntry::Dir(p) => (p, Box::new(|at| std::fs::create_dir(at))),
             UserEntry::Link(p) => (p, Box::new(|at| std::os::unix::fs::symlink(outside, at))),
@@ -458,7 +512,12 @@ fn place(dir: &Path, entries: &[UserEntry], outside: &Path) {
 fn untouched(before: &BTreeMap<PathBuf, Vec<u8>>, dir: &Path, step: &str) {
     let now = snapshot(dir);
     for (path, bytes) in before {
-        assert_eq!(now.get(path), Some(bytes), "{step}: {} changed", path.display());
+        assert_eq!(
+            now.get(path),
+            Some(bytes),
+            "{step}: {} changed",
+            path.display()
+        );
     }
 }
 

@@ -161,15 +161,28 @@ fn adoptable(dir: &Path) -> Result<()> {
     let grid = match crate::grid::Grid::read(dir) {
         Ok(g) => g,
         Err(e) => {
-            let name = if dir.join(RESULTS_FILE).exists() { RESULTS_FILE } else { GRID_FILE };
-            return Err(not(name, format!(" (no manifest, and no readable grid to check it: {})", brief(&e))));
+            let name = if dir.join(RESULTS_FILE).exists() {
+                RESULTS_FILE
+            } else {
+                GRID_FILE
+            };
+            return Err(not(
+                name,
+                format!(
+                    " (no manifest, and no readable grid to check it: {})",
+                    brief(&e)
+                ),
+            ));
         }
     };
     match crate::grid::read_checked(&dir.join(RESULTS_FILE), &grid) {
         Ok(_) => Ok(()),
         Err(e) => Err(not(
             RESULTS_FILE,
-            format!(" (no manifest, and it does not check against its grid: {})", brief(&e)),
+            format!(
+                " (no manifest, and it does not check against its grid: {})",
+                brief(&e)
+            ),
         )),
     }
 }
@@ -282,8 +295,14 @@ mod tests {
             .collect();
         left.sort();
         assert_eq!(left, [MARKER_FILE, MANIFEST_FILE, "charts", "logs"]);
-        assert_eq!(fs::read_to_string(d.path().join("charts/mine.svg")).unwrap(), "mine");
-        assert_eq!(fs::read_to_string(d.path().join("logs/a.log")).unwrap(), "mine");
+        assert_eq!(
+            fs::read_to_string(d.path().join("charts/mine.svg")).unwrap(),
+            "mine"
+        );
+        assert_eq!(
+            fs::read_to_string(d.path().join("logs/a.log")).unwrap(),
+            "mine"
+        );
         // And a user's file is never written over, nor through a link.
         let e = crate::io::write_atomic(&d.path().join("charts/mine.svg"), b"x").unwrap_err();
         assert!(e.to_string().contains("did not write"), "{e}");
@@ -296,7 +315,9 @@ mod tests {
         fs::write(d.path().join("experiment.toml"), "").unwrap();
         fs::write(d.path().join(".optbench.lock"), "").unwrap();
         assert_eq!(holds(d.path()).unwrap(), Holds::Older);
-        let e = claim(d.path(), "report", false, &[]).unwrap_err().to_string();
+        let e = claim(d.path(), "report", false, &[])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("grid"), "{e}");
         assert!(!d.path().join(MARKER_FILE).exists());
         assert!(!d.path().join(MANIFEST_FILE).exists());

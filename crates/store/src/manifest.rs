@@ -332,8 +332,11 @@ impl Owned {
             .filter_map(|p| std::path::absolute(p).ok())
             .collect();
         let mut st = self.open.state();
-        let listed: Vec<(String, Entry)> =
-            st.entries.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+        let listed: Vec<(String, Entry)> = st
+            .entries
+            .iter()
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect();
         for (rel, _) in listed.iter().filter(|(_, e)| *e != Entry::Dir) {
             let path = root.join(rel);
             if keep.contains(&path) {
@@ -405,7 +408,10 @@ pub(crate) fn before_write(path: &Path) -> Result<()> {
         return Ok(());
     };
     if rel.is_empty() {
-        return Err(Error::invalid(path, "is the results directory itself, not a file"));
+        return Err(Error::invalid(
+            path,
+            "is the results directory itself, not a file",
+        ));
     }
     if bookkeeping(&rel) {
         return Ok(());
@@ -434,7 +440,12 @@ pub(crate) fn before_write(path: &Path) -> Result<()> {
     match fs::symlink_metadata(path) {
         Err(_) => {}
         Ok(m) if m.file_type().is_symlink() => return Err(linked(path)),
-        Ok(m) if m.is_file() && matches!(st.entries.get(&rel), Some(Entry::File { .. } | Entry::Pending)) => {}
+        Ok(m)
+            if m.is_file()
+                && matches!(
+                    st.entries.get(&rel),
+                    Some(Entry::File { .. } | Entry::Pending)
+                ) => {}
         Ok(_) => return Err(not_ours(path, "was not written by optbench")),
     }
     lines.push_str(&line("+", &rel));
@@ -473,7 +484,10 @@ pub fn remove(path: &Path) -> Result<bool> {
         return Ok(false);
     };
     let mut st = open.state();
-    let listed = matches!(st.entries.get(&rel), Some(Entry::File { .. } | Entry::Pending));
+    let listed = matches!(
+        st.entries.get(&rel),
+        Some(Entry::File { .. } | Entry::Pending)
+    );
     let file = fs::symlink_metadata(path).is_ok_and(|m| m.is_file());
     if !listed || !file || through_link(&open.root, &rel) {
         return Ok(false);
@@ -532,9 +546,16 @@ mod tests {
         .into_iter()
         .collect();
         assert_eq!(e, want);
-        fs::write(d.path().join(MANIFEST_FILE), format!("{HEADER}\n+ \"../x\"\n")).unwrap();
+        fs::write(
+            d.path().join(MANIFEST_FILE),
+            format!("{HEADER}\n+ \"../x\"\n"),
+        )
+        .unwrap();
         let err = read(d.path()).unwrap_err().to_string();
-        assert!(err.contains(":2:") && err.contains("does not parse"), "{err}");
+        assert!(
+            err.contains(":2:") && err.contains("does not parse"),
+            "{err}"
+        );
     }
 
     #[test]
