@@ -432,6 +432,47 @@ fn the_same_problem_spelled_twice_is_refused_naming_both() {
     assert!(!out.join("results.jsonl").exists());
 }
 
+/// A `kill -9` at any point of a run (records, validation, report) leaves a directory
+/// optbench still owns: the next `--resume` finishes it, and its manifest then lists
+/// every file and folder in it.
+#[test]
+fn a_kill_at_any_point_leaves_a_directory_optbench_still_owns() {
+    let t = tempfile::tempdir().unwrap();
+    let file = experiment(
+        t.path(),
+        "e.toml",
+        "seed = 2\nrepetitions = 4\n[budget]\nevaluations = 3000\n\
+         [[problems]]\nid = \"sphere\"\ndim = 3\n[[problems]]\nid = \"rastrigin\"\ndim = 3\n\
+         [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+    );
+    for delay in [5u64, 15, 30, 50, 80, 110, 150, 200, 250, 300, 350] {
+        let out = t.path().join(format!("K{delay}"));
+        let mut child = Command::new(BIN)
+            .args(["run", &file, "--out", s(&out), "--quiet"])
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(delay));
+        let _ = child.kill();
+        let _ = child.wait();
+        ok(&optbench(&[
+            "run",
+            &file,
+            "--out",
+            s(&out),
+            "--resume",
+            "--quiet",
+        ]));
+        let manifest = std::fs::read_to_string(out.join(".optbench-manifest")).unwrap();
+        for rel in snapshot(&out).keys() {
+            assert!(
+                optbench_wrote(&out, rel),
+                "after a kill at {delay} ms: {} is not in the manifest:\n{manifest}",
+                rel.display()
+            );
+        }
+    }
+}
+
 /// One random user entry: a file, a folder or a link to outside the directory, at a path
 /// of a name optbench writes or not.
 #[derive(Debug, Clone)]

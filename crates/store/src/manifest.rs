@@ -521,9 +521,11 @@ pub fn held(dir: &Path) -> bool {
     find(dir).is_some()
 }
 
-/// Whether the manifest of a held directory lists `path` (a file or folder).
+/// Whether the manifest of a held directory lists `path` (a file or folder), or it is
+/// the directory's bookkeeping (the marker, the manifest).
 pub(crate) fn is_listed(path: &Path) -> bool {
-    find(path).is_some_and(|(open, rel)| open.state().entries.contains_key(&rel))
+    find(path)
+        .is_some_and(|(open, rel)| bookkeeping(&rel) || open.state().entries.contains_key(&rel))
 }
 
 #[cfg(test)]
