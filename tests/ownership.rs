@@ -117,6 +117,31 @@ fn a_user_folder_of_optbench_names_is_never_taken_as_optbench_s() {
     assert_eq!(snapshot(&v), before);
 }
 
+/// A directory an older optbench wrote (no manifest) is adopted when its records check
+/// against its own grid, and its files are then optbench's; otherwise refused, untouched.
+#[test]
+fn an_older_directory_is_adopted_only_when_its_records_check_against_its_grid() {
+    let t = tempfile::tempdir().unwrap();
+    let (old, bad) = (t.path().join("OLD"), t.path().join("BAD"));
+    for d in [&old, &bad] {
+        ok(&q(d, &[]));
+        std::fs::remove_file(d.join(".optbench-manifest")).unwrap();
+    }
+    ok(&optbench(&["report", s(&old)]));
+    assert!(old.join(".optbench-manifest").is_file());
+    ok(&q(&old, &["--fresh"]));
+    // Another experiment's record: the directory is not adopted, and nothing is written.
+    let line = std::fs::read_to_string(bad.join("results.jsonl")).unwrap();
+    let edited = line.replacen("\"rep\":0", "\"rep\":7", 1);
+    std::fs::write(bad.join("results.jsonl"), edited).unwrap();
+    let before = snapshot(&bad);
+    for extra in [&["--resume"][..], &["--fresh"]] {
+        let e = fails(&q(&bad, extra));
+        assert!(e.contains("results.jsonl") && e.contains("grid"), "{e}");
+        assert_eq!(snapshot(&bad), before);
+    }
+}
+
 /// Item 3: a run that fails in such a folder writes nothing there and advises nothing
 /// that would delete the user's files.
 #[test]
