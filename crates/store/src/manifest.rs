@@ -31,7 +31,7 @@
 //! (a full disk) is ignored: its file was never created, since the write stopped there.
 
 use crate::error::{Error, Result};
-use crate::layout::{LOCK_FILE, MANIFEST_FILE, MARKER_FILE};
+use crate::layout::{MANIFEST_FILE, MARKER_FILE};
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::fs::{self, File, OpenOptions};
@@ -394,7 +394,7 @@ fn find(path: &Path) -> Option<(Arc<Open>, String)> {
 /// The names at the top of a results directory that are optbench's own bookkeeping:
 /// written by the store itself, never listed.
 fn bookkeeping(rel: &str) -> bool {
-    [MARKER_FILE, MANIFEST_FILE, LOCK_FILE].contains(&rel)
+    [MARKER_FILE, MANIFEST_FILE].contains(&rel)
 }
 
 /// Before writing `path`: under a held directory, refuses a path that holds what
@@ -410,7 +410,7 @@ pub(crate) fn before_write(path: &Path) -> Result<()> {
     if rel.is_empty() {
         return Err(Error::invalid(
             path,
-            "is the results directory itself, not a file",
+            "is not a file inside the results directory (its path must be plain names below it)",
         ));
     }
     if bookkeeping(&rel) {
