@@ -200,6 +200,51 @@ fn report_never_removes_through_a_link_nor_a_user_s_file_in_its_folders() {
     }
 }
 
+/// The manifest's paths agree with a relative `--out`: every chart and table the report
+/// links is there after `run` and after `report` (none taken for stale).
+#[test]
+fn a_relative_out_keeps_every_chart_and_table_the_report_links() {
+    let t = tempfile::tempdir().unwrap();
+    let run = |args: &[&str]| {
+        Command::new(BIN)
+            .current_dir(t.path())
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    ok(&run(&[
+        "run",
+        "--problem",
+        "sphere?dim=2",
+        "--optimizer",
+        "random",
+        "--reps",
+        "2",
+        "--evals",
+        "20",
+        "--quiet",
+        "--out",
+        "R",
+    ]));
+    for step in ["run", "report"] {
+        if step == "report" {
+            ok(&run(&["report", "R"]));
+        }
+        let md = std::fs::read_to_string(t.path().join("R/report.md")).unwrap();
+        let linked: Vec<&str> = md
+            .split(['(', ')'])
+            .filter(|p| p.starts_with("charts/") || p.starts_with("tables/"))
+            .collect();
+        assert!(linked.len() >= 4, "{md}");
+        for l in linked {
+            assert!(
+                t.path().join("R").join(l).is_file(),
+                "{step}: {l} is missing"
+            );
+        }
+    }
+}
+
 /// Item 5: rerunning the stored experiment with `--fresh` keeps the input copies it reads.
 #[test]
 fn fresh_rerun_of_the_stored_experiment_keeps_its_inputs() {

@@ -501,18 +501,20 @@ pub fn remove(path: &Path) -> Result<bool> {
 }
 
 /// The files the manifest of the held directory containing `dir` lists directly in
-/// `dir` (the report's earlier charts); none under no held directory.
+/// `dir` (the report's earlier charts), as paths `dir.join(name)`; none under no held
+/// directory.
 pub fn listed_in(dir: &Path) -> Vec<PathBuf> {
     let Some((open, rel)) = find(dir) else {
         return Vec::new();
     };
     let st = open.state();
+    // Spelled from `dir` as given (relative or not), as the caller's own paths are.
     st.entries
         .iter()
         .filter(|(k, e)| {
             **e != Entry::Dir && Path::new(k.as_str()).parent() == Some(Path::new(&rel))
         })
-        .map(|(k, _)| open.root.join(k))
+        .filter_map(|(k, _)| Some(dir.join(Path::new(k.as_str()).file_name()?)))
         .collect()
 }
 
