@@ -10,8 +10,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// `run $Q --out OUT` plus `extra`: a quick sphere run (the issue's `Q`).
-fn q(out: &Path, extra: &[&str]) -> Output {
+/// The arguments of `run $Q --out OUT` plus `extra`: a quick sphere run (the issue's `Q`).
+fn q_args<'a>(out: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
     let mut args = vec![
         "run",
         "--problem",
@@ -24,10 +24,15 @@ fn q(out: &Path, extra: &[&str]) -> Output {
         "20",
         "--quiet",
         "--out",
-        out.to_str().unwrap(),
+        out,
     ];
     args.extend_from_slice(extra);
-    optbench(&args)
+    args
+}
+
+/// `run $Q --out OUT` plus `extra`.
+fn q(out: &Path, extra: &[&str]) -> Output {
+    optbench(&q_args(s(out), extra))
 }
 
 fn s(p: &Path) -> &str {
@@ -212,20 +217,7 @@ fn a_relative_out_keeps_every_chart_and_table_the_report_links() {
             .output()
             .unwrap()
     };
-    ok(&run(&[
-        "run",
-        "--problem",
-        "sphere?dim=2",
-        "--optimizer",
-        "random",
-        "--reps",
-        "2",
-        "--evals",
-        "20",
-        "--quiet",
-        "--out",
-        "R",
-    ]));
+    ok(&run(&q_args("R", &[])));
     for step in ["run", "report"] {
         if step == "report" {
             ok(&run(&["report", "R"]));
