@@ -67,13 +67,13 @@ pub struct RunOutcome {
 /// invalid setting, a file that cannot be written.
 pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Result<RunOutcome> {
     let lock = DirLock::acquire(exp.out())?;
-    let summary = runs(exp, options, &lock)?;
+    let (owned, summary) = runs(exp, options, &lock)?;
     let notes = summary.notice.iter().cloned().collect();
     let finished = match options.shard {
         Some(_) => None,
         None => Some(finish(registry, exp, &summary.records, options.threads)?),
     };
-    claim::finish(exp.out())?;
+    claim::finish(&owned)?;
     Ok(RunOutcome {
         summary,
         finished,
@@ -90,18 +90,24 @@ pub fn run(registry: &Registry, exp: &Experiment, options: &RunOptions) -> Resul
 /// As [`run`].
 pub fn run_records(exp: &Experiment, options: &RunOptions) -> Result<RunSummary> {
     let lock = DirLock::acquire(exp.out())?;
-    let summary = runs(exp, options, &lock)?;
-    claim::finish(exp.out())?;
+    let (owned, summary) = runs(exp, options, &lock)?;
+    claim::finish(&owned)?;
     Ok(summary)
 }
 
-/// The one way into the runner: the rule of what may be written to (see
-/// `optbench_store::claim`) under the directory's lock (taken first: it writes nothing),
-/// the temporaries of an interrupted write removed, then the runs.
-fn runs(exp: &Experiment, options: &RunOptions, lock: &DirLock) -> Result<RunSummary> {
-    claim::claim(exp.out(), "run", options.fresh)?;
-    optbench_store::io::remove_stale_temporaries(exp.out());
-    Runner::from(options.clone()).run_locked(exp, lock)
+/// The one way into the runner: under the directory's lock (taken first: it writes
+/// nothing), the rule of what may be written to (see `optbench_store::claim`), then the
+/// runs. `--fresh` keeps the input copies the new run reads (rerunning
+/// `OUT/experiment.toml`).
+fn runs(
+    exp: &Experiment,
+    options: &RunOptions,
+    lock: &DirLock,
+) -> Result<(optbench_store::manifest::Owned, RunSummary)> {
+    let keep: Vec<&Path> = exp.inputs().iter().map(|f| f.path.as_path()).collect();
+    let owned = claim::claim(exp.out(), "run", options.fresh, &keep)?;
+    let summary = Runner::from(options.clone()).run_locked(exp, lock)?;
+    Ok((owned, summary))
 }
 
 /// The last step of run, merge and validate: the validation stage on the finished set
@@ -194,12 +200,25 @@ pub fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Resu
     let _lock = DirLock::acquire(dir)?;
     let layout = ResultsDir::new(dir);
     let exp = Experiment::load(&layout.experiment(), registry)?.with_out(dir);
-    claim::claim(dir, "validate", false)?;
+    let owned = claim::claim(dir, "validate", false, &[])?;
     let grid = exp.grid();
     let (records, mut notes) = checked_records(dir, grid)?;
+    let session = optbench_store::provenance::Session::begin(
+        "validate",
+        None,
+        threads.unwrap_or(1),
+        &registry.producer("optbench"),
+    );
+    if let Some(reason) = optbench_store::provenance::Provenance::rebuild(dir, session)? {
+        notes.push(format!(
+            "warning: {}: was damaged ({reason}); rebuilt, marked `rebuilt`: the sessions \
+             that wrote the records are unknown",
+            ResultsDir::new(dir).provenance().display()
+        ));
+    }
     grid.write(dir)?;
     let mut done = finish(registry, &exp, &records, threads)?;
-    claim::finish(dir)?;
+    claim::finish(&owned)?;
     notes.append(&mut done.notes);
     done.notes = notes;
     Ok(done)
@@ -221,19 +240,10 @@ pub fn report(
 ) -> Result<(Rendered, Vec<String>)> {
     let _lock = DirLock::acquire(dir)?;
     let mut notes = Vec::new();
-    match (claim::holds(dir)?, Marker::read(dir)) {
-        (claim::Holds::Foreign(name), None) => {
-            return Err(optbench_store::Error::invalid(
-                dir,
-                format!(
-                    "holds `{}` and is not a results directory optbench wrote; report only \
-                     into one",
-                    name.to_string_lossy()
-                ),
-            )
-            .into());
-        }
-        (_, Some(Marker::Writing(command))) if command == "merge" => {
+    // Refuses a directory that is not optbench's (naming a file it did not write).
+    let owned = claim::open(dir)?;
+    match Marker::read(dir) {
+        Some(Marker::Writing(command)) if command == "merge" => {
             return Err(optbench_store::Error::invalid(
                 dir,
                 "an interrupted `merge` left it incomplete (its validation and report may be \
@@ -241,7 +251,7 @@ pub fn report(
             )
             .into());
         }
-        (_, Some(Marker::Writing(command))) => notes.push(format!(
+        Some(Marker::Writing(command)) => notes.push(format!(
             "warning: an interrupted `{command}` wrote this directory last; the report covers \
              what it finished (`optbench run FILE --resume` or `optbench validate DIR` completes it)"
         )),
@@ -270,6 +280,7 @@ pub fn report(
     let validation = optbench_store::validation::read(&layout.validation())?;
     notes.extend(validation.notes.iter().map(|n| format!("warning: {n}")));
     let rendered = render(registry, dir, &records, &validation, &settings)?;
+    owned.close()?;
     notes.extend(rendered.warnings.iter().map(|w| format!("warning: {w}")));
     Ok((rendered, notes))
 }
@@ -288,7 +299,7 @@ pub fn merge(
 ) -> Result<(Merged, Finished)> {
     let merged = crate::merge::merge(dirs, out, registry, allow_partial, producer)?;
     let finished = finish(registry, &merged.experiment, &merged.records, None)?;
-    claim::finish(out)?;
+    claim::finish(&merged.owned)?;
     Ok((merged, finished))
 }
 

@@ -307,7 +307,7 @@ impl Runner {
             return Ok(empty);
         }
         if self.options.fresh {
-            std::fs::remove_file(results).map_err(|e| Error::io(results, e))?;
+            optbench_store::manifest::remove(results)?;
             return Ok(empty);
         }
         if let Some(change) = plugin_change(&records, exp) {
