@@ -94,7 +94,8 @@ enum Command {
         #[arg(long = "problem", value_name = "ID", value_delimiter = ',')]
         problems: Vec<String>,
     },
-    /// Compare two results directories run group by run group (rank-sum, Holm, A12):
+    /// Compare two results directories run group by run group (paired signed-rank on
+    /// equal seeds, else rank-sum; Holm; a margin of equivalence; failed runs counted):
     /// exit 0 when NEW is nowhere worse than BASE, 4 when it is worse somewhere.
     Compare {
         /// The baseline results directory.
@@ -104,6 +105,14 @@ enum Command {
         /// Significance level after Holm's correction.
         #[arg(long, default_value_t = 0.05, value_parser = finite_number)]
         alpha: f64,
+        /// Margin of equivalence on the relative difference of the median scores: within
+        /// it NEW and BASE are "equivalent", whatever the p-value.
+        #[arg(long, default_value_t = 0.01, value_parser = finite_number)]
+        margin: f64,
+        /// Compare despite these differences, stated in the summary: budget, seeds,
+        /// inputs, partial (comma-separated or repeated).
+        #[arg(long, value_name = "WHAT", value_delimiter = ',')]
+        allow: Vec<String>,
         /// Write compare.md and compare.json here instead of printing the Markdown.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -409,8 +418,17 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             base,
             new,
             alpha,
+            margin,
+            allow,
             out,
-        } => compare(&base, &new, alpha, out.as_deref()),
+        } => crate::compare::Allow::parse(&allow).and_then(|allow| {
+            let options = crate::compare::Options {
+                alpha,
+                margin,
+                allow,
+            };
+            compare(&base, &new, &options, out.as_deref())
+        }),
         Command::Track {
             point,
             phi_d,
@@ -648,9 +666,14 @@ fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<(
     Ok(())
 }
 
-/// `optbench report DIR`.
-fn compare(base: &Path, new: &Path, alpha: f64, out: Option<&Path>) -> Result<Exit> {
-    let c = crate::compare::compare(base, new, alpha)?;
+/// `optbench compare BASE NEW`.
+fn compare(
+    base: &Path,
+    new: &Path,
+    options: &crate::compare::Options,
+    out: Option<&Path>,
+) -> Result<Exit> {
+    let c = crate::compare::compare(base, new, options)?;
     match out {
         Some(dir) => {
             for f in crate::compare::write(&c, dir)? {

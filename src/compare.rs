@@ -4,28 +4,47 @@
 //! The runs of the two directories are matched by problem (label, and view when the
 //! experiment has views) and optimiser label; when each directory holds exactly one
 //! optimiser, those two are compared with each other whatever their labels. For every
-//! (problem, optimiser) in both: the two medians of the final values, the change, the
-//! Wilcoxon rank-sum test of NEW against BASE with Holm's correction over all the
-//! comparisons, `A12` (the probability that a NEW run ends lower than a BASE run) and a
-//! verdict at `alpha`: **better** (Holm p < alpha and A12 > 0.5), **worse** (Holm p <
-//! alpha and A12 < 0.5), else **no significant difference**. Lower is better.
+//! (problem, optimiser) in both:
+//!
+//! - the runs that **failed** on each side; more failed runs in NEW is **worse**, whatever
+//!   the finished runs say;
+//! - the score of each finished run: its precision `f - f_opt` (floored at 1e-8) where the
+//!   optimum is known, else its final value ([`stats::precision`]); the medians and the
+//!   **effect** `(new - base) / max(|new|, |base|)` of the two medians
+//!   ([`stats::relative_difference`]);
+//! - a test of NEW against BASE: the **paired** Wilcoxon signed-rank test on the runs of
+//!   equal seed when both groups ran the same seeds (same labels and master seed), else the
+//!   Wilcoxon rank-sum test; Holm's correction over all the comparisons;
+//! - a verdict at `alpha` and `margin` ([`Verdict::of`]): **equivalent** when the effect
+//!   is within the margin, **better** or **worse** when it is beyond and the test is
+//!   significant in that direction, else **undecided**. Lower is better.
+//!
+//! Before any test the two directories are checked: a directory locked by a writer (a run
+//! in progress) or left by an interrupted `merge` is refused; one an interrupted command
+//! left, one with fewer records than its grid or a torn last line is refused unless
+//! [`Allow::partial`]; a difference of master seed, budget or input files is refused
+//! unless allowed ([`Allow`]), and then stated. Reading and matching are linear in the
+//! number of runs and groups.
 //!
 //! ```no_run
 //! # fn main() -> optbench::Result<()> {
-//! let c = optbench::compare::compare("runs/main".as_ref(), "runs/branch".as_ref(), 0.05)?;
+//! let options = optbench::compare::Options::default();
+//! let c = optbench::compare::compare("runs/main".as_ref(), "runs/branch".as_ref(), &options)?;
 //! print!("{}", c.markdown());
 //! std::process::exit(if c.any_worse() { 4 } else { 0 });
 //! # }
 //! ```
 
 use crate::error::{Error, Result};
-use optbench_stats::{self as stats, RankSumMethod};
+use optbench_stats::{self as stats, RankSumMethod, SignedRankMethod};
+pub use optbench_stats::Verdict;
 use optbench_store::best::final_value;
 use optbench_store::grid::{Grid, read_checked};
-use optbench_store::layout::ResultsDir;
+use optbench_store::layout::{Marker, ResultsDir};
+use optbench_store::lock::DirLock;
 use optbench_store::record::{RunRecord, Status};
 use serde::Serialize;
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -34,25 +53,69 @@ pub const MARKDOWN_FILE: &str = "compare.md";
 /// The JSON file beside [`MARKDOWN_FILE`].
 pub const JSON_FILE: &str = "compare.json";
 
-/// What NEW is, relative to BASE, on one (problem, optimiser).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Verdict {
-    /// Significantly lower final values.
-    Better,
-    /// Significantly higher final values.
-    Worse,
-    /// No significant difference at alpha.
-    NoSignificantDifference,
+/// What a comparison may go ahead despite (`--allow budget,seeds,inputs,partial`); each
+/// allowed difference is stated in the summary.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Allow {
+    /// Different budgets of matched groups.
+    pub budget: bool,
+    /// Different master seeds.
+    pub seeds: bool,
+    /// Different input files.
+    pub inputs: bool,
+    /// A directory an interrupted command left, or with fewer records than its grid.
+    pub partial: bool,
 }
 
-impl Verdict {
-    /// The verdict as the summary writes it.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Verdict::Better => "better",
-            Verdict::Worse => "worse",
-            Verdict::NoSignificantDifference => "no significant difference",
+impl Allow {
+    /// The names `--allow` takes.
+    pub const NAMES: [&'static str; 4] = ["budget", "seeds", "inputs", "partial"];
+
+    /// Parses `--allow` values.
+    ///
+    /// # Errors
+    /// A name that is not one of [`Allow::NAMES`].
+    pub fn parse(names: &[String]) -> Result<Allow> {
+        let mut a = Allow::default();
+        for n in names {
+            match n.trim() {
+                "budget" => a.budget = true,
+                "seeds" => a.seeds = true,
+                "inputs" => a.inputs = true,
+                "partial" => a.partial = true,
+                other => {
+                    return Err(Error::Experiment {
+                        file: "<command line>".into(),
+                        message: format!(
+                            "--allow {other}: allowed: {}",
+                            Allow::NAMES.join(", ")
+                        ),
+                    });
+                }
+            }
+        }
+        Ok(a)
+    }
+}
+
+/// How to compare.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Options {
+    /// The significance level after Holm's correction, in (0, 1). Default 0.05.
+    pub alpha: f64,
+    /// The margin of the effect (the relative difference of the median scores) within
+    /// which NEW and BASE are equivalent, finite and >= 0. Default 0.01.
+    pub margin: f64,
+    /// What the comparison may go ahead despite.
+    pub allow: Allow,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            alpha: 0.05,
+            margin: 0.01,
+            allow: Allow::default(),
         }
     }
 }
@@ -65,6 +128,35 @@ pub enum Matching {
     ByLabel,
     /// Each directory holds one optimiser: those two against each other.
     SingleOptimizer,
+}
+
+/// The test behind a [`Comparison`]'s p-value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Test {
+    /// The paired Wilcoxon signed-rank test on the runs of equal seed, by its method.
+    SignedRank(SignedRankMethod),
+    /// The Wilcoxon rank-sum test, by its method.
+    RankSum(RankSumMethod),
+    /// No test: a side has no finished run, or every pair is equal (p = 1).
+    None,
+}
+
+impl Test {
+    /// The test as the summary names it.
+    pub fn name(self) -> String {
+        let m = |m: &str| m.to_owned();
+        match self {
+            Test::SignedRank(SignedRankMethod::Exact) => m("paired signed-rank (exact)"),
+            Test::SignedRank(SignedRankMethod::Permutation) => {
+                m("paired signed-rank (sign flips)")
+            }
+            Test::SignedRank(SignedRankMethod::Normal) => m("paired signed-rank (normal)"),
+            Test::RankSum(RankSumMethod::Exact) => m("rank-sum (exact)"),
+            Test::RankSum(RankSumMethod::Normal) => m("rank-sum (normal)"),
+            Test::None => m("none"),
+        }
+    }
 }
 
 /// One compared (problem, optimiser).
@@ -80,23 +172,34 @@ pub struct Comparison {
     pub base_runs: usize,
     /// Finished runs in NEW.
     pub new_runs: usize,
-    /// Median final value in BASE (`+inf`: no finite value).
+    /// Failed runs in BASE.
+    pub base_failed: usize,
+    /// Failed runs in NEW.
+    pub new_failed: usize,
+    /// What the runs are scored by: `"precision"` (`f - f_opt`, floored at 1e-8) or
+    /// `"value"` (no known optimum).
+    pub score: &'static str,
+    /// Median score in BASE (`+inf`: no finite value or no finished run).
     pub base_median: f64,
-    /// Median final value in NEW.
+    /// Median score in NEW.
     pub new_median: f64,
-    /// `new_median - base_median` (negative: NEW lower).
-    pub change: f64,
-    /// Mann-Whitney U of NEW against BASE.
-    pub u: f64,
-    /// Two-sided p of the rank-sum test.
+    /// `(new - base) / max(|new|, |base|)` of the medians (negative: NEW lower).
+    pub effect: f64,
+    /// The test.
+    pub test: Test,
+    /// Pairs of equal seed the paired test used (0 for the rank-sum test).
+    pub pairs: usize,
+    /// Two-sided p of the test (1 without one).
     pub p: f64,
-    /// Exact or normal.
-    pub method: RankSumMethod,
     /// p after Holm's correction over every comparison.
     pub p_holm: f64,
-    /// The probability that a NEW run ends lower than a BASE run (ties half).
+    /// Whether the test sees NEW tending lower (paired: W- > W+; else A12 > 0.5).
+    pub new_lower: bool,
+    /// The probability that a NEW run ends lower than a BASE run (ties half; 0.5 without
+    /// finished runs on a side).
     pub a12_new_better: f64,
-    /// The verdict at alpha.
+    /// The verdict at alpha and the margin ([`Verdict::Worse`] too when NEW has more
+    /// failed runs).
     pub verdict: Verdict,
 }
 
@@ -109,8 +212,15 @@ pub struct CompareReport {
     pub new: PathBuf,
     /// The significance level (after Holm's correction).
     pub alpha: f64,
+    /// The margin of equivalence on the effect.
+    pub margin: f64,
     /// How runs were matched.
     pub matching: Matching,
+    /// Every difference of master seed, budget or input files between the two (each
+    /// allowed, or there would be no report).
+    pub differences: Vec<String>,
+    /// Why a side is partial (allowed with `--allow partial`).
+    pub partial: Vec<String>,
     /// Every compared (problem, optimiser), in BASE's order.
     pub comparisons: Vec<Comparison>,
     /// Problems (or problem-optimiser pairs, as `problem / optimizer`) only in BASE.
@@ -119,65 +229,197 @@ pub struct CompareReport {
     pub only_new: Vec<String>,
 }
 
-/// The finished runs of one directory: final values by (problem, optimiser), in the
-/// grid's order.
+/// The runs of one (problem, optimiser) of a directory.
+struct Group {
+    problem: String,
+    optimizer: String,
+    /// (evaluations, iteration limit) of the runs.
+    budget: (u64, Option<u64>),
+    /// Whether the problem's optimum is known (the scores are precisions).
+    precision: bool,
+    /// (seed, score) of every finished run, by repetition.
+    finished: Vec<(u64, f64)>,
+    /// Seeds of the failed runs.
+    failed: Vec<u64>,
+}
+
+/// One directory, read and checked.
 struct Side {
-    groups: Vec<((String, String), Vec<f64>)>,
+    dir: PathBuf,
+    grid: Grid,
+    groups: Vec<Group>,
+    /// Index of each (problem, optimiser) in `groups`.
+    by_key: HashMap<(String, String), usize>,
+    /// The names of its copied input files (`<hash12>-<name>`).
+    inputs: BTreeSet<String>,
+    /// Why it is partial (empty: complete).
+    partial: Vec<String>,
 }
 
 impl Side {
+    /// Reads `dir` under a shared lock (a writer holding it is refused).
     fn read(dir: &Path) -> Result<Side> {
+        let _lock = DirLock::shared(dir)?;
+        let layout = ResultsDir::new(dir);
+        let mut partial = Vec::new();
+        match Marker::read(dir) {
+            Some(Marker::Writing(command)) if command == "merge" => {
+                return Err(Error::Experiment {
+                    file: dir.to_path_buf(),
+                    message: "an interrupted `merge` left it incomplete; merge the shards again \
+                              into a new directory before comparing"
+                        .into(),
+                });
+            }
+            Some(Marker::Writing(command)) => partial.push(format!(
+                "{}: an interrupted `{command}` wrote it last",
+                dir.display()
+            )),
+            _ => {}
+        }
         let grid = Grid::read(dir)?;
-        let mut records: Vec<RunRecord> =
-            read_checked(&ResultsDir::new(dir).results(), &grid)?.into_records();
-        grid.sort(&mut records);
-        let mut groups: Vec<((String, String), Vec<f64>)> = Vec::new();
-        for r in records.iter().filter(|r| r.status == Status::Ok) {
+        let checked = read_checked(&layout.results(), &grid)?;
+        if checked.torn {
+            partial.push(format!(
+                "{}: its last line is torn (an interrupted run)",
+                layout.results().display()
+            ));
+        }
+        let mut records: Vec<RunRecord> = checked.into_records();
+        if records.len() < grid.run_count() {
+            partial.push(format!(
+                "{}: holds {} of the grid's {} runs",
+                dir.display(),
+                records.len(),
+                grid.run_count()
+            ));
+        }
+        sort(&grid, &mut records);
+        let mut groups: Vec<Group> = Vec::new();
+        let mut by_key: HashMap<(String, String), usize> = HashMap::new();
+        for r in &records {
             let problem = match &r.view {
                 Some(v) => format!("{v}/{}", r.problem),
                 None => r.problem.clone(),
             };
             let key = (problem, r.optimizer.clone());
-            match groups.iter_mut().find(|(k, _)| *k == key) {
-                Some((_, v)) => v.push(final_value(r)),
-                None => groups.push((key, vec![final_value(r)])),
+            let i = *by_key.entry(key.clone()).or_insert_with(|| {
+                groups.push(Group {
+                    problem: key.0,
+                    optimizer: key.1,
+                    budget: r
+                        .budget
+                        .map_or((grid.evaluations, None), |b| (b.evaluations, b.iterations)),
+                    precision: r.optimum.is_some_and(f64::is_finite),
+                    finished: Vec::new(),
+                    failed: Vec::new(),
+                });
+                groups.len() - 1
+            });
+            match r.status {
+                Status::Ok => groups[i]
+                    .finished
+                    .push((r.seed, stats::precision(final_value(r), r.optimum))),
+                Status::Failed => groups[i].failed.push(r.seed),
             }
         }
         if groups.is_empty() {
             return Err(Error::Experiment {
-                file: ResultsDir::new(dir).results(),
-                message: "holds no finished run to compare".into(),
+                file: layout.results(),
+                message: "holds no run to compare".into(),
             });
         }
-        Ok(Side { groups })
+        let inputs = std::fs::read_dir(layout.inputs())
+            .map(|entries| {
+                entries
+                    .filter_map(|e| e.ok())
+                    .map(|e| e.file_name().to_string_lossy().into_owned())
+                    .collect()
+            })
+            .unwrap_or_default();
+        Ok(Side {
+            dir: dir.to_path_buf(),
+            grid,
+            groups,
+            by_key,
+            inputs,
+            partial,
+        })
     }
 
     fn problems(&self) -> BTreeSet<&str> {
-        self.groups.iter().map(|((p, _), _)| p.as_str()).collect()
+        self.groups.iter().map(|g| g.problem.as_str()).collect()
     }
 
     fn optimizers(&self) -> BTreeSet<&str> {
-        self.groups.iter().map(|((_, o), _)| o.as_str()).collect()
+        self.groups.iter().map(|g| g.optimizer.as_str()).collect()
     }
 }
 
-/// Compares the results directories `base` and `new` at level `alpha`.
+/// Sorts records by the grid's view, problem and optimiser order, then repetition, through
+/// maps of the labels' positions (linear in the labels, `n log n` in the records).
+fn sort(grid: &Grid, records: &mut [RunRecord]) {
+    let pos = |labels: Vec<&str>| -> HashMap<String, usize> {
+        labels
+            .into_iter()
+            .enumerate()
+            .map(|(i, l)| (l.to_owned(), i))
+            .collect()
+    };
+    let views = pos(grid.views.iter().map(|v| v.name.as_str()).collect());
+    let problems = pos(grid.problems.iter().map(|p| p.label.as_str()).collect());
+    let optimizers = pos(grid.optimizers.iter().map(|o| o.label.as_str()).collect());
+    records.sort_by_cached_key(|r| {
+        (
+            views.get(r.view_name()).copied(),
+            problems.get(&r.problem).copied(),
+            optimizers.get(&r.optimizer).copied(),
+            r.rep,
+        )
+    });
+}
+
+/// Compares the results directories `base` and `new` with `options`.
 ///
 /// # Errors
-/// A directory that cannot be read or holds no finished run; `alpha` outside (0, 1);
-/// directories without a problem in common, or without a (problem, optimiser) in common
-/// when matched by label (the message names both sides' problems or optimisers).
-pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
-    if !(alpha > 0.0 && alpha < 1.0) {
-        return Err(Error::Experiment {
-            file: "<command line>".into(),
-            message: format!("--alpha = {alpha}: a number in (0, 1)"),
-        });
+/// `alpha` outside (0, 1) or a negative margin; a directory that cannot be read, is locked
+/// by a writer, was left by an interrupted merge, or is partial (unless allowed); a
+/// difference of master seed, budget or input files that is not allowed (the message
+/// names each and the `--allow` that accepts it); directories without a problem in common,
+/// or without a (problem, optimiser) in common when matched by label (the message names
+/// both sides' problems or optimisers).
+pub fn compare(base: &Path, new: &Path, options: &Options) -> Result<CompareReport> {
+    let command_line = |message: String| Error::Experiment {
+        file: "<command line>".into(),
+        message,
+    };
+    if !(options.alpha > 0.0 && options.alpha < 1.0) {
+        return Err(command_line(format!(
+            "--alpha = {}: a number in (0, 1)",
+            options.alpha
+        )));
+    }
+    if !(options.margin.is_finite() && options.margin >= 0.0) {
+        return Err(command_line(format!(
+            "--margin = {}: a finite number >= 0",
+            options.margin
+        )));
     }
     let (b, n) = (Side::read(base)?, Side::read(new)?);
+    let partial: Vec<String> = b.partial.iter().chain(&n.partial).cloned().collect();
+    if !partial.is_empty() && !options.allow.partial {
+        return Err(Error::Experiment {
+            file: new.to_path_buf(),
+            message: format!(
+                "cannot compare partial results: {}. Finish the run (`optbench run FILE \
+                 --resume`), or pass `--allow partial` to compare what is there",
+                partial.join("; ")
+            ),
+        });
+    }
     let (bp, np) = (b.problems(), n.problems());
+    let list = |s: &BTreeSet<&str>| s.iter().copied().collect::<Vec<_>>().join(", ");
     if bp.is_disjoint(&np) {
-        let list = |s: &BTreeSet<&str>| s.iter().copied().collect::<Vec<_>>().join(", ");
         return Err(Error::Experiment {
             file: new.to_path_buf(),
             message: format!(
@@ -194,34 +436,35 @@ pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
     } else {
         Matching::ByLabel
     };
-    let partner = |(p, o): &(String, String)| -> Option<&((String, String), Vec<f64>)> {
-        n.groups
-            .iter()
-            .find(|((np, no), _)| np == p && (matching == Matching::SingleOptimizer || no == o))
+    // The partner of a group on the other side: by (problem, optimiser), or by problem
+    // alone when each side holds one optimiser.
+    let partner = |other: &Side, g: &Group| -> Option<usize> {
+        match matching {
+            Matching::ByLabel => other
+                .by_key
+                .get(&(g.problem.clone(), g.optimizer.clone()))
+                .copied(),
+            Matching::SingleOptimizer => {
+                let o = other.groups.first()?.optimizer.clone();
+                other.by_key.get(&(g.problem.clone(), o)).copied()
+            }
+        }
     };
-    let mut comparisons = Vec::new();
+    let mut matched = Vec::new();
     let mut only_base = Vec::new();
-    for (key, base_finals) in &b.groups {
-        let Some(((_, new_optimizer), new_finals)) = partner(key) else {
-            only_base.push(format!("{} / {}", key.0, key.1));
-            continue;
-        };
-        if let Some(c) = one(&key.0, &key.1, new_optimizer, base_finals, new_finals) {
-            comparisons.push(c);
+    for g in &b.groups {
+        match partner(&n, g) {
+            Some(j) => matched.push((g, &n.groups[j])),
+            None => only_base.push(format!("{} / {}", g.problem, g.optimizer)),
         }
     }
     let only_new = n
         .groups
         .iter()
-        .filter(|((p, o), _)| {
-            !b.groups
-                .iter()
-                .any(|((bp, bo), _)| bp == p && (matching == Matching::SingleOptimizer || bo == o))
-        })
-        .map(|((p, o), _)| format!("{p} / {o}"))
+        .filter(|g| partner(&b, g).is_none())
+        .map(|g| format!("{} / {}", g.problem, g.optimizer))
         .collect();
-    if comparisons.is_empty() {
-        let list = |s: &BTreeSet<&str>| s.iter().copied().collect::<Vec<_>>().join(", ");
+    if matched.is_empty() {
         return Err(Error::Experiment {
             file: new.to_path_buf(),
             message: format!(
@@ -232,51 +475,171 @@ pub fn compare(base: &Path, new: &Path, alpha: f64) -> Result<CompareReport> {
             ),
         });
     }
+    let differences = differences(&b, &n, &matched, options.allow)?;
+    let mut comparisons: Vec<Comparison> = matched
+        .iter()
+        .map(|(bg, ng)| one(bg, ng, matching))
+        .collect();
     let raw: Vec<f64> = comparisons.iter().map(|c| c.p).collect();
     for (c, p_holm) in comparisons.iter_mut().zip(stats::holm(&raw)) {
         c.p_holm = p_holm;
-        c.verdict = if p_holm < alpha && c.a12_new_better > 0.5 {
-            Verdict::Better
-        } else if p_holm < alpha && c.a12_new_better < 0.5 {
+        c.verdict = if c.new_failed > c.base_failed {
             Verdict::Worse
         } else {
-            Verdict::NoSignificantDifference
+            Verdict::of(
+                c.effect,
+                options.margin,
+                p_holm < options.alpha,
+                c.new_lower,
+            )
         };
     }
     Ok(CompareReport {
         base: base.to_path_buf(),
         new: new.to_path_buf(),
-        alpha,
+        alpha: options.alpha,
+        margin: options.margin,
         matching,
+        differences,
+        partial,
         comparisons,
         only_base,
         only_new,
     })
 }
 
-/// One comparison, before Holm's correction (`p_holm = p`, no verdict yet).
-fn one(problem: &str, base_o: &str, new_o: &str, base: &[f64], new: &[f64]) -> Option<Comparison> {
-    let (test, a12) = (stats::rank_sum(new, base)?, stats::a12(base, new)?);
-    let (bm, nm) = (
-        stats::summarize(base)?.median,
-        stats::summarize(new)?.median,
-    );
-    Some(Comparison {
-        problem: problem.to_owned(),
-        base_optimizer: base_o.to_owned(),
-        new_optimizer: new_o.to_owned(),
-        base_runs: base.len(),
-        new_runs: new.len(),
+/// Every difference of master seed, budget or input files between the sides, as
+/// sentences; an error naming those not allowed.
+fn differences(
+    b: &Side,
+    n: &Side,
+    matched: &[(&Group, &Group)],
+    allow: Allow,
+) -> Result<Vec<String>> {
+    let mut found: Vec<(bool, &str, String)> = Vec::new();
+    if b.grid.seed != n.grid.seed {
+        found.push((
+            allow.seeds,
+            "seeds",
+            format!(
+                "master seeds differ: BASE {}, NEW {}",
+                b.grid.seed, n.grid.seed
+            ),
+        ));
+    }
+    let budget = |(e, i): (u64, Option<u64>)| match i {
+        Some(i) => format!("{e} evaluations, {i} iterations"),
+        None => format!("{e} evaluations"),
+    };
+    let unequal: Vec<_> = matched
+        .iter()
+        .filter(|(bg, ng)| bg.budget != ng.budget)
+        .collect();
+    if let Some((bg, ng)) = unequal.first() {
+        found.push((
+            allow.budget,
+            "budget",
+            format!(
+                "budgets differ on {} of {} compared groups (first: `{} / {}`, BASE {}, NEW {})",
+                unequal.len(),
+                matched.len(),
+                bg.problem,
+                bg.optimizer,
+                budget(bg.budget),
+                budget(ng.budget)
+            ),
+        ));
+    }
+    if b.inputs != n.inputs {
+        let side = |a: &BTreeSet<String>, o: &BTreeSet<String>| {
+            let d: Vec<&str> = a.difference(o).map(String::as_str).collect();
+            if d.is_empty() {
+                "none".to_owned()
+            } else {
+                d.join(", ")
+            }
+        };
+        found.push((
+            allow.inputs,
+            "inputs",
+            format!(
+                "input files differ (by content hash): only in BASE {}; only in NEW {}",
+                side(&b.inputs, &n.inputs),
+                side(&n.inputs, &b.inputs)
+            ),
+        ));
+    }
+    let refused: Vec<&(bool, &str, String)> = found.iter().filter(|f| !f.0).collect();
+    if !refused.is_empty() {
+        let what: Vec<&str> = refused.iter().map(|f| f.1).collect();
+        let why: Vec<&str> = refused.iter().map(|f| f.2.as_str()).collect();
+        return Err(Error::Experiment {
+            file: n.dir.clone(),
+            message: format!(
+                "not comparable: {}. Compare runs of the same seeds, budgets and inputs, or pass \
+                 `--allow {}` to compare them anyway (the summary then states the difference)",
+                why.join("; "),
+                what.join(",")
+            ),
+        });
+    }
+    Ok(found.into_iter().map(|f| f.2).collect())
+}
+
+/// One comparison, before Holm's correction (`p_holm = p`, verdict pending).
+fn one(base: &Group, new: &Group, matching: Matching) -> Comparison {
+    let scores = |g: &Group| -> Vec<f64> { g.finished.iter().map(|r| r.1).collect() };
+    let (bs, ns) = (scores(base), scores(new));
+    let median = |v: &[f64]| stats::summarize(v).map_or(f64::INFINITY, |s| s.median);
+    let (bm, nm) = (median(&bs), median(&ns));
+    let a12 = stats::a12(&bs, &ns).unwrap_or(0.5);
+    let seeds = |g: &Group| -> Vec<u64> {
+        let mut s: Vec<u64> = g.finished.iter().map(|r| r.0).chain(g.failed.iter().copied()).collect();
+        s.sort_unstable();
+        s
+    };
+    let paired = matching == Matching::ByLabel && seeds(base) == seeds(new);
+    let (test, pairs, p, new_lower) = if paired {
+        let by_seed: HashMap<u64, f64> = base.finished.iter().copied().collect();
+        let (x, y): (Vec<f64>, Vec<f64>) = new
+            .finished
+            .iter()
+            .filter_map(|&(seed, v)| by_seed.get(&seed).map(|&b| (v, b)))
+            .unzip();
+        match stats::signed_rank(&x, &y) {
+            Some(t) => (Test::SignedRank(t.method), x.len(), t.p, t.x_tends_lower()),
+            None => (Test::None, x.len(), 1.0, false),
+        }
+    } else {
+        match stats::rank_sum(&ns, &bs) {
+            Some(t) => (Test::RankSum(t.method), 0, t.p, a12 > 0.5),
+            None => (Test::None, 0, 1.0, false),
+        }
+    };
+    Comparison {
+        problem: base.problem.clone(),
+        base_optimizer: base.optimizer.clone(),
+        new_optimizer: new.optimizer.clone(),
+        base_runs: bs.len(),
+        new_runs: ns.len(),
+        base_failed: base.failed.len(),
+        new_failed: new.failed.len(),
+        score: if base.precision && new.precision {
+            "precision"
+        } else {
+            "value"
+        },
         base_median: bm,
         new_median: nm,
-        change: if bm == nm { 0.0 } else { nm - bm },
-        u: test.u,
-        p: test.p,
-        method: test.method,
-        p_holm: test.p,
+        effect: stats::relative_difference(nm, bm),
+        test,
+        pairs,
+        p,
+        p_holm: p,
+        new_lower,
         a12_new_better: a12,
-        verdict: Verdict::NoSignificantDifference,
-    })
+        verdict: Verdict::Undecided,
+    }
 }
 
 impl CompareReport {
@@ -293,14 +656,19 @@ impl CompareReport {
             .count()
     }
 
-    /// The summary as Markdown (a table and a verdict line), for a CI job to post.
+    /// The summary as Markdown (what was checked, a verdict line and a table), for a CI
+    /// job to post.
     pub fn markdown(&self) -> String {
         let mut s = String::from("## optbench compare\n\n");
         let _ = writeln!(
             s,
-            "BASE `{}`, NEW `{}`; runs matched {}. Rank-sum test of NEW against BASE on the final \
-             values, Holm-corrected over the {} comparisons, alpha = {}; A12 is the probability that a NEW \
-             run ends lower (better).\n",
+            "BASE `{}`, NEW `{}`; runs matched {}. Each run is scored by its precision f - f_opt \
+             (floored at 1e-8) where the optimum is known, else its final value; effect = (NEW - BASE) / \
+             max(|NEW|, |BASE|) of the median scores. Test of NEW against BASE: the paired signed-rank \
+             test on runs of equal seed where both ran the same seeds, else the rank-sum test; \
+             Holm-corrected over the {} comparisons, alpha = {}. Verdict: equivalent when |effect| <= \
+             margin = {}; better or worse when beyond it and significant that way; else undecided. \
+             More failed runs in NEW is worse. A12 is the probability that a NEW run ends lower.\n",
             self.base.display(),
             self.new.display(),
             match self.matching {
@@ -309,10 +677,20 @@ impl CompareReport {
             },
             self.comparisons.len(),
             self.alpha,
+            self.margin,
         );
+        for d in &self.differences {
+            let _ = writeln!(s, "- **Allowed difference**: {d}.");
+        }
+        for d in &self.partial {
+            let _ = writeln!(s, "- **Partial (allowed)**: {d}.");
+        }
+        if !self.differences.is_empty() || !self.partial.is_empty() {
+            s.push('\n');
+        }
         let _ = writeln!(
             s,
-            "**{}**: {} better, {} worse, {} no significant difference.\n",
+            "**{}**: {} better, {} worse, {} equivalent, {} undecided.\n",
             if self.any_worse() {
                 "WORSE somewhere"
             } else {
@@ -320,10 +698,13 @@ impl CompareReport {
             },
             self.count(Verdict::Better),
             self.count(Verdict::Worse),
-            self.count(Verdict::NoSignificantDifference),
+            self.count(Verdict::Equivalent),
+            self.count(Verdict::Undecided),
         );
-        s.push_str("| problem | optimizer | runs | median BASE | median NEW | change | p | p (Holm) | A12 | verdict |\n");
-        s.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+        s.push_str(
+            "| problem | optimizer | runs | failed | score | median BASE | median NEW | effect | test | p | p (Holm) | A12 | verdict |\n",
+        );
+        s.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         let g = |x: f64| format!("{x:.4e}");
         for c in &self.comparisons {
             let optimizer = if c.base_optimizer == c.new_optimizer {
@@ -333,13 +714,17 @@ impl CompareReport {
             };
             let _ = writeln!(
                 s,
-                "| `{}` | {optimizer} | {} / {} | {} | {} | {} | {:.4} | {:.4} | {:.3} | {} |",
+                "| `{}` | {optimizer} | {} / {} | {} / {} | {} | {} | {} | {:+.4} | {} | {:.4} | {:.4} | {:.3} | {} |",
                 c.problem,
                 c.base_runs,
                 c.new_runs,
+                c.base_failed,
+                c.new_failed,
+                c.score,
                 g(c.base_median),
                 g(c.new_median),
-                g(c.change),
+                c.effect,
+                c.test.name(),
                 c.p,
                 c.p_holm,
                 c.a12_new_better,

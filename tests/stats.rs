@@ -192,7 +192,11 @@ fn friedman_tie_correction_matches_scipy_and_r() {
     );
     assert!((f.p_chi2 - 0.059714).abs() < 5e-7);
     assert!((f.iman_davenport - 31.0).abs() < 1e-9);
-    assert!((f.p_iman_davenport - 4.0 / 1089.0).abs() < 1e-12);
+    // 4/1089 = 0.0037 is below 1/36 = 0.028, the smallest p that 3 methods on 3 problems
+    // can produce (every block ranked as the first: 1 of 3!^2 arrangements): reported as
+    // that.
+    assert_eq!(f.permutation.p_min, 1.0 / 36.0);
+    assert_eq!(f.p_iman_davenport, 1.0 / 36.0);
     // Every method tied on every block: no evidence either way.
     let flat = friedman(&[vec![1.0, 1.0], vec![2.0, 2.0]]).unwrap();
     assert_eq!((flat.chi2, flat.chi2_uncorrected), (0.0, 0.0));
@@ -242,4 +246,53 @@ fn ert_hand_computed_with_failures() {
     assert_relative_eq!(e.success_rate(), 0.5);
     // No success: infinite.
     assert_eq!(ert(&[(None, 10)]).ert, f64::INFINITY);
+}
+
+/// The permutation p of Friedman's statistic against a brute-force enumeration of every
+/// block's k! arrangements (no symmetry used), with SciPy 1.17.1's asymptotic p beside:
+/// the script (Python 3.11, SciPy 1.17.1):
+///
+/// ```text
+/// import itertools; from fractions import Fraction
+/// from scipy.stats import friedmanchisquare, rankdata
+/// def exact(blocks):
+///     k = len(blocks[0]); ranks = [list(rankdata(b)) for b in blocks]
+///     S = lambda rs: sum(sum(r[j] for r in rs) ** 2 for j in range(k))
+///     obs = S(ranks); hit = tot = 0
+///     for combo in itertools.product(*[itertools.permutations(r) for r in ranks]):
+///         tot += 1; hit += S(combo) >= obs - 1e-9
+///     return Fraction(hit, tot)
+/// ```
+///
+/// - the paper's fair view (k = 5, N = 3, one adjacent swap): 13/14400 = 9.03e-4, SciPy
+///   chi2 = 11.466666666666669, p = 0.02179089585829388 (issue 30: 0.0218 and 9.0e-4);
+/// - its paper view (k = 2, N = 3, one direction): 1/4;
+/// - with ties, `[[1, 1, 2, 3], [2, 1, 3, 4], [1, 3, 2, 2]]`: 13/48, SciPy p = 0.2322191439242609.
+#[test]
+fn friedman_exact_p_equals_an_independent_enumeration() {
+    let fair = vec![
+        vec![1.0, 2.0, 3.0, 4.0, 5.0],
+        vec![1.0, 2.0, 3.0, 4.0, 5.0],
+        vec![1.0, 2.0, 3.0, 5.0, 4.0],
+    ];
+    let f = friedman(&fair).unwrap();
+    assert_eq!(f.permutation.method, optbench_stats::PermutationMethod::Exact);
+    assert_eq!(f.permutation.p, 13.0 / 14400.0);
+    assert_eq!(f.permutation.p_min, 1.0 / 14400.0);
+    assert!((f.p_chi2 - 0.02179089585829388).abs() < 1e-12, "{}", f.p_chi2);
+    // Iman-Davenport's F approximation gives 1.9e-5 here, below the smallest attainable
+    // p 1/120^2 = 6.9e-5: never reported below it.
+    assert_eq!(f.p_iman_davenport, 1.0 / 14400.0);
+    let paper = vec![vec![1.0, 2.0]; 3];
+    let f = friedman(&paper).unwrap();
+    assert_eq!((f.permutation.p, f.permutation.p_min), (0.25, 0.25));
+    let tied = vec![
+        vec![1.0, 1.0, 2.0, 3.0],
+        vec![2.0, 1.0, 3.0, 4.0],
+        vec![1.0, 3.0, 2.0, 2.0],
+    ];
+    let f = friedman(&tied).unwrap();
+    assert_eq!(f.permutation.p, 13.0 / 48.0);
+    assert!((f.p_chi2 - 0.2322191439242609).abs() < 1e-12);
+    assert!(f.p_iman_davenport >= f.permutation.p_min);
 }

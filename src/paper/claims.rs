@@ -75,6 +75,10 @@ pub(crate) struct Case {
     pub(crate) held: bool,
     /// The numbers, as a sentence.
     pub(crate) evidence: String,
+    /// The three-way verdict of COA against GA on the final costs (the convergence
+    /// claim's cases): better / equivalent / worse / undecided at alpha and the rope.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) comparison: Option<stats::Verdict>,
 }
 
 /// One claim of the paper with its verdict.
@@ -123,6 +127,26 @@ impl Claim {
     }
 }
 
+impl Claim {
+    /// The three-way verdicts of its cases, counted: `"2 equivalent, 1 better"` (empty
+    /// when its cases have none).
+    fn comparisons(&self) -> String {
+        [
+            stats::Verdict::Better,
+            stats::Verdict::Equivalent,
+            stats::Verdict::Worse,
+            stats::Verdict::Undecided,
+        ]
+        .iter()
+        .filter_map(|v| {
+            let n = self.cases.iter().filter(|c| c.comparison == Some(*v)).count();
+            (n > 0).then(|| format!("{n} {}", v.as_str()))
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+    }
+}
+
 /// The four claims.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub(crate) struct Claims {
@@ -144,7 +168,12 @@ impl Section for PaperClaims {
     }
 
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput {
-        let claims = compute(input.views, input.validation, input.settings.alpha);
+        let claims = compute(
+            input.views,
+            input.validation,
+            input.settings.alpha,
+            input.settings.rope,
+        );
         SectionOutput {
             blocks: claims.blocks(),
             model: serde_json::to_value(&claims).ok(),
@@ -166,13 +195,19 @@ fn view_label(v: &ViewData<'_>) -> String {
 }
 
 /// Computes the claims from the views (claims 2-4 read the first one) and the stored
-/// validation (of every view's best runs).
-pub(crate) fn compute(views: &[ViewData<'_>], validation: &ValidationSet, alpha: f64) -> Claims {
+/// validation (of every view's best runs), judging "lower" and "faster" at `alpha` and
+/// beyond the margin `rope`.
+pub(crate) fn compute(
+    views: &[ViewData<'_>],
+    validation: &ValidationSet,
+    alpha: f64,
+    rope: f64,
+) -> Claims {
     let primary = views.first();
     let scenarios = tracked(primary, validation);
     Claims {
         claims: vec![
-            convergence(views, alpha),
+            convergence(views, alpha, rope),
             paths(primary),
             tracking(&scenarios),
             forces(&scenarios),
@@ -202,7 +237,7 @@ fn early(p: &ProblemAnalysis<'_>, g: usize, per_iteration: bool) -> (u64, Vec<f6
     (at, values)
 }
 
-fn convergence(views: &[ViewData<'_>], alpha: f64) -> Claim {
+fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
     let mut cases = Vec::new();
     let mut notes = Vec::new();
     for v in views {
@@ -220,30 +255,43 @@ fn convergence(views: &[ViewData<'_>], alpha: f64) -> Claim {
             else {
                 continue;
             };
-            let lower = sc.median < sg.median && pair.p_holm < alpha && pair.a_better > 0.5;
+            let final_verdict =
+                stats::Verdict::of(pair.effect, rope, pair.p_holm < alpha, pair.a_better > 0.5);
+            let lower = final_verdict == stats::Verdict::Better;
             let (at, ec) = early(p, c, v.per_iteration);
             let (_, eg) = early(p, g, v.per_iteration);
             let early_p = stats::rank_sum(&ec, &eg).map_or(f64::NAN, |t| t.p);
             let early_a = stats::a12(&eg, &ec).unwrap_or(f64::NAN);
             let (mc, mg) = (median(&ec), median(&eg));
-            let faster = mc < mg && early_p < alpha && early_a > 0.5;
+            let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
+            let early_effect = stats::relative_difference(
+                stats::precision(mc, optimum),
+                stats::precision(mg, optimum),
+            );
+            let early_verdict =
+                stats::Verdict::of(early_effect, rope, early_p < alpha, early_a > 0.5);
+            let faster = early_verdict == stats::Verdict::Better;
             cases.push(Case {
                 case: format!("{}{}, per {axis}", view_label(v), p.label),
                 held: lower && faster,
                 evidence: format!(
-                    "final median COA {} vs GA {} (Holm p = {}, A12 = {}: {}); at {at} {axis} \
-                     median COA {} vs GA {} (p = {}, A12 = {}: {})",
+                    "final median COA {} vs GA {} (score {}, Holm p = {}, A12 = {}: {}); at {at} \
+                     {axis} median COA {} vs GA {} (score {}, p = {}, A12 = {}: {}); margin {}",
                     g4(sc.median),
                     g4(sg.median),
+                    g4(pair.effect),
                     g4(pair.p_holm),
                     g4(pair.a_better),
-                    if lower { "lower" } else { "not lower" },
+                    final_verdict.as_str(),
                     g4(mc),
                     g4(mg),
+                    g4(early_effect),
                     g4(early_p),
                     g4(early_a),
-                    if faster { "faster" } else { "not faster" },
+                    early_verdict.as_str(),
+                    g4(rope),
                 ),
+                comparison: Some(final_verdict),
             });
             if !v.per_iteration {
                 notes.push(standing(v, p));
@@ -367,6 +415,7 @@ fn paths(view: Option<&ViewData<'_>>) -> Claim {
                             "collision-free"
                         }
                     ),
+                    comparison: None,
                 });
             }
         }
@@ -510,6 +559,7 @@ fn law_cases(
                     evidence(l, v, t),
                     all.len()
                 ),
+                comparison: None,
             });
         }
     }
@@ -672,18 +722,26 @@ impl Claims {
                 "Each claim of the paper (PAPER.md section 8) with its verdict, computed from this \
                  run's records and stored validation: \"holds\" when every case tested holds, \
                  \"holds only when\" names the cases where it does, \"not tested\" when the run \
-                 holds no data for it. \"Lower\" and \"faster\" need COA's median below GA's and a \
-                 two-sided rank-sum test at the report's alpha with A12 > 0.5 (the probability \
-                 that a COA run ends lower); \"faster\" compares the best-so-far at 10 % of the \
-                 view's axis."
+                 holds no data for it. \"Lower\" and \"faster\" need a three-way verdict of \
+                 \"better\": COA's median beyond the margin below GA's (score (COA - GA) / \
+                 max(|COA|, |GA|) of the medians' precisions, or of the medians without a known \
+                 optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
+                 A12 > 0.5 (the probability that a COA run ends lower); within the margin the \
+                 two are \"equivalent\", whatever the p-value. \"Faster\" compares the \
+                 best-so-far at 10 % of the view's axis. Family: each view's pairs of one problem \
+                 (Holm); the early comparison is uncorrected."
                     .into(),
             ),
         ];
-        let mut t = Table::new("claims", &["claim", "verdict", "where it holds"]);
+        let mut t = Table::new(
+            "claims",
+            &["claim", "verdict", "COA vs GA (final)", "where it holds"],
+        );
         for c in &self.claims {
             t.push(vec![
                 c.statement.into(),
                 c.verdict.text().into(),
+                c.comparisons().into(),
                 c.condition.clone().unwrap_or_default().into(),
             ]);
         }

@@ -74,12 +74,24 @@ pub struct Pair {
     pub p_holm: f64,
     /// Probability that a run of a ends lower than a run of b (`A12(b, a)`).
     pub a_better: f64,
-    /// The power the test had at the report's alpha against the observed `a_better`
+    /// The score of a against b: [`stats::relative_difference`] of their medians'
+    /// [`stats::precision`]s (negative: a lower), what the rope bounds.
+    pub effect: f64,
+    /// The level the verdicts use at best: Holm's first step, alpha / m over the m pairs
+    /// of the problem.
+    pub alpha_used: f64,
+    /// Post hoc: the power the test had at `alpha_used` against the observed `a_better`
     /// ([`stats::rank_sum_power`] with the smaller group's runs); `None` when undefined.
     pub power: Option<f64>,
-    /// Runs per optimiser a power of 0.8 needs at that alpha for the observed effect
-    /// ([`stats::rank_sum_sample_size`]); `None` for no effect (A12 = 0.5).
+    /// Post hoc: runs per optimiser a power of 0.8 needs at `alpha_used` for the observed
+    /// effect ([`stats::rank_sum_sample_size`]); `None` for no effect (A12 = 0.5).
     pub runs_needed: Option<usize>,
+    /// Prospective: the power these runs had at `alpha_used` against the minimal effect
+    /// (`[report] minimal_a12`).
+    pub power_minimal: Option<f64>,
+    /// Prospective: runs per optimiser a power of 0.8 needs at `alpha_used` for the
+    /// minimal effect.
+    pub runs_minimal: Option<usize>,
 }
 
 /// The power the pairwise verdicts aim at (the rule of thumb 0.8).
@@ -132,8 +144,12 @@ impl ProblemAnalysis<'_> {
                     test: p.test,
                     p_holm: p.p_holm,
                     a_better: 1.0 - p.a_better,
+                    effect: -p.effect,
+                    alpha_used: p.alpha_used,
                     power: p.power,
                     runs_needed: p.runs_needed,
+                    power_minimal: p.power_minimal,
+                    runs_minimal: p.runs_minimal,
                 })
             } else {
                 None
@@ -153,13 +169,19 @@ pub struct Ranking {
     pub test: Friedman,
     /// Nemenyi critical difference at the report's alpha.
     pub cd: Option<f64>,
-    /// The blocks of the tests: `medians[p][o]`, the median final value of optimiser o
-    /// on problem p.
+    /// The blocks of the tests: `medians[p][o]`, the [`stats::precision`] of the median
+    /// final value of optimiser o on problem p (`f - f_opt`, floored at 1e-8, where the
+    /// optimum is known; the value itself elsewhere), so that no offset of a problem's
+    /// values moves a verdict.
     pub medians: Vec<Vec<f64>>,
-    /// Pairwise Wilcoxon signed-rank tests on `medians`, Holm-adjusted.
+    /// How many of the problems have a known optimum (their blocks are precisions).
+    pub with_optimum: usize,
+    /// Pairwise Wilcoxon signed-rank tests on the scores
+    /// [`stats::relative_difference`] of `medians`, Holm-adjusted: the score the Bayesian
+    /// test takes too.
     pub signed_rank: Option<PairwiseSignedRank>,
-    /// The Bayesian signed-rank test of every pair `a < b` on the relative differences of
-    /// their medians (empty above [`BAYES_MAX_PROBLEMS`] problems).
+    /// The Bayesian signed-rank test of every pair `a < b` on the same scores (empty above
+    /// [`BAYES_MAX_PROBLEMS`] problems).
     pub bayes: Vec<BayesPair>,
     /// The rope of `bayes` (the `[report]` key).
     pub rope: f64,
@@ -194,19 +216,6 @@ pub struct BayesPair {
 /// `"bayes-signed-rank\0<a>\0<b>"`, so a report is the same on every run and machine.
 pub fn bayes_seed(a: &str, b: &str) -> u64 {
     optbench_store::hash::stable_hash(format!("bayes-signed-rank\0{a}\0{b}").as_bytes())
-}
-
-/// The score of the Bayesian test on one problem: the relative difference of two medians
-/// `(a - b) / max(|a|, |b|)`, 0 when they are equal (both infinite included), +1 when
-/// only `a` is infinite, -1 when only `b` is. Negative: a is lower (better).
-pub fn relative_difference(a: f64, b: f64) -> f64 {
-    if a == b {
-        0.0
-    } else if a.is_infinite() || b.is_infinite() {
-        if a > b { 1.0 } else { -1.0 }
-    } else {
-        (a - b) / a.abs().max(b.abs())
-    }
 }
 
 /// Performance and data profiles (Dolan and Moré 2002; Moré and Wild 2009) over the
@@ -337,7 +346,7 @@ fn analyse_problem<'a>(
             group(o, &of_o, &budgets, reference, settings)
         })
         .collect();
-    let pairs = compare(&groups, settings.alpha);
+    let pairs = compare(&groups, settings, optimum);
     ProblemAnalysis {
         label: label.to_owned(),
         info,
@@ -410,27 +419,45 @@ fn group<'a>(
     }
 }
 
-fn compare(groups: &[Group<'_>], alpha: f64) -> Vec<Pair> {
+fn compare(groups: &[Group<'_>], settings: &ReportSettings, optimum: Option<f64>) -> Vec<Pair> {
+    let score = |g: &Group<'_>| g.summary.map(|s| stats::precision(s.median, optimum));
     let mut pairs = Vec::new();
     for a in 0..groups.len() {
         for b in a + 1..groups.len() {
             let (x, y) = (&groups[a].finals, &groups[b].finals);
-            if let (Some(test), Some(a_better)) = (stats::rank_sum(x, y), stats::a12(y, x)) {
+            if let (Some(test), Some(a_better), Some(sa), Some(sb)) = (
+                stats::rank_sum(x, y),
+                stats::a12(y, x),
+                score(&groups[a]),
+                score(&groups[b]),
+            ) {
                 pairs.push(Pair {
                     a,
                     b,
                     test,
                     p_holm: test.p,
                     a_better,
-                    power: stats::rank_sum_power(x.len().min(y.len()), a_better, alpha),
-                    runs_needed: stats::rank_sum_sample_size(a_better, alpha, TARGET_POWER),
+                    effect: stats::relative_difference(sa, sb),
+                    alpha_used: settings.alpha,
+                    power: None,
+                    runs_needed: None,
+                    power_minimal: None,
+                    runs_minimal: None,
                 });
             }
         }
     }
     let raw: Vec<f64> = pairs.iter().map(|p| p.test.p).collect();
+    let alpha_used = settings.alpha / raw.len().max(1) as f64;
+    let minimal = settings.minimal_a12;
     for (p, adj) in pairs.iter_mut().zip(stats::holm(&raw)) {
+        let runs = groups[p.a].finals.len().min(groups[p.b].finals.len());
         p.p_holm = adj;
+        p.alpha_used = alpha_used;
+        p.power = stats::rank_sum_power(runs, p.a_better, alpha_used);
+        p.runs_needed = stats::rank_sum_sample_size(p.a_better, alpha_used, TARGET_POWER);
+        p.power_minimal = stats::rank_sum_power(runs, minimal, alpha_used);
+        p.runs_minimal = stats::rank_sum_sample_size(minimal, alpha_used, TARGET_POWER);
     }
     pairs
 }
@@ -443,7 +470,9 @@ fn rank_across(
     let alpha = settings.alpha;
     let mut used = Vec::new();
     let mut blocks = Vec::new();
+    let mut with_optimum = 0;
     for p in problems {
+        let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
         let medians: Option<Vec<f64>> = optimizers
             .iter()
             .map(|o| {
@@ -451,17 +480,18 @@ fn rank_across(
                     .iter()
                     .find(|g| &g.optimizer == o)
                     .and_then(|g| g.summary)
-                    .map(|s| s.median)
+                    .map(|s| stats::precision(s.median, optimum))
             })
             .collect();
         if let Some(m) = medians {
             used.push(p.label.clone());
             blocks.push(m);
+            with_optimum += usize::from(optimum.is_some());
         }
     }
     let test = stats::friedman(&blocks)?;
     let cd = stats::nemenyi_cd(test.k, test.n, alpha);
-    let signed_rank = stats::pairwise_signed_rank(&blocks);
+    let signed_rank = stats::pairwise_signed_rank(&blocks, stats::relative_difference);
     let bayes = bayes_pairs(&blocks, optimizers, settings.rope);
     Some(Ranking {
         optimizers: optimizers.to_vec(),
@@ -469,6 +499,7 @@ fn rank_across(
         test,
         cd,
         medians: blocks,
+        with_optimum,
         signed_rank,
         bayes,
         rope: settings.rope,
@@ -491,7 +522,7 @@ fn bayes_pairs(blocks: &[Vec<f64>], optimizers: &[String], rope: f64) -> Vec<Bay
         for b in a + 1..optimizers.len() {
             let d: Vec<f64> = blocks
                 .iter()
-                .map(|row| relative_difference(row[a], row[b]))
+                .map(|row| stats::relative_difference(row[a], row[b]))
                 .collect();
             let zeros = vec![0.0; d.len()];
             let seed = bayes_seed(&optimizers[a], &optimizers[b]);

@@ -34,6 +34,11 @@ pub struct ReportSettings {
     /// scales weigh alike; Benavoli et al. (2017) apply the rope to that score, the
     /// pair is "equivalent" where `|d| <= rope`. Default 0.01 (1 %). Finite and >= 0.
     pub rope: f64,
+    /// The smallest effect worth detecting, as a Vargha-Delaney A12 in (0.5, 1): the power
+    /// section gives the runs per optimiser a power of 0.8 needs for it (and the power the
+    /// runs had against it) at the level the verdicts use, Holm's first step. Default 0.64
+    /// (Vargha and Delaney's "medium").
+    pub minimal_a12: f64,
     /// Moré and Wild's (2009) tolerance tau of the performance and data profiles: a run
     /// has solved a problem once its best value is at most `f_L + tau (f_0 - f_L)`.
     /// Default 1e-3. In (0, 1).
@@ -91,6 +96,7 @@ impl Default for ReportSettings {
             target_precisions: (1..=8).map(|k| 10f64.powi(-k)).collect(),
             alpha: 0.05,
             rope: 0.01,
+            minimal_a12: 0.64,
             profile_tau: 1e-3,
             sweeps: true,
             sweep_max_dim: 12,
@@ -158,6 +164,13 @@ impl ReportSettings {
         }
         if !(self.rope.is_finite() && self.rope >= 0.0) {
             return Err(bad("rope", self.rope.to_string(), "a finite number >= 0"));
+        }
+        if !(self.minimal_a12 > 0.5 && self.minimal_a12 < 1.0) {
+            return Err(bad(
+                "minimal_a12",
+                self.minimal_a12.to_string(),
+                "a number in (0.5, 1)",
+            ));
         }
         if !(self.profile_tau > 0.0 && self.profile_tau < 1.0) {
             return Err(bad(

@@ -27,9 +27,10 @@ pub struct Summary {
 /// The [`Summary`] of `values`, or `None` if it is empty. Quartiles as [`quantile`].
 ///
 /// The mean is Neumaier's compensated sum divided by n; the standard deviation comes from
-/// the corrected two-pass sum of squares `sum (x - m)^2 - (sum (x - m))^2 / n` about that
-/// mean m (both sums compensated), so that it stays exact to a few ulps when the spread is
-/// far below the rounding of the mean (29 equal values and one an ulp above).
+/// the corrected two-pass sum of squares `sum (d - m)^2 - (sum (d - m))^2 / n` of the
+/// deviations d from the sample's middle order statistic about their mean m (all sums
+/// compensated), so that it stays within an ulp or two when the spread is far below the
+/// rounding of the mean (n - 1 equal values and one an ulp above: `ulp / sqrt n`).
 ///
 /// ```
 /// let s = optbench_stats::summarize(&[4.0, 1.0, 3.0, 2.0]).unwrap();
@@ -49,10 +50,16 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
         f64::INFINITY
     };
     let sd = (n > 1 && mean.is_finite()).then(|| {
-        // The corrected two-pass algorithm (Chan, Golub and LeVeque 1983, eq. 1.7): the
-        // second term removes the error of the rounded mean, both sums compensated.
-        let ss = compensated_sum(sorted.iter().map(|v| (v - mean).powi(2)));
-        let drift = compensated_sum(sorted.iter().map(|v| v - mean));
+        // The corrected two-pass algorithm (Chan, Golub and LeVeque 1983, eq. 1.7) on the
+        // deviations from the middle order statistic, a value of the sample: those are
+        // exact (Sterbenz) for every value within a factor 2 of it, so the rounding of the
+        // mean cannot enter (shifting by the rounded mean itself lost up to 10 ulps when
+        // it fell an ulp off the sample's values). The second term removes the error of
+        // the rounded mean of the deviations; every sum is compensated.
+        let shift = sorted[n / 2];
+        let dev_mean = compensated_sum(sorted.iter().map(|v| v - shift)) / n as f64;
+        let ss = compensated_sum(sorted.iter().map(|v| (v - shift - dev_mean).powi(2)));
+        let drift = compensated_sum(sorted.iter().map(|v| v - shift - dev_mean));
         ((ss - drift * drift / n as f64).max(0.0) / (n - 1) as f64).sqrt()
     });
     Some(Summary {
@@ -148,6 +155,35 @@ mod tests {
         let s = summarize(&v).unwrap();
         assert_eq!(s.mean, 0.15454545454545454);
         assert_relative_eq!(s.sd.unwrap(), 0.18090680674665816, max_relative = 4e-16);
+    }
+
+    #[test]
+    fn sd_of_equal_values_and_one_an_ulp_above_is_ulp_over_sqrt_n() {
+        // n - 1 copies of x and one of x + u (u = the ulp of x): the deviations from x are
+        // 0 and u, the mean u / n, so sum (x - mean)^2 = u^2 (n - 1) / n and the sample sd is
+        // exactly u / sqrt(n) (a closed form; u is a power of two, so u / sqrt(n) rounds
+        // once more at most). Issue 30 item 9 measured up to 10.4 ulps off on such samples
+        // (113 of 7,257 above 4 ulps) before the deviations were taken from a sample value.
+        let mut worst = 0.0f64;
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..150 {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            // x across twelve decades, of either sign.
+            let mantissa = 1.0 + (state >> 11) as f64 / (1u64 << 53) as f64;
+            let x = mantissa * 10f64.powi((state % 12) as i32 - 6);
+            let x = if state & (1 << 7) == 0 { x } else { -x };
+            let above = f64::from_bits(if x > 0.0 { x.to_bits() + 1 } else { x.to_bits() - 1 });
+            let u = above - x;
+            for n in 2..=50usize {
+                let mut v = vec![x; n - 1];
+                v.push(above);
+                let sd = summarize(&v).unwrap().sd.unwrap();
+                let exact = u / (n as f64).sqrt();
+                let ulp = f64::from_bits(exact.to_bits() + 1) - exact;
+                worst = worst.max((sd - exact).abs() / ulp);
+            }
+        }
+        assert!(worst <= 1.0, "worst error {worst} ulps");
     }
 
     #[test]

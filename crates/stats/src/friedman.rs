@@ -1,5 +1,6 @@
 //! The Friedman test over problems, and the Nemenyi post-hoc test (Demšar 2006).
 
+use super::friedman_exact::{Permutation, permutation_p};
 use super::normal::normal_cdf;
 use super::ranks::{mid_ranks, tie_sizes};
 use serde::Serialize;
@@ -22,15 +23,23 @@ pub struct Friedman {
     /// Friedman's statistic without a tie correction, as in Demšar (2006, section 3.2.2):
     /// `chi2_F = 12 N / (k (k + 1)) [sum R_j^2 - k (k + 1)^2 / 4]`.
     pub chi2_uncorrected: f64,
-    /// Its p-value from the chi-square distribution with k - 1 degrees of freedom.
+    /// Its p-value from the chi-square distribution with k - 1 degrees of freedom, never
+    /// below [`Permutation::p_min`] (an asymptotic p the design cannot produce is
+    /// reported as that smallest attainable p).
     pub p_chi2: f64,
     /// Iman and Davenport's statistic `F_F = (N - 1) chi2 / (N (k - 1) - chi2)` from the
     /// tie-corrected `chi2` (infinite when every block ranks the methods the same way).
     pub iman_davenport: f64,
-    /// Its p-value from F with (k - 1, (k - 1)(N - 1)) degrees of freedom; NaN (undefined)
-    /// when `F_F` is infinite, where only `p_chi2` applies (reporting 0 there would claim
-    /// significance from as few as two problems).
+    /// Its p-value from F with (k - 1, (k - 1)(N - 1)) degrees of freedom, never below
+    /// [`Permutation::p_min`]; NaN (undefined) when `F_F` is infinite, where only
+    /// `p_chi2` applies (reporting 0 there would claim significance from as few as two
+    /// problems).
     pub p_iman_davenport: f64,
+    /// The permutation p-value (exact for small designs, else seeded Monte Carlo with its
+    /// standard error) and the smallest p the design can produce: the p to read when N or
+    /// k is small, where the asymptotic ones are far off (k = 5, N = 3: chi-square 0.0218,
+    /// Iman-Davenport 1.9e-5, exact 9.0e-4, smallest attainable 6.9e-5).
+    pub permutation: Permutation,
 }
 
 /// The Friedman test; `blocks[i][j]` is the value of method j on block i, lower is better.
@@ -39,7 +48,9 @@ pub struct Friedman {
 /// (SciPy's and R's value), [`Friedman::chi2_uncorrected`] is Demšar's (2006, section
 /// 3.2.2) formula without it; the p-values and Iman-Davenport's statistic use the corrected
 /// one. When every block is one tie (all methods equal everywhere) the correction is
-/// undefined and both are 0. `None` unless there are at least 2 blocks and 2 methods and
+/// undefined and both are 0. [`Friedman::permutation`] is the permutation p-value of the
+/// same statistic (see [`Permutation`]); the asymptotic p-values are floored at the
+/// smallest p the design can produce. `None` unless there are at least 2 blocks and 2 methods and
 /// every block has the same number of values.
 ///
 /// ```
@@ -72,14 +83,16 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
     } else {
         0.0
     };
-    let p_chi2 = ChiSquared::new(kf - 1.0).map_or(f64::NAN, |d| d.sf(chi2));
+    let permutation = permutation_p(blocks);
+    let floor = |p: f64| p.max(permutation.p_min);
+    let p_chi2 = ChiSquared::new(kf - 1.0).map_or(f64::NAN, |d| floor(d.sf(chi2)));
     let denom = nf * (kf - 1.0) - chi2;
     let (iman_davenport, p_iman_davenport) = if denom <= 0.0 {
         (f64::INFINITY, f64::NAN)
     } else {
         let f = (nf - 1.0) * chi2 / denom;
         let p =
-            FisherSnedecor::new(kf - 1.0, (kf - 1.0) * (nf - 1.0)).map_or(f64::NAN, |d| d.sf(f));
+            FisherSnedecor::new(kf - 1.0, (kf - 1.0) * (nf - 1.0)).map_or(f64::NAN, |d| floor(d.sf(f)));
         (f, p)
     };
     Some(Friedman {
@@ -91,6 +104,7 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
         p_chi2,
         iman_davenport,
         p_iman_davenport,
+        permutation,
     })
 }
 
@@ -191,8 +205,11 @@ mod tests {
         let f = friedman(&[vec![1.0, 2.0], vec![1.0, 2.0]]).unwrap();
         assert!((f.chi2 - 2.0).abs() < 1e-12);
         assert!(f.iman_davenport.is_infinite() && f.p_iman_davenport.is_nan());
-        // P(chi2_1 > 2) = 2 (1 - Phi(sqrt 2)) = 0.1573.
-        assert!((f.p_chi2 - 2.0 * nd.sf(2f64.sqrt())).abs() < 1e-9);
+        // P(chi2_1 > 2) = 2 (1 - Phi(sqrt 2)) = 0.1573 is below 1/2, the smallest p two
+        // methods on two problems can produce (the second block as the first: 1 of 2): so 1/2,
+        // which is also the exact permutation p.
+        assert!(2.0 * nd.sf(2f64.sqrt()) < 0.5);
+        assert_eq!((f.p_chi2, f.permutation.p, f.permutation.p_min), (0.5, 0.5, 0.5));
         assert!(nemenyi_q(1, 0.05).is_none());
         assert!(nemenyi_q(3, 1.5).is_none());
     }

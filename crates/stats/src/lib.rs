@@ -23,10 +23,15 @@
 //! - [`rank_sum_sample_size`] and [`rank_sum_power`]: runs per group for the rank-sum test
 //!   to detect an `A_12` at a level and power, and the power of a given size, by
 //!   Noether's (1987) normal approximation for equal groups.
+//! - [`precision`] and [`relative_difference`]: the one scale-free score of two optimisers
+//!   on a problem (precision `f - f_opt` where the optimum is known, floored at 1e-8), and
+//!   [`Verdict`]: better / equivalent / worse beyond a declared margin.
 //! - [`holm`]: Holm's (1979) step-down correction of a family of p-values.
 //! - [`a12`]: the Vargha-Delaney (2000) effect size, with its magnitude labels.
 //! - [`friedman`] and [`nemenyi_cd`]: the Friedman test over problems with average ranks,
-//!   and the Nemenyi critical difference for the CD diagram (Demšar 2006).
+//!   and the Nemenyi critical difference for the CD diagram (Demšar 2006); its
+//!   [`Permutation`] p-value, exact for small designs (seeded Monte Carlo with its
+//!   standard error beyond), and the smallest p the design can produce.
 //! - [`ert`] and [`hitting_time`]: fixed-target measures (COCO's expected running time).
 //! - [`performance_profile`] (Dolan and Moré 2002) and [`data_profile`] (Moré and Wild
 //!   2009): step functions per solver over a table of costs (`+inf` = failed), as
@@ -47,6 +52,7 @@ mod bayes_signed_rank;
 mod descriptive;
 mod effect;
 mod friedman;
+mod friedman_exact;
 mod holm;
 mod normal;
 mod pairwise;
@@ -55,12 +61,14 @@ mod profiles;
 mod rank_sum;
 mod ranks;
 mod runtime;
+mod score;
 mod signed_rank;
 
 pub use bayes_signed_rank::{BAYCOMP_PRIOR, BayesSignedRank, PLOT_POINTS, bayes_signed_rank};
 pub use descriptive::{Summary, quantile, summarize};
 pub use effect::{Magnitude, a12};
 pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, studentized_range_cdf};
+pub use friedman_exact::{MONTE_CARLO_DRAWS, Permutation, PermutationMethod};
 pub use holm::holm;
 pub use normal::{erfc, normal_cdf, normal_quantile, normal_sf};
 pub use pairwise::{PairwiseSignedRank, SignedRankPair, pairwise_signed_rank};
@@ -69,4 +77,5 @@ pub use profiles::{Profile, converged_at, convergence_target, data_profile, perf
 pub use rank_sum::{RankSum, RankSumMethod, rank_sum};
 pub use ranks::{mid_ranks, tie_sizes};
 pub use runtime::{Ert, ert, hitting_time};
+pub use score::{PRECISION_FLOOR, Verdict, precision, relative_difference};
 pub use signed_rank::{SignedRank, SignedRankMethod, signed_rank};

@@ -35,7 +35,10 @@ pub struct PairwiseSignedRank {
 
 /// The Wilcoxon signed-rank test of every pair of methods over the problems, with Holm's
 /// correction: `blocks[p][m]` is the value of method m on problem p, lower is better, as
-/// [`friedman`](crate::friedman) takes it. Benavoli et al. (2016) recommend this over
+/// [`friedman`](crate::friedman) takes it; the test of methods i and j ranks the scores
+/// `score(blocks[p][i], blocks[p][j])` (`|a, b| a - b` for the plain differences;
+/// [`relative_difference`](crate::relative_difference) for a scale-free score, which the
+/// Bayesian test takes too). Benavoli et al. (2016) recommend this over
 /// the mean-rank post-hoc tests (Nemenyi), whose outcome for a pair depends on the other
 /// methods in the comparison. `None` unless there are at least 1 problem and 2 methods and
 /// every row has the same length.
@@ -43,23 +46,27 @@ pub struct PairwiseSignedRank {
 /// ```
 /// // Method 0 is best on all 6 problems and method 1 on none.
 /// let b: Vec<Vec<f64>> = (0..6).map(|p| vec![p as f64, p as f64 + 2.0, p as f64 + 1.5]).collect();
-/// let t = optbench_stats::pairwise_signed_rank(&b).unwrap();
+/// let t = optbench_stats::pairwise_signed_rank(&b, |a, b| a - b).unwrap();
 /// assert_eq!(t.mean_ranks, [1.0, 3.0, 2.0]);
 /// assert_eq!((t.pairs[0].i, t.pairs[0].j), (0, 1));
 /// // Six ties of |d| = 2 (exact sign flips): p = 2 / 64; Holm over 3 pairs: 3 * 2 / 64.
 /// assert_eq!(t.pairs[0].p, 0.03125);
 /// assert_eq!(t.pairs[0].p_holm, 0.09375);
 /// ```
-pub fn pairwise_signed_rank(blocks: &[Vec<f64>]) -> Option<PairwiseSignedRank> {
+pub fn pairwise_signed_rank(
+    blocks: &[Vec<f64>],
+    score: impl Fn(f64, f64) -> f64,
+) -> Option<PairwiseSignedRank> {
     let k = blocks.first()?.len();
     if k < 2 || blocks.iter().any(|b| b.len() != k) {
         return None;
     }
-    let column = |m: usize| -> Vec<f64> { blocks.iter().map(|b| b[m]).collect() };
+    let zeros = vec![0.0; blocks.len()];
     let mut pairs = Vec::with_capacity(k * (k - 1) / 2);
     for i in 0..k {
         for j in i + 1..k {
-            let test = signed_rank(&column(i), &column(j));
+            let d: Vec<f64> = blocks.iter().map(|b| score(b[i], b[j])).collect();
+            let test = signed_rank(&d, &zeros);
             let p = test.map_or(1.0, |t| t.p);
             pairs.push(SignedRankPair {
                 i,
@@ -147,7 +154,7 @@ mod tests {
             vec![0.90, 1.37, 0.98],
             vec![0.45, 0.50, 1.74],
         ];
-        let t = pairwise_signed_rank(&blocks).unwrap();
+        let t = pairwise_signed_rank(&blocks, |a, b| a - b).unwrap();
         // scipy.stats.rankdata(T, axis=1).mean(axis=0) (SciPy 1.17.1): 14/12, 26/12, 32/12.
         for (r, e) in t.mean_ranks.iter().zip([14.0, 26.0, 32.0]) {
             assert_relative_eq!(*r, e / 12.0, max_relative = 1e-15);
@@ -174,8 +181,8 @@ mod tests {
         assert_eq!(t.groups(0.05), [vec![1, 2]]);
         // alpha 0.01: only 0 vs 2 differs -> {0, 1} and {1, 2}.
         assert_eq!(t.groups(0.01), [vec![0, 1], vec![1, 2]]);
-        assert!(pairwise_signed_rank(&[vec![1.0]]).is_none());
-        assert!(pairwise_signed_rank(&[vec![1.0, 2.0], vec![1.0]]).is_none());
+        assert!(pairwise_signed_rank(&[vec![1.0]], |a, b| a - b).is_none());
+        assert!(pairwise_signed_rank(&[vec![1.0, 2.0], vec![1.0]], |a, b| a - b).is_none());
     }
 
     #[test]

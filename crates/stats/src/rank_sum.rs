@@ -90,8 +90,12 @@ pub fn rank_sum(x: &[f64], y: &[f64]) -> Option<RankSum> {
             method: RankSumMethod::Normal,
         });
     }
+    // The continuity correction moves U half a unit towards the mean, and not at all at
+    // the mean (R's `sign(z) * 0.5`; `f64::signum(0.0)` would be +1 and give p < 1 for
+    // two identical samples).
     let d = u - mean;
-    let z = (d - 0.5 * d.signum()) / var.sqrt();
+    let correction = if d == 0.0 { 0.0 } else { 0.5 * d.signum() };
+    let z = (d - correction) / var.sqrt();
     let p = (2.0 * normal_sf(z.abs())).min(1.0);
     Some(RankSum {
         u,
@@ -190,6 +194,22 @@ mod tests {
         let t = rank_sum(&x, &y).unwrap();
         assert_eq!(t.u, 544.5);
         assert_relative_eq!(t.p, 4.3313885213697824e-11, max_relative = 1e-14);
+    }
+
+    #[test]
+    fn identical_samples_give_p_one_exactly() {
+        // Two identical 15-run samples: every value tied across the samples, U = n1 n2 / 2
+        // = 112.5 exactly, so the continuity correction must not apply (R's
+        // `sign(0) * 0.5 = 0`; SciPy 1.17.1 `mannwhitneyu(x, x)` gives pvalue 1.0). Before
+        // the fix `f64::signum(0.0) = +1` gave 0.9834.
+        let x: Vec<f64> = (0..15).map(|i| 0.5 + f64::from(i) * 0.25).collect();
+        let t = rank_sum(&x, &x).unwrap();
+        assert_eq!((t.u, t.method, t.z, t.p), (112.5, RankSumMethod::Normal, Some(0.0), 1.0));
+        // Half a unit off the mean (ties, so the normal method): U = 5 against a mean of
+        // 4.5, the correction takes it to the mean and p = 1 (SciPy 1.17.1
+        // `mannwhitneyu([2, 2, 4], [1, 3, 3])`: statistic 5.0, pvalue 1.0).
+        let t = rank_sum(&[2.0, 2.0, 4.0], &[1.0, 3.0, 3.0]).unwrap();
+        assert_eq!((t.u, t.p), (5.0, 1.0));
     }
 
     #[test]

@@ -99,12 +99,12 @@ pub fn signed_rank(x: &[f64], y: &[f64]) -> Option<SignedRank> {
     }
     let magnitudes: Vec<f64> = d.iter().map(|d| d.abs()).collect();
     let ranks = mid_ranks(&magnitudes);
+    // Folded from +0.0: `Iterator::sum` of no f64 is -0.0, printed as "-0".
     let sum_where = |positive: bool| -> f64 {
         d.iter()
             .zip(&ranks)
             .filter(|(d, _)| (**d > 0.0) == positive)
-            .map(|(_, r)| r)
-            .sum()
+            .fold(0.0, |s, (_, r)| s + r)
     };
     let (w_plus, w_minus) = (sum_where(true), sum_where(false));
     let ties = tie_sizes(&magnitudes);
@@ -267,6 +267,18 @@ mod tests {
         assert!(signed_rank(&[inf, 1.0], &[inf, 1.0]).is_none());
         assert!(signed_rank(&[1.0], &[1.0, 2.0]).is_none());
         assert!(signed_rank(&[], &[]).is_none());
+    }
+
+    #[test]
+    fn a_rank_sum_over_no_pair_is_plus_zero() {
+        // x lower on every pair: no pair has x > y, so W+ = 0, and it must print "0", not
+        // "-0" (an empty `Iterator::sum` of f64 is -0.0). W- = 1 + 2 + 3 = 6.
+        let t = signed_rank(&[1.0, 2.0, 3.0], &[2.0, 4.0, 6.0]).unwrap();
+        assert_eq!(t.w_plus.to_bits(), 0.0f64.to_bits());
+        assert_eq!(format!("{} {}", t.w_plus, t.w_minus), "0 6");
+        assert_eq!(t.statistic.to_bits(), 0.0f64.to_bits());
+        let t = signed_rank(&[2.0, 4.0, 6.0], &[1.0, 2.0, 3.0]).unwrap();
+        assert_eq!(format!("{} {}", t.w_plus, t.w_minus), "6 0");
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! signed-rank tests, Bayesian signed-rank tests, and performance and data profiles.
 
 use crate::analysis::{Profiles, Ranking};
-use optbench_stats::{Profile, SignedRankMethod};
+use optbench_stats::{self as stats, Profile, SignedRankMethod, Verdict};
 use serde::Serialize;
 
 /// Performance ratios at which the performance profiles are tabulated, up to the first
@@ -75,6 +75,12 @@ pub(crate) struct SignedRankRow {
     pub(crate) why: String,
     /// Whether the first tends to be lower (`W- > W+`).
     pub(crate) first_lower: bool,
+    /// The median over the problems of the score of the first against the second
+    /// (negative: the first lower).
+    pub(crate) effect: f64,
+    /// Better / equivalent / worse (of the first) / undecided: `|effect|` within the rope
+    /// is equivalent; beyond it, better or worse needs Holm p < alpha that way.
+    pub(crate) verdict: Verdict,
 }
 
 /// The Bayesian signed-rank test of one pair over the problems (Benavoli et al. 2017).
@@ -99,7 +105,13 @@ pub(crate) struct BayesRow {
     /// The first samples as (first, rope, second) probabilities (*chart data*).
     #[serde(skip)]
     pub(crate) points: Vec<[f64; 3]>,
+    /// Better / equivalent / worse (of the first) when that posterior probability is at
+    /// least [`BAYES_DECIDES`], else undecided.
+    pub(crate) verdict: Verdict,
 }
+
+/// The posterior probability a Bayesian verdict needs (Benavoli et al. 2017 use 0.95).
+pub(crate) const BAYES_DECIDES: f64 = 0.95;
 
 /// Performance and data profiles (Dolan and Moré 2002; Moré and Wild 2009).
 #[derive(Debug, Clone, Serialize)]
@@ -141,6 +153,40 @@ fn why(method: SignedRankMethod, n: usize, zeros: usize) -> String {
     }
 }
 
+/// The score both across-problem tests take, in words.
+pub(crate) fn score_name(r: &Ranking) -> String {
+    let d = "(first - second) / max(|first|, |second|) of the two medians' ";
+    if r.with_optimum == r.problems.len() {
+        format!("{d}precisions f - f_opt (floored at 1e-8)")
+    } else if r.with_optimum == 0 {
+        format!("{d}final values (no problem has a known optimum)")
+    } else {
+        format!(
+            "{d}precisions f - f_opt (floored at 1e-8) on the {} problems with a known optimum, final \
+             values on the other {}",
+            r.with_optimum,
+            r.problems.len() - r.with_optimum
+        )
+    }
+}
+
+/// What the ranking's number of problems can support at `alpha`.
+pub(crate) fn design(r: &Ranking, alpha: f64) -> super::DesignModel {
+    let n = r.problems.len();
+    let signed_rank_p_min = (2.0 / 2f64.powi(n as i32)).min(1.0);
+    super::DesignModel {
+        friedman_p_min: r.test.permutation.p_min,
+        signed_rank_p_min,
+        prior_share: stats::BAYCOMP_PRIOR / (stats::BAYCOMP_PRIOR + n as f64),
+        supports_pairwise: signed_rank_p_min < alpha,
+    }
+}
+
+/// The median of `values` (0 for none).
+fn median(values: &[f64]) -> f64 {
+    stats::summarize(values).map_or(0.0, |s| s.median)
+}
+
 /// The signed-rank model of a ranking, at `alpha`.
 pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
     let s = r.signed_rank.as_ref()?;
@@ -150,7 +196,16 @@ pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
         .iter()
         .map(|pair| {
             let t = pair.test;
+            let scores: Vec<f64> = r
+                .medians
+                .iter()
+                .map(|b| stats::relative_difference(b[pair.i], b[pair.j]))
+                .collect();
+            let effect = median(&scores);
+            let first_lower = t.is_some_and(|t| t.x_tends_lower());
             SignedRankRow {
+                effect,
+                verdict: Verdict::of(effect, r.rope, pair.p_holm < alpha, first_lower),
                 first: name(pair.i),
                 second: name(pair.j),
                 w_plus: t.map(|t| t.w_plus),
@@ -165,7 +220,7 @@ pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
                     || "equal on every problem: no test".to_owned(),
                     |t| why(t.method, t.n, t.zeros),
                 ),
-                first_lower: t.is_some_and(|t| t.x_tends_lower()),
+                first_lower,
             }
         })
         .collect();
@@ -190,6 +245,15 @@ pub(crate) fn bayes(r: &Ranking) -> Vec<BayesRow> {
             samples: b.test.samples,
             seed: b.seed,
             points: b.test.points.clone(),
+            verdict: if b.test.p_left >= BAYES_DECIDES {
+                Verdict::Better
+            } else if b.test.p_right >= BAYES_DECIDES {
+                Verdict::Worse
+            } else if b.test.p_rope >= BAYES_DECIDES {
+                Verdict::Equivalent
+            } else {
+                Verdict::Undecided
+            },
         })
         .collect()
 }

@@ -8,6 +8,7 @@ use super::{
 };
 use crate::analysis::{self, Analysis, Group, Pair, ProblemAnalysis};
 use crate::checks::Checks;
+use optbench_stats::Verdict;
 use optbench_store::record::{RunRecord, Status, Stop};
 use std::collections::BTreeSet;
 
@@ -30,7 +31,11 @@ pub(crate) fn build(
     settings: &crate::settings::ReportSettings,
 ) -> ViewModel {
     let alpha = settings.alpha;
-    let problems: Vec<ProblemModel> = a.problems.iter().map(|p| problem(p, alpha)).collect();
+    let problems: Vec<ProblemModel> = a
+        .problems
+        .iter()
+        .map(|p| problem(p, alpha, settings.rope))
+        .collect();
     let mut failed: Vec<&RunRecord> = records
         .iter()
         .filter(|r| r.status == Status::Failed)
@@ -52,6 +57,9 @@ pub(crate) fn build(
             }),
             signed_rank: super::across::signed_rank(r, alpha),
             bayes: super::across::bayes(r),
+            score: super::across::score_name(r),
+            rope: r.rope,
+            design: super::across::design(r, alpha),
         }),
         profiles: a.profiles.as_ref().map(super::across::profiles),
         failed_runs: failed
@@ -123,7 +131,7 @@ pub(crate) fn build(
     }
 }
 
-fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
+fn problem(p: &ProblemAnalysis<'_>, alpha: f64, rope: f64) -> ProblemModel {
     let optimizers: Vec<OptimizerModel> = p.groups.iter().map(|g| optimizer(p, g)).collect();
     ProblemModel {
         problem: p.label.clone(),
@@ -134,7 +142,7 @@ fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
         max_evaluations: p.max_evals,
         max_iterations: p.max_iters,
         budgets: p.budgets.clone(),
-        verdict: verdict(p, &optimizers, alpha),
+        verdict: verdict(p, &optimizers, alpha, rope),
         optimizers,
         pairwise: p
             .pairs
@@ -148,8 +156,13 @@ fn problem(p: &ProblemAnalysis<'_>, alpha: f64) -> ProblemModel {
                 method: x.test.method,
                 p_holm: x.p_holm,
                 a12_first_better: x.a_better,
+                effect: x.effect,
+                verdict: Verdict::of(x.effect, rope, x.p_holm < alpha, x.a_better > 0.5),
+                alpha_used: x.alpha_used,
                 power: x.power,
                 runs_for_power: x.runs_needed,
+                power_minimal: x.power_minimal,
+                runs_minimal: x.runs_minimal,
             })
             .collect(),
         quality: quality(p),
@@ -235,8 +248,14 @@ fn optimizer(p: &ProblemAnalysis<'_>, g: &Group<'_>) -> OptimizerModel {
 }
 
 /// Who wins on a problem, as data: the optimiser with the lowest median final value
-/// against every other, by the Holm-corrected rank-sum test at `alpha` and A12.
-fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -> ProblemVerdict {
+/// against every other, by the Holm-corrected rank-sum test at `alpha`, A12 and the
+/// margin `rope` on the effect ([`Verdict::of`]).
+fn verdict(
+    p: &ProblemAnalysis<'_>,
+    optimizers: &[OptimizerModel],
+    alpha: f64,
+    rope: f64,
+) -> ProblemVerdict {
     let ranking = p.ranking();
     let outcome = match ranking.as_slice() {
         [] => ProblemOutcome::NoRuns,
@@ -257,7 +276,7 @@ fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -
                 .iter()
                 .filter_map(|&j| p.pair(*w, j).map(|pair| (j, pair)))
                 .collect();
-            let significant = |x: &Pair| x.p_holm < alpha;
+            let of = |x: &Pair| Verdict::of(x.effect, rope, x.p_holm < alpha, x.a_better > 0.5);
             let pick = |keep: &dyn Fn(&Pair) -> bool| -> Vec<Versus> {
                 pairs
                     .iter()
@@ -271,9 +290,10 @@ fn verdict(p: &ProblemAnalysis<'_>, optimizers: &[OptimizerModel], alpha: f64) -
             };
             ProblemOutcome::Ranked {
                 winner: p.groups[*w].optimizer.clone(),
-                beats: pick(&|x| significant(x) && x.a_better > 0.5),
-                beaten_by: pick(&|x| significant(x) && x.a_better < 0.5),
-                ties: pick(&|x| !significant(x) || x.a_better == 0.5),
+                beats: pick(&|x| of(x) == Verdict::Better),
+                beaten_by: pick(&|x| x.p_holm < alpha && x.a_better < 0.5 && of(x) != Verdict::Equivalent),
+                equivalent: pick(&|x| of(x) == Verdict::Equivalent),
+                ties: pick(&|x| of(x) == Verdict::Undecided && !(x.p_holm < alpha && x.a_better < 0.5)),
             }
         }
     };

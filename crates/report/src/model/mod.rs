@@ -24,7 +24,7 @@ pub(crate) use build::build;
 use super::settings::ReportSettings;
 use super::suite_ecdf::SuiteCell;
 use optbench_core::{Figure, Series};
-use optbench_stats::{Friedman, RankSumMethod, Summary};
+use optbench_stats::{Friedman, RankSumMethod, Summary, Verdict};
 use optbench_store::sweep::{Sweep, SweepVerdict};
 use serde::Serialize;
 
@@ -339,10 +339,24 @@ pub(crate) struct PairModel {
     pub(crate) p_holm: f64,
     /// Probability that a run of the first ends lower.
     pub(crate) a12_first_better: f64,
-    /// The power the test had at the report's alpha for the observed A12 (Noether 1987).
+    /// The score of the first against the second (relative difference of the medians'
+    /// precisions; negative: the first lower).
+    pub(crate) effect: f64,
+    /// Better / equivalent / worse (of the first) / undecided at alpha and the rope.
+    pub(crate) verdict: Verdict,
+    /// The level the verdicts use at best (Holm's first step, alpha / pairs).
+    pub(crate) alpha_used: f64,
+    /// Post hoc: the power the test had at `alpha_used` for the observed A12 (Noether
+    /// 1987).
     pub(crate) power: Option<f64>,
-    /// Runs per optimiser a power of 0.8 needs for the observed A12.
+    /// Post hoc: runs per optimiser a power of 0.8 needs at `alpha_used` for the observed
+    /// A12.
     pub(crate) runs_for_power: Option<usize>,
+    /// Prospective: the power these runs had at `alpha_used` against `[report]
+    /// minimal_a12`.
+    pub(crate) power_minimal: Option<f64>,
+    /// Prospective: runs per optimiser a power of 0.8 needs at `alpha_used` for it.
+    pub(crate) runs_minimal: Option<usize>,
 }
 
 /// Who wins on a problem: the optimiser with the lowest median against each other one.
@@ -379,11 +393,15 @@ pub(crate) enum ProblemOutcome {
     Ranked {
         /// The lowest median.
         winner: String,
-        /// Significantly worse than the winner (Holm p < alpha, A12 > 0.5).
+        /// Significantly worse than the winner (Holm p < alpha, A12 > 0.5) by more than
+        /// the rope.
         beats: Vec<Versus>,
-        /// Significantly more often lower than the winner (A12 < 0.5).
+        /// Significantly more often lower than the winner (A12 < 0.5), the medians not
+        /// within the rope.
         beaten_by: Vec<Versus>,
-        /// No significant difference.
+        /// Within the rope of the winner: practically equivalent, whatever the p-value.
+        equivalent: Vec<Versus>,
+        /// Beyond the rope but no significant difference.
         ties: Vec<Versus>,
     },
 }
@@ -417,6 +435,30 @@ pub(crate) struct RankingModel {
     pub(crate) signed_rank: Option<SignedRankModel>,
     /// Bayesian signed-rank tests of every pair.
     pub(crate) bayes: Vec<BayesRow>,
+    /// The score both across-problem tests take, in words.
+    pub(crate) score: String,
+    /// The margin of equivalence on that score (`[report] rope`).
+    pub(crate) rope: f64,
+    /// What the number of problems can support.
+    pub(crate) design: DesignModel,
+}
+
+/// What a design of N problems can support across problems (issue: p-values the design
+/// cannot produce, a posterior that is the prior).
+#[derive(Debug, Clone, Serialize)]
+pub(crate) struct DesignModel {
+    /// The smallest p Friedman's test can produce with these k optimisers and N problems,
+    /// `1 / (k!)^(N - 1)`.
+    pub(crate) friedman_p_min: f64,
+    /// The smallest two-sided p a signed-rank test over N problems can produce, `2 / 2^N`
+    /// (1 for N = 1).
+    pub(crate) signed_rank_p_min: f64,
+    /// The prior's share of the Bayesian posterior's weight, `s / (s + N)` with the prior
+    /// strength s = 0.5.
+    pub(crate) prior_share: f64,
+    /// Whether a pairwise signed-rank verdict is possible at all at the report's alpha
+    /// (`signed_rank_p_min < alpha`, before Holm's correction).
+    pub(crate) supports_pairwise: bool,
 }
 
 /// One quality measure of a problem: its values over the best points of the runs.

@@ -8,7 +8,7 @@ use crate::charts::ChartSpec;
 use crate::doc::Table;
 use crate::model::{RankingModel, ViewModel};
 use crate::text::short;
-use optbench_stats::SignedRankMethod;
+use optbench_stats::{PermutationMethod, SignedRankMethod};
 
 /// The section.
 pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
@@ -20,17 +20,49 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
         );
         return;
     };
+    design(d, r, alpha);
     friedman(d, r, alpha);
     signed_rank(d, r, alpha);
     bayes(d, r);
+}
+
+/// What the number of problems can support, said before any across-problem number.
+fn design(d: &mut Doc, r: &RankingModel, alpha: f64) {
+    let n = r.problems.len();
+    let g = &r.design;
+    let mut text = format!(
+        "**Design: {n} problems.** The smallest p these tests can produce here: Friedman {} (with {} \
+         optimisers), a signed-rank pair {}; the prior holds {} of the Bayesian posterior's weight (0.5 \
+         / (0.5 + {n})). Both across-problem tests take the same score: {}; its margin is the rope = {} \
+         (`[report] rope`).",
+        short(g.friedman_p_min),
+        r.optimizers.len(),
+        short(g.signed_rank_p_min),
+        short(g.prior_share),
+        r.score,
+        short(r.rope),
+    );
+    if !g.supports_pairwise {
+        text.push_str(&format!(
+            " **With {n} problems no signed-rank pair can reach alpha = {alpha}**: the pairwise verdicts \
+             below are \"undecided\" by design, and Bayesian probabilities near 1 are largely the prior's."
+        ));
+    }
+    text.push_str(
+        " The problems are a sample of problems only if they were drawn as one: scenarios or instances \
+         of one problem are not.",
+    );
+    d.p(text);
 }
 
 fn friedman(d: &mut Doc, r: &RankingModel, alpha: f64) {
     let f = &r.friedman;
     d.h(3, "Friedman test and Nemenyi's mean-rank post-hoc test");
     d.p(format!(
-        "Friedman test on the median final value of each optimiser on the {} problems where all {} \
-         optimisers have finished runs ({}): chi2_F = {} with the tie correction (p = {}); Iman-Davenport F_F = {} (p = {}). \
+        "Friedman test on the median final value of each optimiser (its precision where the optimum \
+         is known) on the {} problems where all {} optimisers have finished runs ({}): **permutation p = \
+         {}** ({}; the smallest p this design can produce is {}); asymptotically chi2_F = {} with the tie \
+         correction (p = {}), Iman-Davenport F_F = {} (p = {}), both floored at that smallest p. \
          Average ranks (1 = best) below; the CD diagram joins optimisers whose average ranks differ by \
          less than the Nemenyi critical difference CD = {} at alpha = {alpha} (Demšar 2006). Nemenyi's is a \
          mean-rank post-hoc test: whether A beats B depends on the other optimisers in the pool \
@@ -38,6 +70,16 @@ fn friedman(d: &mut Doc, r: &RankingModel, alpha: f64) {
         f.n,
         f.k,
         super::problem_list(&r.problems),
+        short(f.permutation.p),
+        match f.permutation.method {
+            PermutationMethod::Exact => "exact, every arrangement of the ranks counted".to_owned(),
+            PermutationMethod::MonteCarlo => format!(
+                "seeded Monte Carlo, {} draws, standard error {}",
+                f.permutation.draws,
+                short(f.permutation.se)
+            ),
+        },
+        short(f.permutation.p_min),
         short(f.chi2),
         short(f.p_chi2),
         short(f.iman_davenport),
@@ -85,14 +127,17 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
     used.dedup();
     d.p(format!(
         "Every pair of optimisers compared by the Wilcoxon signed-rank test over the same {} problems, \
-         paired by problem, on each optimiser's median final value (Benavoli, Corani and Mangili 2016): \
+         paired by problem, on the score above (Benavoli, Corani and Mangili 2016): \
          W+ sums the ranks of the problems where the first is higher (worse), W- where it is lower, W = \
-         min(W+, W-); problems where both medians are equal are dropped. p is two-sided, chosen as SciPy's \
+         min(W+, W-); problems where both medians are equal are dropped. The effect is the median score; \
+         the verdict (of the first) is equivalent when |effect| <= rope, better or worse when beyond it \
+         and p (Holm) < alpha that way, else undecided. Family: the {} pairs of this view, Holm. p is two-sided, chosen as SciPy's \
          `wilcoxon` does by default (exact without ties or zeros up to 50 problems; the exact sign-flip \
          distribution with them up to 13; else the normal approximation with the tie correction): here \
          {}. p (Holm) is corrected over all {} pairs. The diagram below joins optimisers (by average \
          rank) no pair of which differs at alpha = {alpha} after Holm's correction.",
         r.problems.len(),
+        s.pairs.len(),
         used.join(", "),
         s.pairs.len(),
     ));
@@ -100,7 +145,7 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
         "signed_rank",
         &[
             "first", "second", "W+", "W-", "W", "n", "zeros", "p", "p (Holm)", "method", "why",
-            "lower",
+            "lower", "effect", "verdict",
         ],
     );
     for p in &s.pairs {
@@ -124,6 +169,8 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
                 p.second.as_str()
             }
             .into(),
+            p.effect.into(),
+            p.verdict.as_str().into(),
         ]);
     }
     d.table(t);
@@ -156,10 +203,10 @@ fn bayes(d: &mut Doc, r: &RankingModel) {
     d.h(3, "Bayesian signed-rank tests");
     d.p(format!(
         "The Bayesian signed-rank test (Benavoli et al. 2017, as baycomp's `SignedRankTest`, prior \
-         strength 0.5) of every pair over the same problems. Its score on a problem is the relative \
-         difference of the two median final values, (first - second) / max(|first|, |second|) (0 when \
-         equal, ±1 when one is infinite), so problems of different scales weigh alike; the pair is \
-         practically equivalent where |score| <= rope = {} (the `[report]` key `rope`). P(first better), \
+         strength 0.5) of every pair over the same problems, on the score above (0 when equal, ±1 when \
+         one is infinite), so problems of different scales and offsets weigh alike; the pair is \
+         practically equivalent where |score| <= rope = {} (the `[report]` key `rope`). The verdict \
+         (of the first) is the outcome with posterior probability >= 0.95, else undecided. P(first better), \
          P(equivalent) and P(second better) are the shares of {} Monte Carlo samples of the posterior in \
          which that outcome is the most probable; the sampler's seed is the stable hash of the two labels, \
          so the numbers are the same on every rendering. Each simplex plot shows the first 1000 samples.",
@@ -177,6 +224,7 @@ fn bayes(d: &mut Doc, r: &RankingModel) {
             "rope",
             "samples",
             "seed",
+            "verdict",
         ],
     );
     for b in &r.bayes {
@@ -189,6 +237,7 @@ fn bayes(d: &mut Doc, r: &RankingModel) {
             b.rope.into(),
             b.samples.into(),
             format!("{:016x}", b.seed).into(),
+            b.verdict.as_str().into(),
         ]);
     }
     d.table(t);

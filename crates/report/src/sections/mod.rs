@@ -134,7 +134,7 @@ pub(crate) fn view(
         results::fixed_budget(&mut d, dv);
         results::fixed_target(&mut d, dv, settings);
         results::pairwise(&mut d, dv);
-        power::section(&mut d, dv, settings.alpha);
+        power::section(&mut d, dv, settings.alpha, settings.minimal_a12);
     }
     across::section(&mut d, v, settings.alpha);
     profiles::section(&mut d, v);

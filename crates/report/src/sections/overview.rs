@@ -183,6 +183,7 @@ pub(crate) fn verdict_line(p: &ProblemModel) -> String {
             winner,
             beats,
             beaten_by,
+            equivalent,
             ties,
         } => {
             let head = format!("on {label}, {}", code(winner));
@@ -197,8 +198,14 @@ pub(crate) fn verdict_line(p: &ProblemModel) -> String {
                     list(beaten_by)
                 ));
             }
+            if !equivalent.is_empty() {
+                parts.push(format!(
+                    "equivalent to {} (medians within the rope)",
+                    list(equivalent)
+                ));
+            }
             if !ties.is_empty() {
-                parts.push(format!("no significant difference from {}", list(ties)));
+                parts.push(format!("undecided against {}", list(ties)));
             }
         }
     }

@@ -7,17 +7,19 @@ use crate::model::ViewModel;
 use crate::text::short;
 
 /// The section.
-pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
+pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64, minimal: f64) {
     let any = v.problems.iter().any(|p| !p.pairwise.is_empty());
     if !any {
         return;
     }
     d.h(2, "Power of the pairwise tests");
     d.p(format!(
-        "For every pair of the pairwise table: the power the rank-sum test had at alpha = {alpha} to \
-         detect the observed A12 with the runs of the smaller group, and the runs per optimiser a power \
-         of 0.8 would need for that A12 (Noether's 1987 normal approximation for equal groups). The power \
-         of a test for the effect it observed is a rough guide, not a second test."
+        "For every pair of the pairwise table, at the level its verdict uses at best (Holm's first \
+         step: alpha = {alpha} divided by the problem's pairs; Noether's 1987 normal approximation for \
+         equal groups, the runs of the smaller group). **Prospective**: the power these runs had against \
+         the minimal effect A12 = {minimal} (`[report] minimal_a12`) and the runs per optimiser a power \
+         of 0.8 needs for it: what the design can detect. **Post hoc** (labelled so): the same for the \
+         observed A12, a monotone function of the p-value, so a rough guide and not a second test."
     ));
     let mut t = Table::new(
         "power",
@@ -27,8 +29,11 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
             "second",
             "A12",
             "p (Holm)",
-            "power",
-            "runs for 0.8",
+            "alpha used",
+            "power vs minimal (prospective)",
+            "runs for 0.8 vs minimal (prospective)",
+            "power vs observed (post hoc)",
+            "runs for 0.8 vs observed (post hoc)",
         ],
     );
     let mut under = Vec::new();
@@ -40,30 +45,28 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64) {
                 pair.second.as_str().into(),
                 pair.a12_first_better.into(),
                 pair.p_holm.into(),
+                pair.alpha_used.into(),
+                pair.power_minimal.into(),
+                pair.runs_minimal
+                    .map_or_else(|| "n/a".into(), |n| n.to_string())
+                    .into(),
                 pair.power.into(),
                 pair.runs_for_power
                     .map_or_else(|| "n/a".into(), |n| n.to_string())
                     .into(),
             ]);
             let no_difference = pair.p_holm >= alpha;
-            if no_difference && pair.power.is_some_and(|w| w < 0.8) {
-                under.push(match pair.runs_for_power {
-                    Some(n) => format!(
-                        "underpowered: on {}, {} vs {} (no significant difference, power {}): {n} runs per \
-                         optimiser would be needed for A12 = {}",
+            if let (true, Some(w), Some(n)) = (no_difference, pair.power_minimal, pair.runs_minimal) {
+                if w < 0.8 {
+                    under.push(format!(
+                        "underpowered: on {}, {} vs {} (no significant difference; power {} against the \
+                         minimal effect A12 = {minimal}): {n} runs per optimiser would be needed for it",
                         code(&p.problem),
                         code(&pair.first),
                         code(&pair.second),
-                        pair.power.map_or_else(|| "n/a".into(), short),
-                        short(pair.a12_first_better),
-                    ),
-                    None => format!(
-                        "on {}, {} vs {}: A12 = 0.5, no effect observed; no number of runs follows from it",
-                        code(&p.problem),
-                        code(&pair.first),
-                        code(&pair.second),
-                    ),
-                });
+                        short(w),
+                    ));
+                }
             }
         }
     }
