@@ -299,6 +299,26 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     });
     stock(&["report", out.to_str().unwrap()]);
     assert_eq!(verdict(&summary(&out), "convergence"), "holds");
+    // COA below every GA run but by 0.5 % of the median (inside the 1 % rope): significant
+    // (exact p = 2/252, x 3 by Holm) yet "equivalent", so "lower" does not hold.
+    edit_results(&out, |r| {
+        let rep = r["rep"].as_f64().unwrap();
+        let best = match r["optimizer"].as_str().unwrap() {
+            "coa@paper" => 0.995 + 1e-4 * rep,
+            "ga@paper" => 1.0 + 1e-4 * rep,
+            _ => return,
+        };
+        r["trace"] = serde_json::json!([{"eval": 1, "iter": 1, "best": best}]);
+        r["best_f"] = Value::from(best);
+    });
+    stock(&["report", out.to_str().unwrap()]);
+    let s = summary(&out);
+    assert_eq!(verdict(&s, "convergence"), "does_not_hold");
+    for case in s["claims"]["claims"][0]["cases"].as_array().unwrap() {
+        assert_eq!(case["comparison"], "equivalent", "{case}");
+    }
+    let rows = csv_rows(&out.join("tables/claims.csv"));
+    assert_eq!(rows[0][2], "4 equivalent", "{rows:?}");
     // And the other way round: COA always worst, the claim fails everywhere.
     edit_results(&out, |r| {
         if r["optimizer"] == "coa@paper" {
