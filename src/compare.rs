@@ -478,7 +478,7 @@ pub fn compare(base: &Path, new: &Path, options: &Options) -> Result<CompareRepo
     let differences = differences(&b, &n, &matched, options.allow)?;
     let mut comparisons: Vec<Comparison> = matched
         .iter()
-        .map(|(bg, ng)| one(bg, ng, matching))
+        .map(|(bg, ng)| one(bg, ng))
         .collect();
     let raw: Vec<f64> = comparisons.iter().map(|c| c.p).collect();
     for (c, p_holm) in comparisons.iter_mut().zip(stats::holm(&raw)) {
@@ -587,7 +587,7 @@ fn differences(
 }
 
 /// One comparison, before Holm's correction (`p_holm = p`, verdict pending).
-fn one(base: &Group, new: &Group, matching: Matching) -> Comparison {
+fn one(base: &Group, new: &Group) -> Comparison {
     let scores = |g: &Group| -> Vec<f64> { g.finished.iter().map(|r| r.1).collect() };
     let (bs, ns) = (scores(base), scores(new));
     let median = |v: &[f64]| stats::summarize(v).map_or(f64::INFINITY, |s| s.median);
@@ -598,7 +598,8 @@ fn one(base: &Group, new: &Group, matching: Matching) -> Comparison {
         s.sort_unstable();
         s
     };
-    let paired = matching == Matching::ByLabel && seeds(base) == seeds(new);
+    // Same labels and master seed give the same run seeds: pair the runs by seed.
+    let paired = seeds(base) == seeds(new);
     let (test, pairs, p, new_lower) = if paired {
         let by_seed: HashMap<u64, f64> = base.finished.iter().copied().collect();
         let (x, y): (Vec<f64>, Vec<f64>) = new

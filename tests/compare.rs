@@ -335,21 +335,24 @@ fn a_difference_inside_the_margin_is_equivalent_in_compare() {
     assert_eq!(c["verdict"], "equivalent");
 }
 
-/// An experiment of `problems` sphere problems (dimensions 1 to `problems`) and 4
-/// optimisers, one run of 2 evaluations each.
+/// An experiment of `problems` sphere problems (dimensions 1 to `problems`) and 2
+/// optimisers, one run of 1 evaluation each, run as one shard (no report).
 fn many_groups(root: &Path, name: &str, problems: usize) -> PathBuf {
-    let mut text = String::from("repetitions = 1\n[budget]\nevaluations = 2\n");
+    let mut text = String::from("repetitions = 1\n[budget]\nevaluations = 1\n");
     for d in 1..=problems {
-        text.push_str(&format!("[[problems]]\nid = \"sphere?dim={d}\"\n"));
+        text.push_str(&format!("[[problems]]\nid = \"sphere\"\ndim = {d}\n"));
     }
-    for o in ["random", "de", "pso", "ga"] {
+    for o in ["random", "random@paper"] {
         text.push_str(&format!("[[optimizers]]\nid = \"{o}\"\n"));
     }
     let file = experiment(root, &format!("{name}.toml"), &text);
     let out = root.join(name);
+    // One shard of one: every run, no report (merge would write it).
     let o = optbench(&[
         "run",
         &file,
+        "--shard",
+        "1/1",
         "--threads",
         "2",
         "--quiet",
@@ -369,9 +372,9 @@ fn compare_is_linear_in_the_number_of_groups() {
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         started.elapsed().as_secs_f64()
     };
-    let small = many_groups(t.path(), "small", 150);
-    let large = many_groups(t.path(), "large", 600);
+    let small = many_groups(t.path(), "small", 200);
+    let large = many_groups(t.path(), "large", 800);
     let (ts, tl) = (time(&small), time(&large));
-    // 600 against 2,400 groups: a quadratic matching takes 16 times as long.
-    assert!(tl < 8.0 * ts + 0.5, "600 groups {ts:.3} s, 2,400 groups {tl:.3} s");
+    // 400 against 1,600 groups: a quadratic matching takes 16 times as long.
+    assert!(tl < 8.0 * ts + 0.5, "400 groups {ts:.3} s, 1,600 groups {tl:.3} s");
 }
