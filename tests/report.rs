@@ -545,7 +545,7 @@ fn overlapping_samples_give_no_significant_difference() {
     let md = read(dir.path(), "report.md");
     assert!(
         md.contains(
-            "- on `x`, `a` has the lowest median; no significant difference from `b` (p = 0.7, A12 = 0.6667)"
+            "- on `x`, `a` has the lowest median; undecided against `b` (p = 0.7, A12 = 0.6667)"
         ),
         "{md}"
     );
