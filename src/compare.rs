@@ -36,8 +36,8 @@
 //! ```
 
 use crate::error::{Error, Result};
-use optbench_stats::{self as stats, RankSumMethod, SignedRankMethod};
 pub use optbench_stats::Verdict;
+use optbench_stats::{self as stats, RankSumMethod, SignedRankMethod};
 use optbench_store::best::final_value;
 use optbench_store::grid::{Grid, read_checked};
 use optbench_store::layout::{Marker, ResultsDir};
@@ -86,10 +86,7 @@ impl Allow {
                 other => {
                     return Err(Error::Experiment {
                         file: "<command line>".into(),
-                        message: format!(
-                            "--allow {other}: allowed: {}",
-                            Allow::NAMES.join(", ")
-                        ),
+                        message: format!("--allow {other}: allowed: {}", Allow::NAMES.join(", ")),
                     });
                 }
             }
@@ -148,9 +145,7 @@ impl Test {
         let m = |m: &str| m.to_owned();
         match self {
             Test::SignedRank(SignedRankMethod::Exact) => m("paired signed-rank (exact)"),
-            Test::SignedRank(SignedRankMethod::Permutation) => {
-                m("paired signed-rank (sign flips)")
-            }
+            Test::SignedRank(SignedRankMethod::Permutation) => m("paired signed-rank (sign flips)"),
             Test::SignedRank(SignedRankMethod::Normal) => m("paired signed-rank (normal)"),
             Test::RankSum(RankSumMethod::Exact) => m("rank-sum (exact)"),
             Test::RankSum(RankSumMethod::Normal) => m("rank-sum (normal)"),
@@ -476,10 +471,7 @@ pub fn compare(base: &Path, new: &Path, options: &Options) -> Result<CompareRepo
         });
     }
     let differences = differences(&b, &n, &matched, options.allow)?;
-    let mut comparisons: Vec<Comparison> = matched
-        .iter()
-        .map(|(bg, ng)| one(bg, ng))
-        .collect();
+    let mut comparisons: Vec<Comparison> = matched.iter().map(|(bg, ng)| one(bg, ng)).collect();
     let raw: Vec<f64> = comparisons.iter().map(|c| c.p).collect();
     for (c, p_holm) in comparisons.iter_mut().zip(stats::holm(&raw)) {
         c.p_holm = p_holm;
@@ -594,7 +586,12 @@ fn one(base: &Group, new: &Group) -> Comparison {
     let (bm, nm) = (median(&bs), median(&ns));
     let a12 = stats::a12(&bs, &ns).unwrap_or(0.5);
     let seeds = |g: &Group| -> Vec<u64> {
-        let mut s: Vec<u64> = g.finished.iter().map(|r| r.0).chain(g.failed.iter().copied()).collect();
+        let mut s: Vec<u64> = g
+            .finished
+            .iter()
+            .map(|r| r.0)
+            .chain(g.failed.iter().copied())
+            .collect();
         s.sort_unstable();
         s
     };

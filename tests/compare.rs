@@ -186,8 +186,10 @@ fn matched_seeds_use_the_paired_signed_rank_test_and_a_budget_difference_is_refu
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let err = stderr(&o);
     assert!(
-        err.contains("budgets differ") && err.contains("BASE 20 evaluations")
-            && err.contains("NEW 2000 evaluations") && err.contains("--allow budget"),
+        err.contains("budgets differ")
+            && err.contains("BASE 20 evaluations")
+            && err.contains("NEW 2000 evaluations")
+            && err.contains("--allow budget"),
         "{err}"
     );
     // Allowed: compared, the difference stated, and the runs paired by seed (same labels and
@@ -211,7 +213,10 @@ fn matched_seeds_use_the_paired_signed_rank_test_and_a_budget_difference_is_refu
     let diffs = json["differences"].as_array().unwrap();
     assert_eq!(diffs.len(), 1, "{diffs:?}");
     let md = std::fs::read_to_string(out.join("compare.md")).unwrap();
-    assert!(md.contains("**Allowed difference**: budgets differ"), "{md}");
+    assert!(
+        md.contains("**Allowed difference**: budgets differ"),
+        "{md}"
+    );
     assert!(md.contains("paired signed-rank (exact)"), "{md}");
 }
 
@@ -234,12 +239,18 @@ fn more_failed_runs_in_new_is_worse_and_exits_4() {
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     let json = compare_json(&out);
     let c = &json["comparisons"][0];
-    assert_eq!((c["base_failed"].as_u64(), c["new_failed"].as_u64()), (Some(0), Some(6)));
+    assert_eq!(
+        (c["base_failed"].as_u64(), c["new_failed"].as_u64()),
+        (Some(0), Some(6))
+    );
     assert_eq!(c["new_runs"].as_u64(), Some(0));
     assert_eq!(c["verdict"], "worse");
     assert!(json["only_base"].as_array().unwrap().is_empty(), "{json}");
     let md = std::fs::read_to_string(out.join("compare.md")).unwrap();
-    assert!(md.contains("WORSE somewhere") && md.contains("| 0 / 6 |"), "{md}");
+    assert!(
+        md.contains("WORSE somewhere") && md.contains("| 0 / 6 |"),
+        "{md}"
+    );
 }
 
 #[test]
@@ -250,9 +261,16 @@ fn a_different_master_seed_is_refused_unless_allowed_and_then_unpaired() {
     let o = compare(&base, &new, &[]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("master seeds differ") && err.contains("--allow seeds"), "{err}");
+    assert!(
+        err.contains("master seeds differ") && err.contains("--allow seeds"),
+        "{err}"
+    );
     let out = t.path().join("cmp");
-    let o = compare(&base, &new, &["--allow", "seeds", "--out", out.to_str().unwrap()]);
+    let o = compare(
+        &base,
+        &new,
+        &["--allow", "seeds", "--out", out.to_str().unwrap()],
+    );
     assert!(matches!(o.status.code(), Some(0 | 4)), "{}", stderr(&o));
     let c = &compare_json(&out)["comparisons"][0];
     assert_eq!(c["pairs"].as_u64(), Some(0));
@@ -284,22 +302,35 @@ fn locked_interrupted_and_partial_directories_are_refused_or_flagged() {
     drop(handle);
     // An interrupted merge: refused, even with --allow partial.
     let merged = copy("merged");
-    std::fs::write(merged.join(".optbench"), "optbench results directory\nwriting merge\n")
-        .unwrap();
+    std::fs::write(
+        merged.join(".optbench"),
+        "optbench results directory\nwriting merge\n",
+    )
+    .unwrap();
     let o = compare(&base, &merged, &["--allow", "partial"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("interrupted `merge`"), "{}", stderr(&o));
     // A killed run: refused, and with --allow partial compared and flagged.
     let killed = copy("killed");
-    std::fs::write(killed.join(".optbench"), "optbench results directory\nwriting run\n").unwrap();
+    std::fs::write(
+        killed.join(".optbench"),
+        "optbench results directory\nwriting run\n",
+    )
+    .unwrap();
     let o = compare(&base, &killed, &[]);
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
-    assert!(err.contains("interrupted `run`") && err.contains("--allow partial"), "{err}");
+    assert!(
+        err.contains("interrupted `run`") && err.contains("--allow partial"),
+        "{err}"
+    );
     let o = compare(&base, &killed, &["--allow", "partial"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let md = String::from_utf8_lossy(&o.stdout);
-    assert!(md.contains("**Partial (allowed)**") && md.contains("interrupted `run`"), "{md}");
+    assert!(
+        md.contains("**Partial (allowed)**") && md.contains("interrupted `run`"),
+        "{md}"
+    );
     // A torn last line, and a record missing.
     let torn = copy("torn");
     let mut text = std::fs::read_to_string(torn.join("results.jsonl")).unwrap();
@@ -327,7 +358,14 @@ fn a_difference_inside_the_margin_is_equivalent_in_compare() {
     let o = compare(
         &base,
         &new,
-        &["--allow", "budget", "--margin", "1", "--out", out.to_str().unwrap()],
+        &[
+            "--allow",
+            "budget",
+            "--margin",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ],
     );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let c = &compare_json(&out)["comparisons"][0];
@@ -376,5 +414,8 @@ fn compare_is_linear_in_the_number_of_groups() {
     let large = many_groups(t.path(), "large", 800);
     let (ts, tl) = (time(&small), time(&large));
     // 400 against 1,600 groups: a quadratic matching takes 16 times as long.
-    assert!(tl < 8.0 * ts + 0.5, "400 groups {ts:.3} s, 1,600 groups {tl:.3} s");
+    assert!(
+        tl < 8.0 * ts + 0.5,
+        "400 groups {ts:.3} s, 1,600 groups {tl:.3} s"
+    );
 }

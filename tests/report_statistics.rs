@@ -268,7 +268,13 @@ fn an_underpowered_no_difference_verdict_says_how_many_runs_are_needed() {
     // step, z_{1 - 0.05/6} = 2.39398, so the observed A12 = 2/3 needs
     // ceil((2.39398 + 0.84162)^2 * 12 / 2) = ceil(62.81) = 63 runs (48 at the unadjusted alpha).
     for rep in 0..3u32 {
-        records.push(fixtures::record("x", "c", rep, &[(1, 10.0 + f64::from(rep))], 10));
+        records.push(fixtures::record(
+            "x",
+            "c",
+            rep,
+            &[(1, 10.0 + f64::from(rep))],
+            10,
+        ));
     }
     let dir = tempfile::tempdir().unwrap();
     fixtures::render(dir.path(), &records, &[], &settings()).unwrap();
@@ -306,7 +312,11 @@ fn offset_records(f_opt: f64) -> Vec<RunRecord> {
     let mut out = Vec::new();
     for i in 0..8 {
         let d = 0.01 * f64::from(i + 1);
-        let precisions = [d, d * (1.0 + 0.001 * f64::from(i + 1)), d * (3.0 + 0.1 * f64::from(i))];
+        let precisions = [
+            d,
+            d * (1.0 + 0.001 * f64::from(i + 1)),
+            d * (3.0 + 0.1 * f64::from(i)),
+        ];
         for (o, p) in OPTIMIZERS.iter().zip(precisions) {
             for (rep, f) in [1.1 * p, p, 0.9 * p].into_iter().enumerate() {
                 let trace = [(1, f_opt + 100.0), (50, f_opt + f)];
@@ -335,7 +345,10 @@ fn adding_1000_to_every_value_of_a_bbob_problem_leaves_every_across_problem_verd
         .filter(|(p, _)| p.starts_with("/ranking/"))
         .map(|(_, v)| v.as_str())
         .collect();
-    assert!(across.contains(&"equivalent") && across.contains(&"better"), "{v0:?}");
+    assert!(
+        across.contains(&"equivalent") && across.contains(&"better"),
+        "{v0:?}"
+    );
     let r0 = &s0["ranking"];
     let r1 = &s1["ranking"];
     assert_eq!(r0["friedman"]["mean_ranks"], r1["friedman"]["mean_ranks"]);
@@ -361,7 +374,10 @@ fn adding_1000_to_every_value_of_a_bbob_problem_leaves_every_across_problem_verd
     }
     // The score is named, and is the precision on every problem.
     let md = std::fs::read_to_string(d1.path().join("report.md")).unwrap();
-    assert!(md.contains("precisions f - f_opt (floored at 1e-8)"), "{md}");
+    assert!(
+        md.contains("precisions f - f_opt (floored at 1e-8)"),
+        "{md}"
+    );
 }
 
 #[test]
@@ -371,8 +387,20 @@ fn a_difference_inside_the_margin_is_equivalent_in_the_pairwise_table_and_the_ve
     let mut records = Vec::new();
     for rep in 0..10 {
         let e = 1e-4 * f64::from(rep);
-        records.push(fixtures::record("q", "a", rep, &[(1, 100.0), (50, 1.0 + e)], 100));
-        records.push(fixtures::record("q", "b", rep, &[(1, 100.0), (50, 1.002 + e)], 100));
+        records.push(fixtures::record(
+            "q",
+            "a",
+            rep,
+            &[(1, 100.0), (50, 1.0 + e)],
+            100,
+        ));
+        records.push(fixtures::record(
+            "q",
+            "b",
+            rep,
+            &[(1, 100.0), (50, 1.002 + e)],
+            100,
+        ));
     }
     let dir = tempfile::tempdir().unwrap();
     fixtures::render(dir.path(), &records, &[], &settings()).unwrap();
@@ -411,7 +439,10 @@ fn three_problems_say_that_no_signed_rank_pair_can_be_significant() {
     assert_eq!(design["prior_share"].as_f64(), Some(0.5 / 3.5));
     assert_eq!(design["supports_pairwise"], false);
     let md = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
-    assert!(md.contains("With 3 problems no signed-rank pair can reach alpha = 0.05"), "{md}");
+    assert!(
+        md.contains("With 3 problems no signed-rank pair can reach alpha = 0.05"),
+        "{md}"
+    );
     for pair in s["ranking"]["signed_rank"]["pairs"].as_array().unwrap() {
         assert_ne!(pair["verdict"], "better");
         assert_ne!(pair["verdict"], "worse");

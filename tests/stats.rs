@@ -276,10 +276,17 @@ fn friedman_exact_p_equals_an_independent_enumeration() {
         vec![1.0, 2.0, 3.0, 5.0, 4.0],
     ];
     let f = friedman(&fair).unwrap();
-    assert_eq!(f.permutation.method, optbench_stats::PermutationMethod::Exact);
+    assert_eq!(
+        f.permutation.method,
+        optbench_stats::PermutationMethod::Exact
+    );
     assert_eq!(f.permutation.p, 13.0 / 14400.0);
     assert_eq!(f.permutation.p_min, 1.0 / 14400.0);
-    assert!((f.p_chi2 - 0.02179089585829388).abs() < 1e-12, "{}", f.p_chi2);
+    assert!(
+        (f.p_chi2 - 0.02179089585829388).abs() < 1e-12,
+        "{}",
+        f.p_chi2
+    );
     // Iman-Davenport's F approximation gives 1.9e-5 here, below the smallest attainable
     // p 1/120^2 = 6.9e-5: never reported below it.
     assert_eq!(f.p_iman_davenport, 1.0 / 14400.0);

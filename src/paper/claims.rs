@@ -139,7 +139,11 @@ impl Claim {
         ]
         .iter()
         .filter_map(|v| {
-            let n = self.cases.iter().filter(|c| c.comparison == Some(*v)).count();
+            let n = self
+                .cases
+                .iter()
+                .filter(|c| c.comparison == Some(*v))
+                .count();
             (n > 0).then(|| format!("{n} {}", v.as_str()))
         })
         .collect::<Vec<_>>()

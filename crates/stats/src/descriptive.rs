@@ -167,12 +167,18 @@ mod tests {
         let mut worst = 0.0f64;
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         for _ in 0..150 {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             // x across twelve decades, of either sign.
             let mantissa = 1.0 + (state >> 11) as f64 / (1u64 << 53) as f64;
             let x = mantissa * 10f64.powi((state % 12) as i32 - 6);
             let x = if state & (1 << 7) == 0 { x } else { -x };
-            let above = f64::from_bits(if x > 0.0 { x.to_bits() + 1 } else { x.to_bits() - 1 });
+            let above = f64::from_bits(if x > 0.0 {
+                x.to_bits() + 1
+            } else {
+                x.to_bits() - 1
+            });
             let u = above - x;
             for n in 2..=50usize {
                 let mut v = vec![x; n - 1];

@@ -91,8 +91,8 @@ pub fn friedman(blocks: &[Vec<f64>]) -> Option<Friedman> {
         (f64::INFINITY, f64::NAN)
     } else {
         let f = (nf - 1.0) * chi2 / denom;
-        let p =
-            FisherSnedecor::new(kf - 1.0, (kf - 1.0) * (nf - 1.0)).map_or(f64::NAN, |d| floor(d.sf(f)));
+        let p = FisherSnedecor::new(kf - 1.0, (kf - 1.0) * (nf - 1.0))
+            .map_or(f64::NAN, |d| floor(d.sf(f)));
         (f, p)
     };
     Some(Friedman {
@@ -209,7 +209,10 @@ mod tests {
         // methods on two problems can produce (the second block as the first: 1 of 2): so 1/2,
         // which is also the exact permutation p.
         assert!(2.0 * nd.sf(2f64.sqrt()) < 0.5);
-        assert_eq!((f.p_chi2, f.permutation.p, f.permutation.p_min), (0.5, 0.5, 0.5));
+        assert_eq!(
+            (f.p_chi2, f.permutation.p, f.permutation.p_min),
+            (0.5, 0.5, 0.5)
+        );
         assert!(nemenyi_q(1, 0.05).is_none());
         assert!(nemenyi_q(3, 1.5).is_none());
     }

@@ -56,7 +56,12 @@ pub(crate) fn permutation_p(blocks: &[Vec<f64>]) -> Permutation {
     let k = blocks.first().map_or(0, Vec::len);
     let doubled: Vec<Vec<i64>> = blocks
         .iter()
-        .map(|b| mid_ranks(b).iter().map(|r| (2.0 * r).round() as i64).collect())
+        .map(|b| {
+            mid_ranks(b)
+                .iter()
+                .map(|r| (2.0 * r).round() as i64)
+                .collect()
+        })
         .collect();
     let statistic = |sums: &[i64]| -> i64 { sums.iter().map(|s| s * s).sum() };
     let mut observed = vec![0i64; k];
@@ -177,6 +182,9 @@ mod tests {
             .map(|b| (0..9).map(|j| f64::from((j + 3 * b) % 9)).collect())
             .collect();
         let c = permutation_p(&blocks);
-        assert!(c.p > 0.5 && c.p <= 1.0 && c.se > 0.0 && c.se < 0.005, "{c:?}");
+        assert!(
+            c.p > 0.5 && c.p <= 1.0 && c.se > 0.0 && c.se < 0.005,
+            "{c:?}"
+        );
     }
 }

@@ -204,7 +204,10 @@ mod tests {
         // the fix `f64::signum(0.0) = +1` gave 0.9834.
         let x: Vec<f64> = (0..15).map(|i| 0.5 + f64::from(i) * 0.25).collect();
         let t = rank_sum(&x, &x).unwrap();
-        assert_eq!((t.u, t.method, t.z, t.p), (112.5, RankSumMethod::Normal, Some(0.0), 1.0));
+        assert_eq!(
+            (t.u, t.method, t.z, t.p),
+            (112.5, RankSumMethod::Normal, Some(0.0), 1.0)
+        );
         // Half a unit off the mean (ties, so the normal method): U = 5 against a mean of
         // 4.5, the correction takes it to the mean and p = 1 (SciPy 1.17.1
         // `mannwhitneyu([2, 2, 4], [1, 3, 3])`: statistic 5.0, pvalue 1.0).

@@ -291,9 +291,13 @@ fn verdict(
             ProblemOutcome::Ranked {
                 winner: p.groups[*w].optimizer.clone(),
                 beats: pick(&|x| of(x) == Verdict::Better),
-                beaten_by: pick(&|x| x.p_holm < alpha && x.a_better < 0.5 && of(x) != Verdict::Equivalent),
+                beaten_by: pick(&|x| {
+                    x.p_holm < alpha && x.a_better < 0.5 && of(x) != Verdict::Equivalent
+                }),
                 equivalent: pick(&|x| of(x) == Verdict::Equivalent),
-                ties: pick(&|x| of(x) == Verdict::Undecided && !(x.p_holm < alpha && x.a_better < 0.5)),
+                ties: pick(&|x| {
+                    of(x) == Verdict::Undecided && !(x.p_holm < alpha && x.a_better < 0.5)
+                }),
             }
         }
     };

@@ -56,7 +56,8 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64, minimal: f64) {
                     .into(),
             ]);
             let no_difference = pair.p_holm >= alpha;
-            if let (true, Some(w), Some(n)) = (no_difference, pair.power_minimal, pair.runs_minimal) {
+            if let (true, Some(w), Some(n)) = (no_difference, pair.power_minimal, pair.runs_minimal)
+            {
                 if w < 0.8 {
                     under.push(format!(
                         "underpowered: on {}, {} vs {} (no significant difference; power {} against the \
