@@ -57,17 +57,16 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64, minimal: f64) {
             ]);
             let no_difference = pair.p_holm >= alpha;
             if let (true, Some(w), Some(n)) = (no_difference, pair.power_minimal, pair.runs_minimal)
+                && w < 0.8
             {
-                if w < 0.8 {
-                    under.push(format!(
-                        "underpowered: on {}, {} vs {} (no significant difference; power {} against the \
-                         minimal effect A12 = {minimal}): {n} runs per optimiser would be needed for it",
-                        code(&p.problem),
-                        code(&pair.first),
-                        code(&pair.second),
-                        short(w),
-                    ));
-                }
+                under.push(format!(
+                    "underpowered: on {}, {} vs {} (no significant difference; power {} against the \
+                     minimal effect A12 = {minimal}): {n} runs per optimiser would be needed for it",
+                    code(&p.problem),
+                    code(&pair.first),
+                    code(&pair.second),
+                    short(w),
+                ));
             }
         }
     }
