@@ -171,6 +171,19 @@ fn stderr(o: &std::process::Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// `compare BASE NEW EXTRA --out ROOT/cmp`: its output and the directory.
+fn compare_into(
+    root: &Path,
+    base: &Path,
+    new: &Path,
+    extra: &[&str],
+) -> (std::process::Output, PathBuf) {
+    let out = root.join("cmp");
+    let mut args = extra.to_vec();
+    args.extend(["--out", out.to_str().unwrap()]);
+    (compare(base, new, &args), out)
+}
+
 fn compare_json(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("compare.json")).unwrap()).unwrap()
 }
@@ -194,12 +207,7 @@ fn matched_seeds_use_the_paired_signed_rank_test_and_a_budget_difference_is_refu
     );
     // Allowed: compared, the difference stated, and the runs paired by seed (same labels and
     // master seed give the same run seeds whatever the budget).
-    let out = t.path().join("cmp");
-    let o = compare(
-        &base,
-        &new,
-        &["--allow", "budget", "--out", out.to_str().unwrap()],
-    );
+    let (o, out) = compare_into(t.path(), &base, &new, &["--allow", "budget"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let json = compare_json(&out);
     let c = &json["comparisons"][0];
@@ -230,12 +238,7 @@ fn more_failed_runs_in_new_is_worse_and_exits_4() {
         "n",
         &["--evals", "1000000000", "--max-run-seconds", "0.05"],
     );
-    let out = t.path().join("cmp");
-    let o = compare(
-        &base,
-        &new,
-        &["--allow", "budget", "--out", out.to_str().unwrap()],
-    );
+    let (o, out) = compare_into(t.path(), &base, &new, &["--allow", "budget"]);
     assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     let json = compare_json(&out);
     let c = &json["comparisons"][0];
@@ -265,12 +268,7 @@ fn a_different_master_seed_is_refused_unless_allowed_and_then_unpaired() {
         err.contains("master seeds differ") && err.contains("--allow seeds"),
         "{err}"
     );
-    let out = t.path().join("cmp");
-    let o = compare(
-        &base,
-        &new,
-        &["--allow", "seeds", "--out", out.to_str().unwrap()],
-    );
+    let (o, out) = compare_into(t.path(), &base, &new, &["--allow", "seeds"]);
     assert!(matches!(o.status.code(), Some(0 | 4)), "{}", stderr(&o));
     let c = &compare_json(&out)["comparisons"][0];
     assert_eq!(c["pairs"].as_u64(), Some(0));
@@ -354,18 +352,11 @@ fn a_difference_inside_the_margin_is_equivalent_in_compare() {
     // The same runs are "better" at the default margin (the test above); with a margin
     // wider than any relative difference of two precisions (which lie in [-1, 1]) they
     // are equivalent, whatever the p-value.
-    let out = t.path().join("cmp");
-    let o = compare(
+    let (o, out) = compare_into(
+        t.path(),
         &base,
         &new,
-        &[
-            "--allow",
-            "budget",
-            "--margin",
-            "1",
-            "--out",
-            out.to_str().unwrap(),
-        ],
+        &["--allow", "budget", "--margin", "1"],
     );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let c = &compare_json(&out)["comparisons"][0];

@@ -169,11 +169,13 @@ pub struct Ranking {
     pub test: Friedman,
     /// Nemenyi critical difference at the report's alpha.
     pub cd: Option<f64>,
-    /// The blocks of the tests: `medians[p][o]`, the [`stats::precision`] of the median
-    /// final value of optimiser o on problem p (`f - f_opt`, floored at 1e-8, where the
-    /// optimum is known; the value itself elsewhere), so that no offset of a problem's
-    /// values moves a verdict.
+    /// The blocks of Friedman's test: `medians[p][o]`, the median final value of optimiser
+    /// o on problem p (ranks within a problem: no offset of its values moves them).
     pub medians: Vec<Vec<f64>>,
+    /// The blocks of the signed-rank tests: the [`stats::precision`] of each median
+    /// (`f - f_opt`, floored at 1e-8, where the optimum is known; the value itself
+    /// elsewhere), so that no offset of a problem's values moves a score.
+    pub precisions: Vec<Vec<f64>>,
     /// How many of the problems have a known optimum (their blocks are precisions).
     pub with_optimum: usize,
     /// Pairwise Wilcoxon signed-rank tests on the scores
@@ -470,6 +472,7 @@ fn rank_across(
     let alpha = settings.alpha;
     let mut used = Vec::new();
     let mut blocks = Vec::new();
+    let mut precisions = Vec::new();
     let mut with_optimum = 0;
     for p in problems {
         let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
@@ -480,25 +483,33 @@ fn rank_across(
                     .iter()
                     .find(|g| &g.optimizer == o)
                     .and_then(|g| g.summary)
-                    .map(|s| stats::precision(s.median, optimum))
+                    .map(|s| s.median)
             })
             .collect();
         if let Some(m) = medians {
             used.push(p.label.clone());
+            precisions.push(m.iter().map(|&v| stats::precision(v, optimum)).collect());
             blocks.push(m);
             with_optimum += usize::from(optimum.is_some());
         }
     }
     let test = stats::friedman(&blocks)?;
     let cd = stats::nemenyi_cd(test.k, test.n, alpha);
-    let signed_rank = stats::pairwise_signed_rank(&blocks, stats::relative_difference);
-    let bayes = bayes_pairs(&blocks, optimizers, settings.rope);
+    // The pairs test the scores of the precisions; the diagram orders by Friedman's mean
+    // ranks of the medians (the floor of the precisions would tie what the ranks keep apart).
+    let signed_rank =
+        stats::pairwise_signed_rank(&precisions, stats::relative_difference).map(|mut s| {
+            s.mean_ranks.clone_from(&test.mean_ranks);
+            s
+        });
+    let bayes = bayes_pairs(&precisions, optimizers, settings.rope);
     Some(Ranking {
         optimizers: optimizers.to_vec(),
         problems: used,
         test,
         cd,
         medians: blocks,
+        precisions,
         with_optimum,
         signed_rank,
         bayes,

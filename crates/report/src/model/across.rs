@@ -197,7 +197,7 @@ pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
         .map(|pair| {
             let t = pair.test;
             let scores: Vec<f64> = r
-                .medians
+                .precisions
                 .iter()
                 .map(|b| stats::relative_difference(b[pair.i], b[pair.j]))
                 .collect();

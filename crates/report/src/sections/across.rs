@@ -59,8 +59,8 @@ fn friedman(d: &mut Doc, r: &RankingModel, alpha: f64) {
     let f = &r.friedman;
     d.h(3, "Friedman test and Nemenyi's mean-rank post-hoc test");
     d.p(format!(
-        "Friedman test on the median final value of each optimiser (its precision where the optimum \
-         is known) on the {} problems where all {} optimisers have finished runs ({}): **permutation p = \
+        "Friedman test on the median final value of each optimiser (ranked within each problem, so \
+         no offset of a problem's values moves it) on the {} problems where all {} optimisers have finished runs ({}): **permutation p = \
          {}** ({}; the smallest p this design can produce is {}); asymptotically chi2_F = {} with the tie \
          correction (p = {}), Iman-Davenport F_F = {} (p = {}), both floored at that smallest p. \
          Average ranks (1 = best) below; the CD diagram joins optimisers whose average ranks differ by \
