@@ -16,6 +16,12 @@
 //! # instances = "1-5,101-110"  (instead of `year`: the instances themselves)
 //! ```
 //!
+//! `id` is one of [`SUITES`]: `bbob`; `bbob-boxed` (optima anywhere in the box, `+inf`
+//! outside it); `bbob-largescale` (dimensions 20, 40, 80, 160, 320, 640 by default;
+//! permuted block rotations); `bbob-mixint` (dimensions 5, 10, 20, 40, 80, 160 by default,
+//! multiples of 5; four fifths of the variables integer, rounded by the problem). Each
+//! expands to problems of the family of the same name, equal to cocoex 2.8.2's.
+//!
 //! `functions`, `dimensions` and `instances` each take an integer (`3`), an array of
 //! integers (`[1, 2, 5]`: those, not a range) or a string of comma-separated integers and
 //! inclusive ranges (`"1-5,101-110"`). Exactly one of `year` and `instances` is required.
@@ -36,18 +42,65 @@
 //! As `suite_bbob.c` defines them (BBOB.md §1): 2009 `1-5` three times; 2010 `1-15`;
 //! 2012 `1-5,21-30`; 2013 `1-5,31-40`; 2015 `1-5,41-50`; 2016 `1-5,51-60`; 2017
 //! `1-5,61-70`; 2018-2020 `1-5,71-80`; 2021-2022 `1-5,91-100`; 2023 and later
-//! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO.
+//! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
+//! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
+//! (`1-15`); bbob-largescale 0 and 2009 on, bbob-mixint every year (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
-/// The suites an experiment file can name.
-pub const SUITES: [&str; 1] = ["bbob"];
+/// The suites an experiment file can name: COCO's suites of the bbob functions in a
+/// continuous box, each a problem family of the same name.
+pub const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
 
-/// COCO's bbob dimensions, the default of `dimensions`.
+/// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
 pub const BBOB_DIMENSIONS: [u64; 6] = [2, 3, 5, 10, 20, 40];
+
+/// COCO's bbob-largescale dimensions, its default of `dimensions`.
+pub const LARGESCALE_DIMENSIONS: [u64; 6] = [20, 40, 80, 160, 320, 640];
+
+/// COCO's bbob-mixint dimensions, its default of `dimensions` (any multiple of 5 works).
+pub const MIXINT_DIMENSIONS: [u64; 6] = [5, 10, 20, 40, 80, 160];
+
+/// COCO's dimensions of a suite of [`SUITES`].
+fn default_dimensions(suite: &str) -> &'static [u64] {
+    match suite {
+        "bbob-largescale" => &LARGESCALE_DIMENSIONS,
+        "bbob-mixint" => &MIXINT_DIMENSIONS,
+        _ => &BBOB_DIMENSIONS,
+    }
+}
+
+/// COCO's instances of a year in a suite of [`SUITES`] (`suite_*_get_instances_by_year`):
+/// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
+/// `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year.
+///
+/// ```
+/// use optbench::suite::year_instances;
+/// assert_eq!(year_instances("bbob-boxed", 2023).unwrap().len(), 15);
+/// assert_eq!(year_instances("bbob-mixint", 2019).unwrap(), (1..=15).collect::<Vec<_>>());
+/// assert!(year_instances("bbob-boxed", 2022).unwrap_err().contains("2023"));
+/// ```
+///
+/// # Errors
+/// A year the suite defines no set for, naming the allowed ones.
+pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
+    let fifteen = || (1..=15).collect::<Vec<u64>>();
+    match (suite, year) {
+        ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
+        ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint", _) => Ok(fifteen()),
+        ("bbob-largescale", y) if y >= 2009 => Ok(fifteen()),
+        ("bbob-boxed", _) => Err(format!(
+            "year = {year}: COCO defines bbob-boxed instances for 2023 (1-5,101-110) and 0 (1-15)"
+        )),
+        ("bbob-largescale", _) => Err(format!(
+            "year = {year}: COCO defines bbob-largescale instances for 0 and 2009 on (1-15)"
+        )),
+        _ => bbob_year(year),
+    }
+}
 
 /// The number of bbob functions.
 pub const BBOB_FUNCTIONS: u64 = 24;
@@ -67,12 +120,13 @@ pub const MAX_SUITE_PROBLEMS: u64 = 100_000;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SuiteFile {
-    /// The suite: `"bbob"`.
+    /// The suite, one of [`SUITES`]: `"bbob"`.
     pub id: String,
-    /// Function numbers (bbob: 1-24); default all.
+    /// Function numbers (1-24); default all.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub functions: Option<Numbers>,
-    /// Dimensions (each >= 2); default COCO's 2, 3, 5, 10, 20, 40.
+    /// Dimensions (each >= 2; bbob-mixint: multiples of 5); default COCO's (bbob: 2, 3,
+    /// 5, 10, 20, 40).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dimensions: Option<Numbers>,
     /// Instance numbers (each >= 1); exclusive with `year`.
@@ -283,13 +337,15 @@ pub fn bbob_year(year: u32) -> Result<Vec<u64>, String> {
 /// An unknown suite, a value out of range, both or neither of `year` and `instances`,
 /// or repeated instances that `repetitions` does not match: a message naming the key.
 pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, String> {
-    if suite.id != "bbob" {
+    if !SUITES.contains(&suite.id.as_str()) {
         return Err(format!(
             "id = {:?}: unknown suite; allowed: {}",
             suite.id,
             SUITES.join(", ")
         ));
     }
+    let dimensions_default = default_dimensions(&suite.id);
+    let year = |year: u32| year_instances(&suite.id, year);
     // Sizes first: the product of the three counts, before anything is expanded.
     let count = |key: &str, n: &Option<Numbers>, default: usize| {
         n.as_ref()
@@ -298,14 +354,14 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
     };
     let listed_instances = match (&suite.instances, suite.year) {
         (Some(n), None) => n.count().map_err(|e| format!("instances: {e}"))?,
-        (None, Some(year)) => bbob_year(year).map_or(0, |v| v.len() as u64),
+        (None, Some(y)) => year(y).map_or(0, |v| v.len() as u64),
         _ => 0, // both or neither: refused below
     };
     let problems = count("functions", &suite.functions, BBOB_FUNCTIONS as usize)?
         .saturating_mul(count(
             "dimensions",
             &suite.dimensions,
-            BBOB_DIMENSIONS.len(),
+            dimensions_default.len(),
         )?)
         .saturating_mul(listed_instances);
     if problems > MAX_SUITE_PROBLEMS {
@@ -326,19 +382,20 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
         .find(|&&f| !(1..=BBOB_FUNCTIONS).contains(&f))
     {
         return Err(format!(
-            "functions: {f} is not a bbob function; allowed 1-{BBOB_FUNCTIONS}"
+            "functions: {f} is not a {} function; allowed 1-{BBOB_FUNCTIONS}",
+            suite.id
         ));
     }
     let dimensions = distinct(
         "dimensions",
-        read("dimensions", &suite.dimensions, &BBOB_DIMENSIONS)?,
+        read("dimensions", &suite.dimensions, dimensions_default)?,
     )?;
     if let Some(d) = dimensions.iter().find(|&&d| d < 2) {
         return Err(format!("dimensions: {d} is below 2; allowed: >= 2"));
     }
     let listed = match (&suite.instances, suite.year) {
         (Some(n), None) => n.values().map_err(|e| format!("instances: {e}"))?,
-        (None, Some(year)) => bbob_year(year)?,
+        (None, Some(y)) => year(y)?,
         (Some(_), Some(_)) => {
             return Err("give `year` or `instances`, not both".into());
         }
@@ -616,7 +673,11 @@ mod tests {
         s.instances = None;
         assert!(expand(&s, 1).unwrap_err().contains("give `year`"));
         s.id = "bbob-biobj".into();
-        assert!(expand(&s, 1).unwrap_err().contains("allowed: bbob"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .contains("allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint")
+        );
     }
 
     #[test]

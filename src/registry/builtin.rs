@@ -9,7 +9,7 @@ use optbench_optimizers::ga::GaParams;
 use optbench_optimizers::nelder_mead::NelderMeadParams;
 use optbench_optimizers::pso::PsoParams;
 use optbench_optimizers::random::RandomParams;
-use optbench_problems::bbob::{BbobParams, BbobProblem};
+use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
 
@@ -28,6 +28,24 @@ impl Default for Registry {
             "COCO's noiseless BBOB suite, equal to cocoex: function 1-24, dim, instance",
             Vec::<(&str, BbobParams)>::new(),
             BbobProblem::new,
+        );
+        r.add_problem(
+            "bbob-boxed",
+            "COCO's bbob-boxed suite, equal to cocoex: bbob with optima anywhere in [-5,5]^d, +inf outside",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BbobProblem::in_suite(Suite::Boxed, p),
+        );
+        r.add_problem(
+            "bbob-largescale",
+            "COCO's bbob-largescale suite, equal to cocoex: permuted block rotations, dim 20-640",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BbobProblem::in_suite(Suite::LargeScale, p),
+        );
+        r.add_problem(
+            "bbob-mixint",
+            "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
+            Vec::<(&str, BbobParams)>::new(),
+            MixintProblem::new,
         );
         r.add_problem(
             "path",

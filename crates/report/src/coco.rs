@@ -9,9 +9,12 @@
 //! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.dat     rows at improvements over targets
 //! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.tdat    rows at fixed evaluation counts
 //! ```
-//! Only problems of the `bbob` family with a known optimum, in their own box, are
-//! exported (also for the suite aggregation of the report), and only runs
-//! that finished (a failed run has no trustworthy trace). The runs of a function and
+//! Only problems of COCO's families (`bbob`, `bbob-boxed`, `bbob-largescale`,
+//! `bbob-mixint`) with a known optimum, in their own box, are exported (the suite
+//! aggregation of the report takes the `bbob` ones), and only runs that finished (a failed
+//! run has no trustworthy trace). Each suite but bbob gets folders of its own,
+//! `coco/<optimizer>_<suite>/`, whose `.info` files name it (`suite = 'bbob-mixint'`), as
+//! cocoex writes one folder per suite. The runs of a function and
 //! dimension are ordered by instance, then repetition; a run is one `%` header line and
 //! its rows `evals 0 best-fopt f best` (`%+10.9e`), with best = max(best-so-far, fopt) as
 //! COCO's logger clips it.
@@ -80,9 +83,14 @@ pub(crate) fn c_exp(x: f64, digits: usize, plus: bool) -> String {
     format!("{lead}{mantissa}e{sign}{digits:0>2}")
 }
 
-/// A bbob problem as its record's parameters name it, with its best value.
+/// The COCO suites exported, each the problem family of the same name.
+const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
+
+/// A problem of a COCO suite as its record's parameters name it, with its best value.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct BbobProblem {
+    /// The suite, one of [`SUITES`].
+    pub(crate) suite: &'static str,
     /// Function number, 1-24.
     pub(crate) function: u64,
     /// Dimension.
@@ -95,11 +103,16 @@ pub(crate) struct BbobProblem {
 
 /// The bbob problem a problem of the analysis is, if it is one with a known optimum.
 pub(crate) fn bbob_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
+    coco_problem(p).filter(|b| b.suite == "bbob")
+}
+
+/// The problem of a COCO suite a problem of the analysis is, if it is one with a known
+/// optimum.
+fn coco_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
+    let id = plugin_id(&p.label);
+    let suite = SUITES.into_iter().find(|s| *s == id)?;
     // A bbob problem searched in another box (`lower`, `upper`) is not COCO's problem.
-    if plugin_id(&p.label) != "bbob"
-        || label_sets(&p.label, "lower")
-        || label_sets(&p.label, "upper")
-    {
+    if label_sets(&p.label, "lower") || label_sets(&p.label, "upper") {
         return None;
     }
     let reference = p.reference.filter(|r| r.known)?;
@@ -112,6 +125,7 @@ pub(crate) fn bbob_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
         .next()?;
     let get = |key: &str| params.get(key).and_then(serde_json::Value::as_u64);
     Some(BbobProblem {
+        suite,
         function: get("function")?,
         dim: get("dim")?,
         instance: get("instance")?,
@@ -289,8 +303,9 @@ pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
 /// The runs of one function and dimension, by instance then repetition.
 type Runs<'a> = Vec<(BbobProblem, &'a RunRecord)>;
 
-/// The files of one optimiser: `(path relative to its folder, text)`.
+/// The files of one optimiser on one suite: `(path relative to its folder, text)`.
 pub(crate) fn files(
+    suite: &str,
     algorithm: &str,
     info: &str,
     runs: &BTreeMap<(u64, u64), Runs<'_>>,
@@ -305,7 +320,7 @@ pub(crate) fn files(
             text.push('\n');
         }
         text.push_str(&format!(
-            "suite = 'bbob', funcId = {function}, DIM = {dim}, Precision = {}, algId = '{algorithm}', \
+            "suite = '{suite}', funcId = {function}, DIM = {dim}, Precision = {}, algId = '{algorithm}', \
              logger = 'optbench', data_format = 'bbob-new2'\n% {info}\n{stem}.dat",
             c_exp(LOG_PRECISION, 3, false)
         ));
@@ -333,42 +348,48 @@ pub(crate) fn files(
 
 /// Writes the export under `dir/coco`; returns the files written (none without bbob runs).
 pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>> {
-    let bbob: Vec<(BbobProblem, &ProblemAnalysis<'_>)> = analysis
+    let coco: Vec<(BbobProblem, &ProblemAnalysis<'_>)> = analysis
         .problems
         .iter()
-        .filter_map(|p| bbob_problem(p).map(|b| (b, p)))
+        .filter_map(|p| coco_problem(p).map(|b| (b, p)))
         .collect();
     let mut written = Vec::new();
     let mut slugs = Slugs::default();
     for optimizer in &analysis.optimizers {
-        let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
-        let mut params = None;
-        for (b, p) in &bbob {
-            for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
-                for r in &g.runs {
-                    params.get_or_insert(&r.params);
-                    runs.entry((b.function, b.dim)).or_default().push((*b, r));
+        for suite in SUITES {
+            let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
+            let mut params = None;
+            for (b, p) in coco.iter().filter(|(b, _)| b.suite == suite) {
+                for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
+                    for r in &g.runs {
+                        params.get_or_insert(&r.params);
+                        runs.entry((b.function, b.dim)).or_default().push((*b, r));
+                    }
                 }
             }
+            if runs.is_empty() {
+                continue;
+            }
+            for cell in runs.values_mut() {
+                cell.sort_by_key(|(b, r)| (b.instance, r.rep));
+            }
+            let folder = if suite == "bbob" {
+                slugs.make(optimizer)
+            } else {
+                slugs.make(&format!("{optimizer}_{suite}"))
+            };
+            let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
+            let base = dir.join(optbench_store::layout::COCO_DIR).join(&folder);
+            // Written in parallel, listed in order.
+            let paths: Vec<PathBuf> = files(suite, &folder, &info, &runs)
+                .into_par_iter()
+                .map(|(file, text)| {
+                    let path = base.join(file);
+                    write_derived(&path, |w| w.write_all(text.as_bytes())).map(|()| path)
+                })
+                .collect::<Result<_>>()?;
+            written.extend(paths);
         }
-        if runs.is_empty() {
-            continue;
-        }
-        for cell in runs.values_mut() {
-            cell.sort_by_key(|(b, r)| (b.instance, r.rep));
-        }
-        let folder = slugs.make(optimizer);
-        let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
-        let base = dir.join(optbench_store::layout::COCO_DIR).join(&folder);
-        // Written in parallel, listed in order.
-        let paths: Vec<PathBuf> = files(&folder, &info, &runs)
-            .into_par_iter()
-            .map(|(file, text)| {
-                let path = base.join(file);
-                write_derived(&path, |w| w.write_all(text.as_bytes())).map(|()| path)
-            })
-            .collect::<Result<_>>()?;
-        written.extend(paths);
     }
     Ok(written)
 }
@@ -474,6 +495,7 @@ mod tests {
                 })
                 .collect();
             let p = BbobProblem {
+                suite: "bbob",
                 function: int("function"),
                 dim: int("dim"),
                 instance: int("instance"),
@@ -514,7 +536,7 @@ mod tests {
         for (p, r) in &records {
             runs.entry((p.function, p.dim)).or_default().push((*p, r));
         }
-        let ours: BTreeMap<String, String> = files("A", "", &runs).into_iter().collect();
+        let ours: BTreeMap<String, String> = files("bbob", "A", "", &runs).into_iter().collect();
         let theirs = fixture["files"].as_object().unwrap();
         assert_eq!(ours.len(), theirs.len());
         let fields = |line: &str, keep: &[usize]| -> String {

@@ -3,6 +3,7 @@
 use super::kernel::{Built, Kernel, Seeds};
 use super::matrix::{self, Matrix};
 use super::random;
+use super::suite::Suite;
 use super::transform::{oscillate, with_scratch};
 
 /// The two Gallagher variants.
@@ -55,7 +56,7 @@ impl Gallagher {
     fn new(v: Variant, s: &Seeds) -> Self {
         let (n, p) = (s.n, v.peaks);
         let r = s.q();
-        let order = argsort(&random::uniform(p - 1, s.rseed));
+        let order = random::argsort(&random::uniform(p - 1, s.rseed));
         let mut heights = Vec::with_capacity(p);
         let mut scales = Vec::with_capacity(p * n);
         for i in 0..p {
@@ -67,7 +68,7 @@ impl Gallagher {
                 heights.push(w);
                 1000f64.powf(order[i - 1] as f64 / (p - 2) as f64)
             };
-            let perm = argsort(&random::uniform(n, s.rseed + 1000 * i as i64));
+            let perm = random::argsort(&random::uniform(n, s.rseed + 1000 * i as i64));
             scales.extend(
                 perm.iter()
                     .map(|&k| cond.powf(k as f64 / (n as f64 - 1.0) - 0.5)),
@@ -82,7 +83,7 @@ impl Gallagher {
                 .collect();
             for row in r.rows() {
                 let y = matrix::dot(row, &point);
-                centres.push(if i == 0 { y * 0.8 } else { y });
+                centres.push(if i == 0 { y * optimum_scale(s) } else { y });
             }
         }
         Gallagher {
@@ -134,11 +135,10 @@ impl Kernel for Gallagher {
     }
 }
 
-/// The indices that sort `v` ascending.
-fn argsort(v: &[f64]) -> Vec<usize> {
-    let mut idx: Vec<usize> = (0..v.len()).collect();
-    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
-    idx
+/// The global peak is `0.8 (b u - c)`, in `[-4, 4]`; bbob-boxed ("SBOX-COST wants
+/// optima in [-5, 5]") takes `1.0 (b u - c)`.
+fn optimum_scale(s: &Seeds) -> f64 {
+    if s.suite == Suite::Boxed { 1.0 } else { 0.8 }
 }
 
 /// Builds f21 or f22; the best value is `raw(xopt) + fopt`, as COCO computes it.
@@ -146,7 +146,10 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
     let v = Variant::of(function);
     let k = Gallagher::new(v, s);
     let u = random::uniform(s.n, s.rseed);
-    let xopt: Vec<f64> = u.iter().map(|u| 0.8 * (v.b * u - v.c)).collect();
+    let xopt: Vec<f64> = u
+        .iter()
+        .map(|u| optimum_scale(s) * (v.b * u - v.c))
+        .collect();
     let best = k.raw(&xopt) + k.fo;
     Built::new(k, xopt, best)
 }

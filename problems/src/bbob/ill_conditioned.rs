@@ -117,7 +117,7 @@ impl Kernel for DifferentPowers {
 pub(super) fn build(function: u32, s: &Seeds) -> Built {
     let (n, fo) = (s.n, s.fopt());
     let xo = if function == 12 {
-        crate::bbob::random::xopt(n, s.rseed + 1_000_000)
+        s.xopt_at(s.rseed + 1_000_000)
     } else {
         s.xopt()
     };

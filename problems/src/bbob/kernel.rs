@@ -2,6 +2,7 @@
 
 use super::matrix::Matrix;
 use super::random;
+use super::suite::Suite;
 
 /// One BBOB function's precomputed evaluation, `fopt` and penalties included.
 pub(super) trait Kernel: std::fmt::Debug + Send + Sync {
@@ -18,7 +19,7 @@ pub(super) struct Built {
 }
 
 impl Built {
-    /// A kernel whose best value is COCO's `compute_fopt` (every function but 20, 21, 22).
+    /// A kernel with COCO's best parameter and value (mostly `compute_fopt`).
     pub(super) fn new(kernel: impl Kernel + 'static, xopt: Vec<f64>, fopt: f64) -> Self {
         Built {
             kernel: Box::new(kernel),
@@ -28,30 +29,52 @@ impl Built {
     }
 }
 
-/// The randomness of one (function, dimension, instance), as COCO derives it (BBOB.md §2).
+/// The randomness of one (function, dimension, instance), as COCO derives it (BBOB.md §2),
+/// and what the suite changes in the functions built from it.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Seeds {
     /// `n`, the dimension.
     pub(super) n: usize,
     /// `rseed = f + 10000 instance` (f4 uses 3's, f18 17's).
     pub(super) rseed: i64,
+    /// The suite the function belongs to.
+    pub(super) suite: Suite,
     function: u32,
     instance: u32,
 }
 
 impl Seeds {
-    pub(super) fn new(function: u32, n: usize, instance: u32) -> Self {
+    pub(super) fn new(function: u32, n: usize, instance: u32, suite: Suite) -> Self {
         Seeds {
             n,
             rseed: random::seed(function, instance),
+            suite,
             function,
             instance,
         }
     }
 
-    /// `compute_xopt(rseed)`.
+    /// `compute_xopt(rseed)`: bbob2009's in `[-4, 4]`, or SBOX-COST's in `[-5, 5]` for
+    /// bbob-boxed.
     pub(super) fn xopt(&self) -> Vec<f64> {
-        random::xopt(self.n, self.rseed)
+        self.xopt_at(self.rseed)
+    }
+
+    /// `compute_xopt(seed)` of the suite (f12 draws from `rseed + 1000000`).
+    pub(super) fn xopt_at(&self, seed: i64) -> Vec<f64> {
+        match self.suite {
+            Suite::Boxed => random::xopt_boxed(self.n, seed),
+            Suite::Bbob | Suite::LargeScale => random::xopt(self.n, seed),
+        }
+    }
+
+    /// The factor bbob-largescale multiplies the raw values by (`transform_obj_norm_by_dim`):
+    /// `min(1, 40 / n)`; 1 in the other suites (a product by 1 changes no value).
+    pub(super) fn norm(&self) -> f64 {
+        match self.suite {
+            Suite::LargeScale => (40.0 / self.n as f64).min(1.0),
+            Suite::Bbob | Suite::Boxed => 1.0,
+        }
     }
 
     /// `compute_fopt(f, instance)`.
@@ -69,8 +92,13 @@ impl Seeds {
         random::rotation(self.n, self.rseed)
     }
 
-    /// `c = max(1, sqrt(n) / 8)`, Rosenbrock's scale.
+    /// `c = max(1, sqrt(n) / 8)`, Rosenbrock's scale; bbob-largescale takes the block
+    /// size `min(n, 40)` for `n`, so that `c = 1` there.
     pub(super) fn rosenbrock_scale(&self) -> f64 {
-        ((self.n as f64).sqrt() / 8.0).max(1.0)
+        let n = match self.suite {
+            Suite::LargeScale => self.n.min(super::blocks::MAX_BLOCK),
+            Suite::Bbob | Suite::Boxed => self.n,
+        };
+        ((n as f64).sqrt() / 8.0).max(1.0)
     }
 }

@@ -21,24 +21,35 @@
 //! [`random`] holds COCO's instance generator (uniform and normal deviates, rotations,
 //! `xopt`, `fopt`).
 
+mod blocks;
 mod gallagher;
 mod ill_conditioned;
 mod kernel;
+mod largescale;
 mod matrix;
+mod mixint;
 mod moderate;
 mod multimodal;
 mod problem;
 pub mod random;
 mod separable;
+mod suite;
 mod transform;
 mod weak_structure;
 
+pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use matrix::Matrix;
+pub use mixint::{MIXINT_MAX_DIM, MixintProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};
+pub use suite::Suite;
 
 /// The largest dimension accepted: each rotation then holds `200^2` numbers (320 KB; a
 /// function keeps at most two), and an evaluation costs at most `2 d^2` multiplications.
 pub const MAX_DIM: usize = 200;
+
+/// The largest dimension of a bbob-largescale problem: COCO's largest, 640. An evaluation
+/// works in two stack buffers of this size.
+pub const LARGESCALE_MAX_DIM: usize = 640;
 
 /// The largest instance accepted: COCO's seeds (`function + 10000 instance`, plus up to
 /// `1000000 + 100000` for the rotations and Gallagher's peaks) then stay below `2^31 - 1`,

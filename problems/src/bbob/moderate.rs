@@ -78,13 +78,15 @@ impl Kernel for StepEllipsoid {
 struct Rosenbrock {
     xo: Vec<f64>,
     c: f64,
+    /// bbob-largescale's `min(1, 40 / n)`, 1 elsewhere.
+    norm: f64,
     fo: f64,
 }
 
 impl Kernel for Rosenbrock {
     fn value(&self, x: &[f64]) -> f64 {
         let z = x.iter().zip(&self.xo).map(|(v, o)| self.c * (v - o) - -1.0);
-        transform::rosenbrock(z) + self.fo
+        transform::rosenbrock(z) * self.norm + self.fo
     }
 }
 
@@ -162,6 +164,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
                 Rosenbrock {
                     xo: xo.clone(),
                     c,
+                    norm: s.norm(),
                     fo,
                 },
                 xo,

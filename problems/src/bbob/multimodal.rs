@@ -34,36 +34,56 @@ impl Kernel for RastriginRotated {
 /// The number of terms of the Weierstrass series.
 const WEIERSTRASS_TERMS: usize = 12;
 
-/// f16: Weierstrass of `M T_osz(R (x - o))`, plus `(10/n) pen(x)`.
-#[derive(Debug)]
-struct Weierstrass {
-    xo: Vec<f64>,
-    r: Matrix,
-    m: Matrix,
-    /// `0.5^k` and `3^k`.
+/// The Weierstrass series: `a_k = 0.5^k`, `b_k = 3^k` and `f0 = sum a_k cos(2 pi b_k 0.5)`.
+#[derive(Debug, Clone)]
+pub(super) struct WeierstrassSeries {
     a: [f64; WEIERSTRASS_TERMS],
     b: [f64; WEIERSTRASS_TERMS],
-    /// `sum a_k cos(2 pi b_k 0.5)`.
     f0: f64,
-    fo: f64,
 }
 
-impl Weierstrass {
-    fn new(s: &Seeds) -> Self {
-        let n = s.n;
+impl WeierstrassSeries {
+    pub(super) fn new() -> Self {
         let a: [f64; WEIERSTRASS_TERMS] = std::array::from_fn(|k| 0.5f64.powf(k as f64));
         let b: [f64; WEIERSTRASS_TERMS] = std::array::from_fn(|k| 3f64.powf(k as f64));
         let mut f0 = 0.0;
         for (a, b) in a.iter().zip(&b) {
             f0 += a * (TWO_PI * b * 0.5).cos();
         }
+        WeierstrassSeries { a, b, f0 }
+    }
+
+    /// Adds `sum_k cos(2 pi (z + 0.5) b_k) a_k` to `g`, term by term.
+    pub(super) fn add(&self, g: &mut f64, z: f64) {
+        for (a, b) in self.a.iter().zip(&self.b) {
+            *g += (TWO_PI * (z + 0.5) * b).cos() * a;
+        }
+    }
+
+    /// `10 (g / n - f0)^3`.
+    pub(super) fn finish(&self, g: f64, n: f64) -> f64 {
+        10.0 * (g / n - self.f0).powf(3.0)
+    }
+}
+
+/// f16: Weierstrass of `M T_osz(R (x - o))`, plus `(10/n) pen(x)`.
+#[derive(Debug)]
+struct Weierstrass {
+    xo: Vec<f64>,
+    r: Matrix,
+    m: Matrix,
+    series: WeierstrassSeries,
+    fo: f64,
+}
+
+impl Weierstrass {
+    fn new(s: &Seeds) -> Self {
+        let n = s.n;
         Weierstrass {
             xo: s.xopt(),
             r: s.r(),
             m: Matrix::rlq(&s.r(), &transform::powers(1.0 / 100f64.sqrt(), n), &s.q()),
-            a,
-            b,
-            f0,
+            series: WeierstrassSeries::new(),
             fo: s.fopt(),
         }
     }
@@ -80,11 +100,9 @@ impl Kernel for Weierstrass {
             let mut g = 0.0;
             for row in self.m.rows() {
                 let z = inf.see(matrix::dot(row, w));
-                for (a, b) in self.a.iter().zip(&self.b) {
-                    g += (TWO_PI * (z + 0.5) * b).cos() * a;
-                }
+                self.series.add(&mut g, z);
             }
-            let f = 10.0 * (g / n - self.f0).powf(3.0) + self.fo;
+            let f = self.series.finish(g, n) + self.fo;
             inf.or(f + 10.0 / n * transform::penalty(x))
         })
     }

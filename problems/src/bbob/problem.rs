@@ -1,7 +1,8 @@
 //! The `bbob` problem: one (function, dimension, instance) of COCO's noiseless suite.
 
 use super::kernel::{Built, Seeds};
-use super::{MAX_DIM, MAX_INSTANCE, gallagher, ill_conditioned, moderate, multimodal};
+use super::suite::Suite;
+use super::{MAX_INSTANCE, gallagher, ill_conditioned, largescale, moderate, multimodal};
 use super::{separable, weak_structure};
 use optbench_core::{Bounds, Error, Problem, Result};
 use serde::{Deserialize, Serialize};
@@ -33,11 +34,13 @@ impl Default for BbobParams {
 }
 
 /// One problem of COCO's noiseless `bbob` suite, as `cocoex` 2.8.2 computes it
-/// (BBOB.md): function `f` in `1..=24`, dimension `d`, instance `i`.
+/// (BBOB.md): function `f` in `1..=24`, dimension `d`, instance `i`; or of another
+/// [`Suite`] made of the same functions ([`in_suite`](BbobProblem::in_suite)).
 ///
-/// - [`id`](Problem::id) is COCO's, `bbob_f%03u_i%02u_d%02u`: `bbob_f001_i01_d05`.
+/// - [`id`](Problem::id) is COCO's, `bbob_f%03u_i%02u_d%02u`: `bbob_f001_i01_d05`
+///   ([`Suite::id`] for the others).
 /// - The box is `[-5, 5]^d`; the functions are defined, and penalised where COCO
-///   penalises them, outside it too.
+///   penalises them, outside it too (in bbob-boxed, the value outside is `+inf`).
 /// - [`optimum`](Problem::optimum) is [`fopt`](BbobProblem::fopt), COCO's best value, and
 ///   [`optimum_location`](Problem::optimum_location) is [`xopt`](BbobProblem::xopt),
 ///   COCO's best parameter. Both are COCO's to the bit (f20's best parameter is COCO's
@@ -61,6 +64,7 @@ impl Default for BbobParams {
 #[derive(Debug)]
 pub struct BbobProblem {
     id: String,
+    suite: Suite,
     params: BbobParams,
     bounds: Bounds,
     built: Built,
@@ -69,6 +73,23 @@ pub struct BbobProblem {
 impl BbobProblem {
     /// Builds the problem; an error names the parameter and its allowed range.
     pub fn new(params: BbobParams) -> Result<Self> {
+        Self::in_suite(Suite::Bbob, params)
+    }
+
+    /// Builds the problem of another suite made of the bbob functions: the same
+    /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]).
+    ///
+    /// ```
+    /// use optbench_core::Problem;
+    /// use optbench_problems::bbob::{BbobParams, BbobProblem, Suite};
+    ///
+    /// let params = BbobParams { function: 1, dim: 5, instance: 1 };
+    /// let p = BbobProblem::in_suite(Suite::Boxed, params).unwrap();
+    /// assert_eq!(p.id(), "bbob-boxed_f001_i01_d05");
+    /// assert_eq!(p.evaluate(p.xopt()), p.fopt());
+    /// assert_eq!(p.evaluate(&[5.5, 0.0, 0.0, 0.0, 0.0]), f64::INFINITY);
+    /// ```
+    pub fn in_suite(suite: Suite, params: BbobParams) -> Result<Self> {
         let BbobParams {
             function,
             dim,
@@ -81,29 +102,42 @@ impl BbobProblem {
                 "an integer from 1 to 24",
             ));
         }
-        if !(2..=MAX_DIM).contains(&dim) {
-            let allowed = format!("an integer from 2 to {MAX_DIM}");
+        let max_dim = suite.max_dim();
+        if !(2..=max_dim).contains(&dim) {
+            let allowed = format!("an integer from 2 to {max_dim}");
             return Err(Error::param("dim", dim, &allowed));
         }
         if !(1..=MAX_INSTANCE).contains(&instance) {
             let allowed = format!("an integer from 1 to {MAX_INSTANCE}");
             return Err(Error::param("instance", instance, &allowed));
         }
-        let seeds = Seeds::new(function, dim, instance);
-        let built = match function {
-            1..=5 => separable::build(function, &seeds),
-            6..=9 => moderate::build(function, &seeds),
-            10..=14 => ill_conditioned::build(function, &seeds),
-            15..=19 => multimodal::build(function, &seeds),
-            21 | 22 => gallagher::build(function, &seeds),
-            _ => weak_structure::build(function, &seeds),
+        let seeds = Seeds::new(function, dim, instance, suite);
+        // bbob-largescale keeps bbob's separable functions, f8 and f20 (scaled by
+        // `Seeds::norm`) and rotates the others by permuted blocks.
+        let built = if suite == Suite::LargeScale && !matches!(function, 1..=5 | 8 | 20) {
+            largescale::build(function, &seeds)
+        } else {
+            match function {
+                1..=5 => separable::build(function, &seeds),
+                6..=9 => moderate::build(function, &seeds),
+                10..=14 => ill_conditioned::build(function, &seeds),
+                15..=19 => multimodal::build(function, &seeds),
+                21 | 22 => gallagher::build(function, &seeds),
+                _ => weak_structure::build(function, &seeds),
+            }
         };
         Ok(BbobProblem {
-            id: format!("bbob_f{function:03}_i{instance:02}_d{dim:02}"),
+            id: suite.id(function, dim, instance),
+            suite,
             params,
             bounds: Bounds::uniform(dim, -5.0, 5.0)?,
             built,
         })
+    }
+
+    /// The suite the problem belongs to.
+    pub fn suite(&self) -> Suite {
+        self.suite
     }
 
     /// The function number, 1 to 24.
@@ -153,6 +187,9 @@ impl Problem for BbobProblem {
             return f64::NAN;
         }
         if x.iter().any(|v| v.is_infinite()) {
+            return f64::INFINITY;
+        }
+        if self.suite == Suite::Boxed && x.iter().any(|v| !(-5.0..=5.0).contains(v)) {
             return f64::INFINITY;
         }
         self.built.kernel.value(x)

@@ -122,10 +122,27 @@ pub fn rotation(dim: usize, seed: i64) -> Matrix {
 /// assert!(xopt(5, 1).iter().all(|v| v.abs() <= 4.0));
 /// ```
 pub fn xopt(dim: usize, seed: i64) -> Vec<f64> {
+    grid_point(dim, seed, 8.0, 4.0)
+}
+
+/// bbob-boxed's optimum location (`sbox_cost_compute_xopt`): `10 floor(1e4 u_i) / 1e4 - 5`
+/// for `u = uniform(dim, seed)`, on a 1e-4 grid in `[-5, 5]`; an exact 0 becomes `-1e-5`.
+///
+/// ```
+/// use optbench_problems::bbob::random::{uniform, xopt_boxed};
+/// let u = uniform(3, 7);
+/// assert_eq!(xopt_boxed(3, 7)[0], 10.0 * (1e4 * u[0]).floor() / 1e4 - 5.0);
+/// ```
+pub fn xopt_boxed(dim: usize, seed: i64) -> Vec<f64> {
+    grid_point(dim, seed, 10.0, 5.0)
+}
+
+/// `width floor(1e4 u_i) / 1e4 - half` for `u = uniform(dim, seed)`, 0 replaced by `-1e-5`.
+fn grid_point(dim: usize, seed: i64, width: f64, half: f64) -> Vec<f64> {
     uniform(dim, seed)
         .into_iter()
         .map(|u| {
-            let x = 8.0 * (1e4 * u).floor() / 1e4 - 4.0;
+            let x = width * (1e4 * u).floor() / 1e4 - half;
             if x == 0.0 { -1e-5 } else { x }
         })
         .collect()
@@ -156,4 +173,12 @@ pub fn fopt(function: u32, instance: u32) -> f64 {
     let g2 = gaussian(1, r + 1)[0];
     let rounded = (10_000.0 * g1 / g2 + 0.5).floor() / 100.0;
     rounded.clamp(-1000.0, 1000.0)
+}
+
+/// The indices that sort `v` ascending (COCO sorts indices by their deviates with `qsort`;
+/// the deviates of one draw are distinct, so the order is the same).
+pub(super) fn argsort(v: &[f64]) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..v.len()).collect();
+    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
+    idx
 }

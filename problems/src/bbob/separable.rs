@@ -8,6 +8,8 @@ use super::transform::{self, Overflow, oscillate};
 #[derive(Debug)]
 struct Sphere {
     xo: Vec<f64>,
+    /// bbob-largescale's `min(1, 40 / n)`, 1 elsewhere.
+    norm: f64,
     fo: f64,
 }
 
@@ -18,7 +20,7 @@ impl Kernel for Sphere {
             let z = v - o;
             sum += z * z;
         }
-        sum + self.fo
+        sum * self.norm + self.fo
     }
 }
 
@@ -27,6 +29,7 @@ impl Kernel for Sphere {
 struct Ellipsoid {
     xo: Vec<f64>,
     weights: Vec<f64>,
+    norm: f64,
     fo: f64,
 }
 
@@ -38,7 +41,7 @@ impl Kernel for Ellipsoid {
             .zip(&self.xo)
             .map(|(v, o)| inf.see(oscillate(v - o)));
         let raw = transform::ellipsoid(z, &self.weights);
-        inf.or(raw + self.fo)
+        inf.or(raw * self.norm + self.fo)
     }
 }
 
@@ -49,6 +52,7 @@ struct SeparableRastrigin {
     map: Separable,
     /// Per-coordinate scales: `Lambda^10`'s (f3) or `sqrt(10)^(i/(n-1))` (f4).
     scale: Vec<f64>,
+    norm: f64,
     fo: f64,
 }
 
@@ -79,7 +83,7 @@ impl Kernel for SeparableRastrigin {
                 };
                 inf.see(z)
             });
-        let raw = transform::rastrigin(z, x.len()) + self.fo;
+        let raw = transform::rastrigin(z, x.len()) * self.norm + self.fo;
         inf.or(match self.map {
             Separable::Asymmetric(_) => raw,
             Separable::Bueche => raw + 100.0 * transform::penalty(x),
@@ -94,6 +98,7 @@ struct LinearSlope {
     slope: Vec<f64>,
     /// `5 |s_i|`.
     offset: Vec<f64>,
+    norm: f64,
     fo: f64,
 }
 
@@ -108,7 +113,7 @@ impl Kernel for LinearSlope {
         {
             sum += if v * c < 25.0 { o - s * v } else { o - s * c };
         }
-        sum + self.fo
+        sum * self.norm + self.fo
     }
 }
 
@@ -119,16 +124,25 @@ pub(super) fn ellipsoid_weights(n: usize) -> Vec<f64> {
 
 /// Builds f1-f5 (`function` in `1..=5`).
 pub(super) fn build(function: u32, s: &Seeds) -> Built {
-    let (n, fo) = (s.n, s.fopt());
+    let (n, fo, norm) = (s.n, s.fopt(), s.norm());
     let xo = s.xopt();
     match function {
-        1 => Built::new(Sphere { xo: xo.clone(), fo }, xo, fo),
+        1 => Built::new(
+            Sphere {
+                xo: xo.clone(),
+                norm,
+                fo,
+            },
+            xo,
+            fo,
+        ),
         2 => {
             let weights = ellipsoid_weights(n);
             Built::new(
                 Ellipsoid {
                     xo: xo.clone(),
                     weights,
+                    norm,
                     fo,
                 },
                 xo,
@@ -140,6 +154,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
                 xo: xo.clone(),
                 map: Separable::Asymmetric(transform::Asymmetry::new(0.2, n)),
                 scale: transform::conditioning(10.0, n),
+                norm,
                 fo,
             };
             Built::new(k, xo, fo)
@@ -154,6 +169,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
                 xo: xo.clone(),
                 map: Separable::Bueche,
                 scale: transform::powers(10f64.sqrt(), n),
+                norm,
                 fo,
             };
             Built::new(k, xo, fo)
@@ -177,6 +193,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
                 corner: corner.clone(),
                 slope,
                 offset,
+                norm,
                 fo,
             };
             Built::new(k, corner, fo)

@@ -1,0 +1,195 @@
+//! bbob-boxed, bbob-largescale and bbob-mixint against cocoex 2.8.2.
+//!
+//! - `data/coco_suites.json` (made by `data/coco_suites.py`, seed 0): f1-f24, instances 1
+//!   and 2; boxed in 2, 5, 10, 20-D, largescale in 20, 80, 160, 640-D, mixint in 5, 10, 20,
+//!   40, 80, 160-D; points inside the box, beyond it and on its edges (mixint: at
+//!   half-integers), COCO's ids and bounds, and its best parameter up to 40-D.
+//! - The same script run live by cocoex, with other points, instances and dimensions,
+//!   when a Python with cocoex is found: `$OPTBENCH_COCOEX_PYTHON`, else
+//!   `.venv/cocoex/bin/python` under the workspace root (`python3 -m venv .venv/cocoex &&
+//!   .venv/cocoex/bin/pip install coco-experiment==2.8.2 numpy`); skipped with a printed
+//!   reason otherwise.
+//!
+//! Every value is required within COCO's regression tolerance `1e-9 max(1, |f|)`, and the
+//! number equal to the bit is printed with the largest relative difference per suite and
+//! function (`cargo test -p optbench-problems --test coco_suites -- --nocapture`).
+
+use optbench_core::Problem;
+use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const VECTORS: &str = include_str!("data/coco_suites.json");
+
+/// An IEEE-754 double from its 16 hex digits.
+fn from_bits(v: &Value) -> f64 {
+    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
+}
+
+fn bits_vec(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(from_bits).collect()
+}
+
+/// The problem of `entry` in `suite`, built by optbench.
+fn problem(suite: &str, entry: &Value) -> Box<dyn Problem> {
+    let int = |k: &str| entry[k].as_u64().unwrap();
+    let params = BbobParams {
+        function: int("function") as u32,
+        dim: int("dimension") as usize,
+        instance: int("instance") as u32,
+    };
+    match suite {
+        "bbob-mixint" => Box::new(MixintProblem::new(params).unwrap()),
+        "bbob-boxed" => Box::new(BbobProblem::in_suite(Suite::Boxed, params).unwrap()),
+        "bbob-largescale" => Box::new(BbobProblem::in_suite(Suite::LargeScale, params).unwrap()),
+        other => panic!("unknown suite {other}"),
+    }
+}
+
+/// Values compared, equal to the bit, and the largest relative difference per function.
+#[derive(Default)]
+struct Tally {
+    values: usize,
+    exact: usize,
+    worst: BTreeMap<u64, f64>,
+}
+
+impl Tally {
+    fn check(&mut self, function: u64, got: f64, want: f64, what: &str) {
+        self.values += 1;
+        if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
+            self.exact += 1;
+            self.worst.entry(function).or_insert(0.0);
+            return;
+        }
+        assert!(
+            got.is_finite() && want.is_finite(),
+            "{what}: {got:e} vs cocoex {want:e}"
+        );
+        let rel = (got - want).abs() / want.abs().max(1.0);
+        assert!(rel <= 1e-9, "{what}: {got:e} vs cocoex {want:e} ({rel:e})");
+        let w = self.worst.entry(function).or_insert(0.0);
+        *w = w.max(rel);
+    }
+}
+
+/// Checks every problem of every suite in `data` (the JSON `coco_suites.py` writes).
+fn check_all(data: &Value, label: &str) {
+    let suites = data["suites"].as_object().unwrap();
+    assert!(!suites.is_empty());
+    for (suite, entry) in suites {
+        let mut tally = Tally::default();
+        let points = entry["points"].as_object().unwrap();
+        let problems = entry["problems"].as_array().unwrap();
+        assert!(!problems.is_empty(), "{suite}");
+        let (mut xopts, mut fopts) = (0, 0);
+        for e in problems {
+            let p = problem(suite, e);
+            let id = e["id"].as_str().unwrap();
+            let f = e["function"].as_u64().unwrap();
+            assert_eq!(p.id(), id);
+            let dim = &points[&e["dimension"].as_u64().unwrap().to_string()];
+            assert_eq!(p.bounds().lower(), bits_vec(&dim["lower"]), "{id} lower");
+            assert_eq!(p.bounds().upper(), bits_vec(&dim["upper"]), "{id} upper");
+            for (k, (x, want)) in dim["x"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .zip(e["f"].as_array().unwrap())
+                .enumerate()
+            {
+                let got = p.evaluate(&bits_vec(x));
+                tally.check(f, got, from_bits(want), &format!("{id} point {k}"));
+            }
+            // COCO's best value, as cocoex gives it: f at its printed best parameter.
+            let fopt = p.optimum().unwrap();
+            let at_xopt = from_bits(&e["f_xopt"]);
+            assert!(
+                (fopt - at_xopt).abs() <= 1e-9 * fopt.abs().max(1.0) && at_xopt + 1e-13 >= fopt,
+                "{id}: fopt {fopt:e}, cocoex f(xopt) {at_xopt:e}"
+            );
+            fopts += usize::from(fopt == at_xopt);
+            if let Some(want) = e.get("xopt") {
+                // Printed with %.16f: 17 significant digits from |x| >= 1 on.
+                let ours = p.optimum_location().unwrap();
+                for (j, (g, w)) in ours.iter().zip(bits_vec(want)).enumerate() {
+                    assert!((g - w).abs() <= 1e-15, "{id} xopt[{j}]: {g} vs {w}");
+                }
+                let x = bits_vec(want);
+                tally.check(f, p.evaluate(&x), at_xopt, &format!("{id} at xopt"));
+                xopts += 1;
+            }
+        }
+        let worst: Vec<String> = tally
+            .worst
+            .iter()
+            .filter(|(_, w)| **w > 0.0)
+            .map(|(f, w)| format!("f{f} {w:.1e}"))
+            .collect();
+        println!(
+            "{label} {suite}: {} problems, {} of {} values bit-exact; best values equal to \
+             cocoex's f(xopt) in {fopts}; best parameters checked in {xopts}; largest \
+             relative differences: {}",
+            problems.len(),
+            tally.exact,
+            tally.values,
+            if worst.is_empty() {
+                "none".to_owned()
+            } else {
+                worst.join(", ")
+            }
+        );
+    }
+}
+
+#[test]
+fn committed_vectors_equal_cocoex() {
+    let data: Value = serde_json::from_str(VECTORS).unwrap();
+    assert_eq!(data["suites"].as_object().unwrap().len(), 3);
+    check_all(&data, "committed");
+}
+
+fn python() -> PathBuf {
+    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
+        PathBuf::from,
+    )
+}
+
+/// New points, instances 3 and 15 and other dimensions, straight from cocoex.
+#[test]
+fn live_cocoex_agrees() {
+    let py = python();
+    let probe = Command::new(&py)
+        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
+        .output();
+    if !probe.is_ok_and(|o| o.status.success()) {
+        println!(
+            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
+            py.display()
+        );
+        return;
+    }
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_suites.py");
+    for (suite, dims) in [
+        ("bbob-boxed", "3,40"),
+        ("bbob-largescale", "40,320"),
+        ("bbob-mixint", "10,80"),
+    ] {
+        let out = Command::new(&py)
+            .arg(&script)
+            .args(["-", "--seed", "7", "--instances", "3,15"])
+            .args(["--suites", suite, "--dimensions", dims])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let data: Value = serde_json::from_slice(&out.stdout).unwrap();
+        check_all(&data, "live");
+    }
+}
