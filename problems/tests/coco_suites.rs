@@ -193,3 +193,68 @@ fn live_cocoex_agrees() {
         check_all(&data, "live");
     }
 }
+
+fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
+    BbobParams {
+        function,
+        dim,
+        instance,
+    }
+}
+
+#[test]
+fn bad_parameters_name_the_key_and_what_is_allowed() {
+    for dim in [0, 7, 645] {
+        let e = MixintProblem::new(params(1, dim, 1)).unwrap_err().to_string();
+        assert!(
+            e.contains("`dim`") && e.contains("a multiple of 5 from 5 to 640"),
+            "{e}"
+        );
+    }
+    let e = BbobProblem::in_suite(Suite::LargeScale, params(3, 641, 1))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`dim`") && e.contains("2 to 640"), "{e}");
+    let e = MixintProblem::new(params(25, 5, 1)).unwrap_err().to_string();
+    assert!(e.contains("`function`") && e.contains("1 to 24"), "{e}");
+    // bbob-largescale reaches 640-D, bbob-boxed stops where bbob does.
+    assert!(BbobProblem::in_suite(Suite::LargeScale, params(24, 640, 1)).is_ok());
+    assert!(BbobProblem::in_suite(Suite::Boxed, params(1, 201, 1)).is_err());
+}
+
+/// COCO's answers to NaN and infinite coordinates, and bbob-boxed's box edges.
+#[test]
+fn special_inputs_give_cocos_answers() {
+    for function in [1, 7, 21, 24] {
+        let boxed = BbobProblem::in_suite(Suite::Boxed, params(function, 3, 1)).unwrap();
+        assert!(boxed.evaluate(&[5.0, -5.0, 0.0]).is_finite());
+        assert_eq!(boxed.evaluate(&[5.0, -5.000_000_1, 0.0]), f64::INFINITY);
+        assert!(boxed.evaluate(&[f64::NAN, 9.0, 0.0]).is_nan());
+        let mixint = MixintProblem::new(params(function, 10, 2)).unwrap();
+        let mut x = vec![0.0; 10];
+        x[3] = f64::INFINITY;
+        assert_eq!(mixint.evaluate(&x), f64::INFINITY);
+        x[3] = f64::NAN;
+        assert!(mixint.evaluate(&x).is_nan());
+        let large = BbobProblem::in_suite(Suite::LargeScale, params(function, 80, 1)).unwrap();
+        let mut x = vec![0.0; 80];
+        x[70] = f64::NEG_INFINITY;
+        assert_eq!(large.evaluate(&x), f64::INFINITY);
+    }
+}
+
+/// The integer coordinates are rounded half up and clamped to their range by the problem,
+/// so any point gives the value of its rounded point; the continuous fifth is not rounded.
+#[test]
+fn mixint_rounds_its_integer_coordinates() {
+    let p = MixintProblem::new(params(10, 10, 3)).unwrap();
+    assert_eq!(p.integer_variables(), 8);
+    let upper = p.bounds().upper().to_vec();
+    assert_eq!(upper, [1.0, 1.0, 3.0, 3.0, 7.0, 7.0, 15.0, 15.0, 5.0, 5.0]);
+    let x = [0.49, 0.5, 2.51, -3.0, 9.0, 6.4, 14.5, 15.49, 0.3, -0.3];
+    let rounded = [0.0, 1.0, 3.0, 0.0, 7.0, 6.0, 15.0, 15.0, 0.3, -0.3];
+    assert_eq!(p.evaluate(&x), p.evaluate(&rounded));
+    let mut moved = rounded;
+    moved[8] = 0.31;
+    assert_ne!(p.evaluate(&moved), p.evaluate(&rounded));
+}

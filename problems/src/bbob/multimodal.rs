@@ -214,7 +214,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bbob::{BbobParams, BbobProblem};
+    use crate::bbob::{BbobParams, BbobProblem, Suite};
     use optbench_core::Problem;
 
     /// f18 is f17 with conditioning 1000 instead of 10: the same instance randomness,
@@ -235,9 +235,9 @@ mod tests {
                     instance,
                 })
                 .unwrap();
-                let seeds17 = Seeds::new(17, dim, instance);
+                let seeds17 = Seeds::new(17, dim, instance, Suite::Bbob);
                 let as18 = Schaffers::new(&seeds17, 1000.0);
-                let as17 = Schaffers::new(&Seeds::new(18, dim, instance), 10.0);
+                let as17 = Schaffers::new(&Seeds::new(18, dim, instance, Suite::Bbob), 10.0);
                 let mut differ = 0;
                 for k in 0..7 {
                     let x: Vec<f64> = (0..dim)
