@@ -642,6 +642,39 @@ mod tests {
         assert_eq!(expand(&full, 1).unwrap().len(), 2160);
     }
 
+    /// COCO's defaults of the other suites (`suite_sbox_cost.c`, `suite_largescale.c`,
+    /// `suite_bbob_mixint.c`).
+    #[test]
+    fn other_suites_expand_with_their_dimensions_and_years() {
+        let of = |id: &str, year: u32| SuiteFile {
+            id: id.into(),
+            functions: Some(Numbers::One(3)),
+            dimensions: None,
+            instances: None,
+            year: Some(year),
+        };
+        let dims_instances = |t: &[PluginFile]| {
+            let g = |t: &PluginFile, k: &str| t.params[k].as_integer().unwrap();
+            let mut dims: Vec<i64> = t.iter().map(|t| g(t, "dim")).collect();
+            dims.dedup();
+            let instances: Vec<i64> = t[..15].iter().map(|t| g(t, "instance")).collect();
+            (dims, instances)
+        };
+        let fifteen: Vec<i64> = (1..=15).collect();
+        let t = expand(&of("bbob-largescale", 2019), 1).unwrap();
+        assert!(t.iter().all(|t| t.id == "bbob-largescale"));
+        assert_eq!(dims_instances(&t), (vec![20, 40, 80, 160, 320, 640], fifteen.clone()));
+        let t = expand(&of("bbob-mixint", 2022), 1).unwrap();
+        assert_eq!(dims_instances(&t), (vec![5, 10, 20, 40, 80, 160], fifteen));
+        let t = expand(&of("bbob-boxed", 2023), 1).unwrap();
+        let boxed: Vec<i64> = (1..=5).chain(101..=110).collect();
+        assert_eq!(dims_instances(&t), (vec![2, 3, 5, 10, 20, 40], boxed));
+        let e = expand(&of("bbob-boxed", 2019), 1).unwrap_err();
+        assert!(e.contains("2023") && e.contains("bbob-boxed"), "{e}");
+        let e = expand(&of("bbob-largescale", 2008), 1).unwrap_err();
+        assert!(e.contains("2009 on"), "{e}");
+    }
+
     #[test]
     fn the_2009_set_is_three_runs_per_instance() {
         let s = suite(None, Some(2009));
