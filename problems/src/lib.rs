@@ -1,7 +1,8 @@
 //! Benchmark problems for optbench, each a [`optbench_core::Problem`].
 //!
 //! - [`bbob`]: COCO's noiseless BBOB suite, its 24 functions and instances equal to
-//!   COCO's reference implementation `cocoex`.
+//!   COCO's reference implementation `cocoex`, and its suites bbob-boxed, bbob-largescale
+//!   and bbob-mixint.
 //! - [`functions`]: the classic continuous test functions, with shifted and rotated
 //!   instances.
 //! - [`path`]: the paper's spline path-planning cost among obstacles.

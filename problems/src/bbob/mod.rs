@@ -20,6 +20,15 @@
 //! this port continues the same construction, which cocoex cannot be compared with.
 //! [`random`] holds COCO's instance generator (uniform and normal deviates, rotations,
 //! `xopt`, `fopt`).
+//!
+//! COCO's other suites of these functions in a continuous box are here too, each equal to
+//! cocoex 2.8.2 (`tests/coco_suites.rs`; COCO-SUITES.md):
+//! - [`Suite::Boxed`] (`bbob-boxed`): optima anywhere in `[-5, 5]^d`, `+inf` outside it;
+//! - [`Suite::LargeScale`] (`bbob-largescale`, up to [`LARGESCALE_MAX_DIM`]): the rotations
+//!   permuted block-diagonal ([`BlockRotation`], [`swap_permutation`]), the values scaled by
+//!   `min(1, 40/d)`;
+//! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
+//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
 
 mod blocks;
 mod gallagher;
