@@ -1,6 +1,7 @@
 //! A small bbob experiment from a `[[suites]]` table, its COCO export, and cocopp reading
 //! it: the number of runs and instances of every data set, and cocopp's aRT at a few
-//! targets equal to optbench's ERT.
+//! targets equal to optbench's ERT; and the same for a small bbob-mixint experiment,
+//! exported to its own folders and read by cocopp as the bbob-mixint test bed.
 //!
 //! cocopp runs from a Python venv: `$OPTBENCH_COCOPP_PYTHON`, else
 //! `.venv/cocopp/bin/python` under the workspace root, made with
@@ -62,7 +63,7 @@ for alg in sorted(a for a in os.listdir(sys.argv[1]) if not a.startswith(".")):
     print("warning:", str(w.message).replace("\n", " "))
   for ds in dsl:
     ert = [None if x == float("inf") else float(x) for x in ds.detERT(deltas)]
-    print(json.dumps({"folder": alg, "algId": ds.algId, "f": int(ds.funcId), "d": int(ds.dim),
+    print(json.dumps({"folder": alg, "algId": ds.algId, "suite": ds.suite_name, "f": int(ds.funcId), "d": int(ds.dim),
                       "runs": int(ds.nbRuns()), "instances": [int(i) for i in ds.instancenumbers],
                       "maxevals": [int(e) for e in ds.maxevals], "ert": ert}))
 "#;
@@ -137,7 +138,67 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             .iter()
             .any(|f| f.ends_with("tables/bbob_ecdf.csv"))
     );
+    cocopp_agrees(dir.path(), &summary.records, "bbob", &[2, 3]);
+}
 
+/// A bbob-mixint experiment like [`EXPERIMENT`]: its export goes to
+/// `coco/<optimizer>_bbob-mixint/`, and cocopp reads it as that test bed.
+const MIXINT: &str = r#"
+name = "mixint-small"
+seed = 7
+repetitions = 1
+
+[budget]
+evaluations_per_dim = 150
+
+[[suites]]
+id = "bbob-mixint"
+functions = [1, 2, 8]
+dimensions = [5, 10]
+instances = "1-3"
+
+[[optimizers]]
+id = "random"
+
+[[optimizers]]
+id = "ga"
+"#;
+
+#[test]
+fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let mut exp = Experiment::parse(MIXINT, Path::new("mixint-small.toml"), &registry).unwrap();
+    exp.out = dir.path().join("out");
+    assert_eq!(exp.problems[0].label, "bbob-mixint?dim=5&function=1&instance=1");
+    let summary = Runner::new().threads(2).run(&exp).unwrap();
+    assert!(summary.records.iter().all(|r| r.status == Status::Ok));
+    let settings = ReportSettings {
+        sweeps: false,
+        downstream: false,
+        ..ReportSettings::default()
+    };
+    let validation = optbench::validate::run(
+        &exp.problems,
+        &summary.records,
+        &settings.validation(),
+        Some(2),
+    )
+    .unwrap();
+    optbench::pipeline::render(&registry, &exp.out, &summary.records, &validation, &settings)
+        .unwrap();
+    let info = exp.out.join("coco/random_bbob-mixint/bbobexp_f8.info");
+    let info = std::fs::read_to_string(&info).unwrap();
+    assert!(info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"), "{info}");
+    cocopp_agrees(dir.path(), &summary.records, "bbob-mixint", &[5, 10]);
+}
+
+/// Runs cocopp on `dir/out/coco` (skipped with a message without it) and checks that it
+/// reads every (optimiser, function, dimension) of `records` as `suite` with optbench's
+/// runs and aRT. The folders are the optimisers' ids (`random`, `ga`), followed by
+/// `_<suite>` for suites but bbob.
+fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
+    let coco = dir.join("out").join("coco");
     let python = python();
     if !python.exists() {
         eprintln!(
@@ -152,7 +213,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         .args(["-c", COCOPP])
         .arg(&coco)
         .arg(&deltas)
-        .current_dir(dir.path())
+        .current_dir(dir)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
@@ -173,13 +234,18 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         .filter(|l| l.starts_with('{'))
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(sets.len(), 2 * 3 * 2, "{stdout}");
+    assert_eq!(sets.len(), 2 * 3 * dims.len(), "{stdout}");
+    let suffix = if suite == "bbob" {
+        String::new()
+    } else {
+        format!("_{suite}")
+    };
     let mut by_cell: BTreeMap<(String, u64, u64), Vec<&RunRecord>> = BTreeMap::new();
-    for r in &summary.records {
+    for r in records {
         let p = &r.problem_params;
         let get = |k: &str| p[k].as_u64().unwrap();
         by_cell
-            .entry((r.optimizer.clone(), get("function"), get("dim")))
+            .entry((format!("{}{suffix}", r.optimizer), get("function"), get("dim")))
             .or_default()
             .push(r);
     }
@@ -191,6 +257,8 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         let runs = by_cell
             .get(&(folder.clone(), f, d))
             .unwrap_or_else(|| panic!("no runs of {folder} f{f} {d}-D: {s}"));
+        assert_eq!(s["suite"].as_str(), Some(suite), "{s}");
+        assert!(dims.contains(&d), "{s}");
         assert_eq!(s["runs"].as_u64().unwrap(), 3, "{s}");
         assert_eq!(s["instances"], serde_json::json!([1, 2, 3]), "{s}");
         let maxevals: Vec<u64> = runs.iter().map(|r| r.evaluations).collect();
@@ -212,7 +280,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             compared += 1;
         }
     }
-    assert_eq!(compared, 12 * DELTAS.len());
+    assert_eq!(compared, sets.len() * DELTAS.len());
     assert!(finite >= 20, "only {finite} finite aRT values compared");
     eprintln!("cocopp agrees with optbench on {compared} aRT values ({finite} finite)");
 }
