@@ -170,7 +170,10 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
     let dir = tempfile::tempdir().unwrap();
     let mut exp = Experiment::parse(MIXINT, Path::new("mixint-small.toml"), &registry).unwrap();
     exp.out = dir.path().join("out");
-    assert_eq!(exp.problems[0].label, "bbob-mixint?dim=5&function=1&instance=1");
+    assert_eq!(
+        exp.problems[0].label,
+        "bbob-mixint?dim=5&function=1&instance=1"
+    );
     let summary = Runner::new().threads(2).run(&exp).unwrap();
     assert!(summary.records.iter().all(|r| r.status == Status::Ok));
     let settings = ReportSettings {
@@ -185,11 +188,20 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
         Some(2),
     )
     .unwrap();
-    optbench::pipeline::render(&registry, &exp.out, &summary.records, &validation, &settings)
-        .unwrap();
+    optbench::pipeline::render(
+        &registry,
+        &exp.out,
+        &summary.records,
+        &validation,
+        &settings,
+    )
+    .unwrap();
     let info = exp.out.join("coco/random_bbob-mixint/bbobexp_f8.info");
     let info = std::fs::read_to_string(&info).unwrap();
-    assert!(info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"), "{info}");
+    assert!(
+        info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"),
+        "{info}"
+    );
     cocopp_agrees(dir.path(), &summary.records, "bbob-mixint", &[5, 10]);
 }
 
@@ -245,7 +257,11 @@ fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
         let p = &r.problem_params;
         let get = |k: &str| p[k].as_u64().unwrap();
         by_cell
-            .entry((format!("{}{suffix}", r.optimizer), get("function"), get("dim")))
+            .entry((
+                format!("{}{suffix}", r.optimizer),
+                get("function"),
+                get("dim"),
+            ))
             .or_default()
             .push(r);
     }

@@ -205,7 +205,9 @@ fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
 #[test]
 fn bad_parameters_name_the_key_and_what_is_allowed() {
     for dim in [0, 7, 645] {
-        let e = MixintProblem::new(params(1, dim, 1)).unwrap_err().to_string();
+        let e = MixintProblem::new(params(1, dim, 1))
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("`dim`") && e.contains("a multiple of 5 from 5 to 640"),
             "{e}"
@@ -215,7 +217,9 @@ fn bad_parameters_name_the_key_and_what_is_allowed() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("`dim`") && e.contains("2 to 640"), "{e}");
-    let e = MixintProblem::new(params(25, 5, 1)).unwrap_err().to_string();
+    let e = MixintProblem::new(params(25, 5, 1))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("`function`") && e.contains("1 to 24"), "{e}");
     // bbob-largescale reaches 640-D, bbob-boxed stops where bbob does.
     assert!(BbobProblem::in_suite(Suite::LargeScale, params(24, 640, 1)).is_ok());

@@ -663,7 +663,10 @@ mod tests {
         let fifteen: Vec<i64> = (1..=15).collect();
         let t = expand(&of("bbob-largescale", 2019), 1).unwrap();
         assert!(t.iter().all(|t| t.id == "bbob-largescale"));
-        assert_eq!(dims_instances(&t), (vec![20, 40, 80, 160, 320, 640], fifteen.clone()));
+        assert_eq!(
+            dims_instances(&t),
+            (vec![20, 40, 80, 160, 320, 640], fifteen.clone())
+        );
         let t = expand(&of("bbob-mixint", 2022), 1).unwrap();
         assert_eq!(dims_instances(&t), (vec![5, 10, 20, 40, 80, 160], fifteen));
         let t = expand(&of("bbob-boxed", 2023), 1).unwrap();

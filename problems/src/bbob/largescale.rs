@@ -303,8 +303,11 @@ impl Peaks {
         let mut best = f64::MAX;
         for (i, (&scale, &w)) in self.scales.iter().zip(&self.heights).enumerate() {
             let at = i * n..(i + 1) * n;
-            let (centre, source, lambda) =
-                (&self.centres[at.clone()], &self.sources[at.clone()], &self.factors[at]);
+            let (centre, source, lambda) = (
+                &self.centres[at.clone()],
+                &self.sources[at.clone()],
+                &self.factors[at],
+            );
             let mut sum = 0.0;
             for (&k, l) in source.iter().zip(lambda) {
                 let v = scale * (l * (t[k] - centre[k]));
@@ -517,7 +520,11 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
             let c = scaled(raw)
                 .var(Var::Shift(xo.clone()))
                 .rotation(p1, &b1, p2, n);
-            let c = if function == 14 { c } else { c.var(Var::Oscillate) };
+            let c = if function == 14 {
+                c
+            } else {
+                c.var(Var::Oscillate)
+            };
             (c, xo, fo)
         }
         12 => {

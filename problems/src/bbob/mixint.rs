@@ -2,9 +2,9 @@
 //! COCO exposes them, a continuous box whose problem rounds (`suite_bbob_mixint.c`,
 //! `transform_vars_discretize.c`).
 
+use super::LARGESCALE_MAX_DIM;
 use super::problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 use super::suite::Suite;
-use super::LARGESCALE_MAX_DIM;
 use optbench_core::{Bounds, Error, Problem, Result};
 
 /// The largest dimension of a bbob-mixint problem (from 50 on, its functions are
@@ -104,7 +104,7 @@ impl MixintProblem {
     /// Builds the problem; an error names the parameter and its allowed values.
     pub fn new(params: BbobParams) -> Result<Self> {
         let dim = params.dim;
-        if dim % 5 != 0 || !(5..=MIXINT_MAX_DIM).contains(&dim) {
+        if !dim.is_multiple_of(5) || !(5..=MIXINT_MAX_DIM).contains(&dim) {
             let allowed = format!("a multiple of 5 from 5 to {MIXINT_MAX_DIM}");
             return Err(Error::param("dim", dim, &allowed));
         }
