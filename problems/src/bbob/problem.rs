@@ -17,7 +17,8 @@ pub const FINAL_PRECISION: f64 = 1e-8;
 pub struct BbobParams {
     /// The function, 1 to 24 (default 1, the sphere).
     pub function: u32,
-    /// The dimension, 2 to [`MAX_DIM`] (default 2). COCO's are 2, 3, 5, 10, 20, 40.
+    /// The dimension, 2 to [`MAX_DIM`](super::MAX_DIM) (default 2; bbob-largescale to
+    /// [`LARGESCALE_MAX_DIM`](super::LARGESCALE_MAX_DIM)). COCO's are 2, 3, 5, 10, 20, 40.
     pub dim: usize,
     /// The instance, 1 to [`MAX_INSTANCE`] (default 1).
     pub instance: u32,
