@@ -93,28 +93,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
     assert_eq!(exp.run_count(), 36);
     assert_eq!(exp.problems[0].label, "bbob?dim=2&function=1&instance=1");
     assert_eq!(exp.budget_for(&exp.problems[17]).evaluations, 450);
-    let summary = Runner::new().threads(2).run(&exp).unwrap();
-    assert!(summary.records.iter().all(|r| r.status == Status::Ok));
-    let settings = ReportSettings {
-        sweeps: false,
-        downstream: false,
-        ..ReportSettings::default()
-    };
-    let validation = optbench::validate::run(
-        &exp.problems,
-        &summary.records,
-        &settings.validation(),
-        Some(2),
-    )
-    .unwrap();
-    let out = optbench::pipeline::render(
-        &optbench::Registry::default(),
-        &exp.out,
-        &summary.records,
-        &validation,
-        &settings,
-    )
-    .unwrap();
+    let (records, out) = run_and_render(&registry, &exp);
     let coco = exp.out.join("coco");
     for folder in ["random", "ga"] {
         for f in [1, 2, 8] {
@@ -138,7 +117,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             .iter()
             .any(|f| f.ends_with("tables/bbob_ecdf.csv"))
     );
-    cocopp_agrees(dir.path(), &summary.records, "bbob", &[2, 3]);
+    cocopp_agrees(dir.path(), &records, "bbob", &[2, 3]);
 }
 
 /// A bbob-mixint experiment like [`EXPERIMENT`]: its export goes to
@@ -174,7 +153,23 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
         exp.problems[0].label,
         "bbob-mixint?dim=5&function=1&instance=1"
     );
-    let summary = Runner::new().threads(2).run(&exp).unwrap();
+    let (records, _) = run_and_render(&registry, &exp);
+    let info = exp.out.join("coco/random_bbob-mixint/bbobexp_f8.info");
+    let info = std::fs::read_to_string(&info).unwrap();
+    assert!(
+        info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"),
+        "{info}"
+    );
+    cocopp_agrees(dir.path(), &records, "bbob-mixint", &[5, 10]);
+}
+
+/// Runs `exp` on 2 threads (every run must succeed) and renders its report without sweeps
+/// or downstream checks: the records and what was rendered.
+fn run_and_render(
+    registry: &Registry,
+    exp: &Experiment,
+) -> (Vec<RunRecord>, optbench::report::Rendered) {
+    let summary = Runner::new().threads(2).run(exp).unwrap();
     assert!(summary.records.iter().all(|r| r.status == Status::Ok));
     let settings = ReportSettings {
         sweeps: false,
@@ -188,21 +183,10 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
         Some(2),
     )
     .unwrap();
-    optbench::pipeline::render(
-        &registry,
-        &exp.out,
-        &summary.records,
-        &validation,
-        &settings,
-    )
-    .unwrap();
-    let info = exp.out.join("coco/random_bbob-mixint/bbobexp_f8.info");
-    let info = std::fs::read_to_string(&info).unwrap();
-    assert!(
-        info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"),
-        "{info}"
-    );
-    cocopp_agrees(dir.path(), &summary.records, "bbob-mixint", &[5, 10]);
+    let out =
+        optbench::pipeline::render(registry, &exp.out, &summary.records, &validation, &settings)
+            .unwrap();
+    (summary.records, out)
 }
 
 /// Runs cocopp on `dir/out/coco` (skipped with a message without it) and checks that it

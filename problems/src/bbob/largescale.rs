@@ -16,6 +16,7 @@ use super::kernel::{Built, Kernel, Seeds};
 use super::multimodal::WeierstrassSeries;
 use super::random;
 use super::transform::{self, Asymmetry, TWO_PI, oscillate};
+use super::weak_structure::katsuura_factor;
 use std::sync::Arc;
 
 /// A map of the variables (one `transform_vars_*` level).
@@ -214,14 +215,7 @@ impl Raw {
             Raw::Katsuura(power) => {
                 let mut product = 1.0;
                 for (i, &v) in z.iter().enumerate() {
-                    let mut sum = 0.0;
-                    let mut scale = 1.0;
-                    for _ in 1..33 {
-                        scale *= 2.0;
-                        let t = scale * v;
-                        sum += (t - (t + 0.5).floor()).abs() / scale;
-                    }
-                    product *= (1.0 + (i as f64 + 1.0) * sum).powf(*power);
+                    product *= katsuura_factor(i, v, *power);
                 }
                 10.0 / nf / nf * (-1.0 + product)
             }

@@ -72,19 +72,23 @@ impl Kernel for Katsuura {
         let n = x.len() as f64;
         let mut product = 1.0;
         for (i, row) in self.m.rows().enumerate() {
-            let z = matrix::dot_shifted(row, x, &self.xo);
-            let mut sum = 0.0;
-            let mut scale = 1.0;
-            for _ in 1..33 {
-                scale *= 2.0;
-                let t = scale * z;
-                sum += (t - (t + 0.5).floor()).abs() / scale;
-            }
-            let term = 1.0 + (i as f64 + 1.0) * sum;
-            product *= term.powf(self.power);
+            product *= katsuura_factor(i, matrix::dot_shifted(row, x, &self.xo), self.power);
         }
         10.0 / n / n * (-1.0 + product) + self.fo + 1.0 * transform::penalty(x)
     }
+}
+
+/// Katsuura's factor of coordinate `i`, `z = z_i`:
+/// `(1 + (i + 1) sum_{j=1..32} |2^j z - round(2^j z)| / 2^j)^power`.
+pub(super) fn katsuura_factor(i: usize, z: f64, power: f64) -> f64 {
+    let mut sum = 0.0;
+    let mut scale = 1.0;
+    for _ in 1..33 {
+        scale *= 2.0;
+        let t = scale * z;
+        sum += (t - (t + 0.5).floor()).abs() / scale;
+    }
+    (1.0 + (i as f64 + 1.0) * sum).powf(power)
 }
 
 /// f24: Lunacek bi-Rastrigin, one block as COCO writes it.
