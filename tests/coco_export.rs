@@ -120,34 +120,25 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
     cocopp_agrees(dir.path(), &records, "bbob", &[2, 3]);
 }
 
-/// A bbob-mixint experiment like [`EXPERIMENT`]: its export goes to
+/// [`EXPERIMENT`] on bbob-mixint in 5 and 10-D: its export goes to
 /// `coco/<optimizer>_bbob-mixint/`, and cocopp reads it as that test bed.
-const MIXINT: &str = r#"
-name = "mixint-small"
-seed = 7
-repetitions = 1
-
-[budget]
-evaluations_per_dim = 150
-
-[[suites]]
-id = "bbob-mixint"
-functions = [1, 2, 8]
-dimensions = [5, 10]
-instances = "1-3"
-
-[[optimizers]]
-id = "random"
-
-[[optimizers]]
-id = "ga"
-"#;
+fn mixint_experiment() -> String {
+    EXPERIMENT
+        .replace("name = \"bbob-small\"", "name = \"mixint-small\"")
+        .replace("id = \"bbob\"", "id = \"bbob-mixint\"")
+        .replace("dimensions = \"2-3\"", "dimensions = [5, 10]")
+}
 
 #[test]
 fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
     let registry = Registry::default();
     let dir = tempfile::tempdir().unwrap();
-    let mut exp = Experiment::parse(MIXINT, Path::new("mixint-small.toml"), &registry).unwrap();
+    let mut exp = Experiment::parse(
+        &mixint_experiment(),
+        Path::new("mixint-small.toml"),
+        &registry,
+    )
+    .unwrap();
     exp.out = dir.path().join("out");
     assert_eq!(
         exp.problems[0].label,
