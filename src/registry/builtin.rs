@@ -9,7 +9,7 @@ use optbench_optimizers::ga::GaParams;
 use optbench_optimizers::nelder_mead::NelderMeadParams;
 use optbench_optimizers::pso::PsoParams;
 use optbench_optimizers::random::RandomParams;
-use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
+use optbench_problems::bbob::{BbobParams, BbobProblem, MixintParams, MixintProblem, Suite};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
 
@@ -44,8 +44,8 @@ impl Default for Registry {
         r.add_problem(
             "bbob-mixint",
             "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
-            Vec::<(&str, BbobParams)>::new(),
-            MixintProblem::new,
+            Vec::<(&str, MixintParams)>::new(),
+            |p: MixintParams| MixintProblem::new(p.0),
         );
         r.add_problem(
             "path",

@@ -6,6 +6,7 @@ use super::LARGESCALE_MAX_DIM;
 use super::problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 use super::suite::Suite;
 use optbench_core::{Bounds, Error, Problem, Result};
+use serde::{Deserialize, Serialize};
 
 /// The largest dimension of a bbob-mixint problem (from 50 on, its functions are
 /// bbob-largescale's, whose largest dimension this is). COCO's are 5, 10, 20, 40, 80, 160.
@@ -63,6 +64,26 @@ impl Grid {
         let k = if k < 0.0 { 0.0 } else { k };
         let k = if k > self.upper { self.upper } else { k };
         self.lower + self.width * k / self.upper - self.offset
+    }
+}
+
+/// The parameters of a [`MixintProblem`] (registry id `bbob-mixint`): [`BbobParams`] whose
+/// default dimension is 5, the smallest a mixint problem has.
+///
+/// ```
+/// use optbench_problems::bbob::MixintParams;
+/// assert_eq!(MixintParams::default().0.dim, 5);
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct MixintParams(pub BbobParams);
+
+impl Default for MixintParams {
+    fn default() -> Self {
+        MixintParams(BbobParams {
+            dim: 5,
+            ..BbobParams::default()
+        })
     }
 }
 

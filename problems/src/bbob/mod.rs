@@ -48,7 +48,7 @@ mod weak_structure;
 
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use matrix::Matrix;
-pub use mixint::{MIXINT_MAX_DIM, MixintProblem};
+pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 pub use suite::Suite;
 
