@@ -1,6 +1,7 @@
 //! A small bbob experiment from a `[[suites]]` table, its COCO export, and cocopp reading
 //! it: the number of runs and instances of every data set, and cocopp's aRT at a few
-//! targets equal to optbench's ERT.
+//! targets equal to optbench's ERT; and the same for a small bbob-mixint experiment,
+//! exported to its own folders and read by cocopp as the bbob-mixint test bed.
 //!
 //! cocopp runs from a Python venv: `$OPTBENCH_COCOPP_PYTHON`, else
 //! `.venv/cocopp/bin/python` under the workspace root, made with
@@ -61,7 +62,7 @@ for alg in sorted(a for a in os.listdir(sys.argv[1]) if not a.startswith(".")):
     print("warning:", str(w.message).replace("\n", " "))
   for ds in dsl:
     ert = [None if x == float("inf") else float(x) for x in ds.detERT(deltas)]
-    print(json.dumps({"folder": alg, "algId": ds.algId, "f": int(ds.funcId), "d": int(ds.dim),
+    print(json.dumps({"folder": alg, "algId": ds.algId, "suite": ds.suite_name, "f": int(ds.funcId), "d": int(ds.dim),
                       "runs": int(ds.nbRuns()), "instances": [int(i) for i in ds.instancenumbers],
                       "maxevals": [int(e) for e in ds.maxevals], "ert": ert}))
 "#;
@@ -92,32 +93,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
     assert_eq!(exp.run_count(), 36);
     assert_eq!(exp.problems()[0].label, "bbob?dim=2&function=1&instance=1");
     assert_eq!(exp.budget_for(&exp.problems()[17]).evaluations, 450);
-    let summary = optbench::pipeline::run_records(
-        &exp,
-        &optbench::pipeline::RunOptions::default().threads(2),
-    )
-    .unwrap();
-    assert!(summary.records.iter().all(|r| r.status == Status::Ok));
-    let settings = ReportSettings {
-        sweeps: false,
-        downstream: false,
-        ..ReportSettings::default()
-    };
-    let validation = optbench::validate::run(
-        exp.problems(),
-        &summary.records,
-        &settings.validation(),
-        Some(2),
-    )
-    .unwrap();
-    let out = optbench::pipeline::render(
-        &optbench::Registry::default(),
-        exp.out(),
-        &summary.records,
-        &validation,
-        &settings,
-    )
-    .unwrap();
+    let (records, out) = run_and_render(&registry, &exp);
     let coco = exp.out().join("coco");
     for folder in ["random", "ga"] {
         for f in [1, 2, 8] {
@@ -141,7 +117,82 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             .iter()
             .any(|f| f.ends_with("tables/bbob_ecdf.csv"))
     );
+    cocopp_agrees(dir.path(), &records, "bbob", &[2, 3]);
+}
 
+/// [`EXPERIMENT`] on bbob-mixint in 5 and 10-D: its export goes to
+/// `coco/<optimizer>_bbob-mixint/`, and cocopp reads it as that test bed.
+fn mixint_experiment() -> String {
+    EXPERIMENT
+        .replace("name = \"bbob-small\"", "name = \"mixint-small\"")
+        .replace("id = \"bbob\"", "id = \"bbob-mixint\"")
+        .replace("dimensions = \"2-3\"", "dimensions = [5, 10]")
+}
+
+#[test]
+fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let exp = Experiment::parse(
+        &mixint_experiment(),
+        Path::new("mixint-small.toml"),
+        &registry,
+    )
+    .unwrap()
+    .with_out(dir.path().join("out"));
+    assert_eq!(
+        exp.problems()[0].label,
+        "bbob-mixint?dim=5&function=1&instance=1"
+    );
+    let (records, _) = run_and_render(&registry, &exp);
+    let info = exp.out().join("coco/random_bbob-mixint/bbobexp_f8.info");
+    let info = std::fs::read_to_string(&info).unwrap();
+    assert!(
+        info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"),
+        "{info}"
+    );
+    cocopp_agrees(dir.path(), &records, "bbob-mixint", &[5, 10]);
+}
+
+/// Runs `exp` on 2 threads (every run must succeed) and renders its report without sweeps
+/// or downstream checks: the records and what was rendered.
+fn run_and_render(
+    registry: &Registry,
+    exp: &Experiment,
+) -> (Vec<RunRecord>, optbench::report::Rendered) {
+    let summary =
+        optbench::pipeline::run_records(exp, &optbench::pipeline::RunOptions::default().threads(2))
+            .unwrap();
+    assert!(summary.records.iter().all(|r| r.status == Status::Ok));
+    let settings = ReportSettings {
+        sweeps: false,
+        downstream: false,
+        ..ReportSettings::default()
+    };
+    let validation = optbench::validate::run(
+        &exp.problems(),
+        &summary.records,
+        &settings.validation(),
+        Some(2),
+    )
+    .unwrap();
+    let out = optbench::pipeline::render(
+        registry,
+        &exp.out(),
+        &summary.records,
+        &validation,
+        &settings,
+    )
+    .unwrap();
+    (summary.records, out)
+}
+
+/// Runs cocopp on `dir/out/coco` (skipped with a message without it) and checks that it
+/// reads every (optimiser, function, dimension) of `records` as `suite` with optbench's
+/// runs and aRT. The folders are the optimisers' ids (`random`, `ga`), followed by
+/// `_<suite>` for suites but bbob.
+fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
+    let coco = dir.join("out").join("coco");
     let python = python();
     if !python.exists() {
         eprintln!(
@@ -156,7 +207,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         .args(["-c", COCOPP])
         .arg(&coco)
         .arg(&deltas)
-        .current_dir(dir.path())
+        .current_dir(dir)
         .output()
         .unwrap();
     let stdout = String::from_utf8_lossy(&output.stdout);
@@ -177,13 +228,22 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         .filter(|l| l.starts_with('{'))
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(sets.len(), 2 * 3 * 2, "{stdout}");
+    assert_eq!(sets.len(), 2 * 3 * dims.len(), "{stdout}");
+    let suffix = if suite == "bbob" {
+        String::new()
+    } else {
+        format!("_{suite}")
+    };
     let mut by_cell: BTreeMap<(String, u64, u64), Vec<&RunRecord>> = BTreeMap::new();
-    for r in &summary.records {
+    for r in records {
         let p = &r.problem_params;
         let get = |k: &str| p[k].as_u64().unwrap();
         by_cell
-            .entry((r.optimizer.clone(), get("function"), get("dim")))
+            .entry((
+                format!("{}{suffix}", r.optimizer),
+                get("function"),
+                get("dim"),
+            ))
             .or_default()
             .push(r);
     }
@@ -195,6 +255,8 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         let runs = by_cell
             .get(&(folder.clone(), f, d))
             .unwrap_or_else(|| panic!("no runs of {folder} f{f} {d}-D: {s}"));
+        assert_eq!(s["suite"].as_str(), Some(suite), "{s}");
+        assert!(dims.contains(&d), "{s}");
         assert_eq!(s["runs"].as_u64().unwrap(), 3, "{s}");
         assert_eq!(s["instances"], serde_json::json!([1, 2, 3]), "{s}");
         let maxevals: Vec<u64> = runs.iter().map(|r| r.evaluations).collect();
@@ -216,7 +278,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             compared += 1;
         }
     }
-    assert_eq!(compared, 12 * DELTAS.len());
+    assert_eq!(compared, sets.len() * DELTAS.len());
     assert!(finite >= 20, "only {finite} finite aRT values compared");
     eprintln!("cocopp agrees with optbench on {compared} aRT values ({finite} finite)");
 }

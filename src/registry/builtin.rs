@@ -3,7 +3,7 @@
 
 use super::Registry;
 use optbench_optimizers::builtin::{Builtin, Visitor};
-use optbench_problems::bbob::{BbobParams, BbobProblem};
+use optbench_problems::bbob::{BbobParams, BbobProblem, MixintParams, MixintProblem, Suite};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
 
@@ -22,6 +22,24 @@ impl Default for Registry {
             "COCO's noiseless BBOB suite, equal to cocoex: function 1-24, dim, instance",
             Vec::<(&str, BbobParams)>::new(),
             BbobProblem::new,
+        );
+        r.add_problem(
+            "bbob-boxed",
+            "COCO's bbob-boxed suite, equal to cocoex: bbob with optima anywhere in [-5,5]^d, +inf outside",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BbobProblem::in_suite(Suite::Boxed, p),
+        );
+        r.add_problem(
+            "bbob-largescale",
+            "COCO's bbob-largescale suite, equal to cocoex: permuted block rotations, dim 20-640",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BbobProblem::in_suite(Suite::LargeScale, p),
+        );
+        r.add_problem(
+            "bbob-mixint",
+            "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
+            Vec::<(&str, MixintParams)>::new(),
+            |p: MixintParams| MixintProblem::new(p.0),
         );
         r.add_problem(
             "path",

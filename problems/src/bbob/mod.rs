@@ -20,25 +20,45 @@
 //! this port continues the same construction, which cocoex cannot be compared with.
 //! [`random`] holds COCO's instance generator (uniform and normal deviates, rotations,
 //! `xopt`, `fopt`).
+//!
+//! COCO's other suites of these functions in a continuous box are here too, each equal to
+//! cocoex 2.8.2 (`tests/coco_suites.rs`; COCO-SUITES.md):
+//! - [`Suite::Boxed`] (`bbob-boxed`): optima anywhere in `[-5, 5]^d`, `+inf` outside it;
+//! - [`Suite::LargeScale`] (`bbob-largescale`, up to [`LARGESCALE_MAX_DIM`]): the rotations
+//!   permuted block-diagonal ([`BlockRotation`], [`swap_permutation`]), the values scaled by
+//!   `min(1, 40/d)`;
+//! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
+//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
 
+mod blocks;
 mod gallagher;
 mod ill_conditioned;
 mod kernel;
+mod largescale;
 mod matrix;
+mod mixint;
 mod moderate;
 mod multimodal;
 mod problem;
 pub mod random;
 mod separable;
+mod suite;
 mod transform;
 mod weak_structure;
 
+pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use matrix::Matrix;
+pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};
+pub use suite::Suite;
 
 /// The largest dimension accepted: each rotation then holds `200^2` numbers (320 KB; a
 /// function keeps at most two), and an evaluation costs at most `2 d^2` multiplications.
 pub const MAX_DIM: usize = 200;
+
+/// The largest dimension of a bbob-largescale problem: COCO's largest, 640. An evaluation
+/// works in two stack buffers of this size.
+pub const LARGESCALE_MAX_DIM: usize = 640;
 
 /// The largest instance accepted: COCO's seeds (`function + 10000 instance`, plus up to
 /// `1000000 + 100000` for the rotations and Gallagher's peaks) then stay below `2^31 - 1`,
