@@ -72,6 +72,7 @@ fn python(fixed: bool, features: bool) -> Option<Arc<Plugin>> {
         deadlines: Default::default(),
         summary: None,
         features: (!features).then(Vec::new),
+        max_log: None,
     };
     match Plugin::connect("py-random", &file, repo) {
         Ok(p) => Some(Arc::new(p)),

@@ -256,6 +256,7 @@ fn plugin_flag(text: &str) -> Result<(String, crate::plugin::PluginFile)> {
         deadlines: Default::default(),
         summary: None,
         features: None,
+        max_log: None,
     };
     Ok((id.trim().to_owned(), file))
 }

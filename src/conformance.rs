@@ -114,6 +114,7 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
         deadlines: Default::default(),
         summary: None,
         features: plain.then(Vec::new),
+        max_log: None,
     };
     let started = Instant::now();
     let plugin = match Plugin::connect("checked", &file(true, false), cwd) {

@@ -591,8 +591,8 @@ impl Experiment {
             // Working directories become absolute, so the stored experiment.toml starts
             // the plugins from anywhere.
             for plugin in file.plugins.values_mut() {
-                let cwd = files.base().join(plugin.cwd.take().unwrap_or_default());
-                plugin.cwd = Some(std::path::absolute(&cwd).unwrap_or(cwd));
+                let cwd = crate::plugin::absolute_cwd(files.base(), plugin.cwd.as_deref());
+                plugin.cwd = Some(cwd);
             }
             owned = registry.with_plugins(&file.plugins, files.base())?;
             &owned

@@ -22,7 +22,39 @@ pub struct RunContext {
     /// The run's iteration limit.
     pub iterations: Option<u64>,
     /// When the run must have ended.
-    pub deadline: Option<Instant>,
+    pub deadline: Option<Deadline>,
+    /// What the run's record keeps of its external optimiser so far (identity, then
+    /// configuration and library seed, then notes), set by the plugin as the run goes, so
+    /// that a failed run keeps it too.
+    pub plugin: Option<serde_json::Value>,
+}
+
+/// A run's wall-clock deadline: when it falls and how long the run was given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Deadline {
+    /// When the run must have ended.
+    pub at: Instant,
+    /// The limit it comes from, in seconds.
+    pub seconds: f64,
+}
+
+impl Deadline {
+    /// The deadline `seconds` after `start` (`None` if that is not a representable time).
+    pub fn after(start: Instant, seconds: f64) -> Option<Deadline> {
+        let d = std::time::Duration::try_from_secs_f64(seconds).ok()?;
+        Some(Deadline {
+            at: start.checked_add(d)?,
+            seconds,
+        })
+    }
+
+    /// The sooner of two deadlines.
+    pub fn sooner(a: Option<Deadline>, b: Option<Deadline>) -> Option<Deadline> {
+        match (a, b) {
+            (Some(a), Some(b)) => Some(if b.at < a.at { b } else { a }),
+            (a, b) => a.or(b),
+        }
+    }
 }
 
 thread_local! {
@@ -46,6 +78,18 @@ pub fn amend(f: impl FnOnce(&mut RunContext)) {
     CURRENT.with(|c| {
         if let Some(ctx) = c.borrow_mut().as_mut() {
             f(ctx);
+        }
+    });
+}
+
+/// Adds `note` to the record's plugin object (`plugin.notes`), if this thread runs one.
+pub fn note(note: String) {
+    amend(|ctx| {
+        if let Some(serde_json::Value::Object(p)) = ctx.plugin.as_mut() {
+            let notes = p.entry("notes").or_insert_with(|| serde_json::json!([]));
+            if let Some(list) = notes.as_array_mut() {
+                list.push(note.into());
+            }
         }
     });
 }

@@ -9,13 +9,16 @@ use std::fmt;
 pub enum Fault {
     /// The command could not be started.
     Spawn(String),
-    /// No reply to `phase` (`hello`, `start`, `ask`, ...) within `seconds`.
+    /// No reply to `phase` (`hello`, `start`, `ask`, ...) within the deadline's limit.
     Timeout {
         /// The request that went unanswered.
         phase: String,
-        /// The deadline, in seconds.
+        /// The deadline's limit, in seconds (for `run`, the whole run's).
         seconds: f64,
-        /// Which deadline: `startup`, `message` or `run`.
+        /// The time elapsed on the deadline's clock when it passed (for `run`, since the
+        /// run started; else since the request was sent), in seconds.
+        elapsed: f64,
+        /// Which deadline: `startup`, `message`, `run` or `stop`.
         deadline: &'static str,
     },
     /// The process exited (with this status) before answering `phase`.
@@ -81,10 +84,12 @@ impl fmt::Display for Fault {
             Fault::Timeout {
                 phase,
                 seconds,
+                elapsed,
                 deadline,
             } => write!(
                 f,
-                "timeout({phase}, {seconds} s): no reply within the {deadline} deadline"
+                "timeout({phase}, {seconds} s): no reply within the {deadline} deadline of \
+                 {seconds} s ({elapsed:.3} s elapsed)"
             ),
             Fault::Exited { phase, code } => {
                 write!(

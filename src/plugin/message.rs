@@ -33,6 +33,10 @@ pub struct Hello {
     /// What it can do.
     #[serde(default)]
     pub capabilities: Capabilities,
+    /// The files it runs besides its command (its modules, paths relative to its working
+    /// directory or absolute), hashed into its identity (optional).
+    #[serde(default)]
+    pub files: Vec<String>,
 }
 
 /// `hello.capabilities`.
@@ -48,6 +52,10 @@ pub struct Capabilities {
     /// offered `tell_ask`).
     #[serde(default)]
     pub tell_ask: bool,
+    /// It answers `check{params}` with `checked` or an `error` (`invalid_params`), so
+    /// bad values are refused before any run.
+    #[serde(default)]
+    pub check: bool,
 }
 
 /// `started`.
@@ -58,6 +66,10 @@ pub struct Started {
     /// The seed the plugin gave its library.
     #[serde(default)]
     pub library_seed: Value,
+    /// Where that seed sits in `config` (keys from the top, e.g. `["rng"]` or
+    /// `["options", "seed"]`), so configurations can be compared without it (optional).
+    #[serde(default)]
+    pub library_seed_at: Option<Vec<String>>,
 }
 
 /// `points`, read by [`points`].

@@ -16,10 +16,12 @@
 
 pub mod context;
 mod fault;
+pub mod files;
 pub mod message;
 pub mod optimizer;
 pub mod problem;
 mod process;
+pub mod signals;
 mod sys;
 
 pub use fault::{Failure, Fault};
@@ -55,6 +57,18 @@ impl Kind {
 /// The default address-space limit of a plugin process: 8 GiB.
 pub const DEFAULT_MEMORY: &str = "8GiB";
 
+/// The default size cap of one run's plugin log: 64 MiB.
+pub const DEFAULT_MAX_LOG: &str = "64MiB";
+
+/// A byte count setting (`"64MiB"`, `"8GiB"`, a number of bytes), named by `key`.
+fn bytes_setting(key: &str, value: &str) -> Result<u64, String> {
+    optbench_core::limits::RunLimits::parse(value)
+        .map(|l| l.max_memory())
+        .map_err(|_| {
+            format!("{key} = {value:?}: a byte count or an integer with KiB, MiB, GiB or TiB")
+        })
+}
+
 /// One `[plugins.<id>]` table of an experiment file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -89,6 +103,10 @@ pub struct PluginFile {
     /// cross the channel, never the results.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub features: Option<Vec<String>>,
+    /// The most of one run's log kept (what the plugin prints; `"64MiB"`, bytes); default
+    /// [`DEFAULT_MAX_LOG`]. Past it the log is cut, marked so in the log and the record.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_log: Option<String>,
 }
 
 impl PluginFile {
@@ -182,7 +200,12 @@ pub struct Plugin {
     pub summary: Option<String>,
     /// The optional features offered in `hello`.
     pub features: Vec<String>,
+    /// The SHA-256 of the files it runs, if they could be read ([`files::digest`]).
+    pub files: Option<String>,
     idle: Mutex<Vec<Process>>,
+    /// A process that has answered only `hello` (and `check`): the next run's, reused or
+    /// not.
+    pristine: Mutex<Option<Process>>,
 }
 
 impl std::fmt::Debug for Plugin {
@@ -209,29 +232,22 @@ impl Plugin {
         }
         file.deadlines.check()?;
         let features = file.offered_features()?;
-        let memory = file.memory.as_deref().unwrap_or(DEFAULT_MEMORY);
-        let memory = optbench_core::limits::RunLimits::parse(memory)
-            .map_err(|_| {
-                format!("memory = {memory:?}: a byte count or an integer with KiB, MiB, GiB or TiB")
-            })?
-            .max_memory();
-        let cwd = match &file.cwd {
-            Some(c) => base.join(c),
-            None => base.to_path_buf(),
-        };
-        let cwd = if cwd.as_os_str().is_empty() {
-            PathBuf::from(".")
-        } else {
-            cwd
-        };
+        let memory = bytes_setting("memory", file.memory.as_deref().unwrap_or(DEFAULT_MEMORY))?;
+        let max_log = bytes_setting(
+            "max_log",
+            file.max_log.as_deref().unwrap_or(DEFAULT_MAX_LOG),
+        )?;
         let launch = Launch {
             command: file.command.clone(),
-            cwd,
+            cwd: absolute_cwd(base, file.cwd.as_deref()),
             env: file.env.clone(),
             memory: Some(memory),
+            max_log,
+            stop: file.deadlines.stop,
         };
         let (process, hello) = open(&launch, file.kind, &file.deadlines, &features, None)
             .map_err(|f| f.to_string())?;
+        let files = files::digest(&launch, &hello.files)?;
         let plugin = Plugin {
             id: id.to_owned(),
             kind: file.kind,
@@ -241,22 +257,55 @@ impl Plugin {
             hello,
             summary: file.summary.clone(),
             features,
+            files,
             idle: Mutex::new(Vec::new()),
+            pristine: Mutex::new(Some(process)),
         };
-        plugin.put_back(process);
         Ok(plugin)
     }
 
     /// Its identity, as it enters the fingerprint and every record: the command as
-    /// written, the protocol version, its name, version and libraries.
+    /// written, the protocol version, its name, version and libraries, and (when it
+    /// could be read) the SHA-256 of the files it runs (see [`files::digest`]), so edited
+    /// code is a change as a new version is.
     pub fn identity(&self) -> Value {
-        json!({
+        let mut identity = json!({
             "command": self.launch.command,
             "protocol": self.hello.protocol,
             "name": self.hello.name,
             "version": self.hello.version,
             "libraries": self.hello.libraries,
-        })
+        });
+        if let Some(files) = &self.files {
+            identity["files"] = json!(files);
+        }
+        identity
+    }
+
+    /// Asks the plugin whether `params` (resolved) are valid, before any run, when it
+    /// says it can (`capabilities.check`); a plugin that cannot is asked nothing.
+    ///
+    /// # Errors
+    /// The plugin refuses them (its message, which names the parameter) or fails.
+    pub fn check_params(&self, params: &Value) -> Result<(), String> {
+        if !self.hello.capabilities.check {
+            return Ok(());
+        }
+        let mut process = self.take(None).map_err(|f| f.to_string())?;
+        let request = json!({"type": "check", "params": params});
+        let wait = Wait::of(self.deadlines.message, "message");
+        match process.request("check", &request, "checked", wait) {
+            // A check changes nothing: the process is as fresh as before it.
+            Ok(_) => {
+                self.keep_pristine(process);
+                Ok(())
+            }
+            Err(Failure {
+                fault: Fault::Plugin { kind, message },
+                ..
+            }) => Err(format!("plugin({kind}): {message}")),
+            Err(f) => Err(f.to_string()),
+        }
     }
 
     /// Whether vectors cross the channel packed: offered and taken.
@@ -280,6 +329,7 @@ impl Plugin {
     /// The plugin fails to start or to answer `hello`, or says something else of itself.
     pub fn take(&self, log: Option<PathBuf>) -> Result<Process, Failure> {
         let idle = self.idle.lock().unwrap_or_else(|e| e.into_inner()).pop();
+        let idle = idle.or_else(|| self.pristine.lock().unwrap_or_else(|e| e.into_inner()).take());
         if let Some(p) = idle {
             p.set_log(log);
             return Ok(p);
@@ -314,6 +364,18 @@ impl Plugin {
         Ok(process)
     }
 
+    /// Keeps a process that has run nothing (only `hello` and `check`) for the next
+    /// [`Plugin::take`], reused or not: it is as fresh as a new one.
+    fn keep_pristine(&self, process: Process) {
+        let mut slot = self.pristine.lock().unwrap_or_else(|e| e.into_inner());
+        if slot.is_none() {
+            *slot = Some(process);
+        } else {
+            drop(slot);
+            self.put_back(process);
+        }
+    }
+
     /// Returns a process after a clean `stopped` (or `hello`): kept when reused, else
     /// closed (an unclean exit then is in the log, not an error: nothing is lost).
     pub fn put_back(&self, process: Process) {
@@ -342,20 +404,19 @@ impl Plugin {
     }
 
     /// The wait for an ordinary reply: the message deadline, or what is left of the run.
-    pub fn wait(&self, run_deadline: Option<std::time::Instant>) -> Wait {
-        let message = Wait {
-            seconds: self.deadlines.message,
-            deadline: "message",
-        };
-        match run_deadline {
+    pub fn wait(&self, run: Option<context::Deadline>) -> Wait {
+        let message = Wait::of(self.deadlines.message, "message");
+        match run {
             Some(d) => {
-                let left = d
-                    .saturating_duration_since(std::time::Instant::now())
-                    .as_secs_f64();
+                let now = std::time::Instant::now();
+                let left = d.at.saturating_duration_since(now).as_secs_f64();
                 if left < message.seconds {
+                    let given = std::time::Duration::try_from_secs_f64(d.seconds).ok();
                     Wait {
                         seconds: left,
                         deadline: "run",
+                        limit: d.seconds,
+                        since: given.and_then(|g| d.at.checked_sub(g)).unwrap_or(now),
                     }
                 } else {
                     message
@@ -372,19 +433,42 @@ impl Plugin {
     /// # Errors
     /// The first that does not.
     pub fn close_idle(mut self) -> Result<(), Failure> {
-        let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
-        idle.into_iter()
+        self.unused()
+            .into_iter()
             .try_for_each(|p| p.close(self.deadlines.stop))
+    }
+
+    /// The idle and pristine processes, taken out.
+    fn unused(&mut self) -> Vec<Process> {
+        let mut idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
+        idle.extend(
+            self.pristine
+                .get_mut()
+                .unwrap_or_else(|e| e.into_inner())
+                .take(),
+        );
+        idle
     }
 }
 
 impl Drop for Plugin {
     fn drop(&mut self) {
-        let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
-        for p in idle {
+        for p in self.unused() {
             let _ = p.close(self.deadlines.stop);
         }
     }
+}
+
+/// The plugin's working directory, absolute: `cwd` relative to `base` (the experiment
+/// file's folder), or `base` itself; an empty path is the current directory.
+pub fn absolute_cwd(base: &Path, cwd: Option<&Path>) -> PathBuf {
+    let dir = base.join(cwd.unwrap_or(Path::new("")));
+    let dir = if dir.as_os_str().is_empty() {
+        PathBuf::from(".")
+    } else {
+        dir
+    };
+    std::path::absolute(&dir).unwrap_or(dir)
 }
 
 /// The file `program` runs: itself if it names a path (relative to `cwd`), else the
@@ -415,10 +499,7 @@ fn open(
     log: Option<PathBuf>,
 ) -> Result<(Process, Hello), Failure> {
     let mut process = Process::spawn(launch, log)?;
-    let wait = Wait {
-        seconds: deadlines.startup,
-        deadline: "startup",
-    };
+    let wait = Wait::of(deadlines.startup, "startup");
     let request = message::hello(kind.role(), features);
     let reply = process.request("hello", &request, "hello", wait)?;
     let hello: Hello = message::read("hello", reply).map_err(|f| process.fail(f))?;
@@ -441,6 +522,7 @@ mod tests {
             deadlines: Deadlines::default(),
             summary: None,
             features: features.map(|f| f.iter().map(|s| s.to_string()).collect()),
+            max_log: None,
         }
     }
 

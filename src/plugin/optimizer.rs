@@ -47,18 +47,16 @@ impl Optimizer for ExternalOptimizer {
         let mut ctx = context::current();
         // The plugin's own run deadline, if it is sooner than the run's.
         if let Some(run) = self.plugin.deadlines.run {
-            let own = std::time::Duration::try_from_secs_f64(run)
-                .ok()
-                .and_then(|d| std::time::Instant::now().checked_add(d));
-            ctx.deadline = match (ctx.deadline, own) {
-                (Some(a), Some(b)) => Some(a.min(b)),
-                (a, b) => a.or(b),
-            };
+            let own = context::Deadline::after(std::time::Instant::now(), run);
+            ctx.deadline = context::Deadline::sooner(ctx.deadline, own);
         }
         let seed: u64 = rng.next_u64();
         let x0: Vec<f64> = (0..bounds.dim())
             .map(|j| bounds.from_unit(j, rng.random()))
             .collect();
+        // The record keeps who ran, even if the start fails.
+        let identity = self.plugin.identity();
+        context::amend(|c| c.plugin = Some(json!({"identity": identity})));
         let mut process = self.plugin.take(ctx.log.clone())?;
         let request = json!({
             "type": "start",
@@ -75,11 +73,15 @@ impl Optimizer for ExternalOptimizer {
         let wait = self.plugin.wait(ctx.deadline);
         let reply = process.request("start", &request, "started", wait)?;
         let started: Started = message::read("start", reply).map_err(|f| process.fail(f))?;
-        let record = json!({
-            "identity": self.plugin.identity(),
+        let mut record = json!({
+            "identity": identity,
             "config": started.config,
             "library_seed": started.library_seed,
         });
+        if let Some(at) = started.library_seed_at {
+            record["library_seed_at"] = json!(at);
+        }
+        context::amend(|c| c.plugin = Some(record.clone()));
         Ok(Box::new(ExternalSearch {
             plugin: self.plugin.clone(),
             process: Some(process),
@@ -107,7 +109,7 @@ struct ExternalSearch {
     /// Evaluations told so far.
     told: u64,
     budget: Option<u64>,
-    deadline: Option<std::time::Instant>,
+    deadline: Option<context::Deadline>,
     /// What the record keeps (identity, effective configuration, library seed), as JSON.
     record: String,
 }
@@ -128,8 +130,10 @@ impl ExternalSearch {
         expect: &str,
     ) -> std::result::Result<Value, Failure> {
         let wait = self.plugin.wait(self.deadline);
-        let reply = self.process(phase)?.request(phase, request, expect, wait);
+        let process = self.process(phase)?;
+        let reply = process.request(phase, request, expect, wait);
         if reply.is_err() {
+            note_log(process);
             self.process = None;
         }
         reply
@@ -138,7 +142,10 @@ impl ExternalSearch {
     /// Fails the run with `fault`, killing the process.
     fn fail(&mut self, fault: Fault) -> Failure {
         match self.process.take() {
-            Some(mut p) => p.fail(fault),
+            Some(mut p) => {
+                note_log(&p);
+                p.fail(fault)
+            }
             None => fault.with_log(String::new(), None),
         }
     }
@@ -223,20 +230,38 @@ impl Search for ExternalSearch {
         Ok(())
     }
 
+    /// Sends `stop`. A run that got here (its budget spent, its iteration limit reached
+    /// or the optimiser done) has all it needs: whatever the plugin does after `stop` (no
+    /// reply, a crash, a slow or unclean exit) is noted in the record (`plugin.notes`)
+    /// and the run stays ok.
     fn finish(&mut self, reason: &str) -> Result<()> {
-        self.request(
+        let stopped = self.request(
             "stop",
             &json!({"type": "stop", "reason": reason}),
             "stopped",
-        )?;
-        if let Some(p) = self.process.take() {
-            self.plugin.finish(p)?;
+        );
+        let ended = stopped.and_then(|_| match self.process.take() {
+            Some(p) => {
+                note_log(&p);
+                self.plugin.finish(p)
+            }
+            None => Ok(()),
+        });
+        if let Err(e) = ended {
+            context::note(format!("after stop: {}", e.fault));
         }
         Ok(())
     }
 
     fn effective_configuration(&self) -> Option<String> {
         Some(self.record.clone())
+    }
+}
+
+/// Notes in the run's record that `process`'s log was cut at its cap, if it was.
+fn note_log(process: &Process) {
+    if let Some(note) = process.log_note() {
+        context::note(note);
     }
 }
 

@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 /// The longest protocol line read (a longer one is a protocol fault).
 pub const MAX_LINE: usize = 64 << 20;
 
+/// The most read from the reply channel at once (the size its pipe is given).
+const READ_CHUNK: usize = 1 << 20;
+
 /// How long a process has between SIGTERM and SIGKILL.
 const GRACE: Duration = Duration::from_secs(2);
 
@@ -46,15 +49,46 @@ pub struct Launch {
     pub env: BTreeMap<String, String>,
     /// Its address-space limit in bytes (`RLIMIT_AS`), if any.
     pub memory: Option<u64>,
+    /// The most bytes of its output kept per log file.
+    pub max_log: u64,
+    /// Its stop deadline in seconds (how long it has to exit when optbench is stopped by
+    /// a signal, see [`super::signals`]).
+    pub stop: f64,
 }
 
 /// How long to wait for one reply, and which deadline that is.
 #[derive(Debug, Clone, Copy)]
 pub struct Wait {
-    /// Seconds.
+    /// Seconds from now.
     pub seconds: f64,
     /// `startup`, `message` or `run`.
     pub deadline: &'static str,
+    /// The deadline's limit in seconds (for `run`, the whole run's; else `seconds`).
+    pub limit: f64,
+    /// When the deadline's clock started (for `run`, the run's start; else now).
+    pub since: Instant,
+}
+
+impl Wait {
+    /// A wait of `seconds` from now for the deadline named `deadline`.
+    pub fn of(seconds: f64, deadline: &'static str) -> Wait {
+        Wait {
+            seconds,
+            deadline,
+            limit: seconds,
+            since: Instant::now(),
+        }
+    }
+
+    /// The fault of a reply to `phase` that did not come within this wait.
+    fn missed(&self, phase: &str) -> Fault {
+        Fault::Timeout {
+            phase: phase.to_owned(),
+            seconds: self.limit,
+            elapsed: self.since.elapsed().as_secs_f64(),
+            deadline: self.deadline,
+        }
+    }
 }
 
 /// A line from the plugin's reply channel.
@@ -78,6 +112,17 @@ struct LogState {
     file: Option<File>,
     tail: VecDeque<u8>,
     eof: bool,
+    /// The cap of one log file, in bytes.
+    max: u64,
+    /// Bytes offered to the current log file, kept or not.
+    written: u64,
+}
+
+impl LogState {
+    /// Bytes the current log file dropped past its cap.
+    fn dropped(&self) -> u64 {
+        self.written.saturating_sub(self.max)
+    }
 }
 
 impl Log {
@@ -91,8 +136,21 @@ impl Log {
             }
             s.file = File::options().create(true).append(true).open(path).ok();
         }
+        let room = s.max.saturating_sub(s.written);
+        let keep = bytes.len().min(usize::try_from(room).unwrap_or(usize::MAX));
+        let cut = keep < bytes.len() && s.written <= s.max;
+        s.written += bytes.len() as u64;
+        let max = s.max;
         if let Some(f) = s.file.as_mut() {
-            let _ = f.write_all(bytes);
+            let _ = f.write_all(&bytes[..keep]);
+            if cut {
+                let mark = format!(
+                    "\n[optbench: this log reached its cap of {} (`max_log`); the rest of \
+                     the plugin's output is dropped]\n",
+                    optbench_core::limits::Bytes(max)
+                );
+                let _ = f.write_all(mark.as_bytes());
+            }
         }
         s.tail.extend(bytes);
         let excess = s.tail.len().saturating_sub(TAIL_BYTES);
@@ -114,6 +172,8 @@ pub struct Process {
     replies: std::io::PipeReader,
     /// Bytes read from `replies` and not yet returned as lines.
     pending: Vec<u8>,
+    /// The buffer each read of `replies` goes through.
+    chunk: Box<[u8]>,
     /// Set once `replies` reached end of file or failed.
     ended: Option<Line>,
     log: Arc<Log>,
@@ -137,6 +197,7 @@ impl Process {
     /// # Errors
     /// [`Fault::Spawn`]: no such program, no pipes.
     pub fn spawn(launch: &Launch, log: Option<PathBuf>) -> Result<Process, Failure> {
+        super::signals::park_if_stopping();
         let fail = |m: String| Fault::Spawn(m).with_log(String::new(), None);
         let (program, args) = launch
             .command
@@ -172,13 +233,18 @@ impl Process {
                 launch.cwd.display()
             ))
         })?;
+        super::signals::register(child.id(), launch.stop);
         // Close the parent's copies of the child's ends, so end of file is seen.
         drop(cmd);
         drop(req_r);
         drop(rep_w);
 
         let sink = Arc::new(Log::default());
-        sink.state.lock().unwrap_or_else(|e| e.into_inner()).path = log;
+        {
+            let mut s = sink.state.lock().unwrap_or_else(|e| e.into_inner());
+            s.path = log;
+            s.max = launch.max_log;
+        }
         let log_sink = sink.clone();
         std::thread::spawn(move || {
             let mut r = log_r;
@@ -194,11 +260,14 @@ impl Process {
         };
         nonblocking(req_w.as_raw_fd())?;
         nonblocking(rep_r.as_raw_fd())?;
+        // A larger reply pipe: fewer reads (and wake-ups) for a long line.
+        sys::grow_pipe(rep_r.as_raw_fd(), READ_CHUNK);
         Ok(Process {
             child,
             requests: Some(req_w),
             replies: rep_r,
             pending: Vec::new(),
+            chunk: vec![0; READ_CHUNK].into_boxed_slice(),
             ended: None,
             log: sink,
             reaped: false,
@@ -212,7 +281,21 @@ impl Process {
         let mut s = self.log.state.lock().unwrap_or_else(|e| e.into_inner());
         s.path = path;
         s.file = None;
+        s.written = 0;
         s.tail.clear();
+    }
+
+    /// If the current log was cut at its cap: a note saying so, for the run's record.
+    pub fn log_note(&self) -> Option<String> {
+        let s = self.log.state.lock().unwrap_or_else(|e| e.into_inner());
+        let dropped = s.dropped();
+        (dropped > 0).then(|| {
+            format!(
+                "log truncated: the plugin printed {} bytes, the log keeps the first {} \
+                 (`max_log`)",
+                s.written, s.max
+            )
+        })
     }
 
     /// Sends `message` (for the `phase` it is named in faults) and waits for a reply of
@@ -245,11 +328,7 @@ impl Process {
             Duration::try_from_secs_f64(wait.seconds.max(0.0)).unwrap_or(Duration::MAX),
         );
         if !self.send(&line, until) {
-            return Err(Fault::Timeout {
-                phase: phase.to_owned(),
-                seconds: wait.seconds,
-                deadline: wait.deadline,
-            });
+            return Err(wait.missed(phase));
         }
         let bytes = match self.receive(until) {
             Some(Line::Text(bytes)) => bytes,
@@ -263,13 +342,7 @@ impl Process {
             Some(Line::Eof) => {
                 return Err(self.ended_fault(phase));
             }
-            None => {
-                return Err(Fault::Timeout {
-                    phase: phase.to_owned(),
-                    seconds: wait.seconds,
-                    deadline: wait.deadline,
-                });
-            }
+            None => return Err(wait.missed(phase)),
         };
         let value: Value = serde_json::from_slice(&bytes)
             .map_err(|e| Fault::protocol(phase, format!("not JSON ({e}): {}", excerpt(&bytes))))?;
@@ -330,18 +403,25 @@ impl Process {
         true
     }
 
-    /// The next reply line before `until` (`None`: the deadline passed). The plugin's exit is watched meanwhile: one
-    /// that exits while a descendant still holds its reply channel open would otherwise
-    /// look like a hang until the deadline.
+    /// The next reply line before `until` (`None`: the deadline passed), in time linear in
+    /// its length: each byte is searched for the newline once, the deadline is checked
+    /// after every read (a plugin that keeps writing cannot outlive it), and a line
+    /// longer than [`MAX_LINE`] is refused as soon as it is. The plugin's exit is watched
+    /// meanwhile: one that exits while a descendant still holds its reply channel open
+    /// would otherwise look like a hang until the deadline.
     fn receive(&mut self, until: Option<Instant>) -> Option<Line> {
         let mut slice = Duration::from_millis(1);
-        let mut chunk = [0u8; 1 << 16];
+        // `pending[..scanned]` holds no newline.
+        let mut scanned = 0;
         loop {
-            if let Some(i) = self.pending.iter().position(|&b| b == b'\n') {
-                let mut line: Vec<u8> = self.pending.drain(..=i).collect();
+            if let Some(i) = memchr(&self.pending[scanned..]) {
+                let end = scanned + i;
+                let rest = self.pending.split_off(end + 1);
+                let mut line = std::mem::replace(&mut self.pending, rest);
                 line.pop();
                 return Some(Line::Text(line));
             }
+            scanned = self.pending.len();
             if self.pending.len() > MAX_LINE {
                 return Some(Line::TooLong);
             }
@@ -354,16 +434,19 @@ impl Process {
                     other => other,
                 });
             }
-            match self.replies.read(&mut chunk) {
+            let left = until.map_or(Duration::MAX, |u| {
+                u.saturating_duration_since(Instant::now())
+            });
+            if left.is_zero() {
+                return None;
+            }
+            match self.replies.read(&mut self.chunk) {
                 Ok(0) => self.ended = Some(Line::Eof),
-                Ok(n) => self.pending.extend_from_slice(&chunk[..n]),
+                Ok(n) => {
+                    self.pending.extend_from_slice(&self.chunk[..n]);
+                    slice = Duration::from_millis(1);
+                }
                 Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
-                    let left = until.map_or(Duration::MAX, |u| {
-                        u.saturating_duration_since(Instant::now())
-                    });
-                    if left.is_zero() {
-                        return None;
-                    }
                     if !sys::wait_ready(self.replies.as_raw_fd(), false, millis(slice.min(left)))
                         && sys::ended_unreaped(self.child.id()).is_some()
                     {
@@ -447,7 +530,8 @@ impl Process {
     /// It did not exit in time, or exited with another status.
     pub fn close(mut self, seconds: f64) -> Result<(), Failure> {
         self.requests = None;
-        let until = Instant::now() + Duration::try_from_secs_f64(seconds).unwrap_or(GRACE);
+        let started = Instant::now();
+        let until = started + Duration::try_from_secs_f64(seconds).unwrap_or(GRACE);
         let ended = loop {
             if let Some(e) = sys::ended_unreaped(self.child.id()) {
                 break Some(e);
@@ -470,11 +554,11 @@ impl Process {
                 phase: "close".into(),
                 signal,
             })),
-            None => Err(self.fail(Fault::Timeout {
-                phase: "close".into(),
-                seconds,
-                deadline: "stop",
-            })),
+            None => {
+                let mut wait = Wait::of(seconds, "stop");
+                wait.since = started;
+                Err(self.fail(wait.missed("close")))
+            }
         }
     }
 
@@ -497,6 +581,7 @@ impl Process {
         sys::signal_group(pid, libc::SIGKILL);
         let _ = self.child.wait();
         self.reaped = true;
+        super::signals::forget(pid);
     }
 
     /// The process id (also its process-group id).
@@ -516,6 +601,11 @@ fn millis(d: Duration) -> i32 {
     i32::try_from(d.as_millis().max(1)).unwrap_or(i32::MAX)
 }
 
+/// The index of the first newline in `bytes`.
+fn memchr(bytes: &[u8]) -> Option<usize> {
+    bytes.iter().position(|&b| b == b'\n')
+}
+
 /// The start of a reply, for an error message.
 fn excerpt(bytes: &[u8]) -> String {
     let text = String::from_utf8_lossy(&bytes[..bytes.len().min(120)]).into_owned();
@@ -526,7 +616,8 @@ fn excerpt(bytes: &[u8]) -> String {
     }
 }
 
-/// The log file of one run of a plugin: `<out>/plugins/<run>.log` with every character
+/// The log file of one run of a plugin: `<out>/<logs>/<run>.log` (the folder named by
+/// [`optbench_store::layout::LOGS_DIR`]) with every character
 /// that is not a letter, digit, `.`, `_` or `-` in the run's name replaced by `_`.
 pub fn log_path(out: &Path, run: &str) -> PathBuf {
     let name: String = run
@@ -539,5 +630,6 @@ pub fn log_path(out: &Path, run: &str) -> PathBuf {
             }
         })
         .collect();
-    out.join("plugins").join(format!("{name}.log"))
+    out.join(optbench_store::layout::LOGS_DIR)
+        .join(format!("{name}.log"))
 }

@@ -100,3 +100,18 @@ pub(super) fn wait_ready(fd: RawFd, out: bool, millis: i32) -> bool {
     let n = unsafe { libc::poll(&mut p, 1, millis) };
     n > 0
 }
+
+/// Asks for the pipe `fd` to hold `bytes` (Linux; elsewhere, and past the system's
+/// maximum, the pipe keeps its size: only speed depends on it).
+pub(super) fn grow_pipe(fd: RawFd, bytes: usize) {
+    #[cfg(target_os = "linux")]
+    {
+        let bytes = libc::c_int::try_from(bytes).unwrap_or(libc::c_int::MAX);
+        // SAFETY: fcntl on a descriptor this process owns; no memory is touched.
+        unsafe {
+            libc::fcntl(fd, libc::F_SETPIPE_SZ, bytes);
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = (fd, bytes);
+}

@@ -35,7 +35,9 @@ impl Registry {
         match plugin.kind {
             Kind::Optimizer => {
                 let p = plugin.clone();
+                // Values are checked by the plugin before any run, when it can.
                 let entry = external_entry(summary, defaults, move |v| {
+                    p.check_params(v)?;
                     Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone()))
                         as Arc<dyn Optimizer>)
                 });

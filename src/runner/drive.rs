@@ -80,13 +80,21 @@ pub fn drive(
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
 ) -> Result<RunTally, RunError> {
-    let started = std::time::Instant::now();
-    let mut rng = Rng::seed_from_u64(seed);
-    let bounds = problem.bounds();
-    let dim = bounds.dim();
-    let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
-    let mut batch = Batch::new(dim);
-    let mut values: Vec<f64> = Vec::new();
+    let (tally, outcome) = drive_keeping(problem, optimizer, budget, seed, observer, max_seconds);
+    outcome.map(|()| tally)
+}
+
+/// [`drive`], keeping what the run did before a failure: the tally (evaluations,
+/// iterations, trace, configuration; no best point, which a failed run does not report)
+/// beside the outcome.
+pub fn drive_keeping(
+    problem: &dyn Problem,
+    optimizer: &dyn Optimizer,
+    budget: Budget,
+    seed: u64,
+    observer: Option<(&dyn Observer, &RunInfo<'_>)>,
+    max_seconds: Option<f64>,
+) -> (RunTally, Result<(), RunError>) {
     let mut out = RunTally {
         stop: Stop::Budget,
         best_f: None,
@@ -98,6 +106,39 @@ pub fn drive(
         configuration: None,
         trace: Vec::new(),
     };
+    let outcome = drive_into(
+        problem,
+        optimizer,
+        budget,
+        seed,
+        observer,
+        max_seconds,
+        &mut out,
+    );
+    if outcome.is_err() {
+        out.best_f = None;
+        out.best_x.clear();
+    }
+    (out, outcome)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn drive_into(
+    problem: &dyn Problem,
+    optimizer: &dyn Optimizer,
+    budget: Budget,
+    seed: u64,
+    observer: Option<(&dyn Observer, &RunInfo<'_>)>,
+    max_seconds: Option<f64>,
+    out: &mut RunTally,
+) -> Result<(), RunError> {
+    let started = std::time::Instant::now();
+    let mut rng = Rng::seed_from_u64(seed);
+    let bounds = problem.bounds();
+    let dim = bounds.dim();
+    let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
+    let mut batch = Batch::new(dim);
+    let mut values: Vec<f64> = Vec::new();
     out.configuration = search.effective_configuration();
     let mut best = f64::INFINITY;
     loop {
@@ -198,5 +239,5 @@ pub fn drive(
     };
     search.finish(reason).map_err(RunError::Step)?;
     out.best_f = best.is_finite().then_some(best);
-    Ok(out)
+    Ok(())
 }

@@ -12,7 +12,7 @@ mod drive;
 mod options;
 mod panic;
 
-pub use drive::{RunError, RunTally, drive};
+pub use drive::{RunError, RunTally, drive, drive_keeping};
 pub use optbench_store::hash::derive_seed;
 pub use options::RunOptions;
 pub use panic::catch;
@@ -20,7 +20,7 @@ pub use panic::catch;
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
 use crate::observe::{Fanout, Observer, RunInfo};
-use crate::plugin::context::RunContext;
+use crate::plugin::context::{Deadline, RunContext};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use optbench_core::{Measure, Problem};
 use optbench_store::grid::{Checked, read_checked};
@@ -347,7 +347,7 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
         .collect()
 }
 
-/// The first external plugin whose identity (command, version, libraries) differs
+/// The first external plugin whose identity (command, version, libraries, files) differs
 /// between `records` and the experiment now, in words.
 fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<String> {
     let now = exp
@@ -362,7 +362,7 @@ fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<Str
         if let Some(before) = before
             && before != identity
         {
-            let fields = ["command", "protocol", "name", "version", "libraries"];
+            let fields = ["command", "protocol", "name", "version", "libraries", "files"];
             let changed: Vec<String> = fields
                 .iter()
                 .filter(|k| before.get(**k) != identity.get(**k))
@@ -464,13 +464,13 @@ fn execute(
         run,
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
-        deadline: max_seconds
-            .and_then(|s| std::time::Duration::try_from_secs_f64(s).ok())
-            .map(|d| started + d),
+        deadline: max_seconds.and_then(|s| Deadline::after(started, s)),
+        plugin: None,
     };
-    let outcome = crate::plugin::context::scope(context, || {
-        catch(|| {
-            drive(
+    // What the run did, kept even when it failed, and what its plugin said of itself.
+    let (outcome, kept, plugin) = crate::plugin::context::scope(context, || {
+        let (kept, outcome) = match catch(|| {
+            drive_keeping(
                 problem,
                 job.optimizer.optimizer.as_ref(),
                 budget,
@@ -478,10 +478,12 @@ fn execute(
                 generations.then_some((&observers as &dyn Observer, &info)),
                 max_seconds,
             )
-            .map_err(|e| e.to_string())
-        })
-    })
-    .and_then(|run| run);
+        }) {
+            Ok((tally, outcome)) => (Some(tally), outcome.map_err(|e| e.to_string())),
+            Err(panic) => (None, Err(panic)),
+        };
+        (outcome, kept, crate::plugin::context::current().plugin)
+    });
     let mut record = RunRecord {
         fingerprint: exp.fingerprint.clone(),
         problem: job.problem.label.clone(),
@@ -508,8 +510,8 @@ fn execute(
         downstream: None,
         seconds: 0.0,
     };
-    match outcome {
-        Ok(o) => {
+    match (outcome, kept) {
+        (Ok(()), Some(o)) => {
             record.stop = o.stop;
             record.best_f = o.best_f;
             record.best_x = o.best_x;
@@ -527,12 +529,31 @@ fn execute(
                 record.message = Some(message);
             }
         }
-        Err(message) => {
+        (outcome, kept) => {
             record.status = Status::Failed;
-            record.message = Some(message);
+            record.message = Some(outcome.err().unwrap_or_default());
+            // What happened before the failure: evaluations, trace, configuration.
+            if let Some(o) = kept {
+                record.evaluations = o.evaluations;
+                record.iterations = o.iterations;
+                record.nonfinite = o.nonfinite;
+                record.failed_evaluations = o.failed;
+                record.trace = o.trace;
+                record.plugin = o
+                    .configuration
+                    .as_deref()
+                    .and_then(|c| serde_json::from_str(c).ok());
+            }
         }
     }
+    // An external optimiser's own account (its identity even when it failed to start,
+    // and notes: a late exit, a truncated log) wins over the configuration text.
+    if plugin.is_some() {
+        record.plugin = plugin;
+    }
     record.seconds = started.elapsed().as_secs_f64();
+    // A run cut short by SIGINT or SIGTERM is not recorded (`--resume` runs it again).
+    crate::plugin::signals::park_if_stopping();
     observers.on_run_end(&info, &record);
 }
 

@@ -1,0 +1,77 @@
+//! The files a plugin runs, hashed into its identity: the resolved program, every
+//! argument of its command that names a file (a script: `sh fault.sh`, `node es.mjs`),
+//! and the files its `hello` declares (`files`: the Python package lists its modules).
+//! Edited code then changes the identity as a new version does, and `run --resume`
+//! refuses records made by the old code.
+
+use super::{Launch, resolve_program};
+use sha2::{Digest, Sha256};
+use std::path::{Path, PathBuf};
+
+/// The most bytes of plugin files hashed (a plugin declaring more is refused).
+const MAX_BYTES: u64 = 1 << 30;
+
+/// The SHA-256 (hex) over the files `launch` runs and the `declared` ones (relative to
+/// its working directory), each as its absolute path and contents, in sorted path order;
+/// `None` when the program cannot be found (the spawn would have failed).
+///
+/// # Errors
+/// A declared file that cannot be read, named.
+pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, String> {
+    let Some(program) = launch
+        .command
+        .first()
+        .and_then(|p| resolve_program(p, &launch.cwd))
+    else {
+        return Ok(None);
+    };
+    let mut files: Vec<PathBuf> = vec![program];
+    files.extend(
+        launch.command[1..]
+            .iter()
+            .map(|a| launch.cwd.join(a))
+            .filter(|p| p.is_file()),
+    );
+    let mut declared_files = Vec::new();
+    for name in declared {
+        let path = launch.cwd.join(name);
+        if !path.is_file() {
+            return Err(format!(
+                "hello.files names {name:?}, which is not a readable file (in {})",
+                launch.cwd.display()
+            ));
+        }
+        declared_files.push(path);
+    }
+    files.extend(declared_files);
+    let mut files: Vec<PathBuf> = files
+        .into_iter()
+        .map(|p| std::fs::canonicalize(&p).unwrap_or(p))
+        .collect();
+    files.sort();
+    files.dedup();
+    let mut hash = Sha256::new();
+    let mut total = 0;
+    for path in &files {
+        let bytes = read(path, &mut total)?;
+        hash.update(path.as_os_str().as_encoded_bytes());
+        hash.update([0]);
+        hash.update((bytes.len() as u64).to_le_bytes());
+        hash.update(&bytes);
+    }
+    Ok(Some(format!("sha256:{:x}", hash.finalize())))
+}
+
+/// The bytes of `path`, counting them into `total`.
+fn read(path: &Path, total: &mut u64) -> Result<Vec<u8>, String> {
+    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    *total += bytes.len() as u64;
+    if *total > MAX_BYTES {
+        return Err(format!(
+            "the plugin's files exceed {} MiB (at {})",
+            MAX_BYTES >> 20,
+            path.display()
+        ));
+    }
+    Ok(bytes)
+}
