@@ -1,10 +1,13 @@
 //! `optbench plugin check CMD...`: a conformance probe of an external plugin
 //! ([`crate::plugin`]).
 //!
-//! For an optimiser, on the sphere in `[-5, 5]^dim` (5-D unless asked) with the given budget: the same seed
-//! gives the same trace (every point and value, bit for bit) in a reused process and in a
-//! fresh one, another seed another trace, every point within the bounds (a point outside
-//! fails the run), and the process exits cleanly when its channel is closed. For a
+//! For an optimiser, on the sphere in `[-5, 5]^dim` (5-D unless asked) with the given
+//! budget: the same seed gives the same trace (every point and value, bit for bit) in a
+//! reused process and in a fresh one, another seed another trace, every point within the
+//! bounds (a point outside fails the run), and the process exits cleanly when its channel
+//! is closed. Each of the two seeds runs in a fresh process as well as in a reused one,
+//! and a reusable plugin runs them in both orders (a then b, b then a), so state kept
+//! from an earlier run shows as a trace that depends on what ran before. For a
 //! problem: the same points give the same values in a fresh and a reused process, every
 //! value is finite or `null`, a clean exit. A plugin that takes an optional protocol
 //! feature (packed vectors, `tell_ask`) must give the same results in plain JSON. It also
@@ -151,6 +154,10 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
         params.insert(k.clone(), v.clone());
     }
     let params = Value::Object(params);
+    if let Err(e) = plugin.check_params(&params) {
+        verdict.add(false, format!("the parameters {params}: {e}"));
+        return verdict;
+    }
     let reusable = h.capabilities.reusable;
     let plugin = Arc::new(plugin);
     match options.kind {
@@ -165,7 +172,7 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
         ),
         Kind::Problem => check_problem(cwd, &plugin, &params, reusable, &mut verdict, &file),
     }
-    clean_exit(plugin, &mut verdict);
+    clean_exit(plugin, "the plugin", &mut verdict);
     verdict
 }
 
@@ -256,40 +263,48 @@ fn check_optimizer(
             first.3 * 1e6 / (first.2.max(1) as f64)
         ),
     );
-    let compare =
-        |label: &str, other: Result<Run, String>, verdict: &mut Verdict, same: bool| match other {
-            Ok(o) => {
-                let equal = o.0 == first.0;
-                let text = match (same, equal) {
-                    (true, true) => format!("{label}: the same trace, bit for bit"),
-                    (true, false) => {
-                        format!("{label}: another trace (the plugin is not deterministic)")
-                    }
-                    (false, false) => format!("{label}: another trace"),
-                    (false, true) => {
-                        format!("{label}: the same trace (the plugin ignores its seed)")
-                    }
-                };
-                verdict.add(equal == same, text);
-            }
-            Err(e) => verdict.add(false, format!("{label}: {e}")),
-        };
+    // `other` against `reference` (a trace that must be equal when `same`, else differ).
+    let compare = |label: &str,
+                   other: &Result<Run, String>,
+                   reference: &[u64],
+                   verdict: &mut Verdict,
+                   same: bool| match other {
+        Ok(o) => {
+            let equal = o.0 == reference;
+            let text = match (same, equal) {
+                (true, true) => format!("{label}: the same trace, bit for bit"),
+                (true, false) if label.contains(" after ") => format!(
+                    "{label}: another trace (the plugin keeps state from an earlier run)"
+                ),
+                (true, false) => {
+                    format!("{label}: another trace (the plugin is not deterministic)")
+                }
+                (false, false) => format!("{label}: another trace"),
+                (false, true) => {
+                    format!("{label}: the same trace (the plugin ignores its seed)")
+                }
+            };
+            verdict.add(equal == same, text);
+        }
+        Err(e) => verdict.add(false, format!("{label}: {e}")),
+    };
     if reusable {
+        let again = run(plugin, params, a, n, d);
         compare(
             &format!("seed {a} again, reused process"),
-            run(plugin, params, a, n, d),
+            &again,
+            &first.0,
             verdict,
             true,
         );
     } else {
         verdict.add(true, "the plugin is not reusable: no reused-process check");
     }
-    compare(
-        &format!("seed {b}"),
-        run(plugin, params, b, n, d),
-        verdict,
-        false,
-    );
+    // Seed b in the process that ran seed a: it must differ from a, and (below) equal b
+    // in a fresh process and b run first in another reused one.
+    let second = run(plugin, params, b, n, d);
+    compare(&format!("seed {b}"), &second, &first.0, verdict, false);
+    // Every seed in a fresh process.
     match Plugin::connect("checked", &file(false, false), cwd) {
         Ok(fresh) => {
             let fresh = Arc::new(fresh);
@@ -297,10 +312,45 @@ fn check_optimizer(
             // cleanly, or the run fails.
             compare(
                 &format!("seed {a}, fresh process"),
-                run(&fresh, params, a, n, d),
+                &run(&fresh, params, a, n, d),
+                &first.0,
                 verdict,
                 true,
             );
+            let fresh_b = run(&fresh, params, b, n, d);
+            if let Ok(reused) = &second {
+                compare(
+                    &format!("seed {b}, fresh process, against seed {b} after seed {a}"),
+                    &fresh_b,
+                    &reused.0,
+                    verdict,
+                    true,
+                );
+            }
+            // The other order in another reused process: b first, then a.
+            if reusable && let Ok(fresh_b) = &fresh_b {
+                match Plugin::connect("checked", &file(true, false), cwd) {
+                    Ok(other) => {
+                        let other = Arc::new(other);
+                        compare(
+                            &format!("seed {b} first in another reused process"),
+                            &run(&other, params, b, n, d),
+                            &fresh_b.0,
+                            verdict,
+                            true,
+                        );
+                        compare(
+                            &format!("seed {a} after seed {b}, reused process"),
+                            &run(&other, params, a, n, d),
+                            &first.0,
+                            verdict,
+                            true,
+                        );
+                        clean_exit(other, "another reused process", verdict);
+                    }
+                    Err(e) => verdict.add(false, format!("another reused process: {e}")),
+                }
+            }
         }
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
     }
@@ -308,7 +358,8 @@ fn check_optimizer(
         match Plugin::connect("checked", &file(false, true), cwd) {
             Ok(plain) => compare(
                 &format!("seed {a}, plain JSON (no optional feature)"),
-                run(&Arc::new(plain), params, a, n, d),
+                &run(&Arc::new(plain), params, a, n, d),
+                &first.0,
                 verdict,
                 true,
             ),
@@ -388,12 +439,16 @@ fn check_problem(
     }
 }
 
-/// Closes a plugin's idle processes and checks that they exit with status 0.
-fn clean_exit(plugin: Arc<Plugin>, verdict: &mut Verdict) {
+/// Closes a plugin's idle processes and checks that they exit with status 0 (`who`
+/// names them).
+fn clean_exit(plugin: Arc<Plugin>, who: &str, verdict: &mut Verdict) {
     match Arc::try_unwrap(plugin) {
         Ok(p) => match p.close_idle() {
-            Ok(()) => verdict.add(true, "exits with status 0 when its channel is closed"),
-            Err(e) => verdict.add(false, format!("exit: {e}")),
+            Ok(()) => verdict.add(
+                true,
+                format!("{who} exits with status 0 when its channel is closed"),
+            ),
+            Err(e) => verdict.add(false, format!("{who}: exit: {e}")),
         },
         Err(_) => verdict.add(false, "internal: the plugin is still in use"),
     }

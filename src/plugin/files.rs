@@ -11,8 +11,9 @@ use std::path::{Path, PathBuf};
 /// The most bytes of plugin files hashed (a plugin declaring more is refused).
 const MAX_BYTES: u64 = 1 << 30;
 
-/// The SHA-256 (hex) over the files `launch` runs and the `declared` ones (relative to
-/// its working directory), each as its absolute path and contents, in sorted path order;
+/// The SHA-256 (hex) over the contents of the files `launch` runs and the `declared`
+/// ones (relative to its working directory): each file's own SHA-256, sorted, so the
+/// digest does not depend on where the files are (a moved checkout is the same code);
 /// `None` when the program cannot be found (the spawn would have failed).
 ///
 /// # Errors
@@ -50,14 +51,15 @@ pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, St
         .collect();
     files.sort();
     files.dedup();
-    let mut hash = Sha256::new();
     let mut total = 0;
+    let mut each = Vec::with_capacity(files.len());
     for path in &files {
-        let bytes = read(path, &mut total)?;
-        hash.update(path.as_os_str().as_encoded_bytes());
-        hash.update([0]);
-        hash.update((bytes.len() as u64).to_le_bytes());
-        hash.update(&bytes);
+        each.push(Sha256::digest(read(path, &mut total)?));
+    }
+    each.sort_unstable();
+    let mut hash = Sha256::new();
+    for d in &each {
+        hash.update(d);
     }
     Ok(Some(format!("sha256:{:x}", hash.finalize())))
 }
