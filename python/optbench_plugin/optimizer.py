@@ -48,6 +48,15 @@ class Optimizer:
     reusable = True
     """Whether ``start`` may come again after ``stop`` (``capabilities.reusable``)."""
     library_seed = None
+    library_seed_at = None
+    """Where the library's seed sits in the configuration ``start`` returns (a list of
+    keys from the top, e.g. ``["rng"]``), so configurations compare without it."""
+
+    def check(self, params):
+        """Raise ``InvalidParams`` (naming the parameter and, for a name, the nearest
+        valid one) if the resolved ``params`` cannot run; before any run, without
+        changing any state. The default accepts every value (names are checked by the
+        base class)."""
 
     def libraries(self):
         """Versions of every library the results depend on (the runtime included)."""
@@ -111,12 +120,24 @@ class OptimizerSession(Session):
 
     def __init__(self, plugin):
         super().__init__(plugin)
-        self.handlers.update(start=self.start, ask=self.ask, tell=self.tell, stop=self.stop)
+        self.handlers.update(
+            start=self.start, ask=self.ask, tell=self.tell, stop=self.stop, check=self.check
+        )
         self.active = False
         self.box = None
         self.next_id = 0
         self.outstanding_ids = []
         self.outstanding_points = []
+
+    def check(self, message):
+        """Reply ``checked`` if the parameters are valid (the plugin's ``check``), else an
+        ``error`` of kind ``invalid_params``; no state changes."""
+        given = message.get("params") or {}
+        if not isinstance(given, dict):
+            raise PluginError("check: field 'params' must be an object, got %r" % (given,))
+        params = resolve_params(self.plugin.params, given)
+        call_hook("check", self.plugin.check, params)
+        return {"type": "checked"}
 
     def start(self, message):
         """Reply ``started`` with the plugin's effective configuration."""
@@ -153,7 +174,10 @@ class OptimizerSession(Session):
         if library_seed is not None and not _is_count(library_seed):
             raise PluginError("library_seed is %r, not an integer >= 0 or None" % (library_seed,))
         self.active = True
-        return {"type": "started", "config": config, "library_seed": library_seed}
+        reply = {"type": "started", "config": config, "library_seed": library_seed}
+        if self.plugin.library_seed_at is not None:
+            reply["library_seed_at"] = list(self.plugin.library_seed_at)
+        return reply
 
     def _require_run(self, kind):
         if not self.active:

@@ -94,15 +94,49 @@ def field(message, name, check, what):
     return message[name]
 
 
+def nearest(name, allowed):
+    """The entry of ``allowed`` closest to ``name`` (same letters in another case first,
+    then ``difflib``'s closest match), or None."""
+    import difflib
+
+    text = str(name)
+    by_case = [a for a in allowed if str(a).lower() == text.lower()]
+    if by_case:
+        return by_case[0]
+    close = difflib.get_close_matches(text, [str(a) for a in allowed], n=1, cutoff=0.6)
+    return close[0] if close else None
+
+
+def did_you_mean(name, allowed):
+    """`` (did you mean 'X'?)`` for the nearest valid name, or an empty string."""
+    best = nearest(name, allowed)
+    return " (did you mean %r?)" % (best,) if best is not None else ""
+
+
+def module_files(plugin):
+    """The source files a plugin runs: this package's modules and the plugin class's own
+    module, as absolute paths (``hello.files``, hashed into the plugin's identity)."""
+    package = os.path.dirname(os.path.abspath(__file__))
+    files = set()
+    for root, _, names in os.walk(package):
+        files.update(os.path.join(root, n) for n in names if n.endswith(".py"))
+    module = sys.modules.get(type(plugin).__module__)
+    own = getattr(module, "__file__", None)
+    if own:
+        files.add(os.path.abspath(own))
+    return sorted(files)
+
+
 def resolve_params(defaults, given):
     """Defaults overridden by ``given``; an unknown key raises InvalidParams."""
     unknown = sorted(set(given) - set(defaults))
     if unknown:
         raise InvalidParams(
-            "unknown parameter%s %s (allowed: %s)"
+            "unknown parameter%s %s%s (allowed: %s)"
             % (
                 "s" if len(unknown) > 1 else "",
                 ", ".join(map(repr, unknown)),
+                did_you_mean(unknown[0], defaults),
                 ", ".join(sorted(defaults)) or "none",
             )
         )
@@ -197,6 +231,8 @@ class Session:
         self.taken = frozenset(f for f in self.features if f in offered)
         plugin = self.plugin
         capabilities = {"reusable": bool(plugin.reusable)}
+        if "check" in self.handlers:
+            capabilities["check"] = True
         capabilities.update((f, True) for f in sorted(self.taken))
         return {
             "type": "hello",
@@ -206,4 +242,5 @@ class Session:
             "libraries": call_hook("libraries", plugin.libraries),
             "params": plugin.params,
             "capabilities": capabilities,
+            "files": module_files(plugin),
         }

@@ -65,8 +65,11 @@ def choice(params, name, allowed):
     """Return ``params[name]`` if it is one of ``allowed``, else raise InvalidParams."""
     value = params[name]
     if value not in allowed:
+        from .session import did_you_mean
+
         raise InvalidParams(
-            "%s must be one of %s, not %r" % (name, ", ".join(map(repr, allowed)), value)
+            "%s must be one of %s, not %r%s"
+            % (name, ", ".join(map(repr, allowed)), value, did_you_mean(value, allowed))
         )
     return value
 

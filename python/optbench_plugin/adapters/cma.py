@@ -37,6 +37,7 @@ import numpy
 from .. import __version__, main
 from ..errors import InvalidParams, Unsupported
 from ..optimizer import Optimizer
+from ..session import did_you_mean
 from ..util import choice, clip, integer, json_safe, real
 
 SET_BY_ADAPTER = ("bounds", "popsize", "seed")
@@ -53,21 +54,32 @@ class Cma(Optimizer):
         """Python, pycma and numpy versions."""
         return dict(super().libraries(), cma=cma.__version__, numpy=numpy.__version__)
 
-    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
-        """Check the parameters, build the first ``CMAEvolutionStrategy``; return ``es.opts``."""
+    library_seed_at = ["seed"]
+
+    def check(self, params):
+        """The parameters as ``start`` uses them: sigma0, popsize, restarts, map, options
+        (a pycma option name that does not exist is named with the nearest one)."""
         sigma0 = real(params, "sigma0", positive=True)
         popsize = integer(params, "popsize", 2, allow_none=True)
-        self.restarts = choice(params, "restarts", ("none", "ipop"))
-        self.map = choice(params, "map", ("unit", "raw"))
+        restarts = choice(params, "restarts", ("none", "ipop"))
+        mapping = choice(params, "map", ("unit", "raw"))
         extra = params["options"]
         if not isinstance(extra, dict):
             raise InvalidParams("options must be an object of pycma options, not %r" % (extra,))
         fixed = sorted(set(extra) & set(SET_BY_ADAPTER))
         if fixed:
             raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(fixed))
-        unknown = sorted(set(extra) - set(cma.CMAOptions()))
+        known = cma.CMAOptions()
+        unknown = sorted(set(extra) - set(known))
         if unknown:
-            raise InvalidParams("unknown pycma options: %s" % ", ".join(unknown))
+            raise InvalidParams(
+                "unknown pycma options: %s%s" % (", ".join(unknown), did_you_mean(unknown[0], known))
+            )
+        return sigma0, popsize, restarts, mapping, extra
+
+    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Check the parameters, build the first ``CMAEvolutionStrategy``; return ``es.opts``."""
+        sigma0, popsize, self.restarts, self.map, extra = self.check(params)
         widths = [hi - lo for lo, hi in zip(lower, upper)]
         if min(widths) <= 0:
             raise Unsupported("pycma needs lower < upper; coordinate %d has width 0" % widths.index(min(widths)))

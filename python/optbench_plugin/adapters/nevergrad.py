@@ -6,10 +6,13 @@ Parameters: ``optimizer`` (default "NGOpt"): a name in
 ``ng.optimizers.registry``; ``num_workers`` (default 1): candidates per
 generation (asked together, told together).
 
-The parametrization is ``ng.p.Array(shape=(dim,), lower=lower, upper=upper)``
-with ``random_state = np.random.RandomState(seed32)``, and the optimiser gets
-the run's evaluation budget (some require it). At every start the adapter
-also seeds:
+The parametrization is ``ng.p.Array(init=x0, lower=lower, upper=upper)``
+with ``random_state = np.random.RandomState(seed32)``: every optimiser starts
+from the run's x0 (drawn by optbench from the run's seed), not from the box
+centre, so that another seed is another run even for optimisers that draw
+nothing at first (Cobyla, which NGOpt picks at small budgets). The optimiser
+gets the run's evaluation budget (some require it). At every start the
+adapter also seeds:
 
 - numpy's global generator and ``random`` with ``seed32``: nevergrad draws
   from ``np.random`` in places (some mutations, ``_Rescaled``);
@@ -36,16 +39,18 @@ import numpy
 from .. import __version__, main
 from ..errors import InvalidParams, Unsupported
 from ..optimizer import Optimizer
+from ..session import nearest
 from ..util import clip, integer, json_safe, seed_everything
 
 
 def _registered(name):
     registry = ng.optimizers.registry
     if not isinstance(name, str) or name not in registry:
-        names = sorted(registry)
+        best = nearest(name, sorted(registry))
+        hint = "did you mean %r?" % best if best else "none is close"
         raise InvalidParams(
-            "unknown nevergrad optimizer %r; %d are registered, e.g. %s"
-            % (name, len(names), ", ".join(names[:20]))
+            "unknown nevergrad optimizer %r (%s; %d are registered: ng.optimizers.registry)"
+            % (name, hint, len(registry))
         )
     return registry[name]
 
@@ -66,13 +71,21 @@ class Nevergrad(Optimizer):
         """Python, nevergrad and numpy versions."""
         return dict(super().libraries(), nevergrad=ng.__version__, numpy=numpy.__version__)
 
-    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
-        """Seed everything, build the optimiser; return its name, class, configuration."""
+    library_seed_at = ["pycma_default_seed"]
+
+    def check(self, params):
+        """A registered optimiser (a typo is named with the nearest name) and a number of
+        workers it supports."""
         name = params["optimizer"]
         factory = _registered(name)
         workers = integer(params, "num_workers", 1)
         if workers > 1 and getattr(factory, "no_parallelization", False):
             raise InvalidParams("%s does not support num_workers > 1" % name)
+        return name, factory, workers
+
+    def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
+        """Seed everything, build the optimiser from x0; return its name, class, configuration."""
+        name, factory, workers = self.check(params)
         for i, (lo, hi) in enumerate(zip(lower, upper)):
             if not lo < hi:
                 raise Unsupported("nevergrad needs lower < upper; coordinate %d has width 0" % i)
@@ -82,7 +95,7 @@ class Nevergrad(Optimizer):
         seed_everything(seed32)
         cma.options_parameters.cma_default_options["seed"] = seed32
         parametrization = ng.p.Array(
-            shape=(dim,), lower=numpy.array(lower), upper=numpy.array(upper)
+            init=numpy.array(x0), lower=numpy.array(lower), upper=numpy.array(upper)
         )
         parametrization.random_state = numpy.random.RandomState(seed32)
         self.opt = factory(parametrization=parametrization, budget=evaluations, num_workers=workers)
@@ -94,7 +107,8 @@ class Nevergrad(Optimizer):
             "factory_config": json_safe(getattr(factory, "_config", None)),
             "num_workers": workers,
             "budget": evaluations,
-            "parametrization": "Array(shape=(%d,), lower, upper), RandomState(seed32)" % dim,
+            "parametrization": "Array(init=x0, lower, upper) of dimension %d, RandomState(seed32)"
+            % dim,
             "pycma_default_seed": seed32,
             "nevergrad": ng.__version__,
         }

@@ -18,6 +18,11 @@ class RandomSearch(Optimizer):
     name = "random-search"
     version = __version__
     params = {"batch": 10}
+    library_seed_at = ["seed"]
+
+    def check(self, params):
+        """``batch`` must be an integer >= 1."""
+        integer(params, "batch", 1)
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
         """A new ``random.Random(seed32)`` and the box."""

@@ -85,8 +85,27 @@ class Scipy(Optimizer):
         """Python, SciPy and numpy versions."""
         return dict(super().libraries(), scipy=scipy.__version__, numpy=numpy.__version__)
 
+    library_seed_at = [SEED_KEYWORD]
+
+    def check(self, params):
+        """Every value ``start`` reads, for the chosen method."""
+        method = choice(params, "method", METHODS)
+        if method == "differential_evolution":
+            choice(params, "strategy", STRATEGIES)
+            integer(params, "popsize", 1)
+            _mutation(params["mutation"])
+            real(params, "recombination", 0.0, 1.0)
+            choice(params, "init", INITS)
+        else:
+            integer(params, "maxfev", 1, allow_none=True)
+            real(params, "xatol", 0.0)
+            real(params, "fatol", 0.0)
+            choice(params, "adaptive", (False, True))
+
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
         """Check the parameters, prepare the inverted run; return every option used."""
+        self.check(params)
+        self.library_seed_at = [SEED_KEYWORD] if params["method"] == "differential_evolution" else None
         self.lower, self.upper = lower, upper
         bounds = list(zip(lower, upper))
         method = choice(params, "method", METHODS)
