@@ -46,16 +46,19 @@ class Negotiation(unittest.TestCase):
     def test_the_offered_features_it_knows_are_taken(self):
         reply = Driver(RandomSearch()).request(dict(HELLO, features=FEATURES + ["future"]))
         self.assertEqual(
-            reply["capabilities"], {"reusable": True, "packed": True, "tell_ask": True}
+            reply["capabilities"],
+            {"reusable": True, "check": True, "packed": True, "tell_ask": True},
         )
 
     def test_nothing_offered_nothing_taken(self):
-        self.assertEqual(Driver(RandomSearch()).request(HELLO)["capabilities"], {"reusable": True})
+        self.assertEqual(
+            Driver(RandomSearch()).request(HELLO)["capabilities"], {"reusable": True, "check": True}
+        )
 
     def test_the_environment_can_turn_them_off(self):
         with mock.patch.dict(os.environ, {"OPTBENCH_PLUGIN_PLAIN": "1"}):
             reply = Driver(RandomSearch()).request(dict(HELLO, features=FEATURES))
-        self.assertEqual(reply["capabilities"], {"reusable": True})
+        self.assertEqual(reply["capabilities"], {"reusable": True, "check": True})
 
     def test_a_problem_takes_packed_only(self):
         hello = dict(HELLO, role="problem", features=FEATURES)

@@ -69,7 +69,7 @@ class Hello(unittest.TestCase):
         self.assertEqual((reply["name"], reply["version"]), ("recorder", "1.2.3"))
         self.assertIn("python", reply["libraries"])
         self.assertEqual(reply["params"], {"batch": 2, "fail": None})
-        self.assertEqual(reply["capabilities"], {"reusable": True})
+        self.assertEqual(reply["capabilities"], {"reusable": True, "check": True})
 
     def test_picks_1_from_a_wider_range(self):
         self.assertEqual(self.d.request(dict(HELLO, protocol=[0, 7]))["protocol"], 1)
