@@ -459,6 +459,17 @@ impl Drop for Plugin {
     }
 }
 
+/// The producer line of a session that ran the `external` plugins (ids): the binary's
+/// line (`optbench, optbench 0.1.0, stock plugins`) naming them too, so a report never
+/// says "stock plugins" alone of runs made by external ones.
+pub fn producer_line(line: &str, external: &[&str]) -> String {
+    if external.is_empty() || line.is_empty() {
+        return line.to_owned();
+    }
+    let plural = if external.len() > 1 { "s" } else { "" };
+    format!("{line} and external plugin{plural} {}", external.join(", "))
+}
+
 /// The plugin's working directory, absolute: `cwd` relative to `base` (the experiment
 /// file's folder), or `base` itself; an empty path is the current directory.
 pub fn absolute_cwd(base: &Path, cwd: Option<&Path>) -> PathBuf {

@@ -150,6 +150,8 @@ impl Runner {
             &self.options.producer,
         );
         session.plugins = exp.plugin_provenance();
+        let external: Vec<&str> = exp.file.plugins.keys().map(String::as_str).collect();
+        session.producer = crate::plugin::producer_line(&session.producer, &external);
         let bar = crate::progress::bar(total as u64, self.options.progress);
         let sink = Arc::new(ResultsSink {
             writer: Mutex::new(ResultsWriter::append(&results)?),

@@ -83,10 +83,22 @@ pub struct Table {
 }
 
 impl Table {
-    /// An empty table with these columns.
+    /// An empty table with these columns, its file stem `name` with every character that
+    /// is not a letter, digit, `.`, `_` or `-` replaced by `_` (labels hold `?`, `=`,
+    /// `&`, which break the links to the file).
     pub fn new(name: &str, headers: &[&str]) -> Self {
+        let stem = name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "._-".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
         Table {
-            name: name.to_owned(),
+            name: stem,
             headers: headers.iter().map(|h| (*h).to_owned()).collect(),
             rows: Vec::new(),
         }

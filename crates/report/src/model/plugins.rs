@@ -17,7 +17,8 @@ pub(crate) struct PluginModel {
     pub(crate) config: Value,
     /// Completed runs that reported one.
     pub(crate) runs: usize,
-    /// Distinct configurations among them (their `seed` option aside).
+    /// Distinct configurations among them (their library seed aside: at
+    /// `library_seed_at`, else a top-level `seed`).
     pub(crate) configurations: usize,
     /// Distinct library seeds among them.
     pub(crate) library_seeds: usize,
@@ -34,14 +35,15 @@ pub(crate) fn plugins(records: &[RunRecord]) -> Vec<PluginModel> {
     by_label
         .into_iter()
         .map(|(label, runs)| {
-            // A configuration's `seed` option differs by run by design: not counted.
+            // The library's seed differs by run by design: not counted, wherever it sits
+            // (`library_seed_at`, else a top-level `seed`).
             let distinct = |key: &str| {
                 let mut seen: Vec<String> = runs
                     .iter()
                     .map(|p| {
                         let mut v = p[key].clone();
-                        if let Some(m) = v.as_object_mut() {
-                            m.remove("seed");
+                        if key == "config" {
+                            without_seed(&mut v, p.get("library_seed_at"));
                         }
                         v.to_string()
                     })
@@ -60,4 +62,40 @@ pub(crate) fn plugins(records: &[RunRecord]) -> Vec<PluginModel> {
             }
         })
         .collect()
+}
+
+/// Removes the library seed from a configuration: the entry `at` names (keys from the top),
+/// else a top-level `seed`.
+fn without_seed(config: &mut Value, at: Option<&Value>) {
+    let path: Vec<&str> = at
+        .and_then(Value::as_array)
+        .map(|keys| keys.iter().filter_map(Value::as_str).collect())
+        .unwrap_or_else(|| vec!["seed"]);
+    let Some((last, parents)) = path.split_last() else {
+        return;
+    };
+    let parent = parents.iter().try_fold(config, |v, k| v.get_mut(*k));
+    if let Some(m) = parent.and_then(Value::as_object_mut) {
+        m.remove(*last);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn the_library_seed_is_removed_where_the_plugin_says_it_sits() {
+        let mut c = json!({"rng": 7, "seed": 1, "opts": {"seed": 3, "x": 1}});
+        without_seed(&mut c, Some(&json!(["rng"])));
+        assert_eq!(c, json!({"seed": 1, "opts": {"seed": 3, "x": 1}}));
+        without_seed(&mut c, Some(&json!(["opts", "seed"])));
+        assert_eq!(c, json!({"seed": 1, "opts": {"x": 1}}));
+        without_seed(&mut c, None);
+        assert_eq!(c, json!({"opts": {"x": 1}}));
+        // A path to nothing removes nothing.
+        without_seed(&mut c, Some(&json!(["nowhere", "seed"])));
+        assert_eq!(c, json!({"opts": {"x": 1}}));
+    }
 }

@@ -41,10 +41,10 @@ pub(super) fn section(d: &mut Doc, v: &ViewModel) {
             })
             .unwrap_or_default();
         let same = if p.configurations == 1 {
-            "every run with the same configuration (its `seed` aside)".to_owned()
+            "every run with the same configuration (its library seed aside)".to_owned()
         } else {
             format!(
-                "{} distinct configurations (their `seed` aside)",
+                "{} distinct configurations (their library seed aside)",
                 p.configurations
             )
         };
