@@ -273,9 +273,9 @@ fn check_optimizer(
             let equal = o.0 == reference;
             let text = match (same, equal) {
                 (true, true) => format!("{label}: the same trace, bit for bit"),
-                (true, false) if label.contains(" after ") => format!(
-                    "{label}: another trace (the plugin keeps state from an earlier run)"
-                ),
+                (true, false) if label.contains(" after ") => {
+                    format!("{label}: another trace (the plugin keeps state from an earlier run)")
+                }
                 (true, false) => {
                     format!("{label}: another trace (the plugin is not deterministic)")
                 }

@@ -102,10 +102,18 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
          [[optimizers]]\nid = \"good\"\n",
     );
     let table = |id: &str, mode: &str, extra: &str| {
+        // The huge line takes its time to write (64 MiB through `tr`: the deadline is
+        // checked while bytes arrive, and the cap must come first), and so does filling
+        // 64 MiB on a loaded machine.
+        let message = if ["huge-line", "memory"].contains(&mode) {
+            20.0
+        } else {
+            1.0
+        };
         format!(
             "[plugins.{id}]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"{mode}\"]\n\
              memory = \"64MiB\"\nenv = {{ OPTBENCH_TEST_PIDS = {pids:?} }}\n\
-             deadlines = {{ startup = 10, message = 1.0, {extra} stop = 2 }}\n"
+             deadlines = {{ startup = 10, message = {message:?}, {extra} stop = 2 }}\n"
         )
     };
     toml.push_str(&table("good", "good", ""));
@@ -148,7 +156,11 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
         assert!(seconds < 2.5, "hang-ask ran {seconds} s");
     }
     // The plugin's stderr is in the run's log.
-    let log = dir.path().join("out/plugins/sphere_dim_2_crash_0.log");
+    let log = dir
+        .path()
+        .join("out")
+        .join(optbench_store::layout::LOGS_DIR)
+        .join("sphere_dim_2_crash_0.log");
     let text = std::fs::read_to_string(&log).unwrap_or_default();
     assert!(
         text.contains("crashing on purpose"),
@@ -541,7 +553,7 @@ fn python_and_javascript_plugins_run_beside_built_ins_and_reproduce_at_any_threa
 }
 
 #[test]
-fn plugin_check_passes_the_python_adapters() {
+fn plugin_check_passes_every_shipped_python_adapter_at_its_defaults() {
     let Some(python) = adapters_python() else {
         eprintln!(
             "skipped: no .venv/plugins with cma, nevergrad and scipy \
@@ -549,18 +561,14 @@ fn plugin_check_passes_the_python_adapters() {
         );
         return;
     };
-    for (module, params) in [
-        ("random_search", vec![]),
-        ("cma", vec![]),
-        ("nevergrad", vec!["--param", "optimizer=TwoPointsDE"]),
-        ("scipy", vec![]),
-    ] {
+    // Every shipped adapter at its defaults (nevergrad's NGOpt included), this checkout's
+    // package first on the path.
+    for module in ["random_search", "cma", "nevergrad", "scipy"] {
         let out = Command::new(B)
-            .args(["plugin", "check"])
-            .args(&params)
-            .arg("--")
+            .args(["plugin", "check", "--"])
             .arg(&python)
             .args(["-m", &format!("optbench_plugin.adapters.{module}")])
+            .env("PYTHONPATH", repo().join("python"))
             .output()
             .unwrap();
         let stdout = String::from_utf8_lossy(&out.stdout);
@@ -580,6 +588,10 @@ fn plugin_check_passes_the_python_adapters() {
         );
         assert!(
             stdout.contains("pass  seed 1, plain JSON (no optional feature): the same trace"),
+            "{module}: {stdout}"
+        );
+        assert!(
+            stdout.contains("pass  seed 1 after seed 2, reused process: the same trace"),
             "{module}: {stdout}"
         );
     }
@@ -609,4 +621,510 @@ fn plugin_check_passes_the_python_problem() {
         stdout.contains("pass  plain JSON: the same values"),
         "{stdout}"
     );
+}
+
+/// An experiment (in `dir`, written to `dir/out`) of one fault.sh plugin `id` in `mode`
+/// on the 2-D sphere, `reps` repetitions of `evaluations`; `table` adds settings to its
+/// plugin table, `optimizer` to its `[[optimizers]]` entry.
+fn fault_experiment(
+    dir: &Path,
+    mode: &str,
+    reps: u32,
+    evaluations: u32,
+    table: &str,
+    optimizer: &str,
+) -> PathBuf {
+    let script = repo().join("tests/plugins/fault.sh");
+    let pids = dir.join("pids");
+    let toml = format!(
+        "name = \"one\"\nrepetitions = {reps}\nout = \"out\"\n[budget]\nevaluations = {evaluations}\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"{mode}\"\n{optimizer}\n\
+         [plugins.{mode}]\nkind = \"optimizer\"\ncommand = [\"sh\", {script:?}, \"{mode}\"]\n\
+         env = {{ OPTBENCH_TEST_PIDS = {pids:?} }}\n{table}\n"
+    );
+    let file = dir.join(format!("{mode}.toml"));
+    std::fs::write(&file, toml).unwrap();
+    file
+}
+
+/// The pids fault.sh processes wrote to `dir/pids` that are still alive.
+fn left_alive(dir: &Path) -> Vec<u32> {
+    std::fs::read_to_string(dir.join("pids"))
+        .unwrap_or_default()
+        .lines()
+        .filter_map(|l| l.trim().parse().ok())
+        .filter(|p| alive(*p))
+        .collect()
+}
+
+#[test]
+fn a_60_mib_reply_is_read_whole_and_the_run_is_ok() {
+    // Item 1: reading is linear (a 60 MiB line, under the 64 MiB cap, is a valid reply);
+    // a longer line is refused (the fault zoo's huge-line).
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(dir.path(), "long-valid", 1, 5, "", "");
+    let out = run(&file, &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let recs = records(&dir.path().join("out"));
+    assert_eq!(recs[0]["status"], "ok", "{}", recs[0]);
+    assert_eq!(recs[0]["evaluations"], 5);
+    // The first point is the one of the long reply.
+    assert_eq!(recs[0]["trace"][0]["best"], 0.1 * 0.1 + 0.1 * 0.1);
+}
+
+#[test]
+fn a_plugin_log_is_cut_at_its_cap_and_the_cut_is_marked_in_the_log_and_the_record() {
+    // Item 2: chatty prints 3 MiB to stderr; `max_log = "1MiB"` keeps the first MiB.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(dir.path(), "chatty", 1, 5, "max_log = \"1MiB\"", "");
+    let out = run(&file, &[]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let log = dir
+        .path()
+        .join("out")
+        .join(optbench_store::layout::LOGS_DIR)
+        .join("sphere_dim_2_chatty_0.log");
+    let text = std::fs::read_to_string(&log).unwrap();
+    assert!(text.starts_with(&"x".repeat(1 << 20)), "{}", log.display());
+    let mark = "[optbench: this log reached its cap of 1.0 MiB (1048576 bytes) (`max_log`); \
+                the rest of the plugin's output is dropped]\n";
+    assert_eq!(&text[1 << 20..], format!("\n{mark}"));
+    let r = &records(&dir.path().join("out"))[0];
+    assert_eq!(r["status"], "ok", "{r}");
+    assert_eq!(
+        r["plugin"]["notes"][0],
+        "log truncated: the plugin printed 3145728 bytes, the log keeps the first 1048576 \
+         (`max_log`)",
+        "{r}"
+    );
+    // A bad setting is named.
+    let bad = fault_experiment(dir.path(), "chatty", 1, 5, "max_log = \"lots\"", "");
+    let out = run(&bad, &["--out", dir.path().join("bad").to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("plugins.chatty: max_log = \"lots\": a byte count"),
+        "{stderr}"
+    );
+}
+
+/// Starts `optbench run file` in the background, waits until `hung` pids of sleeping
+/// grandchildren are written (`pids` has `at_least` lines), sends it `signals` (one
+/// after another, `gap` apart) and returns how it ended and how long after the first
+/// signal.
+fn interrupt(
+    file: &Path,
+    pids: &Path,
+    at_least: usize,
+    signals: &[i32],
+    gap: std::time::Duration,
+) -> (std::process::ExitStatus, f64) {
+    use std::time::{Duration, Instant};
+    let mut child = Command::new(B)
+        .arg("run")
+        .arg(file)
+        .args(["--quiet", "--threads", "2"])
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let until = Instant::now() + Duration::from_secs(60);
+    while std::fs::read_to_string(pids)
+        .unwrap_or_default()
+        .lines()
+        .count()
+        < at_least
+    {
+        assert!(Instant::now() < until, "the plugins did not start");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(300));
+    let pid = i32::try_from(child.id()).unwrap();
+    let sent = Instant::now();
+    for (i, signal) in signals.iter().enumerate() {
+        if i > 0 {
+            std::thread::sleep(gap);
+        }
+        // SAFETY: kill has no memory effects.
+        #[allow(unsafe_code)]
+        unsafe {
+            libc::kill(pid, *signal);
+        }
+    }
+    let status = child.wait().unwrap();
+    (status, sent.elapsed().as_secs_f64())
+}
+
+#[test]
+fn ctrl_c_stops_hung_plugins_within_the_stop_deadline_and_a_second_one_kills_at_once() {
+    use std::os::unix::process::ExitStatusExt;
+    // Item 3: two runs hang in `ask` (each plugin and its sleeping child: 2 pids; the
+    // first run's plugin is the process that answered `hello`). SIGINT reaches their groups; optbench ends by SIGINT within the stop
+    // deadline (1 s) + 1 s, no plugin process is left and the cut runs are not recorded.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(
+        dir.path(),
+        "hang-ask",
+        2,
+        20,
+        "deadlines = { message = 600, stop = 1 }",
+        "",
+    );
+    let (status, seconds) = interrupt(
+        &file,
+        &dir.path().join("pids"),
+        4,
+        &[libc::SIGINT],
+        std::time::Duration::ZERO,
+    );
+    assert_eq!(status.signal(), Some(libc::SIGINT), "{status:?}");
+    assert!(seconds < 2.0, "optbench took {seconds} s to end");
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    assert!(
+        left_alive(dir.path()).is_empty(),
+        "{:?}",
+        left_alive(dir.path())
+    );
+    let results = std::fs::read_to_string(dir.path().join("out/results.jsonl")).unwrap_or_default();
+    assert_eq!(results, "", "an interrupted run is not recorded");
+    // A plugin deaf to SIGTERM, with a long stop deadline: a second SIGINT kills it now.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(
+        dir.path(),
+        "deaf",
+        2,
+        20,
+        "deadlines = { message = 600, stop = 30 }",
+        "",
+    );
+    let (status, seconds) = interrupt(
+        &file,
+        &dir.path().join("pids"),
+        4,
+        &[libc::SIGINT, libc::SIGINT],
+        std::time::Duration::from_millis(300),
+    );
+    assert_eq!(status.signal(), Some(libc::SIGINT), "{status:?}");
+    assert!(seconds < 1.5, "optbench took {seconds} s to end");
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    assert!(
+        left_alive(dir.path()).is_empty(),
+        "{:?}",
+        left_alive(dir.path())
+    );
+}
+
+#[test]
+fn a_run_whose_budget_was_spent_stays_ok_when_its_plugin_exits_late_and_the_record_says_so() {
+    // Item 4: slow-exit exits 3 s after its channel closes; its stop deadline is 1 s.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(
+        dir.path(),
+        "slow-exit",
+        1,
+        30,
+        "deadlines = { stop = 1 }",
+        "",
+    );
+    let out = run(&file, &[]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r = &records(&dir.path().join("out"))[0];
+    assert_eq!(r["status"], "ok", "{r}");
+    assert_eq!(r["evaluations"], 30, "{r}");
+    let note = r["plugin"]["notes"][0].as_str().unwrap();
+    assert!(
+        note.starts_with(
+            "after stop: timeout(close, 1 s): no reply within the stop deadline of 1 s ("
+        ),
+        "{r}"
+    );
+    assert!(left_alive(dir.path()).is_empty());
+}
+
+#[test]
+fn a_failed_run_keeps_its_evaluations_trace_identity_and_configuration() {
+    // Item 5: crash answers two asks (one point each, both told) and dies at the third.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(dir.path(), "crash", 1, 20, "", "");
+    let out = run(&file, &[]);
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r = &records(&dir.path().join("out"))[0];
+    assert_eq!(r["status"], "failed", "{r}");
+    assert_eq!(r["evaluations"], 2, "{r}");
+    assert_eq!(r["iterations"], 2, "{r}");
+    // Points (0.1, -0.1) then (0.2, -0.2): the first is the best, f = 0.02.
+    assert_eq!(r["trace"].as_array().unwrap().len(), 1, "{r}");
+    assert_eq!(r["trace"][0]["best"], 0.1 * 0.1 + 0.1 * 0.1, "{r}");
+    assert_eq!(r["best_f"], Value::Null, "a failed run reports no result");
+    assert_eq!(r["plugin"]["identity"]["name"], "fault-crash", "{r}");
+    assert_eq!(r["plugin"]["config"]["x"], 1, "{r}");
+    // A run that fails at `start` still says who failed.
+    let file = fault_experiment(dir.path(), "error", 1, 20, "", "");
+    let out = run(
+        &file,
+        &["--out", dir.path().join("error").to_str().unwrap()],
+    );
+    assert_eq!(out.status.code(), Some(3));
+    let r = &records(&dir.path().join("error"))[0];
+    assert_eq!(r["evaluations"], 0, "{r}");
+    assert_eq!(r["plugin"]["identity"]["name"], "fault-error", "{r}");
+}
+
+#[test]
+fn a_run_deadline_message_names_the_limit_and_the_time_elapsed() {
+    // Item 6: slow answers every message after 0.3 s; the run may take 1 s.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(
+        dir.path(),
+        "slow",
+        1,
+        100,
+        "deadlines = { message = 10, run = 1.0 }",
+        "",
+    );
+    let out = run(&file, &[]);
+    assert_eq!(out.status.code(), Some(3));
+    let r = &records(&dir.path().join("out"))[0];
+    let message = r["message"].as_str().unwrap();
+    let prefix = "no reply within the run deadline of 1 s (";
+    let at = message.find(prefix).unwrap_or_else(|| panic!("{message}"));
+    assert!(message.starts_with("timeout("), "{message}");
+    assert!(message.contains(", 1 s): "), "{message}");
+    let elapsed: f64 = message[at + prefix.len()..]
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((0.95..1.5).contains(&elapsed), "{message}");
+}
+
+#[test]
+fn plugin_check_fails_a_plugin_whose_traces_depend_on_the_seed_that_ran_before() {
+    // Item 7: leak passes "same seed again" and "fresh process" for the first seed, but
+    // the second seed differs between a fresh process and one that ran the first.
+    let out = Command::new(B)
+        .args(["plugin", "check", "--dim", "2", "--", "sh"])
+        .arg(repo().join("tests/plugins/fault.sh"))
+        .arg("leak")
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(3), "{stdout}");
+    for line in [
+        "pass  seed 1 again, reused process: the same trace, bit for bit",
+        "pass  seed 2: another trace",
+        "pass  seed 1, fresh process: the same trace, bit for bit",
+        "FAIL  seed 2, fresh process, against seed 2 after seed 1: another trace \
+         (the plugin keeps state from an earlier run)",
+        "pass  seed 2 first in another reused process: the same trace, bit for bit",
+        "FAIL  seed 1 after seed 2, reused process: another trace (the plugin keeps state \
+         from an earlier run)",
+    ] {
+        assert!(stdout.contains(line), "{line}\n{stdout}");
+    }
+}
+
+#[test]
+fn validate_accepts_a_plugin_started_by_a_relative_path_from_the_stored_absolute_cwd() {
+    // Item 9: the experiment file named relative to the current directory.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        repo().join("tests/plugins/fault.sh"),
+        dir.path().join("fault.sh"),
+    )
+    .unwrap();
+    let toml = "name = \"rel\"\nrepetitions = 1\nout = \"out\"\n[budget]\nevaluations = 10\n\
+                [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"good\"\n\
+                [plugins.good]\nkind = \"optimizer\"\ncommand = [\"sh\", \"./fault.sh\", \"good\"]\n";
+    std::fs::write(dir.path().join("rel.toml"), toml).unwrap();
+    let out = Command::new(B)
+        .args(["run", "rel.toml", "--quiet"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stored = std::fs::read_to_string(dir.path().join("out/experiment.toml")).unwrap();
+    let want = format!("cwd = {:?}", std::path::absolute(dir.path()).unwrap());
+    assert!(stored.contains(&want), "{want}\n{stored}");
+    let provenance = std::fs::read_to_string(dir.path().join("out/provenance.json")).unwrap();
+    let p: Value = serde_json::from_str(&provenance).unwrap();
+    let cwd = p["entries"][0]["plugins"][0]["cwd"].as_str().unwrap();
+    assert!(Path::new(cwd).is_absolute(), "{cwd}");
+    // From elsewhere, validate starts the plugin from the stored directory.
+    let out = Command::new(B)
+        .arg("validate")
+        .arg(dir.path().join("out"))
+        .current_dir(repo())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn report_links_to_table_files_of_labels_with_query_characters_work_and_the_header_names_external_plugins()
+ {
+    // Items 10 and 14: a plugin optimiser labelled `good?x=2`.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(dir.path(), "good", 1, 10, "", "x = 2");
+    let out = run(&file, &[]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out_dir = dir.path().join("out");
+    let html = std::fs::read_to_string(out_dir.join("report.html")).unwrap();
+    let links: Vec<&str> = html
+        .split("href=\"")
+        .skip(1)
+        .filter_map(|s| s.split('"').next())
+        .filter(|l| l.starts_with("tables/"))
+        .collect();
+    assert!(links.contains(&"tables/plugin-good_x_2.csv"), "{links:?}");
+    for link in &links {
+        assert!(out_dir.join(link).is_file(), "{link} is not a file");
+    }
+    let md = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(
+        !md.contains("stock plugins\n") && !md.contains("stock plugins."),
+        "{md}"
+    );
+    assert!(
+        md.contains("stock plugins and external plugin good"),
+        "{md}"
+    );
+}
+
+#[test]
+fn bad_parameter_values_are_refused_before_any_run_naming_the_parameter() {
+    // Item 12: a plugin that can `check` refuses x = 2 when the experiment loads, before
+    // any run; one that cannot (good) is asked nothing and runs as before.
+    let dir = tempfile::tempdir().unwrap();
+    let file = fault_experiment(dir.path(), "check", 1, 10, "", "x = 2");
+    let out = run(&file, &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("plugin(invalid_params): x must be 1"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out/results.jsonl").exists());
+    let good = fault_experiment(dir.path(), "check", 1, 10, "", "x = 1");
+    assert_eq!(run(&good, &[]).status.code(), Some(0));
+    if !have("python3") {
+        eprintln!("the Python part skipped: python3 is not installed");
+        return;
+    }
+    // The Python package checks values at `check`: batch = 0 is refused up front.
+    let toml = format!(
+        "name = \"py\"\nrepetitions = 1\nout = \"py\"\n[budget]\nevaluations = 10\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"py-random\"\nbatch = 0\n\
+         [plugins.py-random]\nkind = \"optimizer\"\n\
+         command = [\"python3\", \"-m\", \"optbench_plugin.adapters.random_search\"]\n\
+         env = {{ PYTHONPATH = {:?} }}\n",
+        repo().join("python")
+    );
+    let file = dir.path().join("py.toml");
+    std::fs::write(&file, toml).unwrap();
+    let out = run(&file, &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("batch must be an integer >= 1, not 0"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("py/results.jsonl").exists());
+    // With nevergrad, a typo in the optimiser's name is named with the nearest one.
+    if let Some(python) = adapters_python() {
+        let out = Command::new(B)
+            .args(["plugin", "check", "--param", "optimizer=NGOPT", "--"])
+            .arg(&python)
+            .args(["-m", "optbench_plugin.adapters.nevergrad"])
+            .env("PYTHONPATH", repo().join("python"))
+            .output()
+            .unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(3), "{stdout}");
+        assert!(
+            stdout.contains("unknown nevergrad optimizer 'NGOPT' (did you mean 'NGOpt'?"),
+            "{stdout}"
+        );
+    }
+}
+
+#[test]
+fn editing_a_plugin_s_code_refuses_resume_as_a_version_change_does() {
+    // Item 15: the same version, another script.
+    let dir = tempfile::tempdir().unwrap();
+    let script = dir.path().join("fault.sh");
+    std::fs::copy(repo().join("tests/plugins/fault.sh"), &script).unwrap();
+    let toml = "name = \"edit\"\nrepetitions = 2\nout = \"out\"\n[budget]\nevaluations = 10\n\
+                [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"good\"\n\
+                [plugins.good]\nkind = \"optimizer\"\ncommand = [\"sh\", \"fault.sh\", \"good\"]\n";
+    let file = dir.path().join("edit.toml");
+    std::fs::write(&file, toml).unwrap();
+    assert_eq!(run(&file, &[]).status.code(), Some(0));
+    let first = records(&dir.path().join("out"));
+    let files = first[0]["plugin"]["identity"]["files"].as_str().unwrap();
+    assert!(
+        files.starts_with("sha256:") && files.len() == 7 + 64,
+        "{files}"
+    );
+    assert_eq!(run(&file, &["--resume"]).status.code(), Some(0));
+    let mut text = std::fs::read_to_string(&script).unwrap();
+    text.push_str("# edited\n");
+    std::fs::write(&script, text).unwrap();
+    let out = run(&file, &["--resume"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("optimizer `good` changed since its records were written (files \"sha256:"),
+        "{stderr}"
+    );
+    assert_eq!(records(&dir.path().join("out")), first, "nothing was lost");
+    // Node.js: the script given as an argument is hashed too.
+    if !have("node") {
+        eprintln!("the Node.js part skipped: node is not installed");
+        return;
+    }
+    let js = dir.path().join("es.mjs");
+    std::fs::copy(repo().join("plugins/js/one_plus_one.mjs"), &js).unwrap();
+    let toml = "name = \"js\"\nrepetitions = 1\nout = \"js\"\n[budget]\nevaluations = 10\n\
+                [[problems]]\nid = \"sphere\"\ndim = 2\n[[optimizers]]\nid = \"es\"\n\
+                [plugins.es]\nkind = \"optimizer\"\ncommand = [\"node\", \"es.mjs\"]\n";
+    let file = dir.path().join("js.toml");
+    std::fs::write(&file, toml).unwrap();
+    assert_eq!(run(&file, &[]).status.code(), Some(0));
+    std::fs::write(&js, std::fs::read_to_string(&js).unwrap() + "// edited\n").unwrap();
+    let out = run(&file, &["--resume"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("(files \"sha256:"), "{stderr}");
 }

@@ -106,11 +106,31 @@ class Nevergrad(Adapter):
                                      "--param", "num_workers=5", "--budget", "100")
         self.assertIn("20 generations, 100 evaluations", out)
 
-    def test_unknown_optimizer_lists_names(self):
+    def test_unknown_optimizer_is_named_with_the_nearest_one(self):
         reply = self.driver().request(start_message(params={"optimizer": "CMAX"}))
         self.assertEqual(error_kind(reply), "invalid_params")
-        self.assertIn("unknown nevergrad optimizer 'CMAX'", reply["message"])
-        self.assertIn("are registered, e.g.", reply["message"])
+        self.assertIn("unknown nevergrad optimizer 'CMAX' (did you mean 'CMA'?", reply["message"])
+        reply = self.driver().request({"type": "check", "params": {"optimizer": "NGOPT"}})
+        self.assertEqual(error_kind(reply), "invalid_params")
+        self.assertIn("(did you mean 'NGOpt'?", reply["message"])
+
+    def test_every_optimiser_starts_from_x0(self):
+        # Cobyla (which NGOpt picks at small budgets) draws nothing: its first point is
+        # the parametrization's initial value, which must be the run's x0.
+        d = self.driver()
+        start = start_message(dim=2, params={"optimizer": "Cobyla"}, budget=20)
+        start["x0"] = [1.25, -3.5]
+        d.request(start)
+        first = d.request({"type": "ask", "remaining": 20})["points"][0]
+        d.request({"type": "stop", "reason": "cancelled"})  # ends Cobyla's thread
+        # Within an ulp or two: nevergrad maps x0 through its bounded transform and back.
+        for got, want in zip(first, [1.25, -3.5]):
+            self.assertAlmostEqual(got, want, delta=4e-15)
+
+    def test_the_library_seed_sits_where_started_says(self):
+        reply = self.driver().request(start_message(params={"optimizer": "TwoPointsDE"}))
+        self.assertEqual(reply["library_seed_at"], ["pycma_default_seed"])
+        self.assertEqual(reply["config"]["pycma_default_seed"], reply["library_seed"])
 
     def test_config_and_sequential_optimizers(self):
         d = self.driver()

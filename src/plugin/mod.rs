@@ -329,7 +329,12 @@ impl Plugin {
     /// The plugin fails to start or to answer `hello`, or says something else of itself.
     pub fn take(&self, log: Option<PathBuf>) -> Result<Process, Failure> {
         let idle = self.idle.lock().unwrap_or_else(|e| e.into_inner()).pop();
-        let idle = idle.or_else(|| self.pristine.lock().unwrap_or_else(|e| e.into_inner()).take());
+        let idle = idle.or_else(|| {
+            self.pristine
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .take()
+        });
         if let Some(p) = idle {
             p.set_log(log);
             return Ok(p);

@@ -100,7 +100,9 @@ fn next(reader: &std::io::PipeReader, timeout: Option<Duration>) -> Option<i32> 
         events: libc::POLLIN,
         revents: 0,
     };
-    let millis = timeout.map_or(-1, |t| i32::try_from(t.as_millis().max(1)).unwrap_or(i32::MAX));
+    let millis = timeout.map_or(-1, |t| {
+        i32::try_from(t.as_millis().max(1)).unwrap_or(i32::MAX)
+    });
     // SAFETY: poll reads and writes only `p`; read writes one byte into `byte`.
     unsafe {
         if libc::poll(&mut p, 1, millis) <= 0 {

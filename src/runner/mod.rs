@@ -364,7 +364,14 @@ fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<Str
         if let Some(before) = before
             && before != identity
         {
-            let fields = ["command", "protocol", "name", "version", "libraries", "files"];
+            let fields = [
+                "command",
+                "protocol",
+                "name",
+                "version",
+                "libraries",
+                "files",
+            ];
             let changed: Vec<String> = fields
                 .iter()
                 .filter(|k| before.get(**k) != identity.get(**k))
