@@ -142,10 +142,13 @@ fn every_fault_fails_its_own_run_with_its_reason_and_leaves_no_process() {
                 assert_eq!(r["status"], "failed", "{mode}: {r}");
                 let message = r["message"].as_str().unwrap();
                 assert!(message.contains(says), "{mode}: {message}");
+                // A failed run keeps what happened before the failure, consistently: its
+                // best value is its trace's last (none without a trace).
+                let last = r["trace"].as_array().unwrap().last().map(|t| &t["best"]);
                 assert_eq!(
-                    r["best_f"],
-                    Value::Null,
-                    "{mode}: a failed run keeps no result"
+                    Some(&r["best_f"]).filter(|b| !b.is_null()),
+                    last,
+                    "{mode}: {r}"
                 );
             }
         }
@@ -870,7 +873,12 @@ fn a_failed_run_keeps_its_evaluations_trace_identity_and_configuration() {
     // Points (0.1, -0.1) then (0.2, -0.2): the first is the best, f = 0.02.
     assert_eq!(r["trace"].as_array().unwrap().len(), 1, "{r}");
     assert_eq!(r["trace"][0]["best"], 0.1 * 0.1 + 0.1 * 0.1, "{r}");
-    assert_eq!(r["best_f"], Value::Null, "a failed run reports no result");
+    assert_eq!(
+        r["best_f"],
+        0.1 * 0.1 + 0.1 * 0.1,
+        "consistent with the trace"
+    );
+    assert_eq!(r["best_x"], serde_json::json!([0.1, -0.1]), "{r}");
     assert_eq!(r["plugin"]["identity"]["name"], "fault-crash", "{r}");
     assert_eq!(r["plugin"]["config"]["x"], 1, "{r}");
     // A run that fails at `start` still says who failed.

@@ -85,8 +85,7 @@ pub fn drive(
 }
 
 /// [`drive`], keeping what the run did before a failure: the tally (evaluations,
-/// iterations, trace, configuration; no best point, which a failed run does not report)
-/// beside the outcome.
+/// iterations, trace, the best point so far, configuration) beside the outcome.
 pub fn drive_keeping(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
@@ -115,10 +114,6 @@ pub fn drive_keeping(
         max_seconds,
         &mut out,
     );
-    if outcome.is_err() {
-        out.best_f = None;
-        out.best_x.clear();
-    }
     (out, outcome)
 }
 
@@ -190,6 +185,7 @@ fn drive_into(
             }
             if *v < best {
                 best = *v;
+                out.best_f = Some(best);
                 out.best_x.clear();
                 out.best_x.extend_from_slice(batch.row(i));
                 let entry = TraceEntry {

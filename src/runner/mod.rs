@@ -541,8 +541,11 @@ fn execute(
         (outcome, kept) => {
             record.status = Status::Failed;
             record.message = Some(outcome.err().unwrap_or_default());
-            // What happened before the failure: evaluations, trace, configuration.
+            // What happened before the failure: evaluations, trace (and its best point,
+            // consistent with it; a failed run is in no statistic), configuration.
             if let Some(o) = kept {
+                record.best_f = o.best_f;
+                record.best_x = o.best_x;
                 record.evaluations = o.evaluations;
                 record.iterations = o.iterations;
                 record.nonfinite = o.nonfinite;
