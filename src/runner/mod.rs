@@ -519,44 +519,32 @@ fn execute(
         downstream: None,
         seconds: 0.0,
     };
-    match (outcome, kept) {
-        (Ok(()), Some(o)) => {
-            record.stop = o.stop;
-            record.best_f = o.best_f;
-            record.best_x = o.best_x;
-            record.evaluations = o.evaluations;
-            record.iterations = o.iterations;
-            record.nonfinite = o.nonfinite;
-            record.failed_evaluations = o.failed;
-            record.plugin = o
-                .configuration
-                .as_deref()
-                .and_then(|c| serde_json::from_str(c).ok());
-            record.trace = o.trace;
-            if let Err(message) = postprocess(problem, exp, &mut record) {
-                record.status = Status::Failed;
-                record.message = Some(message);
-            }
+    // What the run did, kept also when it failed (a failed run is in no statistic):
+    // evaluations, trace and its best point, configuration.
+    if let Some(o) = kept {
+        record.stop = o.stop;
+        record.best_f = o.best_f;
+        record.best_x = o.best_x;
+        record.evaluations = o.evaluations;
+        record.iterations = o.iterations;
+        record.nonfinite = o.nonfinite;
+        record.failed_evaluations = o.failed;
+        record.plugin = o
+            .configuration
+            .as_deref()
+            .and_then(|c| serde_json::from_str(c).ok());
+        record.trace = o.trace;
+    }
+    let outcome = match outcome {
+        Ok(()) => postprocess(problem, exp, &mut record),
+        Err(message) => {
+            record.stop = Stop::Failed;
+            Err(message)
         }
-        (outcome, kept) => {
-            record.status = Status::Failed;
-            record.message = Some(outcome.err().unwrap_or_default());
-            // What happened before the failure: evaluations, trace (and its best point,
-            // consistent with it; a failed run is in no statistic), configuration.
-            if let Some(o) = kept {
-                record.best_f = o.best_f;
-                record.best_x = o.best_x;
-                record.evaluations = o.evaluations;
-                record.iterations = o.iterations;
-                record.nonfinite = o.nonfinite;
-                record.failed_evaluations = o.failed;
-                record.trace = o.trace;
-                record.plugin = o
-                    .configuration
-                    .as_deref()
-                    .and_then(|c| serde_json::from_str(c).ok());
-            }
-        }
+    };
+    if let Err(message) = outcome {
+        record.status = Status::Failed;
+        record.message = Some(message);
     }
     // An external optimiser's own account (its identity even when it failed to start,
     // and notes: a late exit, a truncated log) wins over the configuration text.
