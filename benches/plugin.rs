@@ -16,6 +16,10 @@
 //! | random search | 451 us | 244 us | 223 us, 108 us |
 //! | fixed points | 421 us | 218 us | 165 us, 134 us |
 //!
+//! After the linear reads and signal forwarding (issue 31), 2026-12-22, the machine not
+//! quiet (load average 3): random search 303 us plain, 171 us with the features (95%
+//! intervals 280-329 and 149-194 us).
+//!
 //! A whole run, Python random search on bbob f1 10-D, 100 points per ask: 10.2 us per
 //! evaluation (built-in random search: 84-99 ns). What the rest is: the package's own
 //! work per generation, in one process without a channel, is 15 us (fixed points) and 72 us
