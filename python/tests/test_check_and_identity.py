@@ -34,8 +34,11 @@ class Check(unittest.TestCase):
 
 class Identity(unittest.TestCase):
     def test_hello_declares_the_package_modules_and_the_plugin_s_own(self):
+        import optbench_plugin
+
         files = Driver(RandomSearch()).request(HELLO)["files"]
-        package = os.path.join(PYTHON_DIR, "optbench_plugin")
+        # The package that runs: this checkout's, or the copy installed in a venv.
+        package = os.path.dirname(os.path.abspath(optbench_plugin.__file__))
         expected = sorted(
             os.path.join(root, n)
             for root, _, names in os.walk(package)
