@@ -225,7 +225,7 @@ fn records_there(out: &Path, merged: &Experiment) -> Result<Vec<(usize, RunRecor
              is {}); merge into a new directory",
             out.display(),
             short(&there.fingerprint),
-            short(&merged.fingerprint())
+            short(merged.fingerprint())
         )));
     }
     Ok(read_checked(&results, &there)?.records)

@@ -141,13 +141,13 @@ pub fn finish(
 /// An error naming `results.jsonl` and the line of the first record whose `best_f` the
 /// problem does not give at its `best_x` ([`crate::validate::refuted`]), if any.
 fn refuse_refuted(exp: &Experiment, records: &[RunRecord], threads: Option<usize>) -> Result<()> {
-    let Some(wrong) = crate::validate::refuted(&exp.problems(), records, threads)?
+    let Some(wrong) = crate::validate::refuted(exp.problems(), records, threads)?
         .into_iter()
         .next()
     else {
         return Ok(());
     };
-    let path = ResultsDir::new(&exp.out()).results();
+    let path = ResultsDir::new(exp.out()).results();
     let (numbered, _) = optbench_store::io::read_numbered(&path)?;
     let line = numbered
         .iter()

@@ -170,7 +170,7 @@ fn run_and_render(
         ..ReportSettings::default()
     };
     let validation = optbench::validate::run(
-        &exp.problems(),
+        exp.problems(),
         &summary.records,
         &settings.validation(),
         Some(2),
@@ -178,7 +178,7 @@ fn run_and_render(
     .unwrap();
     let out = optbench::pipeline::render(
         registry,
-        &exp.out(),
+        exp.out(),
         &summary.records,
         &validation,
         &settings,

@@ -314,7 +314,10 @@ fn the_reduced_paper_reports_both_views_and_claims_that_follow_the_data() {
     stock(&["report", out.to_str().unwrap()]);
     let s = summary(&out);
     assert_eq!(verdict(&s, "convergence"), "does_not_hold");
-    for case in s["sections"]["claims"]["claims"][0]["cases"].as_array().unwrap() {
+    for case in s["sections"]["claims"]["claims"][0]["cases"]
+        .as_array()
+        .unwrap()
+    {
         assert_eq!(case["comparison"], "equivalent", "{case}");
     }
     let rows = csv_rows(&out.join("tables/claims.csv"));
