@@ -68,7 +68,7 @@ pub fn holds(dir: &Path) -> Result<Holds> {
         return Ok(Holds::Older);
     }
     let ours = |n: &OsString| {
-        WRITTEN.iter().any(|w| n == w) || crate::io::is_temporary(&n.to_string_lossy())
+        WRITTEN.iter().any(|w| n == w) || crate::file::is_temporary(&n.to_string_lossy())
     };
     if let Some(foreign) = names.iter().find(|n| !ours(n)) {
         return Ok(Holds::Foreign(foreign.clone()));
@@ -125,8 +125,8 @@ pub fn claim(out: &Path, command: &str, fresh: bool, keep: &[&Path]) -> Result<O
 /// # Errors
 /// [`Error::Invalid`] naming `dir` and one file optbench did not write, or an I/O error.
 pub fn open(dir: &Path) -> Result<Owned> {
-    match holds(dir)? {
-        Holds::Foreign(name) => Err(foreign(dir, &name.to_string_lossy(), "")),
+    let owned = match holds(dir)? {
+        Holds::Foreign(name) => return Err(foreign(dir, &name.to_string_lossy(), "")),
         Holds::Nothing => {
             fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
             crate::manifest::hold(dir, Entries::new())
@@ -139,7 +139,10 @@ pub fn open(dir: &Path) -> Result<Owned> {
             adoptable(dir)?;
             crate::manifest::hold(dir, older(dir))
         }
-    }
+    }?;
+    // Held: the temporaries an interrupted write left of files the manifest lists go.
+    crate::io::remove_stale_temporaries(dir);
+    Ok(owned)
 }
 
 /// The refusal of `dir`, naming `name`.
@@ -213,7 +216,7 @@ fn older(dir: &Path) -> Entries {
     }
     for entry in fs::read_dir(dir).into_iter().flatten().flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
-        if crate::io::is_temporary(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
+        if crate::file::is_temporary(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
             entries.insert(name, Entry::Pending);
         }
     }

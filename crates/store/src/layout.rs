@@ -101,7 +101,7 @@ impl Marker {
     /// Reads `dir`'s marker: `None` when there is none (or it is not optbench's).
     pub fn read(dir: &Path) -> Option<Self> {
         let path = dir.join(MARKER_FILE);
-        let text = crate::io::read_text(&path, 4096).ok().flatten()?;
+        let text = crate::file::read_text(&path, 4096).ok().flatten()?;
         let mut lines = text.lines();
         if lines.next() != Some("optbench results directory") {
             return None;
@@ -120,7 +120,7 @@ impl Marker {
     /// # Errors
     /// The marker cannot be written.
     pub fn write(&self, dir: &Path) -> crate::Result<()> {
-        crate::io::write_atomic(&dir.join(MARKER_FILE), self.text().as_bytes())
+        crate::file::replace(&dir.join(MARKER_FILE), self.text().as_bytes())
     }
 }
 

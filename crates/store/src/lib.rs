@@ -18,6 +18,7 @@ pub mod best;
 pub mod claim;
 pub mod consistency;
 pub mod error;
+pub mod file;
 pub mod grid;
 pub mod hash;
 pub mod inputs;

@@ -69,7 +69,7 @@ pub type Entries = BTreeMap<String, Entry>;
 /// parse (naming the file and line).
 pub fn read(dir: &Path) -> Result<Option<Entries>> {
     let path = dir.join(MANIFEST_FILE);
-    let Some(text) = crate::io::read_text(&path, crate::io::MAX_METADATA_FILE)? else {
+    let Some(text) = crate::file::read_text(&path, crate::file::MAX_METADATA_FILE)? else {
         return Ok(None);
     };
     let mut entries = Entries::new();
@@ -269,7 +269,7 @@ impl Drop for Owned {
 /// Writes `entries` compactly into `dir`'s manifest (atomically) and opens its log.
 fn compact(dir: &Path, entries: &Entries) -> Result<File> {
     let path = dir.join(MANIFEST_FILE);
-    crate::io::write_atomic(&path, text(entries).as_bytes())?;
+    crate::file::replace(&path, text(entries).as_bytes())?;
     OpenOptions::new()
         .append(true)
         .open(&path)
@@ -291,7 +291,6 @@ pub(crate) fn hold(dir: &Path, entries: Entries) -> Result<Owned> {
     });
     registry().push(open.clone());
     let owned = Owned { open };
-    crate::io::remove_stale_temporaries(dir);
     owned.close()?;
     Ok(owned)
 }
