@@ -47,7 +47,8 @@ pub(crate) fn temporary(dir: &Path, path: &Path) -> std::path::PathBuf {
     dir.join(format!(".{name}.tmp-{}-{n}", std::process::id()))
 }
 
-/// The longest line [`read_results`] accepts, in bytes (64 MiB): far above a record with
+/// The longest line [`read_results`](crate::io::read_results) accepts, in bytes (64 MiB):
+/// far above a record with
 /// a full trace (a few kilobytes), and small enough to hold in memory.
 pub const MAX_RESULTS_LINE: u64 = 64 << 20;
 
