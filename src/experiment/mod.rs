@@ -745,7 +745,7 @@ impl Experiment {
         };
         let (mut problems, inputs): (Vec<_>, Vec<_>) = built.into_iter().unzip();
         let inputs: Vec<InputFile> = inputs.into_iter().flatten().collect();
-        refuse_same_problem(&problems).map_err(fail)?;
+        refuse_same_problem(&problems)?;
         suite::build_into(&mut problems, &file.suites, file.repetitions, registry).map_err(fail)?;
         let per_dim = file.budget.evaluations_per_dim;
         let evaluations = match (file.budget.evaluations, per_dim) {
@@ -1037,17 +1037,17 @@ fn build_all<T>(
 /// Refuses two `[[problems]]` that are the same problem once defaults are filled in
 /// (`sphere?dim=2` and `sphere?dim=2&instance=0`), naming both: they would run twice and
 /// be reported as two problems.
-fn refuse_same_problem(problems: &[BuiltProblem]) -> std::result::Result<(), String> {
+fn refuse_same_problem(problems: &[BuiltProblem]) -> Result<()> {
     let mut seen: std::collections::HashMap<(&str, String), &str> =
         std::collections::HashMap::new();
     for (i, p) in problems.iter().enumerate() {
         let key = (p.problem.id(), p.params.to_string());
         if let Some(first) = seen.insert(key, &p.label) {
-            return Err(format!(
+            return Err(experiment_error(format!(
                 "problems[{i}]: `{}` is the same problem as `{first}` (equal once defaults are \
                  filled in: {}); list it once",
                 p.label, p.params
-            ));
+            )));
         }
     }
     Ok(())
