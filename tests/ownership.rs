@@ -507,7 +507,9 @@ fn a_kill_at_any_point_leaves_a_directory_optbench_still_owns() {
          [[problems]]\nid = \"sphere\"\ndim = 3\n[[problems]]\nid = \"rastrigin\"\ndim = 3\n\
          [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
     );
-    for delay in [5u64, 15, 30, 50, 80, 110, 150, 200, 250, 300, 350] {
+    for delay in [
+        2u64, 4, 5, 7, 10, 15, 30, 50, 80, 110, 150, 200, 250, 300, 350,
+    ] {
         let out = t.path().join(format!("K{delay}"));
         let mut child = Command::new(BIN)
             .args(["run", &file, "--out", s(&out), "--quiet"])

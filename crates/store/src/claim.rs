@@ -140,8 +140,6 @@ pub fn open(dir: &Path) -> Result<Owned> {
             crate::manifest::hold(dir, older(dir))
         }
     }?;
-    // Held: the temporaries an interrupted write left of files the manifest lists go.
-    crate::io::remove_stale_temporaries(dir);
     Ok(owned)
 }
 
@@ -309,6 +307,26 @@ mod tests {
         // And a user's file is never written over, nor through a link.
         let e = crate::io::write_atomic(&d.path().join("charts/mine.svg"), b"x").unwrap_err();
         assert!(e.to_string().contains("did not write"), "{e}");
+        drop(owned);
+    }
+
+    /// A kill between a temporary's creation and its rename leaves the temporary and a
+    /// pending entry in the manifest's log, and no file: the next command removes the
+    /// temporary (the file it was for was optbench's to write), and keeps a user's file
+    /// of a temporary's form.
+    #[test]
+    fn the_temporary_of_a_killed_first_write_is_removed() {
+        let d = tempfile::tempdir().unwrap();
+        fs::write(
+            d.path().join(MANIFEST_FILE),
+            "optbench manifest 1\n+ \"grid.json\"\n",
+        )
+        .unwrap();
+        fs::write(d.path().join(".grid.json.tmp-7-3"), "{").unwrap();
+        fs::write(d.path().join(".notes.txt.tmp-7-4"), "mine").unwrap();
+        let owned = open(d.path()).unwrap();
+        assert!(!d.path().join(".grid.json.tmp-7-3").exists());
+        assert!(d.path().join(".notes.txt.tmp-7-4").exists());
         drop(owned);
     }
 

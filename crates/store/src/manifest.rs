@@ -291,6 +291,9 @@ pub(crate) fn hold(dir: &Path, entries: Entries) -> Result<Owned> {
     });
     registry().push(open.clone());
     let owned = Owned { open };
+    // Before the reconcile, which drops a pending file that is not there yet (a kill
+    // between a temporary's creation and its rename leaves only the temporary).
+    crate::io::remove_stale_temporaries(dir);
     owned.close()?;
     Ok(owned)
 }
