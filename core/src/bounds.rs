@@ -1,6 +1,6 @@
-//! Box constraints of a problem.
+//! The search space of a problem: a box, and each variable's domain.
 
-use crate::{Error, Result};
+use crate::{Domain, Error, Result};
 
 /// A validated box `[lower_j, upper_j]` for each of `dim` variables.
 ///
@@ -16,10 +16,15 @@ use crate::{Error, Result};
 /// assert_eq!(b.width(1), 2.0);
 /// assert!(Bounds::new(vec![1.0], vec![1.0]).is_err());
 /// ```
+///
+/// Each variable is continuous unless [`Bounds::with_domains`] says otherwise (integer
+/// or categorical, see [`Domain`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Bounds {
     lower: Vec<f64>,
     upper: Vec<f64>,
+    /// Empty: every variable continuous; else one domain per variable.
+    domains: Vec<Domain>,
 }
 
 impl Bounds {
@@ -54,7 +59,94 @@ impl Bounds {
                 )));
             }
         }
-        Ok(Bounds { lower, upper })
+        Ok(Bounds {
+            lower,
+            upper,
+            domains: Vec::new(),
+        })
+    }
+
+    /// The same box with one domain per variable: an integer variable needs integral
+    /// bounds, a categorical one of `n >= 2` labels the bounds `[0, n - 1]`.
+    ///
+    /// ```
+    /// use optbench_core::{Bounds, Domain};
+    /// let b = Bounds::new(vec![0.0, 0.0, -5.0], vec![3.0, 2.0, 5.0])?.with_domains(vec![
+    ///     Domain::Integer,
+    ///     Domain::Categorical(vec!["a".into(), "b".into(), "c".into()]),
+    ///     Domain::Continuous,
+    /// ])?;
+    /// assert_eq!(b.domain(0), &Domain::Integer);
+    /// assert!(!b.is_continuous());
+    /// assert_eq!(b.inadmissible(&[1.0, 2.0, 0.3]), None);
+    /// assert_eq!(b.inadmissible(&[1.5, 2.0, 0.3]), Some(0));
+    /// assert!(Bounds::uniform(1, 0.0, 1.5)?.with_domains(vec![Domain::Integer]).is_err());
+    /// # Ok::<(), optbench_core::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::Bounds`] naming the first variable whose domain does not fit its bounds,
+    /// or a number of domains other than the dimension.
+    pub fn with_domains(mut self, domains: Vec<Domain>) -> Result<Self> {
+        if domains.len() != self.dim() {
+            return Err(Error::Bounds(format!(
+                "{} domains for {} variables",
+                domains.len(),
+                self.dim()
+            )));
+        }
+        for (j, d) in domains.iter().enumerate() {
+            let (lo, hi) = (self.lower[j], self.upper[j]);
+            match d {
+                Domain::Continuous => {}
+                Domain::Integer if lo.fract() != 0.0 || hi.fract() != 0.0 => {
+                    return Err(Error::Bounds(format!(
+                        "variable {j}: an integer variable needs integral bounds, got [{lo}, {hi}]"
+                    )));
+                }
+                Domain::Integer => {}
+                Domain::Categorical(labels) => {
+                    let n = labels.len();
+                    if n < 2 || lo != 0.0 || hi != (n - 1) as f64 {
+                        return Err(Error::Bounds(format!(
+                            "variable {j}: a categorical variable of {n} labels needs at \
+                             least 2 labels and the bounds [0, {}], got [{lo}, {hi}]",
+                            n.max(2) - 1
+                        )));
+                    }
+                }
+            }
+        }
+        self.domains = if domains.iter().all(|d| *d == Domain::Continuous) {
+            Vec::new()
+        } else {
+            domains
+        };
+        Ok(self)
+    }
+
+    /// The domain of variable `j`.
+    pub fn domain(&self, j: usize) -> &Domain {
+        const CONTINUOUS: &Domain = &Domain::Continuous;
+        self.domains.get(j).unwrap_or(CONTINUOUS)
+    }
+
+    /// The domains of the variables: empty when every variable is continuous.
+    pub fn domains(&self) -> &[Domain] {
+        &self.domains
+    }
+
+    /// Whether every variable is continuous.
+    pub fn is_continuous(&self) -> bool {
+        self.domains.is_empty()
+    }
+
+    /// The first coordinate of `x` that its domain does not admit (a non-integral value
+    /// of an integer or categorical variable), if any; bounds are [`contains`]'s.
+    ///
+    /// [`contains`]: Bounds::contains
+    pub fn inadmissible(&self, x: &[f64]) -> Option<usize> {
+        self.domains.iter().zip(x).position(|(d, &v)| !d.admits(v))
     }
 
     /// The same interval `[lo, hi]` for each of `dim` variables.

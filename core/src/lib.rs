@@ -9,6 +9,7 @@ mod bounds;
 mod downstream;
 mod error;
 mod figure;
+pub mod form;
 pub mod limits;
 mod optimizer;
 pub mod prelude;
@@ -29,6 +30,7 @@ pub use bounds::Bounds;
 pub use downstream::{Downstream, Series, Verdict};
 pub use error::{BoxError, Error, Result};
 pub use figure::{Figure, Shape};
+pub use form::{Adaptation, Capabilities, Domain, Evaluation, Evaluations, Form, Noise, Region};
 pub use optimizer::{Optimizer, Search};
 pub use problem::{Measure, Problem, ProblemExt};
 

@@ -1,7 +1,7 @@
 //! The optimiser traits: a factory ([`Optimizer`]) and the state of one run ([`Search`]).
 
 use crate::limits::{RunLimits, StateSize};
-use crate::{Batch, Bounds, Result, Rng};
+use crate::{Batch, Bounds, Capabilities, Evaluations, Result, Rng};
 
 /// A configured optimiser: a factory of [`Search`]es, one per run.
 ///
@@ -67,6 +67,14 @@ use crate::{Batch, Bounds, Result, Rng};
 pub trait Optimizer: Send + Sync {
     /// A short identifier (`"coa"`, `"ga"`, `"random"`).
     fn id(&self) -> &str;
+
+    /// What the optimiser serves beyond one objective in a continuous box (default:
+    /// nothing more). State it honestly: the framework refuses a problem that needs more
+    /// before any run, and a test suite holds every claim (an integer variable asked a
+    /// non-integral value fails the run).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities::default()
+    }
 
     /// Begins one run on `bounds`. May draw from `rng` (an initial population).
     ///
@@ -206,6 +214,25 @@ pub trait Search: Send {
     /// Receives the values of the points of the last `ask`, in order.
     fn tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng);
 
+    /// Receives every value of the points of the last `ask` (objectives and constraint
+    /// values, row by row): the framework calls this in place of
+    /// [`tell`](Search::tell) on a problem of more than one objective or with constraints
+    /// (see [`Optimizer::capabilities`]). The default tells the first objectives.
+    ///
+    /// # Errors
+    /// As [`try_ask`](Search::try_ask).
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        rng: &mut Rng,
+    ) -> Result<()> {
+        let first: Vec<f64> = (0..evaluations.len())
+            .map(|i| evaluations.objectives(i)[0])
+            .collect();
+        self.try_tell(batch, &first, rng)
+    }
+
     /// [`ask`](Search::ask) for a search that can fail (one that talks to another process,
     /// say): the framework calls this one. An error fails the run with its message. The
     /// default asks and cannot fail.
@@ -249,6 +276,9 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
     fn id(&self) -> &str {
         (**self).id()
     }
+    fn capabilities(&self) -> Capabilities {
+        (**self).capabilities()
+    }
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
     }
@@ -268,6 +298,9 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
 impl<O: Optimizer + ?Sized> Optimizer for &O {
     fn id(&self) -> &str {
         (**self).id()
+    }
+    fn capabilities(&self) -> Capabilities {
+        (**self).capabilities()
     }
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         (**self).start(bounds, rng)
@@ -297,6 +330,14 @@ impl<S: Search + ?Sized> Search for Box<S> {
     }
     fn try_tell(&mut self, batch: &Batch, values: &[f64], rng: &mut Rng) -> Result<()> {
         (**self).try_tell(batch, values, rng)
+    }
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        rng: &mut Rng,
+    ) -> Result<()> {
+        (**self).tell_evaluations(batch, evaluations, rng)
     }
     fn finish(&mut self, reason: &str) -> Result<()> {
         (**self).finish(reason)

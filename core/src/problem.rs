@@ -1,6 +1,6 @@
 //! The problem trait: a black-box objective to minimise inside a box.
 
-use crate::{Batch, Bounds, Downstream, Figure};
+use crate::{Batch, Bounds, Downstream, Evaluation, Figure, Form, Noise, Region};
 
 /// A named number a problem reports about a point: a part of its cost (`eval --json`) or
 /// an exact quality measure the framework stores with each run.
@@ -108,6 +108,81 @@ pub trait Problem: Send + Sync {
         Ok(0)
     }
 
+    /// The form of the problem's values: objectives, constraints, noise (default: one
+    /// objective, no constraint, noise-free). A problem of another form also implements
+    /// [`evaluate_full`](Problem::evaluate_full); its variables' domains are its
+    /// bounds' ([`Bounds::with_domains`]).
+    fn form(&self) -> Form {
+        Form::single()
+    }
+
+    /// Every value of `x` at once, into `out` (sized for [`form`](Problem::form) by the
+    /// framework): the objectives as the optimiser sees them, the constraint values and,
+    /// for a noisy problem, the noise-free objectives. `noise` is the run's own state
+    /// ([`noise`](Problem::noise)). The default, for [`Form::single`], is
+    /// [`evaluate`](Problem::evaluate).
+    ///
+    /// What [`evaluate`](Problem::evaluate) returns for a problem of another form, which
+    /// sweeps and `optbench eval` use: a noisy problem's noise-free value, a constrained
+    /// problem's objective alone, a multi-objective problem's first objective.
+    ///
+    /// ```
+    /// use optbench_core::{Bounds, Evaluation, Form, Noise, Problem};
+    ///
+    /// /// min x^2 subject to 1 - x <= 0.
+    /// struct Above { bounds: Bounds }
+    /// impl Problem for Above {
+    ///     fn id(&self) -> &str { "above" }
+    ///     fn bounds(&self) -> &Bounds { &self.bounds }
+    ///     fn evaluate(&self, x: &[f64]) -> f64 { x[0] * x[0] }
+    ///     fn form(&self) -> Form { Form { constraints: 1, ..Form::single() } }
+    ///     fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
+    ///         out.objectives[0] = self.evaluate(x);
+    ///         out.constraints[0] = 1.0 - x[0];
+    ///     }
+    /// }
+    /// let p = Above { bounds: Bounds::uniform(1, -2.0, 2.0)? };
+    /// let mut out = Evaluation::for_form(&p.form());
+    /// p.evaluate_full(&[0.5], &mut Noise::none(), &mut out);
+    /// assert_eq!((out.objectives[0], out.violation()), (0.25, 0.5));
+    /// # Ok::<(), optbench_core::Error>(())
+    /// ```
+    fn evaluate_full(&self, x: &[f64], noise: &mut Noise, out: &mut Evaluation) {
+        let _ = noise;
+        out.objectives[0] = self.evaluate(x);
+    }
+
+    /// [`evaluate_full`](Problem::evaluate_full) for a problem that can fail (one in
+    /// another process), as [`try_evaluate_batch`](Problem::try_evaluate_batch) is for
+    /// [`evaluate_batch`](Problem::evaluate_batch): whether the point *failed* (its
+    /// values are then NaN). The default evaluates and cannot fail.
+    ///
+    /// # Errors
+    /// The problem as a whole broke: the run fails.
+    fn try_evaluate_full(
+        &self,
+        x: &[f64],
+        noise: &mut Noise,
+        out: &mut Evaluation,
+    ) -> crate::Result<bool> {
+        self.evaluate_full(x, noise, out);
+        Ok(false)
+    }
+
+    /// A fresh noise state for one run, made from the run's noise `seed` (default: none,
+    /// for a noise-free problem). Each run evaluates with its own state, so a noisy run
+    /// reproduces bit for bit at any thread count.
+    fn noise(&self, seed: u64) -> Noise {
+        let _ = seed;
+        Noise::none()
+    }
+
+    /// The region of interest of a multi-objective problem (ideal, nadir and reference
+    /// indicator, for COCO's scoring); `None` (the default) when not known.
+    fn region(&self) -> Option<Region> {
+        None
+    }
+
     /// The known optimal value f*, if any (for targets and success rates).
     fn optimum(&self) -> Option<f64> {
         None
@@ -168,6 +243,11 @@ macro_rules! forward_problem {
             fn evaluate(&self, x: &[f64]) -> f64 { (**self).evaluate(x) }
             fn evaluate_batch(&self, xs: &Batch, out: &mut [f64]) { (**self).evaluate_batch(xs, out) }
             fn try_evaluate_batch(&self, xs: &Batch, out: &mut [f64]) -> crate::Result<u64> { (**self).try_evaluate_batch(xs, out) }
+            fn form(&self) -> Form { (**self).form() }
+            fn evaluate_full(&self, x: &[f64], noise: &mut Noise, out: &mut Evaluation) { (**self).evaluate_full(x, noise, out) }
+            fn try_evaluate_full(&self, x: &[f64], noise: &mut Noise, out: &mut Evaluation) -> crate::Result<bool> { (**self).try_evaluate_full(x, noise, out) }
+            fn noise(&self, seed: u64) -> Noise { (**self).noise(seed) }
+            fn region(&self) -> Option<Region> { (**self).region() }
             fn optimum(&self) -> Option<f64> { (**self).optimum() }
             fn optimum_location(&self) -> Option<Vec<f64>> { (**self).optimum_location() }
             fn variable_names(&self) -> Vec<String> { (**self).variable_names() }
