@@ -82,6 +82,7 @@ fn records(reps: u32) -> Vec<RunRecord> {
                 trace,
                 quality: Default::default(),
                 downstream: None,
+                form: None,
                 seconds: 0.1,
             });
         }

@@ -210,6 +210,10 @@ struct RunArgs {
     /// Quick mode: an optimiser `id[@preset][?k=v&...]` (repeatable).
     #[arg(long = "optimizer", conflicts_with = "file")]
     optimizers: Vec<String>,
+    /// Quick mode: an adaptation every optimiser may use (`relax`, `ignore_noise`;
+    /// repeatable), as `adapt` in an `[[optimizers]]` table.
+    #[arg(long = "adapt", conflicts_with = "file")]
+    adapt: Vec<String>,
     /// Repetitions per (problem, optimiser): required in quick mode; with a file, a quick
     /// look at fewer (or more) repetitions than the file's, written by default to
     /// reports/<name>-reps<N> so the full results are never mixed with them.
@@ -475,6 +479,9 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
         for it in items {
             let _ = writeln!(text, "  {:<18} {}", it.id, it.summary);
             let _ = writeln!(text, "  {:<18} parameters: {}", "", it.defaults);
+            if !it.serves.is_empty() {
+                let _ = writeln!(text, "  {:<18} serves: {}", "", it.serves.join(", "));
+            }
             for (name, p) in &it.presets {
                 let _ = writeln!(text, "  {:<18} @{name}: {p}", "");
             }
@@ -772,7 +779,17 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
             None => spec.id.clone(),
         };
         let params = toml::Table::try_from(&spec.params).map_err(|e| Error::Spec(e.to_string()))?;
-        Ok(PluginFile { id: head, params })
+        Ok(PluginFile {
+            id: head,
+            adapt: Vec::new(),
+            params,
+        })
+    };
+    let optimizer = |s: &String| -> Result<PluginFile> {
+        Ok(PluginFile {
+            adapt: args.adapt.clone(),
+            ..plugin(s)?
+        })
     };
     let file = ExperimentFile {
         name: Some("quick".into()),
@@ -786,7 +803,11 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
             iterations: args.iterations,
         },
         problems: args.problems.iter().map(plugin).collect::<Result<_>>()?,
-        optimizers: args.optimizers.iter().map(plugin).collect::<Result<_>>()?,
+        optimizers: args
+            .optimizers
+            .iter()
+            .map(optimizer)
+            .collect::<Result<_>>()?,
         views: Vec::new(),
         suites: Vec::new(),
         plugins: args

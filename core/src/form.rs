@@ -311,12 +311,42 @@ impl Capabilities {
         }
     }
 
+    /// What it serves beyond one continuous noise-free objective, in words
+    /// (`integer`, `categorical`, `constraints`, `objectives <= m`, `noise`).
+    ///
+    /// ```
+    /// use optbench_core::Capabilities;
+    /// assert!(Capabilities::default().words().is_empty());
+    /// assert_eq!(Capabilities::all().words().len(), 5);
+    /// ```
+    pub fn words(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for (on, word) in [
+            (self.integer, "integer"),
+            (self.categorical, "categorical"),
+            (self.constraints, "constraints"),
+        ] {
+            if on {
+                out.push(word.to_owned());
+            }
+        }
+        match self.objectives {
+            0 | 1 => {}
+            usize::MAX => out.push("any number of objectives".to_owned()),
+            m => out.push(format!("up to {m} objectives")),
+        }
+        if self.noise {
+            out.push("noise".to_owned());
+        }
+        out
+    }
+
     /// What a problem of `form` with variable `domains` needs that this does not serve,
     /// in words (`"integer variables"`, `"categorical variables"`, `"constraints"`,
     /// `"2 objectives"`, `"noise"`); empty: it serves the problem.
     pub fn missing(&self, form: &Form, domains: &[Domain]) -> Vec<String> {
         let mut out = Vec::new();
-        if !self.integer && domains.iter().any(|d| *d == Domain::Integer) {
+        if !self.integer && domains.contains(&Domain::Integer) {
             out.push("integer variables".to_owned());
         }
         if !self.categorical && domains.iter().any(|d| matches!(d, Domain::Categorical(_))) {

@@ -1,7 +1,7 @@
 //! Uniform random search: the baseline.
 
 use optbench_core::limits::{MAX_POINTS_PER_ASK, StateSize, count, f64_bytes};
-use optbench_core::{Batch, Bounds, Error, Optimizer, Result, Rng, Search};
+use optbench_core::{Batch, Bounds, Capabilities, Domain, Error, Optimizer, Result, Rng, Search};
 use rand::Rng as _;
 use serde::{Deserialize, Serialize};
 
@@ -74,7 +74,11 @@ impl crate::builtin::Builtin for RandomParams {
 }
 
 /// Uniform random search: every generation draws `batch` points independently and
-/// uniformly in the bounds (each coordinate `lower + U (upper - lower)`, `U` in `[0, 1)`).
+/// uniformly in the bounds (each coordinate `lower + U (upper - lower)`, `U` in `[0, 1)`;
+/// an integer variable `lower + floor(U (upper - lower + 1))`, each of its integers
+/// equally likely, and a categorical one each code equally likely). It reads no value,
+/// so it serves every form ([`Capabilities::all`]): constraints, several objectives and
+/// noise are the framework's to score.
 #[derive(Debug, Clone)]
 pub struct RandomSearch {
     params: RandomParams,
@@ -83,6 +87,9 @@ pub struct RandomSearch {
 impl Optimizer for RandomSearch {
     fn id(&self) -> &str {
         "random"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities::all()
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(RandomRun {
@@ -116,8 +123,18 @@ impl Search for RandomRun {
             }
             *left -= 1;
         }
+        let b = &self.bounds;
         for _ in 0..self.batch {
-            batch.push_with(|j| self.bounds.from_unit(j, rng.random::<f64>()));
+            batch.push_with(|j| {
+                let u = rng.random::<f64>();
+                match b.domain(j) {
+                    Domain::Continuous => b.from_unit(j, u),
+                    Domain::Integer | Domain::Categorical(_) => {
+                        let (lo, hi) = (b.lower()[j], b.upper()[j]);
+                        (lo + (u * (hi - lo + 1.0)).floor()).min(hi)
+                    }
+                }
+            });
         }
     }
     fn tell(&mut self, _: &Batch, _: &[f64], _: &mut Rng) {}

@@ -101,6 +101,10 @@ impl Identity<'_> {
                 if let Some(identity) = &o.plugin {
                     entry["plugin"] = identity.clone();
                 }
+                if !o.adaptations.is_empty() {
+                    let names: Vec<&str> = o.adaptations.iter().map(|a| a.name()).collect();
+                    entry["adapt"] = json!(names);
+                }
                 entry
             })
             .collect();

@@ -99,6 +99,7 @@
 //! smaller budget is the prefix of the same run at a larger one.
 
 use crate::error::{Error, Result};
+pub mod capability;
 pub mod fingerprint;
 pub mod suite;
 
@@ -367,6 +368,11 @@ pub struct BudgetFile {
 pub struct PluginFile {
     /// `id` or `id@preset`.
     pub id: String,
+    /// `[[optimizers]]` only: the adaptations asked for (`relax`, `ignore_noise`; see
+    /// [`optbench_core::Adaptation`]), so that the optimiser may run on problems that
+    /// need what it does not serve.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub adapt: Vec<String>,
     /// Every other key: parameter overrides.
     #[serde(flatten)]
     pub params: toml::Table,
@@ -762,7 +768,8 @@ impl Experiment {
                     })?
             }
         };
-        let optimizers = build_all(&file.optimizers, "optimizers", |s| registry.optimizer(s))?;
+        let mut optimizers = build_all(&file.optimizers, "optimizers", |s| registry.optimizer(s))?;
+        capability::adaptations(&file.problems, &file.optimizers, &mut optimizers)?;
         let out = file
             .out
             .clone()
@@ -772,6 +779,7 @@ impl Experiment {
             iterations: file.budget.iterations,
         };
         let views = build_views(&file.views, &optimizers, budget, per_dim)?;
+        capability::refuse_incapable(&problems, &optimizers, &views)?;
         let per_problem: usize = views.iter().map(|v| v.optimizers.len()).sum();
         let runs = problems.len() * per_problem * file.repetitions as usize;
         if runs > MAX_RUNS {

@@ -420,6 +420,7 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
                 }
                 out.push(PluginFile {
                     id: suite.id.clone(),
+                    adapt: Vec::new(),
                     params,
                 });
             }

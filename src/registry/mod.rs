@@ -64,6 +64,9 @@ pub struct BuiltOptimizer {
     pub optimizer: Arc<dyn Optimizer>,
     /// An external plugin's identity, as for [`BuiltProblem::plugin`].
     pub plugin: Option<Value>,
+    /// The adaptations the experiment asks for it (`adapt = [...]` of its
+    /// `[[optimizers]]` table): what it may run on without serving it.
+    pub adaptations: Vec<optbench_core::Adaptation>,
 }
 
 impl std::fmt::Debug for BuiltProblem {
@@ -95,6 +98,10 @@ pub struct Listing {
     pub defaults: Value,
     /// Presets: name and the parameters they set.
     pub presets: BTreeMap<String, Value>,
+    /// An optimiser's: what it serves beyond one continuous noise-free objective
+    /// ([`optbench_core::Capabilities::words`]; empty: nothing more).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub serves: Vec<String>,
 }
 
 /// All problems and optimisers by id. [`Registry::default`] holds the built-in ones (the
@@ -381,6 +388,7 @@ impl Registry {
             params,
             optimizer,
             plugin: self.identities.get(&spec.id).cloned(),
+            adaptations: Vec::new(),
         })
     }
 
@@ -391,7 +399,15 @@ impl Registry {
 
     /// The registered optimisers, by id.
     pub fn optimizers(&self) -> Vec<Listing> {
-        listings(&self.optimizers)
+        let mut out = listings(&self.optimizers);
+        for listing in &mut out {
+            if let Some(e) = self.optimizers.get(&listing.id)
+                && let Ok(o) = (e.build)(&e.defaults)
+            {
+                listing.serves = o.capabilities().words();
+            }
+        }
+        out
     }
 }
 
@@ -499,6 +515,7 @@ fn listings<T>(entries: &BTreeMap<String, Entry<T>>) -> Vec<Listing> {
             summary: e.summary.clone(),
             defaults: e.defaults.clone(),
             presets: e.presets.clone(),
+            serves: Vec::new(),
         })
         .collect()
 }

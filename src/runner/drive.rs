@@ -1,5 +1,6 @@
 //! One run: the ask/evaluate/tell loop, the budget and the trace.
 
+use super::form::FullEvaluator;
 use crate::experiment::Budget;
 use crate::observe::{Generation, Observer, RunInfo};
 use optbench_core::limits::RunLimits;
@@ -80,6 +81,9 @@ pub struct RunTally {
     pub configuration: Option<String>,
     /// Improvements.
     pub trace: Vec<TraceEntry>,
+    /// What a run on a problem of another form keeps ([`super::form`]); `None` for one
+    /// noise-free objective without constraints.
+    pub form: Option<optbench_store::record::FormRecord>,
 }
 
 /// Runs `optimizer` on `problem` from `seed` until the budget is spent, the iteration
@@ -131,6 +135,7 @@ pub fn drive_keeping(
         failed: 0,
         configuration: None,
         trace: Vec::new(),
+        form: None,
     };
     let outcome = drive_into(
         problem,
@@ -158,6 +163,28 @@ fn drive_into(
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
     let dim = bounds.dim();
+    let mut full = FullEvaluator::new(problem, seed);
+    if let Some(objectives) = full.as_ref().map(|f| f.evaluations().form().objectives)
+        && objectives > 1
+    {
+        return Err(RunError::Start(optbench_core::Error::Plugin(
+            format!(
+                "problem `{}` has {objectives} objectives: the runner scores one objective \
+                 (with constraints or noise) for now",
+                problem.id()
+            )
+            .into(),
+        )));
+    }
+    // An optimiser that claims integer or categorical variables asks admissible values.
+    let check_domains = !bounds.is_continuous() && {
+        let c = optimizer.capabilities();
+        c.integer || c.categorical
+    };
+    let tells_all = full.is_some() && {
+        let c = optimizer.capabilities();
+        c.constraints || c.objectives > 1
+    };
     let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
     let mut batch = Batch::new(dim);
     let mut values: Vec<f64> = Vec::new();
@@ -197,13 +224,26 @@ fn drive_into(
                 optimizer.id(),
                 out.iterations
             );
+            if check_domains && let Some(j) = bounds.inadmissible(x) {
+                panic!(
+                    "optimizer `{}` claims {} variables but asked {} for variable {j} ({}) of \
+                     point {i} of iteration {}",
+                    optimizer.id(),
+                    bounds.domain(j).word(),
+                    x[j],
+                    bounds.domain(j).word(),
+                    out.iterations
+                );
+            }
         }
         values.clear();
         values = fallible_values(values, n)?;
         values.resize(n, 0.0);
-        out.failed += problem
-            .try_evaluate_batch(&batch, &mut values)
-            .map_err(RunError::Step)?;
+        out.failed += match full.as_mut() {
+            None => problem.try_evaluate_batch(&batch, &mut values),
+            Some(f) => f.evaluate(problem, &batch, n, &mut values),
+        }
+        .map_err(RunError::Step)?;
         let before = out.evaluations;
         for (i, v) in values.iter_mut().enumerate() {
             out.evaluations += 1;
@@ -211,8 +251,18 @@ fn drive_into(
                 out.nonfinite += 1;
                 *v = f64::INFINITY;
             }
-            if *v < best {
-                best = *v;
+            let score = match full.as_mut() {
+                None => *v,
+                Some(f) => {
+                    f.note(i, out.evaluations);
+                    f.score(i)
+                }
+            };
+            if score < best {
+                if let Some(f) = full.as_mut() {
+                    f.seen(i);
+                }
+                best = score;
                 out.best_f = Some(best);
                 out.best_x.clear();
                 out.best_x.extend_from_slice(batch.row(i));
@@ -252,9 +302,11 @@ fn drive_into(
             out.stop = Stop::Budget;
             break;
         }
-        search
-            .try_tell(&batch, &values, &mut rng)
-            .map_err(RunError::Step)?;
+        match full.as_ref() {
+            Some(f) if tells_all => search.tell_evaluations(&batch, f.evaluations(), &mut rng),
+            _ => search.try_tell(&batch, &values, &mut rng),
+        }
+        .map_err(RunError::Step)?;
     }
     let reason = match out.stop {
         Stop::Iterations => "iterations",
@@ -263,6 +315,7 @@ fn drive_into(
     };
     search.finish(reason).map_err(RunError::Step)?;
     out.best_f = best.is_finite().then_some(best);
+    out.form = full.map(FullEvaluator::into_record);
     Ok(())
 }
 

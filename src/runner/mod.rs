@@ -9,6 +9,7 @@
 //! ([`crate::shard`]).
 
 mod drive;
+mod form;
 mod options;
 mod panic;
 
@@ -27,7 +28,7 @@ use optbench_store::grid::{Checked, read_checked};
 use optbench_store::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
 use optbench_store::lock::DirLock;
 use optbench_store::provenance::{Provenance, Session};
-use optbench_store::record::{DownstreamRecord, RunKey, RunRecord, Status, Stop};
+use optbench_store::record::{DownstreamRecord, FormRecord, RunKey, RunRecord, Status, Stop};
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -545,6 +546,7 @@ fn execute(
         trace: Vec::new(),
         quality: BTreeMap::new(),
         downstream: None,
+        form: None,
         seconds: 0.0,
     };
     // What the run did, kept also when it failed (a failed run is in no statistic):
@@ -562,6 +564,17 @@ fn execute(
             .as_deref()
             .and_then(|c| serde_json::from_str(c).ok());
         record.trace = o.trace;
+        record.form = o.form;
+    }
+    let adaptations = crate::experiment::capability::used(job.optimizer, job.problem);
+    if !adaptations.is_empty() {
+        record
+            .form
+            .get_or_insert_with(|| FormRecord {
+                schema: optbench_store::record::FORM_SCHEMA,
+                ..FormRecord::default()
+            })
+            .adaptations = adaptations;
     }
     let outcome = match outcome {
         Ok(()) => postprocess(problem, exp, &mut record),

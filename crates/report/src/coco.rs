@@ -529,6 +529,7 @@ mod tests {
                 trace,
                 quality: BTreeMap::new(),
                 downstream: None,
+                form: None,
                 seconds: 0.0,
             };
             records.push((p, record));

@@ -189,8 +189,79 @@ pub struct RunRecord {
     /// A downstream check of `best_x`, when the experiment asks for one on every run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub downstream: Option<DownstreamRecord>,
+    /// What a run on a problem of another form than one noise-free objective in a
+    /// continuous box keeps (absent for those: their records are as before).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub form: Option<FormRecord>,
     /// Wall-clock seconds of the run (the only field that is not reproducible).
     pub seconds: f64,
+}
+
+/// The version of [`FormRecord`]'s fields; a record without `form` is of a problem of one
+/// noise-free objective in a continuous box, as every record was before.
+pub const FORM_SCHEMA: u32 = 1;
+
+/// Which scalar of a run `best_f` and the trace hold: the one the statistics, profiles
+/// and `compare` use, as COCO scores each kind of problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Score {
+    /// The objective value (one noise-free objective; its domains may be integer).
+    #[default]
+    Value,
+    /// The noise-free value of the evaluated points (a noisy problem): the optimiser saw
+    /// the noisy ones.
+    NoiseFree,
+    /// The best value among feasible points (constraints): a run that found no feasible
+    /// point has no `best_f`, and ranks after every run that did.
+    BestFeasible,
+    /// COCO's hypervolume indicator gap of the non-dominated points evaluated so far (two
+    /// objectives): the reference value minus the normalised hypervolume.
+    HypervolumeGap,
+}
+
+impl Score {
+    /// The words a report uses for it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Score::Value => "the best value",
+            Score::NoiseFree => "the best noise-free value (the optimiser saw noisy values)",
+            Score::BestFeasible => {
+                "the best feasible value (runs without a feasible point rank last)"
+            }
+            Score::HypervolumeGap => "the hypervolume gap to COCO's reference",
+        }
+    }
+}
+
+/// The part of a record of a problem with integer or categorical variables, constraints,
+/// several objectives or noise (schema [`FORM_SCHEMA`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct FormRecord {
+    /// The version of these fields.
+    pub schema: u32,
+    /// What `best_f` and the trace hold.
+    pub score: Score,
+    /// Constraint evaluations, counted apart from objective evaluations as cocoex counts
+    /// them (each evaluated point's constraints are evaluated with its objectives).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub constraint_evaluations: u64,
+    /// The evaluation that found the first feasible point (constraints), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_feasible: Option<u64>,
+    /// The smallest constraint violation seen (0 once a feasible point was found).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_violation: Option<f64>,
+    /// The objectives the optimiser saw at `best_x` (noisy problem: the noisy value of
+    /// the noise-free best).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub seen: Vec<f64>,
+    /// The final non-dominated points, objectives only (two objectives).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub front: Vec<Vec<f64>>,
+    /// The adaptations the experiment asked for this pairing (`relax`, `ignore_noise`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub adaptations: Vec<optbench_core::Adaptation>,
 }
 
 /// A run's cell: (view name, problem label, optimiser label, repetition); the view is
@@ -292,6 +363,7 @@ mod tests {
             trace: vec![],
             quality: BTreeMap::new(),
             downstream: None,
+            form: None,
             seconds: 0.0,
         };
         let back: RunRecord =

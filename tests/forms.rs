@@ -1,0 +1,342 @@
+//! Problems beyond one number in a box, through the whole runner: constraints (best
+//! feasible value, counts apart), noise (noise-free scores from the run's own noise),
+//! integer variables (admissible asks), and the refusal of an incapable pairing before
+//! any run starts.
+
+use optbench::Registry;
+use optbench::experiment::Experiment;
+use optbench::record::{Score, Status};
+use optbench_core::{
+    Batch, Bounds, Capabilities, Domain, Error, Evaluation, Form, Noise, Optimizer, Problem, Rng,
+    Search,
+};
+use rand::{Rng as _, SeedableRng};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// min x0^2 + x1^2 subject to 1 - x0 - x1 <= 0 on [-2, 2]^2: the feasible minimum is
+/// 0.5 at (0.5, 0.5) (the closest point of the half-plane to the origin).
+struct Disk {
+    bounds: Bounds,
+}
+
+impl Problem for Disk {
+    fn id(&self) -> &str {
+        "disk"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        x[0] * x[0] + x[1] * x[1]
+    }
+    fn form(&self) -> Form {
+        Form {
+            constraints: 1,
+            ..Form::single()
+        }
+    }
+    fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
+        out.objectives[0] = self.evaluate(x);
+        out.constraints[0] = 1.0 - x[0] - x[1];
+    }
+}
+
+/// The sphere on [-1, 1]^2 with additive standard normal noise drawn from the run's own
+/// generator (seeded by `noise`).
+struct NoisySphere {
+    bounds: Bounds,
+}
+
+impl Problem for NoisySphere {
+    fn id(&self) -> &str {
+        "noisy_sphere"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        x.iter().map(|v| v * v).sum()
+    }
+    fn form(&self) -> Form {
+        Form {
+            noisy: true,
+            ..Form::single()
+        }
+    }
+    fn noise(&self, seed: u64) -> Noise {
+        Noise::new(Rng::seed_from_u64(seed))
+    }
+    fn evaluate_full(&self, x: &[f64], noise: &mut Noise, out: &mut Evaluation) {
+        let clean = self.evaluate(x);
+        let rng = noise.get_mut::<Rng>().expect("the state `noise` made");
+        let z: f64 = rng.sample(rand_distr_normal());
+        out.noise_free[0] = clean;
+        out.objectives[0] = clean + z;
+    }
+}
+
+/// A standard normal by Box-Muller (no extra dependency).
+fn rand_distr_normal() -> impl rand::distr::Distribution<f64> {
+    struct Normal;
+    impl rand::distr::Distribution<f64> for Normal {
+        fn sample<R: rand::Rng + ?Sized>(&self, rng: &mut R) -> f64 {
+            let u: f64 = 1.0 - rng.random::<f64>();
+            let v: f64 = rng.random();
+            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+        }
+    }
+    Normal
+}
+
+/// `sum (x_j - 2.3)^2` over the integers 0..=5 (three variables) and one categorical of
+/// three labels: the optimum is 3 * 0.09 = 0.27 at (2, 2, 2, any).
+struct Lattice {
+    bounds: Bounds,
+}
+
+impl Problem for Lattice {
+    fn id(&self) -> &str {
+        "lattice"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        x[..3].iter().map(|v| (v - 2.3) * (v - 2.3)).sum()
+    }
+}
+
+/// Claims integer variables and asks 0.5 in every coordinate: a broken claim.
+struct Liar;
+struct LiarRun;
+
+impl Optimizer for Liar {
+    fn id(&self) -> &str {
+        "liar"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: true,
+            categorical: true,
+            ..Capabilities::default()
+        }
+    }
+    fn start(&self, _: &Bounds, _: &mut Rng) -> Box<dyn Search> {
+        Box::new(LiarRun)
+    }
+}
+
+impl Search for LiarRun {
+    fn ask(&mut self, _: &mut Rng, batch: &mut Batch) {
+        batch.push(&[0.5, 1.0, 1.0, 1.0]);
+    }
+    fn tell(&mut self, _: &Batch, _: &[f64], _: &mut Rng) {}
+}
+
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct NoParams {}
+
+fn registry() -> Registry {
+    let mut r = Registry::default();
+    r.add_problem("disk", "constrained test problem", vec![], |_: NoParams| {
+        Ok::<_, Error>(Disk {
+            bounds: Bounds::uniform(2, -2.0, 2.0)?,
+        })
+    });
+    r.add_problem(
+        "noisy_sphere",
+        "noisy test problem",
+        vec![],
+        |_: NoParams| {
+            Ok::<_, Error>(NoisySphere {
+                bounds: Bounds::uniform(2, -1.0, 1.0)?,
+            })
+        },
+    );
+    r.add_problem("lattice", "integer test problem", vec![], |_: NoParams| {
+        let labels = vec!["a".into(), "b".into(), "c".into()];
+        Ok::<_, Error>(Lattice {
+            bounds: Bounds::new(vec![0.0, 0.0, 0.0, 0.0], vec![5.0, 5.0, 5.0, 2.0])?.with_domains(
+                vec![
+                    Domain::Integer,
+                    Domain::Integer,
+                    Domain::Integer,
+                    Domain::Categorical(labels),
+                ],
+            )?,
+        })
+    });
+    r.add_optimizer(
+        "liar",
+        "claims integers, asks halves",
+        vec![],
+        |_: NoParams| Ok::<_, Error>(Liar),
+    );
+    r
+}
+
+fn experiment(text: &str, out: &Path) -> optbench::Result<Experiment> {
+    let text = format!("out = {:?}\n{text}", out.to_str().unwrap());
+    Experiment::parse(&text, Path::new("test.toml"), &registry())
+}
+
+fn run(text: &str, out: &Path) -> optbench::runner::RunSummary {
+    let exp = experiment(text, out).unwrap();
+    optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default().threads(2))
+        .unwrap()
+}
+
+#[test]
+fn a_constrained_run_scores_its_best_feasible_value_and_counts_constraints_apart() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = run(
+        "repetitions = 3\n[budget]\nevaluations = 2000\n[[problems]]\nid = \"disk\"\n\
+         [[optimizers]]\nid = \"random\"\n",
+        dir.path(),
+    );
+    for r in &s.records {
+        assert_eq!(r.status, Status::Ok);
+        let form = r.form.as_ref().unwrap();
+        assert_eq!(form.score, Score::BestFeasible);
+        assert_eq!(form.constraint_evaluations, r.evaluations);
+        let (x, f) = (&r.best_x, r.best_f.unwrap());
+        // Feasible, and no better than the feasible set's minimum (closed form 0.5).
+        assert!(x[0] + x[1] >= 1.0, "{x:?}");
+        assert!((0.5..0.6).contains(&f), "{f}");
+        assert_eq!(f, x[0] * x[0] + x[1] * x[1]);
+        // Every improvement is feasible, so the trace starts at the first feasible point.
+        assert_eq!(form.first_feasible, Some(r.trace[0].eval));
+        assert_eq!(form.least_violation, Some(0.0));
+    }
+}
+
+#[test]
+fn a_noisy_run_scores_noise_free_values_and_reproduces() {
+    let text = "repetitions = 2\n[budget]\nevaluations = 500\n[[problems]]\nid = \
+                \"noisy_sphere\"\n[[optimizers]]\nid = \"random\"\n";
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (s, t) = (run(text, a.path()), run(text, b.path()));
+    for (r, q) in s.records.iter().zip(&t.records) {
+        let form = r.form.as_ref().unwrap();
+        assert_eq!(form.score, Score::NoiseFree);
+        let x = &r.best_x;
+        // best_f is the noise-free value of its point; the optimiser saw another one.
+        assert_eq!(r.best_f.unwrap(), x[0] * x[0] + x[1] * x[1]);
+        assert_ne!(form.seen[0], r.best_f.unwrap());
+        // The run's own noise: the same seed gives the same values, noisy ones too.
+        assert_eq!(
+            (r.best_f, &r.best_x, &form.seen),
+            (q.best_f, &q.best_x, &q.form.as_ref().unwrap().seen)
+        );
+    }
+    // Two repetitions draw different noise.
+    let seen: Vec<f64> = s
+        .records
+        .iter()
+        .map(|r| r.form.as_ref().unwrap().seen[0])
+        .collect();
+    assert_ne!(seen[0], seen[1]);
+}
+
+#[test]
+fn random_search_asks_admissible_integer_and_categorical_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = run(
+        "repetitions = 2\n[budget]\nevaluations = 400\n[[problems]]\nid = \"lattice\"\n\
+         [[optimizers]]\nid = \"random\"\n",
+        dir.path(),
+    );
+    for r in &s.records {
+        assert_eq!(r.status, Status::Ok);
+        assert!(r.best_x.iter().all(|v| v.fract() == 0.0), "{:?}", r.best_x);
+        // 400 uniform draws of 216 integer triples find the optimum 0.27 at (2, 2, 2).
+        assert!((r.best_f.unwrap() - 0.27).abs() < 1e-12, "{:?}", r.best_f);
+        assert!(r.best_x[3] <= 2.0);
+    }
+}
+
+#[test]
+fn an_optimizer_that_breaks_its_integer_claim_fails_its_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = run(
+        "repetitions = 1\n[budget]\nevaluations = 10\n[[problems]]\nid = \"lattice\"\n\
+         [[optimizers]]\nid = \"liar\"\n",
+        dir.path(),
+    );
+    let r = &s.records[0];
+    assert_eq!(r.status, Status::Failed);
+    let m = r.message.as_deref().unwrap();
+    assert!(
+        m.contains("claims integer variables but asked 0.5 for variable 0"),
+        "{m}"
+    );
+}
+
+#[test]
+fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
+    let dir = tempfile::tempdir().unwrap();
+    for (problem, missing) in [
+        ("disk", "constraints"),
+        ("noisy_sphere", "noise"),
+        ("lattice", "integer variables, categorical variables"),
+    ] {
+        let text = format!(
+            "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"{problem}\"\n\
+             [[optimizers]]\nid = \"de\"\n"
+        );
+        let e = experiment(&text, dir.path()).unwrap_err().to_string();
+        assert!(
+            e.contains(&format!(
+                "`de` cannot serve problem `{problem}`, which has {missing}"
+            )),
+            "{e}"
+        );
+        assert!(!dir.path().join("results.jsonl").exists());
+    }
+    // Constraints have no adaptation; noise and integers do, and the message says so.
+    let e = experiment(
+        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"de\"\n",
+        dir.path(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("adapt = [\"relax\"]"), "{e}");
+    let e = experiment(
+        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"de\"\nadapt = [\"round\"]\n",
+        dir.path(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("unknown adaptation `round`; allowed: `relax`, `ignore_noise`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_adaptation_asked_for_is_recorded() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = run(
+        "repetitions = 1\n[budget]\nevaluations = 300\n[[problems]]\nid = \"noisy_sphere\"\n\
+         [[problems]]\nid = \"sphere\"\ndim = 2\n\
+         [[optimizers]]\nid = \"de\"\nadapt = [\"ignore_noise\"]\n",
+        dir.path(),
+    );
+    for r in &s.records {
+        assert_eq!(r.status, Status::Ok);
+        let adapted: Vec<&str> = r
+            .form
+            .iter()
+            .flat_map(|f| f.adaptations.iter().map(|a| a.name()))
+            .collect();
+        // Only where the optimiser lacks something: the noise-free sphere's record is
+        // as it always was.
+        if r.problem == "noisy_sphere" {
+            assert_eq!(adapted, ["ignore_noise"]);
+        } else {
+            assert!(r.form.is_none());
+        }
+    }
+}
