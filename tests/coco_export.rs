@@ -127,6 +127,9 @@ fn mixint_experiment() -> String {
         .replace("name = \"bbob-small\"", "name = \"mixint-small\"")
         .replace("id = \"bbob\"", "id = \"bbob-mixint\"")
         .replace("dimensions = \"2-3\"", "dimensions = [5, 10]")
+        // Its problems state their integer variables, which GA does not serve; they round
+        // them themselves, so GA runs on them relaxed.
+        .replace("id = \"ga\"", "id = \"ga\"\nadapt = [\"relax\"]")
 }
 
 #[test]

@@ -47,6 +47,7 @@ mod checks;
 mod coco;
 mod doc;
 mod environment;
+mod forms;
 mod ioh;
 mod model;
 mod output;
@@ -267,6 +268,12 @@ pub fn render(
         let at = blocks.len().min(1);
         blocks.splice(at..at, partial::blocks(p));
     }
+    // Which scalar each statistic uses, and the adaptations, for problems of other forms.
+    let forms = forms::forms(records);
+    if let Some(f) = &forms {
+        let at = blocks.len().min(1);
+        blocks.splice(at..at, forms::blocks(f));
+    }
     sections::files(&mut blocks, settings);
     environment::section(&mut blocks, &provenance);
 
@@ -289,6 +296,7 @@ pub fn render(
         producer,
         settings: settings.clone(),
         partial,
+        forms,
         body,
         sections: plugin_models,
     };

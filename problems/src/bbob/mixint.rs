@@ -93,9 +93,11 @@ impl Default for MixintParams {
 ///
 /// - The dimension is a multiple of 5. Each fifth of the coordinates has its own values:
 ///   `{0, 1}`, `{0..3}`, `{0..7}`, `{0..15}`, and the last fifth is continuous in
-///   `[-5, 5]`; [`bounds`](Problem::bounds) is that box (`[0, 1]`, `[0, 3]`, ...).
+///   `[-5, 5]`; [`bounds`](Problem::bounds) is that box (`[0, 1]`, `[0, 3]`, ...), its
+///   first `4d/5` variables of [`Domain::Integer`](optbench_core::Domain::Integer).
 /// - The problem rounds its integer coordinates itself (half up, then clamped to their
-///   range), so `f(x) = f(round(x))`: an optimiser needs no integer support.
+///   range), so `f(x) = f(round(x))`: an optimiser without integer support runs on it
+///   with the adaptation `relax` (`adapt = ["relax"]`).
 /// - [`optimum`](Problem::optimum) is COCO's best value (the inner best value times the
 ///   factor) and [`optimum_location`](Problem::optimum_location) COCO's best parameter
 ///   (the inner optimum moved to the nearest grid point).
@@ -157,7 +159,17 @@ impl MixintProblem {
                 params.function, params.instance
             ),
             factor: SCALING[params.function as usize - 1],
-            bounds: Bounds::new(lower, upper)?,
+            bounds: Bounds::new(lower, upper)?.with_domains(
+                (0..dim)
+                    .map(|j| {
+                        if j < integers {
+                            optbench_core::Domain::Integer
+                        } else {
+                            optbench_core::Domain::Continuous
+                        }
+                    })
+                    .collect(),
+            )?,
             inner,
             grids,
             xopt,

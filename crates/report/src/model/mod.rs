@@ -42,6 +42,10 @@ pub(crate) struct Report {
     /// The runs of the experiment's grid missing from the results (absent when none is).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) partial: Option<crate::partial::Partial>,
+    /// The scores and adaptations of problems of other forms (absent when no record has
+    /// a `form`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) forms: Option<crate::forms::Forms>,
     /// The comparisons. Serialised flat (the view's fields at the top level) when the
     /// experiment has no views, else as `views: [{view, summary}]`.
     #[serde(flatten)]
