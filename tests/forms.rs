@@ -280,7 +280,7 @@ fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
     for (problem, missing) in [
         ("disk", "constraints"),
         ("noisy_sphere", "noise"),
-        ("lattice", "integer variables, categorical variables"),
+        ("lattice", "categorical variables"),
     ] {
         let text = format!(
             "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"{problem}\"\n\
@@ -297,7 +297,7 @@ fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
     }
     // Constraints have no adaptation; noise and integers do, and the message says so.
     let e = experiment(
-        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"de\"\n",
+        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"pso\"\n",
         dir.path(),
     )
     .unwrap_err()
@@ -338,5 +338,68 @@ fn an_adaptation_asked_for_is_recorded() {
         } else {
             assert!(r.form.is_none());
         }
+    }
+}
+
+/// The registry's optimisers that claim `word` (`optbench list`'s "serves"), but random
+/// search, the baseline that reads no value.
+fn claiming(word: &str) -> Vec<String> {
+    registry()
+        .optimizers()
+        .into_iter()
+        .filter(|o| o.id != "random" && o.id != "liar" && o.serves.iter().any(|s| s == word))
+        .map(|o| o.id)
+        .collect()
+}
+
+#[test]
+fn every_optimizer_claiming_integers_asks_integers_and_finds_the_lattice_optimum() {
+    let claim = claiming("integer");
+    assert!(claim.contains(&"de".to_owned()), "{claim:?}");
+    for id in claim {
+        let dir = tempfile::tempdir().unwrap();
+        let s = run(
+            &format!(
+                "repetitions = 2\n[budget]\nevaluations = 1500\n[[problems]]\nid = \
+                 \"integers\"\n[[optimizers]]\nid = \"{id}\"\n"
+            ),
+            dir.path(),
+        );
+        for r in &s.records {
+            // The runner fails a run whose ask breaks the claim.
+            assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
+            assert_eq!(r.best_x, [2.0, 2.0, 2.0], "{id}");
+            assert!((r.best_f.unwrap() - 0.27).abs() < 1e-12, "{id}");
+        }
+    }
+}
+
+#[test]
+fn every_optimizer_claiming_constraints_reads_them() {
+    // On `disk` the unconstrained minimum (the origin) is infeasible; an optimiser that
+    // never read the constraints would crowd there. One that reads them reaches the
+    // feasible minimum 0.5 far closer than random search does.
+    let median_gap = |id: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let s = run(
+            &format!(
+                "repetitions = 3\n[budget]\nevaluations = 3000\n[[problems]]\nid = \
+                 \"disk\"\n[[optimizers]]\nid = \"{id}\"\n"
+            ),
+            dir.path(),
+        );
+        let mut gaps: Vec<f64> = s.records.iter().map(|r| r.best_f.unwrap() - 0.5).collect();
+        gaps.sort_by(f64::total_cmp);
+        gaps[1]
+    };
+    let random = median_gap("random");
+    let claim = claiming("constraints");
+    assert!(claim.contains(&"de".to_owned()), "{claim:?}");
+    for id in claim {
+        let gap = median_gap(&id);
+        assert!(
+            gap < random / 100.0 && gap < 1e-4,
+            "{id}: {gap} against random's {random}"
+        );
     }
 }

@@ -110,6 +110,12 @@ impl FullEvaluator {
             } else {
                 f64::INFINITY
             });
+            // What an optimiser is told is finite or `+inf`, as on the scalar path.
+            for v in &mut self.point.objectives {
+                if !v.is_finite() {
+                    *v = f64::INFINITY;
+                }
+            }
             self.evaluations
                 .push(&self.point.objectives, &self.point.constraints);
         }

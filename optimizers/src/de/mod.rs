@@ -37,6 +37,20 @@
 //! - Ties: a trial not worse than its target replaces it (SciPy's `<=`); the best member
 //!   is the first minimum.
 //! - A point is capped at `upper` against rounding in `lower + t (upper - lower)`.
+//!
+//! # Integer variables and constraints ([`Optimizer::capabilities`])
+//! - An integer variable is SciPy's `integrality`: its unit coordinate spans
+//!   `[lower - 1/2, upper + 1/2]` and the point holds the nearest integer, so every
+//!   asked value is integral and each integer of the bounds is equally likely. A
+//!   categorical variable is not served (DE's differences assume an order).
+//! - Constraints by Lampinen's feasibility rules, as SciPy's `_accept_trial` with
+//!   `NonlinearConstraint`: a feasible trial beats an infeasible target; two feasible
+//!   points compare values; an infeasible trial replaces its target only when none of its
+//!   constraint violations `max(0, g_i)` exceeds the target's. The best member (slot 0) is
+//!   the best feasible one, or without one the least violating (total violation). Unlike
+//!   SciPy, every point's objective is evaluated (the framework evaluates a point's
+//!   objectives and constraints together), and an infeasible point keeps its objective
+//!   value in place of SciPy's `inf`, which no rule reads.
 
 mod params;
 mod run;
@@ -45,7 +59,7 @@ pub use params::{DeParams, Init, MAX_DE_POPSIZE, Strategy, Updating};
 pub use run::DeRun;
 
 use optbench_core::limits::{RunLimits, StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Result, Rng, Search};
 
 /// A checked DE configuration; built by [`DeParams::check`].
 ///
@@ -106,6 +120,13 @@ impl De {
 impl Optimizer for De {
     fn id(&self) -> &str {
         "de"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: true,
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))

@@ -2,12 +2,31 @@
 
 use super::params::{DeParams, Init, Strategy, Updating};
 use optbench_core::limits::try_with_capacity;
-use optbench_core::{Batch, Bounds, Rng, Search};
+use optbench_core::{Batch, Bounds, Domain, Evaluations, Rng, Search};
 use rand::Rng as _;
 
-/// `lower_j + t (upper_j - lower_j)`, capped at `upper_j` against rounding.
+/// `lower_j + t (upper_j - lower_j)`, capped at `upper_j` against rounding. An integer
+/// variable is SciPy's (`integrality`): `t` spans `[lower_j - 1/2, upper_j + 1/2]`,
+/// rounded to the nearest integer (ties away from zero, where NumPy's `round` takes the
+/// even one: a set of `t` of measure zero) and kept in the bounds, so each integer has
+/// an equal share of `t`.
 fn to_box(bounds: &Bounds, j: usize, t: f64) -> f64 {
-    bounds.from_unit(j, t).min(bounds.upper()[j])
+    let (lo, hi) = (bounds.lower()[j], bounds.upper()[j]);
+    match bounds.domain(j) {
+        Domain::Continuous => bounds.from_unit(j, t).min(hi),
+        Domain::Integer | Domain::Categorical(_) => {
+            (lo - 0.5 + t * (hi - lo + 1.0)).round().clamp(lo, hi)
+        }
+    }
+}
+
+/// The violation of each constraint value of `g`: `max(0, g_i)`, NaN as `+inf`
+/// (SciPy's `_constraint_violation_fn`).
+fn violations(g: &[f64], out: &mut Vec<f64>) {
+    out.extend(
+        g.iter()
+            .map(|&v| if v.is_nan() { f64::INFINITY } else { v.max(0.0) }),
+    );
 }
 
 /// Appends the rows of unit coordinates `rows`, mapped to the box (the batch's room for
@@ -46,6 +65,12 @@ pub struct DeRun {
     scale: f64,
     generation: u64,
     samples: [usize; 5],
+    /// Constraints per point (0: none told, the unconstrained rules).
+    constraints: usize,
+    /// `np × constraints` violations of the members ([`violations`]).
+    cv: Vec<f64>,
+    /// The violations of the last told points.
+    trial_cv: Vec<f64>,
 }
 
 impl DeRun {
@@ -73,6 +98,9 @@ impl DeRun {
             scale: p.mutation[0],
             generation: 0,
             samples: [0; 5],
+            constraints: 0,
+            cv: Vec::new(),
+            trial_cv: Vec::new(),
             p,
         })
     }
@@ -177,21 +205,49 @@ impl DeRun {
         }
     }
 
+    /// Whether member `i` is feasible (always, without constraints).
+    fn feasible(&self, i: usize) -> bool {
+        let k = self.constraints;
+        self.cv[i * k..(i + 1) * k].iter().all(|&v| v == 0.0)
+    }
+
     /// Swaps the best member into row 0 (SciPy `_promote_lowest_energy`: the first
-    /// minimum).
+    /// minimum; with constraints, of the feasible members, or without one the member of
+    /// the least total violation).
     fn promote_lowest(&mut self) {
-        let l = (1..self.np).fold(0, |l, i| {
-            if self.energy[i] < self.energy[l] {
-                i
-            } else {
-                l
+        let l = if self.constraints == 0 {
+            (1..self.np).fold(0, |l, i| {
+                if self.energy[i] < self.energy[l] {
+                    i
+                } else {
+                    l
+                }
+            })
+        } else {
+            let k = self.constraints;
+            let total = |i: usize| self.cv[i * k..(i + 1) * k].iter().sum::<f64>();
+            let feasible: Vec<usize> = (0..self.np).filter(|&i| self.feasible(i)).collect();
+            match feasible.first() {
+                Some(&first) => feasible.iter().fold(first, |l, &i| {
+                    if self.energy[i] < self.energy[l] {
+                        i
+                    } else {
+                        l
+                    }
+                }),
+                None => (1..self.np).fold(0, |l, i| if total(i) < total(l) { i } else { l }),
             }
-        });
+        };
         if l != 0 {
             self.energy.swap(0, l);
             let d = self.bounds.dim();
             let (head, tail) = self.pop.split_at_mut(l * d);
             head[..d].swap_with_slice(&mut tail[..d]);
+            let k = self.constraints;
+            if k > 0 {
+                let (head, tail) = self.cv.split_at_mut(l * k);
+                head[..k].swap_with_slice(&mut tail[..k]);
+            }
         }
     }
 
@@ -206,16 +262,55 @@ impl DeRun {
         self.generation += 1;
     }
 
-    /// Puts trial `row` into slot `target` if its value is not worse (SciPy accepts ties).
+    /// Puts trial `row` into slot `target` if its value is not worse (SciPy accepts ties);
+    /// with constraints, by Lampinen's feasibility rules as SciPy's `_accept_trial`: a
+    /// feasible trial beats an infeasible target, two feasible ones compare values, and an
+    /// infeasible trial wins only if no constraint of it is violated more than the
+    /// target's.
     fn accept(&mut self, target: usize, row: usize, value: f64) -> bool {
-        if value > self.energy[target] {
+        let k = self.constraints;
+        let better = if k == 0 {
+            value <= self.energy[target]
+        } else {
+            let trial = &self.trial_cv[row * k..(row + 1) * k];
+            let orig = &self.cv[target * k..(target + 1) * k];
+            let (tf, of) = (trial.iter().all(|&v| v == 0.0), self.feasible(target));
+            match (tf, of) {
+                (true, true) => value <= self.energy[target],
+                (true, false) => true,
+                (false, _) => trial.iter().zip(orig).all(|(t, o)| t <= o),
+            }
+        };
+        if !better {
             return false;
         }
         let d = self.bounds.dim();
         self.energy[target] = value;
         self.pop[target * d..(target + 1) * d]
             .copy_from_slice(&self.trials[row * d..(row + 1) * d]);
+        if k > 0 {
+            self.cv[target * k..(target + 1) * k]
+                .copy_from_slice(&self.trial_cv[row * k..(row + 1) * k]);
+        }
         true
+    }
+
+    /// Whether trial 0 of an immediate update is the new best: not worse than the best
+    /// member by the same rules.
+    fn beats_best(&self, value: f64) -> bool {
+        if self.constraints == 0 {
+            return value <= self.energy[0];
+        }
+        let k = self.constraints;
+        let trial = &self.trial_cv[..k];
+        match (trial.iter().all(|&v| v == 0.0), self.feasible(0)) {
+            (true, true) => value <= self.energy[0],
+            (true, false) => true,
+            (false, true) => false,
+            (false, false) => {
+                trial.iter().sum::<f64>() <= self.cv[..k].iter().sum::<f64>()
+            }
+        }
     }
 }
 
@@ -254,12 +349,14 @@ impl Search for DeRun {
             Pending::Initial => {
                 self.energy.clear();
                 self.energy.extend_from_slice(values);
+                std::mem::swap(&mut self.cv, &mut self.trial_cv);
                 self.promote_lowest();
             }
             Pending::Trials => match self.p.updating {
                 Updating::Immediate => {
                     let c = self.candidate;
-                    if self.accept(c, 0, values[0]) && values[0] <= self.energy[0] {
+                    let best = self.beats_best(values[0]);
+                    if self.accept(c, 0, values[0]) && best {
                         self.promote_lowest();
                     }
                     self.candidate = (c + 1) % self.np;
@@ -272,5 +369,25 @@ impl Search for DeRun {
                 }
             },
         }
+    }
+
+    /// The objective values, and with constraints each point's violations, which the
+    /// selection reads by the feasibility rules ([`DeRun::accept`]).
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        rng: &mut Rng,
+    ) -> optbench_core::Result<()> {
+        self.constraints = evaluations.form().constraints;
+        self.trial_cv.clear();
+        let mut values = Vec::with_capacity(evaluations.len());
+        for i in 0..evaluations.len() {
+            let v = evaluations.objectives(i)[0];
+            values.push(if v.is_finite() { v } else { f64::INFINITY });
+            violations(evaluations.constraints(i), &mut self.trial_cv);
+        }
+        self.tell(batch, &values, rng);
+        Ok(())
     }
 }
