@@ -13,7 +13,9 @@
 
 use optbench_problems::robot;
 use optbench_report::analysis::ProblemAnalysis;
-use optbench_report::{Block, Section, SectionInput, SectionOutput, Table, ViewInput};
+use optbench_report::{
+    Block, Cell, FigureRef, Mark, Section, SectionInput, SectionOutput, Table, Tone, ViewInput,
+};
 use optbench_stats as stats;
 use optbench_store::record::{RunRecord, Status};
 use optbench_store::validation::{Outcome, ValidationSet};
@@ -52,6 +54,16 @@ impl Verdict {
             Verdict::HoldsOnlyWhen => "holds only when",
             Verdict::DoesNotHold => "does not hold",
             Verdict::NotTested => "not tested",
+        }
+    }
+
+    /// How the verdict reads at a glance (its colour in report.html).
+    fn tone(self) -> Tone {
+        match self {
+            Verdict::Holds => Tone::Good,
+            Verdict::HoldsOnlyWhen => Tone::Mixed,
+            Verdict::DoesNotHold => Tone::Bad,
+            Verdict::NotTested => Tone::Open,
         }
     }
 
@@ -128,9 +140,9 @@ impl Claim {
 }
 
 impl Claim {
-    /// The three-way verdicts of its cases, counted: `"2 equivalent, 1 better"` (empty
-    /// when its cases have none).
-    fn comparisons(&self) -> String {
+    /// The three-way verdicts of its cases, counted, each toned: `"1 better"`,
+    /// `"2 equivalent"` (none when its cases have none).
+    fn comparisons(&self) -> Vec<Mark> {
         [
             stats::Verdict::Better,
             stats::Verdict::Equivalent,
@@ -144,10 +156,9 @@ impl Claim {
                 .iter()
                 .filter(|c| c.comparison == Some(*v))
                 .count();
-            (n > 0).then(|| format!("{n} {}", v.as_str()))
+            (n > 0).then(|| Mark::new(format!("{n} {}", v.as_str()), Tone::of(*v)))
         })
-        .collect::<Vec<_>>()
-        .join(", ")
+        .collect()
     }
 }
 
@@ -179,7 +190,7 @@ impl Section for PaperClaims {
             input.settings.rope,
         );
         SectionOutput {
-            blocks: claims.blocks(),
+            blocks: claims.blocks(input.views.first().map_or("", |v| v.name)),
             model: serde_json::to_value(&claims).ok(),
         }
     }
@@ -718,22 +729,14 @@ fn pct(x: f64) -> String {
 }
 
 impl Claims {
-    /// The report section "The paper's claims against this run".
-    pub(crate) fn blocks(&self) -> Vec<Block> {
+    /// The report section "The paper's claims against this run": the verdicts first (a
+    /// table, then the best paths of the first view), how they are judged after.
+    pub(crate) fn blocks(&self, first_view: &str) -> Vec<Block> {
         let mut out = vec![
             Block::Heading(2, "The paper's claims against this run".into()),
             Block::Para(
-                "Each claim of the paper (PAPER.md section 8) with its verdict, computed from this \
-                 run's records and stored validation: \"holds\" when every case tested holds, \
-                 \"holds only when\" names the cases where it does, \"not tested\" when the run \
-                 holds no data for it. \"Lower\" and \"faster\" need a three-way verdict of \
-                 \"better\": COA's median beyond the margin below GA's (score (COA - GA) / \
-                 max(|COA|, |GA|) of the medians' precisions, or of the medians without a known \
-                 optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
-                 A12 > 0.5 (the probability that a COA run ends lower); within the margin the \
-                 two are \"equivalent\", whatever the p-value. \"Faster\" compares the \
-                 best-so-far at 10 % of the view's axis. Family: each view's pairs of one problem \
-                 (Holm); the early comparison is uncorrected."
+                "The paper's four claims (PAPER.md section 8), each judged on this run's records and \
+                 stored validation; how, and every case's numbers, below the figure."
                     .into(),
             ),
         ];
@@ -744,12 +747,27 @@ impl Claims {
         for c in &self.claims {
             t.push(vec![
                 c.statement.into(),
-                c.verdict.text().into(),
-                c.comparisons().into(),
+                Cell::Verdicts(vec![Mark::new(c.verdict.text(), c.verdict.tone())]),
+                Cell::Verdicts(c.comparisons()),
                 c.condition.clone().unwrap_or_default().into(),
             ]);
         }
         out.push(Block::Table(t));
+        out.push(Block::Figure(FigureRef::BestPoints {
+            view: first_view.to_owned(),
+        }));
+        out.push(Block::Para(
+            "\"holds\" when every case tested holds, \"holds only when\" names the cases where it \
+             does, \"not tested\" when the run holds no data for it. \"Lower\" and \"faster\" need \
+             a three-way verdict of \"better\": COA's median beyond the margin below GA's (score \
+             (COA - GA) / max(|COA|, |GA|) of the medians' precisions, or of the medians without a \
+             known optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
+             A12 > 0.5 (the probability that a COA run ends lower); within the margin the two are \
+             \"equivalent\", whatever the p-value; \"worse\" the same the other way, \"undecided\" \
+             otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family: \
+             each view's pairs of one problem (Holm); the early comparison is uncorrected."
+                .into(),
+        ));
         for c in &self.claims {
             out.push(Block::Heading(
                 3,

@@ -13,6 +13,75 @@ pub enum Cell {
     Num(f64),
     /// A count.
     Int(u64),
+    /// Verdicts, each a word with its [`Tone`] (report.html colours them; elsewhere the
+    /// words, joined by `, `).
+    Verdicts(Vec<Mark>),
+}
+
+/// How a verdict reads at a glance: report.html gives each tone its colour (the word
+/// always says it too).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tone {
+    /// In favour ("better", "holds").
+    Good,
+    /// In favour in some cases only ("holds only when").
+    Mixed,
+    /// No difference beyond the margin ("equivalent").
+    Equivalent,
+    /// Against ("worse", "does not hold").
+    Bad,
+    /// Not decided or not tested.
+    Open,
+}
+
+impl Tone {
+    /// The CSS class of report.html (`v-good`, `v-mixed`, `v-equivalent`, `v-bad`,
+    /// `v-open`).
+    pub fn class(self) -> &'static str {
+        match self {
+            Tone::Good => "v-good",
+            Tone::Mixed => "v-mixed",
+            Tone::Equivalent => "v-equivalent",
+            Tone::Bad => "v-bad",
+            Tone::Open => "v-open",
+        }
+    }
+
+    /// The tone of a three-way verdict of the first of a pair.
+    pub fn of(v: optbench_stats::Verdict) -> Self {
+        match v {
+            optbench_stats::Verdict::Better => Tone::Good,
+            optbench_stats::Verdict::Equivalent => Tone::Equivalent,
+            optbench_stats::Verdict::Worse => Tone::Bad,
+            optbench_stats::Verdict::Undecided => Tone::Open,
+        }
+    }
+}
+
+/// One verdict of a [`Cell::Verdicts`]: its words and tone.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Mark {
+    /// The words ("better", "2 equivalent").
+    pub text: String,
+    /// How it reads.
+    pub tone: Tone,
+}
+
+impl Mark {
+    /// A mark.
+    pub fn new(text: impl Into<String>, tone: Tone) -> Self {
+        Mark {
+            text: text.into(),
+            tone,
+        }
+    }
+}
+
+impl From<optbench_stats::Verdict> for Cell {
+    /// The three-way verdict as its word, toned.
+    fn from(v: optbench_stats::Verdict) -> Self {
+        Cell::Verdicts(vec![Mark::new(v.as_str(), Tone::of(v))])
+    }
 }
 
 impl Cell {
@@ -22,7 +91,13 @@ impl Cell {
             Cell::Text(s) => s.clone(),
             Cell::Num(x) => short(*x),
             Cell::Int(i) => i.to_string(),
+            Cell::Verdicts(_) => self.csv(),
         }
+    }
+
+    /// Whether the cell holds a number (report.html aligns numbers right, text left).
+    pub fn is_number(&self) -> bool {
+        matches!(self, Cell::Num(_) | Cell::Int(_))
     }
 
     /// The cell in a CSV file.
@@ -31,6 +106,11 @@ impl Cell {
             Cell::Text(s) => s.clone(),
             Cell::Num(x) => num(*x),
             Cell::Int(i) => i.to_string(),
+            Cell::Verdicts(marks) => marks
+                .iter()
+                .map(|m| m.text.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
         }
     }
 }
@@ -123,6 +203,24 @@ pub enum Block {
     Table(Table),
     /// A chart, as data: drawn once when the document is assembled.
     Chart(Chart),
+    /// One of the report's own figures, placed by a section (a plugin section brings
+    /// text and tables; with this it shows a figure the report draws from its data). The
+    /// report turns it into a [`Block::Chart`], or into nothing when it has no such
+    /// figure, before any output reads the blocks.
+    Figure(FigureRef),
+}
+
+/// A figure of the report's own, named by what it shows (see [`Block::Figure`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum FigureRef {
+    /// The best point of each optimiser on every problem of the view (empty name: the
+    /// report's only view), drawn by the problem, one panel per problem side by side
+    /// (for paths: the best path of each optimiser in each scenario).
+    BestPoints {
+        /// The view's name.
+        view: String,
+    },
 }
 
 /// A chart of the report: its caption, its file and what to draw (built by the report's
@@ -189,6 +287,8 @@ impl Document {
                     doc.blocks.push(Block::Para(format!("*{msg}*")));
                     doc.warnings.push(msg);
                 }
+                // Placed by the report before drawing; one left over shows nothing.
+                (Block::Figure(_), _) => {}
                 (other, _) => doc.blocks.push(other),
             }
         }

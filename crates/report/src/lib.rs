@@ -58,7 +58,7 @@ mod suite_ecdf;
 mod text;
 mod views;
 
-pub use doc::{Block, Cell, Chart, Document, Table};
+pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
 pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
@@ -267,6 +267,7 @@ pub fn render(
         let at = blocks.len().min(1);
         blocks.splice(at..at, partial::blocks(p));
     }
+    let mut blocks = sections::place_figures(blocks, &models);
     sections::files(&mut blocks, settings);
     environment::section(&mut blocks, &provenance);
 

@@ -80,9 +80,11 @@ const LEGEND_WIDTH: u32 = 270;
 /// One legend entry: label, colour, and whether the shape is filled (else a line).
 type LegendEntry = (String, RGBColor, bool);
 
-/// Draws an overlay with equal scales on both axes (circles stay round), the legend in a
-/// column right of the plot, outside the scene.
-pub(crate) fn figure(o: &Overlay) -> ChartResult {
+/// The axes of an overlay's scene in a plot of `plot` pixels across (the canvas less the
+/// y labels and margins, 72 + 2 * 14): both on one scale, the height following the
+/// scene's aspect within [240, 900] pixels (`max_h` at most), a scene outside that range
+/// widened around its centre. Returns the axes and the plot's height in pixels.
+fn scene_axes(o: &Overlay, plot: u32, max_h: f64) -> ChartResult<(Axis, Axis, f64)> {
     let ((x0, x1), (y0, y1)) = o.extent;
     if !(x1 > x0 && y1 > y0 && [x0, x1, y0, y1].iter().all(|v| v.is_finite())) {
         return Err(format!(
@@ -90,47 +92,117 @@ pub(crate) fn figure(o: &Overlay) -> ChartResult {
             o.extent
         ));
     }
-    // The plot area is the canvas less the y labels and margins across (72 + 2 * 14) and
-    // the caption, margins and x labels down (96); its height follows the scene's aspect
-    // within [240, 900] pixels, and a scene outside that range is widened around its
-    // centre so both axes keep one scale.
-    let plot = 640u32;
     let plot_w = f64::from(plot - 100);
-    let plot_h = (plot_w * (y1 - y0) / (x1 - x0)).clamp(240.0, 900.0);
+    let plot_h = (plot_w * (y1 - y0) / (x1 - x0)).clamp(240.0, max_h);
     let scale = ((x1 - x0) / plot_w).max((y1 - y0) / plot_h);
     let widen = |lo: f64, hi: f64, px: f64| {
         let (mid, half) = (0.5 * (lo + hi), 0.5 * scale * px);
         (mid - half, mid + half)
     };
     let ((x0, x1), (y0, y1)) = (widen(x0, x1, plot_w), widen(y0, y1, plot_h));
-    let height = plot_h.round() as u32 + 96;
-    let x = Axis::new(x0, x1, Scale::Linear, &o.axes.0);
-    let y = Axis::new(y0, y1, Scale::Linear, &o.axes.1);
-    svg((plot + LEGEND_WIDTH, height), |root| {
-        let (left, right) = root.split_horizontally(plot);
-        let mut entries: Vec<LegendEntry> = Vec::new();
-        cartesian!(&left, o.title.as_str(), &x, &y, |chart| {
-            let grey = RGBColor(110, 110, 110);
-            for s in &o.background {
-                draw_shape(&mut chart, s, grey)?;
-                if !entries.iter().any(|e| e.0 == label_of(s)) {
-                    entries.push((label_of(s).to_owned(), grey, is_filled(s)));
-                }
+    Ok((
+        Axis::new(x0, x1, Scale::Linear, &o.axes.0),
+        Axis::new(y0, y1, Scale::Linear, &o.axes.1),
+        plot_h,
+    ))
+}
+
+/// Draws the scene of `o` titled `title` into `area` on the axes `x`, `y`: background in
+/// grey, each layer in the colour `colour_of` gives its name; adds the legend entries it
+/// drew and does not hold yet to `entries`.
+fn draw_scene<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    (o, title): (&Overlay, &str),
+    (x, y): (&Axis, &Axis),
+    colour_of: &dyn Fn(usize, &str) -> RGBColor,
+    entries: &mut Vec<LegendEntry>,
+) -> ChartResult<()> {
+    cartesian!(area, title, x, y, |chart| {
+        let grey = RGBColor(110, 110, 110);
+        for s in &o.background {
+            draw_shape(&mut chart, s, grey)?;
+            if !entries.iter().any(|e| e.0 == label_of(s)) {
+                entries.push((label_of(s).to_owned(), grey, is_filled(s)));
             }
-            for (i, (name, shapes)) in o.layers.iter().enumerate() {
-                let c = colour(i);
-                for (k, s) in shapes.iter().enumerate() {
-                    draw_shape(&mut chart, s, c)?;
-                    let label = if shapes.len() == 1 || k == 0 {
-                        name.clone()
-                    } else {
-                        format!("{name}: {}", label_of(s))
-                    };
+        }
+        for (i, (name, shapes)) in o.layers.iter().enumerate() {
+            let c = colour_of(i, name);
+            for (k, s) in shapes.iter().enumerate() {
+                draw_shape(&mut chart, s, c)?;
+                let label = if shapes.len() == 1 || k == 0 {
+                    name.clone()
+                } else {
+                    format!("{name}: {}", label_of(s))
+                };
+                if !entries.iter().any(|e| e.0 == label) {
                     entries.push((label, c, is_filled(s)));
                 }
             }
-            ChartResult::Ok(())
-        })?;
+        }
+        ChartResult::Ok(())
+    })
+}
+
+/// Draws an overlay with equal scales on both axes (circles stay round), the legend in a
+/// column right of the plot, outside the scene.
+pub(crate) fn figure(o: &Overlay) -> ChartResult {
+    // The plot area is the canvas less the y labels and margins across and the caption,
+    // margins and x labels down (96).
+    let plot = 640u32;
+    let (x, y, plot_h) = scene_axes(o, plot, 900.0)?;
+    let height = plot_h.round() as u32 + 96;
+    svg((plot + LEGEND_WIDTH, height), |root| {
+        let (left, right) = root.split_horizontally(plot);
+        let mut entries: Vec<LegendEntry> = Vec::new();
+        draw_scene(
+            &left,
+            (o, o.title.as_str()),
+            (&x, &y),
+            &|i, _| colour(i),
+            &mut entries,
+        )?;
+        legend_column(&right, &entries, 14 + 18 + 14)
+    })
+}
+
+/// Width in pixels of one scene of [`figure_row`].
+const ROW_PLOT: u32 = 420;
+
+/// Several overlays side by side under one `title`, each with its own caption (its
+/// problem) and equal scales, one legend column right of them: an optimiser has the same
+/// colour in every scene (by first appearance), a background shape one legend entry.
+pub(crate) fn figure_row(title: &str, scenes: &[(String, Overlay)]) -> ChartResult {
+    if scenes.is_empty() {
+        return Err("no figure to draw".into());
+    }
+    let axes = scenes
+        .iter()
+        .map(|(_, o)| scene_axes(o, ROW_PLOT, 420.0))
+        .collect::<ChartResult<Vec<_>>>()?;
+    let plot_h = axes.iter().map(|a| a.2).fold(0.0, f64::max);
+    let title_h = 34u32;
+    let height = plot_h.round() as u32 + 96 + title_h;
+    let n = u32::try_from(scenes.len()).map_err(super::err)?;
+    let mut names: Vec<&str> = Vec::new();
+    for (_, o) in scenes {
+        for (name, _) in &o.layers {
+            if !names.contains(&name.as_str()) {
+                names.push(name);
+            }
+        }
+    }
+    let colour_of = |_: usize, name: &str| colour(names.iter().position(|n| *n == name).unwrap_or(0));
+    svg((ROW_PLOT * n + LEGEND_WIDTH, height), |root| {
+        let body = root.titled(title, (super::FONT, 18)).map_err(super::err)?;
+        let (left, right) = body.split_horizontally(ROW_PLOT * n);
+        let mut entries: Vec<LegendEntry> = Vec::new();
+        for (area, ((caption, o), (x, y, _))) in left
+            .split_evenly((1, scenes.len()))
+            .iter()
+            .zip(scenes.iter().zip(&axes))
+        {
+            draw_scene(area, (o, caption), (x, y), &colour_of, &mut entries)?;
+        }
         legend_column(&right, &entries, 14 + 18 + 14)
     })
 }

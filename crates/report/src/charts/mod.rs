@@ -18,7 +18,7 @@ pub(crate) use boxplot::{BoxData, box_plot};
 pub(crate) use cd::{cd_diagram, nemenyi_groups};
 pub(crate) use convergence::{Band, convergence};
 pub(crate) use ecdf::{Curve, ecdf};
-pub(crate) use figure::{figure, overlay};
+pub(crate) use figure::{Overlay, figure, figure_row, overlay};
 pub(crate) use lines::{Line, lines};
 pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};
 pub(crate) use simplex::simplex;

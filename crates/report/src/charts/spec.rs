@@ -4,7 +4,7 @@
 use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
-    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure,
+    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure, figure_row,
     lines, simplex,
 };
 
@@ -77,6 +77,13 @@ pub(crate) enum ChartSpec {
     },
     /// A problem's figure, several best points overlaid ([`figure`]).
     Figure(Overlay),
+    /// Several problems' figures side by side, each captioned ([`figure_row`]).
+    FigureRow {
+        /// Title.
+        title: String,
+        /// `(caption, overlay)` of each scene, left to right.
+        scenes: Vec<(String, Overlay)>,
+    },
     /// Stacked panels on one time axis ([`panels`]).
     Panels {
         /// Title.
@@ -125,6 +132,7 @@ impl ChartSpec {
                 data,
             } => lines(title, x_label, y_label, *log_y, data),
             ChartSpec::Figure(o) => figure(o),
+            ChartSpec::FigureRow { title, scenes } => figure_row(title, scenes),
             ChartSpec::Panels {
                 title,
                 x_label,

@@ -2,7 +2,7 @@
 //! resources; tables sortable by a click on a header).
 
 use super::{Context, Output};
-use crate::doc::{Block, Document};
+use crate::doc::{Block, Cell, Document, Table};
 use optbench_store::Result;
 use std::path::PathBuf;
 
@@ -59,10 +59,19 @@ const SCRIPT: &str = r#"document.querySelectorAll("table").forEach(function (tab
 });
 document.body.dataset.ready = "1";"#;
 
-const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;\
-line-height:1.45;color:#222}table{border-collapse:collapse;margin:0.5em 0 0.2em}\
-th,td{border:1px solid #bbb;padding:2px 8px;text-align:right}th{background:#eee;cursor:pointer}\
-td:first-child,td:nth-child(2){text-align:left}figure{margin:1em 0}figcaption{font-style:italic}\
+/// The page's style: at most the window's width (a wide table scrolls in its own box,
+/// a chart shrinks to the column), text left-aligned and numbers right-aligned, and a
+/// colour per verdict tone ([`crate::doc::Tone::class`]) beside its word.
+const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:1em auto;padding:0 1em;\
+line-height:1.45;color:#222;overflow-wrap:break-word}h1{font-size:1.6em;margin:0.4em 0}\
+.wide{max-width:100%;overflow-x:auto}table{border-collapse:collapse;margin:0.5em 0 0.2em}\
+th,td{border:1px solid #bbb;padding:2px 8px;text-align:left;vertical-align:top}\
+th{background:#eee;cursor:pointer}th.num,td.num{text-align:right;font-variant-numeric:tabular-nums}\
+.v{display:inline-block;padding:0 6px;margin:1px 0;border-radius:3px;white-space:nowrap}\
+.v-good{background:#c9ecc9;color:#124d12}.v-mixed{background:#fbe3b0;color:#5c3d00}\
+.v-equivalent{background:#cfe0f7;color:#12345c}.v-bad{background:#f6c6c6;color:#6b1010}\
+.v-open{background:#e4e4e4;color:#444}figure{margin:1em 0;max-width:100%}\
+figure svg{max-width:100%;height:auto}figcaption{font-style:italic}\
 code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}";
 
 /// A self-contained HTML page of a document: charts inline, no external resources.
@@ -87,24 +96,7 @@ pub(crate) fn html(doc: &Document) -> String {
                 }
                 out.push_str("</ul>\n");
             }
-            Block::Table(t) => {
-                out.push_str("<table>\n<thead><tr>");
-                for h in &t.headers {
-                    out.push_str(&format!("<th>{}</th>", esc(h)));
-                }
-                out.push_str("</tr></thead>\n<tbody>\n");
-                for row in &t.rows {
-                    out.push_str("<tr>");
-                    for c in row {
-                        out.push_str(&format!("<td>{}</td>", esc(&c.display())));
-                    }
-                    out.push_str("</tr>\n");
-                }
-                out.push_str(&format!(
-                    "</tbody>\n</table>\n<p class=\"csv\"><a href=\"tables/{0}.csv\">tables/{0}.csv</a></p>\n",
-                    esc(&t.name)
-                ));
-            }
+            Block::Table(t) => table(&mut out, t),
             Block::Chart(c) => {
                 out.push_str(&format!(
                     "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
@@ -112,12 +104,62 @@ pub(crate) fn html(doc: &Document) -> String {
                     inline(&c.title)
                 ));
             }
+            // Placed as a chart before any output reads the blocks.
+            Block::Figure(_) => {}
         }
     }
     out.push_str(&format!(
         "<script>\n{SCRIPT}\n</script>\n</body>\n</html>\n"
     ));
     out
+}
+
+/// A table in its own scrolling box, each cell classed by kind: numbers `num`
+/// (right-aligned, as is the header of a column of numbers), verdicts `verdict` with one
+/// toned mark per verdict; text left-aligned.
+fn table(out: &mut String, t: &Table) {
+    let numeric = |col: usize| {
+        let mut cells = t.rows.iter().filter_map(|r| r.get(col));
+        cells.clone().any(Cell::is_number)
+            && cells.all(|c| c.is_number() || c.display().is_empty())
+    };
+    out.push_str("<div class=\"wide\">\n<table>\n<thead><tr>");
+    for (col, h) in t.headers.iter().enumerate() {
+        let class = if numeric(col) { " class=\"num\"" } else { "" };
+        out.push_str(&format!("<th{class}>{}</th>", esc(h)));
+    }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for row in &t.rows {
+        out.push_str("<tr>");
+        for c in row {
+            match c {
+                Cell::Verdicts(marks) => {
+                    out.push_str("<td class=\"verdict\">");
+                    let spans: Vec<String> = marks
+                        .iter()
+                        .map(|m| {
+                            format!(
+                                "<span class=\"v {}\">{}</span>",
+                                m.tone.class(),
+                                esc(&m.text)
+                            )
+                        })
+                        .collect();
+                    out.push_str(&spans.join(" "));
+                    out.push_str("</td>");
+                }
+                c if c.is_number() => {
+                    out.push_str(&format!("<td class=\"num\">{}</td>", esc(&c.display())));
+                }
+                c => out.push_str(&format!("<td>{}</td>", esc(&c.display()))),
+            }
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str(&format!(
+        "</tbody>\n</table>\n</div>\n<p class=\"csv\"><a href=\"tables/{0}.csv\">tables/{0}.csv</a></p>\n",
+        esc(&t.name)
+    ));
 }
 
 /// An SVG document without its `<?xml ...?>` line, for inlining in HTML.

@@ -69,6 +69,8 @@ pub(crate) fn markdown(blocks: &[Block]) -> String {
                 let title = esc(&c.title).replace('[', "\\[").replace(']', "\\]");
                 out.push_str(&format!("![{title}]({})\n\n*{title}*\n\n", c.file));
             }
+            // Placed as a chart before any output reads the blocks.
+            Block::Figure(_) => {}
         }
     }
     out

@@ -25,7 +25,7 @@ mod suite;
 mod sweeps;
 
 use super::charts::ChartSpec;
-use super::doc::{Block, Chart, Table};
+use super::doc::{Block, Chart, FigureRef, Table};
 use super::model::ViewModel;
 use super::settings::ReportSettings;
 use super::text::Slugs;
@@ -157,6 +157,27 @@ pub(crate) fn view(
     suite::section(&mut d, v);
     plugins::section(&mut d, v);
     d.blocks
+}
+
+/// The blocks with every [`Block::Figure`] turned into the chart it names, drawn from the
+/// model of its view (`views`), or dropped when the report has no such figure.
+pub(crate) fn place_figures(blocks: Vec<Block>, views: &[ViewModel]) -> Vec<Block> {
+    let mut slugs = Slugs::default();
+    blocks
+        .into_iter()
+        .filter_map(|b| match b {
+            Block::Figure(FigureRef::BestPoints { view }) => {
+                let v = views.iter().find(|m| m.view == view)?;
+                let stem = if view.is_empty() {
+                    slugs.make("best_points")
+                } else {
+                    slugs.make(&format!("best_points-{view}"))
+                };
+                figures::best_points(v, format!("charts/{stem}.svg"))
+            }
+            other => Some(other),
+        })
+        .collect()
 }
 
 /// The closing "Files" section.
