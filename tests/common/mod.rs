@@ -134,3 +134,46 @@ pub fn write_json_lines(path: &Path, lines: &[serde_json::Value]) {
     let text: String = lines.iter().map(|l| format!("{l}\n")).collect();
     std::fs::write(path, text).expect("write a JSON-lines file");
 }
+
+/// experiments/paper.toml made quick: 3 repetitions, 3,000 evaluations per run in the
+/// fair view, 10 iterations in the paper view, sweeps of 5 points; every problem,
+/// optimiser, view and `[report]` key as the file has them, and `report` (TOML lines)
+/// added to its `[report]` table. Panics when the file no longer has the lines it
+/// changes (so the copy cannot silently stop being reduced).
+pub fn reduced_paper(report: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("experiments/paper.toml");
+    let mut text = std::fs::read_to_string(&path).expect("read experiments/paper.toml");
+    for (from, to) in [
+        ("\nrepetitions = 30\n", "\nrepetitions = 3\n"),
+        ("\nevaluations = 76200\n", "\nevaluations = 3000\n"),
+        (
+            "budget = { evaluations = 1000000, iterations = 400 }",
+            "budget = { evaluations = 1000000, iterations = 10 }",
+        ),
+        ("\npoints = 201\n", "\npoints = 5\n"),
+        ("\n[report]\n", &format!("\n[report]\n{report}\n")),
+    ] {
+        assert!(text.contains(from), "experiments/paper.toml has no `{from}`");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// Runs [`reduced_paper`] with `report` into `dir/out` (2 threads, quiet) and returns
+/// that directory.
+pub fn run_reduced_paper(dir: &Path, report: &str) -> std::path::PathBuf {
+    let file = dir.join("paper-reduced.toml");
+    std::fs::write(&file, reduced_paper(report)).expect("write the experiment");
+    let out = dir.join("out");
+    let o = optbench(&[
+        "run",
+        file.to_str().expect("utf-8 path"),
+        "--out",
+        out.to_str().expect("utf-8 path"),
+        "--quiet",
+        "--threads",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    out
+}
