@@ -191,3 +191,20 @@ fn sweep_settings_name_the_key_and_what_is_allowed() {
     let e = error_of("id = \"random\"", &sweep("zoom = \"wide\""));
     assert!(e.contains("report.sweep.zoom"), "{e}");
 }
+
+#[test]
+fn holm_family_names_the_key_and_the_allowed_values() {
+    let e = error_of(
+        "id = \"random\"",
+        "id = \"random\"\n[report]\nholm_family = \"global\"",
+    );
+    assert!(
+        e.contains("report.holm_family") && e.contains("`problem` or `report`"),
+        "{e}"
+    );
+    let e = error_of(
+        "id = \"random\"",
+        "id = \"random\"\n[report]\nholm_family = 2",
+    );
+    assert!(e.contains("report.holm_family"), "{e}");
+}

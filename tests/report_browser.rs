@@ -191,10 +191,7 @@ fn the_paper_reports_first_screen_reads_at_a_glance() {
         "no figure above the fold: {m}"
     );
     // Text left, numbers right.
-    assert!(
-        ["left", "start"].contains(&text("claim_text_align")),
-        "{m}"
-    );
+    assert!(["left", "start"].contains(&text("claim_text_align")), "{m}");
     assert!(
         ["left", "start"].contains(&text("claim_header_align")),
         "{m}"

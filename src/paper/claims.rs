@@ -167,6 +167,9 @@ impl Claim {
 pub(crate) struct Claims {
     /// In the paper's order.
     pub(crate) claims: Vec<Claim>,
+    /// The family of the Holm correction of the final comparisons, in words.
+    #[serde(skip)]
+    pub(crate) family: String,
 }
 
 /// One comparison of the report (a view), as the claims read it.
@@ -221,12 +224,29 @@ pub(crate) fn compute(
     let primary = views.first();
     let scenarios = tracked(primary, validation);
     Claims {
+        family: family(views),
         claims: vec![
             convergence(views, alpha, rope),
             paths(primary),
             tracking(&scenarios),
             forces(&scenarios),
         ],
+    }
+}
+
+/// The family of the final comparisons' Holm correction, in words.
+fn family(views: &[ViewData<'_>]) -> String {
+    let report = views
+        .iter()
+        .flat_map(|v| &v.analysis.problems)
+        .find_map(|p| {
+            (p.family.scope == optbench_report::HolmFamily::Report).then_some(p.family.tests)
+        });
+    match report {
+        Some(n) => format!(
+            "Holm over all {n} pairwise tests of the report (`[report] holm_family = \"report\"`)"
+        ),
+        None => "Holm over each view's pairs of one problem".into(),
     }
 }
 
@@ -756,7 +776,7 @@ impl Claims {
         out.push(Block::Figure(FigureRef::BestPoints {
             view: first_view.to_owned(),
         }));
-        out.push(Block::Para(
+        out.push(Block::Para(format!(
             "\"holds\" when every case tested holds, \"holds only when\" names the cases where it \
              does, \"not tested\" when the run holds no data for it. \"Lower\" and \"faster\" need \
              a three-way verdict of \"better\": COA's median beyond the margin below GA's (score \
@@ -764,10 +784,10 @@ impl Claims {
              known optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
              A12 > 0.5 (the probability that a COA run ends lower); within the margin the two are \
              \"equivalent\", whatever the p-value; \"worse\" the same the other way, \"undecided\" \
-             otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family: \
-             each view's pairs of one problem (Holm); the early comparison is uncorrected."
-                .into(),
-        ));
+             otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family \
+             and correction of the final comparisons: {}; the early comparison is uncorrected.",
+            self.family
+        )));
         for c in &self.claims {
             out.push(Block::Heading(
                 3,

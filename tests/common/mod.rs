@@ -153,7 +153,10 @@ pub fn reduced_paper(report: &str) -> String {
         ("\npoints = 201\n", "\npoints = 5\n"),
         ("\n[report]\n", &format!("\n[report]\n{report}\n")),
     ] {
-        assert!(text.contains(from), "experiments/paper.toml has no `{from}`");
+        assert!(
+            text.contains(from),
+            "experiments/paper.toml has no `{from}`"
+        );
         text = text.replacen(from, to, 1);
     }
     text

@@ -3,7 +3,7 @@
 //! signed-rank and Bayesian signed-rank tests across problems, and performance and data
 //! profiles.
 
-use super::settings::ReportSettings;
+use super::settings::{HolmFamily, ReportSettings};
 use optbench_stats::{
     self as stats, BayesSignedRank, Ert, Friedman, PairwiseSignedRank, Profile, RankSum, Summary,
 };
@@ -94,6 +94,16 @@ pub struct Pair {
     pub runs_minimal: Option<usize>,
 }
 
+/// The family of Holm's correction a set of p-values was adjusted in
+/// ([`ReportSettings::holm_family`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Family {
+    /// Which tests form it.
+    pub scope: HolmFamily,
+    /// How many tests it has (the m of Holm's first step, alpha / m).
+    pub tests: usize,
+}
+
 /// The power the pairwise verdicts aim at (the rule of thumb 0.8).
 pub const TARGET_POWER: f64 = 0.8;
 
@@ -116,6 +126,8 @@ pub struct ProblemAnalysis<'a> {
     pub groups: Vec<Group<'a>>,
     /// Every pair of groups with ok runs.
     pub pairs: Vec<Pair>,
+    /// The family their Holm correction is over.
+    pub family: Family,
 }
 
 impl ProblemAnalysis<'_> {
@@ -187,6 +199,8 @@ pub struct Ranking {
     pub bayes: Vec<BayesPair>,
     /// The rope of `bayes` (the `[report]` key).
     pub rope: f64,
+    /// The family the Holm correction of `signed_rank` is over.
+    pub family: Family,
 }
 
 /// Monte Carlo samples of the Bayesian signed-rank test (up to [`BAYES_FULL_UP_TO`]
@@ -349,6 +363,10 @@ fn analyse_problem<'a>(
         })
         .collect();
     let pairs = compare(&groups, settings, optimum);
+    let family = Family {
+        scope: HolmFamily::Problem,
+        tests: pairs.len(),
+    };
     ProblemAnalysis {
         label: label.to_owned(),
         info,
@@ -358,6 +376,7 @@ fn analyse_problem<'a>(
         budgets,
         groups,
         pairs,
+        family,
     }
 }
 
@@ -450,9 +469,22 @@ fn compare(groups: &[Group<'_>], settings: &ReportSettings, optimum: Option<f64>
         }
     }
     let raw: Vec<f64> = pairs.iter().map(|p| p.test.p).collect();
-    let alpha_used = settings.alpha / raw.len().max(1) as f64;
+    adjust(&mut pairs, groups, &stats::holm(&raw), raw.len(), settings);
+    pairs
+}
+
+/// Sets the Holm-adjusted p of each pair (`adjusted`, in order) in a family of `tests`,
+/// and the power figures at the level the verdicts then use at best, alpha / `tests`.
+fn adjust(
+    pairs: &mut [Pair],
+    groups: &[Group<'_>],
+    adjusted: &[f64],
+    tests: usize,
+    settings: &ReportSettings,
+) {
+    let alpha_used = settings.alpha / tests.max(1) as f64;
     let minimal = settings.minimal_a12;
-    for (p, adj) in pairs.iter_mut().zip(stats::holm(&raw)) {
+    for (p, &adj) in pairs.iter_mut().zip(adjusted) {
         let runs = groups[p.a].finals.len().min(groups[p.b].finals.len());
         p.p_holm = adj;
         p.alpha_used = alpha_used;
@@ -461,7 +493,43 @@ fn compare(groups: &[Group<'_>], settings: &ReportSettings, optimum: Option<f64>
         p.power_minimal = stats::rank_sum_power(runs, minimal, alpha_used);
         p.runs_minimal = stats::rank_sum_sample_size(minimal, alpha_used, TARGET_POWER);
     }
-    pairs
+}
+
+/// Makes every pairwise test of `analyses` (one per view: each problem's rank-sum pairs
+/// and the signed-rank pairs across problems) one family of Holm's correction
+/// (`[report] holm_family = "report"`): the raw p-values of all of them adjusted
+/// together, in that order, and the power figures at the family's first step.
+pub fn one_family(analyses: &mut [Analysis<'_>], settings: &ReportSettings) {
+    let mut raw = Vec::new();
+    for a in analyses.iter() {
+        for p in &a.problems {
+            raw.extend(p.pairs.iter().map(|x| x.test.p));
+        }
+        if let Some(s) = a.ranking.as_ref().and_then(|r| r.signed_rank.as_ref()) {
+            raw.extend(s.pairs.iter().map(|x| x.p));
+        }
+    }
+    let family = Family {
+        scope: HolmFamily::Report,
+        tests: raw.len(),
+    };
+    let adjusted = stats::holm(&raw);
+    let mut next = adjusted.into_iter();
+    for a in analyses.iter_mut() {
+        for p in &mut a.problems {
+            let mine: Vec<f64> = next.by_ref().take(p.pairs.len()).collect();
+            adjust(&mut p.pairs, &p.groups, &mine, family.tests, settings);
+            p.family = family;
+        }
+        if let Some(r) = a.ranking.as_mut() {
+            if let Some(s) = r.signed_rank.as_mut() {
+                for (x, adj) in s.pairs.iter_mut().zip(next.by_ref()) {
+                    x.p_holm = adj;
+                }
+            }
+            r.family = family;
+        }
+    }
 }
 
 fn rank_across(
@@ -503,6 +571,10 @@ fn rank_across(
             s
         });
     let bayes = bayes_pairs(&precisions, optimizers, settings.rope);
+    let family = Family {
+        scope: HolmFamily::Problem,
+        tests: signed_rank.as_ref().map_or(0, |s| s.pairs.len()),
+    };
     Some(Ranking {
         optimizers: optimizers.to_vec(),
         problems: used,
@@ -514,6 +586,7 @@ fn rank_across(
         signed_rank,
         bayes,
         rope: settings.rope,
+        family,
     })
 }
 

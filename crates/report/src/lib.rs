@@ -62,7 +62,7 @@ pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
 pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
-pub use settings::ReportSettings;
+pub use settings::{HolmFamily, ReportSettings};
 
 use optbench_store::record::RunRecord;
 use optbench_store::validation::ValidationSet;
@@ -193,10 +193,13 @@ pub fn render(
     let producer = provenance.producers();
     let parts = views::split(records, &settings.views);
     // The validation (sweeps, downstream checks, figures) is of each view's best runs.
-    let analyses: Vec<analysis::Analysis<'_>> = parts
+    let mut analyses: Vec<analysis::Analysis<'_>> = parts
         .iter()
         .map(|(_, recs)| analysis::analyse(recs, validation, settings))
         .collect();
+    if settings.holm_family == HolmFamily::Report {
+        analysis::one_family(&mut analyses, settings);
+    }
     let view_data: Vec<ViewInput<'_>> = parts
         .iter()
         .zip(&analyses)

@@ -39,6 +39,13 @@ pub struct ReportSettings {
     /// runs had against it) at the level the verdicts use, Holm's first step. Default 0.64
     /// (Vargha and Delaney's "medium").
     pub minimal_a12: f64,
+    /// The family of Holm's correction of the pairwise tests: `"problem"` (default), each
+    /// problem's rank-sum pairs one family and each view's signed-rank pairs across
+    /// problems another; `"report"`, one family of every pairwise test of the report
+    /// (every view's pairs per problem and across problems, the pairs the paper's claims
+    /// read among them), so no verdict anywhere in the report reads as one of many
+    /// uncorrected tests.
+    pub holm_family: HolmFamily,
     /// Moré and Wild's (2009) tolerance tau of the performance and data profiles: a run
     /// has solved a problem once its best value is at most `f_L + tau (f_0 - f_L)`.
     /// Default 1e-3. In (0, 1).
@@ -87,6 +94,17 @@ pub struct ReportSettings {
     pub problems: Vec<String>,
 }
 
+/// The family of Holm's correction ([`ReportSettings::holm_family`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HolmFamily {
+    /// Each problem's pairs, and each view's pairs across problems.
+    #[default]
+    Problem,
+    /// Every pairwise test of the report.
+    Report,
+}
+
 impl Default for ReportSettings {
     fn default() -> Self {
         ReportSettings {
@@ -97,6 +115,7 @@ impl Default for ReportSettings {
             alpha: 0.05,
             rope: 0.01,
             minimal_a12: 0.64,
+            holm_family: HolmFamily::Problem,
             profile_tau: 1e-3,
             sweeps: true,
             sweep_max_dim: 12,

@@ -191,7 +191,8 @@ pub(crate) fn figure_row(title: &str, scenes: &[(String, Overlay)]) -> ChartResu
             }
         }
     }
-    let colour_of = |_: usize, name: &str| colour(names.iter().position(|n| *n == name).unwrap_or(0));
+    let colour_of =
+        |_: usize, name: &str| colour(names.iter().position(|n| *n == name).unwrap_or(0));
     svg((ROW_PLOT * n + LEGEND_WIDTH, height), |root| {
         let body = root.titled(title, (super::FONT, 18)).map_err(super::err)?;
         let (left, right) = body.split_horizontally(ROW_PLOT * n);

@@ -4,8 +4,8 @@
 use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
-    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure, figure_row,
-    lines, simplex,
+    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure,
+    figure_row, lines, simplex,
 };
 
 /// One chart to draw, with its data.

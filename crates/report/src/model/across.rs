@@ -46,6 +46,8 @@ pub(crate) struct SignedRankModel {
     /// (indices, best first), contiguous in mean rank, no pair of which differs
     /// significantly after Holm's correction.
     pub(crate) groups: Vec<Vec<usize>>,
+    /// The family of the Holm correction of `pairs`.
+    pub(crate) family: super::FamilyModel,
 }
 
 /// One pair of a [`SignedRankModel`].
@@ -228,6 +230,7 @@ pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
         mean_ranks: s.mean_ranks.clone(),
         pairs,
         groups: s.groups(alpha),
+        family: r.family.into(),
     })
 }
 

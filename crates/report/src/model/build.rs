@@ -165,6 +165,7 @@ fn problem(p: &ProblemAnalysis<'_>, alpha: f64, rope: f64) -> ProblemModel {
                 runs_minimal: x.runs_minimal,
             })
             .collect(),
+        family: p.family.into(),
         quality: quality(p),
     }
 }

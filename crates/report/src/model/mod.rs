@@ -239,6 +239,8 @@ pub(crate) struct ProblemModel {
     pub(crate) optimizers: Vec<OptimizerModel>,
     /// Every pair of optimisers with finished runs.
     pub(crate) pairwise: Vec<PairModel>,
+    /// The family of the Holm correction of `pairwise`.
+    pub(crate) family: FamilyModel,
     /// The quality measures of the best points of every run.
     pub(crate) quality: Vec<QualityModel>,
 }
@@ -361,6 +363,28 @@ pub(crate) struct PairModel {
     pub(crate) power_minimal: Option<f64>,
     /// Prospective: runs per optimiser a power of 0.8 needs at `alpha_used` for it.
     pub(crate) runs_minimal: Option<usize>,
+}
+
+/// The family of a Holm correction, as `summary.json` states it.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct FamilyModel {
+    /// Always `"holm"`.
+    pub(crate) correction: &'static str,
+    /// `problem` (each problem's pairs; across problems, the view's pairs) or `report`
+    /// (every pairwise test of the report).
+    pub(crate) scope: crate::settings::HolmFamily,
+    /// Its number of tests.
+    pub(crate) tests: usize,
+}
+
+impl From<crate::analysis::Family> for FamilyModel {
+    fn from(f: crate::analysis::Family) -> Self {
+        FamilyModel {
+            correction: "holm",
+            scope: f.scope,
+            tests: f.tests,
+        }
+    }
 }
 
 /// Who wins on a problem: the optimiser with the lowest median against each other one.

@@ -120,8 +120,7 @@ pub(crate) fn html(doc: &Document) -> String {
 fn table(out: &mut String, t: &Table) {
     let numeric = |col: usize| {
         let mut cells = t.rows.iter().filter_map(|r| r.get(col));
-        cells.clone().any(Cell::is_number)
-            && cells.all(|c| c.is_number() || c.display().is_empty())
+        cells.clone().any(Cell::is_number) && cells.all(|c| c.is_number() || c.display().is_empty())
     };
     out.push_str("<div class=\"wide\">\n<table>\n<thead><tr>");
     for (col, h) in t.headers.iter().enumerate() {

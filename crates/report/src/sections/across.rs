@@ -131,15 +131,14 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
          W+ sums the ranks of the problems where the first is higher (worse), W- where it is lower, W = \
          min(W+, W-); problems where both medians are equal are dropped. The effect is the median score; \
          the verdict (of the first) is equivalent when |effect| <= rope, better or worse when beyond it \
-         and p (Holm) < alpha that way, else undecided. Family: the {} pairs of this view, Holm. p is two-sided, chosen as SciPy's \
+         and p (Holm) < alpha that way, else undecided. Family and correction: {}. p is two-sided, chosen as SciPy's \
          `wilcoxon` does by default (exact without ties or zeros up to 50 problems; the exact sign-flip \
          distribution with them up to 13; else the normal approximation with the tie correction): here \
-         {}. p (Holm) is corrected over all {} pairs. The diagram below joins optimisers (by average \
+         {}. The diagram below joins optimisers (by average \
          rank) no pair of which differs at alpha = {alpha} after Holm's correction.",
         r.problems.len(),
-        s.pairs.len(),
+        super::family_text(&s.family, "this view across problems"),
         used.join(", "),
-        s.pairs.len(),
     ));
     let mut t = Table::new(
         "signed_rank",

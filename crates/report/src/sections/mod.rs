@@ -92,6 +92,59 @@ pub(crate) fn problem_list(problems: &[String]) -> String {
 /// At most this many problems are named in a sentence.
 const LISTED: usize = 12;
 
+/// The family and correction of the per-problem pairwise tests of a view, as a sentence:
+/// "Family and correction: Holm over the 10 pairs of each of `a`, `b`." (grouped by the
+/// number of pairs), or the report's one family.
+pub(crate) fn problem_families(v: &ViewModel) -> String {
+    use crate::settings::HolmFamily;
+    let with_pairs = || v.problems.iter().filter(|p| !p.pairwise.is_empty());
+    if let Some(p) = with_pairs().find(|p| p.family.scope == HolmFamily::Report) {
+        return format!("Family and correction: {}.", family_text(&p.family, ""));
+    }
+    let mut by_size: std::collections::BTreeMap<usize, Vec<String>> = Default::default();
+    for p in with_pairs() {
+        by_size
+            .entry(p.family.tests)
+            .or_default()
+            .push(p.problem.clone());
+    }
+    let parts: Vec<String> = by_size
+        .iter()
+        .map(|(n, problems)| match problems.as_slice() {
+            [one] => format!("Holm over the {} of {}", pairs(*n), code(one)),
+            _ => format!(
+                "Holm over the {} of each of {}",
+                pairs(*n),
+                problem_list(problems)
+            ),
+        })
+        .collect();
+    format!("Family and correction: {}.", parts.join("; "))
+}
+
+/// A family of Holm's correction in words: `"Holm over the 10 pairs of <of>"`, or for the
+/// report's one family `"Holm over all 74 pairwise tests of the report (...)"`.
+pub(crate) fn family_text(f: &crate::model::FamilyModel, of: &str) -> String {
+    match f.scope {
+        crate::settings::HolmFamily::Problem => format!("Holm over the {} of {of}", pairs(f.tests)),
+        crate::settings::HolmFamily::Report => format!(
+            "Holm over all {} pairwise tests of the report (every view's rank-sum pairs of each \
+             problem and signed-rank pairs across problems, one family: `[report] holm_family = \
+             \"report\"`)",
+            f.tests
+        ),
+    }
+}
+
+/// `"1 pair"`, `"10 pairs"`.
+fn pairs(n: usize) -> String {
+    if n == 1 {
+        "1 pair".into()
+    } else {
+        format!("{n} pairs")
+    }
+}
+
 /// Text as inline code.
 pub(crate) fn code(s: &str) -> String {
     format!("`{}`", s.replace('`', "'"))

@@ -142,11 +142,12 @@ pub(crate) fn verdicts(d: &mut Doc, v: &ViewModel, alpha: f64) {
     d.p(format!(
         "One line per problem: the optimiser with the lowest median final value, against each other \
          optimiser. \"Beats\" means a two-sided Wilcoxon rank-sum (Mann-Whitney U) test on the final \
-         values rejects equality at alpha = {alpha} after Holm's correction over the pairs of that problem, \
-         and A12 > 0.5. p is the Holm-adjusted p-value; A12 is the probability that a run of the first \
+         values rejects equality at alpha = {alpha} after Holm's correction (the family below), and A12 > \
+         0.5. p is the Holm-adjusted p-value; A12 is the probability that a run of the first \
          ends lower than a run of the second (0.5: no effect; Vargha and Delaney's 0.56 / 0.64 / 0.71 \
          mark small / medium / large effects)."
     ));
+    d.p(super::problem_families(v));
     d.blocks
         .push(Block::List(v.problems.iter().map(verdict_line).collect()));
 }

@@ -15,12 +15,13 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, alpha: f64, minimal: f64) {
     d.h(2, "Power of the pairwise tests");
     d.p(format!(
         "For every pair of the pairwise table, at the level its verdict uses at best (Holm's first \
-         step: alpha = {alpha} divided by the problem's pairs; Noether's 1987 normal approximation for \
+         step: alpha = {alpha} divided by the tests of the family; Noether's 1987 normal approximation for \
          equal groups, the runs of the smaller group). **Prospective**: the power these runs had against \
          the minimal effect A12 = {minimal} (`[report] minimal_a12`) and the runs per optimiser a power \
          of 0.8 needs for it: what the design can detect. **Post hoc** (labelled so): the same for the \
          observed A12, a monotone function of the p-value, so a rough guide and not a second test."
     ));
+    d.p(super::problem_families(v));
     let mut t = Table::new(
         "power",
         &[

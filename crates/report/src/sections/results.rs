@@ -272,13 +272,13 @@ pub(crate) fn pairwise(d: &mut Doc, v: &ViewModel) {
         "Every pair of optimisers on each problem: U is the Mann-Whitney statistic of the first against \
          the second (pairs where the first ends higher, ties half; small U favours the first); p is \
          two-sided, exact for samples under 50 without ties, else from the normal approximation with tie \
-         and continuity correction; p (Holm) is corrected over the pairs of the problem (family: one \
-         problem's pairs, Holm). A12 is the probability that a run of the first ends lower than a run of \
+         and continuity correction; p (Holm) is corrected over the family below. A12 is the probability that a run of the first ends lower than a run of \
          the second, its size the Vargha-Delaney magnitude. score = (first - second) / max(|first|, \
          |second|) of the medians' precisions f - f_opt (floored at 1e-8) where the optimum is known, \
          else of the median final values; the verdict (of the first) is equivalent when |score| <= rope, \
          better or worse when beyond it and p (Holm) < alpha that way, else undecided.",
     );
+    d.p(super::problem_families(v));
     let mut t = Table::new(
         "pairwise",
         &[
