@@ -343,5 +343,18 @@ mod tests {
             640 + LEGEND_WIDTH,
             540 + 96
         )));
+        // Side by side: a caption per scene, the legend once, an optimiser one colour.
+        let row = figure_row("best", &[("s1".into(), r.clone()), ("s2".into(), r)]).unwrap();
+        assert!(row.starts_with(&format!("<svg width=\"{}\"", 2 * ROW_PLOT + LEGEND_WIDTH)));
+        for caption in ["best", "s1", "s2"] {
+            assert_eq!(
+                row.matches(&format!(">\n{caption}\n</text>")).count(),
+                1,
+                "{caption}"
+            );
+        }
+        assert_eq!(row.matches(">\nshortest path\n</text>").count(), 1);
+        assert_eq!(row.matches(">\na\n</text>").count(), 1);
+        assert!(figure_row("none", &[]).is_err());
     }
 }

@@ -198,4 +198,58 @@ mod tests {
         assert!(page.contains("<p>use <code>x&lt;y</code> &amp; more</p>"));
         assert!(page.contains("<figure>\n<svg></svg>"));
     }
+
+    #[test]
+    fn cells_are_classed_by_kind_and_verdicts_toned() {
+        use crate::doc::{Mark, Tone};
+        let mut t = Table::new("t", &["name", "value", "verdict"]);
+        t.push(vec![
+            "a".into(),
+            Cell::Num(0.5),
+            optbench_stats::Verdict::Better.into(),
+        ]);
+        t.push(vec![
+            "b".into(),
+            Cell::Num(f64::NAN),
+            Cell::Verdicts(vec![
+                Mark::new("2 equivalent", Tone::Equivalent),
+                Mark::new("1 worse", Tone::Bad),
+            ]),
+        ]);
+        let doc = Document {
+            blocks: vec![Block::Table(t.clone())],
+            ..Document::default()
+        };
+        let page = html(&doc);
+        assert!(page.contains("<div class=\"wide\">\n<table>"), "{page}");
+        // A column of numbers (an empty NaN among them) has its header right-aligned too.
+        assert!(
+            page.contains("<th>name</th><th class=\"num\">value</th><th>verdict</th>"),
+            "{page}"
+        );
+        assert!(
+            page.contains("<td>a</td><td class=\"num\">0.5</td>"),
+            "{page}"
+        );
+        assert!(page.contains("<td class=\"verdict\"><span class=\"v v-good\">better</span></td>"));
+        assert!(page.contains(
+            "<span class=\"v v-equivalent\">2 equivalent</span> <span class=\"v v-bad\">1 worse</span>"
+        ));
+        // Every tone has its colour in the style.
+        for tone in [
+            Tone::Good,
+            Tone::Mixed,
+            Tone::Equivalent,
+            Tone::Bad,
+            Tone::Open,
+        ] {
+            assert!(
+                STYLE.contains(&format!(".{}{{background:", tone.class())),
+                "{tone:?}"
+            );
+        }
+        // Elsewhere the words.
+        assert_eq!(t.rows[1][2].csv(), "2 equivalent, 1 worse");
+        assert_eq!(t.rows[0][2].display(), "better");
+    }
 }

@@ -169,7 +169,7 @@ fn signed_rank(d: &mut Doc, r: &RankingModel, alpha: f64) {
             }
             .into(),
             p.effect.into(),
-            p.verdict.as_str().into(),
+            p.verdict.into(),
         ]);
     }
     d.table(t);
@@ -236,7 +236,7 @@ fn bayes(d: &mut Doc, r: &RankingModel) {
             b.rope.into(),
             b.samples.into(),
             format!("{:016x}", b.seed).into(),
-            b.verdict.as_str().into(),
+            b.verdict.into(),
         ]);
     }
     d.table(t);

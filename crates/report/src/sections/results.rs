@@ -303,7 +303,7 @@ pub(crate) fn pairwise(d: &mut Doc, v: &ViewModel) {
                 pair.a12_first_better.into(),
                 Magnitude::of(pair.a12_first_better).as_str().into(),
                 pair.effect.into(),
-                pair.verdict.as_str().into(),
+                pair.verdict.into(),
             ]);
         }
     }
