@@ -32,7 +32,8 @@ struct Test {
 }
 
 /// Every pairwise test of the report, view by view: each problem's rank-sum pairs, then
-/// the signed-rank pairs across problems.
+/// the signed-rank pairs across problems; last the claims' early comparisons (their
+/// adjusted p is `early_p_holm`, absent without the report's one family: then NaN).
 fn tests_of(summary: &Value) -> Vec<Test> {
     let mut out = Vec::new();
     for v in summary["views"].as_array().expect("views") {
@@ -57,6 +58,15 @@ fn tests_of(summary: &Value) -> Vec<Test> {
                 family: sr["family"].clone(),
             });
         }
+    }
+    let claims = summary["sections"]["claims"]["claims"].as_array().unwrap();
+    for c in &claims[0]["cases"].as_array().unwrap()[..] {
+        out.push(Test {
+            at: format!("claims early {}", c["case"]),
+            p: c["early_p"].as_f64().unwrap(),
+            p_holm: c["early_p_holm"].as_f64().unwrap_or(f64::NAN),
+            family: Value::Null,
+        });
     }
     out
 }
@@ -83,8 +93,10 @@ fn one_family_across_views_is_holm_over_every_pairwise_test() {
     // With the key: one family of every test, Holm over all of them.
     let all = tests_of(&union);
     // The paper: 5 optimisers on 3 scenarios (10 pairs each, 10 across) and COA vs GA
-    // on the same 3 (1 pair each, 1 across).
-    assert_eq!(all.len(), 3 * 10 + 10 + 3 + 1);
+    // on the same 3 (1 pair each, 1 across); the claims compare COA and GA early on in
+    // each of the 3 scenarios of both views.
+    let early = 2 * 3;
+    assert_eq!(all.len(), 3 * 10 + 10 + 3 + 1 + early);
     let raw: Vec<f64> = all.iter().map(|t| t.p).collect();
     let expected = holm_by_hand(&raw);
     for (t, e) in all.iter().zip(&expected) {
@@ -94,6 +106,9 @@ fn one_family_across_views_is_holm_over_every_pairwise_test() {
             t.at,
             t.p_holm
         );
+        if t.family.is_null() {
+            continue;
+        }
         assert_eq!(t.family["scope"], "report", "{}", t.at);
         assert_eq!(t.family["tests"], all.len(), "{}", t.at);
         assert_eq!(t.family["correction"], "holm", "{}", t.at);
@@ -106,6 +121,9 @@ fn one_family_across_views_is_holm_over_every_pairwise_test() {
         raw,
         "the raw p-values do not depend on the family"
     );
+    // Without the key the early comparisons are uncorrected.
+    assert!(each[each.len() - early..].iter().all(|t| t.p_holm.is_nan()));
+    let each = &each[..each.len() - early];
     let mut families: std::collections::BTreeMap<String, Vec<usize>> = Default::default();
     for (i, t) in each.iter().enumerate() {
         let key = t.at.rsplitn(3, ' ').nth(2).unwrap().to_owned();
@@ -129,15 +147,20 @@ fn one_family_across_views_is_holm_over_every_pairwise_test() {
     // A larger family corrects at least as much, and here strictly more somewhere.
     assert!(
         all.iter()
-            .zip(&each)
+            .zip(each)
             .all(|(u, e)| u.p_holm >= e.p_holm - 1e-15)
     );
-    assert!(all.iter().zip(&each).any(|(u, e)| u.p_holm > e.p_holm));
+    assert!(all.iter().zip(each).any(|(u, e)| u.p_holm > e.p_holm));
 
     // Each table of pairwise tests says its family, in report.md too.
     let md = std::fs::read_to_string(a.path().join("out/report.md")).unwrap();
     let said = format!("Holm over all {} pairwise tests of the report", all.len());
     assert!(md.matches(&said).count() >= 2 * 4, "{said}");
+    assert!(md.contains(&format!(
+        "Family and correction: Holm over all {} pairwise tests of the report, the early \
+         comparisons among them",
+        all.len()
+    )));
     let md = std::fs::read_to_string(b.path().join("out/report.md")).unwrap();
     assert!(md.contains(
         "Family and correction: Holm over the 10 pairs of each of `path@s1`, `path@s2`, `path@s3`."

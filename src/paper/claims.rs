@@ -91,6 +91,13 @@ pub(crate) struct Case {
     /// claim's cases): better / equivalent / worse / undecided at alpha and the rope.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) comparison: Option<stats::Verdict>,
+    /// The raw p of the early comparison (the convergence claim's cases).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) early_p: Option<f64>,
+    /// With `[report] holm_family = "report"`: `early_p` adjusted in the report's one
+    /// family (what the early verdict then uses).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) early_p_holm: Option<f64>,
 }
 
 /// One claim of the paper with its verdict.
@@ -189,13 +196,24 @@ impl Section for PaperClaims {
         let claims = compute(
             input.views,
             input.validation,
-            input.settings.alpha,
-            input.settings.rope,
+            (input.settings.alpha, input.settings.rope),
+            input.adjusted,
         );
         SectionOutput {
             blocks: claims.blocks(input.views.first().map_or("", |v| v.name)),
             model: serde_json::to_value(&claims).ok(),
         }
+    }
+
+    /// The early comparisons of the convergence claim (one per view and problem with COA
+    /// and GA), in the order of its cases.
+    fn tests(&self, input: &SectionInput<'_>) -> Vec<f64> {
+        let (alpha, rope) = (input.settings.alpha, input.settings.rope);
+        convergence(input.views, alpha, rope, &[])
+            .cases
+            .iter()
+            .filter_map(|c| c.early_p)
+            .collect()
     }
 }
 
@@ -214,19 +232,20 @@ fn view_label(v: &ViewData<'_>) -> String {
 
 /// Computes the claims from the views (claims 2-4 read the first one) and the stored
 /// validation (of every view's best runs), judging "lower" and "faster" at `alpha` and
-/// beyond the margin `rope`.
+/// beyond the margin `rope`; `adjusted`: the early comparisons' p-values adjusted in the
+/// report's one family (empty: uncorrected).
 pub(crate) fn compute(
     views: &[ViewData<'_>],
     validation: &ValidationSet,
-    alpha: f64,
-    rope: f64,
+    (alpha, rope): (f64, f64),
+    adjusted: &[f64],
 ) -> Claims {
     let primary = views.first();
     let scenarios = tracked(primary, validation);
     Claims {
         family: family(views),
         claims: vec![
-            convergence(views, alpha, rope),
+            convergence(views, alpha, rope, adjusted),
             paths(primary),
             tracking(&scenarios),
             forces(&scenarios),
@@ -244,9 +263,12 @@ fn family(views: &[ViewData<'_>]) -> String {
         });
     match report {
         Some(n) => format!(
-            "Holm over all {n} pairwise tests of the report (`[report] holm_family = \"report\"`)"
+            "Holm over all {n} pairwise tests of the report, the early comparisons among them \
+             (`[report] holm_family = \"report\"`)"
         ),
-        None => "Holm over each view's pairs of one problem".into(),
+        None => {
+            "Holm over each view's pairs of one problem; the early comparison is uncorrected".into()
+        }
     }
 }
 
@@ -272,7 +294,9 @@ fn early(p: &ProblemAnalysis<'_>, g: usize, per_iteration: bool) -> (u64, Vec<f6
     (at, values)
 }
 
-fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
+/// The convergence claim; `adjusted` holds its early comparisons' p-values adjusted in the
+/// report's one family, in the order of its cases (empty: uncorrected).
+fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64, adjusted: &[f64]) -> Claim {
     let mut cases = Vec::new();
     let mut notes = Vec::new();
     for v in views {
@@ -295,7 +319,11 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
             let lower = final_verdict == stats::Verdict::Better;
             let (at, ec) = early(p, c, v.per_iteration);
             let (_, eg) = early(p, g, v.per_iteration);
-            let early_p = stats::rank_sum(&ec, &eg).map_or(f64::NAN, |t| t.p);
+            let raw_p = stats::rank_sum(&ec, &eg).map(|t| t.p);
+            // The k-th early test (those with a p, as `tests` gives them).
+            let k = cases.iter().filter(|c: &&Case| c.early_p.is_some()).count();
+            let early_p_holm = raw_p.and_then(|_| adjusted.get(k).copied());
+            let early_p = early_p_holm.or(raw_p).unwrap_or(f64::NAN);
             let early_a = stats::a12(&eg, &ec).unwrap_or(f64::NAN);
             let (mc, mg) = (median(&ec), median(&eg));
             let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
@@ -311,7 +339,7 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
                 held: lower && faster,
                 evidence: format!(
                     "final median COA {} vs GA {} (score {}, Holm p = {}, A12 = {}: {}); at {at} \
-                     {axis} median COA {} vs GA {} (score {}, p = {}, A12 = {}: {}); margin {}",
+                     {axis} median COA {} vs GA {} (score {}, {}p = {}, A12 = {}: {}); margin {}",
                     g4(sc.median),
                     g4(sg.median),
                     g4(pair.effect),
@@ -321,12 +349,15 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
                     g4(mc),
                     g4(mg),
                     g4(early_effect),
+                    if early_p_holm.is_some() { "Holm " } else { "" },
                     g4(early_p),
                     g4(early_a),
                     early_verdict.as_str(),
                     g4(rope),
                 ),
                 comparison: Some(final_verdict),
+                early_p: raw_p,
+                early_p_holm,
             });
             if !v.per_iteration {
                 notes.push(standing(v, p));
@@ -451,6 +482,8 @@ fn paths(view: Option<&ViewData<'_>>) -> Claim {
                         }
                     ),
                     comparison: None,
+                    early_p: None,
+                    early_p_holm: None,
                 });
             }
         }
@@ -595,6 +628,8 @@ fn law_cases(
                     all.len()
                 ),
                 comparison: None,
+                early_p: None,
+                early_p_holm: None,
             });
         }
     }
@@ -785,7 +820,7 @@ impl Claims {
              A12 > 0.5 (the probability that a COA run ends lower); within the margin the two are \
              \"equivalent\", whatever the p-value; \"worse\" the same the other way, \"undecided\" \
              otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family \
-             and correction of the final comparisons: {}; the early comparison is uncorrected.",
+             and correction: {}.",
             self.family
         )));
         for c in &self.claims {

@@ -496,10 +496,15 @@ fn adjust(
 }
 
 /// Makes every pairwise test of `analyses` (one per view: each problem's rank-sum pairs
-/// and the signed-rank pairs across problems) one family of Holm's correction
-/// (`[report] holm_family = "report"`): the raw p-values of all of them adjusted
-/// together, in that order, and the power figures at the family's first step.
-pub fn one_family(analyses: &mut [Analysis<'_>], settings: &ReportSettings) {
+/// and the signed-rank pairs across problems) and the sections' own tests (`sections`:
+/// raw p-values, per section) one family of Holm's correction (`[report] holm_family =
+/// "report"`): all raw p-values adjusted together, in that order, the power figures at the
+/// family's first step. Returns the sections' adjusted p-values, as `sections`.
+pub fn one_family(
+    analyses: &mut [Analysis<'_>],
+    settings: &ReportSettings,
+    sections: &[Vec<f64>],
+) -> Vec<Vec<f64>> {
     let mut raw = Vec::new();
     for a in analyses.iter() {
         for p in &a.problems {
@@ -509,6 +514,7 @@ pub fn one_family(analyses: &mut [Analysis<'_>], settings: &ReportSettings) {
             raw.extend(s.pairs.iter().map(|x| x.p));
         }
     }
+    raw.extend(sections.iter().flatten());
     let family = Family {
         scope: HolmFamily::Report,
         tests: raw.len(),
@@ -530,6 +536,10 @@ pub fn one_family(analyses: &mut [Analysis<'_>], settings: &ReportSettings) {
             r.family = family;
         }
     }
+    sections
+        .iter()
+        .map(|own| next.by_ref().take(own.len()).collect())
+        .collect()
 }
 
 fn rank_across(

@@ -106,6 +106,25 @@ fn remove_stale(dir: &Path, written: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
+/// The views as sections see them: each view's name, records and analysis.
+fn view_inputs<'a>(
+    parts: &'a [(String, Vec<RunRecord>)],
+    analyses: &'a [analysis::Analysis<'a>],
+) -> Vec<ViewInput<'a>> {
+    parts
+        .iter()
+        .zip(analyses)
+        .map(|((n, recs), a)| ViewInput {
+            name: n,
+            per_iteration: recs
+                .iter()
+                .any(|r| r.budget.is_some_and(|b| b.iterations.is_some())),
+            analysis: a,
+            records: recs,
+        })
+        .collect()
+}
+
 /// What [`render`] wrote.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Rendered {
@@ -197,30 +216,37 @@ pub fn render(
         .iter()
         .map(|(_, recs)| analysis::analyse(recs, validation, settings))
         .collect();
-    if settings.holm_family == HolmFamily::Report {
-        analysis::one_family(&mut analyses, settings);
-    }
-    let view_data: Vec<ViewInput<'_>> = parts
-        .iter()
-        .zip(&analyses)
-        .map(|((n, recs), a)| ViewInput {
-            name: n,
-            per_iteration: recs
+    // One family of every pairwise test: the report's own and those the sections make.
+    let adjusted: Vec<Vec<f64>> = if settings.holm_family == HolmFamily::Report {
+        let own: Vec<Vec<f64>> = {
+            let views = view_inputs(&parts, &analyses);
+            let input = SectionInput {
+                views: &views,
+                validation,
+                settings,
+                adjusted: &[],
+            };
+            extensions
+                .sections
                 .iter()
-                .any(|r| r.budget.is_some_and(|b| b.iterations.is_some())),
-            analysis: a,
-            records: recs,
-        })
-        .collect();
+                .map(|s| s.tests(&input))
+                .collect()
+        };
+        analysis::one_family(&mut analyses, settings, &own)
+    } else {
+        vec![Vec::new(); extensions.sections.len()]
+    };
+    let view_data = view_inputs(&parts, &analyses);
     let input = SectionInput {
         views: &view_data,
         validation,
         settings,
+        adjusted: &[],
     };
     let mut plugin_blocks = Vec::new();
     let mut plugin_models = std::collections::BTreeMap::new();
-    for s in &extensions.sections {
-        let out = s.render(&input);
+    for (s, adjusted) in extensions.sections.iter().zip(&adjusted) {
+        let out = s.render(&SectionInput { adjusted, ..input });
         plugin_blocks.extend(out.blocks);
         if let Some(m) = out.model {
             plugin_models.insert(s.id().to_owned(), m);

@@ -41,6 +41,10 @@ pub struct SectionInput<'a> {
     pub validation: &'a ValidationSet,
     /// The report's settings.
     pub settings: &'a ReportSettings,
+    /// With `[report] holm_family = "report"`: the Holm-adjusted p of each test
+    /// [`Section::tests`] gave, in its order, adjusted in the report's one family with every
+    /// pairwise test of the report. Empty otherwise (and when [`Section::tests`] is asked).
+    pub adjusted: &'a [f64],
 }
 
 /// What a section gives the report.
@@ -63,6 +67,15 @@ pub trait Section: Send + Sync {
 
     /// The section of this report.
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput;
+
+    /// The raw p-values of the tests the section makes beyond the report's own, in an
+    /// order of its choosing: with `[report] holm_family = "report"` they join the
+    /// report's one family, and [`render`](Section::render) then reads their adjusted
+    /// values in [`SectionInput::adjusted`]. Default: none.
+    fn tests(&self, input: &SectionInput<'_>) -> Vec<f64> {
+        let _ = input;
+        Vec::new()
+    }
 }
 
 /// The sections and outputs a report has beyond its own.
