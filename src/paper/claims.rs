@@ -13,7 +13,9 @@
 
 use optbench_problems::robot;
 use optbench_report::analysis::ProblemAnalysis;
-use optbench_report::{Block, Section, SectionInput, SectionOutput, Table, ViewInput};
+use optbench_report::{
+    Block, Cell, FigureRef, Mark, Section, SectionInput, SectionOutput, Table, Tone, ViewInput,
+};
 use optbench_stats as stats;
 use optbench_store::record::{RunRecord, Status};
 use optbench_store::validation::{Outcome, ValidationSet};
@@ -55,6 +57,16 @@ impl Verdict {
         }
     }
 
+    /// How the verdict reads at a glance (its colour in report.html).
+    fn tone(self) -> Tone {
+        match self {
+            Verdict::Holds => Tone::Good,
+            Verdict::HoldsOnlyWhen => Tone::Mixed,
+            Verdict::DoesNotHold => Tone::Bad,
+            Verdict::NotTested => Tone::Open,
+        }
+    }
+
     /// The verdict of `held` cases out of `total`.
     fn of(held: usize, total: usize) -> Self {
         match (held, total) {
@@ -79,6 +91,13 @@ pub(crate) struct Case {
     /// claim's cases): better / equivalent / worse / undecided at alpha and the rope.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) comparison: Option<stats::Verdict>,
+    /// The raw p of the early comparison (the convergence claim's cases).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) early_p: Option<f64>,
+    /// With `[report] holm_family = "report"`: `early_p` adjusted in the report's one
+    /// family (what the early verdict then uses).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) early_p_holm: Option<f64>,
 }
 
 /// One claim of the paper with its verdict.
@@ -128,9 +147,9 @@ impl Claim {
 }
 
 impl Claim {
-    /// The three-way verdicts of its cases, counted: `"2 equivalent, 1 better"` (empty
-    /// when its cases have none).
-    fn comparisons(&self) -> String {
+    /// The three-way verdicts of its cases, counted, each toned: `"1 better"`,
+    /// `"2 equivalent"` (none when its cases have none).
+    fn comparisons(&self) -> Vec<Mark> {
         [
             stats::Verdict::Better,
             stats::Verdict::Equivalent,
@@ -144,10 +163,9 @@ impl Claim {
                 .iter()
                 .filter(|c| c.comparison == Some(*v))
                 .count();
-            (n > 0).then(|| format!("{n} {}", v.as_str()))
+            (n > 0).then(|| Mark::new(format!("{n} {}", v.as_str()), Tone::of(*v)))
         })
-        .collect::<Vec<_>>()
-        .join(", ")
+        .collect()
     }
 }
 
@@ -156,6 +174,9 @@ impl Claim {
 pub(crate) struct Claims {
     /// In the paper's order.
     pub(crate) claims: Vec<Claim>,
+    /// The family of the Holm correction of the final comparisons, in words.
+    #[serde(skip)]
+    pub(crate) family: String,
 }
 
 /// One comparison of the report (a view), as the claims read it.
@@ -175,13 +196,24 @@ impl Section for PaperClaims {
         let claims = compute(
             input.views,
             input.validation,
-            input.settings.alpha,
-            input.settings.rope,
+            (input.settings.alpha, input.settings.rope),
+            input.adjusted,
         );
         SectionOutput {
-            blocks: claims.blocks(),
+            blocks: claims.blocks(input.views.first().map_or("", |v| v.name)),
             model: serde_json::to_value(&claims).ok(),
         }
+    }
+
+    /// The early comparisons of the convergence claim (one per view and problem with COA
+    /// and GA), in the order of its cases.
+    fn tests(&self, input: &SectionInput<'_>) -> Vec<f64> {
+        let (alpha, rope) = (input.settings.alpha, input.settings.rope);
+        convergence(input.views, alpha, rope, &[])
+            .cases
+            .iter()
+            .filter_map(|c| c.early_p)
+            .collect()
     }
 }
 
@@ -200,22 +232,43 @@ fn view_label(v: &ViewData<'_>) -> String {
 
 /// Computes the claims from the views (claims 2-4 read the first one) and the stored
 /// validation (of every view's best runs), judging "lower" and "faster" at `alpha` and
-/// beyond the margin `rope`.
+/// beyond the margin `rope`; `adjusted`: the early comparisons' p-values adjusted in the
+/// report's one family (empty: uncorrected).
 pub(crate) fn compute(
     views: &[ViewData<'_>],
     validation: &ValidationSet,
-    alpha: f64,
-    rope: f64,
+    (alpha, rope): (f64, f64),
+    adjusted: &[f64],
 ) -> Claims {
     let primary = views.first();
     let scenarios = tracked(primary, validation);
     Claims {
+        family: family(views),
         claims: vec![
-            convergence(views, alpha, rope),
+            convergence(views, alpha, rope, adjusted),
             paths(primary),
             tracking(&scenarios),
             forces(&scenarios),
         ],
+    }
+}
+
+/// The family of the final comparisons' Holm correction, in words.
+fn family(views: &[ViewData<'_>]) -> String {
+    let report = views
+        .iter()
+        .flat_map(|v| &v.analysis.problems)
+        .find_map(|p| {
+            (p.family.scope == optbench_report::HolmFamily::Report).then_some(p.family.tests)
+        });
+    match report {
+        Some(n) => format!(
+            "Holm over all {n} pairwise tests of the report, the early comparisons among them \
+             (`[report] holm_family = \"report\"`)"
+        ),
+        None => {
+            "Holm over each view's pairs of one problem; the early comparison is uncorrected".into()
+        }
     }
 }
 
@@ -241,7 +294,9 @@ fn early(p: &ProblemAnalysis<'_>, g: usize, per_iteration: bool) -> (u64, Vec<f6
     (at, values)
 }
 
-fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
+/// The convergence claim; `adjusted` holds its early comparisons' p-values adjusted in the
+/// report's one family, in the order of its cases (empty: uncorrected).
+fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64, adjusted: &[f64]) -> Claim {
     let mut cases = Vec::new();
     let mut notes = Vec::new();
     for v in views {
@@ -264,7 +319,11 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
             let lower = final_verdict == stats::Verdict::Better;
             let (at, ec) = early(p, c, v.per_iteration);
             let (_, eg) = early(p, g, v.per_iteration);
-            let early_p = stats::rank_sum(&ec, &eg).map_or(f64::NAN, |t| t.p);
+            let raw_p = stats::rank_sum(&ec, &eg).map(|t| t.p);
+            // The k-th early test (those with a p, as `tests` gives them).
+            let k = cases.iter().filter(|c: &&Case| c.early_p.is_some()).count();
+            let early_p_holm = raw_p.and_then(|_| adjusted.get(k).copied());
+            let early_p = early_p_holm.or(raw_p).unwrap_or(f64::NAN);
             let early_a = stats::a12(&eg, &ec).unwrap_or(f64::NAN);
             let (mc, mg) = (median(&ec), median(&eg));
             let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
@@ -280,7 +339,7 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
                 held: lower && faster,
                 evidence: format!(
                     "final median COA {} vs GA {} (score {}, Holm p = {}, A12 = {}: {}); at {at} \
-                     {axis} median COA {} vs GA {} (score {}, p = {}, A12 = {}: {}); margin {}",
+                     {axis} median COA {} vs GA {} (score {}, {}p = {}, A12 = {}: {}); margin {}",
                     g4(sc.median),
                     g4(sg.median),
                     g4(pair.effect),
@@ -290,12 +349,15 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64) -> Claim {
                     g4(mc),
                     g4(mg),
                     g4(early_effect),
+                    if early_p_holm.is_some() { "Holm " } else { "" },
                     g4(early_p),
                     g4(early_a),
                     early_verdict.as_str(),
                     g4(rope),
                 ),
                 comparison: Some(final_verdict),
+                early_p: raw_p,
+                early_p_holm,
             });
             if !v.per_iteration {
                 notes.push(standing(v, p));
@@ -420,6 +482,8 @@ fn paths(view: Option<&ViewData<'_>>) -> Claim {
                         }
                     ),
                     comparison: None,
+                    early_p: None,
+                    early_p_holm: None,
                 });
             }
         }
@@ -564,6 +628,8 @@ fn law_cases(
                     all.len()
                 ),
                 comparison: None,
+                early_p: None,
+                early_p_holm: None,
             });
         }
     }
@@ -718,22 +784,14 @@ fn pct(x: f64) -> String {
 }
 
 impl Claims {
-    /// The report section "The paper's claims against this run".
-    pub(crate) fn blocks(&self) -> Vec<Block> {
+    /// The report section "The paper's claims against this run": the verdicts first (a
+    /// table, then the best paths of the first view), how they are judged after.
+    pub(crate) fn blocks(&self, first_view: &str) -> Vec<Block> {
         let mut out = vec![
             Block::Heading(2, "The paper's claims against this run".into()),
             Block::Para(
-                "Each claim of the paper (PAPER.md section 8) with its verdict, computed from this \
-                 run's records and stored validation: \"holds\" when every case tested holds, \
-                 \"holds only when\" names the cases where it does, \"not tested\" when the run \
-                 holds no data for it. \"Lower\" and \"faster\" need a three-way verdict of \
-                 \"better\": COA's median beyond the margin below GA's (score (COA - GA) / \
-                 max(|COA|, |GA|) of the medians' precisions, or of the medians without a known \
-                 optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
-                 A12 > 0.5 (the probability that a COA run ends lower); within the margin the \
-                 two are \"equivalent\", whatever the p-value. \"Faster\" compares the \
-                 best-so-far at 10 % of the view's axis. Family: each view's pairs of one problem \
-                 (Holm); the early comparison is uncorrected."
+                "The paper's four claims (PAPER.md section 8), each judged on this run's records and \
+                 stored validation; how, and every case's numbers, below the figure."
                     .into(),
             ),
         ];
@@ -744,12 +802,27 @@ impl Claims {
         for c in &self.claims {
             t.push(vec![
                 c.statement.into(),
-                c.verdict.text().into(),
-                c.comparisons().into(),
+                Cell::Verdicts(vec![Mark::new(c.verdict.text(), c.verdict.tone())]),
+                Cell::Verdicts(c.comparisons()),
                 c.condition.clone().unwrap_or_default().into(),
             ]);
         }
         out.push(Block::Table(t));
+        out.push(Block::Figure(FigureRef::BestPoints {
+            view: first_view.to_owned(),
+        }));
+        out.push(Block::Para(format!(
+            "\"holds\" when every case tested holds, \"holds only when\" names the cases where it \
+             does, \"not tested\" when the run holds no data for it. \"Lower\" and \"faster\" need \
+             a three-way verdict of \"better\": COA's median beyond the margin below GA's (score \
+             (COA - GA) / max(|COA|, |GA|) of the medians' precisions, or of the medians without a \
+             known optimum, below -rope) and a two-sided rank-sum test at the report's alpha with \
+             A12 > 0.5 (the probability that a COA run ends lower); within the margin the two are \
+             \"equivalent\", whatever the p-value; \"worse\" the same the other way, \"undecided\" \
+             otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family \
+             and correction: {}.",
+            self.family
+        )));
         for c in &self.claims {
             out.push(Block::Heading(
                 3,
