@@ -49,6 +49,8 @@ struct Gallagher {
     scales: Vec<f64>,
     /// Per peak `i`, its centre in rotated coordinates `y[j][i]` at `i * n + j`.
     centres: Vec<f64>,
+    /// The factor of the boundary penalty (1; 0 in bbob-noisy).
+    penalty: f64,
     fo: f64,
 }
 
@@ -91,6 +93,7 @@ impl Gallagher {
             heights,
             scales,
             centres,
+            penalty: s.penalty_factor(1.0),
             fo: s.fopt(),
         }
     }
@@ -124,7 +127,7 @@ impl Gallagher {
                 g = g.max(w * (factor * sum).exp());
             }
             let h = oscillate(10.0 - g);
-            h * h + pen
+            h * h + pen * self.penalty
         })
     }
 }

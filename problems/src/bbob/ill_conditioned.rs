@@ -4,6 +4,7 @@
 use super::kernel::{Built, Kernel, Seeds};
 use super::matrix::{self, Matrix};
 use super::separable::ellipsoid_weights;
+use super::suite::Suite;
 use super::transform::{self, Asymmetry, Overflow, oscillate, with_scratch};
 
 /// f10 and f11: a sum of weighted squares of `T_osz(R (x - o))`.
@@ -18,7 +19,7 @@ struct OscillatedQuadratic {
 /// The quadratic form of [`OscillatedQuadratic`].
 #[derive(Debug)]
 enum Quadratic {
-    /// f10: `z_0^2 + sum 1e6^(i/(n-1)) z_i^2`.
+    /// f10: `z_0^2 + sum 1e6^(i/(n-1)) z_i^2` (`1e4` in bbob-noisy's f116-f118).
     Ellipsoid(Vec<f64>),
     /// f11: `1e6 z_0^2 + sum_{i>=1} z_i^2`.
     Discus,
@@ -125,7 +126,9 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
         10 | 11 => Box::new(OscillatedQuadratic {
             xo: xo.clone(),
             r: s.r(),
-            shape: if function == 10 {
+            shape: if function == 10 && s.suite == Suite::Noisy {
+                Quadratic::Ellipsoid(transform::powers(1e4, n))
+            } else if function == 10 {
                 Quadratic::Ellipsoid(ellipsoid_weights(n))
             } else {
                 Quadratic::Discus

@@ -64,7 +64,7 @@ impl Seeds {
     pub(super) fn xopt_at(&self, seed: i64) -> Vec<f64> {
         match self.suite {
             Suite::Boxed => random::xopt_boxed(self.n, seed),
-            Suite::Bbob | Suite::LargeScale => random::xopt(self.n, seed),
+            Suite::Bbob | Suite::LargeScale | Suite::Noisy => random::xopt(self.n, seed),
         }
     }
 
@@ -73,7 +73,17 @@ impl Seeds {
     pub(super) fn norm(&self) -> f64 {
         match self.suite {
             Suite::LargeScale => (40.0 / self.n as f64).min(1.0),
-            Suite::Bbob | Suite::Boxed => 1.0,
+            Suite::Bbob | Suite::Boxed | Suite::Noisy => 1.0,
+        }
+    }
+
+    /// The factor of the boundary penalty a bbob function adds itself: `bbob` says
+    /// `bbob_factor` (f7, f17, f21), bbob-noisy adds none (its noise layer penalises
+    /// instead, `suite_bbob_noisy.c`: `penalty_scale = 0`).
+    pub(super) fn penalty_factor(&self, bbob_factor: f64) -> f64 {
+        match self.suite {
+            Suite::Noisy => 0.0,
+            Suite::Bbob | Suite::Boxed | Suite::LargeScale => bbob_factor,
         }
     }
 
@@ -97,7 +107,7 @@ impl Seeds {
     pub(super) fn rosenbrock_scale(&self) -> f64 {
         let n = match self.suite {
             Suite::LargeScale => self.n.min(super::blocks::MAX_BLOCK),
-            Suite::Bbob | Suite::Boxed => self.n,
+            Suite::Bbob | Suite::Boxed | Suite::Noisy => self.n,
         };
         ((n as f64).sqrt() / 8.0).max(1.0)
     }

@@ -28,7 +28,9 @@
 //!   permuted block-diagonal ([`BlockRotation`], [`swap_permutation`]), the values scaled by
 //!   `min(1, 40/d)`;
 //! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
-//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
+//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there;
+//! - [`NoisyProblem`] (`bbob-noisy`, f101-f130): eight of the functions under COCO's
+//!   Gaussian, uniform and Cauchy noise, drawn as cocoex draws it ([`NoiseDraws`]).
 
 mod blocks;
 mod gallagher;
@@ -39,6 +41,7 @@ mod matrix;
 mod mixint;
 mod moderate;
 mod multimodal;
+mod noisy;
 mod problem;
 pub mod random;
 mod separable;
@@ -49,6 +52,7 @@ mod weak_structure;
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use matrix::Matrix;
 pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
+pub use noisy::{NoiseDraws, NoiseModel, NoisyParams, NoisyProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 pub use suite::Suite;
 

@@ -38,6 +38,8 @@ struct StepEllipsoid {
     r: Matrix,
     /// `100^(i/(n-1))`.
     weights: Vec<f64>,
+    /// The factor of the boundary penalty (1; 0 in bbob-noisy).
+    penalty: f64,
     fo: f64,
 }
 
@@ -68,7 +70,7 @@ impl Kernel for StepEllipsoid {
                 let v = matrix::dot(row, zt);
                 g += w * v * v;
             }
-            0.1 * (x1.abs() * 1e-4).max(g) + pen + self.fo
+            0.1 * (x1.abs() * 1e-4).max(g) + pen * self.penalty + self.fo
         })
     }
 }
@@ -153,6 +155,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
                 cq: s.q().scale_rows(&c),
                 r: s.r(),
                 weights: transform::powers(100.0, n),
+                penalty: s.penalty_factor(1.0),
                 fo,
             };
             Built::new(k, xo, fo)

@@ -4,6 +4,7 @@
 use super::kernel::{Built, Kernel, Seeds};
 use super::matrix::{self, Matrix};
 use super::moderate::rosenbrock_corner;
+use super::suite::Suite;
 use super::transform::{self, Asymmetry, Overflow, TWO_PI, oscillate, with_scratch};
 
 /// f15: Rastrigin of `M T_asy^0.2(T_osz(R (x - o)))`.
@@ -108,7 +109,8 @@ impl Kernel for Weierstrass {
     }
 }
 
-/// f17 and f18: Schaffers F7 of `Lambda^cond Q T_asy^0.5(R (x - o))`, plus `10 pen(x)`.
+/// f17 and f18: Schaffers F7 of `Lambda^cond Q T_asy^0.5(R (x - o))`, plus `10 pen(x)`
+/// (no penalty in bbob-noisy's f122-f124).
 #[derive(Debug)]
 pub(super) struct Schaffers {
     xo: Vec<f64>,
@@ -116,6 +118,8 @@ pub(super) struct Schaffers {
     /// `Q_ij sqrt(cond)^(i/(n-1))`.
     m: Matrix,
     asy: Asymmetry,
+    /// The factor of the boundary penalty.
+    penalty: f64,
     fo: f64,
 }
 
@@ -128,6 +132,7 @@ impl Schaffers {
             r: s.r(),
             m: s.q().scale_rows(&lambda),
             asy: Asymmetry::new(0.5, s.n),
+            penalty: s.penalty_factor(10.0),
             fo: s.fopt(),
         }
     }
@@ -154,7 +159,7 @@ impl Kernel for Schaffers {
                 prev = next;
             }
             let q = g / (x.len() as f64 - 1.0);
-            inf.or(q * q + self.fo + 10.0 * transform::penalty(x))
+            inf.or(q * q + self.fo + self.penalty * transform::penalty(x))
         })
     }
 }
@@ -164,6 +169,8 @@ impl Kernel for Schaffers {
 struct GriewankRosenbrock {
     /// `c Q`, `Q = rotation(rseed)`.
     m: Matrix,
+    /// The scale `facftrue` of the sum: 10, and 1 in bbob-noisy (f125-f127).
+    scale: f64,
     fo: f64,
 }
 
@@ -179,7 +186,7 @@ impl Kernel for GriewankRosenbrock {
             sum += t / 4000.0 - t.cos();
             prev = next;
         }
-        10.0 + 10.0 * sum / (x.len() as f64 - 1.0) + self.fo
+        self.scale + self.scale * sum / (x.len() as f64 - 1.0) + self.fo
     }
 }
 
@@ -206,7 +213,13 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
             let c = s.rosenbrock_scale();
             let q = s.q();
             let xopt = rosenbrock_corner(&q, c);
-            Built::new(GriewankRosenbrock { m: q.scale(c), fo }, xopt, fo)
+            let scale = if s.suite == Suite::Noisy { 1.0 } else { 10.0 };
+            let k = GriewankRosenbrock {
+                m: q.scale(c),
+                scale,
+                fo,
+            };
+            Built::new(k, xopt, fo)
         }
     }
 }
@@ -214,7 +227,7 @@ pub(super) fn build(function: u32, s: &Seeds) -> Built {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bbob::{BbobParams, BbobProblem, Suite};
+    use crate::bbob::{BbobParams, BbobProblem};
     use optbench_core::Problem;
 
     /// f18 is f17 with conditioning 1000 instead of 10: the same instance randomness,

@@ -78,7 +78,8 @@ impl BbobProblem {
     }
 
     /// Builds the problem of another suite made of the bbob functions: the same
-    /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]).
+    /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]);
+    /// [`Suite::Noisy`] is an error (its problems are [`NoisyProblem`](super::NoisyProblem)s).
     ///
     /// ```
     /// use optbench_core::Problem;
@@ -112,21 +113,11 @@ impl BbobProblem {
             let allowed = format!("an integer from 1 to {MAX_INSTANCE}");
             return Err(Error::param("instance", instance, &allowed));
         }
-        let seeds = Seeds::new(function, dim, instance, suite);
-        // bbob-largescale keeps bbob's separable functions, f8 and f20 (scaled by
-        // `Seeds::norm`) and rotates the others by permuted blocks.
-        let built = if suite == Suite::LargeScale && !matches!(function, 1..=5 | 8 | 20) {
-            largescale::build(function, &seeds)
-        } else {
-            match function {
-                1..=5 => separable::build(function, &seeds),
-                6..=9 => moderate::build(function, &seeds),
-                10..=14 => ill_conditioned::build(function, &seeds),
-                15..=19 => multimodal::build(function, &seeds),
-                21 | 22 => gallagher::build(function, &seeds),
-                _ => weak_structure::build(function, &seeds),
-            }
-        };
+        if suite == Suite::Noisy {
+            let allowed = "bbob, bbob-boxed or bbob-largescale (bbob-noisy is NoisyProblem)";
+            return Err(Error::param("suite", suite.name(), allowed));
+        }
+        let built = build(function, &Seeds::new(function, dim, instance, suite));
         Ok(BbobProblem {
             id: suite.id(function, dim, instance),
             suite,
@@ -171,6 +162,24 @@ impl BbobProblem {
     /// problem when its best value is at or below it.
     pub fn final_target(&self) -> f64 {
         self.built.fopt + FINAL_PRECISION
+    }
+}
+
+/// Builds bbob function `function` (1 to 24) with the randomness and the changes of
+/// `seeds`' suite.
+pub(super) fn build(function: u32, seeds: &Seeds) -> Built {
+    // bbob-largescale keeps bbob's separable functions, f8 and f20 (scaled by
+    // `Seeds::norm`) and rotates the others by permuted blocks.
+    if seeds.suite == Suite::LargeScale && !matches!(function, 1..=5 | 8 | 20) {
+        return largescale::build(function, seeds);
+    }
+    match function {
+        1..=5 => separable::build(function, seeds),
+        6..=9 => moderate::build(function, seeds),
+        10..=14 => ill_conditioned::build(function, seeds),
+        15..=19 => multimodal::build(function, seeds),
+        21 | 22 => gallagher::build(function, seeds),
+        _ => weak_structure::build(function, seeds),
     }
 }
 

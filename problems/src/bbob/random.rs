@@ -32,28 +32,48 @@ fn park_miller(a: i64) -> i64 {
 /// assert!(u.iter().all(|&v| v > 0.0 && v < 1.0));
 /// ```
 pub fn uniform(n: usize, seed: i64) -> Vec<f64> {
-    let mut a = seed.saturating_abs() % MODULUS;
-    if a < 1 {
-        a = 1;
-    }
-    let mut table = [0_i64; 32];
-    for i in (0..40).rev() {
-        a = park_miller(a);
-        if i < 32 {
-            table[i] = a;
+    let mut u = Uniforms::new(seed);
+    (0..n).map(|_| u.draw()).collect()
+}
+
+/// The deviates of `bbob2009_unif(., seed)`, one at a time, without allocating.
+#[derive(Debug, Clone)]
+pub(super) struct Uniforms {
+    a: i64,
+    r: i64,
+    table: [i64; 32],
+}
+
+impl Uniforms {
+    /// The generator of [`uniform`]`(., seed)`, warmed up.
+    pub(super) fn new(seed: i64) -> Self {
+        let mut a = seed.saturating_abs() % MODULUS;
+        if a < 1 {
+            a = 1;
+        }
+        let mut table = [0_i64; 32];
+        for i in (0..40).rev() {
+            a = park_miller(a);
+            if i < 32 {
+                table[i] = a;
+            }
+        }
+        Uniforms {
+            a,
+            r: table[0],
+            table,
         }
     }
-    let mut r = table[0];
-    let mut out = Vec::with_capacity(n);
-    for _ in 0..n {
-        a = park_miller(a);
-        let j = (r / 67_108_865) as usize;
-        r = table[j];
-        table[j] = a;
-        let u = r as f64 / 2.147_483_647e9;
-        out.push(if u == 0.0 { 1e-99 } else { u });
+
+    /// The next deviate.
+    pub(super) fn draw(&mut self) -> f64 {
+        self.a = park_miller(self.a);
+        let j = (self.r / 67_108_865) as usize;
+        self.r = self.table[j];
+        self.table[j] = self.a;
+        let u = self.r as f64 / 2.147_483_647e9;
+        if u == 0.0 { 1e-99 } else { u }
     }
-    out
 }
 
 /// `n` standard normal deviates from COCO's `bbob2009_gauss`: Box-Muller on
@@ -69,11 +89,21 @@ pub fn gaussian(n: usize, seed: i64) -> Vec<f64> {
     radii
         .iter()
         .zip(angles)
-        .map(|(&r, &a)| {
-            let g = (-2.0 * r.ln()).sqrt() * (2.0 * std::f64::consts::PI * a).cos();
-            if g == 0.0 { 1e-99 } else { g }
-        })
+        .map(|(&r, &a)| box_muller(r, a))
         .collect()
+}
+
+/// `gaussian(1, seed)[0]`, without allocating.
+pub(super) fn first_gaussian(seed: i64) -> f64 {
+    let mut u = Uniforms::new(seed);
+    let r = u.draw();
+    box_muller(r, u.draw())
+}
+
+/// COCO's Box-Muller step: `sqrt(-2 ln r) cos(2 pi a)`, a 0 replaced by `1e-99`.
+fn box_muller(r: f64, a: f64) -> f64 {
+    let g = (-2.0 * r.ln()).sqrt() * (2.0 * std::f64::consts::PI * a).cos();
+    if g == 0.0 { 1e-99 } else { g }
 }
 
 /// COCO's random rotation (`bbob2009_compute_rotation`): the `dim * dim` normal deviates

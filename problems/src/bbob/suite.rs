@@ -10,6 +10,7 @@ use super::{LARGESCALE_MAX_DIM, MAX_DIM};
 /// use optbench_problems::bbob::Suite;
 /// assert_eq!(Suite::Boxed.name(), "bbob-boxed");
 /// assert_eq!(Suite::LargeScale.id(3, 640, 1), "bbob_f003_i01_d0640");
+/// assert_eq!(Suite::Noisy.id(101, 5, 1), "bbob_noisy_f101_i01_d05");
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Suite {
@@ -24,11 +25,16 @@ pub enum Suite {
     /// permutations by `d` truncated uniform swaps within `d / 3`), and most functions are
     /// multiplied by `min(1, 40 / d)` (`suite_largescale.c`).
     LargeScale,
+    /// `bbob-noisy`: functions 101-130, eight of bbob's functions (some with other
+    /// constants: no penalty, conditioning `1e4`) under three noise models
+    /// ([`NoisyProblem`](super::NoisyProblem); `suite_bbob_noisy.c`). Its problems are
+    /// built by `NoisyProblem`, not by `BbobProblem::in_suite`.
+    Noisy,
 }
 
 impl Suite {
     /// Every suite, in COCO's naming order.
-    pub const ALL: [Suite; 3] = [Suite::Bbob, Suite::Boxed, Suite::LargeScale];
+    pub const ALL: [Suite; 4] = [Suite::Bbob, Suite::Boxed, Suite::LargeScale, Suite::Noisy];
 
     /// COCO's name of the suite (also the registry id of its problems).
     pub fn name(self) -> &'static str {
@@ -36,13 +42,14 @@ impl Suite {
             Suite::Bbob => "bbob",
             Suite::Boxed => "bbob-boxed",
             Suite::LargeScale => "bbob-largescale",
+            Suite::Noisy => "bbob-noisy",
         }
     }
 
     /// COCO's dimensions of the suite (its default `dimensions`).
     pub fn dimensions(self) -> &'static [usize] {
         match self {
-            Suite::Bbob | Suite::Boxed => &[2, 3, 5, 10, 20, 40],
+            Suite::Bbob | Suite::Boxed | Suite::Noisy => &[2, 3, 5, 10, 20, 40],
             Suite::LargeScale => &[20, 40, 80, 160, 320, 640],
         }
     }
@@ -50,18 +57,20 @@ impl Suite {
     /// The largest dimension a problem of the suite may have here.
     pub fn max_dim(self) -> usize {
         match self {
-            Suite::Bbob | Suite::Boxed => MAX_DIM,
+            Suite::Bbob | Suite::Boxed | Suite::Noisy => MAX_DIM,
             Suite::LargeScale => LARGESCALE_MAX_DIM,
         }
     }
 
-    /// COCO's problem id: `bbob_f001_i01_d05`, `bbob-boxed_f001_i01_d05`, and with four
-    /// dimension digits in bbob-largescale, `bbob_f001_i01_d0020`.
+    /// COCO's problem id: `bbob_f001_i01_d05`, `bbob-boxed_f001_i01_d05`, with four
+    /// dimension digits in bbob-largescale, `bbob_f001_i01_d0020`, and in bbob-noisy
+    /// `bbob_noisy_f101_i01_d05`.
     pub fn id(self, function: u32, dim: usize, instance: u32) -> String {
         match self {
             Suite::Bbob => format!("bbob_f{function:03}_i{instance:02}_d{dim:02}"),
             Suite::Boxed => format!("bbob-boxed_f{function:03}_i{instance:02}_d{dim:02}"),
             Suite::LargeScale => format!("bbob_f{function:03}_i{instance:02}_d{dim:04}"),
+            Suite::Noisy => format!("bbob_noisy_f{function}_i{instance:02}_d{dim:02}"),
         }
     }
 }
