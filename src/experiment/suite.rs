@@ -19,8 +19,10 @@
 //! `id` is one of [`SUITES`]: `bbob`; `bbob-boxed` (optima anywhere in the box, `+inf`
 //! outside it); `bbob-largescale` (dimensions 20, 40, 80, 160, 320, 640 by default;
 //! permuted block rotations); `bbob-mixint` (dimensions 5, 10, 20, 40, 80, 160 by default,
-//! multiples of 5; four fifths of the variables integer, rounded by the problem). Each
+//! multiples of 5; four fifths of the variables integer, rounded by the problem);
+//! `bbob-noisy` (functions 101-130, noisy values scored on their noise-free values). Each
 //! expands to problems of the family of the same name, equal to cocoex 2.8.2's.
+//! `functions` are a suite's own numbers: 1-24, and 101-130 in bbob-noisy.
 //!
 //! `functions`, `dimensions` and `instances` each take an integer (`3`), an array of
 //! integers (`[1, 2, 5]`: those, not a range) or a string of comma-separated integers and
@@ -44,7 +46,8 @@
 //! `1-5,61-70`; 2018-2020 `1-5,71-80`; 2021-2022 `1-5,91-100`; 2023 and later
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
 //! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
-//! (`1-15`); bbob-largescale 0 and 2009 on, bbob-mixint every year (`1-15`).
+//! (`1-15`); bbob-largescale 0 and 2009 on, bbob-mixint every year, bbob-noisy 2009 and
+//! before (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
@@ -53,7 +56,13 @@ use std::collections::{BTreeMap, HashMap};
 
 /// The suites an experiment file can name: COCO's suites of the bbob functions in a
 /// continuous box, each a problem family of the same name.
-pub const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
+pub const SUITES: [&str; 5] = [
+    "bbob",
+    "bbob-boxed",
+    "bbob-largescale",
+    "bbob-mixint",
+    "bbob-noisy",
+];
 
 /// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
 pub const BBOB_DIMENSIONS: [u64; 6] = [2, 3, 5, 10, 20, 40];
@@ -73,9 +82,18 @@ fn default_dimensions(suite: &str) -> &'static [u64] {
     }
 }
 
+/// The function numbers of a suite of [`SUITES`]: 1-24, and 101-130 in bbob-noisy.
+fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
+    match suite {
+        "bbob-noisy" => 101..=130,
+        _ => 1..=BBOB_FUNCTIONS,
+    }
+}
+
 /// COCO's instances of a year in a suite of [`SUITES`] (`suite_*_get_instances_by_year`):
 /// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
-/// `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year.
+/// `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year; bbob-noisy `1-15`
+/// up to 2009 (its only set).
 ///
 /// ```
 /// use optbench::suite::year_instances;
@@ -92,6 +110,10 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
         ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
         ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint", _) => Ok(fifteen()),
         ("bbob-largescale", y) if y >= 2009 => Ok(fifteen()),
+        ("bbob-noisy", y) if y <= 2009 => Ok(fifteen()),
+        ("bbob-noisy", _) => Err(format!(
+            "year = {year}: COCO defines bbob-noisy instances up to 2009 (1-15)"
+        )),
         ("bbob-boxed", _) => Err(format!(
             "year = {year}: COCO defines bbob-boxed instances for 2023 (1-5,101-110) and 0 (1-15)"
         )),
@@ -357,7 +379,9 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
         (None, Some(y)) => year(y).map_or(0, |v| v.len() as u64),
         _ => 0, // both or neither: refused below
     };
-    let problems = count("functions", &suite.functions, BBOB_FUNCTIONS as usize)?
+    let range = function_range(&suite.id);
+    let all: Vec<u64> = range.clone().collect();
+    let problems = count("functions", &suite.functions, all.len())?
         .saturating_mul(count(
             "dimensions",
             &suite.dimensions,
@@ -375,15 +399,13 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
             .map_or_else(|| Ok(default.to_vec()), Numbers::values)
             .map_err(|e| format!("{key}: {e}"))
     };
-    let all: Vec<u64> = (1..=BBOB_FUNCTIONS).collect();
     let functions = distinct("functions", read("functions", &suite.functions, &all)?)?;
-    if let Some(f) = functions
-        .iter()
-        .find(|&&f| !(1..=BBOB_FUNCTIONS).contains(&f))
-    {
+    if let Some(f) = functions.iter().find(|f| !range.contains(f)) {
         return Err(format!(
-            "functions: {f} is not a {} function; allowed 1-{BBOB_FUNCTIONS}",
-            suite.id
+            "functions: {f} is not a {} function; allowed {}-{}",
+            suite.id,
+            range.start(),
+            range.end()
         ));
     }
     let dimensions = distinct(
@@ -678,6 +700,31 @@ mod tests {
         assert!(e.contains("2009 on"), "{e}");
     }
 
+    /// bbob-noisy's functions are 101-130 and its one instance set 1-15, of 2009
+    /// (`suite_bbob_noisy.c`).
+    #[test]
+    fn bbob_noisy_has_its_own_function_numbers() {
+        let mut s = SuiteFile {
+            id: "bbob-noisy".into(),
+            functions: None,
+            dimensions: Some(Numbers::One(5)),
+            instances: None,
+            year: Some(2009),
+        };
+        let t = expand(&s, 1).unwrap();
+        assert_eq!(t.len(), 30 * 15);
+        let g = |t: &PluginFile, k: &str| t.params[k].as_integer().unwrap();
+        assert_eq!((g(&t[0], "function"), g(&t[0], "instance")), (101, 1));
+        assert_eq!((g(&t[449], "function"), g(&t[449], "instance")), (130, 15));
+        assert!(t.iter().all(|t| t.id == "bbob-noisy"));
+        s.year = Some(2010);
+        assert!(expand(&s, 1).unwrap_err().contains("up to 2009"));
+        s.year = Some(2009);
+        s.functions = Some(Numbers::One(24));
+        let e = expand(&s, 1).unwrap_err();
+        assert!(e.contains("functions: 24") && e.contains("allowed 101-130"), "{e}");
+    }
+
     #[test]
     fn the_2009_set_is_three_runs_per_instance() {
         let s = suite(None, Some(2009));
@@ -712,7 +759,7 @@ mod tests {
         assert!(
             expand(&s, 1)
                 .unwrap_err()
-                .contains("allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint")
+                .contains("allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint, bbob-noisy")
         );
     }
 
