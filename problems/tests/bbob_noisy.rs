@@ -83,10 +83,18 @@ fn check_all(data: &Value, label: &str) {
     // The draws themselves.
     let mut draws = NoiseDraws::new(0);
     for (k, want) in bits_vec(&data["draws"]["uniform"]).iter().enumerate() {
-        assert_eq!(draws.uniform().to_bits(), want.to_bits(), "uniform draw {k}");
+        assert_eq!(
+            draws.uniform().to_bits(),
+            want.to_bits(),
+            "uniform draw {k}"
+        );
     }
     for (k, want) in bits_vec(&data["draws"]["gaussian"]).iter().enumerate() {
-        assert_eq!(draws.gaussian().to_bits(), want.to_bits(), "normal draw {k}");
+        assert_eq!(
+            draws.gaussian().to_bits(),
+            want.to_bits(),
+            "normal draw {k}"
+        );
     }
     let points = &data["points"];
     let problems = data["problems"].as_array().unwrap();
@@ -97,7 +105,12 @@ fn check_all(data: &Value, label: &str) {
         let p = problem(e);
         assert_eq!(p.id(), e["id"].as_str().unwrap());
         assert_eq!(p.name(), e["name"].as_str().unwrap());
-        assert_eq!(p.fopt().to_bits(), from_bits(&e["fopt"]).to_bits(), "{}", p.id());
+        assert_eq!(
+            p.fopt().to_bits(),
+            from_bits(&e["fopt"]).to_bits(),
+            "{}",
+            p.id()
+        );
         let xs: Vec<Vec<f64>> = points[&e["dimension"].as_u64().unwrap().to_string()]
             .as_array()
             .unwrap()
@@ -198,8 +211,16 @@ fn noise_free_values_are_bbobs_functions() {
             7 | 17 | 21 => (true, false),
             _ => (false, false),
         };
-        assert_eq!(p.evaluate(&x_in) == bbob.evaluate(&x_in), inside, "f{function}");
-        assert_eq!(p.evaluate(&x_out) == bbob.evaluate(&x_out), outside, "f{function}");
+        assert_eq!(
+            p.evaluate(&x_in) == bbob.evaluate(&x_in),
+            inside,
+            "f{function}"
+        );
+        assert_eq!(
+            p.evaluate(&x_out) == bbob.evaluate(&x_out),
+            outside,
+            "f{function}"
+        );
     }
 }
 
@@ -274,7 +295,9 @@ fn bad_parameters_name_the_key_and_what_is_allowed() {
             .to_string();
         assert!(e.contains("`function`") && e.contains("101 to 130"), "{e}");
     }
-    let e = NoisyProblem::new(params(101, 1, 1)).unwrap_err().to_string();
+    let e = NoisyProblem::new(params(101, 1, 1))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("`dim`") && e.contains("2 to 200"), "{e}");
     let e = BbobProblem::in_suite(optbench_problems::bbob::Suite::Noisy, params(1, 5, 1))
         .unwrap_err()

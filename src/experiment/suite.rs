@@ -722,7 +722,10 @@ mod tests {
         s.year = Some(2009);
         s.functions = Some(Numbers::One(24));
         let e = expand(&s, 1).unwrap_err();
-        assert!(e.contains("functions: 24") && e.contains("allowed 101-130"), "{e}");
+        assert!(
+            e.contains("functions: 24") && e.contains("allowed 101-130"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -68,7 +68,11 @@ impl NoiseDraws {
 
 /// COCO's step of a counter: one up, and 1 after `10^9`.
 fn advance(counter: i64) -> i64 {
-    if counter >= COUNTER_MAX { 1 } else { counter + 1 }
+    if counter >= COUNTER_MAX {
+        1
+    } else {
+        counter + 1
+    }
 }
 
 #[cfg(test)]
