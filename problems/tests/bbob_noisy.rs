@@ -17,21 +17,15 @@
 //! (`cargo test -p optbench-problems --test bbob_noisy -- --nocapture`).
 
 use optbench_core::{Evaluation, Problem};
-use optbench_problems::bbob::{BbobParams, BbobProblem, NoiseDraws, NoiseModel, NoisyProblem};
+use optbench_problems::bbob::{
+    BbobParams, BbobProblem, MixintProblem, NoiseDraws, NoiseModel, NoisyProblem,
+};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod cocoex_support;
+use cocoex_support::{bits_vec, cocoex_python, from_bits, run_script};
 
 const VECTORS: &str = include_str!("data/bbob_noisy.json");
-
-/// An IEEE-754 double from its 16 hex digits.
-fn from_bits(v: &Value) -> f64 {
-    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
-}
-
-fn bits_vec(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(from_bits).collect()
-}
 
 fn problem(e: &Value) -> NoisyProblem {
     let int = |k: &str| e[k].as_u64().unwrap();
@@ -106,7 +100,7 @@ fn check_all(data: &Value, label: &str) {
         assert_eq!(p.id(), e["id"].as_str().unwrap());
         assert_eq!(p.name(), e["name"].as_str().unwrap());
         assert_eq!(
-            p.fopt().to_bits(),
+            p.noise_free().fopt().to_bits(),
             from_bits(&e["fopt"]).to_bits(),
             "{}",
             p.id()
@@ -149,41 +143,22 @@ fn committed_vectors_equal_cocoex() {
     check_all(&data, "committed");
 }
 
-fn python() -> PathBuf {
-    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
-        PathBuf::from,
-    )
-}
-
 /// New points, instances 3 and 15, straight from cocoex.
 #[test]
 fn live_cocoex_agrees() {
-    let py = python();
-    let probe = Command::new(&py)
-        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
-        .output();
-    if !probe.is_ok_and(|o| o.status.success()) {
-        println!(
-            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
-            py.display()
-        );
+    let Some(py) = cocoex_python() else {
         return;
-    }
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/bbob_noisy.py");
-    let out = Command::new(&py)
-        .arg(&script)
-        .args(["-", "--seed", "7", "--instances", "3,15"])
-        .args(["--dimensions", "3,10,40"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let data: Value = serde_json::from_slice(&out.stdout).unwrap();
-    check_all(&data, "live");
+    };
+    let args = [
+        "-",
+        "--seed",
+        "7",
+        "--instances",
+        "3,15",
+        "--dimensions",
+        "3,10,40",
+    ];
+    check_all(&run_script(&py, "bbob_noisy.py", &args), "live");
 }
 
 fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
@@ -203,10 +178,11 @@ fn noise_free_values_are_bbobs_functions() {
     let x_out = [6.5, -2.25, 3.0, 0.5, -7.0];
     for function in 101..=130 {
         let p = NoisyProblem::new(params(function, 5, 3)).unwrap();
-        let bbob = BbobProblem::new(params(p.bbob_function(), 5, 3)).unwrap();
-        assert_eq!(p.fopt(), bbob.fopt(), "f{function}");
-        assert_eq!(p.xopt(), bbob.xopt(), "f{function}");
-        let (inside, outside) = match p.bbob_function() {
+        let base = p.noise_free().function();
+        let bbob = BbobProblem::new(params(base, 5, 3)).unwrap();
+        assert_eq!(p.noise_free().fopt(), bbob.fopt(), "f{function}");
+        assert_eq!(p.noise_free().xopt(), bbob.xopt(), "f{function}");
+        let (inside, outside) = match base {
             1 | 8 | 14 => (true, true),
             7 | 17 | 21 => (true, false),
             _ => (false, false),
@@ -299,8 +275,30 @@ fn bad_parameters_name_the_key_and_what_is_allowed() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("`dim`") && e.contains("2 to 200"), "{e}");
-    let e = BbobProblem::in_suite(optbench_problems::bbob::Suite::Noisy, params(1, 5, 1))
+    let e = NoisyProblem::new(params(130, 5, 0))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("`suite`") && e.contains("NoisyProblem"), "{e}");
+    assert!(e.contains("`instance`") && e.contains("1 to 200000"), "{e}");
+}
+
+/// cocoex answers an infinite coordinate before a NaN one (`coco_evaluate_function`),
+/// in every suite: `[NaN, inf]` gives `+inf` (cocoex 2.8.2: bbob f1 2-D at `[nan, inf]`,
+/// `[inf, nan]` and `[-inf, 1]` gives `inf` each).
+#[test]
+fn an_infinity_comes_before_a_nan() {
+    let bbob = BbobProblem::new(params(1, 2, 1)).unwrap();
+    let noisy = NoisyProblem::new(params(101, 2, 1)).unwrap();
+    for x in [
+        [f64::NAN, f64::INFINITY],
+        [f64::INFINITY, f64::NAN],
+        [f64::NEG_INFINITY, 1.0],
+    ] {
+        assert_eq!(bbob.evaluate(&x), f64::INFINITY);
+        assert_eq!(noisy.evaluate(&x), f64::INFINITY);
+    }
+    assert!(bbob.evaluate(&[f64::NAN, 1.0]).is_nan());
+    // cocoex 2.8.2: bbob-mixint f1 5-D at [nan, inf, 0, 0, 0] gives inf.
+    let mixint = MixintProblem::new(params(1, 5, 1)).unwrap();
+    let x = [f64::NAN, f64::INFINITY, 0.0, 0.0, 0.0];
+    assert_eq!(mixint.evaluate(&x), f64::INFINITY);
 }

@@ -5,6 +5,7 @@
 use super::LARGESCALE_MAX_DIM;
 use super::problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 use super::suite::Suite;
+use super::transform;
 use optbench_core::{Bounds, Error, Problem, Result};
 use serde::{Deserialize, Serialize};
 
@@ -197,11 +198,8 @@ impl Problem for MixintProblem {
 
     fn evaluate(&self, x: &[f64]) -> f64 {
         let n = self.xopt.len();
-        if x.len() != n || x.iter().any(|v| v.is_nan()) {
-            return f64::NAN;
-        }
-        if x.iter().any(|v| v.is_infinite()) {
-            return f64::INFINITY;
+        if let Some(v) = transform::unevaluated(x, n) {
+            return v;
         }
         let mut z = [0.0; MIXINT_MAX_DIM];
         let z = &mut z[..n];

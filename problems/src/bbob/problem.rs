@@ -3,7 +3,7 @@
 use super::kernel::{Built, Seeds};
 use super::suite::Suite;
 use super::{MAX_INSTANCE, gallagher, ill_conditioned, largescale, moderate, multimodal};
-use super::{separable, weak_structure};
+use super::{separable, transform, weak_structure};
 use optbench_core::{Bounds, Error, Problem, Result};
 use serde::{Deserialize, Serialize};
 
@@ -47,7 +47,8 @@ impl Default for BbobParams {
 ///   COCO's best parameter. Both are COCO's to the bit (f20's best parameter is COCO's
 ///   `+-2.10484373165`, where `f` lies up to 4e-15 below `fopt`).
 /// - COCO's final target is [`final_target`](BbobProblem::final_target), `fopt + 1e-8`.
-/// - A NaN coordinate gives NaN and an infinite one `+inf`, as in cocoex.
+/// - A NaN coordinate gives NaN and an infinite one `+inf` (the infinity first: `[NaN,
+///   inf]` gives `+inf`), as in cocoex.
 ///
 /// Everything (rotations, their products with the scalings, peaks) is computed at
 /// construction; an evaluation allocates nothing and is a pure function of `x`.
@@ -78,8 +79,10 @@ impl BbobProblem {
     }
 
     /// Builds the problem of another suite made of the bbob functions: the same
-    /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]);
-    /// [`Suite::Noisy`] is an error (its problems are [`NoisyProblem`](super::NoisyProblem)s).
+    /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]).
+    /// With [`Suite::Noisy`], it is the noise-free function bbob-noisy builds on bbob
+    /// function `function`, with bbob-noisy's constants: what a
+    /// [`NoisyProblem`](super::NoisyProblem) adds noise to.
     ///
     /// ```
     /// use optbench_core::Problem;
@@ -112,10 +115,6 @@ impl BbobProblem {
         if !(1..=MAX_INSTANCE).contains(&instance) {
             let allowed = format!("an integer from 1 to {MAX_INSTANCE}");
             return Err(Error::param("instance", instance, &allowed));
-        }
-        if suite == Suite::Noisy {
-            let allowed = "bbob, bbob-boxed or bbob-largescale (bbob-noisy is NoisyProblem)";
-            return Err(Error::param("suite", suite.name(), allowed));
         }
         let built = build(function, &Seeds::new(function, dim, instance, suite));
         Ok(BbobProblem {
@@ -193,11 +192,8 @@ impl Problem for BbobProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> f64 {
-        if x.len() != self.params.dim || x.iter().any(|v| v.is_nan()) {
-            return f64::NAN;
-        }
-        if x.iter().any(|v| v.is_infinite()) {
-            return f64::INFINITY;
+        if let Some(v) = transform::unevaluated(x, self.params.dim) {
+            return v;
         }
         if self.suite == Suite::Boxed && x.iter().any(|v| !(-5.0..=5.0).contains(v)) {
             return f64::INFINITY;

@@ -74,6 +74,21 @@ pub(super) fn penalty(x: &[f64]) -> f64 {
     sum
 }
 
+/// cocoex's answer for a point it does not evaluate (`coco_evaluate_function`): NaN for
+/// the wrong number of coordinates, `+inf` when one is infinite (checked first: `[NaN,
+/// inf]` gives `+inf`), NaN when one is NaN; `None` for a point it evaluates.
+pub(super) fn unevaluated(x: &[f64], dim: usize) -> Option<f64> {
+    if x.len() != dim {
+        Some(f64::NAN)
+    } else if x.iter().any(|v| v.is_infinite()) {
+        Some(f64::INFINITY)
+    } else if x.iter().any(|v| v.is_nan()) {
+        Some(f64::NAN)
+    } else {
+        None
+    }
+}
+
 /// Watches the outputs of a stage of transformations for infinities.
 ///
 /// COCO evaluates each transformation as a problem wrapped around the next, and a level

@@ -26,9 +26,7 @@ mod model;
 pub use draws::NoiseDraws;
 pub use model::NoiseModel;
 
-use super::MAX_INSTANCE;
-use super::kernel::{Built, Seeds};
-use super::problem::{BbobParams, FINAL_PRECISION, build};
+use super::problem::{BbobParams, BbobProblem};
 use super::suite::Suite;
 use super::transform;
 use optbench_core::{Bounds, Error, Evaluation, Form, Noise, Problem, Result};
@@ -68,7 +66,8 @@ impl Default for NoisyParams {
 /// - `noise(seed)` is a [`NoiseDraws`]: COCO's two noise counters, started at
 ///   `30 + seed`. `noise(0)` is the state of a fresh `cocoex.Suite`: the same points in
 ///   the same order give cocoex's values bit for bit.
-/// - [`optimum`](Problem::optimum) is COCO's best value of the noise-free function.
+/// - [`optimum`](Problem::optimum) is COCO's best value of the noise-free function
+///   ([`noise_free`](NoisyProblem::noise_free)).
 /// - A NaN coordinate gives NaN, an infinite one `+inf` (checked first, as cocoex does);
 ///   neither draws noise (cocoex neither evaluates nor counts such a point).
 ///
@@ -87,20 +86,16 @@ impl Default for NoisyParams {
 #[derive(Debug)]
 pub struct NoisyProblem {
     id: String,
-    params: BbobParams,
-    bounds: Bounds,
-    built: Built,
+    function: u32,
+    /// The noise-free function.
+    inner: BbobProblem,
     model: NoiseModel,
 }
 
 impl NoisyProblem {
     /// Builds the problem; an error names the parameter and its allowed range.
     pub fn new(params: BbobParams) -> Result<Self> {
-        let BbobParams {
-            function,
-            dim,
-            instance,
-        } = params;
+        let function = params.function;
         if !(101..=130).contains(&function) {
             return Err(Error::param(
                 "function",
@@ -108,45 +103,34 @@ impl NoisyProblem {
                 "an integer from 101 to 130",
             ));
         }
-        let max_dim = Suite::Noisy.max_dim();
-        if !(2..=max_dim).contains(&dim) {
-            let allowed = format!("an integer from 2 to {max_dim}");
-            return Err(Error::param("dim", dim, &allowed));
-        }
-        if !(1..=MAX_INSTANCE).contains(&instance) {
-            let allowed = format!("an integer from 1 to {MAX_INSTANCE}");
-            return Err(Error::param("instance", instance, &allowed));
-        }
         let k = (function - 101) as usize;
-        let base = BASES[k / 3];
-        let built = build(base, &Seeds::new(base, dim, instance, Suite::Noisy));
+        let inner = BbobProblem::in_suite(
+            Suite::Noisy,
+            BbobParams {
+                function: BASES[k / 3],
+                ..params
+            },
+        )?;
         Ok(NoisyProblem {
-            id: Suite::Noisy.id(function, dim, instance),
-            params,
-            bounds: Bounds::uniform(dim, -5.0, 5.0)?,
-            built,
-            model: model(k, dim),
+            id: Suite::Noisy.id(function, params.dim, params.instance),
+            function,
+            model: model(k, params.dim),
+            inner,
         })
     }
 
     /// The function number, 101 to 130.
     pub fn function(&self) -> u32 {
-        self.params.function
+        self.function
     }
 
-    /// The bbob function it adds noise to (1, 7, 8, 10, 14, 17, 19 or 21).
-    pub fn bbob_function(&self) -> u32 {
-        BASES[(self.params.function - 101) as usize / 3]
-    }
-
-    /// The instance number.
-    pub fn instance(&self) -> u32 {
-        self.params.instance
-    }
-
-    /// The dimension.
-    pub fn dim(&self) -> usize {
-        self.params.dim
+    /// The noise-free function: bbob function 1, 7, 8, 10, 14, 17, 19 or 21 with
+    /// bbob-noisy's constants ([`BbobProblem::in_suite`] with [`Suite::Noisy`]), which
+    /// also gives the instance, the dimension, COCO's best value `fopt()`, best parameter
+    /// `xopt()` and final target `final_target()` (`fopt + 1e-8` on the noise-free
+    /// value).
+    pub fn noise_free(&self) -> &BbobProblem {
+        &self.inner
     }
 
     /// The noise model and its constants.
@@ -157,42 +141,25 @@ impl NoisyProblem {
     /// COCO's name of the problem: `gaussian_noise_model(BBOB-NOISY suite problem f101
     /// instance 1 in 2D)`.
     pub fn name(&self) -> String {
-        let BbobParams {
-            function,
-            dim,
-            instance,
-        } = self.params;
         format!(
-            "{}(BBOB-NOISY suite problem f{function} instance {instance} in {dim}D)",
-            self.model.name()
+            "{}(BBOB-NOISY suite problem f{} instance {} in {}D)",
+            self.model.name(),
+            self.function,
+            self.inner.instance(),
+            self.inner.dim()
         )
-    }
-
-    /// COCO's best value of the noise-free function (`coco_problem_get_best_value`).
-    pub fn fopt(&self) -> f64 {
-        self.built.fopt
-    }
-
-    /// COCO's best parameter.
-    pub fn xopt(&self) -> &[f64] {
-        &self.built.xopt
-    }
-
-    /// COCO's final target on the noise-free value, `fopt + 1e-8`.
-    pub fn final_target(&self) -> f64 {
-        self.built.fopt + FINAL_PRECISION
     }
 
     /// The noisy and the noise-free value of `x`, drawing from `draws` as cocoex draws
     /// from its counters; `None` for a point cocoex does not evaluate (a wrong length, a
     /// NaN or an infinite coordinate), which draws nothing.
     pub fn evaluate_noisy(&self, x: &[f64], draws: &mut NoiseDraws) -> Option<(f64, f64)> {
-        if x.len() != self.params.dim || x.iter().any(|v| !v.is_finite()) {
+        if transform::unevaluated(x, self.inner.dim()).is_some() {
             return None;
         }
-        let f = self.built.kernel.value(x);
+        let f = self.inner.evaluate(x);
         let penalty = 100.0 * transform::penalty(x);
-        let noisy = self.model.apply(f, self.built.fopt, penalty, draws);
+        let noisy = self.model.apply(f, self.inner.fopt(), penalty, draws);
         Some((noisy, f))
     }
 }
@@ -226,21 +193,12 @@ impl Problem for NoisyProblem {
     }
 
     fn bounds(&self) -> &Bounds {
-        &self.bounds
+        self.inner.bounds()
     }
 
     /// The noise-free value.
     fn evaluate(&self, x: &[f64]) -> f64 {
-        if x.len() != self.params.dim {
-            return f64::NAN;
-        }
-        if x.iter().any(|v| v.is_infinite()) {
-            return f64::INFINITY;
-        }
-        if x.iter().any(|v| v.is_nan()) {
-            return f64::NAN;
-        }
-        self.built.kernel.value(x)
+        self.inner.evaluate(x)
     }
 
     fn form(&self) -> Form {
@@ -276,10 +234,10 @@ impl Problem for NoisyProblem {
     }
 
     fn optimum(&self) -> Option<f64> {
-        Some(self.built.fopt)
+        self.inner.optimum()
     }
 
     fn optimum_location(&self) -> Option<Vec<f64>> {
-        Some(self.built.xopt.clone())
+        self.inner.optimum_location()
     }
 }
