@@ -23,7 +23,7 @@ use optbench_problems::bbob::{
 use serde_json::Value;
 
 mod cocoex_support;
-use cocoex_support::{bits_vec, cocoex_python, from_bits, run_script};
+use cocoex_support::{bits_vec, cocoex_python, from_bits, params, run_script};
 
 const VECTORS: &str = include_str!("data/bbob_noisy.json");
 
@@ -159,14 +159,6 @@ fn live_cocoex_agrees() {
         "3,10,40",
     ];
     check_all(&run_script(&py, "bbob_noisy.py", &args), "live");
-}
-
-fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
-    BbobParams {
-        function,
-        dim,
-        instance,
-    }
 }
 
 /// The noise-free functions are bbob's where COCO builds them alike (f1, f8, f14), with

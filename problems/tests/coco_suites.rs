@@ -20,7 +20,7 @@ use serde_json::Value;
 use std::collections::BTreeMap;
 
 mod cocoex_support;
-use cocoex_support::{bits_vec, cocoex_python, from_bits, run_script};
+use cocoex_support::{bits_vec, cocoex_python, from_bits, params, run_script};
 
 const VECTORS: &str = include_str!("data/coco_suites.json");
 
@@ -161,14 +161,6 @@ fn live_cocoex_agrees() {
             &[&args[..], &["--dimensions", dims]].concat(),
         );
         check_all(&data, "live");
-    }
-}
-
-fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
-    BbobParams {
-        function,
-        dim,
-        instance,
     }
 }
 

@@ -1,6 +1,7 @@
 //! What the tests against cocoex share: the vector files' floats (16 hex digits each) and
 //! the Python with cocoex 2.8.2 that the live comparisons run.
 
+use optbench_problems::bbob::BbobParams;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -8,6 +9,15 @@ use std::process::Command;
 /// An IEEE-754 double from its 16 hex digits.
 pub fn from_bits(v: &Value) -> f64 {
     f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
+}
+
+/// The parameters of function `function` in dimension `dim`, instance `instance`.
+pub fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
+    BbobParams {
+        function,
+        dim,
+        instance,
+    }
 }
 
 /// A JSON array of 16-hex-digit doubles.

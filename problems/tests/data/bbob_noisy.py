@@ -25,18 +25,14 @@ problem, so this reads them through ctypes from the loaded C library: the proble
 import argparse
 import ctypes
 import glob
-import json
 import os
-import sys
 
 import cocoex
 import numpy as np
 
+from coco_suites import bits, write_json  # beside this file
+
 NOISE_FREE_OFFSET = 96  # struct coco_problem_s: 5 pointers, 3 size_t, 2 pointers, size_t, int (padded)
-
-
-def bits(v):
-    return np.float64(v).view(np.uint64).item().to_bytes(8, "big").hex()
 
 
 def library():
@@ -158,13 +154,7 @@ def main():
             "noisy": [bits(v[0]) for v in values], "free": [bits(v[1]) for v in values]})
         e.close()
     lib.coco_suite_free(suite)
-
-    text = json.dumps(out, separators=(",", ":"))
-    if args.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(args.out, "w") as fh:
-            fh.write(text)
+    write_json(out, args.out)
 
 
 if __name__ == "__main__":

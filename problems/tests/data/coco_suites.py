@@ -99,11 +99,16 @@ def main():
                 e["xopt"] = [bits(v) for v in xopt]
             entry["problems"].append(e)
         out["suites"][name] = entry
+    write_json(out, args.out)
+
+
+def write_json(out, path):
+    """`out` as compact JSON into the file `path`, or to stdout for "-"."""
     text = json.dumps(out, separators=(",", ":"))
-    if args.out == "-":
+    if path == "-":
         sys.stdout.write(text)
     else:
-        with open(args.out, "w") as fh:
+        with open(path, "w") as fh:
             fh.write(text)
 
 
