@@ -64,8 +64,10 @@ impl Default for NoisyParams {
 ///   gives the noisy value the optimiser sees (`objectives`) and the noise-free one
 ///   (`noise_free`), drawing from the run's [`noise`](Problem::noise) state.
 /// - `noise(seed)` is a [`NoiseDraws`]: COCO's two noise counters, started at
-///   `30 + seed`. `noise(0)` is the state of a fresh `cocoex.Suite`: the same points in
-///   the same order give cocoex's values bit for bit.
+///   `30 + seed` (modulo `10^9`). `noise(0)` is the state of a fresh `cocoex.Suite`: the
+///   same points in the same order give cocoex's values bit for bit. The runner hands
+///   each run a noise seed mixed from the run's seed, so runs start at unrelated places
+///   of COCO's `10^9` counter values (COCO's own runs continue one global sequence).
 /// - [`optimum`](Problem::optimum) is COCO's best value of the noise-free function
 ///   ([`noise_free`](NoisyProblem::noise_free)).
 /// - A NaN coordinate gives NaN, an infinite one `+inf` (checked first, as cocoex does);
