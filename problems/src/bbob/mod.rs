@@ -29,8 +29,13 @@
 //!   `min(1, 40/d)`;
 //! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
 //!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
+//! - [`ConstrainedProblem`] (`bbob-constrained`, [`constrained`]): nine of the objectives
+//!   with 1 to `6 + 3d` linear constraints (and half as many inactive ones), with COCO's
+//!   initial solution, counting and scoring ([`constrained::scoring`]).
 
 mod blocks;
+mod coco_random;
+pub mod constrained;
 mod gallagher;
 mod ill_conditioned;
 mod kernel;
@@ -47,6 +52,8 @@ mod transform;
 mod weak_structure;
 
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
+pub use coco_random::CocoRandom;
+pub use constrained::{CONSTRAINED_FUNCTIONS, CONSTRAINED_MAX_INSTANCE, ConstrainedProblem};
 pub use matrix::Matrix;
 pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};

@@ -1,0 +1,210 @@
+//! bbob-constrained against cocoex 2.8.2.
+//!
+//! - `data/coco_constrained.json` (made by `data/coco_constrained.py`, seed 0): all 54
+//!   functions in 2, 3, 5, 10, 20 and 40-D, instances 1 and 2 up to 5-D and 1 beyond;
+//!   points inside the box, beyond it, far out, with a coordinate of `+-1e31`, `inf` and
+//!   NaN, and COCO's initial solution and printed best parameter; per problem COCO's id,
+//!   number of constraints, initial solution, best parameter, the objective and every
+//!   constraint value at each point, and cocoex's two counters after those calls.
+//! - The same script run live by cocoex, with other points, instances 3 and 15, and
+//!   3-D and 20-D, when a Python with cocoex is found: `$OPTBENCH_COCOEX_PYTHON`, else
+//!   `.venv/cocoex/bin/python` under the workspace root; skipped with a printed reason
+//!   otherwise.
+//!
+//! Every value is required equal to the bit (`cargo test -p optbench-problems --test
+//! coco_constrained -- --nocapture` prints the counts).
+
+use optbench_core::Problem;
+use optbench_problems::bbob::constrained::scoring::Counts;
+use optbench_problems::bbob::{BbobParams, ConstrainedProblem};
+use serde_json::Value;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const VECTORS: &str = include_str!("data/coco_constrained.json");
+
+/// An IEEE-754 double from its 16 hex digits.
+fn from_bits(v: &Value) -> f64 {
+    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
+}
+
+fn bits_vec(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(from_bits).collect()
+}
+
+/// Standard base64 (with `=` padding) decoded.
+fn base64(text: &str) -> Vec<u8> {
+    let digit = |c: u8| -> u32 {
+        match c {
+            b'A'..=b'Z' => u32::from(c - b'A'),
+            b'a'..=b'z' => u32::from(c - b'a') + 26,
+            b'0'..=b'9' => u32::from(c - b'0') + 52,
+            b'+' => 62,
+            b'/' => 63,
+            _ => panic!("not base64: {c}"),
+        }
+    };
+    let mut out = Vec::new();
+    for chunk in text.as_bytes().chunks(4) {
+        let data: Vec<u8> = chunk.iter().copied().filter(|&c| c != b'=').collect();
+        let n = data.iter().fold(0u32, |n, &c| (n << 6) | digit(c)) << (6 * (4 - data.len()));
+        out.extend_from_slice(&n.to_be_bytes()[1..data.len()]);
+    }
+    out
+}
+
+/// The `k` constraint values of one point as `coco_constrained.py` packs them: one value
+/// (16 hex digits) standing for all, or base64 of the little-endian doubles.
+fn unpack(v: &Value, k: usize) -> Vec<f64> {
+    let text = v.as_str().unwrap();
+    if text.len() == 16 && k > 1 {
+        return vec![from_bits(v); k];
+    }
+    let bytes = base64(text);
+    bytes
+        .chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect()
+}
+
+/// Values compared, equal to the bit, and the largest relative difference per function.
+#[derive(Default)]
+struct Tally {
+    values: usize,
+    exact: usize,
+    worst: BTreeMap<u64, f64>,
+}
+
+impl Tally {
+    fn check(&mut self, function: u64, got: f64, want: f64, what: &str) {
+        self.values += 1;
+        if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
+            self.exact += 1;
+            self.worst.entry(function).or_insert(0.0);
+            return;
+        }
+        let rel = (got - want).abs() / want.abs().max(1.0);
+        let w = self.worst.entry(function).or_insert(0.0);
+        *w = w.max(rel);
+        panic!("{what}: {got:e} ({got:?}) vs cocoex {want:e} ({want:?}), relative {rel:e}");
+    }
+}
+
+/// Checks every problem in `data` (the JSON `coco_constrained.py` writes).
+fn check_all(data: &Value, label: &str) {
+    let problems = data["problems"].as_array().unwrap();
+    assert!(!problems.is_empty());
+    let (mut f_tally, mut g_tally, mut x0_tally) = (Tally::default(), Tally::default(), Tally::default());
+    let mut functions = std::collections::BTreeSet::new();
+    for e in problems {
+        let int = |k: &str| e[k].as_u64().unwrap();
+        let (f, dim) = (int("function"), int("dimension") as usize);
+        functions.insert(f);
+        let p = ConstrainedProblem::new(BbobParams {
+            function: f as u32,
+            dim,
+            instance: int("instance") as u32,
+        })
+        .unwrap();
+        let id = e["id"].as_str().unwrap();
+        assert_eq!(p.id(), id);
+        let k = int("constraints") as usize;
+        assert_eq!(p.constraints(), k, "{id} number of constraints");
+        for (j, (g, w)) in p.initial_solution().iter().zip(bits_vec(&e["initial_solution"])).enumerate() {
+            x0_tally.check(f, *g, w, &format!("{id} initial_solution[{j}]"));
+        }
+        // COCO's best parameter as printed (%.16f) is ours to 1e-15.
+        let printed = bits_vec(&e["xopt"]);
+        for (j, (g, w)) in p.xopt().iter().zip(&printed).enumerate() {
+            assert!((g - w).abs() <= 1e-15, "{id} xopt[{j}]: {g} vs {w}");
+        }
+        let mut at: Vec<Vec<f64>> = data["points"][dim.to_string()]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(bits_vec)
+            .collect();
+        at.push(bits_vec(&e["initial_solution"]));
+        at.push(printed);
+        let (fs, gs) = (e["f"].as_array().unwrap(), e["g"].as_array().unwrap());
+        assert_eq!((fs.len(), gs.len()), (at.len(), at.len()), "{id}");
+        let mut counts = Counts::default();
+        let mut values = vec![0.0; k];
+        for (i, ((x, fw), gw)) in at.iter().zip(fs).zip(gs).enumerate() {
+            f_tally.check(f, p.evaluate(x), from_bits(fw), &format!("{id} f at point {i}"));
+            counts.objective(x);
+            p.evaluate_constraints(x, &mut values);
+            counts.constraints(x);
+            let want = unpack(gw, k);
+            assert_eq!(want.len(), k, "{id} point {i}");
+            for (j, (g, w)) in values.iter().zip(want).enumerate() {
+                g_tally.check(f, *g, w, &format!("{id} g{j} at point {i}"));
+            }
+        }
+        assert_eq!(counts.evaluations, int("evaluations"), "{id} evaluations");
+        assert_eq!(
+            counts.evaluations_constraints,
+            int("evaluations_constraints"),
+            "{id} evaluations_constraints"
+        );
+        // COCO's best value is f at its best parameter (printed: to 1e-15 in x).
+        let at_xopt = from_bits(fs.last().unwrap());
+        let fopt = p.fopt();
+        assert!(
+            (fopt - at_xopt).abs() <= 1e-9 * fopt.abs().max(1.0),
+            "{id}: fopt {fopt:e}, cocoex f(printed xopt) {at_xopt:e}"
+        );
+        assert_eq!(p.evaluate(p.xopt()), fopt, "{id}: f(xopt) = fopt");
+    }
+    assert_eq!(functions.len(), 54, "every function");
+    println!(
+        "{label}: {} problems; objective {} of {} values bit-exact, constraints {} of {}, \
+         initial solutions {} of {} coordinates",
+        problems.len(),
+        f_tally.exact,
+        f_tally.values,
+        g_tally.exact,
+        g_tally.values,
+        x0_tally.exact,
+        x0_tally.values,
+    );
+}
+
+#[test]
+fn committed_vectors_equal_cocoex() {
+    let data: Value = serde_json::from_str(VECTORS).unwrap();
+    check_all(&data, "committed");
+}
+
+fn python() -> PathBuf {
+    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
+        PathBuf::from,
+    )
+}
+
+/// New points, instances 3 and 15, in 3-D and 20-D, straight from cocoex.
+#[test]
+fn live_cocoex_agrees() {
+    let py = python();
+    let probe = Command::new(&py)
+        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
+        .output();
+    if !probe.is_ok_and(|o| o.status.success()) {
+        println!(
+            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
+            py.display()
+        );
+        return;
+    }
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_constrained.py");
+    let out = Command::new(&py)
+        .arg(&script)
+        .args(["-", "--seed", "7", "--instances", "3,15", "--dimensions", "3,20"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let data: Value = serde_json::from_slice(&out.stdout).unwrap();
+    check_all(&data, "live");
+}
