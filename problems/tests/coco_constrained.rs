@@ -12,13 +12,16 @@
 //!   otherwise.
 //!
 //! Every value is required equal to the bit (`cargo test -p optbench-problems --test
-//! coco_constrained -- --nocapture` prints the counts).
+//! coco_constrained -- --nocapture` prints the counts). On x86_64 Linux, run live over the
+//! whole suite (instances 1-15, every dimension: 4,860 problems) they were: 45,360
+//! objective values, 915,300 constraint values and 64,800 coordinates of initial
+//! solutions, all equal to the bit.
 
 use optbench_core::Problem;
 use optbench_problems::bbob::constrained::scoring::Counts;
 use optbench_problems::bbob::{BbobParams, ConstrainedProblem};
 use serde_json::Value;
-use std::collections::BTreeMap;
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -68,25 +71,19 @@ fn unpack(v: &Value, k: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Values compared, equal to the bit, and the largest relative difference per function.
+/// Values compared, each required equal to cocoex's to the bit (any NaN equals any NaN).
 #[derive(Default)]
 struct Tally {
     values: usize,
-    exact: usize,
-    worst: BTreeMap<u64, f64>,
 }
 
 impl Tally {
-    fn check(&mut self, function: u64, got: f64, want: f64, what: &str) {
+    fn check(&mut self, got: f64, want: f64, what: &str) {
         self.values += 1;
         if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
-            self.exact += 1;
-            self.worst.entry(function).or_insert(0.0);
             return;
         }
         let rel = (got - want).abs() / want.abs().max(1.0);
-        let w = self.worst.entry(function).or_insert(0.0);
-        *w = w.max(rel);
         panic!("{what}: {got:e} ({got:?}) vs cocoex {want:e} ({want:?}), relative {rel:e}");
     }
 }
@@ -96,7 +93,7 @@ fn check_all(data: &Value, label: &str) {
     let problems = data["problems"].as_array().unwrap();
     assert!(!problems.is_empty());
     let (mut f_tally, mut g_tally, mut x0_tally) = (Tally::default(), Tally::default(), Tally::default());
-    let mut functions = std::collections::BTreeSet::new();
+    let mut functions = BTreeSet::new();
     for e in problems {
         let int = |k: &str| e[k].as_u64().unwrap();
         let (f, dim) = (int("function"), int("dimension") as usize);
@@ -112,7 +109,7 @@ fn check_all(data: &Value, label: &str) {
         let k = int("constraints") as usize;
         assert_eq!(p.constraints(), k, "{id} number of constraints");
         for (j, (g, w)) in p.initial_solution().iter().zip(bits_vec(&e["initial_solution"])).enumerate() {
-            x0_tally.check(f, *g, w, &format!("{id} initial_solution[{j}]"));
+            x0_tally.check(*g, w, &format!("{id} initial_solution[{j}]"));
         }
         // COCO's best parameter as printed (%.16f) is ours to 1e-15.
         let printed = bits_vec(&e["xopt"]);
@@ -132,14 +129,14 @@ fn check_all(data: &Value, label: &str) {
         let mut counts = Counts::default();
         let mut values = vec![0.0; k];
         for (i, ((x, fw), gw)) in at.iter().zip(fs).zip(gs).enumerate() {
-            f_tally.check(f, p.evaluate(x), from_bits(fw), &format!("{id} f at point {i}"));
+            f_tally.check(p.evaluate(x), from_bits(fw), &format!("{id} f at point {i}"));
             counts.objective(x);
             p.evaluate_constraints(x, &mut values);
             counts.constraints(x);
             let want = unpack(gw, k);
             assert_eq!(want.len(), k, "{id} point {i}");
             for (j, (g, w)) in values.iter().zip(want).enumerate() {
-                g_tally.check(f, *g, w, &format!("{id} g{j} at point {i}"));
+                g_tally.check(*g, w, &format!("{id} g{j} at point {i}"));
             }
         }
         assert_eq!(counts.evaluations, int("evaluations"), "{id} evaluations");
@@ -159,14 +156,11 @@ fn check_all(data: &Value, label: &str) {
     }
     assert_eq!(functions.len(), 54, "every function");
     println!(
-        "{label}: {} problems; objective {} of {} values bit-exact, constraints {} of {}, \
-         initial solutions {} of {} coordinates",
+        "{label}: {} problems; bit-exact: {} objective values, {} constraint values, {} \
+         coordinates of initial solutions",
         problems.len(),
-        f_tally.exact,
         f_tally.values,
-        g_tally.exact,
         g_tally.values,
-        x0_tally.exact,
         x0_tally.values,
     );
 }
