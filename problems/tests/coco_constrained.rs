@@ -11,13 +11,14 @@
 //!   `.venv/cocoex/bin/python` under the workspace root; skipped with a printed reason
 //!   otherwise.
 //!
-//! Every value is required equal to the bit (`cargo test -p optbench-problems --test
+//! Every value is required equal to the bit, from `evaluate` and `evaluate_constraints`
+//! and again from `evaluate_full` (`cargo test -p optbench-problems --test
 //! coco_constrained -- --nocapture` prints the counts). On x86_64 Linux, run live over the
 //! whole suite (instances 1-15, every dimension: 4,860 problems) they were: 45,360
 //! objective values, 915,300 constraint values and 64,800 coordinates of initial
 //! solutions, all equal to the bit.
 
-use optbench_core::Problem;
+use optbench_core::{Evaluation, Form, Noise, Problem};
 use optbench_problems::bbob::constrained::scoring::Counts;
 use optbench_problems::bbob::{BbobParams, ConstrainedProblem};
 use serde_json::Value;
@@ -80,12 +81,17 @@ struct Tally {
 impl Tally {
     fn check(&mut self, got: f64, want: f64, what: &str) {
         self.values += 1;
-        if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
-            return;
-        }
-        let rel = (got - want).abs() / want.abs().max(1.0);
-        panic!("{what}: {got:e} ({got:?}) vs cocoex {want:e} ({want:?}), relative {rel:e}");
+        same_bits(got, want, what);
     }
+}
+
+/// `got` must be `want` to the bit (any NaN equals any NaN).
+fn same_bits(got: f64, want: f64, what: &str) {
+    if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
+        return;
+    }
+    let rel = (got - want).abs() / want.abs().max(1.0);
+    panic!("{what}: {got:e} ({got:?}) vs cocoex {want:e} ({want:?}), relative {rel:e}");
 }
 
 /// Checks every problem in `data` (the JSON `coco_constrained.py` writes).
@@ -126,17 +132,25 @@ fn check_all(data: &Value, label: &str) {
         at.push(printed);
         let (fs, gs) = (e["f"].as_array().unwrap(), e["g"].as_array().unwrap());
         assert_eq!((fs.len(), gs.len()), (at.len(), at.len()), "{id}");
+        assert_eq!(p.form(), Form { constraints: k, ..Form::single() }, "{id}");
         let mut counts = Counts::default();
         let mut values = vec![0.0; k];
+        let mut full = Evaluation::for_form(&p.form());
         for (i, ((x, fw), gw)) in at.iter().zip(fs).zip(gs).enumerate() {
-            f_tally.check(p.evaluate(x), from_bits(fw), &format!("{id} f at point {i}"));
+            let (want_f, want_g) = (from_bits(fw), unpack(gw, k));
+            assert_eq!(want_g.len(), k, "{id} point {i}");
+            f_tally.check(p.evaluate(x), want_f, &format!("{id} f at point {i}"));
             counts.objective(x);
             p.evaluate_constraints(x, &mut values);
             counts.constraints(x);
-            let want = unpack(gw, k);
-            assert_eq!(want.len(), k, "{id} point {i}");
-            for (j, (g, w)) in values.iter().zip(want).enumerate() {
-                g_tally.check(*g, w, &format!("{id} g{j} at point {i}"));
+            for (j, (g, w)) in values.iter().zip(&want_g).enumerate() {
+                g_tally.check(*g, *w, &format!("{id} g{j} at point {i}"));
+            }
+            // Both at once: the same values.
+            p.evaluate_full(x, &mut Noise::none(), &mut full);
+            same_bits(full.objectives[0], want_f, &format!("{id} full f at point {i}"));
+            for (j, (g, w)) in full.constraints.iter().zip(&want_g).enumerate() {
+                same_bits(*g, *w, &format!("{id} full g{j} at point {i}"));
             }
         }
         assert_eq!(counts.evaluations, int("evaluations"), "{id} evaluations");
@@ -201,4 +215,51 @@ fn live_cocoex_agrees() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let data: Value = serde_json::from_slice(&out.stdout).unwrap();
     check_all(&data, "live");
+}
+
+fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
+    BbobParams {
+        function,
+        dim,
+        instance,
+    }
+}
+
+#[test]
+fn bad_parameters_name_the_key_and_what_is_allowed() {
+    for (p, key, allowed) in [
+        (params(0, 5, 1), "`function`", "1 to 54"),
+        (params(55, 5, 1), "`function`", "1 to 54"),
+        (params(1, 1, 1), "`dim`", "2 to 200"),
+        (params(1, 201, 1), "`dim`", "2 to 200"),
+        (params(1, 5, 0), "`instance`", "1 to 100000"),
+        (params(1, 5, 100_001), "`instance`", "1 to 100000"),
+    ] {
+        let e = ConstrainedProblem::new(p).unwrap_err().to_string();
+        assert!(e.contains(key) && e.contains(allowed), "{e}");
+    }
+}
+
+/// COCO's promises about every problem (`suite_cons_bbob_problems.c`): the initial
+/// solution is feasible and strictly inside the box; at the optimum `xopt` every
+/// constraint holds and the objective is `fopt`; the number of constraints is
+/// `a + a / 2` for `a` = 1, 2, 6, 6 + d/2, 6 + d, 6 + 3d active ones.
+#[test]
+fn initial_solution_is_feasible_and_the_optimum_holds() {
+    for dim in [2, 3, 7, 10, 33, 40] {
+        for function in 1..=54 {
+            let p = ConstrainedProblem::new(params(function, dim, 7)).unwrap();
+            let active = [1, 2, 6, 6 + dim / 2, 6 + dim, 6 + 3 * dim][(function as usize - 1) % 6];
+            assert_eq!(p.constraints(), active + active / 2, "{}", p.id());
+            let mut g = vec![0.0; p.constraints()];
+            let x0 = p.initial_solution();
+            assert!(x0.iter().all(|v| -5.0 < *v && *v < 5.0), "{} {x0:?}", p.id());
+            p.evaluate_constraints(x0, &mut g);
+            assert!(g.iter().all(|&v| v <= 0.0), "{} g(x0) {g:?}", p.id());
+            p.evaluate_constraints(p.xopt(), &mut g);
+            assert!(g.iter().all(|&v| v <= 0.0), "{} g(xopt) {g:?}", p.id());
+            assert_eq!(p.evaluate(p.xopt()), p.fopt(), "{}", p.id());
+            assert!(p.evaluate(x0) > p.fopt(), "{}", p.id());
+        }
+    }
 }

@@ -14,7 +14,7 @@ use super::transform::{Overflow, with_scratch};
 use super::MAX_DIM;
 use linear::{Constraints, Recipe};
 use objective::{Kind, Objective, Warp};
-use optbench_core::{Bounds, Error, Problem, Result};
+use optbench_core::{Bounds, Error, Evaluation, Form, Noise, Problem, Result};
 
 /// The number of bbob-constrained functions: 9 objectives x 6 numbers of constraints.
 pub const CONSTRAINED_FUNCTIONS: u32 = 54;
@@ -216,19 +216,41 @@ impl ConstrainedProblem {
             return;
         }
         with_scratch(x.len(), |u| {
-            let mut unused = Overflow::default();
-            for (i, (u, (x, c))) in u.iter_mut().zip(x.iter().zip(&self.xopt)).enumerate() {
-                *u = match self.kind {
-                    Kind::LinearSlope => x - c,
-                    _ => self.warp.apply(i, x - c, &mut unused),
-                };
-            }
-            // COCO checks the mapped point once more, where the constraints are stacked.
-            match non_finite(u, u.len()) {
-                Some(v) => out.fill(v),
-                None => self.constraints.evaluate(u, out),
-            }
+            self.map(x, u);
+            self.constraints_at(u, out);
         });
+    }
+
+    /// `u`, the point the constraints see (and the objective but for the linear slope):
+    /// `T(x - xopt)`, `T` the objective's nonlinear map, and whether a stage of `T`
+    /// overflowed to an infinity.
+    fn map(&self, x: &[f64], u: &mut [f64]) -> Overflow {
+        let mut inf = Overflow::default();
+        for (i, (u, (x, c))) in u.iter_mut().zip(x.iter().zip(&self.xopt)).enumerate() {
+            *u = self.warp.apply(i, x - c, &mut inf);
+        }
+        inf
+    }
+
+    /// The objective, before the scale, at a finite `x` whose mapped point is `u`:
+    /// `+inf` if the map overflowed (COCO's next level sees an infinite coordinate).
+    fn objective_at(&self, x: &[f64], u: &[f64], inf: &Overflow) -> f64 {
+        with_scratch(x.len(), |v| match self.kind {
+            // The linear slope's objective is not shifted (`transform_vars_shift(...,
+            // shift_constraint_only = 1)`) and has no map.
+            Kind::LinearSlope => self.objective.value(x, v),
+            _ => inf.or(self.objective.value(u, v)),
+        })
+    }
+
+    /// The constraint values at the mapped point `u`: COCO checks it once more where
+    /// the constraints are stacked (`+inf` everywhere for an infinite coordinate, else
+    /// NaN for a NaN).
+    fn constraints_at(&self, u: &[f64], out: &mut [f64]) {
+        match non_finite(u, u.len()) {
+            Some(v) => out.fill(v),
+            None => self.constraints.evaluate(u, out),
+        }
     }
 }
 
@@ -261,18 +283,36 @@ impl Problem for ConstrainedProblem {
         if let Some(v) = non_finite(x, self.params.dim) {
             return v;
         }
-        let value = if self.kind == Kind::LinearSlope {
-            with_scratch(x.len(), |v| self.objective.value(x, v))
-        } else {
-            with_scratch(x.len(), |u| {
-                let mut inf = Overflow::default();
-                for (i, (u, (x, c))) in u.iter_mut().zip(x.iter().zip(&self.xopt)).enumerate() {
-                    *u = self.warp.apply(i, x - c, &mut inf);
-                }
-                inf.or(with_scratch(x.len(), |v| self.objective.value(u, v)))
-            })
-        };
-        value * self.kind.scale()
+        with_scratch(x.len(), |u| {
+            let inf = self.map(x, u);
+            self.objective_at(x, u, &inf) * self.kind.scale()
+        })
+    }
+
+    /// One objective and [`constraints`](ConstrainedProblem::constraints) constraints.
+    fn form(&self) -> Form {
+        Form {
+            constraints: self.constraints.len(),
+            ..Form::single()
+        }
+    }
+
+    /// The objective and every constraint value at once, each as
+    /// [`evaluate`](Problem::evaluate) and
+    /// [`evaluate_constraints`](ConstrainedProblem::evaluate_constraints) give them
+    /// (cocoex's `problem(x)` and `problem.constraint(x)`: COCO counts one evaluation of
+    /// each, [`scoring::Counts`]).
+    fn evaluate_full(&self, x: &[f64], _noise: &mut Noise, out: &mut Evaluation) {
+        if let Some(v) = non_finite(x, self.params.dim) {
+            out.objectives[0] = v;
+            out.constraints.fill(v);
+            return;
+        }
+        with_scratch(x.len(), |u| {
+            let inf = self.map(x, u);
+            out.objectives[0] = self.objective_at(x, u, &inf) * self.kind.scale();
+            self.constraints_at(u, &mut out.constraints);
+        });
     }
 
     fn optimum(&self) -> Option<f64> {
