@@ -18,24 +18,16 @@
 //! objective values, 915,300 constraint values and 64,800 coordinates of initial
 //! solutions, all equal to the bit.
 
+use coco_support::{bits_vec, cocoex_python, from_bits, params, run_script};
 use optbench_core::{Evaluation, Form, Noise, Problem};
+use optbench_problems::bbob::ConstrainedProblem;
 use optbench_problems::bbob::constrained::scoring::Counts;
-use optbench_problems::bbob::{BbobParams, ConstrainedProblem};
 use serde_json::Value;
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod coco_support;
 
 const VECTORS: &str = include_str!("data/coco_constrained.json");
-
-/// An IEEE-754 double from its 16 hex digits.
-fn from_bits(v: &Value) -> f64 {
-    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
-}
-
-fn bits_vec(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(from_bits).collect()
-}
 
 /// Standard base64 (with `=` padding) decoded.
 fn base64(text: &str) -> Vec<u8> {
@@ -98,23 +90,24 @@ fn same_bits(got: f64, want: f64, what: &str) {
 fn check_all(data: &Value, label: &str) {
     let problems = data["problems"].as_array().unwrap();
     assert!(!problems.is_empty());
-    let (mut f_tally, mut g_tally, mut x0_tally) = (Tally::default(), Tally::default(), Tally::default());
+    let (mut f_tally, mut g_tally, mut x0_tally) =
+        (Tally::default(), Tally::default(), Tally::default());
     let mut functions = BTreeSet::new();
     for e in problems {
         let int = |k: &str| e[k].as_u64().unwrap();
         let (f, dim) = (int("function"), int("dimension") as usize);
         functions.insert(f);
-        let p = ConstrainedProblem::new(BbobParams {
-            function: f as u32,
-            dim,
-            instance: int("instance") as u32,
-        })
-        .unwrap();
+        let p = ConstrainedProblem::new(params(f as u32, dim, int("instance") as u32)).unwrap();
         let id = e["id"].as_str().unwrap();
         assert_eq!(p.id(), id);
         let k = int("constraints") as usize;
         assert_eq!(p.constraints(), k, "{id} number of constraints");
-        for (j, (g, w)) in p.initial_solution().iter().zip(bits_vec(&e["initial_solution"])).enumerate() {
+        for (j, (g, w)) in p
+            .initial_solution()
+            .iter()
+            .zip(bits_vec(&e["initial_solution"]))
+            .enumerate()
+        {
             x0_tally.check(*g, w, &format!("{id} initial_solution[{j}]"));
         }
         // COCO's best parameter as printed (%.16f) is ours to 1e-15.
@@ -132,7 +125,14 @@ fn check_all(data: &Value, label: &str) {
         at.push(printed);
         let (fs, gs) = (e["f"].as_array().unwrap(), e["g"].as_array().unwrap());
         assert_eq!((fs.len(), gs.len()), (at.len(), at.len()), "{id}");
-        assert_eq!(p.form(), Form { constraints: k, ..Form::single() }, "{id}");
+        assert_eq!(
+            p.form(),
+            Form {
+                constraints: k,
+                ..Form::single()
+            },
+            "{id}"
+        );
         let mut counts = Counts::default();
         let mut values = vec![0.0; k];
         let mut full = Evaluation::for_form(&p.form());
@@ -148,7 +148,11 @@ fn check_all(data: &Value, label: &str) {
             }
             // Both at once: the same values.
             p.evaluate_full(x, &mut Noise::none(), &mut full);
-            same_bits(full.objectives[0], want_f, &format!("{id} full f at point {i}"));
+            same_bits(
+                full.objectives[0],
+                want_f,
+                &format!("{id} full f at point {i}"),
+            );
             for (j, (g, w)) in full.constraints.iter().zip(&want_g).enumerate() {
                 same_bits(*g, *w, &format!("{id} full g{j} at point {i}"));
             }
@@ -185,44 +189,12 @@ fn committed_vectors_equal_cocoex() {
     check_all(&data, "committed");
 }
 
-fn python() -> PathBuf {
-    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
-        PathBuf::from,
-    )
-}
-
 /// New points, instances 3 and 15, in 3-D and 20-D, straight from cocoex.
 #[test]
 fn live_cocoex_agrees() {
-    let py = python();
-    let probe = Command::new(&py)
-        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
-        .output();
-    if !probe.is_ok_and(|o| o.status.success()) {
-        println!(
-            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
-            py.display()
-        );
-        return;
-    }
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_constrained.py");
-    let out = Command::new(&py)
-        .arg(&script)
-        .args(["-", "--seed", "7", "--instances", "3,15", "--dimensions", "3,20"])
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let data: Value = serde_json::from_slice(&out.stdout).unwrap();
-    check_all(&data, "live");
-}
-
-fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
-    BbobParams {
-        function,
-        dim,
-        instance,
-    }
+    let Some(py) = cocoex_python() else { return };
+    let args = ["--seed", "7", "--instances", "3,15", "--dimensions", "3,20"];
+    check_all(&run_script(&py, "coco_constrained.py", &args), "live");
 }
 
 #[test]
@@ -253,7 +225,11 @@ fn initial_solution_is_feasible_and_the_optimum_holds() {
             assert_eq!(p.constraints(), active + active / 2, "{}", p.id());
             let mut g = vec![0.0; p.constraints()];
             let x0 = p.initial_solution();
-            assert!(x0.iter().all(|v| -5.0 < *v && *v < 5.0), "{} {x0:?}", p.id());
+            assert!(
+                x0.iter().all(|v| -5.0 < *v && *v < 5.0),
+                "{} {x0:?}",
+                p.id()
+            );
             p.evaluate_constraints(x0, &mut g);
             assert!(g.iter().all(|&v| v <= 0.0), "{} g(x0) {g:?}", p.id());
             p.evaluate_constraints(p.xopt(), &mut g);

@@ -14,23 +14,15 @@
 //! number equal to the bit is printed with the largest relative difference per suite and
 //! function (`cargo test -p optbench-problems --test coco_suites -- --nocapture`).
 
+use coco_support::{bits_vec, cocoex_python, from_bits, params, run_script};
 use optbench_core::Problem;
 use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod coco_support;
 
 const VECTORS: &str = include_str!("data/coco_suites.json");
-
-/// An IEEE-754 double from its 16 hex digits.
-fn from_bits(v: &Value) -> f64 {
-    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
-}
-
-fn bits_vec(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(from_bits).collect()
-}
 
 /// The problem of `entry` in `suite`, built by optbench.
 fn problem(suite: &str, entry: &Value) -> Box<dyn Problem> {
@@ -151,54 +143,22 @@ fn committed_vectors_equal_cocoex() {
     check_all(&data, "committed");
 }
 
-fn python() -> PathBuf {
-    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
-        PathBuf::from,
-    )
-}
-
 /// New points, instances 3 and 15 and other dimensions, straight from cocoex.
 #[test]
 fn live_cocoex_agrees() {
-    let py = python();
-    let probe = Command::new(&py)
-        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
-        .output();
-    if !probe.is_ok_and(|o| o.status.success()) {
-        println!(
-            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
-            py.display()
-        );
-        return;
-    }
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_suites.py");
+    let Some(py) = cocoex_python() else { return };
     for (suite, dims) in [
         ("bbob-boxed", "3,40"),
         ("bbob-largescale", "40,320"),
         ("bbob-mixint", "10,80"),
     ] {
-        let out = Command::new(&py)
-            .arg(&script)
-            .args(["-", "--seed", "7", "--instances", "3,15"])
-            .args(["--suites", suite, "--dimensions", dims])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        let args = ["--seed", "7", "--instances", "3,15", "--suites", suite];
+        let data = run_script(
+            &py,
+            "coco_suites.py",
+            &[&args[..], &["--dimensions", dims]].concat(),
         );
-        let data: Value = serde_json::from_slice(&out.stdout).unwrap();
         check_all(&data, "live");
-    }
-}
-
-fn params(function: u32, dim: usize, instance: u32) -> BbobParams {
-    BbobParams {
-        function,
-        dim,
-        instance,
     }
 }
 

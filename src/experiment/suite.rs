@@ -19,8 +19,10 @@
 //! `id` is one of [`SUITES`]: `bbob`; `bbob-boxed` (optima anywhere in the box, `+inf`
 //! outside it); `bbob-largescale` (dimensions 20, 40, 80, 160, 320, 640 by default;
 //! permuted block rotations); `bbob-mixint` (dimensions 5, 10, 20, 40, 80, 160 by default,
-//! multiples of 5; four fifths of the variables integer, rounded by the problem). Each
-//! expands to problems of the family of the same name, equal to cocoex 2.8.2's.
+//! multiples of 5; four fifths of the variables integer, rounded by the problem);
+//! `bbob-constrained` (functions 1-54: nine objectives with six numbers of linear
+//! constraints each). Each expands to problems of the family of the same name, equal to
+//! cocoex 2.8.2's.
 //!
 //! `functions`, `dimensions` and `instances` each take an integer (`3`), an array of
 //! integers (`[1, 2, 5]`: those, not a range) or a string of comma-separated integers and
@@ -44,7 +46,8 @@
 //! `1-5,61-70`; 2018-2020 `1-5,71-80`; 2021-2022 `1-5,91-100`; 2023 and later
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
 //! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
-//! (`1-15`); bbob-largescale 0 and 2009 on, bbob-mixint every year (`1-15`).
+//! (`1-15`); bbob-largescale and bbob-constrained 0 and 2009 on, bbob-mixint every year
+//! (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
@@ -53,7 +56,13 @@ use std::collections::{BTreeMap, HashMap};
 
 /// The suites an experiment file can name: COCO's suites of the bbob functions in a
 /// continuous box, each a problem family of the same name.
-pub const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
+pub const SUITES: [&str; 5] = [
+    "bbob",
+    "bbob-boxed",
+    "bbob-largescale",
+    "bbob-mixint",
+    "bbob-constrained",
+];
 
 /// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
 pub const BBOB_DIMENSIONS: [u64; 6] = [2, 3, 5, 10, 20, 40];
@@ -75,7 +84,7 @@ fn default_dimensions(suite: &str) -> &'static [u64] {
 
 /// COCO's instances of a year in a suite of [`SUITES`] (`suite_*_get_instances_by_year`):
 /// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
-/// `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year.
+/// and bbob-constrained `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year.
 ///
 /// ```
 /// use optbench::suite::year_instances;
@@ -91,12 +100,12 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
     match (suite, year) {
         ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
         ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint", _) => Ok(fifteen()),
-        ("bbob-largescale", y) if y >= 2009 => Ok(fifteen()),
+        ("bbob-largescale" | "bbob-constrained", y) if y == 0 || y >= 2009 => Ok(fifteen()),
         ("bbob-boxed", _) => Err(format!(
             "year = {year}: COCO defines bbob-boxed instances for 2023 (1-5,101-110) and 0 (1-15)"
         )),
-        ("bbob-largescale", _) => Err(format!(
-            "year = {year}: COCO defines bbob-largescale instances for 0 and 2009 on (1-15)"
+        ("bbob-largescale" | "bbob-constrained", _) => Err(format!(
+            "year = {year}: COCO defines {suite} instances for 0 and 2009 on (1-15)"
         )),
         _ => bbob_year(year),
     }
@@ -104,6 +113,16 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
 
 /// The number of bbob functions.
 pub const BBOB_FUNCTIONS: u64 = 24;
+
+/// The number of functions of a suite of [`SUITES`]: bbob-constrained's 54
+/// ([`CONSTRAINED_FUNCTIONS`](optbench_problems::bbob::CONSTRAINED_FUNCTIONS)), else
+/// bbob's 24.
+fn function_count(suite: &str) -> u64 {
+    match suite {
+        "bbob-constrained" => u64::from(optbench_problems::bbob::CONSTRAINED_FUNCTIONS),
+        _ => BBOB_FUNCTIONS,
+    }
+}
 
 /// The most integers one key (`functions`, `dimensions`, `instances`) may stand for once
 /// its ranges are expanded: bbob's instances stop at 200,000, so a million leaves room
@@ -357,7 +376,8 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
         (None, Some(y)) => year(y).map_or(0, |v| v.len() as u64),
         _ => 0, // both or neither: refused below
     };
-    let problems = count("functions", &suite.functions, BBOB_FUNCTIONS as usize)?
+    let n_functions = function_count(&suite.id);
+    let problems = count("functions", &suite.functions, n_functions as usize)?
         .saturating_mul(count(
             "dimensions",
             &suite.dimensions,
@@ -375,14 +395,11 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
             .map_or_else(|| Ok(default.to_vec()), Numbers::values)
             .map_err(|e| format!("{key}: {e}"))
     };
-    let all: Vec<u64> = (1..=BBOB_FUNCTIONS).collect();
+    let all: Vec<u64> = (1..=n_functions).collect();
     let functions = distinct("functions", read("functions", &suite.functions, &all)?)?;
-    if let Some(f) = functions
-        .iter()
-        .find(|&&f| !(1..=BBOB_FUNCTIONS).contains(&f))
-    {
+    if let Some(f) = functions.iter().find(|&&f| !(1..=n_functions).contains(&f)) {
         return Err(format!(
-            "functions: {f} is not a {} function; allowed 1-{BBOB_FUNCTIONS}",
+            "functions: {f} is not a {} function; allowed 1-{n_functions}",
             suite.id
         ));
     }
@@ -643,7 +660,7 @@ mod tests {
     }
 
     /// COCO's defaults of the other suites (`suite_sbox_cost.c`, `suite_largescale.c`,
-    /// `suite_bbob_mixint.c`).
+    /// `suite_bbob_mixint.c`, `suite_cons_bbob.c`).
     #[test]
     fn other_suites_expand_with_their_dimensions_and_years() {
         let of = |id: &str, year: u32| SuiteFile {
@@ -676,6 +693,23 @@ mod tests {
         assert!(e.contains("2023") && e.contains("bbob-boxed"), "{e}");
         let e = expand(&of("bbob-largescale", 2008), 1).unwrap_err();
         assert!(e.contains("2009 on"), "{e}");
+        // bbob-constrained: 54 functions (`suite_cons_bbob.c`), year 2022's 1-15.
+        let t = expand(&of("bbob-constrained", 2022), 1).unwrap();
+        assert_eq!(
+            dims_instances(&t),
+            (vec![2, 3, 5, 10, 20, 40], (1..=15).collect())
+        );
+        let mut all = of("bbob-constrained", 0);
+        all.functions = None;
+        assert_eq!(expand(&all, 1).unwrap().len(), 54 * 6 * 15);
+        all.functions = Some(Numbers::One(55));
+        let e = expand(&all, 1).unwrap_err();
+        assert!(e.contains("allowed 1-54"), "{e}");
+        let e = expand(&of("bbob-constrained", 2008), 1).unwrap_err();
+        assert!(
+            e.contains("bbob-constrained") && e.contains("2009 on"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -710,9 +744,9 @@ mod tests {
         assert!(expand(&s, 1).unwrap_err().contains("give `year`"));
         s.id = "bbob-biobj".into();
         assert!(
-            expand(&s, 1)
-                .unwrap_err()
-                .contains("allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint")
+            expand(&s, 1).unwrap_err().contains(
+                "allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint, bbob-constrained"
+            )
         );
     }
 

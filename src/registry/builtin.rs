@@ -3,7 +3,9 @@
 
 use super::Registry;
 use optbench_optimizers::builtin::{Builtin, Visitor};
-use optbench_problems::bbob::{BbobParams, BbobProblem, MixintParams, MixintProblem, Suite};
+use optbench_problems::bbob::{
+    BbobParams, BbobProblem, ConstrainedProblem, MixintParams, MixintProblem, Suite,
+};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
 
@@ -40,6 +42,12 @@ impl Default for Registry {
             "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
+        );
+        r.add_problem(
+            "bbob-constrained",
+            "COCO's bbob-constrained suite, equal to cocoex: function 1-54 (9 objectives x 6 numbers of linear constraints)",
+            Vec::<(&str, BbobParams)>::new(),
+            ConstrainedProblem::new,
         );
         r.add_problem(
             "path",

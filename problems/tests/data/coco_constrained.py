@@ -18,17 +18,11 @@ on, fewer random points from 20-D on.
 """
 import argparse
 import base64
-import json
-import os
-import sys
-import tempfile
 
 import cocoex
 import numpy as np
 
-
-def bits(v):
-    return np.float64(v).view(np.uint64).item().to_bytes(8, "big").hex()
+from coco_suites import best_parameter, bits, write  # beside this file
 
 
 def points(d, rng, k):
@@ -42,19 +36,6 @@ def points(d, rng, k):
         x[d // 2] = v
         out.append(x)
     return [list(p) for p in out]
-
-
-def best_parameter(p):
-    """COCO's best parameter as cocoex prints it (in a scratch directory)."""
-    here = os.getcwd()
-    with tempfile.TemporaryDirectory() as tmp:
-        os.chdir(tmp)
-        try:
-            p._best_parameter("print")
-            with open("._bbob_problem_best_parameter.txt") as fh:
-                return [float(t) for t in fh.read().split()]
-        finally:
-            os.chdir(here)
 
 
 def packed(values):
@@ -97,12 +78,7 @@ def main():
         suite = cocoex.Suite("bbob-constrained", "instances: " + instances, "dimensions: %d" % d)
         for p in suite:
             out["problems"].append(entry(p, pts))
-    text = json.dumps(out, separators=(",", ":"))
-    if args.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(args.out, "w") as fh:
-            fh.write(text)
+    write(out, args.out)
 
 
 if __name__ == "__main__":

@@ -67,6 +67,16 @@ def best_parameter(p):
             os.chdir(here)
 
 
+def write(out, path):
+    """`out` as compact JSON to the file `path`, or to stdout for "-"."""
+    text = json.dumps(out, separators=(",", ":"))
+    if path == "-":
+        sys.stdout.write(text)
+    else:
+        with open(path, "w") as fh:
+            fh.write(text)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("out")
@@ -99,12 +109,7 @@ def main():
                 e["xopt"] = [bits(v) for v in xopt]
             entry["problems"].append(e)
         out["suites"][name] = entry
-    text = json.dumps(out, separators=(",", ":"))
-    if args.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(args.out, "w") as fh:
-            fh.write(text)
+    write(out, args.out)
 
 
 if __name__ == "__main__":

@@ -36,7 +36,15 @@ pub(super) fn brentinv(f: impl Fn(f64) -> f64, y: f64) -> f64 {
 
 /// Brent's root finder for `f(x) - y` on `[xa, xb]` (SciPy's `brentq`, as `brentq.c` has
 /// it): NaN if the ends do not bracket a root.
-fn brentq(f: &impl Fn(f64) -> f64, y: f64, xa: f64, xb: f64, xtol: f64, rtol: f64, iter: usize) -> f64 {
+fn brentq(
+    f: &impl Fn(f64) -> f64,
+    y: f64,
+    xa: f64,
+    xb: f64,
+    xtol: f64,
+    rtol: f64,
+    iter: usize,
+) -> f64 {
     let (mut xpre, mut xcur) = (xa, xb);
     let (mut xblk, mut fblk, mut spre, mut scur) = (0.0, 0.0, 0.0, 0.0);
     let mut fpre = f(xpre) - y;

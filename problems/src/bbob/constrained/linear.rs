@@ -32,8 +32,9 @@ impl Linear {
 fn value(gradient: &[f64], factor: f64, u: &[f64]) -> f64 {
     let mut sum = 0.0;
     for (a, x) in gradient.iter().zip(u) {
+        // COCO's `term > 1e-11 || term < 0`; a term of finite factors is never NaN.
         let term = a * (x - factor * a);
-        if term > TINY || term < 0.0 {
+        if !(0.0..=TINY).contains(&term) {
             sum += term;
         }
     }
@@ -73,7 +74,8 @@ impl Recipe<'_> {
     /// generator; flipped if it does not hold at the feasible direction.
     fn single(&self, number: usize, factor1: f64, given: Option<&mut [f64]>, shift: f64) -> Linear {
         let n = self.feasible.len();
-        let seed = i64::from(self.function) + 10_000 * i64::from(self.instance) + 50_000 * number as i64;
+        let seed =
+            i64::from(self.function) + 10_000 * i64::from(self.instance) + 50_000 * number as i64;
         let mut rng = CocoRandom::new(seed as u32);
         let factor2 = 100f64.powf(rng.uniform());
         let gradient = match given {
@@ -121,7 +123,12 @@ impl Recipe<'_> {
         let mut first = 0;
         let mut list = Vec::with_capacity(total);
         let given = instance.is_multiple_of(active);
-        let c = self.single(1, factor1, given.then_some(&mut objective_gradient[..]), 0.0);
+        let c = self.single(
+            1,
+            factor1,
+            given.then_some(&mut objective_gradient[..]),
+            0.0,
+        );
         if !given {
             add(&c, weights.uniform());
         }
@@ -138,7 +145,12 @@ impl Recipe<'_> {
             };
             // COCO numbers an inactive constraint as the last active one (its
             // `i <= number_of_active_constraints` always holds), so both share a seed.
-            let c = self.single(made, factor1, given.then_some(&mut objective_gradient[..]), shift);
+            let c = self.single(
+                made,
+                factor1,
+                given.then_some(&mut objective_gradient[..]),
+                shift,
+            );
             if shift == 0.0 {
                 if given {
                     first = list.len();
@@ -153,7 +165,10 @@ impl Recipe<'_> {
             // combination of the others, then restore the norm.
             let c = &mut list[first];
             let dim = n as f64;
-            let product = combination.iter().zip(&c.gradient).fold(0.0, |s, (l, g)| s + l * g);
+            let product = combination
+                .iter()
+                .zip(&c.gradient)
+                .fold(0.0, |s, (l, g)| s + l * g);
             let mut fac = if product <= 0.0 {
                 dim
             } else {

@@ -8,10 +8,10 @@ mod linear;
 mod objective;
 pub mod scoring;
 
+use super::MAX_DIM;
 use super::problem::{BbobParams, FINAL_PRECISION};
 use super::random;
 use super::transform::{Overflow, with_scratch};
-use super::MAX_DIM;
 use linear::{Constraints, Recipe};
 use objective::{Kind, Objective, Warp};
 use optbench_core::{Bounds, Error, Evaluation, Form, Noise, Problem, Result};
@@ -109,17 +109,23 @@ impl ConstrainedProblem {
             dim,
             instance,
         } = params;
-        if !(1..=CONSTRAINED_FUNCTIONS).contains(&function) {
-            let allowed = format!("an integer from 1 to {CONSTRAINED_FUNCTIONS}");
-            return Err(Error::param("function", function, &allowed));
-        }
-        if !(2..=MAX_DIM).contains(&dim) {
-            let allowed = format!("an integer from 2 to {MAX_DIM}");
-            return Err(Error::param("dim", dim, &allowed));
-        }
-        if !(1..=CONSTRAINED_MAX_INSTANCE).contains(&instance) {
-            let allowed = format!("an integer from 1 to {CONSTRAINED_MAX_INSTANCE}");
-            return Err(Error::param("instance", instance, &allowed));
+        for (key, value, range) in [
+            (
+                "function",
+                function as usize,
+                1..=CONSTRAINED_FUNCTIONS as usize,
+            ),
+            ("dim", dim, 2..=MAX_DIM),
+            (
+                "instance",
+                instance as usize,
+                1..=CONSTRAINED_MAX_INSTANCE as usize,
+            ),
+        ] {
+            if !range.contains(&value) {
+                let allowed = format!("an integer from {} to {}", range.start(), range.end());
+                return Err(Error::param(key, value, &allowed));
+            }
         }
         // The whole problem is shifted by bbob's xopt of `f + 10000 i`; the objective is
         // drawn from `f + 20000 i` (`coco_get_cons_bbob_problem`).
@@ -159,19 +165,9 @@ impl ConstrainedProblem {
         })
     }
 
-    /// The function number, 1 to 54.
-    pub fn function(&self) -> u32 {
-        self.params.function
-    }
-
-    /// The instance number.
-    pub fn instance(&self) -> u32 {
-        self.params.instance
-    }
-
-    /// The dimension.
-    pub fn dim(&self) -> usize {
-        self.params.dim
+    /// The function (1 to 54), dimension and instance.
+    pub fn params(&self) -> &BbobParams {
+        &self.params
     }
 
     /// `k`, the number of constraints (cocoex's `number_of_constraints`), active and

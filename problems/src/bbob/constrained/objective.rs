@@ -181,7 +181,8 @@ impl Raw {
 
     /// The gradient at `t` (the `f_*_evaluate_gradient` functions).
     fn gradient(&self, t: &[f64]) -> Vec<f64> {
-        let each = |g: &dyn Fn(usize, f64) -> f64| t.iter().enumerate().map(|(i, &x)| g(i, x)).collect();
+        let each =
+            |g: &dyn Fn(usize, f64) -> f64| t.iter().enumerate().map(|(i, &x)| g(i, x)).collect();
         match self {
             Raw::Sphere => each(&|_, x| 2.0 * x),
             Raw::Ellipsoid(w) => each(&|i, x| 2.0 * w[i] * x),
@@ -201,9 +202,9 @@ impl Raw {
                     0.5 * e[i] / sum * (x.abs().powf(e[i] - 1.0) * sign)
                 })
             }
-            Raw::Rastrigin => each(&|_, x| {
-                2.0 * (10.0 * std::f64::consts::PI * (TWO_PI * x).sin() + x)
-            }),
+            Raw::Rastrigin => {
+                each(&|_, x| 2.0 * (10.0 * std::f64::consts::PI * (TWO_PI * x).sin() + x))
+            }
         }
     }
 }
