@@ -90,9 +90,10 @@ fn for_logging(v: f64) -> f64 {
 }
 
 /// The value COCO's logger scores for one evaluation of a constrained problem with known
-/// optimum `fopt` (`logger_bbob_evaluate`): `max(f, fopt) + sum_j max(g_j, 0)`, `f` and
-/// the sum each logged as [`for_logging`] writes them. Targets are met by the running
-/// minimum of this value minus `fopt`.
+/// optimum `fopt` (`logger_bbob_evaluate`): `max(f, fopt) + sum_j max(g_j, 0)`, a NaN
+/// `f` or sum taken as [`NAN_FOR_LOGGING`] and an infinite one as
+/// [`INFINITY_FOR_LOGGING`]. Targets are met by the running minimum of this value minus
+/// `fopt`.
 ///
 /// ```
 /// use optbench_problems::bbob::constrained::scoring::logged_value;
