@@ -13,8 +13,10 @@
 //! **Runtime.** The logger writes both counters in its first two columns
 //! (`logger_bbob.c:182-183`, data format `bbob-new2`) and triggers its `.tdat` lines on
 //! their sum (lines 463-464); cocopp's runtime is `evaluations + evaluations_constraints`
-//! (`cocopp/dataformatsettings.py:95-128`, weights `genericsettings.weight_evaluations_constraints
-//! = [1, 1]`). [`Counts::runtime`].
+//! (cocopp's `dataformatsettings.py:83-128`, with the weights
+//! `genericsettings.weight_evaluations_constraints = [1, 1]`, line 57). A run that
+//! evaluates the constraints at every point it evaluates has twice as many evaluations in
+//! cocopp's count as points. [`Counts::runtime`].
 //!
 //! **The scored value** (`logger_bbob.c:372-460`). At each `problem(x)` the observer
 //! evaluates every constraint without counting (line 418) and logs
