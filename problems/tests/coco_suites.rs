@@ -14,6 +14,7 @@
 //! number equal to the bit is printed with the largest relative difference per suite and
 //! function (`cargo test -p optbench-problems --test coco_suites -- --nocapture`).
 
+use coco_support::{bits_vec, cocoex_python, from_bits, params, run_script};
 use optbench_core::Problem;
 use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
 use serde_json::Value;

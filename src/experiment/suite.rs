@@ -20,9 +20,11 @@
 //! outside it); `bbob-largescale` (dimensions 20, 40, 80, 160, 320, 640 by default;
 //! permuted block rotations); `bbob-mixint` (dimensions 5, 10, 20, 40, 80, 160 by default,
 //! multiples of 5; four fifths of the variables integer, rounded by the problem);
-//! `bbob-noisy` (functions 101-130, noisy values scored on their noise-free values). Each
-//! expands to problems of the family of the same name, equal to cocoex 2.8.2's.
-//! `functions` are a suite's own numbers: 1-24, and 101-130 in bbob-noisy.
+//! `bbob-noisy` (functions 101-130, noisy values scored on their noise-free values);
+//! `bbob-constrained` (functions 1-54: nine objectives with six numbers of linear
+//! constraints each). Each expands to problems of the family of the same name, equal to
+//! cocoex 2.8.2's. `functions` are a suite's own numbers: 1-24, 101-130 in bbob-noisy,
+//! 1-54 in bbob-constrained.
 //!
 //! `functions`, `dimensions` and `instances` each take an integer (`3`), an array of
 //! integers (`[1, 2, 5]`: those, not a range) or a string of comma-separated integers and
@@ -46,8 +48,8 @@
 //! `1-5,61-70`; 2018-2020 `1-5,71-80`; 2021-2022 `1-5,91-100`; 2023 and later
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
 //! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
-//! (`1-15`); bbob-largescale 0 and 2009 on, bbob-mixint every year, bbob-noisy 2009 and
-//! before (`1-15`).
+//! (`1-15`); bbob-largescale and bbob-constrained 0 and 2009 on, bbob-mixint every year,
+//! bbob-noisy 2009 and before (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
@@ -56,12 +58,13 @@ use std::collections::{BTreeMap, HashMap};
 
 /// The suites an experiment file can name: COCO's suites of the bbob functions in a
 /// continuous box, each a problem family of the same name.
-pub const SUITES: [&str; 5] = [
+pub const SUITES: [&str; 6] = [
     "bbob",
     "bbob-boxed",
     "bbob-largescale",
     "bbob-mixint",
     "bbob-noisy",
+    "bbob-constrained",
 ];
 
 /// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
@@ -82,18 +85,21 @@ fn default_dimensions(suite: &str) -> &'static [u64] {
     }
 }
 
-/// The function numbers of a suite of [`SUITES`]: 1-24, and 101-130 in bbob-noisy.
+/// The function numbers of a suite of [`SUITES`]: 1-24, 101-130 in bbob-noisy, and 1-54
+/// in bbob-constrained
+/// ([`CONSTRAINED_FUNCTIONS`](optbench_problems::bbob::CONSTRAINED_FUNCTIONS)).
 fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
     match suite {
         "bbob-noisy" => 101..=130,
+        "bbob-constrained" => 1..=u64::from(optbench_problems::bbob::CONSTRAINED_FUNCTIONS),
         _ => 1..=BBOB_FUNCTIONS,
     }
 }
 
 /// COCO's instances of a year in a suite of [`SUITES`] (`suite_*_get_instances_by_year`):
 /// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
-/// `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every year; bbob-noisy `1-15`
-/// up to 2009 (its only set).
+/// and bbob-constrained `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every
+/// year; bbob-noisy `1-15` up to 2009 (its only set).
 ///
 /// ```
 /// use optbench::suite::year_instances;
@@ -109,7 +115,7 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
     match (suite, year) {
         ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
         ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint", _) => Ok(fifteen()),
-        ("bbob-largescale", y) if y >= 2009 => Ok(fifteen()),
+        ("bbob-largescale" | "bbob-constrained", y) if y == 0 || y >= 2009 => Ok(fifteen()),
         ("bbob-noisy", y) if y <= 2009 => Ok(fifteen()),
         ("bbob-noisy", _) => Err(format!(
             "year = {year}: COCO defines bbob-noisy instances up to 2009 (1-15)"
@@ -117,8 +123,8 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
         ("bbob-boxed", _) => Err(format!(
             "year = {year}: COCO defines bbob-boxed instances for 2023 (1-5,101-110) and 0 (1-15)"
         )),
-        ("bbob-largescale", _) => Err(format!(
-            "year = {year}: COCO defines bbob-largescale instances for 0 and 2009 on (1-15)"
+        ("bbob-largescale" | "bbob-constrained", _) => Err(format!(
+            "year = {year}: COCO defines {suite} instances for 0 and 2009 on (1-15)"
         )),
         _ => bbob_year(year),
     }
@@ -666,7 +672,7 @@ mod tests {
     }
 
     /// COCO's defaults of the other suites (`suite_sbox_cost.c`, `suite_largescale.c`,
-    /// `suite_bbob_mixint.c`).
+    /// `suite_bbob_mixint.c`, `suite_cons_bbob.c`).
     #[test]
     fn other_suites_expand_with_their_dimensions_and_years() {
         let of = |id: &str, year: u32| SuiteFile {
@@ -699,6 +705,23 @@ mod tests {
         assert!(e.contains("2023") && e.contains("bbob-boxed"), "{e}");
         let e = expand(&of("bbob-largescale", 2008), 1).unwrap_err();
         assert!(e.contains("2009 on"), "{e}");
+        // bbob-constrained: 54 functions (`suite_cons_bbob.c`), year 2022's 1-15.
+        let t = expand(&of("bbob-constrained", 2022), 1).unwrap();
+        assert_eq!(
+            dims_instances(&t),
+            (vec![2, 3, 5, 10, 20, 40], (1..=15).collect())
+        );
+        let mut all = of("bbob-constrained", 0);
+        all.functions = None;
+        assert_eq!(expand(&all, 1).unwrap().len(), 54 * 6 * 15);
+        all.functions = Some(Numbers::One(55));
+        let e = expand(&all, 1).unwrap_err();
+        assert!(e.contains("allowed 1-54"), "{e}");
+        let e = expand(&of("bbob-constrained", 2008), 1).unwrap_err();
+        assert!(
+            e.contains("bbob-constrained") && e.contains("2009 on"),
+            "{e}"
+        );
     }
 
     /// bbob-noisy's functions are 101-130 and its one instance set 1-15, of 2009

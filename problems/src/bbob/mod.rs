@@ -30,9 +30,14 @@
 //! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
 //!   the problem, on bbob's functions below 50-D and bbob-largescale's from there;
 //! - [`NoisyProblem`] (`bbob-noisy`, f101-f130): eight of the functions under COCO's
-//!   Gaussian, uniform and Cauchy noise, drawn as cocoex draws it ([`NoiseDraws`]).
+//!   Gaussian, uniform and Cauchy noise, drawn as cocoex draws it ([`NoiseDraws`]);
+//! - [`ConstrainedProblem`] (`bbob-constrained`, [`constrained`]): nine of the objectives
+//!   with 1 to `6 + 3d` linear constraints (and half as many inactive ones), with COCO's
+//!   initial solution, counting and scoring ([`constrained::scoring`]).
 
 mod blocks;
+mod coco_random;
+pub mod constrained;
 mod gallagher;
 mod ill_conditioned;
 mod kernel;
@@ -50,6 +55,8 @@ mod transform;
 mod weak_structure;
 
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
+pub use coco_random::CocoRandom;
+pub use constrained::{CONSTRAINED_FUNCTIONS, CONSTRAINED_MAX_INSTANCE, ConstrainedProblem};
 pub use matrix::Matrix;
 pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
 pub use noisy::{NoiseDraws, NoiseModel, NoisyParams, NoisyProblem};
