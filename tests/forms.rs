@@ -168,6 +168,11 @@ fn registry() -> Registry {
             )?,
         })
     });
+    r.add_problem("integers", "integer test problem", vec![], |_: NoParams| {
+        Ok::<_, Error>(Lattice {
+            bounds: Bounds::uniform(3, 0.0, 5.0)?.with_domains(vec![Domain::Integer; 3])?,
+        })
+    });
     r.add_optimizer(
         "liar",
         "claims integers, asks halves",
@@ -277,19 +282,20 @@ fn an_optimizer_that_breaks_its_integer_claim_fails_its_run() {
 #[test]
 fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
     let dir = tempfile::tempdir().unwrap();
-    for (problem, missing) in [
-        ("disk", "constraints"),
-        ("noisy_sphere", "noise"),
-        ("lattice", "categorical variables"),
+    for (problem, optimizer, missing) in [
+        ("disk", "pso", "constraints"),
+        ("noisy_sphere", "de", "noise"),
+        ("lattice", "de", "categorical variables"),
+        ("lattice", "pso", "integer variables, categorical variables"),
     ] {
         let text = format!(
             "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"{problem}\"\n\
-             [[optimizers]]\nid = \"de\"\n"
+             [[optimizers]]\nid = \"{optimizer}\"\n"
         );
         let e = experiment(&text, dir.path()).unwrap_err().to_string();
         assert!(
             e.contains(&format!(
-                "`de` cannot serve problem `{problem}`, which has {missing}"
+                "`{optimizer}` cannot serve problem `{problem}`, which has {missing}"
             )),
             "{e}"
         );

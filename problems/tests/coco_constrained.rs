@@ -193,7 +193,15 @@ fn committed_vectors_equal_cocoex() {
 #[test]
 fn live_cocoex_agrees() {
     let Some(py) = cocoex_python() else { return };
-    let args = ["-", "--seed", "7", "--instances", "3,15", "--dimensions", "3,20"];
+    let args = [
+        "-",
+        "--seed",
+        "7",
+        "--instances",
+        "3,15",
+        "--dimensions",
+        "3,20",
+    ];
     check_all(&run_script(&py, "coco_constrained.py", &args), "live");
 }
 
