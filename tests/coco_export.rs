@@ -106,16 +106,15 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
         }
     }
     let report = std::fs::read_to_string(exp.out().join("report.md")).unwrap();
-    assert!(report.contains("bbob suite: aggregated runtime ECDFs"));
+    assert!(report.contains("## bbob: runtime ECDFs per dimension and function group"));
+    for d in [2, 3] {
+        let chart = format!("charts/coco_ecdf_bbob_d{d:02}.svg");
+        assert!(out.files.iter().any(|f| f.ends_with(&chart)), "{chart}");
+    }
     assert!(
         out.files
             .iter()
-            .any(|f| f.ends_with("charts/bbob_ecdf_d03_separable.svg"))
-    );
-    assert!(
-        out.files
-            .iter()
-            .any(|f| f.ends_with("tables/bbob_ecdf.csv"))
+            .any(|f| f.ends_with("tables/coco_ecdf.csv"))
     );
     cocopp_agrees(dir.path(), &records, "bbob", &[2, 3]);
 }

@@ -104,7 +104,8 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(bbob_out.join("summary.json")).unwrap())
             .unwrap();
-    assert!(summary.get("sections").is_none() && summary.get("claims").is_none());
+    assert!(summary["sections"].get("claims").is_none() && summary.get("claims").is_none());
+    assert!(summary["sections"]["coco"].is_object(), "the COCO suites' section");
 
     let path_out = dir.path().join("path");
     let path = experiment(
@@ -136,6 +137,7 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
             .map(Vec::len),
         Some(4)
     );
+    assert!(summary["sections"].get("coco").is_none(), "no COCO suite");
     // `optbench report DIR` from the library gives the same report.
     let before = std::fs::read(path_out.join("report.md")).unwrap();
     pipeline::report(&registry, &path_out, &[]).unwrap();

@@ -37,7 +37,7 @@ impl Registry {
     /// A later section with the same id replaces the earlier one.
     ///
     /// ```
-    /// let mut registry = optbench::Registry::default();
+    /// let mut registry = optbench::Registry::empty();
     /// registry.add_section(optbench::paper::PaperClaims, &["sphere"]);
     /// assert_eq!(registry.section_ids(), ["claims"]);
     /// ```
@@ -67,6 +67,16 @@ impl Registry {
     /// The ids of the registered sections, in registration order.
     pub fn section_ids(&self) -> Vec<&str> {
         self.report.ids()
+    }
+
+    /// The registered sections, in registration order: each id with the problem ids
+    /// whose reports have it (`[]`: only when `[report] sections` names it).
+    pub fn sections(&self) -> Vec<(&str, &[String])> {
+        self.report
+            .sections
+            .iter()
+            .map(|s| (s.section.id(), s.problems.as_slice()))
+            .collect()
     }
 
     /// What a report of an experiment with the problems `problem_labels` has beyond its

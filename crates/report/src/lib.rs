@@ -8,7 +8,7 @@
 //! tables/*.csv     every table
 //! charts/*.svg     every chart
 //! ioh/             the runs in the IOHprofiler format (see the `ioh` module docs)
-//! coco/            bbob runs in the COCO format cocopp reads (see the `coco` module docs)
+//! coco/            runs of COCO's suites in the format cocopp reads ([`coco`], a section)
 //! ```
 //! `ioh/` and `coco/` are rewritten only when what they are made of changed (a stamp in
 //! each holds the hash of their inputs; the rule is in the `output::stamp` module docs).
@@ -44,7 +44,7 @@
 pub mod analysis;
 mod charts;
 mod checks;
-mod coco;
+pub mod coco;
 mod doc;
 mod environment;
 mod ioh;
@@ -54,7 +54,6 @@ mod partial;
 mod plugin;
 mod sections;
 mod settings;
-mod suite_ecdf;
 mod text;
 mod views;
 
@@ -306,6 +305,9 @@ pub fn render(
     };
     for o in output::all(settings) {
         out.files.extend(o.write(&cx)?);
+    }
+    for s in &extensions.sections {
+        out.files.extend(s.files(&cx)?);
     }
     for o in &extensions.outputs {
         out.files.extend(o.write(&cx)?);

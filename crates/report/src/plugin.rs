@@ -4,19 +4,23 @@
 //! A section reads what the report's own sections read, the analysis of every view
 //! ([`crate::analysis`]), the stored validation and the settings, and returns text and
 //! tables for the top of the report (after the introduction) and, optionally, its own
-//! model for `summary.json` (under the section's id). A section, like the report, is a
-//! pure function of files: it runs no plugin code and reads no file.
+//! model for `summary.json` (under the section's id), and may write files of its own
+//! beside the report ([`Section::files`]: the COCO suites' `coco/`). A section, like the
+//! report, is a pure function of files: it runs no plugin code and reads no file.
 //!
 //! Which sections a report has is the caller's choice: the application adds those that
-//! its registry names for the problems of the experiment (the path problem's claims) and
-//! those the experiment file asks for.
+//! its registry names for the problems of the experiment (the path problem's claims, the
+//! COCO suites' ECDFs and export, [`crate::coco::CocoSuites`]) and those the experiment
+//! file asks for.
 
 use crate::analysis::Analysis;
 use crate::doc::Block;
-use crate::output::Output;
+use crate::output::{Context, Output};
 use crate::settings::ReportSettings;
+use optbench_store::Result;
 use optbench_store::record::RunRecord;
 use optbench_store::validation::ValidationSet;
+use std::path::PathBuf;
 use std::sync::Arc;
 
 /// One view of the report, as a section sees it.
@@ -52,17 +56,28 @@ pub struct SectionOutput {
     pub model: Option<serde_json::Value>,
 }
 
-/// A report section a plugin brings (the paper's claims are the path problem's).
+/// A report section a plugin brings (the paper's claims are the path problem's, the
+/// runtime ECDFs and the COCO export those of COCO's suites).
 ///
 /// # Implementing
 /// Deterministic in its input (the same files give the same bytes); no panics (a
-/// missing number is "n/a", a claim without data "not tested"); no I/O.
+/// missing number is "n/a", a claim without data "not tested"); no I/O in `render`.
 pub trait Section: Send + Sync {
     /// The section's id: its key in `summary.json` and its name in `[report] sections`.
     fn id(&self) -> &str;
 
     /// The section of this report.
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput;
+
+    /// Writes the section's own files beside the report (an export), after the report's
+    /// outputs, with [`Context::write`]; returns them in the order written. Default: none.
+    ///
+    /// # Errors
+    /// A file that cannot be written (naming it).
+    fn files(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
+        let _ = cx;
+        Ok(Vec::new())
+    }
 }
 
 /// The sections and outputs a report has beyond its own.

@@ -17,7 +17,7 @@ mod ticks;
 pub(crate) use boxplot::{BoxData, box_plot};
 pub(crate) use cd::{cd_diagram, nemenyi_groups};
 pub(crate) use convergence::{Band, convergence};
-pub(crate) use ecdf::{Curve, ecdf};
+pub(crate) use ecdf::{Curve, EcdfPanel, ecdf, ecdf_grid};
 pub(crate) use figure::{figure, overlay};
 pub(crate) use lines::{Line, lines};
 pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};

@@ -4,8 +4,8 @@
 use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
-    Axis, Band, BoxData, ChartResult, Curve, Line, box_plot, cd_diagram, convergence, ecdf, figure,
-    lines, simplex,
+    Axis, Band, BoxData, ChartResult, Curve, EcdfPanel, Line, box_plot, cd_diagram, convergence,
+    ecdf, ecdf_grid, figure, lines, simplex,
 };
 
 /// One chart to draw, with its data.
@@ -39,6 +39,13 @@ pub(crate) enum ChartSpec {
         max_evals: f64,
         /// One curve per label.
         curves: Vec<Curve>,
+    },
+    /// Runtime ECDFs in a grid of panels ([`ecdf_grid`]).
+    EcdfGrid {
+        /// Title.
+        title: String,
+        /// The panels, row by row.
+        panels: Vec<EcdfPanel>,
     },
     /// A critical-difference diagram ([`cd_diagram`]).
     Cd {
@@ -105,6 +112,7 @@ impl ChartSpec {
                 max_evals,
                 curves,
             } => ecdf(title, *max_evals, curves),
+            ChartSpec::EcdfGrid { title, panels } => ecdf_grid(title, panels),
             ChartSpec::Cd {
                 title,
                 names,

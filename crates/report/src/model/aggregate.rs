@@ -34,6 +34,10 @@ pub(crate) struct PooledOptimizer {
 pub(crate) struct PooledCell {
     /// The problems' label without `instance` (`bbob?function=3&dim=5`).
     pub(crate) cell: String,
+    /// The cell as the report names it: as cocopp does on COCO's suites (`f3 5-D`), else
+    /// [`PooledCell::cell`].
+    #[serde(skip)]
+    pub(crate) name: String,
     /// The dimension (0 when the validation does not know it).
     pub(crate) dim: usize,
     /// The instances (problems) pooled.
@@ -88,6 +92,7 @@ pub(crate) fn build(a: &Analysis<'_>, precisions: &[f64]) -> Aggregate {
             Some(i) => i,
             None => {
                 cells.push(PooledCell {
+                    name: crate::coco::cell_name(p).unwrap_or_else(|| key.clone()),
                     cell: key,
                     dim: p.info.map_or(0, |i| i.dim),
                     instances: 0,

@@ -123,7 +123,6 @@ pub(crate) fn build(
             downstream: checks.downstream_notes.clone(),
             figures: checks.figure_notes.clone(),
         },
-        suite: crate::suite_ecdf::cells(a),
         plugins: super::plugins::plugins(records),
         aggregate: super::aggregate::aggregated(a, settings.per_problem)
             .then(|| super::aggregate::build(a, &settings.target_precisions)),

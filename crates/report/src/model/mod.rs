@@ -22,7 +22,6 @@ pub(crate) use across::{BayesRow, ProfilesModel, SignedRankModel};
 pub(crate) use build::build;
 
 use super::settings::ReportSettings;
-use super::suite_ecdf::SuiteCell;
 use optbench_core::{Figure, Series};
 use optbench_stats::{Friedman, RankSumMethod, Summary, Verdict};
 use optbench_store::sweep::{Sweep, SweepVerdict};
@@ -108,8 +107,6 @@ pub(crate) struct ViewModel {
     pub(crate) figures: Vec<FigureModel>,
     /// What is missing, stale or failed in the stored validation.
     pub(crate) notes: Notes,
-    /// The bbob suite's aggregated runtime ECDFs (empty without bbob runs).
-    pub(crate) suite: Vec<SuiteCell>,
     /// The results pooled per function and dimension, when the report is aggregated
     /// (a suite: see [`aggregate`]).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -119,7 +116,7 @@ pub(crate) struct ViewModel {
 impl ViewModel {
     /// The per-problem part of the view for just the problems `labels` (in the view's
     /// order): their results, sweeps, downstream checks, figures and the notes that name
-    /// them; nothing across problems (no ranking, profiles, suite cells or aggregate).
+    /// them; nothing across problems (no ranking, profiles or aggregate).
     pub(crate) fn only(&self, labels: &[String]) -> ViewModel {
         let keep = |p: &str| labels.iter().any(|l| l == p);
         let mentions = |notes: &[String]| -> Vec<String> {
@@ -179,7 +176,6 @@ impl ViewModel {
                 downstream: mentions(&self.notes.downstream),
                 figures: mentions(&self.notes.figures),
             },
-            suite: Vec::new(),
             aggregate: None,
         }
     }

@@ -20,7 +20,8 @@ const COCO_FORMAT: u32 = 1;
 /// `ioh/`: the runs in the IOHprofiler format.
 pub(crate) struct Ioh;
 
-/// `coco/`: the bbob runs in the COCO format.
+/// `coco/`: the runs of COCO's suites in the COCO format (written by the section
+/// [`crate::coco::CocoSuites`]).
 pub(crate) struct Coco;
 
 /// A stamp's format line: the export, its format version and this crate's version.

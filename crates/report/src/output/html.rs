@@ -2,7 +2,7 @@
 //! resources; tables sortable by a click on a header).
 
 use super::{Context, Output};
-use crate::doc::{Block, Document};
+use crate::doc::{Block, Cell, Document};
 use optbench_store::Result;
 use std::path::PathBuf;
 
@@ -63,7 +63,9 @@ const STYLE: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em aut
 line-height:1.45;color:#222}table{border-collapse:collapse;margin:0.5em 0 0.2em}\
 th,td{border:1px solid #bbb;padding:2px 8px;text-align:right}th{background:#eee;cursor:pointer}\
 td:first-child,td:nth-child(2){text-align:left}figure{margin:1em 0}figcaption{font-style:italic}\
-code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}";
+code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}\
+th,td{text-align:left}td.n,th.n{text-align:right;font-variant-numeric:tabular-nums}\
+figure svg{max-width:100%;height:auto}";
 
 /// A self-contained HTML page of a document: charts inline, no external resources.
 pub(crate) fn html(doc: &Document) -> String {
@@ -89,14 +91,15 @@ pub(crate) fn html(doc: &Document) -> String {
             }
             Block::Table(t) => {
                 out.push_str("<table>\n<thead><tr>");
-                for h in &t.headers {
-                    out.push_str(&format!("<th>{}</th>", esc(h)));
+                for (i, h) in t.headers.iter().enumerate() {
+                    let numeric = t.rows.iter().all(|r| r.get(i).is_some_and(is_number));
+                    out.push_str(&format!("<th{}>{}</th>", class(numeric), esc(h)));
                 }
                 out.push_str("</tr></thead>\n<tbody>\n");
                 for row in &t.rows {
                     out.push_str("<tr>");
                     for c in row {
-                        out.push_str(&format!("<td>{}</td>", esc(&c.display())));
+                        out.push_str(&format!("<td{}>{}</td>", class(is_number(c)), esc(&c.display())));
                     }
                     out.push_str("</tr>\n");
                 }
@@ -118,6 +121,16 @@ pub(crate) fn html(doc: &Document) -> String {
         "<script>\n{SCRIPT}\n</script>\n</body>\n</html>\n"
     ));
     out
+}
+
+/// Whether a cell is a number (right-aligned; text is left-aligned).
+fn is_number(c: &Cell) -> bool {
+    matches!(c, Cell::Num(_) | Cell::Int(_))
+}
+
+/// The class attribute of a number's cell (none for text).
+fn class(number: bool) -> &'static str {
+    if number { " class=\"n\"" } else { "" }
 }
 
 /// An SVG document without its `<?xml ...?>` line, for inlining in HTML.

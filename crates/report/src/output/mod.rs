@@ -1,5 +1,7 @@
 //! The report's outputs: each writes one format of the drawn [`Document`] (or of the
-//! model) into the report directory, behind one trait, [`Output`].
+//! model) into the report directory, behind one trait, [`Output`]. The COCO export
+//! ([`Coco`]) is written by the COCO suites' section ([`crate::coco`]), not listed in
+//! [`all`].
 //!
 //! [`all`] lists the outputs a report writes, in order; [`super::render`] fans the
 //! document out to each. An output reads the [`Context`] only: the model, the drawn
@@ -22,6 +24,8 @@ mod markdown;
 mod stamp;
 mod summary;
 mod tables;
+
+pub(crate) use exports::Coco;
 
 use super::analysis::Analysis;
 use super::doc::Document;
@@ -89,7 +93,7 @@ pub trait Output: Send + Sync {
 }
 
 /// The outputs a report with `settings` writes, in order: charts (SVG), tables (CSV),
-/// Markdown, HTML, `summary.json`, then the IOH and COCO exports when switched on.
+/// Markdown, HTML, `summary.json`, then the IOH export when switched on.
 pub(crate) fn all(settings: &ReportSettings) -> Vec<Box<dyn Output>> {
     let mut out: Vec<Box<dyn Output>> = vec![
         Box::new(charts::Svg),
@@ -100,9 +104,6 @@ pub(crate) fn all(settings: &ReportSettings) -> Vec<Box<dyn Output>> {
     ];
     if settings.ioh {
         out.push(Box::new(exports::Ioh));
-    }
-    if settings.coco {
-        out.push(Box::new(exports::Coco));
     }
     out
 }

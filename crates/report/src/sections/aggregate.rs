@@ -41,7 +41,7 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, agg: &Aggregate) {
         for c in agg.cells.iter().filter(|c| c.dim == dim) {
             for o in &c.optimizers {
                 let mut row: Vec<Cell> = vec![
-                    c.cell.as_str().into(),
+                    c.name.as_str().into(),
                     o.optimizer.as_str().into(),
                     c.instances.into(),
                     o.runs.into(),

@@ -21,7 +21,6 @@ mod power;
 mod profiles;
 mod quality;
 mod results;
-mod suite;
 mod sweeps;
 
 use super::charts::ChartSpec;
@@ -154,7 +153,6 @@ pub(crate) fn view(
         downstream::section(&mut d, dv);
         figures::section(&mut d, dv);
     }
-    suite::section(&mut d, v);
     plugins::section(&mut d, v);
     d.blocks
 }

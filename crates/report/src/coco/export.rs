@@ -10,8 +10,7 @@
 //! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.tdat    rows at fixed evaluation counts
 //! ```
 //! Only problems of COCO's families (`bbob`, `bbob-boxed`, `bbob-largescale`,
-//! `bbob-mixint`) with a known optimum, in their own box, are exported (the suite
-//! aggregation of the report takes the `bbob` ones), and only runs that finished (a failed
+//! `bbob-mixint`) with a known optimum, in their own box, are exported, and only runs that finished (a failed
 //! run has no trustworthy trace). Each suite but bbob gets folders of its own,
 //! `coco/<optimizer>_<suite>/`, whose `.info` files name it (`suite = 'bbob-mixint'`), as
 //! cocoex writes one folder per suite. The runs of a function and
@@ -32,8 +31,8 @@
 //! `algId`, `data_format = 'bbob-new2'`, and `logger = 'optbench'`), not cocoex's
 //! `coco_version` and `settings`.
 
-use super::analysis::{Analysis, ProblemAnalysis};
-use super::text::Slugs;
+use crate::analysis::{Analysis, ProblemAnalysis};
+use crate::text::Slugs;
 use optbench_store::Result;
 use optbench_store::io::write_derived;
 use optbench_store::record::RunRecord;
@@ -84,7 +83,7 @@ pub(crate) fn c_exp(x: f64, digits: usize, plus: bool) -> String {
 }
 
 /// The COCO suites exported, each the problem family of the same name.
-const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
+pub const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
 
 /// A problem of a COCO suite as its record's parameters name it, with its best value.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,14 +100,9 @@ pub(crate) struct BbobProblem {
     pub(crate) fopt: f64,
 }
 
-/// The bbob problem a problem of the analysis is, if it is one with a known optimum.
-pub(crate) fn bbob_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
-    coco_problem(p).filter(|b| b.suite == "bbob")
-}
-
 /// The problem of a COCO suite a problem of the analysis is, if it is one with a known
 /// optimum.
-fn coco_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
+pub(crate) fn coco_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
     let id = plugin_id(&p.label);
     let suite = SUITES.into_iter().find(|s| *s == id)?;
     // A bbob problem searched in another box (`lower`, `upper`) is not COCO's problem.
@@ -476,7 +470,7 @@ mod tests {
     #[test]
     fn export_equals_cocoexs_files() {
         let fixture: serde_json::Value =
-            serde_json::from_str(include_str!("../../../tests/fixtures/coco/reference.json"))
+            serde_json::from_str(include_str!("../../../../tests/fixtures/coco/reference.json"))
                 .unwrap();
         let bits = |v: &serde_json::Value| {
             f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())

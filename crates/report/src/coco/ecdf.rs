@@ -1,8 +1,8 @@
-//! The report's aggregation over the bbob suite, as cocopp aggregates: runtime ECDFs per
+//! The report's aggregation over a COCO suite, as cocopp aggregates: runtime ECDFs per
 //! dimension over all functions and instances, and per function group.
 //!
-//! For one dimension and a set of functions, every finished run of an optimiser on a bbob
-//! problem with those parameters contributes 51 (run, target) pairs, the targets being
+//! For one suite, one dimension and a set of functions, every finished run of an optimiser
+//! on a problem of the suite with those parameters contributes 51 (run, target) pairs, the targets being
 //! fopt + Δf with Δf = 10^2, 10^1.8, ..., 10^-8 (cocopp's `10**np.arange(2, -8.2, -0.2)`).
 //! A pair is solved after the first evaluation whose best-so-far minus fopt is <= Δf; the
 //! ECDF at a budget b is the fraction of pairs solved within b evaluations. cocopp draws
@@ -16,18 +16,18 @@
 //! that budget, normalised to [0, 1]: the mean over pairs of `ln(B / t) / ln B` for a
 //! pair solved at `t <= B` (0 if unsolved), which rewards solving early.
 
-use super::analysis::{self, Analysis};
-use super::coco::{BbobProblem, bbob_problem};
+use super::export::{BbobProblem, SUITES, coco_problem};
+use crate::analysis::{self, Analysis};
 use optbench_stats as stats;
 use optbench_store::record::RunRecord;
 use serde::Serialize;
 use std::collections::BTreeSet;
 use std::ops::RangeInclusive;
 
-/// The number of functions of COCO's bbob suite.
+/// The number of functions of each of the COCO suites ([`SUITES`]).
 const BBOB_FUNCTIONS: u64 = 24;
 
-/// cocopp's five function groups of the bbob suite.
+/// cocopp's five function groups of the bbob suite (and the suites built on its functions).
 pub(crate) const GROUPS: [(&str, &str, RangeInclusive<u64>); 5] = [
     ("separable", "separable", 1..=5),
     ("moderate", "low or moderate conditioning", 6..=9),
@@ -100,11 +100,12 @@ fn hits(runs: &[&RunRecord], fopt: f64, deltas: &[f64]) -> Vec<Option<u64>> {
         .collect()
 }
 
-/// The aggregates of every optimiser over the bbob problems of `dim` whose function is in
-/// `functions`, and the largest evaluations any of their runs spent; optimisers without
-/// runs there are left out.
+/// The aggregates of every optimiser over the problems of `suite` in `dim` whose function
+/// is in `functions`, and the largest evaluations any of their runs spent; optimisers
+/// without runs there are left out.
 pub(crate) fn aggregate(
     a: &Analysis<'_>,
+    suite: &str,
     dim: u64,
     functions: &RangeInclusive<u64>,
 ) -> (Vec<Aggregate>, u64) {
@@ -112,8 +113,8 @@ pub(crate) fn aggregate(
     let problems: Vec<(BbobProblem, &analysis::ProblemAnalysis<'_>)> = a
         .problems
         .iter()
-        .filter_map(|p| bbob_problem(p).map(|b| (b, p)))
-        .filter(|(b, _)| b.dim == dim && functions.contains(&b.function))
+        .filter_map(|p| coco_problem(p).map(|b| (b, p)))
+        .filter(|(b, _)| b.suite == suite && b.dim == dim && functions.contains(&b.function))
         .collect();
     let mut max_evals = 0;
     let mut out = Vec::new();
@@ -154,21 +155,23 @@ fn ranked(aggs: &[Aggregate], budget: u64) -> Vec<usize> {
     idx
 }
 
-/// The aggregated ECDFs of every (dimension, function group) cell of the bbob runs of
-/// `a` (nothing without bbob runs): per dimension all functions first, then cocopp's five
-/// groups; optimisers ranked best first.
+/// The aggregated ECDFs of every (suite, dimension, function group) cell of the runs of
+/// `a` on COCO's suites (nothing without such runs): suites in the order of [`SUITES`],
+/// dimensions ascending, per dimension all functions first, then cocopp's five groups;
+/// optimisers ranked best first.
 pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
-    let dims: BTreeSet<u64> = a
+    let present: BTreeSet<(usize, u64)> = a
         .problems
         .iter()
-        .filter_map(bbob_problem)
-        .map(|b| b.dim)
+        .filter_map(coco_problem)
+        .filter_map(|b| Some((SUITES.iter().position(|s| *s == b.suite)?, b.dim)))
         .collect();
     let all = ("all", "all functions", 1..=BBOB_FUNCTIONS);
     let mut out = Vec::new();
-    for &dim in &dims {
+    for &(suite, dim) in &present {
+        let suite = SUITES[suite];
         for (key, name, functions) in std::iter::once(&all).chain(GROUPS.iter()) {
-            let (aggs, budget) = aggregate(a, dim, functions);
+            let (aggs, budget) = aggregate(a, suite, dim, functions);
             if aggs.is_empty() {
                 continue;
             }
@@ -188,6 +191,7 @@ pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
                 })
                 .collect();
             out.push(SuiteCell {
+                suite: suite.to_owned(),
                 dim,
                 key: (*key).to_owned(),
                 functions: format!("f{}-f{} ({name})", functions.start(), functions.end()),
@@ -199,9 +203,11 @@ pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
     out
 }
 
-/// One (dimension, functions) cell of the suite's aggregation.
+/// One (suite, dimension, functions) cell of the aggregation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub(crate) struct SuiteCell {
+    /// The suite (`bbob`, one of [`SUITES`]).
+    pub(crate) suite: String,
     /// The dimension.
     pub(crate) dim: u64,
     /// `all` or the group's key (`separable`, ...).
