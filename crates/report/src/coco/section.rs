@@ -9,6 +9,13 @@ use crate::doc::Table;
 use crate::sections::Doc;
 use crate::text::short;
 
+/// A panel's short caption: the functions and the group's key (`f1-f5 separable`).
+fn panel_title(c: &SuiteCell) -> String {
+    let range = c.functions.split(" (").next().unwrap_or_default();
+    let group = if c.key == "all" { "all functions" } else { &c.key };
+    format!("{range} {group}")
+}
+
 /// The blocks of one view's `cells` (in the order of `ecdf::cells`); `several`: the report
 /// has several views, so the heading names this one.
 pub(crate) fn blocks(d: &mut Doc, view: &str, several: bool, cells: &[SuiteCell]) {
@@ -44,7 +51,7 @@ pub(crate) fn blocks(d: &mut Doc, view: &str, several: bool, cells: &[SuiteCell]
                 panels: group
                     .iter()
                     .map(|c| EcdfPanel {
-                        title: c.functions.clone(),
+                        title: panel_title(c),
                         max_evals: c.budget as f64,
                         curves: c
                             .ranking

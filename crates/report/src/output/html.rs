@@ -65,7 +65,7 @@ th,td{border:1px solid #bbb;padding:2px 8px;text-align:right}th{background:#eee;
 td:first-child,td:nth-child(2){text-align:left}figure{margin:1em 0}figcaption{font-style:italic}\
 code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}\
 th,td{text-align:left}td.n,th.n{text-align:right;font-variant-numeric:tabular-nums}\
-figure svg{max-width:100%;height:auto}";
+table{font-size:90%}td:not(.n){overflow-wrap:anywhere}figure svg{max-width:100%;height:auto}";
 
 /// A self-contained HTML page of a document: charts inline, no external resources.
 pub(crate) fn html(doc: &Document) -> String {

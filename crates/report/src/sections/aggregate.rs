@@ -6,15 +6,15 @@ use super::{Doc, code};
 use crate::doc::{Cell, Table};
 use crate::model::ViewModel;
 use crate::model::aggregate::{Aggregate, cell_of};
-use crate::text::short;
+use crate::text::num;
 use std::collections::BTreeMap;
 
 /// The section (nothing for a report with per-problem detail).
 pub(crate) fn section(d: &mut Doc, v: &ViewModel, agg: &Aggregate) {
     d.h(2, "Per function and dimension");
     d.p(format!(
-        "{} problems in {} cells: each cell is a function in a dimension, its instances pooled as \
-         cocopp pools them. ERT(Δf) is the evaluations of every run until it reached f_ref + Δf (or \
+        "{} problems in {} cells: each cell is a function in a dimension (named as cocopp names \
+         them on COCO's suites, `f1 2-D`), its instances pooled as cocopp pools them. ERT Δf is the evaluations of every run until it reached f_ref + Δf (or \
          ended) divided by the runs that reached it (∞: none did); succ is the runs that reached the \
          smallest Δf, of all runs. Per-problem detail is left out (`[report] per_problem = true` \
          brings it back); `summary.json`, `ioh/` and `coco/` hold every run.",
@@ -33,8 +33,8 @@ pub(crate) fn section(d: &mut Doc, v: &ViewModel, agg: &Aggregate) {
             "instances".into(),
             "runs".into(),
         ];
-        headers.extend(agg.precisions.iter().map(|p| format!("ERT({})", short(*p))));
-        headers.push(smallest.map_or("succ".into(), |p| format!("succ({})", short(p))));
+        headers.extend(agg.precisions.iter().map(|p| format!("ERT {}", num(*p))));
+        headers.push(smallest.map_or("succ".into(), |p| format!("succ {}", num(p))));
         headers.push("median Δf".into());
         let names: Vec<&str> = headers.iter().map(String::as_str).collect();
         let mut t = Table::new(&format!("ert_d{dim:02}"), &names);
