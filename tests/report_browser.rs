@@ -17,8 +17,14 @@ fn find_browser() -> Option<PathBuf> {
 
 /// Loads `page` headless; returns (the DOM after scripts ran, the browser's log).
 fn load(browser: &Path, page: &Path) -> (String, String) {
+    load_with(browser, page, &[])
+}
+
+/// [`load`] with more arguments for the browser (`--window-size=...`).
+fn load_with(browser: &Path, page: &Path, extra: &[&str]) -> (String, String) {
     let profile = tempfile::tempdir().unwrap();
     let mut child = Command::new(browser)
+        .args(extra)
         .args([
             "--headless",
             "--no-sandbox",
@@ -117,4 +123,119 @@ fn report_html_has_no_console_errors() {
         dom.matches("<svg").count() >= 10,
         "charts missing from the DOM"
     );
+}
+
+/// Appended to a copy of a page: measures its layout once parsed and writes it into the
+/// DOM (`data-measure` on `<body>`), which `--dump-dom` returns: the page's width against
+/// the window's, the widest table, and the first figure (its caption, top and bottom)
+/// and whether a table comes before it.
+const MEASURE: &str = r#"<script>
+(function () {
+  var tables = Array.prototype.slice.call(document.querySelectorAll("table"));
+  var fig = document.querySelector("figure");
+  var first = document.querySelector("figure, table");
+  var r = {
+    scroll: document.documentElement.scrollWidth,
+    inner: window.innerWidth,
+    height: window.innerHeight,
+    widest: Math.max.apply(null, [0].concat(tables.map(function (t) {
+      return t.getBoundingClientRect().right;
+    }))),
+    tables: tables.length,
+    caption: fig ? fig.querySelector("figcaption").textContent : "",
+    top: fig ? fig.getBoundingClientRect().top : -1,
+    bottom: fig ? fig.getBoundingClientRect().bottom : -1,
+    figure_first: first !== null && first.tagName === "FIGURE"
+  };
+  document.body.setAttribute("data-measure", JSON.stringify(r));
+})();
+</script>
+"#;
+
+/// Opens `page` (a copy with [`MEASURE`]) at 1280 x 800 and returns the measures.
+fn measure(browser: &Path, page: &Path) -> serde_json::Value {
+    let html = std::fs::read_to_string(page).unwrap();
+    let copy = page.with_file_name("measured.html");
+    std::fs::write(&copy, html.replace("</body>", &format!("{MEASURE}</body>"))).unwrap();
+    let (dom, log) = load_with(browser, &copy, &["--window-size=1280,800"]);
+    let at = dom
+        .find("data-measure=\"")
+        .unwrap_or_else(|| panic!("no measure in the DOM; log:\n{log}"));
+    let rest = &dom[at + "data-measure=\"".len()..];
+    let text = rest[..rest.find('"').unwrap()]
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&");
+    serde_json::from_str(&text).unwrap()
+}
+
+/// Issue 28: a suite's report opens with its runtime ECDFs per dimension and function
+/// group, above the fold of a 1280 x 800 window, then the ranking, and nothing of it
+/// (tables included) is wider than the window.
+#[test]
+fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
+    let Some(browser) = find_browser() else {
+        eprintln!(
+            "SKIPPED a_suite_report_opens_with_ecdfs_and_fits_1280_px: no chromium on PATH (apt-get install -y chromium)"
+        );
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    // The detector sees a page wider than the window and a figure below the fold.
+    let bad = dir.path().join("bad.html");
+    std::fs::write(
+        &bad,
+        "<!DOCTYPE html><html><body><div style=\"height:900px\"></div><table><tr>\
+         <td><div style=\"width:2000px\">x</div></td></tr></table><figure><svg width=\"10\" height=\"10\">\
+         </svg><figcaption>c</figcaption></figure></body></html>",
+    )
+    .unwrap();
+    let m = measure(&browser, &bad);
+    assert!(m["scroll"].as_f64() > m["inner"].as_f64(), "{m}");
+    assert!(m["top"].as_f64() > m["height"].as_f64(), "{m}");
+    assert_eq!(m["figure_first"], false, "{m}");
+
+    let out = dir.path().join("out");
+    let registry = optbench::Registry::default();
+    let text = format!(
+        "name = \"suite\"\nseed = 1\nrepetitions = 1\nout = \"{}\"\n\
+         [budget]\nevaluations_per_dim = 20\n\
+         [report]\nsweeps = false\ndownstream = false\nioh = false\n\
+         [[suites]]\nid = \"bbob\"\nfunctions = \"1-24\"\ndimensions = [2, 5, 10]\ninstances = \"1-2\"\n\
+         [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n\
+         [[optimizers]]\nid = \"cmaes@ipop\"\n[[optimizers]]\nid = \"nelder_mead\"\n",
+        out.display()
+    );
+    let exp = optbench::experiment::Experiment::parse(&text, &dir.path().join("s.toml"), &registry)
+        .unwrap();
+    optbench::pipeline::run(&registry, &exp, &optbench::pipeline::RunOptions::default().threads(2))
+        .unwrap();
+    let m = measure(&browser, &out.join("report.html"));
+    assert!(
+        m["scroll"].as_f64() <= m["inner"].as_f64(),
+        "the page scrolls sideways: {m}"
+    );
+    assert!(
+        m["widest"].as_f64() <= m["inner"].as_f64() && m["tables"].as_u64() > Some(3),
+        "{m}"
+    );
+    assert_eq!(m["figure_first"], true, "a table before the first figure: {m}");
+    assert!(
+        m["caption"].as_str().unwrap().starts_with("bbob 2-D: runtime ECDFs"),
+        "{m}"
+    );
+    // Above the fold: the figure starts in the first half of the window, and its first
+    // row of panels (its upper half) shows.
+    let (top, bottom, height) = (
+        m["top"].as_f64().unwrap(),
+        m["bottom"].as_f64().unwrap(),
+        m["height"].as_f64().unwrap(),
+    );
+    assert!(top < height / 2.0 && top + 0.5 * (bottom - top) < height, "{m}");
+    // The ranking follows the pictures, then the tables.
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let at = |s: &str| md.find(s).unwrap_or_else(|| panic!("no `{s}` in {md}"));
+    assert!(at("coco_ecdf_bbob_d10.svg") < at("### Ranking"));
+    assert!(at("### Ranking") < at("| suite | dimension |"));
+    assert!(at("| suite | dimension |") < at("## Per function and dimension"));
+    assert!(md.contains("| f24 10-D | "), "cells named as cocopp names them");
 }

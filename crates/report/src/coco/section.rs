@@ -33,13 +33,7 @@ pub(crate) fn blocks(d: &mut Doc, view: &str, several: bool, cells: &[SuiteCell]
             suites.join(", ")
         ),
     );
-    d.p(
-        "For each dimension, every optimiser's fraction of (run, target) pairs solved within a \
-         number of evaluations: over all 24 functions, then over cocopp's five function groups \
-         (instances pooled, 51 targets fopt + 10^2 ... 10^-8). Definitions and numbers below the \
-         figures.",
-    );
-    // One figure per (suite, dimension): its cells are consecutive.
+    // Pictures first (the definitions follow them). One figure per (suite, dimension): its cells are consecutive.
     for group in cells.chunk_by(|a, b| a.suite == b.suite && a.dim == b.dim) {
         let (suite, dim) = (&group[0].suite, group[0].dim);
         let title = format!("{suite} {dim}-D: runtime ECDFs, 51 targets");
