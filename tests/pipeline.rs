@@ -377,3 +377,85 @@ fn a_section_named_like_a_built_in_key_cannot_shadow_it() {
         serde_json::json!({"shadow": true})
     );
 }
+
+/// Every registered section is in the report of each problem it is registered for (its
+/// model under `sections.<id>` of `summary.json`), and in no other: expectations from the
+/// registry, so a section added with one registration line is checked untouched.
+#[test]
+fn every_registered_section_is_in_the_reports_of_its_problems_only() {
+    let registry = Registry::default();
+    let sections = registry.sections();
+    assert!(!sections.is_empty());
+    let dir = tempfile::tempdir().unwrap();
+    let report_of = |problem: &str| -> serde_json::Value {
+        let out = dir.path().join(problem);
+        let exp = experiment(
+            &out,
+            &format!(
+                "repetitions = 2\n[budget]\nevaluations = 60\n\
+                 [report]\nsweeps = false\ndownstream = false\nioh = false\n\
+                 [[problems]]\nid = \"{problem}\"\n\
+                 [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n"
+            ),
+        );
+        pipeline::run(&registry, &exp, &RunOptions::default().threads(2)).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+    };
+    for &(id, problems) in &sections {
+        for problem in problems {
+            let summary = report_of(problem);
+            assert!(
+                summary["sections"][id].is_object(),
+                "section `{id}` missing from the report of `{problem}`: {}",
+                summary["sections"]
+            );
+            for &(other, theirs) in &sections {
+                if !theirs.contains(problem) {
+                    assert!(
+                        summary["sections"].get(other).is_none(),
+                        "section `{other}` in the report of `{problem}`"
+                    );
+                }
+            }
+        }
+    }
+    // A problem no section is registered for: no `sections` at all.
+    let plain = registry
+        .problems()
+        .into_iter()
+        .map(|l| l.id)
+        .find(|p| sections.iter().all(|(_, ps)| !ps.contains(p)))
+        .expect("a problem without a section");
+    assert!(report_of(&plain).get("sections").is_none());
+}
+
+/// A whole suite (COCO's 24 functions in its six dimensions, every registered optimiser)
+/// keeps its report (report.md, report.html, charts/, tables/) within 200 files and 10 MB.
+#[test]
+fn a_full_suite_report_stays_within_200_files_and_10_mb() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("suite");
+    let optimizers: String = registry
+        .optimizers()
+        .iter()
+        .map(|o| format!("[[optimizers]]\nid = \"{}\"\n", o.id))
+        .collect();
+    let exp = experiment(
+        &out,
+        &format!(
+            "repetitions = 1\n[budget]\nevaluations_per_dim = 20\n\
+             [report]\nsweeps = false\ndownstream = false\nioh = false\ncoco = false\n\
+             [[suites]]\nid = \"bbob\"\nfunctions = \"1-24\"\ndimensions = [2, 3, 5, 10, 20, 40]\n\
+             instances = \"1-2\"\n{optimizers}"
+        ),
+    );
+    pipeline::run(&registry, &exp, &RunOptions::default().threads(2)).unwrap();
+    let (files, bytes) = report_size(&out);
+    eprintln!(
+        "{} optimisers: {files} files, {bytes} bytes",
+        registry.optimizers().len()
+    );
+    assert!(files <= 200, "{files} files");
+    assert!(bytes <= 10_000_000, "{bytes} bytes");
+}
