@@ -170,4 +170,21 @@ mod tests {
         assert!(page.contains("<p>use <code>x&lt;y</code> &amp; more</p>"));
         assert!(page.contains("<figure>\n<svg></svg>"));
     }
+
+    #[test]
+    fn numbers_are_right_aligned_and_text_left() {
+        let mut t = crate::doc::Table::new("t", &["cell", "runs", "mixed"]);
+        t.push(vec!["f1 2-D".into(), 3usize.into(), 0.5.into()]);
+        t.push(vec!["f2 2-D".into(), 4usize.into(), "n/a".into()]);
+        let doc = Document {
+            blocks: vec![Block::Table(t)],
+            ..Document::default()
+        };
+        let page = html(&doc);
+        // Headers: right only where every cell of the column is a number.
+        assert!(page.contains("<th>cell</th><th class=\"n\">runs</th><th>mixed</th>"));
+        assert!(page.contains("<td>f1 2-D</td><td class=\"n\">3</td><td class=\"n\">0.5</td>"));
+        assert!(page.contains("<td>f2 2-D</td><td class=\"n\">4</td><td>n/a</td>"));
+        assert!(STYLE.contains("td.n,th.n{text-align:right"));
+    }
 }
