@@ -436,7 +436,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             json,
             out,
         } => {
-            let passed = crate::track::track(
+            let tracked = crate::track::track(
                 registry,
                 &point.problem,
                 &point.at,
@@ -444,7 +444,15 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
                 json,
                 out.as_deref(),
             )?;
-            Ok(if passed { Exit::Passed } else { Exit::Failed })
+            for w in &tracked.warnings {
+                console::note(w);
+            }
+            console::print(&tracked.text)?;
+            Ok(if tracked.passed {
+                Exit::Passed
+            } else {
+                Exit::Failed
+            })
         }
         Command::Plugin(PluginCommand::Check {
             role,

@@ -16,7 +16,7 @@
 use crate::observe::{Generation, Observer, RunInfo};
 use crate::plugin::optimizer::ExternalOptimizer;
 use crate::plugin::problem::ExternalProblem;
-use crate::plugin::{Kind, Plugin, PluginFile, context};
+use crate::plugin::{Failure, Kind, Plugin, PluginFile, SetupError, context};
 use crate::runner::drive;
 use optbench_core::testing::Sphere;
 use optbench_core::{Batch, Problem};
@@ -180,6 +180,26 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
 /// optimiser ended it (`points: []`) before the budget.
 type Run = (Vec<u64>, u64, u64, f64, bool);
 
+/// Why one run or batch of the check failed: a line of its verdict.
+#[derive(Debug, thiserror::Error)]
+enum CheckError {
+    /// The run or the evaluation panicked (the panic's message).
+    #[error("panicked: {0}")]
+    Panicked(String),
+    /// The plugin could not be set up or define its problem.
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    /// The run failed.
+    #[error(transparent)]
+    Run(#[from] crate::runner::RunError),
+    /// The evaluation failed.
+    #[error(transparent)]
+    Evaluate(#[from] optbench_core::Error),
+    /// The plugin's process did not close cleanly.
+    #[error(transparent)]
+    Close(#[from] Failure),
+}
+
 /// One optimiser run (see [`Run`]).
 fn run(
     plugin: &Arc<Plugin>,
@@ -187,7 +207,7 @@ fn run(
     seed: u64,
     evaluations: u64,
     dim: usize,
-) -> Result<Run, String> {
+) -> Result<Run, CheckError> {
     let problem = Sphere::new(dim);
     let optimizer = ExternalOptimizer::new(plugin.clone(), params.clone());
     let trace = Trace::default();
@@ -220,8 +240,7 @@ fn run(
             )
         })
     })
-    .map_err(|panic| format!("panicked: {panic}"))?
-    .map_err(|e| e.to_string())?;
+    .map_err(CheckError::Panicked)??;
     let seconds = started.elapsed().as_secs_f64();
     let trace = trace.0.into_inner().unwrap_or_else(|e| e.into_inner());
     let finished = tally.stop == optbench_store::record::Stop::Optimizer;
@@ -265,7 +284,7 @@ fn check_optimizer(
     );
     // `other` against `reference` (a trace that must be equal when `same`, else differ).
     let compare = |label: &str,
-                   other: &Result<Run, String>,
+                   other: &Result<Run, CheckError>,
                    reference: &[u64],
                    verdict: &mut Verdict,
                    same: bool| match other {
@@ -382,7 +401,7 @@ fn check_problem(
     verdict: &mut Verdict,
     file: &dyn Fn(bool, bool) -> PluginFile,
 ) {
-    let evaluate = |plugin: &Arc<Plugin>| -> Result<(Vec<u64>, usize, f64), String> {
+    let evaluate = |plugin: &Arc<Plugin>| -> Result<(Vec<u64>, usize, f64), CheckError> {
         let problem = ExternalProblem::new(plugin.clone(), params.clone())?;
         let bounds = problem.bounds().clone();
         let mut rng = optbench_core::Rng::seed_from_u64(1);
@@ -393,10 +412,9 @@ fn check_problem(
         let mut out = vec![0.0; batch.len()];
         let started = Instant::now();
         crate::runner::catch(|| problem.try_evaluate_batch(&batch, &mut out))
-            .map_err(|p| format!("panicked: {p}"))?
-            .map_err(|e| e.to_string())?;
+            .map_err(CheckError::Panicked)??;
         let seconds = started.elapsed().as_secs_f64();
-        problem.close().map_err(|e| e.to_string())?;
+        problem.close()?;
         let finite = out.iter().filter(|v| v.is_finite()).count();
         Ok((out.iter().map(|v| v.to_bits()).collect(), finite, seconds))
     };
@@ -417,7 +435,7 @@ fn check_problem(
     );
     // The same 20 points again, in the reused process and in a fresh one.
     let again =
-        |label: &str, other: Result<(Vec<u64>, usize, f64), String>, verdict: &mut Verdict| {
+        |label: &str, other: Result<(Vec<u64>, usize, f64), CheckError>, verdict: &mut Verdict| {
             match other {
                 Ok(o) if o.0 == first.0 => verdict.add(true, format!("{label}: the same values")),
                 Ok(_) => verdict.add(false, format!("{label}: other values (not deterministic)")),

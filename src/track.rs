@@ -1,6 +1,5 @@
 //! `optbench track`: one run of a problem's downstream check at a given point.
 
-use crate::console;
 use crate::error::{Error, Result};
 use crate::registry::{Registry, Spec, finite_json};
 use crate::runner::{catch, measures_to_map};
@@ -10,15 +9,25 @@ use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Runs the downstream check of `problem` at `x` and prints its verdict (text, or JSON
-/// with `as_json`). `phi_d` sets the problem's `phi_d` parameter (path problems). With
-/// `out`, also writes `verdict.json`, one CSV per chart of the time series, and their
-/// SVG charts into that directory (before anything is printed). Returns whether the
-/// verdict passed.
+/// What [`track`] found: the verdict and what the command prints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tracked {
+    /// Whether the verdict passed.
+    pub passed: bool,
+    /// The verdict as text (or JSON), for stdout.
+    pub text: String,
+    /// Charts that could not be drawn (each names its chart and the reason), for stderr.
+    pub warnings: Vec<String>,
+}
+
+/// Runs the downstream check of `problem` at `x` and gives its verdict (text, or JSON
+/// with `as_json`); prints nothing. `phi_d` sets the problem's `phi_d` parameter (path
+/// problems). With `out`, also writes `verdict.json`, one CSV per chart of the time
+/// series, and their SVG charts into that directory.
 ///
 /// # Errors
-/// A bad specification or point, a check that fails or panics, a file or stdout that
-/// cannot be written.
+/// A bad specification or point, a check that fails or panics, a file that cannot be
+/// written.
 pub fn track(
     registry: &Registry,
     problem: &str,
@@ -26,7 +35,7 @@ pub fn track(
     phi_d: Option<f64>,
     as_json: bool,
     out: Option<&Path>,
-) -> Result<bool> {
+) -> Result<Tracked> {
     let mut spec: Spec = problem.parse()?;
     if let Some(phi) = phi_d {
         spec.params
@@ -62,9 +71,10 @@ pub fn track(
         "metrics": measures_to_map(verdict.metrics.clone()),
         "failures": verdict.failures,
     });
-    if let Some(dir) = out {
-        write_outputs(dir, &doc, &verdict.series, &built.label)?;
-    }
+    let warnings = match out {
+        Some(dir) => write_outputs(dir, &doc, &verdict.series, &built.label)?,
+        None => Vec::new(),
+    };
     let mut text = String::new();
     if as_json {
         text = serde_json::to_string_pretty(&doc).unwrap_or_default();
@@ -79,17 +89,21 @@ pub fn track(
             let _ = writeln!(text, "  failed: {f}");
         }
     }
-    console::print(&text)?;
-    Ok(verdict.passed)
+    Ok(Tracked {
+        passed: verdict.passed,
+        text,
+        warnings,
+    })
 }
 
-/// `verdict.json`, `<chart>.csv` (columns `t` and one per label) and `<chart>.svg`.
+/// `verdict.json`, `<chart>.csv` (columns `t` and one per label) and `<chart>.svg`;
+/// returns a warning per chart that could not be drawn.
 fn write_outputs(
     dir: &Path,
     doc: &serde_json::Value,
     series: &[Series],
     label: &str,
-) -> Result<()> {
+) -> Result<Vec<String>> {
     let text = serde_json::to_string_pretty(doc).unwrap_or_default();
     write_atomic(&dir.join("verdict.json"), text.as_bytes())?;
     let mut charts: Vec<&str> = series.iter().map(|s| s.chart.as_str()).collect();
@@ -120,11 +134,12 @@ fn write_outputs(
         }
         write_atomic(&dir.join(format!("{chart}.csv")), csv.as_bytes())?;
     }
+    let mut warnings = Vec::new();
     for (chart, svg) in crate::report::series_svgs(series, label) {
         match svg {
             Ok(svg) => write_atomic(&dir.join(format!("{chart}.svg")), svg.as_bytes())?,
-            Err(e) => console::note(&format!("warning: chart {chart} not drawn: {e}")),
+            Err(e) => warnings.push(format!("warning: chart {chart} not drawn: {e}")),
         }
     }
-    Ok(())
+    Ok(warnings)
 }

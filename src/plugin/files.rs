@@ -4,7 +4,7 @@
 //! Edited code then changes the identity as a new version does, and `run --resume`
 //! refuses records made by the old code.
 
-use super::{Launch, resolve_program};
+use super::{Launch, SetupError, resolve_program};
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 
@@ -18,7 +18,7 @@ const MAX_BYTES: u64 = 1 << 30;
 ///
 /// # Errors
 /// A declared file that cannot be read, named.
-pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, String> {
+pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, SetupError> {
     let Some(program) = launch
         .command
         .first()
@@ -37,10 +37,10 @@ pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, St
     for name in declared {
         let path = launch.cwd.join(name);
         if !path.is_file() {
-            return Err(format!(
-                "hello.files names {name:?}, which is not a readable file (in {})",
-                launch.cwd.display()
-            ));
+            return Err(SetupError::MissingFile {
+                name: name.clone(),
+                cwd: launch.cwd.clone(),
+            });
         }
         declared_files.push(path);
     }
@@ -65,15 +65,17 @@ pub fn digest(launch: &Launch, declared: &[String]) -> Result<Option<String>, St
 }
 
 /// The bytes of `path`, counting them into `total`.
-fn read(path: &Path, total: &mut u64) -> Result<Vec<u8>, String> {
-    let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+fn read(path: &Path, total: &mut u64) -> Result<Vec<u8>, SetupError> {
+    let bytes = std::fs::read(path).map_err(|source| SetupError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
     *total += bytes.len() as u64;
     if *total > MAX_BYTES {
-        return Err(format!(
-            "the plugin's files exceed {} MiB (at {})",
-            MAX_BYTES >> 20,
-            path.display()
-        ));
+        return Err(SetupError::TooLarge {
+            mib: MAX_BYTES >> 20,
+            path: path.to_path_buf(),
+        });
     }
     Ok(bytes)
 }

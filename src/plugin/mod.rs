@@ -15,6 +15,7 @@
 //! JavaScript engines) may need a larger `memory`.
 
 pub mod context;
+mod error;
 mod fault;
 pub mod files;
 pub mod message;
@@ -24,6 +25,7 @@ mod process;
 pub mod signals;
 mod sys;
 
+pub use error::SetupError;
 pub use fault::{Failure, Fault};
 pub use process::{DETERMINISM_ENV, Launch, MAX_LINE, Process, Wait, log_path};
 
@@ -61,11 +63,12 @@ pub const DEFAULT_MEMORY: &str = "8GiB";
 pub const DEFAULT_MAX_LOG: &str = "64MiB";
 
 /// A byte count setting (`"64MiB"`, `"8GiB"`, a number of bytes), named by `key`.
-fn bytes_setting(key: &str, value: &str) -> Result<u64, String> {
+fn bytes_setting(key: &'static str, value: &str) -> Result<u64, SetupError> {
     optbench_core::limits::RunLimits::parse(value)
         .map(|l| l.max_memory())
-        .map_err(|_| {
-            format!("{key} = {value:?}: a byte count or an integer with KiB, MiB, GiB or TiB")
+        .map_err(|_| SetupError::Bytes {
+            key,
+            value: value.to_owned(),
         })
 }
 
@@ -114,7 +117,7 @@ impl PluginFile {
     ///
     /// # Errors
     /// An unknown feature, named with the allowed ones.
-    pub fn offered_features(&self) -> Result<Vec<String>, String> {
+    pub fn offered_features(&self) -> Result<Vec<String>, SetupError> {
         let Some(given) = &self.features else {
             return Ok(message::FEATURES.map(String::from).to_vec());
         };
@@ -122,10 +125,10 @@ impl PluginFile {
             .iter()
             .find(|f| !message::FEATURES.contains(&f.as_str()))
         {
-            Some(f) => Err(format!(
-                "features: unknown feature {f:?} (allowed: {})",
-                message::FEATURES.join(", ")
-            )),
+            Some(f) => Err(SetupError::UnknownFeature {
+                feature: f.clone(),
+                allowed: message::FEATURES.join(", "),
+            }),
             None => Ok(given.clone()),
         }
     }
@@ -162,7 +165,7 @@ impl Deadlines {
     ///
     /// # Errors
     /// The first that is not, named `deadlines.<key>`.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), SetupError> {
         let all = [
             ("startup", Some(self.startup)),
             ("message", Some(self.message)),
@@ -173,9 +176,7 @@ impl Deadlines {
             if let Some(v) = v
                 && !(v.is_finite() && v > 0.0)
             {
-                return Err(format!(
-                    "deadlines.{key} = {v}: a number of seconds > 0 is required"
-                ));
+                return Err(SetupError::Deadline { key, value: v });
             }
         }
         Ok(())
@@ -224,11 +225,9 @@ impl Plugin {
     ///
     /// # Errors
     /// An invalid setting (named by key), or the plugin failing its `hello`.
-    pub fn connect(id: &str, file: &PluginFile, base: &Path) -> Result<Plugin, String> {
+    pub fn connect(id: &str, file: &PluginFile, base: &Path) -> Result<Plugin, SetupError> {
         if file.command.is_empty() || file.command[0].is_empty() {
-            return Err("command: give the program and its arguments, e.g. \
-                 [\"python3\", \"-m\", \"optbench_plugin.adapters.random_search\"]"
-                .into());
+            return Err(SetupError::NoCommand);
         }
         file.deadlines.check()?;
         let features = file.offered_features()?;
@@ -245,8 +244,7 @@ impl Plugin {
             max_log,
             stop: file.deadlines.stop,
         };
-        let (process, hello) = open(&launch, file.kind, &file.deadlines, &features, None)
-            .map_err(|f| f.to_string())?;
+        let (process, hello) = open(&launch, file.kind, &file.deadlines, &features, None)?;
         let files = files::digest(&launch, &hello.files)?;
         let plugin = Plugin {
             id: id.to_owned(),
@@ -287,11 +285,11 @@ impl Plugin {
     ///
     /// # Errors
     /// The plugin refuses them (its message, which names the parameter) or fails.
-    pub fn check_params(&self, params: &Value) -> Result<(), String> {
+    pub fn check_params(&self, params: &Value) -> Result<(), SetupError> {
         if !self.hello.capabilities.check {
             return Ok(());
         }
-        let mut process = self.take(None).map_err(|f| f.to_string())?;
+        let mut process = self.take(None)?;
         let request = json!({"type": "check", "params": params});
         let wait = Wait::of(self.deadlines.message, "message");
         match process.request("check", &request, "checked", wait) {
@@ -301,10 +299,10 @@ impl Plugin {
                 Ok(())
             }
             Err(Failure {
-                fault: Fault::Plugin { kind, message },
+                fault: fault @ Fault::Plugin { .. },
                 ..
-            }) => Err(format!("plugin({kind}): {message}")),
-            Err(f) => Err(f.to_string()),
+            }) => Err(SetupError::Refused(fault)),
+            Err(f) => Err(f.into()),
         }
     }
 

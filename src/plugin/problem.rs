@@ -3,7 +3,7 @@
 use super::context;
 use super::fault::{Failure, Fault};
 use super::message::{self, Defined, Values};
-use super::{Plugin, Process};
+use super::{Plugin, Process, SetupError};
 use optbench_core::{Batch, Bounds, Measure, Problem};
 use serde_json::{Value, json};
 use std::sync::{Arc, Mutex};
@@ -25,19 +25,18 @@ impl ExternalProblem {
     ///
     /// # Errors
     /// The plugin fails, or defines a problem with malformed bounds.
-    pub fn new(plugin: Arc<Plugin>, params: Value) -> Result<Self, String> {
-        let mut process = plugin.take(None).map_err(|f| f.to_string())?;
-        let defined = define(&plugin, &mut process, &params).map_err(|f| f.to_string())?;
+    pub fn new(plugin: Arc<Plugin>, params: Value) -> Result<Self, SetupError> {
+        let mut process = plugin.take(None)?;
+        let defined = define(&plugin, &mut process, &params)?;
         if defined.dim != defined.lower.len() || defined.dim != defined.upper.len() {
-            return Err(format!(
-                "the plugin defined dim = {} with {} lower and {} upper bounds",
-                defined.dim,
-                defined.lower.len(),
-                defined.upper.len()
-            ));
+            return Err(SetupError::BoundsLength {
+                dim: defined.dim,
+                lower: defined.lower.len(),
+                upper: defined.upper.len(),
+            });
         }
         let bounds = Bounds::new(defined.lower.clone(), defined.upper.clone())
-            .map_err(|e| format!("the plugin's bounds: {e}"))?;
+            .map_err(|e| SetupError::Bounds(e.to_string()))?;
         Ok(ExternalProblem {
             plugin,
             params,

@@ -37,7 +37,7 @@ impl Registry {
                 let p = plugin.clone();
                 // Values are checked by the plugin before any run, when it can.
                 let entry = external_entry(summary, defaults, move |v| {
-                    p.check_params(v)?;
+                    p.check_params(v).map_err(|e| e.to_string())?;
                     Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone()))
                         as Arc<dyn Optimizer>)
                 });
@@ -49,6 +49,7 @@ impl Registry {
                 let entry = external_entry(summary, defaults, move |v| {
                     ExternalProblem::new(p.clone(), v.clone())
                         .map(|e| Arc::new(e) as Arc<dyn Problem>)
+                        .map_err(|e| e.to_string())
                 });
                 let fresh = self.problems.insert(id.clone(), entry).is_none();
                 assert!(fresh, "problem `{id}` registered twice");
@@ -93,7 +94,7 @@ impl Registry {
                     "use letters, digits, `_`, `-` and `.` in a plugin id".into(),
                 ));
             }
-            let plugin = Plugin::connect(id, file, base).map_err(fail)?;
+            let plugin = Plugin::connect(id, file, base).map_err(|e| fail(e.to_string()))?;
             registry.add_plugin(Arc::new(plugin));
         }
         Ok(registry)
