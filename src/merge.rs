@@ -20,6 +20,7 @@ use optbench_store::claim;
 use optbench_store::grid::Grid;
 use optbench_store::grid::{read_checked, short};
 use optbench_store::io::{to_jsonl, write_atomic};
+use optbench_store::layout::{EXPERIMENT_FILE, RESULTS_FILE};
 use optbench_store::lock::DirLock;
 use optbench_store::provenance::{Producer, Provenance, Session};
 use optbench_store::record::RunKey;
@@ -79,11 +80,11 @@ pub fn merge(
     // same experiment, or none.
     let there = records_there(
         out,
-        &Experiment::load(&first.join("experiment.toml"), registry)?,
+        &Experiment::load(&first.join(EXPERIMENT_FILE), registry)?,
     )?;
     let mut input_locks = Vec::new();
     let mut locked: Vec<PathBuf> = Vec::new();
-    let exp = Experiment::load(&first.join("experiment.toml"), registry)?;
+    let exp = Experiment::load(&first.join(EXPERIMENT_FILE), registry)?;
     let mut seen: HashMap<RunKey, (PathBuf, usize)> = HashMap::new();
     let mut records = Vec::new();
     let mut notices = Vec::new();
@@ -97,10 +98,10 @@ pub fn merge(
             input_locks.push(DirLock::shared(dir)?);
             locked.push(canonical);
         }
-        let this = Experiment::load(&dir.join("experiment.toml"), registry)?;
+        let this = Experiment::load(&dir.join(EXPERIMENT_FILE), registry)?;
         if this.fingerprint() != exp.fingerprint() {
             return Err(Error::Experiment {
-                file: dir.join("experiment.toml"),
+                file: dir.join(EXPERIMENT_FILE),
                 message: format!(
                     "is another experiment (fingerprint {}; {}'s is {}): merge only the shards \
                      of one experiment",
@@ -110,12 +111,12 @@ pub fn merge(
                 ),
             });
         }
-        let checked = read_checked(&dir.join("results.jsonl"), grid)?;
+        let checked = read_checked(&dir.join(RESULTS_FILE), grid)?;
         notices.extend(checked.torn_notice());
         for (line, r) in checked.records {
             if let Some((other, other_line)) = seen.get(&r.key()) {
                 return Err(optbench_store::Error::Results {
-                    path: dir.join("results.jsonl"),
+                    path: dir.join(RESULTS_FILE),
                     line,
                     message: format!(
                         "the run ({}problem `{}`, optimizer `{}`, rep {}) is also in \
@@ -125,7 +126,7 @@ pub fn merge(
                         r.problem,
                         r.optimizer,
                         r.rep,
-                        other.join("results.jsonl").display()
+                        other.join(RESULTS_FILE).display()
                     ),
                 }
                 .into());
@@ -153,7 +154,7 @@ pub fn merge(
     }
     if let Some((line, r)) = there.iter().find(|(_, r)| !seen.contains_key(&r.key())) {
         return Err(optbench_store::Error::Results {
-            path: out.join("results.jsonl"),
+            path: out.join(RESULTS_FILE),
             line: *line,
             message: format!(
                 "out holds the run ({}problem `{}`, optimizer `{}`, rep {}) that no input \
@@ -173,7 +174,7 @@ pub fn merge(
     let mut session = Session::begin("merge", None, 1, producer);
     exp.store(out)?;
     sort_records(&mut records, &exp);
-    write_atomic(&out.join("results.jsonl"), &to_jsonl(&records)?)?;
+    write_atomic(&out.join(RESULTS_FILE), &to_jsonl(&records)?)?;
     session.finish(0);
     session.missing_runs = missing
         .iter()

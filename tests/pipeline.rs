@@ -105,7 +105,10 @@ fn a_bbob_report_has_no_paper_claims_and_the_paper_report_has_them() {
         serde_json::from_str(&std::fs::read_to_string(bbob_out.join("summary.json")).unwrap())
             .unwrap();
     assert!(summary["sections"].get("claims").is_none() && summary.get("claims").is_none());
-    assert!(summary["sections"]["coco"].is_object(), "the COCO suites' section");
+    assert!(
+        summary["sections"]["coco"].is_object(),
+        "the COCO suites' section"
+    );
 
     let path_out = dir.path().join("path");
     let path = experiment(

@@ -207,8 +207,12 @@ fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
     );
     let exp = optbench::experiment::Experiment::parse(&text, &dir.path().join("s.toml"), &registry)
         .unwrap();
-    optbench::pipeline::run(&registry, &exp, &optbench::pipeline::RunOptions::default().threads(2))
-        .unwrap();
+    optbench::pipeline::run(
+        &registry,
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
     let m = measure(&browser, &out.join("report.html"));
     assert!(
         m["scroll"].as_f64() <= m["inner"].as_f64(),
@@ -218,9 +222,15 @@ fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
         m["widest"].as_f64() <= m["inner"].as_f64() && m["tables"].as_u64() > Some(3),
         "{m}"
     );
-    assert_eq!(m["figure_first"], true, "a table before the first figure: {m}");
+    assert_eq!(
+        m["figure_first"], true,
+        "a table before the first figure: {m}"
+    );
     assert!(
-        m["caption"].as_str().unwrap().starts_with("bbob 2-D: runtime ECDFs"),
+        m["caption"]
+            .as_str()
+            .unwrap()
+            .starts_with("bbob 2-D: runtime ECDFs"),
         "{m}"
     );
     // Above the fold: the figure starts in the first half of the window, and its first
@@ -230,12 +240,18 @@ fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
         m["bottom"].as_f64().unwrap(),
         m["height"].as_f64().unwrap(),
     );
-    assert!(top < height / 2.0 && top + 0.5 * (bottom - top) < height, "{m}");
+    assert!(
+        top < height / 2.0 && top + 0.5 * (bottom - top) < height,
+        "{m}"
+    );
     // The ranking follows the pictures, then the tables.
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     let at = |s: &str| md.find(s).unwrap_or_else(|| panic!("no `{s}` in {md}"));
     assert!(at("coco_ecdf_bbob_d10.svg") < at("### Ranking"));
     assert!(at("### Ranking") < at("| suite | dimension |"));
     assert!(at("| suite | dimension |") < at("## Per function and dimension"));
-    assert!(md.contains("| f24 10-D | "), "cells named as cocopp names them");
+    assert!(
+        md.contains("| f24 10-D | "),
+        "cells named as cocopp names them"
+    );
 }

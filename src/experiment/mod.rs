@@ -843,10 +843,13 @@ impl Experiment {
     pub fn store(&self, out: &Path) -> Result<()> {
         let mapping = optbench_store::inputs::copy_inputs(out, &self.inputs)?;
         let spec = toml::to_string(&self.resolved(mapping)).map_err(|e| Error::Experiment {
-            file: out.join("experiment.toml"),
+            file: out.join(optbench_store::layout::EXPERIMENT_FILE),
             message: e.to_string(),
         })?;
-        optbench_store::io::write_atomic(&out.join("experiment.toml"), spec.as_bytes())?;
+        optbench_store::io::write_atomic(
+            &out.join(optbench_store::layout::EXPERIMENT_FILE),
+            spec.as_bytes(),
+        )?;
         Ok(self.grid.write(out)?)
     }
 

@@ -555,7 +555,7 @@ mod tests {
             .offered_features()
             .unwrap_err();
         assert_eq!(
-            e,
+            e.to_string(),
             "features: unknown feature \"zstd\" (allowed: packed, tell_ask)"
         );
     }

@@ -41,7 +41,10 @@ impl Default for Registry {
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
         );
-        r.add_section(optbench_report::coco::CocoSuites, &optbench_report::coco::SUITES);
+        r.add_section(
+            optbench_report::coco::CocoSuites,
+            &optbench_report::coco::SUITES,
+        );
         r.add_problem(
             "path",
             "the paper's spline path planning among obstacles (n control points, nop samples)",

@@ -107,7 +107,7 @@ impl Runner {
                 message: format!("the lock held is of {}", lock.dir().display()),
             });
         }
-        let results = out.join("results.jsonl");
+        let results = out.join(optbench_store::layout::RESULTS_FILE);
         let previous = self.previous_records(&results, exp)?;
         let notice = previous.torn_notice();
         let (previous, retried) = self.retry_raised(exp, previous.into_records());

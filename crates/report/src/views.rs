@@ -3,6 +3,7 @@
 
 use super::doc::Block;
 use super::text::bounded;
+use optbench_store::layout::CHARTS_DIR;
 use optbench_store::record::RunRecord;
 use std::collections::BTreeSet;
 
@@ -52,9 +53,9 @@ pub(crate) fn nest(blocks: Vec<Block>, view: &str, heading: String) -> Vec<Block
             Block::Chart(mut c) => {
                 let stem = c
                     .file
-                    .trim_start_matches("charts/")
+                    .trim_start_matches(&format!("{CHARTS_DIR}/"))
                     .trim_end_matches(".svg");
-                c.file = format!("charts/{}.svg", prefixed(view, stem));
+                c.file = format!("{CHARTS_DIR}/{}.svg", prefixed(view, stem));
                 Block::Chart(c)
             }
             other => other,

@@ -16,7 +16,8 @@
 
 use crate::error::{Error, Result};
 use crate::layout::{
-    GRID_FILE, LOCK_FILE, MANIFEST_FILE, MARKER_FILE, Marker, RESULTS_FILE, WRITTEN,
+    EXPERIMENT_FILE, GRID_FILE, LOCK_FILE, MANIFEST_FILE, MARKER_FILE, Marker, RESULTS_FILE,
+    WRITTEN,
 };
 use crate::manifest::{Entries, Entry, Owned};
 use std::ffi::OsString;
@@ -77,7 +78,7 @@ pub fn holds(dir: &Path) -> Result<Holds> {
     // `report.md` may be a user's notes.
     let legacy = names
         .iter()
-        .any(|n| n == "experiment.toml" || n == RESULTS_FILE || n == GRID_FILE);
+        .any(|n| n == EXPERIMENT_FILE || n == RESULTS_FILE || n == GRID_FILE);
     if legacy {
         Ok(Holds::Older)
     } else {

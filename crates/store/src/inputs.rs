@@ -40,7 +40,11 @@ impl InputFile {
         let name = Path::new(&self.value)
             .file_name()
             .map_or_else(|| "input".to_owned(), |n| n.to_string_lossy().into_owned());
-        format!("inputs/{}-{name}", &self.sha256[..12])
+        format!(
+            "{}/{}-{name}",
+            crate::layout::INPUTS_DIR,
+            &self.sha256[..12]
+        )
     }
 }
 

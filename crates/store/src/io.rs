@@ -219,7 +219,7 @@ pub fn to_jsonl<T: serde::Serialize>(records: &[T]) -> Result<Vec<u8>> {
     let mut out = Vec::new();
     for r in records {
         serde_json::to_writer(&mut out, r)
-            .map_err(|e| Error::io("results.jsonl", std::io::Error::other(e)))?;
+            .map_err(|e| Error::io(crate::layout::RESULTS_FILE, std::io::Error::other(e)))?;
         out.push(b'\n');
     }
     Ok(out)

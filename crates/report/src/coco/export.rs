@@ -469,9 +469,10 @@ mod tests {
     /// but x and the measured value, and the `.info` data lines exactly.
     #[test]
     fn export_equals_cocoexs_files() {
-        let fixture: serde_json::Value =
-            serde_json::from_str(include_str!("../../../../tests/fixtures/coco/reference.json"))
-                .unwrap();
+        let fixture: serde_json::Value = serde_json::from_str(include_str!(
+            "../../../../tests/fixtures/coco/reference.json"
+        ))
+        .unwrap();
         let bits = |v: &serde_json::Value| {
             f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
         };

@@ -12,7 +12,11 @@ use crate::text::short;
 /// A panel's short caption: the functions and the group's key (`f1-f5 separable`).
 fn panel_title(c: &SuiteCell) -> String {
     let range = c.functions.split(" (").next().unwrap_or_default();
-    let group = if c.key == "all" { "all functions" } else { &c.key };
+    let group = if c.key == "all" {
+        "all functions"
+    } else {
+        &c.key
+    };
     format!("{range} {group}")
 }
 

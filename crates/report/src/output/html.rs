@@ -4,6 +4,7 @@
 use super::{Context, Output};
 use crate::doc::{Block, Cell, Document};
 use optbench_store::Result;
+use optbench_store::layout::{REPORT_HTML, TABLES_DIR};
 use std::path::PathBuf;
 
 /// Writes `report.html`.
@@ -11,7 +12,7 @@ pub(crate) struct Html;
 
 impl Output for Html {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        Ok(vec![cx.write("report.html", html(cx.doc).as_bytes())?])
+        Ok(vec![cx.write(REPORT_HTML, html(cx.doc).as_bytes())?])
     }
 }
 
@@ -99,12 +100,16 @@ pub(crate) fn html(doc: &Document) -> String {
                 for row in &t.rows {
                     out.push_str("<tr>");
                     for c in row {
-                        out.push_str(&format!("<td{}>{}</td>", class(is_number(c)), esc(&c.display())));
+                        out.push_str(&format!(
+                            "<td{}>{}</td>",
+                            class(is_number(c)),
+                            esc(&c.display())
+                        ));
                     }
                     out.push_str("</tr>\n");
                 }
                 out.push_str(&format!(
-                    "</tbody>\n</table>\n<p class=\"csv\"><a href=\"tables/{0}.csv\">tables/{0}.csv</a></p>\n",
+                    "</tbody>\n</table>\n<p class=\"csv\"><a href=\"{TABLES_DIR}/{0}.csv\">{TABLES_DIR}/{0}.csv</a></p>\n",
                     esc(&t.name)
                 ));
             }

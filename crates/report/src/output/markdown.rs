@@ -4,6 +4,7 @@
 use super::{Context, Output};
 use crate::doc::Block;
 use optbench_store::Result;
+use optbench_store::layout::REPORT_MD;
 use std::path::PathBuf;
 
 /// Writes `report.md`.
@@ -12,7 +13,7 @@ pub(crate) struct Markdown;
 impl Output for Markdown {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
         Ok(vec![
-            cx.write("report.md", markdown(&cx.doc.blocks).as_bytes())?,
+            cx.write(REPORT_MD, markdown(&cx.doc.blocks).as_bytes())?,
         ])
     }
 }

@@ -3,6 +3,7 @@
 
 use super::{Context, Output};
 use crate::doc::{Cell, Table};
+use optbench_store::layout::TABLES_DIR;
 use optbench_store::{Error, Result};
 use std::path::PathBuf;
 
@@ -14,7 +15,7 @@ impl Output for Csv {
         cx.doc
             .tables()
             .map(|t| {
-                let file = format!("tables/{}.csv", t.name);
+                let file = format!("{TABLES_DIR}/{}.csv", t.name);
                 let bytes = csv_bytes(t).map_err(|e| Error::Io {
                     path: cx.dir.join(&file),
                     source: std::io::Error::other(e),

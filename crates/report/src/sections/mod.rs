@@ -28,6 +28,7 @@ use super::doc::{Block, Chart, Table};
 use super::model::ViewModel;
 use super::settings::ReportSettings;
 use super::text::Slugs;
+use optbench_store::layout::CHARTS_DIR;
 
 /// A document being built: blocks, with unique chart file names.
 #[derive(Debug, Default)]
@@ -72,7 +73,7 @@ impl Doc {
         let stem = self.slugs.make(stem);
         self.blocks.push(Block::Chart(Chart {
             title,
-            file: format!("charts/{stem}.svg"),
+            file: format!("{CHARTS_DIR}/{stem}.svg"),
             spec,
         }));
     }
