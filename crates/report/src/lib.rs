@@ -28,7 +28,8 @@
 //! ```text
 //! records + validation --analysis--> Analysis --model::build--> model (summary.json)
 //!   --sections--> blocks (text, tables, charts as data) --Document::draw--> Document
-//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/, coco/
+//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/
+//!   --Section::files--> a section's own files (coco/, by COCO's suites' section)
 //! ```
 //! - `analysis`: groups, summaries, tests (the statistics of [`optbench_stats`]).
 //! - `model`: the typed model of every number shown; `summary.json` is it serialised.
@@ -36,6 +37,8 @@
 //!   a statistic.
 //! - `output`: one implementation of its `Output` trait per format; the module docs say
 //!   how to add one.
+//! - [`coco`]: the section COCO's suites register (runtime ECDFs per dimension and function
+//!   group, the ranking, the `coco/` export), built as any [`Section`] is.
 
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]

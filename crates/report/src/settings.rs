@@ -60,8 +60,8 @@ pub struct ReportSettings {
     /// The export is written again only when its inputs changed (its stamp,
     /// `ioh/.optbench-stamp`, says what they were).
     pub ioh: bool,
-    /// Whether to export the runs of bbob problems in the COCO format under `coco/`, for
-    /// cocopp. Default `true`. Written again only when its inputs changed
+    /// Whether to export the runs of COCO's suites in the COCO format under `coco/`, for
+    /// cocopp (written by the section [`crate::coco::CocoSuites`]). Default `true`. Written again only when its inputs changed
     /// (`coco/.optbench-stamp`).
     pub coco: bool,
     /// The experiment's view names in file order (from `[[views]]`, not a `[report]`
