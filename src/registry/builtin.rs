@@ -44,6 +44,10 @@ impl Default for Registry {
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
         );
+        r.add_section(
+            optbench_report::coco::CocoSuites,
+            &optbench_report::coco::SUITES,
+        );
         r.add_problem(
             "bbob-noisy",
             "COCO's bbob-noisy suite, equal to cocoex: function 101-130, noisy values, scored noise-free",

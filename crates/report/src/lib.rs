@@ -8,7 +8,7 @@
 //! tables/*.csv     every table
 //! charts/*.svg     every chart
 //! ioh/             the runs in the IOHprofiler format (see the `ioh` module docs)
-//! coco/            bbob runs in the COCO format cocopp reads (see the `coco` module docs)
+//! coco/            runs of COCO's suites in the format cocopp reads ([`coco`], a section)
 //! ```
 //! `ioh/` and `coco/` are rewritten only when what they are made of changed (a stamp in
 //! each holds the hash of their inputs; the rule is in the `output::stamp` module docs).
@@ -28,7 +28,8 @@
 //! ```text
 //! records + validation --analysis--> Analysis --model::build--> model (summary.json)
 //!   --sections--> blocks (text, tables, charts as data) --Document::draw--> Document
-//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/, coco/
+//!   --output::all--> report.md, report.html, tables/*.csv, charts/*.svg, summary.json, ioh/
+//!   --Section::files--> a section's own files (coco/, by COCO's suites' section)
 //! ```
 //! - `analysis`: groups, summaries, tests (the statistics of [`optbench_stats`]).
 //! - `model`: the typed model of every number shown; `summary.json` is it serialised.
@@ -36,6 +37,8 @@
 //!   a statistic.
 //! - `output`: one implementation of its `Output` trait per format; the module docs say
 //!   how to add one.
+//! - [`coco`]: the section COCO's suites register (runtime ECDFs per dimension and function
+//!   group, the ranking, the `coco/` export), built as any [`Section`] is.
 
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -44,7 +47,7 @@
 pub mod analysis;
 mod charts;
 mod checks;
-mod coco;
+pub mod coco;
 mod doc;
 mod environment;
 mod forms;
@@ -55,7 +58,6 @@ mod partial;
 mod plugin;
 mod sections;
 mod settings;
-mod suite_ecdf;
 mod text;
 mod views;
 
@@ -344,6 +346,9 @@ pub fn render(
     };
     for o in output::all(settings) {
         out.files.extend(o.write(&cx)?);
+    }
+    for s in &extensions.sections {
+        out.files.extend(s.files(&cx)?);
     }
     for o in &extensions.outputs {
         out.files.extend(o.write(&cx)?);

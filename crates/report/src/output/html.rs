@@ -4,6 +4,7 @@
 use super::{Context, Output};
 use crate::doc::{Block, Cell, Document, Table};
 use optbench_store::Result;
+use optbench_store::layout::{REPORT_HTML, TABLES_DIR};
 use std::path::PathBuf;
 
 /// Writes `report.html`.
@@ -11,7 +12,7 @@ pub(crate) struct Html;
 
 impl Output for Html {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        Ok(vec![cx.write("report.html", html(cx.doc).as_bytes())?])
+        Ok(vec![cx.write(REPORT_HTML, html(cx.doc).as_bytes())?])
     }
 }
 
@@ -72,7 +73,8 @@ th{background:#eee;cursor:pointer}th.num,td.num{text-align:right;font-variant-nu
 .v-equivalent{background:#cfe0f7;color:#12345c}.v-bad{background:#f6c6c6;color:#6b1010}\
 .v-open{background:#e4e4e4;color:#444}figure{margin:1em 0;max-width:100%}\
 figure svg{max-width:100%;height:auto}figcaption{font-style:italic}\
-code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}";
+code{background:#f4f4f4;padding:0 3px}.csv{font-size:85%}\
+table{font-size:90%}td:not(.num){overflow-wrap:anywhere}";
 
 /// A self-contained HTML page of a document: charts inline, no external resources.
 pub(crate) fn html(doc: &Document) -> String {
@@ -156,7 +158,7 @@ fn table(out: &mut String, t: &Table) {
         out.push_str("</tr>\n");
     }
     out.push_str(&format!(
-        "</tbody>\n</table>\n</div>\n<p class=\"csv\"><a href=\"tables/{0}.csv\">tables/{0}.csv</a></p>\n",
+        "</tbody>\n</table>\n</div>\n<p class=\"csv\"><a href=\"{TABLES_DIR}/{0}.csv\">{TABLES_DIR}/{0}.csv</a></p>\n",
         esc(&t.name)
     ));
 }

@@ -21,7 +21,6 @@ mod power;
 mod profiles;
 mod quality;
 mod results;
-mod suite;
 mod sweeps;
 
 use super::charts::ChartSpec;
@@ -29,6 +28,7 @@ use super::doc::{Block, Chart, FigureRef, Table};
 use super::model::ViewModel;
 use super::settings::ReportSettings;
 use super::text::Slugs;
+use optbench_store::layout::CHARTS_DIR;
 
 /// A document being built: blocks, with unique chart file names.
 #[derive(Debug, Default)]
@@ -73,7 +73,7 @@ impl Doc {
         let stem = self.slugs.make(stem);
         self.blocks.push(Block::Chart(Chart {
             title,
-            file: format!("charts/{stem}.svg"),
+            file: format!("{CHARTS_DIR}/{stem}.svg"),
             spec,
         }));
     }
@@ -208,7 +208,6 @@ pub(crate) fn view(
         downstream::section(&mut d, dv);
         figures::section(&mut d, dv);
     }
-    suite::section(&mut d, v);
     plugins::section(&mut d, v);
     d.blocks
 }
