@@ -9,6 +9,7 @@ mod bounds;
 mod downstream;
 mod error;
 mod figure;
+pub mod front;
 pub mod limits;
 mod optimizer;
 pub mod prelude;

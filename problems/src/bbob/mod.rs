@@ -29,7 +29,11 @@
 //!   `min(1, 40/d)`;
 //! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
 //!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
+//!
+//! COCO's two-objective suites bbob-biobj, bbob-biobj-ext and bbob-biobj-mixint are
+//! [`BiobjProblem`]s ([`BiobjSuite`]; `tests/coco_biobj.rs`).
 
+mod biobj;
 mod blocks;
 mod gallagher;
 mod ill_conditioned;
@@ -46,6 +50,7 @@ mod suite;
 mod transform;
 mod weak_structure;
 
+pub use biobj::{BIOBJ_MAX_INSTANCE, BiobjProblem, BiobjSuite};
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use matrix::Matrix;
 pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};

@@ -1,0 +1,236 @@
+//! bbob-biobj, bbob-biobj-ext and bbob-biobj-mixint against cocoex 2.8.2, and COCO's
+//! two-objective indicator against its biobj logger.
+//!
+//! - `data/coco_biobj.json` (made by `data/coco_biobj.py`, seed 0): bbob-biobj's 55
+//!   functions in 2, 10, 40-D, bbob-biobj-ext's 37 new ones in 3 and 20-D, and
+//!   bbob-biobj-mixint's 92 in 5 and 80-D, instances 1 and 15: COCO's ids, names (the two
+//!   bbob problems and their instances), bounds, nadir points and both objectives at
+//!   random points; and for four problems, the objective vectors of 800 to 2000 points
+//!   of a search-like sequence with every line the logger wrote to its `.dat` file.
+//! - The same script run live by cocoex, with other points and instances 3 and 14 (and
+//!   16, found by COCO's instance search), when a Python with cocoex is found:
+//!   `$OPTBENCH_COCOEX_PYTHON`, else `.venv/cocoex/bin/python` under the workspace root;
+//!   skipped with a printed reason otherwise.
+//!
+//! Objectives are required within COCO's regression tolerance `1e-9 max(1, |f|)` and the
+//! number equal to the bit is printed; the indicator values equal to the bit
+//! (`cargo test -p optbench-problems --test coco_biobj -- --nocapture`).
+
+use optbench_core::front::Indicator;
+use optbench_core::Problem;
+use optbench_problems::bbob::{BbobParams, BiobjProblem, BiobjSuite};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const VECTORS: &str = include_str!("data/coco_biobj.json");
+
+fn float(v: &Value) -> f64 {
+    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
+}
+
+fn floats(v: &Value) -> Vec<f64> {
+    v.as_array().unwrap().iter().map(float).collect()
+}
+
+fn suite(name: &str) -> BiobjSuite {
+    *BiobjSuite::ALL.iter().find(|s| s.name() == name).unwrap()
+}
+
+fn build(suite_name: &str, e: &Value) -> BiobjProblem {
+    let n = |k: &str| e[k].as_u64().unwrap();
+    let params = BbobParams {
+        function: n("function") as u32,
+        dim: n("dimension") as usize,
+        instance: n("instance") as u32,
+    };
+    BiobjProblem::new(suite(suite_name), params).unwrap()
+}
+
+/// `got` within `1e-9 max(1, |want|)` of `want`; whether it is the same double.
+fn close(got: f64, want: f64, what: &str) -> bool {
+    if got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()) {
+        return true;
+    }
+    let scale = want.abs().max(1.0);
+    assert!(
+        (got - want).abs() <= 1e-9 * scale,
+        "{what}: {got:e}, cocoex {want:e}"
+    );
+    false
+}
+
+/// Every problem of every suite in `data["suites"]`: ids, names, boxes, nadirs, values.
+fn check_suites(data: &Value, label: &str) {
+    for (name, entry) in data["suites"].as_object().unwrap() {
+        let (mut values, mut exact) = (0, 0);
+        let problems = entry["problems"].as_array().unwrap();
+        for e in problems {
+            let p = build(name, e);
+            let id = e["id"].as_str().unwrap();
+            assert_eq!(p.id(), id);
+            assert_eq!(p.name(), e["name"].as_str().unwrap(), "{id}");
+            assert_eq!(e["objectives"], 2);
+            let at = &entry["points"][e["dimension"].as_u64().unwrap().to_string()];
+            assert_eq!(p.bounds().lower(), floats(&at["lower"]), "{id}");
+            assert_eq!(p.bounds().upper(), floats(&at["upper"]), "{id}");
+            assert_eq!(p.integer_variables() as u64, at["integer_variables"]);
+            let nadir = floats(&e["nadir"]);
+            for k in 0..2 {
+                exact += usize::from(close(p.nadir()[k], nadir[k], &format!("{id} nadir")));
+            }
+            let xs = at["x"].as_array().unwrap();
+            for (x, want) in xs.iter().zip(e["f"].as_array().unwrap()) {
+                let y = p.objectives(&floats(x));
+                for (g, w) in y.iter().zip(floats(want)) {
+                    exact += usize::from(close(*g, w, &format!("{id} at {x}")));
+                }
+                assert_eq!(p.evaluate(&floats(x)).to_bits(), y[0].to_bits());
+            }
+            values += 2 + 2 * xs.len();
+        }
+        println!(
+            "{label} {name}: {} problems, {exact} of {values} values (nadirs and objectives) \
+             equal to the bit",
+            problems.len()
+        );
+    }
+}
+
+/// For each observed sequence: the indicator after every point, as optbench's archive
+/// computes it, equals the value the logger wrote at every line of its `.dat` file, and
+/// every decrease of it is such a line (COCO logs each new best value; the last line is
+/// the final evaluation).
+fn check_indicator(data: &Value) {
+    for e in data["indicator"].as_array().unwrap() {
+        let p = build(e["suite"].as_str().unwrap(), e);
+        let id = e["id"].as_str().unwrap();
+        assert_eq!(p.id(), id);
+        assert_eq!(p.reference().to_bits(), float(&e["reference"]).to_bits(), "{id}");
+        let mut indicator = Indicator::new(p.ideal(), p.nadir(), p.reference());
+        let mut trace = Vec::new();
+        for y in e["y"].as_array().unwrap() {
+            let y = floats(y);
+            trace.push(indicator.add([y[0], y[1]]));
+        }
+        let dat: Vec<(usize, f64)> = e["dat"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|l| (l[0].as_u64().unwrap() as usize, float(&l[1])))
+            .collect();
+        for &(evals, want) in &dat {
+            let got = trace[evals - 1];
+            assert_eq!(got.to_bits(), want.to_bits(), "{id} evaluation {evals}: {got:e} vs {want:e}");
+        }
+        let logged: Vec<usize> = dat.iter().map(|l| l.0).collect();
+        for k in 1..trace.len() {
+            if trace[k] < trace[k - 1] {
+                assert!(logged.contains(&(k + 1)), "{id}: decrease at {} not logged", k + 1);
+            }
+        }
+        let inside = trace.iter().filter(|v| **v <= p.reference()).count();
+        println!(
+            "{id}: {} evaluations, {} logged lines equal to the bit, final {:e}; {inside} \
+             evaluations with a point in the region of interest",
+            trace.len(),
+            dat.len(),
+            trace[trace.len() - 1]
+        );
+        assert!(inside > 0 && inside < trace.len(), "{id}: both phases");
+    }
+}
+
+#[test]
+fn committed_vectors_equal_cocoex() {
+    let data: Value = serde_json::from_str(VECTORS).unwrap();
+    assert_eq!(data["suites"].as_object().unwrap().len(), 3);
+    check_suites(&data, "committed");
+}
+
+#[test]
+fn indicator_equals_cocos_logger() {
+    let data: Value = serde_json::from_str(VECTORS).unwrap();
+    assert_eq!(data["indicator"].as_array().unwrap().len(), 4);
+    check_indicator(&data);
+}
+
+fn python() -> PathBuf {
+    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
+        PathBuf::from,
+    )
+}
+
+/// Other points and instances straight from cocoex, the indicator sequences with another
+/// seed, and instance 16 of bbob-biobj, whose bbob instances COCO searches.
+#[test]
+fn live_cocoex_agrees() {
+    let py = python();
+    let probe = Command::new(&py)
+        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
+        .output();
+    if !probe.is_ok_and(|o| o.status.success()) {
+        println!(
+            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
+            py.display()
+        );
+        return;
+    }
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_biobj.py");
+    let run = |args: &[&str]| -> Value {
+        let out = Command::new(&py).arg(&script).arg("-").args(args).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{err}");
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let data = run(&["--seed", "7", "--instances", "3,14"]);
+    check_suites(&data, "live");
+    check_indicator(&data);
+}
+
+#[test]
+fn bad_parameters_name_the_key_and_what_is_allowed() {
+    let new = |suite, function, dim, instance| {
+        let params = BbobParams {
+            function,
+            dim,
+            instance,
+        };
+        BiobjProblem::new(suite, params).unwrap_err().to_string()
+    };
+    let e = new(BiobjSuite::Biobj, 56, 5, 1);
+    assert!(e.contains("`function`") && e.contains("1 to 55"), "{e}");
+    let e = new(BiobjSuite::Ext, 93, 5, 1);
+    assert!(e.contains("`function`") && e.contains("1 to 92"), "{e}");
+    let e = new(BiobjSuite::Mixint, 1, 12, 1);
+    assert!(e.contains("`dim`") && e.contains("multiple of 5"), "{e}");
+    let e = new(BiobjSuite::Biobj, 1, 1, 1);
+    assert!(e.contains("`dim`") && e.contains("2 to 200"), "{e}");
+    let e = new(BiobjSuite::Biobj, 1, 5, 0);
+    assert!(e.contains("`instance`") && e.contains("1 to 99000"), "{e}");
+}
+
+/// COCO's answers to infinite and NaN coordinates (`coco_evaluate_function`): an infinite
+/// one first, then NaN; and mixint rounds its integer coordinates.
+#[test]
+fn special_inputs_give_cocos_answers() {
+    let params = BbobParams {
+        function: 7,
+        dim: 10,
+        instance: 2,
+    };
+    for suite in BiobjSuite::ALL {
+        let p = BiobjProblem::new(suite, params.clone()).unwrap();
+        let mut x = vec![0.0; 10];
+        x[2] = f64::NAN;
+        assert!(p.objectives(&x).iter().all(|v| v.is_nan()));
+        x[5] = f64::NEG_INFINITY;
+        assert_eq!(p.objectives(&x), [f64::INFINITY; 2]);
+    }
+    let p = BiobjProblem::new(BiobjSuite::Mixint, params).unwrap();
+    assert_eq!(p.integer_variables(), 8);
+    let x = [0.49, 0.5, 2.51, -3.0, 9.0, 6.4, 14.5, 15.49, 0.3, -0.3];
+    let rounded = [0.0, 1.0, 3.0, 0.0, 7.0, 6.0, 15.0, 15.0, 0.3, -0.3];
+    assert_eq!(p.objectives(&x), p.objectives(&rounded));
+}

@@ -1,0 +1,155 @@
+"""cocoex 2.8.2 values of the two-objective suites bbob-biobj, bbob-biobj-ext, bbob-biobj-mixint,
+and the hypervolume indicator its biobj logger computes.
+
+Writes JSON (to the file given, or stdout with "-"):
+- "suites": per suite, the points of each dimension (uniform in [-5, 5] and in COCO's box
+  [-100, 100]; for mixint, in the box with the continuous fifth in [-5, 5], and at
+  half-integers) and per problem COCO's id, its name (the two bbob problems it is made of,
+  with their instances), its bounds, its nadir (`largest_fvalues_of_interest`) and both
+  objectives at every point;
+- "indicator": per problem observed, the objective vectors of a sequence of points and
+  every line of the logger's `.dat` file: the evaluation and the indicator value
+  (reference - hypervolume + distance to the region of interest), logged at every decrease
+  (`lin_target_precision: 1e-290`, `precision_f: 16`: 17 significant digits, exact).
+Every float is its 16 hex digits.
+
+    pip install coco-experiment==2.8.2 numpy
+    python coco_biobj.py coco_biobj.json                  # the committed file (seed 0)
+    python coco_biobj.py - --seed 7 --instances 3,14      # what the live test asks for
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+import tempfile
+
+import cocoex
+import numpy as np
+
+# name: (dimensions, functions); bbob-biobj-ext's first 55 are bbob-biobj's.
+SUITES = {
+    "bbob-biobj": ([2, 10, 40], "1-55"),
+    "bbob-biobj-ext": ([3, 20], "56-92"),
+    "bbob-biobj-mixint": ([5, 80], "1-92"),
+}
+# (suite, function, dimension, instance, number of points): the indicator sequences.
+OBSERVED = [
+    ("bbob-biobj", 1, 5, 1, 2000),
+    ("bbob-biobj", 20, 10, 2, 800),
+    ("bbob-biobj-ext", 60, 3, 12, 800),
+    ("bbob-biobj-mixint", 5, 5, 3, 800),
+]
+
+
+def bits(v):
+    return np.float64(v).view(np.uint64).item().to_bytes(8, "big").hex()
+
+
+def points(name, lower, upper, rng):
+    d = len(lower)
+    if name == "bbob-biobj-mixint":
+        inside = rng.uniform(lower, upper, size=(2, d))
+        inside[:, -(d // 5):] = rng.uniform(-5, 5, size=(2, d // 5))
+        half = np.floor(rng.uniform(lower, upper + 1.0, size=(1, d))) + 0.5
+        half[:, -(d // 5):] = rng.uniform(-5, 5, size=(1, d // 5))
+        return [list(p) for p in inside] + [list(p) for p in half]
+    near = rng.uniform(-5, 5, size=(3, d))
+    wide = rng.uniform(lower, upper, size=(1, d))
+    return [list(p) for p in near] + [list(p) for p in wide]
+
+
+def suites(args):
+    out = {}
+    for name in args.suites.split(","):
+        dims, functions = SUITES[name]
+        if args.dimensions:
+            dims = [int(d) for d in args.dimensions.split(",")]
+        rng = np.random.default_rng(args.seed)
+        suite = cocoex.Suite(name, "instances: " + args.instances,
+                             "dimensions: %s function_indices: %s" % (",".join(map(str, dims)), functions))
+        entry = {"points": {}, "problems": []}
+        pts = {}
+        for p in suite:
+            d = p.dimension
+            if d not in pts:
+                pts[d] = points(name, p.lower_bounds, p.upper_bounds, rng)
+                entry["points"][str(d)] = {
+                    "lower": [bits(v) for v in p.lower_bounds], "upper": [bits(v) for v in p.upper_bounds],
+                    "integer_variables": p.number_of_integer_variables,
+                    "x": [[bits(v) for v in x] for x in pts[d]]}
+            values = [[bits(v) for v in p(np.array(x))] for x in pts[d]]
+            entry["problems"].append({
+                "id": p.id, "name": p.name, "function": p.id_function, "dimension": d,
+                "instance": p.id_instance, "objectives": p.number_of_objectives,
+                "nadir": [bits(v) for v in p.largest_fvalues_of_interest], "f": values})
+        out[name] = entry
+    return out
+
+
+def sequence(p, n, rng):
+    """A search-like sequence: a Gaussian cloud moving from a corner of [-5, 5]^d to its
+    centre and shrinking, so that the archive is first outside the region of interest."""
+    d = p.dimension
+    lower, upper = np.array(p.lower_bounds), np.array(p.upper_bounds)
+    start = np.full(d, 4.5)
+    xs = []
+    for k in range(n):
+        t = min(1.0, 2.0 * k / n)
+        centre = (1 - t) * start
+        sigma = 2.0 - 1.5 * t
+        x = centre + sigma * rng.standard_normal(d)
+        if p.number_of_integer_variables:
+            x = np.clip(x, lower, upper)
+        xs.append(x)
+    return xs
+
+
+def indicator(args):
+    out = []
+    rng = np.random.default_rng(args.seed)
+    for name, f, d, inst, n in OBSERVED:
+        with tempfile.TemporaryDirectory() as tmp:
+            obs = cocoex.Observer(name, "outer_folder: %s result_folder: r log_nondominated: none "
+                                        "lin_target_precision: 1e-290 precision_f: 16" % tmp)
+            suite = cocoex.Suite(name, "instances: %d" % inst,
+                                 "dimensions: %d function_indices: %d" % (d, f))
+            p = suite[0]
+            p.observe_with(obs)
+            ys = [list(p(x)) for x in sequence(p, n, rng)]
+            pid = p.id
+            p.free()
+            del obs
+            (dat,) = glob.glob(os.path.join(tmp, "r", "*", "*_hyp.dat"))
+            lines = [l.split() for l in open(dat) if not l.startswith("%")]
+            with open(dat) as fh:
+                ref = [l for l in fh if "reference value" in l][0].split("=")[-1]
+        out.append({"suite": name, "id": pid, "function": f, "dimension": d, "instance": inst,
+                    "reference": bits(float(ref)),
+                    "y": [[bits(v) for v in y] for y in ys],
+                    "dat": [[int(l[0]), bits(float(l[1]))] for l in lines]})
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("out")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--instances", default="1,15")
+    ap.add_argument("--suites", default=",".join(SUITES))
+    ap.add_argument("--dimensions", help="instead of the suites' lists above, e.g. 3,20")
+    ap.add_argument("--no-indicator", action="store_true")
+    args = ap.parse_args()
+    out = {"source": "cocoex %s" % cocoex.__version__, "seed": args.seed, "suites": suites(args)}
+    if not args.no_indicator:
+        out["indicator"] = indicator(args)
+    text = json.dumps(out, separators=(",", ":"))
+    if args.out == "-":
+        sys.stdout.write(text)
+    else:
+        with open(args.out, "w") as fh:
+            fh.write(text)
+
+
+if __name__ == "__main__":
+    main()
