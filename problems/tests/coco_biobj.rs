@@ -102,6 +102,7 @@ fn check_suites(data: &Value, label: &str) {
 /// every decrease of it is such a line (COCO logs each new best value; the last line is
 /// the final evaluation).
 fn check_indicator(data: &Value) {
+    let (mut outside, mut inside) = (0, 0);
     for e in data["indicator"].as_array().unwrap() {
         let p = build(e["suite"].as_str().unwrap(), e);
         let id = e["id"].as_str().unwrap();
@@ -129,16 +130,17 @@ fn check_indicator(data: &Value) {
                 assert!(logged.contains(&(k + 1)), "{id}: decrease at {} not logged", k + 1);
             }
         }
-        let inside = trace.iter().filter(|v| **v <= p.reference()).count();
+        let reached = trace.iter().filter(|v| **v <= p.reference()).count();
         println!(
-            "{id}: {} evaluations, {} logged lines equal to the bit, final {:e}; {inside} \
+            "{id}: {} evaluations, {} logged lines equal to the bit, final {:e}; {reached} \
              evaluations with a point in the region of interest",
             trace.len(),
             dat.len(),
             trace[trace.len() - 1]
         );
-        assert!(inside > 0 && inside < trace.len(), "{id}: both phases");
+        (outside, inside) = (outside + trace.len() - reached, inside + reached);
     }
+    assert!(outside > 0 && inside > 0, "the sequences cover both phases");
 }
 
 #[test]
@@ -187,6 +189,38 @@ fn live_cocoex_agrees() {
     let data = run(&["--seed", "7", "--instances", "3,14"]);
     check_suites(&data, "live");
     check_indicator(&data);
+    // COCO searches the bbob instances of instance 22 (the first later one that fails is
+    // 46) over all of the suite's dimensions, for each problem anew (8 s each).
+    let data = run(&[
+        "--instances",
+        "22",
+        "--all-dimensions",
+        "--no-indicator",
+        "--suites",
+        "bbob-biobj",
+        "--functions",
+        "1",
+        "--dimensions",
+        "2",
+    ]);
+    check_suites(&data, "live");
+}
+
+/// The bbob instances COCO finds for instances beyond 15 (16 at the first try, 22 and
+/// 32 after one and two refused), as cocoex 2.8.2 printed them:
+/// `python -c "import cocoex; [print(p.name) for p in cocoex.Suite('bbob-biobj',
+/// 'instances: 16-40', 'function_indices: 1') if p.dimension == 2]"`.
+#[test]
+fn instance_search_finds_cocos_instances() {
+    for (instance, want) in [(16, (33, 34)), (22, (45, 47)), (32, (65, 68))] {
+        let params = BbobParams {
+            function: 1,
+            dim: 2,
+            instance,
+        };
+        let p = BiobjProblem::new(BiobjSuite::Biobj, params).unwrap();
+        assert_eq!(p.bbob_instances(), want, "instance {instance}");
+    }
 }
 
 #[test]

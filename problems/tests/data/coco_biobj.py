@@ -27,6 +27,8 @@ import tempfile
 import cocoex
 import numpy as np
 
+cocoex.log_level("warning")  # COCO writes its INFO lines to stdout
+
 # name: (dimensions, functions); bbob-biobj-ext's first 55 are bbob-biobj's.
 SUITES = {
     "bbob-biobj": ([2, 10, 40], "1-55"),
@@ -63,15 +65,24 @@ def suites(args):
     out = {}
     for name in args.suites.split(","):
         dims, functions = SUITES[name]
+        functions = args.functions or functions
         if args.dimensions:
             dims = [int(d) for d in args.dimensions.split(",")]
         rng = np.random.default_rng(args.seed)
-        suite = cocoex.Suite(name, "instances: " + args.instances,
-                             "dimensions: %s function_indices: %s" % (",".join(map(str, dims)), functions))
+        # COCO searches the bbob instances of an instance beyond 15 over the dimensions
+        # the suite is given: --all-dimensions gives it all of them (and keeps `dims`).
+        options = "function_indices: %s" % functions
+        if not args.all_dimensions:
+            options += " dimensions: " + ",".join(map(str, dims))
+        suite = cocoex.Suite(name, "instances: " + args.instances, options)
         entry = {"points": {}, "problems": []}
         pts = {}
         for p in suite:
             d = p.dimension
+            if d > max(dims):
+                break  # the suite lists dimension by dimension: no need to build the rest
+            if d not in dims:
+                continue
             if d not in pts:
                 pts[d] = points(name, p.lower_bounds, p.upper_bounds, rng)
                 entry["points"][str(d)] = {
@@ -138,6 +149,9 @@ def main():
     ap.add_argument("--instances", default="1,15")
     ap.add_argument("--suites", default=",".join(SUITES))
     ap.add_argument("--dimensions", help="instead of the suites' lists above, e.g. 3,20")
+    ap.add_argument("--functions", help="instead of the suites' functions above, e.g. 1,56")
+    ap.add_argument("--all-dimensions", action="store_true",
+                    help="build the suite with all of COCO's dimensions (for the instance search)")
     ap.add_argument("--no-indicator", action="store_true")
     args = ap.parse_args()
     out = {"source": "cocoex %s" % cocoex.__version__, "seed": args.seed, "suites": suites(args)}
