@@ -46,6 +46,7 @@
 //! assert_eq!(ind.len(), 2); // (0.25, 0.25) and (2, 0.5), outside the region
 //! ```
 
+use crate::Region;
 use std::collections::BTreeMap;
 use std::ops::Bound::{Excluded, Unbounded};
 
@@ -104,6 +105,26 @@ impl Indicator {
             distance: f64::MAX,
             value: f64::INFINITY,
             evaluations: 0,
+        }
+    }
+
+    /// The indicator of a two-objective problem's region of interest
+    /// ([`Problem::region`](crate::Problem::region)), relative to its reference, or to
+    /// 1.0 where it has none (as COCO does); `None` unless the region has two objectives.
+    ///
+    /// ```
+    /// use optbench_core::{Region, front::Indicator};
+    /// let region = Region { ideal: vec![0.0, 0.0], nadir: vec![1.0, 1.0], reference: None };
+    /// assert_eq!(Indicator::for_region(&region).unwrap().reference(), 1.0);
+    /// ```
+    pub fn for_region(region: &Region) -> Option<Self> {
+        match (region.ideal.as_slice(), region.nadir.as_slice()) {
+            (&[i0, i1], &[n0, n1]) => Some(Indicator::new(
+                [i0, i1],
+                [n0, n1],
+                region.reference.unwrap_or(1.0),
+            )),
+            _ => None,
         }
     }
 

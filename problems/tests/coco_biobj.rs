@@ -268,3 +268,49 @@ fn special_inputs_give_cocos_answers() {
     let rounded = [0.0, 1.0, 3.0, 0.0, 7.0, 6.0, 15.0, 15.0, 0.3, -0.3];
     assert_eq!(p.objectives(&x), p.objectives(&rounded));
 }
+
+/// The core model: two objectives, both from `evaluate_full`; the region's ideal point
+/// is the two bbob problems' best values (COCO's, checked against cocoex in
+/// `tests/bbob_vectors.rs`); the reference is COCO's where its table has one; mixint's
+/// integer variables are integer domains.
+#[test]
+fn form_region_and_domains() {
+    use optbench_core::{Domain, Evaluation, Noise};
+    use optbench_problems::bbob::BbobProblem;
+    let params = |function, dim, instance| BbobParams {
+        function,
+        dim,
+        instance,
+    };
+    let p = BiobjProblem::new(BiobjSuite::Biobj, params(12, 3, 4)).unwrap();
+    assert_eq!(p.bbob_functions(), (2, 6));
+    assert_eq!(p.form().objectives, 2);
+    assert!(p.form().constraints == 0 && !p.form().noisy);
+    let (i1, i2) = p.bbob_instances();
+    assert_eq!((i1, i2), (9, 10));
+    let fopt = |f, i| BbobProblem::new(params(f, 3, i)).unwrap().fopt();
+    let region = p.region().unwrap();
+    assert_eq!(region.ideal, [fopt(2, 9), fopt(6, 10)]);
+    assert_eq!(region.nadir, p.nadir());
+    // "bbob-biobj_f12_i04_d03 0.934336745551181" in suite_biobj_best_values_hyp.c.
+    assert_eq!(region.reference, Some(0.934336745551181));
+    let mut out = Evaluation::for_form(&p.form());
+    let x = [1.0, -2.0, 3.5];
+    p.evaluate_full(&x, &mut Noise::none(), &mut out);
+    assert_eq!(out.objectives, p.objectives(&x));
+    assert!(p.bounds().domains().iter().all(|d| *d == Domain::Continuous));
+    for (suite, function, instance) in [
+        (BiobjSuite::Ext, 60, 1),
+        (BiobjSuite::Biobj, 1, 11),
+        (BiobjSuite::Mixint, 1, 1),
+    ] {
+        let dim = if suite == BiobjSuite::Mixint { 10 } else { 3 };
+        let q = BiobjProblem::new(suite, params(function, dim, instance)).unwrap();
+        assert_eq!(q.region().unwrap().reference, None, "{}", q.id());
+        assert_eq!(q.reference(), 1.0);
+    }
+    let m = BiobjProblem::new(BiobjSuite::Mixint, params(1, 10, 1)).unwrap();
+    let domains = m.bounds().domains();
+    assert_eq!(domains.iter().filter(|d| **d == Domain::Integer).count(), 8);
+    assert_eq!(domains[8..], [Domain::Continuous, Domain::Continuous]);
+}

@@ -3,7 +3,9 @@
 
 use super::Registry;
 use optbench_optimizers::builtin::{Builtin, Visitor};
-use optbench_problems::bbob::{BbobParams, BbobProblem, MixintParams, MixintProblem, Suite};
+use optbench_problems::bbob::{
+    BbobParams, BbobProblem, BiobjProblem, BiobjSuite, MixintParams, MixintProblem, Suite,
+};
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
 
@@ -40,6 +42,24 @@ impl Default for Registry {
             "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
+        );
+        r.add_problem(
+            "bbob-biobj",
+            "COCO's bbob-biobj suite, equal to cocoex: two objectives, function 1-55 (pairs of bbob functions)",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BiobjProblem::new(BiobjSuite::Biobj, p),
+        );
+        r.add_problem(
+            "bbob-biobj-ext",
+            "COCO's bbob-biobj-ext suite, equal to cocoex: two objectives, function 1-92",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BiobjProblem::new(BiobjSuite::Ext, p),
+        );
+        r.add_problem(
+            "bbob-biobj-mixint",
+            "COCO's bbob-biobj-mixint suite, equal to cocoex: two objectives, 4/5 of the variables integer",
+            Vec::<(&str, MixintParams)>::new(),
+            |p: MixintParams| BiobjProblem::new(BiobjSuite::Mixint, p.0),
         );
         r.add_problem(
             "path",

@@ -9,7 +9,8 @@ use super::mixint::MixintProblem;
 use super::problem::{BbobParams, BbobProblem};
 use super::suite::Suite;
 use super::{MAX_DIM, MIXINT_MAX_DIM};
-use optbench_core::{Bounds, Error, Problem, Result};
+use optbench_core::front::Indicator;
+use optbench_core::{Bounds, Domain, Error, Evaluation, Form, Noise, Problem, Region, Result};
 
 /// The largest instance: its bbob instances, `2 i + 1` and up to 1000 more, stay within
 /// bbob's [`MAX_INSTANCE`](super::MAX_INSTANCE).
@@ -143,8 +144,12 @@ impl Objective {
 ///   [`reference`](BiobjProblem::reference) COCO's reference hypervolume in the space they
 ///   normalise (`suite_biobj_best_values_hyp.c`; 1.0 where COCO knows none).
 /// - [`evaluate`](Problem::evaluate) is the first objective,
-///   [`objectives`](BiobjProblem::objectives) both: as in COCO, both are `+inf` if a
-///   coordinate is infinite, else NaN if one is NaN.
+///   [`objectives`](BiobjProblem::objectives) and [`evaluate_full`](Problem::evaluate_full)
+///   both: as in COCO, both are `+inf` if a coordinate is infinite, else NaN if one is
+///   NaN. [`form`](Problem::form) says two objectives, [`region`](Problem::region) gives
+///   the ideal, nadir and reference, and in bbob-biobj-mixint the bounds' domains say
+///   which variables are integer.
+/// - [`indicator`](BiobjProblem::indicator) starts COCO's archive and indicator for a run.
 ///
 /// ```
 /// use optbench_core::Problem;
@@ -172,7 +177,7 @@ pub struct BiobjProblem {
     bbob_instances: (u32, u32),
     ideal: [f64; 2],
     nadir: [f64; 2],
-    reference: f64,
+    reference: Option<f64>,
 }
 
 impl BiobjProblem {
@@ -219,12 +224,19 @@ impl BiobjProblem {
             })
         };
         let objectives = [single(f1, i1)?, single(f2, i2)?];
-        let (mut lower, mut upper) = (vec![-100.0; dim], vec![100.0; dim]);
-        if let Objective::Mixint(p) = &objectives[0] {
-            let k = p.integer_variables();
-            lower[..k].copy_from_slice(&p.bounds().lower()[..k]);
-            upper[..k].copy_from_slice(&p.bounds().upper()[..k]);
-        }
+        let bounds = match &objectives[0] {
+            Objective::Continuous(_) => Bounds::uniform(dim, -100.0, 100.0)?,
+            Objective::Mixint(p) => {
+                // The integer variables' ranges, and [-100, 100] for the continuous fifth.
+                let k = p.integer_variables();
+                let (mut lower, mut upper) = (vec![-100.0; dim], vec![100.0; dim]);
+                lower[..k].copy_from_slice(&p.bounds().lower()[..k]);
+                upper[..k].copy_from_slice(&p.bounds().upper()[..k]);
+                let mut domains = vec![Domain::Integer; k];
+                domains.resize(dim, Domain::Continuous);
+                Bounds::new(lower, upper)?.with_domains(domains)?
+            }
+        };
         let (x1, x2) = (objectives[0].xopt(), objectives[1].xopt());
         let ideal = [objectives[0].fopt(), objectives[1].fopt()];
         let nadir = [objectives[0].evaluate(&x2), objectives[1].evaluate(&x1)];
@@ -233,13 +245,13 @@ impl BiobjProblem {
             name: format!("{}__{}", objectives[0].bbob_id(), objectives[1].bbob_id()),
             suite,
             params,
-            bounds: Bounds::new(lower, upper)?,
+            bounds,
             bbob_functions: (f1, f2),
             bbob_instances: (i1, i2),
             ideal,
             nadir,
             reference: if mixint {
-                1.0
+                None
             } else {
                 reference(function, dim, instance)
             },
@@ -287,7 +299,13 @@ impl BiobjProblem {
     /// nadir points (1.0 where COCO knows none: bbob-biobj-ext's functions 56-92,
     /// instances beyond 10, other dimensions, and every bbob-biobj-mixint problem).
     pub fn reference(&self) -> f64 {
-        self.reference
+        self.reference.unwrap_or(1.0)
+    }
+
+    /// An empty archive and indicator for a run on this problem, as COCO's biobj logger
+    /// starts one.
+    pub fn indicator(&self) -> Indicator {
+        Indicator::new(self.ideal, self.nadir, self.reference())
     }
 
     /// The number of integer variables, the first ones: `4d/5` in bbob-biobj-mixint, 0
@@ -323,19 +341,40 @@ impl Problem for BiobjProblem {
         &self.bounds
     }
 
+    /// The first objective.
     fn evaluate(&self, x: &[f64]) -> f64 {
         self.objectives(x)[0]
+    }
+
+    /// Two objectives, no constraint, no noise.
+    fn form(&self) -> Form {
+        Form {
+            objectives: 2,
+            ..Form::single()
+        }
+    }
+
+    fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
+        out.objectives.copy_from_slice(&self.objectives(x));
+    }
+
+    /// The ideal and nadir points, and COCO's reference hypervolume where it has one
+    /// (where it has none, COCO's indicator is relative to 1.0:
+    /// [`Indicator::for_region`]).
+    fn region(&self) -> Option<Region> {
+        Some(Region {
+            ideal: self.ideal.to_vec(),
+            nadir: self.nadir.to_vec(),
+            reference: self.reference,
+        })
     }
 }
 
 /// COCO's reference hypervolume of bbob-biobj(-ext) function `f`, dimension `d`,
-/// instance `i` (`suite_biobj_get_best_hyp_value`): the table's, or 1.0 where it has none.
-fn reference(function: u32, dim: usize, instance: u32) -> f64 {
-    let k = DIMENSIONS.iter().position(|&d| d == dim);
-    match k {
-        Some(k) if function <= 55 && instance <= 10 => {
-            reference::HYPERVOLUMES[function as usize - 1][instance as usize - 1][k]
-        }
-        _ => 1.0,
-    }
+/// instance `i` (`suite_biobj_get_best_hyp_value`), where its table has one that is not
+/// its default 1.0.
+fn reference(function: u32, dim: usize, instance: u32) -> Option<f64> {
+    let k = DIMENSIONS.iter().position(|&d| d == dim)?;
+    (function <= 55 && instance <= 10)
+        .then(|| reference::HYPERVOLUMES[function as usize - 1][instance as usize - 1][k])
 }
