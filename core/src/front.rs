@@ -294,7 +294,8 @@ fn dominance(a: [f64; 2], b: [f64; 2]) -> Dominance {
 /// Whether a normalised point is in the region of interest `[0, 1]^2`
 /// (`mo_is_within_ROI`).
 fn within(y: [f64; 2]) -> bool {
-    y.iter().all(|&v| v.abs() < PRECISION || (v - 1.0).abs() < PRECISION || (v > 0.0 && v < 1.0))
+    y.iter()
+        .all(|&v| v.abs() < PRECISION || (v - 1.0).abs() < PRECISION || (v > 0.0 && v < 1.0))
 }
 
 /// The normalised distance of a (non-negative) point to the region of interest
@@ -402,10 +403,19 @@ mod tests {
         [
             (&[[0.5, 0.5]], 0.25),
             (
-                &[[0.1, 0.9], [0.2, 0.6], [0.4, 0.35], [0.7, 0.1], [0.95, 0.02]],
+                &[
+                    [0.1, 0.9],
+                    [0.2, 0.6],
+                    [0.4, 0.35],
+                    [0.7, 0.1],
+                    [0.95, 0.02],
+                ],
                 0.5589999999999999,
             ),
-            (&[[0.0, 1.0], [1.0, 0.0], [0.3, 0.3], [0.31, 0.31]], 0.48999999999999994),
+            (
+                &[[0.0, 1.0], [1.0, 0.0], [0.3, 0.3], [0.31, 0.31]],
+                0.48999999999999994,
+            ),
             (
                 &[
                     [0.25, 0.75],

@@ -52,7 +52,11 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("indicator", |b| b.iter(|| run(black_box(&ys)).value()));
     group.bench_function("evaluate", |b| {
-        b.iter(|| xs.iter().map(|x| p.objectives(black_box(x))[1]).sum::<f64>())
+        b.iter(|| {
+            xs.iter()
+                .map(|x| p.objectives(black_box(x))[1])
+                .sum::<f64>()
+        })
     });
     group.bench_function("evaluate+indicator", |b| {
         b.iter(|| {

@@ -16,8 +16,8 @@
 //! number equal to the bit is printed; the indicator values equal to the bit
 //! (`cargo test -p optbench-problems --test coco_biobj -- --nocapture`).
 
-use optbench_core::front::Indicator;
 use optbench_core::Problem;
+use optbench_core::front::Indicator;
 use optbench_problems::bbob::{BbobParams, BiobjProblem, BiobjSuite};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -75,9 +75,8 @@ fn check_suites(data: &Value, label: &str) {
             assert_eq!(p.bounds().lower(), floats(&at["lower"]), "{id}");
             assert_eq!(p.bounds().upper(), floats(&at["upper"]), "{id}");
             assert_eq!(p.integer_variables() as u64, at["integer_variables"]);
-            let nadir = floats(&e["nadir"]);
-            for k in 0..2 {
-                exact += usize::from(close(p.nadir()[k], nadir[k], &format!("{id} nadir")));
+            for (g, w) in p.nadir().iter().zip(floats(&e["nadir"])) {
+                exact += usize::from(close(*g, w, &format!("{id} nadir")));
             }
             let xs = at["x"].as_array().unwrap();
             for (x, want) in xs.iter().zip(e["f"].as_array().unwrap()) {
@@ -107,7 +106,11 @@ fn check_indicator(data: &Value) {
         let p = build(e["suite"].as_str().unwrap(), e);
         let id = e["id"].as_str().unwrap();
         assert_eq!(p.id(), id);
-        assert_eq!(p.reference().to_bits(), float(&e["reference"]).to_bits(), "{id}");
+        assert_eq!(
+            p.reference().to_bits(),
+            float(&e["reference"]).to_bits(),
+            "{id}"
+        );
         let mut indicator = Indicator::new(p.ideal(), p.nadir(), p.reference());
         let mut trace = Vec::new();
         for y in e["y"].as_array().unwrap() {
@@ -122,12 +125,20 @@ fn check_indicator(data: &Value) {
             .collect();
         for &(evals, want) in &dat {
             let got = trace[evals - 1];
-            assert_eq!(got.to_bits(), want.to_bits(), "{id} evaluation {evals}: {got:e} vs {want:e}");
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "{id} evaluation {evals}: {got:e} vs {want:e}"
+            );
         }
         let logged: Vec<usize> = dat.iter().map(|l| l.0).collect();
         for k in 1..trace.len() {
             if trace[k] < trace[k - 1] {
-                assert!(logged.contains(&(k + 1)), "{id}: decrease at {} not logged", k + 1);
+                assert!(
+                    logged.contains(&(k + 1)),
+                    "{id}: decrease at {} not logged",
+                    k + 1
+                );
             }
         }
         let reached = trace.iter().filter(|v| **v <= p.reference()).count();
@@ -181,7 +192,12 @@ fn live_cocoex_agrees() {
     }
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_biobj.py");
     let run = |args: &[&str]| -> Value {
-        let out = Command::new(&py).arg(&script).arg("-").args(args).output().unwrap();
+        let out = Command::new(&py)
+            .arg(&script)
+            .arg("-")
+            .args(args)
+            .output()
+            .unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(out.status.success(), "{err}");
         serde_json::from_slice(&out.stdout).unwrap()
@@ -298,7 +314,12 @@ fn form_region_and_domains() {
     let x = [1.0, -2.0, 3.5];
     p.evaluate_full(&x, &mut Noise::none(), &mut out);
     assert_eq!(out.objectives, p.objectives(&x));
-    assert!(p.bounds().domains().iter().all(|d| *d == Domain::Continuous));
+    assert!(
+        p.bounds()
+            .domains()
+            .iter()
+            .all(|d| *d == Domain::Continuous)
+    );
     for (suite, function, instance) in [
         (BiobjSuite::Ext, 60, 1),
         (BiobjSuite::Biobj, 1, 11),

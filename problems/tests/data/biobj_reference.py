@@ -36,7 +36,7 @@ def main():
     out.write("/// dimension of index `k` of 2, 3, 5, 10, 20, 40: `HYPERVOLUMES[f - 1][i - 1][k]`.\n")
     out.write("#[rustfmt::skip]\n")
     out.write("#[allow(clippy::excessive_precision)]\n")
-    out.write("pub(super) const HYPERVOLUMES: [[[f64; 6]; 10]; 55] = [\n")
+    out.write("pub(super) static HYPERVOLUMES: [[[f64; 6]; 10]; 55] = [\n")
     for f in range(1, 56):
         out.write("    [\n")
         for i in range(1, 11):
