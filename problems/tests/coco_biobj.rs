@@ -16,11 +16,13 @@
 //! number equal to the bit is printed; the indicator values equal to the bit
 //! (`cargo test -p optbench-problems --test coco_biobj -- --nocapture`).
 
+mod cocoex_support;
+
 use optbench_core::Problem;
 use optbench_core::front::Indicator;
 use optbench_problems::bbob::{BbobParams, BiobjProblem, BiobjSuite};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const VECTORS: &str = include_str!("data/coco_biobj.json");
@@ -168,28 +170,13 @@ fn indicator_equals_cocos_logger() {
     check_indicator(&data);
 }
 
-fn python() -> PathBuf {
-    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
-        PathBuf::from,
-    )
-}
-
 /// Other points and instances straight from cocoex, the indicator sequences with another
 /// seed, and instance 16 of bbob-biobj, whose bbob instances COCO searches.
 #[test]
 fn live_cocoex_agrees() {
-    let py = python();
-    let probe = Command::new(&py)
-        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
-        .output();
-    if !probe.is_ok_and(|o| o.status.success()) {
-        println!(
-            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
-            py.display()
-        );
+    let Some(py) = cocoex_support::python() else {
         return;
-    }
+    };
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_biobj.py");
     let run = |args: &[&str]| -> Value {
         let out = Command::new(&py)

@@ -14,11 +14,13 @@
 //! number equal to the bit is printed with the largest relative difference per suite and
 //! function (`cargo test -p optbench-problems --test coco_suites -- --nocapture`).
 
+mod cocoex_support;
+
 use optbench_core::Problem;
 use optbench_problems::bbob::{BbobParams, BbobProblem, MixintProblem, Suite};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const VECTORS: &str = include_str!("data/coco_suites.json");
@@ -151,27 +153,12 @@ fn committed_vectors_equal_cocoex() {
     check_all(&data, "committed");
 }
 
-fn python() -> PathBuf {
-    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
-        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../.venv/cocoex/bin/python"),
-        PathBuf::from,
-    )
-}
-
 /// New points, instances 3 and 15 and other dimensions, straight from cocoex.
 #[test]
 fn live_cocoex_agrees() {
-    let py = python();
-    let probe = Command::new(&py)
-        .args(["-c", "import cocoex; assert cocoex.__version__ == '2.8.2'"])
-        .output();
-    if !probe.is_ok_and(|o| o.status.success()) {
-        println!(
-            "skipped: no Python with cocoex 2.8.2 at {} (set OPTBENCH_COCOEX_PYTHON)",
-            py.display()
-        );
+    let Some(py) = cocoex_support::python() else {
         return;
-    }
+    };
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_suites.py");
     for (suite, dims) in [
         ("bbob-boxed", "3,40"),

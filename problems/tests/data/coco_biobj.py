@@ -21,7 +21,6 @@ import argparse
 import glob
 import json
 import os
-import sys
 import tempfile
 
 import cocoex
@@ -46,6 +45,16 @@ OBSERVED = [
 
 def bits(v):
     return np.float64(v).view(np.uint64).item().to_bytes(8, "big").hex()
+
+
+def hexes(vs):
+    return [bits(v) for v in vs]
+
+
+def box(p, xs):
+    """The bounds of problem p, its number of integer variables and the points xs."""
+    return {"lower": hexes(p.lower_bounds), "upper": hexes(p.upper_bounds),
+            "integer_variables": p.number_of_integer_variables, "x": [hexes(x) for x in xs]}
 
 
 def points(name, lower, upper, rng):
@@ -85,15 +94,12 @@ def suites(args):
                 continue
             if d not in pts:
                 pts[d] = points(name, p.lower_bounds, p.upper_bounds, rng)
-                entry["points"][str(d)] = {
-                    "lower": [bits(v) for v in p.lower_bounds], "upper": [bits(v) for v in p.upper_bounds],
-                    "integer_variables": p.number_of_integer_variables,
-                    "x": [[bits(v) for v in x] for x in pts[d]]}
-            values = [[bits(v) for v in p(np.array(x))] for x in pts[d]]
+                entry["points"][str(d)] = box(p, pts[d])
+            values = [hexes(p(np.array(x))) for x in pts[d]]
             entry["problems"].append({
                 "id": p.id, "name": p.name, "function": p.id_function, "dimension": d,
                 "instance": p.id_instance, "objectives": p.number_of_objectives,
-                "nadir": [bits(v) for v in p.largest_fvalues_of_interest], "f": values})
+                "nadir": hexes(p.largest_fvalues_of_interest), "f": values})
         out[name] = entry
     return out
 
@@ -137,14 +143,14 @@ def indicator(args):
                 ref = [l for l in fh if "reference value" in l][0].split("=")[-1]
         out.append({"suite": name, "id": pid, "function": f, "dimension": d, "instance": inst,
                     "reference": bits(float(ref)),
-                    "y": [[bits(v) for v in y] for y in ys],
+                    "y": [hexes(y) for y in ys],
                     "dat": [[int(l[0]), bits(float(l[1]))] for l in lines]})
     return out
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("out")
+    ap.add_argument("out", type=argparse.FileType("w"), help="the JSON file, or - for stdout")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--instances", default="1,15")
     ap.add_argument("--suites", default=",".join(SUITES))
@@ -157,12 +163,7 @@ def main():
     out = {"source": "cocoex %s" % cocoex.__version__, "seed": args.seed, "suites": suites(args)}
     if not args.no_indicator:
         out["indicator"] = indicator(args)
-    text = json.dumps(out, separators=(",", ":"))
-    if args.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(args.out, "w") as fh:
-            fh.write(text)
+    json.dump(out, args.out, separators=(",", ":"))
 
 
 if __name__ == "__main__":
