@@ -4,7 +4,10 @@
 //! - `evaluate`: the 10^5 evaluations alone (both objectives);
 //! - `evaluate+indicator`: both, what a run pays per evaluation.
 //!
-//! Divide by 10^5 for the cost per evaluation. `problems/benches/biobj_cocoex.py` times
+//! Divide by 10^5 for the cost per evaluation. On a loaded machine wall-clock times
+//! swing, so the bench also prints the CPU time of this thread per evaluation (Linux:
+//! `/proc/thread-self/schedstat`; the least of five runs), as the Python script measures
+//! cocoex (`time.thread_time`). `problems/benches/biobj_cocoex.py` times
 //! cocoex's own biobj observer on the same points: run this bench with
 //! `OPTBENCH_BIOBJ_POINTS=FILE` to write them (little-endian f64, row by row), then
 //! `python problems/benches/biobj_cocoex.py FILE`; both print the final indicator value.
@@ -48,6 +51,30 @@ fn bench(c: &mut Criterion) {
         last.value(),
         last.len()
     );
+    let run_all = |xs: &[[f64; DIM]]| {
+        let mut ind = Indicator::new(p.ideal(), p.nadir(), p.reference());
+        for x in xs {
+            ind.add(p.objectives(black_box(x)));
+        }
+        ind.value()
+    };
+    let evaluate_all = |xs: &[[f64; DIM]]| {
+        xs.iter()
+            .map(|x| p.objectives(black_box(x))[1])
+            .sum::<f64>()
+    };
+    for (what, ns) in [
+        ("indicator", cpu_ns(|| run(black_box(&ys)).value())),
+        ("evaluate", cpu_ns(|| evaluate_all(&xs))),
+        ("evaluate+indicator", cpu_ns(|| run_all(&xs))),
+    ] {
+        if let Some(ns) = ns {
+            println!(
+                "biobj/{what}: {:.1} ns CPU per evaluation",
+                ns / EVALUATIONS as f64
+            );
+        }
+    }
     let mut group = c.benchmark_group("biobj");
     group.sample_size(10);
     group.bench_function("indicator", |b| b.iter(|| run(black_box(&ys)).value()));
@@ -68,6 +95,22 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
+}
+
+/// The least CPU time of this thread, in ns, of five calls of `f` (`None` where
+/// `/proc/thread-self/schedstat` is not readable).
+fn cpu_ns(mut f: impl FnMut() -> f64) -> Option<f64> {
+    let now = || -> Option<u64> {
+        let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+        s.split_whitespace().next()?.parse().ok()
+    };
+    let mut least = u64::MAX;
+    for _ in 0..5 {
+        let t = now()?;
+        black_box(f());
+        least = least.min(now()? - t);
+    }
+    Some(least as f64)
 }
 
 criterion_group!(benches, bench);

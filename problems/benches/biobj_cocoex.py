@@ -6,7 +6,9 @@
 
 Times the evaluations without an observer, with the observer as COCO's examples use it
 (log_nondominated: all, the default: every new non-dominated point written to .adat) and
-with log_nondominated: none (archive and indicator only); prints the per-evaluation costs,
+with log_nondominated: none (archive and indicator only); prints the per-evaluation costs
+in CPU time of the thread (`time.thread_time`, the least of three runs: the machine may be
+loaded),
 the observer's share (observed - unobserved) and the final indicator value from the .info
 file (to check the points are the bench's).
 """
@@ -28,10 +30,10 @@ def run(xs, options):
     if options is not None:
         obs = cocoex.Observer("bbob-biobj", options)
         p.observe_with(obs)
-    t = time.perf_counter()
+    t = time.thread_time()
     for x in xs:
         p(x)
-    seconds = time.perf_counter() - t
+    seconds = time.thread_time() - t
     p.free()
     return seconds / len(xs)
 
