@@ -34,16 +34,18 @@
 //!
 //! // Ideal (0, 0), nadir (2, 4), COCO's reference hypervolume 0.5.
 //! let mut ind = Indicator::new([0.0, 0.0], [2.0, 4.0], 0.5);
-//! // Outside the region: the reference plus the distance to it, here 1.0 (normalised).
+//! // (4, 2) normalises to (2, 0.5), outside the region: the reference plus the
+//! // distance to it, 1.0.
 //! assert_eq!(ind.add([4.0, 2.0]), 1.5);
-//! // (1, 2) normalises to (0.5, 0.5), which dominates a quarter of the region.
+//! // (1, 2) normalises to (0.5, 0.5), which dominates (2, 0.5) and a quarter of the
+//! // region.
 //! assert_eq!(ind.add([1.0, 2.0]), 0.25);
 //! assert_eq!(ind.hypervolume(), 0.25);
 //! // A dominated point changes nothing.
 //! assert_eq!(ind.add([1.5, 3.0]), 0.25);
 //! // (0.25, 0.25) dominates (0.5, 0.5): the area is 0.75^2, beyond the reference.
 //! assert_eq!(ind.add([0.5, 1.0]), 0.5 - 0.5625);
-//! assert_eq!(ind.len(), 2); // (0.25, 0.25) and (2, 0.5), outside the region
+//! assert_eq!(ind.len(), 1);
 //! ```
 
 use crate::Region;
