@@ -138,16 +138,11 @@ impl Indicator {
             return self.value;
         }
         let normalised = self.normalise(objectives);
-        let node = Node {
-            point: FrontPoint {
-                objectives,
-                evaluation: self.evaluations,
-            },
-            normalised,
-            within: within(normalised),
-            contribution: 0.0,
+        let point = FrontPoint {
+            objectives,
+            evaluation: self.evaluations,
         };
-        if self.update(node) {
+        if self.update(normalised, point) {
             if self.hypervolume.abs() < PRECISION {
                 self.distance = min(self.distance, distance(normalised));
             } else {
@@ -218,14 +213,14 @@ impl Indicator {
         n
     }
 
-    /// Archives `node` unless an archived point dominates or equals it, removing the
-    /// points it dominates and updating the hypervolume (`logger_biobj_tree_update`).
-    /// Returns whether it was archived.
-    fn update(&mut self, mut node: Node) -> bool {
-        let key = node.normalised[1].to_bits();
+    /// Archives `point` (normalised `y`) unless an archived point dominates or equals it,
+    /// removing the points it dominates and updating the hypervolume
+    /// (`logger_biobj_tree_update`). Returns whether it was archived.
+    fn update(&mut self, y: [f64; 2], point: FrontPoint) -> bool {
+        let key = y[1].to_bits();
         // The archived point with the largest second objective not above the new one's.
         if let Some((&k, left)) = self.archive.range(..=key).next_back() {
-            match dominance(node.normalised, left.normalised) {
+            match dominance(y, left.normalised) {
                 Dominance::Dominates => {
                     self.hypervolume -= left.contribution;
                     self.archive.remove(&k);
@@ -234,16 +229,21 @@ impl Indicator {
                 Dominance::Dominated | Dominance::Equal => return false,
             }
         }
+        let mut node = Node {
+            point,
+            normalised: y,
+            within: within(y),
+            contribution: 0.0,
+        };
         // The following points (larger second objective) that the new one dominates.
         while let Some((&k, next)) = self.archive.range((Excluded(key), Unbounded)).next() {
-            if dominance(node.normalised, next.normalised) != Dominance::Dominates {
+            if dominance(y, next.normalised) != Dominance::Dominates {
                 break;
             }
             self.hypervolume -= next.contribution;
             self.archive.remove(&k);
         }
         if node.within {
-            let y = node.normalised;
             if let Some(next) = self.archive.range_mut((Excluded(key), Unbounded)).next() {
                 let next = next.1;
                 if next.within {
