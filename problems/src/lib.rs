@@ -2,7 +2,8 @@
 //!
 //! - [`bbob`]: COCO's noiseless BBOB suite, its 24 functions and instances equal to
 //!   COCO's reference implementation `cocoex`, and its suites bbob-boxed, bbob-largescale
-//!   and bbob-mixint.
+//!   and bbob-mixint, and the two-objective bbob-biobj, bbob-biobj-ext and
+//!   bbob-biobj-mixint.
 //! - [`functions`]: the classic continuous test functions, with shifted and rotated
 //!   instances.
 //! - [`path`]: the paper's spline path-planning cost among obstacles.
