@@ -18,22 +18,13 @@
 
 mod cocoex_support;
 
+use cocoex_support::{bits_vec as floats, cocoex_python, from_bits as float, params, run_script};
 use optbench_core::Problem;
 use optbench_core::front::Indicator;
-use optbench_problems::bbob::{BbobParams, BiobjProblem, BiobjSuite};
+use optbench_problems::bbob::{BiobjProblem, BiobjSuite};
 use serde_json::Value;
-use std::path::Path;
-use std::process::Command;
 
 const VECTORS: &str = include_str!("data/coco_biobj.json");
-
-fn float(v: &Value) -> f64 {
-    f64::from_bits(u64::from_str_radix(v.as_str().unwrap(), 16).unwrap())
-}
-
-fn floats(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(float).collect()
-}
 
 fn suite(name: &str) -> BiobjSuite {
     *BiobjSuite::ALL.iter().find(|s| s.name() == name).unwrap()
@@ -41,12 +32,12 @@ fn suite(name: &str) -> BiobjSuite {
 
 fn build(suite_name: &str, e: &Value) -> BiobjProblem {
     let n = |k: &str| e[k].as_u64().unwrap();
-    let params = BbobParams {
-        function: n("function") as u32,
-        dim: n("dimension") as usize,
-        instance: n("instance") as u32,
-    };
-    BiobjProblem::new(suite(suite_name), params).unwrap()
+    let p = params(
+        n("function") as u32,
+        n("dimension") as usize,
+        n("instance") as u32,
+    );
+    BiobjProblem::new(suite(suite_name), p).unwrap()
 }
 
 /// `got` within `1e-9 max(1, |want|)` of `want`; whether it is the same double.
@@ -174,21 +165,10 @@ fn indicator_equals_cocos_logger() {
 /// seed, and instance 16 of bbob-biobj, whose bbob instances COCO searches.
 #[test]
 fn live_cocoex_agrees() {
-    let Some(py) = cocoex_support::python() else {
+    let Some(py) = cocoex_python() else {
         return;
     };
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/coco_biobj.py");
-    let run = |args: &[&str]| -> Value {
-        let out = Command::new(&py)
-            .arg(&script)
-            .arg("-")
-            .args(args)
-            .output()
-            .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{err}");
-        serde_json::from_slice(&out.stdout).unwrap()
-    };
+    let run = |args: &[&str]| run_script(&py, "coco_biobj.py", &[&["-"], args].concat());
     let data = run(&["--seed", "7", "--instances", "3,14"]);
     check_suites(&data, "live");
     check_indicator(&data);
@@ -216,12 +196,7 @@ fn live_cocoex_agrees() {
 #[test]
 fn instance_search_finds_cocos_instances() {
     for (instance, want) in [(16, (33, 34)), (22, (45, 47)), (32, (65, 68))] {
-        let params = BbobParams {
-            function: 1,
-            dim: 2,
-            instance,
-        };
-        let p = BiobjProblem::new(BiobjSuite::Biobj, params).unwrap();
+        let p = BiobjProblem::new(BiobjSuite::Biobj, params(1, 2, instance)).unwrap();
         assert_eq!(p.bbob_instances(), want, "instance {instance}");
     }
 }
@@ -229,12 +204,8 @@ fn instance_search_finds_cocos_instances() {
 #[test]
 fn bad_parameters_name_the_key_and_what_is_allowed() {
     let new = |suite, function, dim, instance| {
-        let params = BbobParams {
-            function,
-            dim,
-            instance,
-        };
-        BiobjProblem::new(suite, params).unwrap_err().to_string()
+        let p = params(function, dim, instance);
+        BiobjProblem::new(suite, p).unwrap_err().to_string()
     };
     let e = new(BiobjSuite::Biobj, 56, 5, 1);
     assert!(e.contains("`function`") && e.contains("1 to 55"), "{e}");
@@ -252,20 +223,15 @@ fn bad_parameters_name_the_key_and_what_is_allowed() {
 /// one first, then NaN; and mixint rounds its integer coordinates.
 #[test]
 fn special_inputs_give_cocos_answers() {
-    let params = BbobParams {
-        function: 7,
-        dim: 10,
-        instance: 2,
-    };
     for suite in BiobjSuite::ALL {
-        let p = BiobjProblem::new(suite, params.clone()).unwrap();
+        let p = BiobjProblem::new(suite, params(7, 10, 2)).unwrap();
         let mut x = vec![0.0; 10];
         x[2] = f64::NAN;
         assert!(p.objectives(&x).iter().all(|v| v.is_nan()));
         x[5] = f64::NEG_INFINITY;
         assert_eq!(p.objectives(&x), [f64::INFINITY; 2]);
     }
-    let p = BiobjProblem::new(BiobjSuite::Mixint, params).unwrap();
+    let p = BiobjProblem::new(BiobjSuite::Mixint, params(7, 10, 2)).unwrap();
     assert_eq!(p.integer_variables(), 8);
     let x = [0.49, 0.5, 2.51, -3.0, 9.0, 6.4, 14.5, 15.49, 0.3, -0.3];
     let rounded = [0.0, 1.0, 3.0, 0.0, 7.0, 6.0, 15.0, 15.0, 0.3, -0.3];
@@ -280,11 +246,6 @@ fn special_inputs_give_cocos_answers() {
 fn form_region_and_domains() {
     use optbench_core::{Domain, Evaluation, Noise};
     use optbench_problems::bbob::BbobProblem;
-    let params = |function, dim, instance| BbobParams {
-        function,
-        dim,
-        instance,
-    };
     let p = BiobjProblem::new(BiobjSuite::Biobj, params(12, 3, 4)).unwrap();
     assert_eq!(p.bbob_functions(), (2, 6));
     assert_eq!(p.form().objectives, 2);

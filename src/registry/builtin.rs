@@ -4,7 +4,8 @@
 use super::Registry;
 use optbench_optimizers::builtin::{Builtin, Visitor};
 use optbench_problems::bbob::{
-    BbobParams, BbobProblem, BiobjProblem, BiobjSuite, MixintParams, MixintProblem, Suite,
+    BbobParams, BbobProblem, BiobjProblem, BiobjSuite, ConstrainedProblem, MixintParams,
+    MixintProblem, NoisyParams, NoisyProblem, Suite,
 };
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
@@ -42,6 +43,18 @@ impl Default for Registry {
             "COCO's bbob-mixint suite, equal to cocoex: 4/5 of the variables integer, rounded by the problem",
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
+        );
+        r.add_problem(
+            "bbob-noisy",
+            "COCO's bbob-noisy suite, equal to cocoex: function 101-130, noisy values, scored noise-free",
+            Vec::<(&str, NoisyParams)>::new(),
+            |p: NoisyParams| NoisyProblem::new(p.0),
+        );
+        r.add_problem(
+            "bbob-constrained",
+            "COCO's bbob-constrained suite, equal to cocoex: function 1-54 (9 objectives x 6 numbers of linear constraints)",
+            Vec::<(&str, BbobParams)>::new(),
+            ConstrainedProblem::new,
         );
         r.add_problem(
             "bbob-biobj",

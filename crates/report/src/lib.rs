@@ -47,6 +47,7 @@ mod checks;
 mod coco;
 mod doc;
 mod environment;
+mod forms;
 mod ioh;
 mod model;
 mod output;
@@ -58,11 +59,11 @@ mod suite_ecdf;
 mod text;
 mod views;
 
-pub use doc::{Block, Cell, Chart, Document, Table};
+pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
 pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
-pub use settings::ReportSettings;
+pub use settings::{HolmFamily, ReportSettings};
 
 use optbench_store::record::RunRecord;
 use optbench_store::validation::ValidationSet;
@@ -104,6 +105,25 @@ fn remove_stale(dir: &Path, written: &[PathBuf]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The views as sections see them: each view's name, records and analysis.
+fn view_inputs<'a>(
+    parts: &'a [(String, Vec<RunRecord>)],
+    analyses: &'a [analysis::Analysis<'a>],
+) -> Vec<ViewInput<'a>> {
+    parts
+        .iter()
+        .zip(analyses)
+        .map(|((n, recs), a)| ViewInput {
+            name: n,
+            per_iteration: recs
+                .iter()
+                .any(|r| r.budget.is_some_and(|b| b.iterations.is_some())),
+            analysis: a,
+            records: recs,
+        })
+        .collect()
 }
 
 /// What [`render`] wrote.
@@ -193,31 +213,41 @@ pub fn render(
     let producer = provenance.producers();
     let parts = views::split(records, &settings.views);
     // The validation (sweeps, downstream checks, figures) is of each view's best runs.
-    let analyses: Vec<analysis::Analysis<'_>> = parts
+    let mut analyses: Vec<analysis::Analysis<'_>> = parts
         .iter()
         .map(|(_, recs)| analysis::analyse(recs, validation, settings))
         .collect();
-    let view_data: Vec<ViewInput<'_>> = parts
-        .iter()
-        .zip(&analyses)
-        .map(|((n, recs), a)| ViewInput {
-            name: n,
-            per_iteration: recs
+    // One family of every pairwise test: the report's own and those the sections make.
+    let adjusted: Vec<Vec<f64>> = if settings.holm_family == HolmFamily::Report {
+        let own: Vec<Vec<f64>> = {
+            let views = view_inputs(&parts, &analyses);
+            let input = SectionInput {
+                views: &views,
+                validation,
+                settings,
+                adjusted: &[],
+            };
+            extensions
+                .sections
                 .iter()
-                .any(|r| r.budget.is_some_and(|b| b.iterations.is_some())),
-            analysis: a,
-            records: recs,
-        })
-        .collect();
+                .map(|s| s.tests(&input))
+                .collect()
+        };
+        analysis::one_family(&mut analyses, settings, &own)
+    } else {
+        vec![Vec::new(); extensions.sections.len()]
+    };
+    let view_data = view_inputs(&parts, &analyses);
     let input = SectionInput {
         views: &view_data,
         validation,
         settings,
+        adjusted: &[],
     };
     let mut plugin_blocks = Vec::new();
     let mut plugin_models = std::collections::BTreeMap::new();
-    for s in &extensions.sections {
-        let out = s.render(&input);
+    for (s, adjusted) in extensions.sections.iter().zip(&adjusted) {
+        let out = s.render(&SectionInput { adjusted, ..input });
         plugin_blocks.extend(out.blocks);
         if let Some(m) = out.model {
             plugin_models.insert(s.id().to_owned(), m);
@@ -267,6 +297,13 @@ pub fn render(
         let at = blocks.len().min(1);
         blocks.splice(at..at, partial::blocks(p));
     }
+    // Which scalar each statistic uses, and the adaptations, for problems of other forms.
+    let forms = forms::forms(records);
+    if let Some(f) = &forms {
+        let at = blocks.len().min(1);
+        blocks.splice(at..at, forms::blocks(f));
+    }
+    let mut blocks = sections::place_figures(blocks, &models);
     sections::files(&mut blocks, settings);
     environment::section(&mut blocks, &provenance);
 
@@ -289,6 +326,7 @@ pub fn render(
         producer,
         settings: settings.clone(),
         partial,
+        forms,
         body,
         sections: plugin_models,
     };

@@ -28,13 +28,20 @@
 //!   permuted block-diagonal ([`BlockRotation`], [`swap_permutation`]), the values scaled by
 //!   `min(1, 40/d)`;
 //! - [`MixintProblem`] (`bbob-mixint`): four fifths of the coordinates integer, rounded by
-//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there.
+//!   the problem, on bbob's functions below 50-D and bbob-largescale's from there;
+//! - [`NoisyProblem`] (`bbob-noisy`, f101-f130): eight of the functions under COCO's
+//!   Gaussian, uniform and Cauchy noise, drawn as cocoex draws it ([`NoiseDraws`]);
+//! - [`ConstrainedProblem`] (`bbob-constrained`, [`constrained`]): nine of the objectives
+//!   with 1 to `6 + 3d` linear constraints (and half as many inactive ones), with COCO's
+//!   initial solution, counting and scoring ([`constrained::scoring`]).
 //!
 //! COCO's two-objective suites bbob-biobj, bbob-biobj-ext and bbob-biobj-mixint are
 //! [`BiobjProblem`]s ([`BiobjSuite`]; `tests/coco_biobj.rs`).
 
 mod biobj;
 mod blocks;
+mod coco_random;
+pub mod constrained;
 mod gallagher;
 mod ill_conditioned;
 mod kernel;
@@ -43,6 +50,7 @@ mod matrix;
 mod mixint;
 mod moderate;
 mod multimodal;
+mod noisy;
 mod problem;
 pub mod random;
 mod separable;
@@ -52,8 +60,11 @@ mod weak_structure;
 
 pub use biobj::{BIOBJ_MAX_INSTANCE, BiobjProblem, BiobjSuite};
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
+pub use coco_random::CocoRandom;
+pub use constrained::{CONSTRAINED_FUNCTIONS, CONSTRAINED_MAX_INSTANCE, ConstrainedProblem};
 pub use matrix::Matrix;
 pub use mixint::{MIXINT_MAX_DIM, MixintParams, MixintProblem};
+pub use noisy::{NoiseDraws, NoiseModel, NoisyParams, NoisyProblem};
 pub use problem::{BbobParams, BbobProblem, FINAL_PRECISION};
 pub use suite::Suite;
 

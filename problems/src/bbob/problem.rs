@@ -3,7 +3,7 @@
 use super::kernel::{Built, Seeds};
 use super::suite::Suite;
 use super::{MAX_INSTANCE, gallagher, ill_conditioned, largescale, moderate, multimodal};
-use super::{separable, weak_structure};
+use super::{separable, transform, weak_structure};
 use optbench_core::{Bounds, Error, Problem, Result};
 use serde::{Deserialize, Serialize};
 
@@ -47,7 +47,8 @@ impl Default for BbobParams {
 ///   COCO's best parameter. Both are COCO's to the bit (f20's best parameter is COCO's
 ///   `+-2.10484373165`, where `f` lies up to 4e-15 below `fopt`).
 /// - COCO's final target is [`final_target`](BbobProblem::final_target), `fopt + 1e-8`.
-/// - A NaN coordinate gives NaN and an infinite one `+inf`, as in cocoex.
+/// - A NaN coordinate gives NaN and an infinite one `+inf` (the infinity first: `[NaN,
+///   inf]` gives `+inf`), as in cocoex.
 ///
 /// Everything (rotations, their products with the scalings, peaks) is computed at
 /// construction; an evaluation allocates nothing and is a pure function of `x`.
@@ -79,6 +80,9 @@ impl BbobProblem {
 
     /// Builds the problem of another suite made of the bbob functions: the same
     /// parameters, with the suite's optima, rotations, box handling and id ([`Suite`]).
+    /// With [`Suite::Noisy`], it is the noise-free function bbob-noisy builds on bbob
+    /// function `function`, with bbob-noisy's constants: what a
+    /// [`NoisyProblem`](super::NoisyProblem) adds noise to.
     ///
     /// ```
     /// use optbench_core::Problem;
@@ -112,21 +116,7 @@ impl BbobProblem {
             let allowed = format!("an integer from 1 to {MAX_INSTANCE}");
             return Err(Error::param("instance", instance, &allowed));
         }
-        let seeds = Seeds::new(function, dim, instance, suite);
-        // bbob-largescale keeps bbob's separable functions, f8 and f20 (scaled by
-        // `Seeds::norm`) and rotates the others by permuted blocks.
-        let built = if suite == Suite::LargeScale && !matches!(function, 1..=5 | 8 | 20) {
-            largescale::build(function, &seeds)
-        } else {
-            match function {
-                1..=5 => separable::build(function, &seeds),
-                6..=9 => moderate::build(function, &seeds),
-                10..=14 => ill_conditioned::build(function, &seeds),
-                15..=19 => multimodal::build(function, &seeds),
-                21 | 22 => gallagher::build(function, &seeds),
-                _ => weak_structure::build(function, &seeds),
-            }
-        };
+        let built = build(function, &Seeds::new(function, dim, instance, suite));
         Ok(BbobProblem {
             id: suite.id(function, dim, instance),
             suite,
@@ -174,6 +164,24 @@ impl BbobProblem {
     }
 }
 
+/// Builds bbob function `function` (1 to 24) with the randomness and the changes of
+/// `seeds`' suite.
+pub(super) fn build(function: u32, seeds: &Seeds) -> Built {
+    // bbob-largescale keeps bbob's separable functions, f8 and f20 (scaled by
+    // `Seeds::norm`) and rotates the others by permuted blocks.
+    if seeds.suite == Suite::LargeScale && !matches!(function, 1..=5 | 8 | 20) {
+        return largescale::build(function, seeds);
+    }
+    match function {
+        1..=5 => separable::build(function, seeds),
+        6..=9 => moderate::build(function, seeds),
+        10..=14 => ill_conditioned::build(function, seeds),
+        15..=19 => multimodal::build(function, seeds),
+        21 | 22 => gallagher::build(function, seeds),
+        _ => weak_structure::build(function, seeds),
+    }
+}
+
 impl Problem for BbobProblem {
     fn id(&self) -> &str {
         &self.id
@@ -184,11 +192,8 @@ impl Problem for BbobProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> f64 {
-        if x.len() != self.params.dim || x.iter().any(|v| v.is_nan()) {
-            return f64::NAN;
-        }
-        if x.iter().any(|v| v.is_infinite()) {
-            return f64::INFINITY;
+        if let Some(v) = transform::unevaluated(x, self.params.dim) {
+            return v;
         }
         if self.suite == Suite::Boxed && x.iter().any(|v| !(-5.0..=5.0).contains(v)) {
             return f64::INFINITY;

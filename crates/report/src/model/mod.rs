@@ -42,6 +42,10 @@ pub(crate) struct Report {
     /// The runs of the experiment's grid missing from the results (absent when none is).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) partial: Option<crate::partial::Partial>,
+    /// The scores and adaptations of problems of other forms (absent when no record has
+    /// a `form`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) forms: Option<crate::forms::Forms>,
     /// The comparisons. Serialised flat (the view's fields at the top level) when the
     /// experiment has no views, else as `views: [{view, summary}]`.
     #[serde(flatten)]
@@ -239,6 +243,8 @@ pub(crate) struct ProblemModel {
     pub(crate) optimizers: Vec<OptimizerModel>,
     /// Every pair of optimisers with finished runs.
     pub(crate) pairwise: Vec<PairModel>,
+    /// The family of the Holm correction of `pairwise`.
+    pub(crate) family: FamilyModel,
     /// The quality measures of the best points of every run.
     pub(crate) quality: Vec<QualityModel>,
 }
@@ -361,6 +367,28 @@ pub(crate) struct PairModel {
     pub(crate) power_minimal: Option<f64>,
     /// Prospective: runs per optimiser a power of 0.8 needs at `alpha_used` for it.
     pub(crate) runs_minimal: Option<usize>,
+}
+
+/// The family of a Holm correction, as `summary.json` states it.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub(crate) struct FamilyModel {
+    /// Always `"holm"`.
+    pub(crate) correction: &'static str,
+    /// `problem` (each problem's pairs; across problems, the view's pairs) or `report`
+    /// (every pairwise test of the report).
+    pub(crate) scope: crate::settings::HolmFamily,
+    /// Its number of tests.
+    pub(crate) tests: usize,
+}
+
+impl From<crate::analysis::Family> for FamilyModel {
+    fn from(f: crate::analysis::Family) -> Self {
+        FamilyModel {
+            correction: "holm",
+            scope: f.scope,
+            tests: f.tests,
+        }
+    }
 }
 
 /// Who wins on a problem: the optimiser with the lowest median against each other one.
