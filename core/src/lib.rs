@@ -10,6 +10,7 @@ mod downstream;
 mod error;
 mod figure;
 pub mod form;
+pub mod front;
 pub mod limits;
 mod optimizer;
 pub mod prelude;

@@ -4,8 +4,8 @@
 use super::Registry;
 use optbench_optimizers::builtin::{Builtin, Visitor};
 use optbench_problems::bbob::{
-    BbobParams, BbobProblem, ConstrainedProblem, MixintParams, MixintProblem, NoisyParams,
-    NoisyProblem, Suite,
+    BbobParams, BbobProblem, BiobjProblem, BiobjSuite, ConstrainedProblem, MixintParams,
+    MixintProblem, NoisyParams, NoisyProblem, Suite,
 };
 use optbench_problems::functions::{Function, FunctionParams, Instance};
 use optbench_problems::path::{PathParams, PathProblem};
@@ -59,6 +59,24 @@ impl Default for Registry {
             "COCO's bbob-constrained suite, equal to cocoex: function 1-54 (9 objectives x 6 numbers of linear constraints)",
             Vec::<(&str, BbobParams)>::new(),
             ConstrainedProblem::new,
+        );
+        r.add_problem(
+            "bbob-biobj",
+            "COCO's bbob-biobj suite, equal to cocoex: two objectives, function 1-55 (pairs of bbob functions)",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BiobjProblem::new(BiobjSuite::Biobj, p),
+        );
+        r.add_problem(
+            "bbob-biobj-ext",
+            "COCO's bbob-biobj-ext suite, equal to cocoex: two objectives, function 1-92",
+            Vec::<(&str, BbobParams)>::new(),
+            |p| BiobjProblem::new(BiobjSuite::Ext, p),
+        );
+        r.add_problem(
+            "bbob-biobj-mixint",
+            "COCO's bbob-biobj-mixint suite, equal to cocoex: two objectives, 4/5 of the variables integer",
+            Vec::<(&str, MixintParams)>::new(),
+            |p: MixintParams| BiobjProblem::new(BiobjSuite::Mixint, p.0),
         );
         r.add_problem(
             "path",

@@ -34,7 +34,11 @@
 //! - [`ConstrainedProblem`] (`bbob-constrained`, [`constrained`]): nine of the objectives
 //!   with 1 to `6 + 3d` linear constraints (and half as many inactive ones), with COCO's
 //!   initial solution, counting and scoring ([`constrained::scoring`]).
+//!
+//! COCO's two-objective suites bbob-biobj, bbob-biobj-ext and bbob-biobj-mixint are
+//! [`BiobjProblem`]s ([`BiobjSuite`]; `tests/coco_biobj.rs`).
 
+mod biobj;
 mod blocks;
 mod coco_random;
 pub mod constrained;
@@ -54,6 +58,7 @@ mod suite;
 mod transform;
 mod weak_structure;
 
+pub use biobj::{BIOBJ_MAX_INSTANCE, BiobjProblem, BiobjSuite};
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
 pub use coco_random::CocoRandom;
 pub use constrained::{CONSTRAINED_FUNCTIONS, CONSTRAINED_MAX_INSTANCE, ConstrainedProblem};
