@@ -107,6 +107,41 @@ impl Problem for Lattice {
     }
 }
 
+/// Two objectives on [0, 1]: f = (x, 1 - x), every point Pareto-optimal; region ideal
+/// (0, 0), nadir (1, 1), reference 0.5 (the area under the front x + y = 1).
+struct Line {
+    bounds: Bounds,
+}
+
+impl Problem for Line {
+    fn id(&self) -> &str {
+        "line"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        x[0]
+    }
+    fn form(&self) -> Form {
+        Form {
+            objectives: 2,
+            ..Form::single()
+        }
+    }
+    fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
+        out.objectives[0] = x[0];
+        out.objectives[1] = 1.0 - x[0];
+    }
+    fn region(&self) -> Option<optbench_core::Region> {
+        Some(optbench_core::Region {
+            ideal: vec![0.0, 0.0],
+            nadir: vec![1.0, 1.0],
+            reference: Some(0.5),
+        })
+    }
+}
+
 /// Claims integer variables and asks 0.5 in every coordinate: a broken claim.
 struct Liar;
 struct LiarRun;
@@ -168,6 +203,16 @@ fn registry() -> Registry {
             )?,
         })
     });
+    r.add_problem(
+        "line",
+        "two-objective test problem",
+        vec![],
+        |_: NoParams| {
+            Ok::<_, Error>(Line {
+                bounds: Bounds::uniform(1, 0.0, 1.0)?,
+            })
+        },
+    );
     r.add_problem("integers", "integer test problem", vec![], |_: NoParams| {
         Ok::<_, Error>(Lattice {
             bounds: Bounds::uniform(3, 0.0, 5.0)?.with_domains(vec![Domain::Integer; 3])?,
@@ -408,4 +453,45 @@ fn every_optimizer_claiming_constraints_reads_them() {
             "{id}: {gap} against random's {random}"
         );
     }
+}
+
+#[test]
+fn a_two_objective_run_scores_the_hypervolume_gap_of_its_archive() {
+    let dir = tempfile::tempdir().unwrap();
+    let s = run(
+        "repetitions = 2\n[budget]\nevaluations = 300\n[[problems]]\nid = \"line\"\n\
+         [[optimizers]]\nid = \"random\"\n",
+        dir.path(),
+    );
+    for r in &s.records {
+        assert_eq!(r.status, Status::Ok, "{:?}", r.message);
+        let form = r.form.as_ref().unwrap();
+        assert_eq!(form.score, Score::HypervolumeGap);
+        // Every point is on the front: the archive keeps them all.
+        assert_eq!(form.front.len(), 300);
+        // The staircase area under the archive, with respect to (1, 1), by hand.
+        let mut pts: Vec<(f64, f64)> = form.front.iter().map(|p| (p[0], p[1])).collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut hv = 0.0;
+        for (i, &(x, y)) in pts.iter().enumerate() {
+            let next = pts.get(i + 1).map_or(1.0, |p| p.0);
+            hv += (next - x) * (1.0 - y);
+        }
+        let gap = r.best_f.unwrap();
+        assert!(
+            (gap - (0.5 - hv)).abs() < 1e-9,
+            "{gap} against {}",
+            0.5 - hv
+        );
+        // 300 uniform points leave a gap of about 1 / (2 * 301).
+        assert!(gap > 0.0 && gap < 0.01, "{gap}");
+    }
+    // An optimiser of one objective is refused on it.
+    let e = experiment(
+        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"line\"\n[[optimizers]]\nid = \"de\"\n",
+        dir.path(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("which has 2 objectives"), "{e}");
 }

@@ -163,19 +163,8 @@ fn drive_into(
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
     let dim = bounds.dim();
-    let mut full = FullEvaluator::new(problem, seed);
-    if let Some(objectives) = full.as_ref().map(|f| f.evaluations().form().objectives)
-        && objectives > 1
-    {
-        return Err(RunError::Start(optbench_core::Error::Plugin(
-            format!(
-                "problem `{}` has {objectives} objectives: the runner scores one objective \
-                 (with constraints or noise) for now",
-                problem.id()
-            )
-            .into(),
-        )));
-    }
+    let mut full = FullEvaluator::new(problem, seed)
+        .map_err(|m| RunError::Start(optbench_core::Error::Plugin(m.into())))?;
     // An optimiser that claims integer or categorical variables asks admissible values.
     let check_domains = !bounds.is_continuous() && {
         let c = optimizer.capabilities();

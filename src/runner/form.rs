@@ -9,9 +9,15 @@
 //!   `+inf` for an infeasible one, so `best_f` is the best feasible value and a run that
 //!   found no feasible point has none. Constraint evaluations are counted apart: each
 //!   evaluated point's constraints are evaluated with its objectives.
-//! - Two or more objectives: not scored here yet; the pairing is refused before any run
-//!   ([`crate::experiment`]).
+//! - Two objectives: the score after each evaluation is COCO's hypervolume indicator of
+//!   every non-dominated point evaluated so far ([`Indicator`], bit for bit cocoex's
+//!   logger): the reference minus the normalised hypervolume (plus the distance to the
+//!   region of interest before a point reaches it), negative once the reference is
+//!   beaten; `best_f` is its final value, and the record keeps the final archive. A
+//!   problem of two objectives gives its region ([`Problem::region`]: ideal and nadir);
+//!   more than two objectives are not scored.
 
+use optbench_core::front::Indicator;
 use optbench_core::{Batch, Evaluation, Evaluations, Form, Noise, Problem};
 use optbench_store::record::{FORM_SCHEMA, FormRecord, Score};
 
@@ -22,6 +28,8 @@ pub(crate) struct FullEvaluator {
     point: Evaluation,
     evaluations: Evaluations,
     scores: Vec<f64>,
+    /// The archive and indicator of a two-objective run.
+    indicator: Option<Indicator>,
     record: FormRecord,
 }
 
@@ -37,13 +45,40 @@ pub(crate) fn noise_seed(seed: u64) -> u64 {
 }
 
 impl FullEvaluator {
-    /// The evaluator of a run on `problem` from `seed`; `None` for a problem of one
+    /// The evaluator of a run on `problem` from `seed`; `Ok(None)` for a problem of one
     /// noise-free objective without constraints (the scalar path).
-    pub(crate) fn new(problem: &dyn Problem, seed: u64) -> Option<Self> {
+    ///
+    /// # Errors
+    /// A problem of more than two objectives, or of two without a region of interest:
+    /// it cannot be scored (the message says why).
+    pub(crate) fn new(problem: &dyn Problem, seed: u64) -> Result<Option<Self>, String> {
         let form = problem.form();
         if form.is_single() {
-            return None;
+            return Ok(None);
         }
+        let indicator = match form.objectives {
+            1 => None,
+            2 => Some(
+                problem
+                    .region()
+                    .as_ref()
+                    .and_then(Indicator::for_region)
+                    .ok_or_else(|| {
+                        format!(
+                            "problem `{}` has two objectives and no region of interest (ideal \
+                             and nadir points, `Problem::region`): its hypervolume cannot be \
+                             scored",
+                            problem.id()
+                        )
+                    })?,
+            ),
+            m => {
+                return Err(format!(
+                    "problem `{}` has {m} objectives: the runner scores one or two",
+                    problem.id()
+                ));
+            }
+        };
         let score = if form.objectives > 1 {
             Score::HypervolumeGap
         } else if form.constraints > 0 {
@@ -51,18 +86,19 @@ impl FullEvaluator {
         } else {
             Score::NoiseFree
         };
-        Some(FullEvaluator {
+        Ok(Some(FullEvaluator {
             form,
             noise: problem.noise(noise_seed(seed)),
             point: Evaluation::for_form(&form),
             evaluations: Evaluations::new(form),
             scores: Vec::new(),
+            indicator,
             record: FormRecord {
                 schema: FORM_SCHEMA,
                 score,
                 ..FormRecord::default()
             },
-        })
+        }))
     }
 
     /// Evaluates the first `n` points of `batch`: the values the optimiser sees into
@@ -92,7 +128,14 @@ impl FullEvaluator {
             } else {
                 seen
             };
-            let score = if self.form.constraints > 0 {
+            let score = if let Some(ind) = self.indicator.as_mut() {
+                let o = if self.form.noisy {
+                    &self.point.noise_free
+                } else {
+                    &self.point.objectives
+                };
+                ind.add([o[0], o[1]])
+            } else if self.form.constraints > 0 {
                 let violation = self.point.violation();
                 self.record.constraint_evaluations += 1;
                 let least = self.record.least_violation.get_or_insert(f64::INFINITY);
@@ -151,8 +194,11 @@ impl FullEvaluator {
         &self.evaluations
     }
 
-    /// What the record keeps of the run.
-    pub(crate) fn into_record(self) -> FormRecord {
+    /// What the record keeps of the run (with two objectives, the final archive).
+    pub(crate) fn into_record(mut self) -> FormRecord {
+        if let Some(ind) = &self.indicator {
+            self.record.front = ind.front().map(|p| p.objectives.to_vec()).collect();
+        }
         self.record
     }
 }
