@@ -249,6 +249,8 @@ pub fn refuted(
     records: &[RunRecord],
     threads: Option<usize>,
 ) -> Result<Vec<Refuted>> {
+    // A two-objective run's `best_f` is its archive's indicator, which no single point
+    // gives: it is not re-evaluated (its trace and front are the record's own).
     let runs: Vec<(&BuiltProblem, &RunRecord)> = problems
         .iter()
         .flat_map(|p| {
@@ -256,6 +258,11 @@ pub fn refuted(
                 .into_values()
                 .flatten()
                 .map(move |r| (p, r))
+        })
+        .filter(|(_, r)| {
+            r.form
+                .as_ref()
+                .is_none_or(|f| f.score != optbench_store::record::Score::HypervolumeGap)
         })
         .collect();
     let wrong = pool(threads)?.install(|| {
