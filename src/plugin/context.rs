@@ -1,5 +1,6 @@
 //! What an external plugin needs to know of the run it serves, beyond what the traits
-//! pass: the run's name, its budget, its log file and its wall-clock deadline.
+//! pass: the run's name, its budget, its log file, its wall-clock deadline and its
+//! problem's form.
 //!
 //! The runner sets it around each run on the run's thread ([`scope`]); the optimiser and
 //! problem traits stay as they are for every other plugin. Outside a run (a library user
@@ -23,6 +24,9 @@ pub struct RunContext {
     pub iterations: Option<u64>,
     /// When the run must have ended.
     pub deadline: Option<Deadline>,
+    /// The form of the run's problem (objectives, constraints, noise), which an external
+    /// optimiser's `start` carries when it is not one noise-free objective.
+    pub form: optbench_core::Form,
     /// What the run's record keeps of its external optimiser so far (identity, then
     /// configuration and library seed, then notes), set by the plugin as the run goes, so
     /// that a failed run keeps it too.

@@ -2,6 +2,7 @@
 //! replies read into these types (unknown fields ignored).
 
 use super::fault::Fault;
+use optbench_core::{Domain, Form};
 use serde::Deserialize;
 use serde::de::DeserializeOwned;
 use serde_json::{Map, Value, json};
@@ -56,6 +57,74 @@ pub struct Capabilities {
     /// bad values are refused before any run.
     #[serde(default)]
     pub check: bool,
+    /// An optimiser: it asks integral values of integer variables.
+    #[serde(default)]
+    pub integer: bool,
+    /// An optimiser: it asks valid codes of categorical variables, as unordered labels.
+    #[serde(default)]
+    pub categorical: bool,
+    /// An optimiser: it reads constraint values in `tell`.
+    #[serde(default)]
+    pub constraints: bool,
+    /// An optimiser: the largest number of objectives it optimises (absent: 1).
+    #[serde(default)]
+    pub objectives: Option<usize>,
+    /// An optimiser: it is meant for noisy values.
+    #[serde(default)]
+    pub noise: bool,
+}
+
+impl Capabilities {
+    /// What an optimiser plugin says it serves beyond one continuous, noise-free
+    /// objective (none of it when it says nothing, as before these fields existed).
+    pub fn serves(&self) -> optbench_core::Capabilities {
+        optbench_core::Capabilities {
+            integer: self.integer,
+            categorical: self.categorical,
+            constraints: self.constraints,
+            objectives: self.objectives.unwrap_or(1).max(1),
+            noise: self.noise,
+        }
+    }
+}
+
+/// A problem's form on the wire (`start.form`, `defined.form`): `objectives` (default
+/// 1), `constraints` (default 0), `noisy` (default false).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FormWire {
+    /// The number of objectives, at least 1.
+    #[serde(default = "one")]
+    pub objectives: usize,
+    /// The number of inequality constraints `g(x) <= 0`.
+    #[serde(default)]
+    pub constraints: usize,
+    /// Whether a point's values are noisy.
+    #[serde(default)]
+    pub noisy: bool,
+}
+
+fn one() -> usize {
+    1
+}
+
+impl From<FormWire> for Form {
+    fn from(f: FormWire) -> Form {
+        Form {
+            objectives: f.objectives,
+            constraints: f.constraints,
+            noisy: f.noisy,
+        }
+    }
+}
+
+/// `form` as the host sends it in `start`.
+pub fn form(form: &Form) -> Value {
+    json!({
+        "objectives": form.objectives,
+        "constraints": form.constraints,
+        "noisy": form.noisy,
+    })
 }
 
 /// `started`.
@@ -200,6 +269,13 @@ pub struct Defined {
     /// The names of its quality measures.
     #[serde(default)]
     pub quality: Vec<String>,
+    /// Each variable's domain (`"continuous"`, `"integer"`, `{"categorical":[labels]}`);
+    /// absent: every variable continuous.
+    #[serde(default)]
+    pub domains: Option<Vec<Domain>>,
+    /// Its form (absent: one objective, no constraint, noise-free).
+    #[serde(default)]
+    pub form: Option<FormWire>,
 }
 
 /// `values`, read by [`values`].
@@ -217,6 +293,127 @@ pub struct Values {
     /// Quality measures per point, when asked for.
     #[serde(default)]
     pub quality: Option<Vec<BTreeMap<String, Option<f64>>>>,
+}
+
+/// The vectors of a `values` reply of a problem of another form, read by [`rows`]:
+/// `objectives` (m >= 2), `constraints` (k >= 1), `noise_free` (noisy), each row after
+/// row, in plain lists or packed (`packed_objectives`, ...).
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct Vectors {
+    #[serde(default)]
+    objectives: Option<Vec<Value>>,
+    #[serde(default)]
+    packed_objectives: Option<String>,
+    #[serde(default)]
+    constraints: Option<Vec<Value>>,
+    #[serde(default)]
+    packed_constraints: Option<String>,
+    #[serde(default)]
+    noise_free: Option<Vec<Value>>,
+    #[serde(default)]
+    packed_noise_free: Option<String>,
+}
+
+/// One of the vectors of [`Vectors`], flat: `n` rows of `width` numbers (NaN for
+/// `null`), from its plain or its packed field; `None` when neither is given. A row of
+/// width 1 may be a number in place of a one-element list (`noise_free` of one
+/// objective).
+///
+/// # Errors
+/// Both fields, a row of another width, or another number of rows, naming the field.
+fn flat(
+    phase: &str,
+    name: &str,
+    plain: Option<Vec<Value>>,
+    packed: Option<String>,
+    n: usize,
+    width: usize,
+) -> Result<Option<Vec<f64>>, Fault> {
+    let fault = |m: String| Fault::protocol(phase, m);
+    let out = match (plain, packed) {
+        (Some(_), Some(_)) => return Err(fault(format!("both `{name}` and `packed_{name}`"))),
+        (None, None) => return Ok(None),
+        (None, Some(text)) => unpack(&text).map_err(|e| fault(format!("packed_{name}: {e}")))?,
+        (Some(rows), None) => {
+            if rows.len() != n {
+                return Err(fault(format!("`{name}` has {} rows for {n} points", rows.len())));
+            }
+            let mut out = Vec::with_capacity(n * width);
+            for (i, row) in rows.iter().enumerate() {
+                let cells = match row {
+                    Value::Array(cells) => cells.as_slice(),
+                    one if width == 1 => std::slice::from_ref(one),
+                    _ => return Err(fault(format!("`{name}` row {i} is not a list"))),
+                };
+                if cells.len() != width {
+                    return Err(fault(format!(
+                        "`{name}` row {i} has {} numbers, the problem's form {width}",
+                        cells.len()
+                    )));
+                }
+                for c in cells {
+                    out.push(match c {
+                        Value::Null => f64::NAN,
+                        v => v.as_f64().ok_or_else(|| {
+                            fault(format!("`{name}` row {i}: {v} is not a number or null"))
+                        })?,
+                    });
+                }
+            }
+            out
+        }
+    };
+    if out.len() != n * width {
+        return Err(fault(format!(
+            "packed_{name} holds {} numbers, {n} points x {width} are {}",
+            out.len(),
+            n * width
+        )));
+    }
+    Ok(Some(out))
+}
+
+/// The rows of a `values` reply for `n` points of `form`, flat, each `None` when absent:
+/// objectives (rows of m, for m >= 2), constraints (rows of k), noise-free objectives
+/// (rows of m).
+pub type Rows = (Option<Vec<f64>>, Option<Vec<f64>>, Option<Vec<f64>>);
+
+/// Reads the vectors of a `values` reply of `phase` for `n` points of `form`; a vector
+/// the form needs and the reply lacks is a fault, one it does not need is ignored.
+///
+/// # Errors
+/// A malformed or missing vector, as a protocol fault naming it.
+pub fn rows(phase: &str, reply: &Value, n: usize, form: &Form) -> Result<Rows, Fault> {
+    let v: Vectors = read(phase, reply.clone())?;
+    let (m, k) = (form.objectives, form.constraints);
+    let objectives = if m > 1 {
+        flat(phase, "objectives", v.objectives, v.packed_objectives, n, m)?
+    } else {
+        None
+    };
+    let constraints = if k > 0 {
+        flat(phase, "constraints", v.constraints, v.packed_constraints, n, k)?
+    } else {
+        None
+    };
+    let noise_free = if form.noisy {
+        flat(phase, "noise_free", v.noise_free, v.packed_noise_free, n, m)?
+    } else {
+        None
+    };
+    for (name, needed, got) in [
+        ("objectives", m > 1, objectives.is_some()),
+        ("constraints", k > 0, constraints.is_some()),
+        ("noise_free", form.noisy, noise_free.is_some()),
+    ] {
+        if needed && !got {
+            return Err(Fault::protocol(
+                phase,
+                format!("no `{name}`, which the problem's form needs"),
+            ));
+        }
+    }
+    Ok((objectives, constraints, noise_free))
 }
 
 /// Reads a `values` reply of `phase`: `values`, or `packed` in its place.
@@ -280,6 +477,19 @@ pub fn check_version(hello: &Hello) -> Result<(), Fault> {
                 hello.protocol
             ),
         ))
+    }
+}
+
+/// Puts rows of `width` numbers (`flat`, row after row) into `message` as `name` (lists
+/// of numbers or `null`), or as `packed_<name>` when `packed`.
+pub fn put_rows(message: &mut Value, name: &str, flat: &[f64], width: usize, packed: bool) {
+    if packed {
+        message[format!("packed_{name}")] = json!(pack(flat.iter().copied()));
+    } else {
+        message[name] = flat
+            .chunks_exact(width)
+            .map(|row| row.iter().map(|v| wire_value(*v)).collect::<Value>())
+            .collect();
     }
 }
 

@@ -6,7 +6,7 @@ use super::message::{self, Points, Started, wire_value};
 use super::{Plugin, Process};
 use optbench_core::limits::RunLimits;
 use optbench_core::rand::{Rng as _, RngCore as _};
-use optbench_core::{Batch, Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::{Batch, Bounds, Capabilities, Evaluations, Optimizer, Result, Rng, Search};
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::sync::Arc;
@@ -31,6 +31,13 @@ impl Optimizer for ExternalOptimizer {
         &self.plugin.id
     }
 
+    /// What the plugin's `hello` says it serves (`capabilities.integer`, `categorical`,
+    /// `constraints`, `objectives`, `noise`); nothing beyond one continuous objective
+    /// when it says nothing.
+    fn capabilities(&self) -> Capabilities {
+        self.plugin.hello.capabilities.serves()
+    }
+
     /// # Panics
     /// When the plugin fails to start (the framework calls [`Optimizer::try_start`],
     /// which returns the failure instead).
@@ -42,7 +49,10 @@ impl Optimizer for ExternalOptimizer {
     }
 
     /// Draws the run's plugin seed (`rng.next_u64()`), then `x0` (one uniform draw per
-    /// coordinate, [`Bounds::from_unit`]), takes a process and sends `start`.
+    /// coordinate, [`Bounds::from_unit`]), takes a process and sends `start`; `start`
+    /// carries the variables' `domains` when one is not continuous and the problem's
+    /// `form` (from the run's context) when it is not one noise-free objective, so a
+    /// plugin on a continuous single-objective problem sees what it always saw.
     fn try_start(&self, bounds: &Bounds, rng: &mut Rng, _: &RunLimits) -> Result<Box<dyn Search>> {
         let mut ctx = context::current();
         // The plugin's own run deadline, if it is sooner than the run's.
@@ -58,7 +68,7 @@ impl Optimizer for ExternalOptimizer {
         let identity = self.plugin.identity();
         context::amend(|c| c.plugin = Some(json!({"identity": identity})));
         let mut process = self.plugin.take(ctx.log.clone())?;
-        let request = json!({
+        let mut request = json!({
             "type": "start",
             "run": ctx.run,
             "dim": bounds.dim(),
@@ -70,6 +80,12 @@ impl Optimizer for ExternalOptimizer {
             "budget": {"evaluations": ctx.evaluations, "iterations": ctx.iterations},
             "params": self.params,
         });
+        if !bounds.is_continuous() {
+            request["domains"] = json!(bounds.domains());
+        }
+        if !ctx.form.is_single() {
+            request["form"] = message::form(&ctx.form);
+        }
         let wait = self.plugin.wait(ctx.deadline);
         let reply = process.request("start", &request, "started", wait)?;
         let started: Started = message::read("start", reply).map_err(|f| process.fail(f))?;
@@ -177,6 +193,28 @@ impl ExternalSearch {
     fn remaining(&self) -> Option<u64> {
         self.budget.map(|b| b.saturating_sub(self.told))
     }
+
+    /// Sends `request` (a `tell` with its ids) with `values`; with `tell_ask`, the tell
+    /// also asks for the next generation (unless the budget is spent), which the next
+    /// [`Search::try_ask`] takes; a generation the run never asks for is dropped unseen,
+    /// as the points of a budget cut are.
+    fn send_tell(&mut self, mut request: Value, values: &[f64]) -> Result<()> {
+        self.told += values.len() as u64;
+        if self.plugin.packed() {
+            request["packed_values"] = json!(message::pack(values.iter().copied()));
+        } else {
+            request["values"] = values.iter().map(|v| wire_value(*v)).collect();
+        }
+        let remaining = self.remaining();
+        if self.plugin.tell_ask() && remaining != Some(0) {
+            request["ask"] = json!({"remaining": remaining});
+            let reply = self.request("tell", &request, "points")?;
+            self.next = Some(self.points("tell", reply)?);
+        } else {
+            self.request("tell", &request, "ok")?;
+        }
+        Ok(())
+    }
 }
 
 impl Search for ExternalSearch {
@@ -208,26 +246,35 @@ impl Search for ExternalSearch {
         Ok(())
     }
 
-    /// With `tell_ask`, the tell also asks for the next generation (unless the budget is
-    /// spent), which the next [`Search::try_ask`] takes; a generation the run never asks
-    /// for is dropped unseen, as the points of a budget cut are.
+    /// `tell` with the values (see `send_tell` for `tell_ask`).
     fn try_tell(&mut self, _: &Batch, values: &[f64], _: &mut Rng) -> Result<()> {
-        self.told += values.len() as u64;
+        let request = json!({"type": "tell", "ids": self.ids});
+        self.send_tell(request, values)
+    }
+
+    /// `tell` with every value: `values` (the first objectives, as a plugin of one
+    /// objective reads them) and the rows of `objectives` (two or more) and
+    /// `constraints`, packed when `packed` is taken.
+    fn tell_evaluations(
+        &mut self,
+        _: &Batch,
+        evaluations: &Evaluations,
+        _: &mut Rng,
+    ) -> Result<()> {
+        let n = evaluations.len();
+        let form = *evaluations.form();
         let mut request = json!({"type": "tell", "ids": self.ids});
-        if self.plugin.packed() {
-            request["packed_values"] = json!(message::pack(values.iter().copied()));
-        } else {
-            request["values"] = values.iter().map(|v| wire_value(*v)).collect();
+        let packed = self.plugin.packed();
+        if form.objectives > 1 {
+            let flat: Vec<f64> = (0..n).flat_map(|i| evaluations.objectives(i).to_vec()).collect();
+            message::put_rows(&mut request, "objectives", &flat, form.objectives, packed);
         }
-        let remaining = self.remaining();
-        if self.plugin.tell_ask() && remaining != Some(0) {
-            request["ask"] = json!({"remaining": remaining});
-            let reply = self.request("tell", &request, "points")?;
-            self.next = Some(self.points("tell", reply)?);
-        } else {
-            self.request("tell", &request, "ok")?;
+        if form.constraints > 0 {
+            let flat: Vec<f64> = (0..n).flat_map(|i| evaluations.constraints(i).to_vec()).collect();
+            message::put_rows(&mut request, "constraints", &flat, form.constraints, packed);
         }
-        Ok(())
+        let first: Vec<f64> = (0..n).map(|i| evaluations.objectives(i)[0]).collect();
+        self.send_tell(request, &first)
     }
 
     /// Sends `stop`. A run that got here (its budget spent, its iteration limit reached

@@ -2,9 +2,9 @@
 
 use super::context;
 use super::fault::{Failure, Fault};
-use super::message::{self, Defined, Values};
+use super::message::{self, Defined, Rows, Values};
 use super::{Plugin, Process};
-use optbench_core::{Batch, Bounds, Measure, Problem};
+use optbench_core::{Batch, Bounds, Evaluation, Form, Measure, Noise, Problem};
 use serde_json::{Value, json};
 use std::sync::{Arc, Mutex};
 
@@ -17,6 +17,7 @@ pub struct ExternalProblem {
     params: Value,
     defined: Defined,
     bounds: Bounds,
+    form: Form,
     idle: Mutex<Vec<Process>>,
 }
 
@@ -36,13 +37,23 @@ impl ExternalProblem {
                 defined.upper.len()
             ));
         }
-        let bounds = Bounds::new(defined.lower.clone(), defined.upper.clone())
+        let mut bounds = Bounds::new(defined.lower.clone(), defined.upper.clone())
             .map_err(|e| format!("the plugin's bounds: {e}"))?;
+        if let Some(domains) = &defined.domains {
+            bounds = bounds
+                .with_domains(domains.clone())
+                .map_err(|e| format!("the plugin's domains: {e}"))?;
+        }
+        let form: Form = defined.form.map(Form::from).unwrap_or_default();
+        if form.objectives == 0 {
+            return Err("the plugin's form: objectives = 0; a problem has at least 1".into());
+        }
         Ok(ExternalProblem {
             plugin,
             params,
             defined,
             bounds,
+            form,
             idle: Mutex::new(vec![process]),
         })
     }
@@ -67,22 +78,33 @@ impl ExternalProblem {
         }
         let mut p = self.plugin.take(log)?;
         let d = define(&self.plugin, &mut p, &self.params)?;
-        if (d.dim, &d.lower, &d.upper)
-            != (self.defined.dim, &self.defined.lower, &self.defined.upper)
+        let first = &self.defined;
+        if (d.dim, &d.lower, &d.upper, &d.domains, d.form)
+            != (first.dim, &first.lower, &first.upper, &first.domains, first.form)
         {
             return Err(p.fail(Fault::protocol(
                 "define",
-                "a second process defined other bounds than the first",
+                "a second process defined other bounds, domains or form than the first",
             )));
         }
         Ok(p)
     }
 
     /// Evaluates `points` (quality measures too when `quality`), checking the reply's
-    /// shape.
-    fn evaluate_points(&self, points: &[&[f64]], quality: bool) -> Result<Values, Failure> {
+    /// shape: its values and, for a problem of another form, its rows ([`Rows`]). A
+    /// noisy problem's request carries `noise_seed`, from which the plugin draws the
+    /// batch's noise.
+    fn evaluate_points(
+        &self,
+        points: &[&[f64]],
+        quality: bool,
+        noise_seed: u64,
+    ) -> Result<(Values, Rows), Failure> {
         let mut p = self.take()?;
         let mut request = json!({"type": "evaluate", "quality": quality});
+        if self.form.noisy {
+            request["noise_seed"] = json!(noise_seed);
+        }
         if self.plugin.packed() {
             let flat = points.iter().flat_map(|x| x.iter().copied());
             request["packed_points"] = json!(message::pack(flat));
@@ -91,6 +113,11 @@ impl ExternalProblem {
         }
         let wait = self.plugin.wait(context::current().deadline);
         let reply = p.request("evaluate", &request, "values", wait)?;
+        let rows = if self.form.is_single() {
+            (None, None, None)
+        } else {
+            message::rows("evaluate", &reply, points.len(), &self.form).map_err(|f| p.fail(f))?
+        };
         let values = message::values("evaluate", reply).map_err(|f| p.fail(f))?;
         if values.values.len() != points.len() {
             let m = format!("{} values for {} points", values.values.len(), points.len());
@@ -109,8 +136,63 @@ impl ExternalProblem {
             let m = "no quality measure per point, although asked";
             return Err(p.fail(Fault::protocol("evaluate", m)));
         }
+        if let Some(objectives) = &rows.0 {
+            let m = self.form.objectives;
+            let differs = values.values.iter().enumerate().find(|(i, v)| {
+                let first = objectives[i * m];
+                v.map_or(first.is_finite(), |v| v.to_bits() != first.to_bits())
+            });
+            if let Some((i, _)) = differs {
+                let m = format!("point {i}: `values` is not the first of its `objectives`");
+                return Err(p.fail(Fault::protocol("evaluate", m)));
+            }
+        }
         self.idle.lock().unwrap_or_else(|e| e.into_inner()).push(p);
-        Ok(values)
+        Ok((values, rows))
+    }
+}
+
+impl ExternalProblem {
+    /// The scalar values of `points` into `out` (noise-free ones for a noisy problem,
+    /// with the noise of seed 0); how many failed.
+    fn scalar(&self, points: &[&[f64]], out: &mut [f64]) -> Result<u64, Failure> {
+        let (values, (_, _, noise_free)) = self.evaluate_points(points, false, 0)?;
+        match noise_free {
+            Some(n) => {
+                let m = self.form.objectives;
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = n[i * m];
+                }
+            }
+            None => {
+                for (o, v) in out.iter_mut().zip(&values.values) {
+                    *o = v.unwrap_or(f64::NAN);
+                }
+            }
+        }
+        let mut failed = values.failed.clone();
+        failed.sort_unstable();
+        failed.dedup();
+        for &i in &failed {
+            out[i] = f64::NAN;
+        }
+        Ok(failed.len() as u64)
+    }
+}
+
+/// A noisy external problem's noise state for one run: the seeds of its evaluations'
+/// noise, a SplitMix64 stream from the run's noise seed, so a run's noise is its own in
+/// whichever process evaluates it.
+struct NoiseSeeds(u64);
+
+impl NoiseSeeds {
+    /// The next seed.
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
     }
 }
 
@@ -131,12 +213,15 @@ impl Problem for ExternalProblem {
         &self.bounds
     }
 
+    /// The value at `x` (for a noisy problem its noise-free value, as
+    /// [`Problem::evaluate_full`] documents).
+    ///
     /// # Panics
     /// When the plugin fails (the framework calls [`Problem::try_evaluate_batch`]).
     fn evaluate(&self, x: &[f64]) -> f64 {
-        match self.evaluate_points(&[x], false) {
-            Ok(v) if v.failed.is_empty() => v.values[0].unwrap_or(f64::NAN),
-            Ok(_) => f64::NAN,
+        let mut out = [f64::NAN];
+        match self.scalar(&[x], &mut out) {
+            Ok(_) => out[0],
             Err(e) => panic!("{e}"),
         }
     }
@@ -151,17 +236,58 @@ impl Problem for ExternalProblem {
 
     fn try_evaluate_batch(&self, xs: &Batch, out: &mut [f64]) -> optbench_core::Result<u64> {
         let points: Vec<&[f64]> = xs.rows().take(out.len()).collect();
-        let values = self.evaluate_points(&points, false)?;
-        for (o, v) in out.iter_mut().zip(&values.values) {
-            *o = v.unwrap_or(f64::NAN);
+        Ok(self.scalar(&points, out)?)
+    }
+
+    fn form(&self) -> Form {
+        self.form
+    }
+
+    /// # Panics
+    /// As [`ExternalProblem::evaluate`].
+    fn evaluate_full(&self, x: &[f64], noise: &mut Noise, out: &mut Evaluation) {
+        if let Err(e) = self.try_evaluate_full(x, noise, out) {
+            panic!("{e}");
         }
-        let mut failed = values.failed.clone();
-        failed.sort_unstable();
-        failed.dedup();
-        for &i in &failed {
-            out[i] = f64::NAN;
+    }
+
+    /// One `evaluate` of `x` with every value; a noisy problem's request carries the
+    /// next `noise_seed` of the run's noise state ([`Problem::noise`]).
+    fn try_evaluate_full(
+        &self,
+        x: &[f64],
+        noise: &mut Noise,
+        out: &mut Evaluation,
+    ) -> optbench_core::Result<bool> {
+        let noise_seed = noise.get_mut::<NoiseSeeds>().map_or(0, NoiseSeeds::next);
+        let (values, (objectives, constraints, noise_free)) =
+            self.evaluate_points(&[x], false, noise_seed)?;
+        let failed = !values.failed.is_empty();
+        match objectives {
+            Some(o) => out.objectives.copy_from_slice(&o),
+            None => out.objectives[0] = values.values[0].unwrap_or(f64::NAN),
         }
-        Ok(failed.len() as u64)
+        if let Some(c) = constraints {
+            out.constraints.copy_from_slice(&c);
+        }
+        if let Some(n) = noise_free {
+            out.noise_free.copy_from_slice(&n);
+        }
+        if failed {
+            out.objectives.fill(f64::NAN);
+            out.constraints.fill(f64::NAN);
+            out.noise_free.fill(f64::NAN);
+        }
+        Ok(failed)
+    }
+
+    /// For a noisy problem, the seeds of each evaluation's noise, drawn from `seed`.
+    fn noise(&self, seed: u64) -> Noise {
+        if self.form.noisy {
+            Noise::new(NoiseSeeds(seed))
+        } else {
+            Noise::none()
+        }
     }
 
     fn optimum(&self) -> Option<f64> {
@@ -178,8 +304,8 @@ impl Problem for ExternalProblem {
         if self.defined.quality.is_empty() {
             return Vec::new();
         }
-        let values = match self.evaluate_points(&[x], true) {
-            Ok(v) => v,
+        let values = match self.evaluate_points(&[x], true, 0) {
+            Ok(v) => v.0,
             Err(e) => panic!("{e}"),
         };
         let measures = values.quality.unwrap_or_default().swap_remove(0);

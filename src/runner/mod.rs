@@ -502,6 +502,7 @@ fn execute(
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
         deadline: max_seconds.and_then(|s| Deadline::after(started, s)),
+        form: problem.form(),
         plugin: None,
     };
     // What the run did, kept even when it failed, and what its plugin said of itself.
