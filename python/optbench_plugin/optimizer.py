@@ -16,6 +16,7 @@ from .session import (
     is_real,
     resolve_params,
 )
+from .typed import CONTINUOUS, INTEGER, check_domains, check_form, check_serves
 from .util import seed_everything
 
 
@@ -39,6 +40,16 @@ class Optimizer:
 
     An instance is reused: after ``stop`` the next ``start`` must reset every
     piece of state, so that a reused process gives the points of a fresh one.
+
+    Beyond one continuous objective: declare what the optimiser serves in
+    ``serves`` (``{"integer": True, "constraints": True, "objectives": 2, ...}``,
+    sent in ``hello.capabilities``; optbench refuses a problem that needs more).
+    Before each ``start`` the base class sets ``self.domains`` (one domain per
+    variable: ``"continuous"``, ``"integer"`` or ``{"categorical": [labels]}``)
+    and ``self.form`` (``{"objectives": m, "constraints": k, "noisy": bool}``);
+    points must then be integral in every integer or categorical variable the
+    optimiser serves. Override ``tell_evaluations`` to read objective vectors
+    and constraint values.
     """
 
     role = "optimizer"
@@ -47,6 +58,13 @@ class Optimizer:
     params = {}
     reusable = True
     """Whether ``start`` may come again after ``stop`` (``capabilities.reusable``)."""
+    serves = {}
+    """What it serves beyond one continuous, noise-free objective: ``integer``,
+    ``categorical``, ``constraints``, ``noise`` (bools), ``objectives`` (an int)."""
+    domains = None
+    """The variables' domains of the current run (set before ``start``)."""
+    form = None
+    """The problem's form of the current run (set before ``start``)."""
     library_seed = None
     library_seed_at = None
     """Where the library's seed sits in the configuration ``start`` returns (a list of
@@ -90,6 +108,17 @@ class Optimizer:
         failed (its value is ``inf`` too).
         """
 
+    def tell_evaluations(self, points, objectives, constraints, failed):
+        """Learn every value of the last generation, for a problem of more than one
+        objective or with constraints (if ``serves`` says so).
+
+        ``objectives`` has one list of ``m`` floats per point, ``constraints`` one list
+        of ``k`` floats (``g <= 0`` is feasible); ``float('inf')`` stands for ``null``
+        (no finite value: rank it worst, an infinite constraint value as infeasible).
+        The default tells the first objectives to ``tell``.
+        """
+        self.tell(points, [o[0] for o in objectives], failed)
+
     def stop(self, reason):
         """End the run (``reason``: budget, iterations, optimizer, cancelled)."""
 
@@ -128,6 +157,7 @@ class OptimizerSession(Session):
         self.next_id = 0
         self.outstanding_ids = []
         self.outstanding_points = []
+        self.integral = []
 
     def check(self, message):
         """Reply ``checked`` if the parameters are valid (the plugin's ``check``), else an
@@ -158,8 +188,17 @@ class OptimizerSession(Session):
             raise PluginError("start: field 'params' must be an object, got %r" % (given,))
         params = resolve_params(self.plugin.params, given)
 
+        domains = check_domains(message.get("domains"), dim, lower, upper, "start")
+        form = check_form(message.get("form"), "start")
         if self.active:  # a start without a stop: end the old run first
             self._end("cancelled")
+        served = check_serves(self.plugin.serves)
+        self.integral = [
+            j
+            for j, d in enumerate(domains)
+            if d != CONTINUOUS and served.get("integer" if d == INTEGER else "categorical")
+        ]
+        self.plugin.domains, self.plugin.form = domains, form
         self.box = (dim, lower, upper)
         self.next_id = 0
         self.outstanding_ids, self.outstanding_points = [], []
@@ -213,6 +252,19 @@ class OptimizerSession(Session):
         return {"type": "points", "ids": ids, "points": points}
 
     def _checked(self, generation):
+        """The points as lists of ``dim`` finite floats in the box, integral in the
+        integer and categorical variables the plugin serves, or PluginError."""
+        points = self._in_box(generation)
+        for i, p in enumerate(points):
+            for j in self.integral:
+                if p[j] != math.floor(p[j]):
+                    raise PluginError(
+                        "ask: point %d coordinate %d = %r is not integral (variable %d is %s)"
+                        % (i, j, p[j], j, "integer" if self.plugin.domains[j] == INTEGER else "categorical")
+                    )
+        return points
+
+    def _in_box(self, generation):
         """The points as lists of ``dim`` finite floats in the box, or PluginError."""
         dim, lower, upper = self.box
         # The common case, lists of plain floats inside the box, checked at C speed;
@@ -270,12 +322,57 @@ class OptimizerSession(Session):
             raise PluginError("tell: 'failed' %r is not a list of the told ids" % (failed_ids,))
         failed_set = set(failed_ids)
         failed = [i in failed_set for i in ids]
+        rows = self._rows(message, len(ids))
         points = self.outstanding_points
         self.outstanding_ids, self.outstanding_points = [], []
-        call_hook("tell", self.plugin.tell, points, values, failed)
+        if rows is None:
+            call_hook("tell", self.plugin.tell, points, values, failed)
+        else:
+            objectives, constraints = rows
+            if objectives is None:
+                objectives = [[v] for v in values]
+            call_hook("tell", self.plugin.tell_evaluations, points, objectives, constraints, failed)
         if ask is not None:
             return self._generation(ask.get("remaining"), "tell: ask")
         return {"type": "ok"}
+
+    def _rows(self, message, n):
+        """The objective rows (None when the form has one objective) and constraint rows
+        of a ``tell`` of ``n`` ids, or None when it carries neither (a one-objective
+        tell)."""
+        form = self.plugin.form or {}
+        m, k = form.get("objectives", 1), form.get("constraints", 0)
+        has = [name for name in ("objectives", "constraints") if name in message or "packed_" + name in message]
+        if not has:
+            return None
+        objectives = self._matrix(message, "objectives", n, m) if m > 1 else None
+        constraints = self._matrix(message, "constraints", n, k) if k > 0 else [[] for _ in range(n)]
+        return objectives, constraints
+
+    def _matrix(self, message, name, n, width):
+        """``n`` rows of ``width`` floats (``inf`` for ``null``) of field ``name`` or
+        ``packed_<name>``."""
+        what = "tell: " + name
+        if "packed_" + name in message and "packed" in self.taken:
+            flat = self.unpack(message, "packed_" + name, "tell: packed_" + name)
+            if len(flat) != n * width:
+                raise PluginError("%s: %d numbers for %d ids x %d" % (what, len(flat), n, width))
+            rows = [flat[i * width : (i + 1) * width] for i in range(n)]
+        else:
+            rows = message.get(name)
+            if not isinstance(rows, list) or len(rows) != n:
+                raise PluginError("%s: expected %d rows, got %r" % (what, n, rows))
+        out = []
+        for i, row in enumerate(rows):
+            if not isinstance(row, list) or len(row) != width:
+                raise PluginError("%s: row %d is %r, not %d numbers" % (what, i, row, width))
+            cells = []
+            for v in row:
+                if v is not None and not is_real(v):
+                    raise PluginError("%s: %r is not a number or null" % (what, v))
+                cells.append(float(v) if v is not None and math.isfinite(v) else math.inf)
+            out.append(cells)
+        return out
 
     def stop(self, message):
         """End the run (if one is active); reply ``stopped``."""

@@ -2,6 +2,7 @@
 
 import math
 import platform
+import random
 import sys
 import traceback
 
@@ -16,6 +17,7 @@ from .session import (
     is_real,
     resolve_params,
 )
+from .typed import SINGLE, check_domains, check_form
 
 
 class Problem:
@@ -26,6 +28,16 @@ class Problem:
     ``define`` announces quality measures. A problem has no per-run state:
     optbench may send ``define`` again at any time and evaluates one batch at a
     time, so ``evaluate`` must be a pure function of the point.
+
+    Beyond one continuous objective: ``define`` may return ``domains`` (one
+    per variable: ``"continuous"``, ``"integer"``, ``{"categorical": [labels]}``)
+    and ``form`` (``{"objectives": m, "constraints": k, "noisy": bool}``).
+    ``evaluate`` of a problem of another form returns a dict: ``objectives``
+    (``m`` floats, or one number when ``m`` is 1), ``constraints`` (``k``
+    floats, ``g <= 0`` feasible) and, when noisy, ``noise_free`` (the
+    objectives without noise, shaped as ``objectives``). A noisy problem draws
+    its noise only from ``self.rng``, a ``random.Random`` the base class seeds
+    from the request's ``noise_seed`` before each batch.
     """
 
     role = "problem"
@@ -34,6 +46,8 @@ class Problem:
     params = {}
     reusable = True
     """Whether the process may serve several runs (``capabilities.reusable``)."""
+    rng = None
+    """A noisy problem's noise generator for the current batch (seeded by the base class)."""
 
     def libraries(self):
         """Versions of every library the values depend on (the runtime included)."""
@@ -44,7 +58,8 @@ class Problem:
 
         ``id`` (str), ``dim`` (int), ``lower`` and ``upper`` (lists of ``dim``
         floats) and optionally ``optimum`` (float), ``optimum_location`` (a
-        point) and ``quality`` (the names of the measures ``quality`` returns).
+        point), ``quality`` (the names of the measures ``quality`` returns),
+        ``domains`` and ``form`` (see the class).
         """
         raise NotImplementedError("%s does not implement define" % type(self).__name__)
 
@@ -150,6 +165,7 @@ class ProblemSession(Session):
         self.handlers.update(define=self.define, evaluate=self.evaluate)
         self.dim = None
         self.quality_names = []
+        self.form = dict(SINGLE)
 
     def define(self, message):
         """Reply ``defined`` with the checked definition."""
@@ -179,8 +195,16 @@ class ProblemSession(Session):
         names = list(d.get("quality") or [])
         if not all(isinstance(n, str) for n in names) or len(set(names)) != len(names):
             raise PluginError("define: quality %r is not a list of distinct names" % (names,))
-        self.dim, self.quality_names = dim, names
+        domains = check_domains(d.get("domains"), dim, lower, upper, "define")
+        form = check_form(d.get("form"), "define")
+        self.dim, self.quality_names, self.form = dim, names, form
+        typed = {}
+        if any(x != "continuous" for x in domains):
+            typed["domains"] = domains
+        if form != SINGLE:
+            typed["form"] = form
         return {
+            **typed,
             "type": "defined",
             "id": pid,
             "dim": dim,
@@ -208,6 +232,11 @@ class ProblemSession(Session):
         if not isinstance(raw, list):
             raise PluginError("evaluate: field 'points' must be a list, got %r" % (raw,))
         points = [finite_vector(p, self.dim, "evaluate: point %d" % i) for i, p in enumerate(raw)]
+        if self.form["noisy"]:
+            seed = message.get("noise_seed")
+            if not (isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0):
+                raise PluginError("evaluate: field 'noise_seed' must be an integer >= 0, got %r" % (seed,))
+            self.plugin.rng = random.Random(seed)
         results = call_hook("evaluate", self.plugin.evaluate_batch, points)
         try:
             results = list(results)
@@ -217,6 +246,8 @@ class ProblemSession(Session):
             raise PluginError(
                 "evaluate_batch returned %d values for %d points" % (len(results), len(points))
             )
+        if self.form != SINGLE:
+            return self._typed_reply(message, points, results)
         values, failed = [], []
         for i, r in enumerate(results):
             if r is None:
@@ -224,11 +255,64 @@ class ProblemSession(Session):
             elif not is_real(r):
                 raise PluginError("evaluate: value %d is %r, not a number" % (i, r))
             values.append(_optional_number(r))
+        return self._reply(message, points, values, failed, {})
+
+    def _typed_reply(self, message, points, results):
+        """The ``values`` reply of a problem of another form: the first objectives in
+        ``values``, and the rows its form needs."""
+        m, k, noisy = self.form["objectives"], self.form["constraints"], self.form["noisy"]
+        shapes = [("objectives", m), ("constraints", k)] + ([("noise_free", m)] if noisy else [])
+        rows = {name: [] for name, _ in shapes}
+        failed = []
+        for i, r in enumerate(results):
+            if r is None:
+                failed.append(i)
+                r = {}
+            elif not isinstance(r, dict) or not set(r) <= set(rows):
+                raise PluginError(
+                    "evaluate: value %d is %r, not a dict of %s" % (i, r, ", ".join(rows))
+                )
+            for name, width in shapes:
+                rows[name].append(self._row(r, name, width, i, failed))
+        values = [row[0] for row in rows["objectives"]]
+        vectors = {}
+        for name, width in shapes:
+            if name == "objectives" and m == 1 or width == 0:
+                continue
+            if "packed" in self.taken:
+                flat = [math.nan if v is None else v for row in rows[name] for v in row]
+                vectors["packed_" + name] = pack(flat)
+            else:
+                vectors[name] = rows[name]
+        return self._reply(message, points, values, failed, vectors)
+
+    @staticmethod
+    def _row(result, name, width, i, failed):
+        """``width`` numbers (None for non-finite) of ``result[name]``; all None for a
+        failed point."""
+        if i in failed:
+            return [None] * width
+        if name not in result:
+            if width == 0:
+                return []
+            raise PluginError("evaluate: value %d has no %r" % (i, name))
+        row = result[name]
+        if is_real(row) and width == 1 and name != "constraints":
+            row = [row]
+        if not isinstance(row, (list, tuple)) or len(row) != width or not all(map(is_real, row)):
+            raise PluginError(
+                "evaluate: value %d: %s is %r, not %d numbers" % (i, name, row, width)
+            )
+        return [_optional_number(v) for v in row]
+
+    def _reply(self, message, points, values, failed, vectors):
+        """The ``values`` reply: values (packed if taken), failed, ``vectors``, quality."""
         if "packed" in self.taken:
             packed = pack([math.nan if v is None else v for v in values])
             reply = {"type": "values", "packed": packed, "failed": failed}
         else:
             reply = {"type": "values", "values": values, "failed": failed}
+        reply.update(vectors)
         if message.get("quality"):
             failed_set = set(failed)
             reply["quality"] = [

@@ -16,6 +16,7 @@ import traceback
 from .channel import MAX_LINE, encode
 from .errors import InvalidParams, PluginError, Unsupported, one_line
 from .packed import unpack
+from .typed import check_serves
 
 PLAIN_VAR = "OPTBENCH_PLUGIN_PLAIN"
 """Set to 1 to take no optional protocol feature (plain JSON), whatever optbench offers."""
@@ -234,6 +235,8 @@ class Session:
         if "check" in self.handlers:
             capabilities["check"] = True
         capabilities.update((f, True) for f in sorted(self.taken))
+        if self.role == "optimizer":
+            capabilities.update(check_serves(getattr(plugin, "serves", None) or {}))
         return {
             "type": "hello",
             "protocol": PROTOCOL_VERSION,
