@@ -21,6 +21,13 @@ Parameters:
 - ``options`` ({}): more pycma options (``cma.CMAOptions()``), except
   ``seed``, ``bounds`` and ``popsize``, which the adapter sets.
 
+Integer variables (``serves = {"integer": True}``): every integer coordinate of
+a point is rounded to the nearest integer in the box before it is sent (the value
+told is that of the rounded point, for pycma's own solution), and with
+``map="raw"`` pycma gets ``integer_variables`` (the integer variables' indices),
+its integer handling that keeps their step sizes from collapsing below 1.
+Categorical variables are not served (pycma would treat the codes as ordered).
+
 pycma gets ``{'bounds': ..., 'seed': seed32, 'verbose': -9}`` (no output, no
 ``outcmaes/`` files). Its ``seed`` option seeds numpy's global generator,
 which pycma samples from. The effective configuration is all of ``es.opts``
@@ -40,7 +47,7 @@ from ..optimizer import Optimizer
 from ..session import did_you_mean
 from ..util import choice, clip, integer, json_safe, real
 
-SET_BY_ADAPTER = ("bounds", "popsize", "seed")
+SET_BY_ADAPTER = ("bounds", "popsize", "seed", "integer_variables")
 
 
 class Cma(Optimizer):
@@ -49,6 +56,7 @@ class Cma(Optimizer):
     name = "pycma"
     version = __version__
     params = {"sigma0": 0.25, "popsize": None, "restarts": "none", "map": "unit", "options": {}}
+    serves = {"integer": True}
 
     def libraries(self):
         """Python, pycma and numpy versions."""
@@ -85,6 +93,7 @@ class Cma(Optimizer):
             raise Unsupported("pycma needs lower < upper; coordinate %d has width 0" % widths.index(min(widths)))
 
         self.lower, self.upper, self.widths = lower, upper, widths
+        self.integers = [j for j, d in enumerate(self.domains or []) if d == "integer"]
         self.opts = {"verbose": -9}
         if self.map == "unit":
             self.opts["bounds"] = [0, 1]
@@ -93,6 +102,8 @@ class Cma(Optimizer):
             self.opts["bounds"] = [list(lower), list(upper)]
             self.opts["CMA_stds"] = widths
             mean = list(x0)
+            if self.integers:
+                self.opts["integer_variables"] = list(self.integers)
         self.opts.update(extra)
         self.sigma0 = sigma0
         self.restart_rng = random.Random(seed32)
@@ -102,6 +113,8 @@ class Cma(Optimizer):
         config.update(
             popsize=self.es.popsize, sigma0=sigma0, map=self.map, restarts=self.restarts, x0=mean
         )
+        if self.integers:
+            config["rounded"] = list(self.integers)
         return dict(sorted(config.items()))
 
     def _new_es(self, mean, popsize, seed):
@@ -124,7 +137,10 @@ class Cma(Optimizer):
     def _to_box(self, x):
         if self.map == "unit":
             x = [lo + w * v for lo, w, v in zip(self.lower, self.widths, x)]
-        return clip(x, self.lower, self.upper)
+        x = clip(x, self.lower, self.upper)
+        for j in self.integers:
+            x[j] = float(round(x[j]))
+        return x
 
     def ask(self, remaining):
         """One pycma generation in the box; ``[]`` or an IPOP restart once ``es.stop()``."""
