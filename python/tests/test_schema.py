@@ -62,6 +62,25 @@ class Schema(unittest.TestCase):
                 request["points"] = [[0.5, 1.0]]
             self.valid(d.request(self.valid(request)))
 
+    def test_typed_messages_both_ways(self):
+        from test_typed import DOMAINS, Constrained, Rounded, typed_start
+
+        d = Driver(Rounded())
+        self.valid(d.request(self.valid(HELLO)))
+        form = {"objectives": 2, "constraints": 1, "noisy": False}
+        self.valid(d.request(self.valid(typed_start(domains=DOMAINS, form=form))))
+        points = self.valid(d.request({"type": "ask", "remaining": 9}))
+        tell = {"type": "tell", "ids": points["ids"], "values": [1.0, None],
+                "objectives": [[1.0, 2.0], [None, 3.0]], "constraints": [[-1.0], [0.5]]}
+        self.assertEqual(self.valid(d.request(self.valid(tell))), {"type": "ok"})
+        bad = typed_start(domains=["integer", {"categorical": ["a"]}, "real"])
+        self.assertTrue(list(self.validator.iter_errors(bad)))
+        p = Driver(Constrained())
+        self.valid(p.request(dict(HELLO, role="problem")))
+        self.valid(p.request({"type": "define", "params": {"noisy": True}}))
+        ev = {"type": "evaluate", "quality": False, "points": [[2.0, 1.0]], "noise_seed": 3}
+        self.valid(p.request(self.valid(ev)))
+
     def test_an_error_reply_and_a_message_with_both_forms(self):
         d = Driver(RandomSearch())
         self.valid(d.request({"type": "hello", "protocol": [2, 3], "role": "optimizer"}))
