@@ -13,6 +13,8 @@
 //! feature (packed vectors, `tell_ask`) must give the same results in plain JSON. It also
 //! states the time per message.
 
+mod typed;
+
 use crate::observe::{Generation, Observer, RunInfo};
 use crate::plugin::optimizer::ExternalOptimizer;
 use crate::plugin::problem::ExternalProblem;
@@ -180,7 +182,7 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
 /// optimiser ended it (`points: []`) before the budget.
 type Run = (Vec<u64>, u64, u64, f64, bool);
 
-/// One optimiser run (see [`Run`]).
+/// One optimiser run on the sphere of `dim` (see [`Run`]).
 fn run(
     plugin: &Arc<Plugin>,
     params: &Value,
@@ -188,7 +190,17 @@ fn run(
     evaluations: u64,
     dim: usize,
 ) -> Result<Run, String> {
-    let problem = Sphere::new(dim);
+    run_on(&Sphere::new(dim), plugin, params, seed, evaluations)
+}
+
+/// One optimiser run on `problem` (see [`Run`]).
+fn run_on(
+    problem: &dyn Problem,
+    plugin: &Arc<Plugin>,
+    params: &Value,
+    seed: u64,
+    evaluations: u64,
+) -> Result<Run, String> {
     let optimizer = ExternalOptimizer::new(plugin.clone(), params.clone());
     let trace = Trace::default();
     let info = RunInfo {
@@ -202,6 +214,7 @@ fn run(
     let ctx = context::RunContext {
         run: "sphere/checked/0".into(),
         evaluations: Some(evaluations),
+        form: problem.form(),
         ..Default::default()
     };
     let budget = Budget {
@@ -211,7 +224,7 @@ fn run(
     let tally = context::scope(ctx, || {
         crate::runner::catch(|| {
             drive(
-                &problem,
+                problem,
                 &optimizer,
                 budget,
                 seed,
@@ -353,6 +366,31 @@ fn check_optimizer(
             }
         }
         Err(e) => verdict.add(false, format!("a fresh process: {e}")),
+    }
+    let serves = plugin.hello.capabilities.serves();
+    if serves != optbench_core::Capabilities::default() {
+        let problem = typed::Mixed::new(&serves);
+        let label = format!("typed problem ({})", problem.what());
+        match run_on(&problem, plugin, params, a, n) {
+            Ok(r) => {
+                verdict.add(
+                    r.1 == n || r.4,
+                    format!(
+                        "{label}, seed {a}: {} evaluations, every point within the bounds and \
+                         integral where the plugin serves integer or categorical variables",
+                        r.1
+                    ),
+                );
+                compare(
+                    &format!("{label}, seed {a} again"),
+                    &run_on(&problem, plugin, params, a, n),
+                    &r.0,
+                    verdict,
+                    true,
+                );
+            }
+            Err(e) => verdict.add(false, format!("{label}, seed {a}: {e}")),
+        }
     }
     if !features(plugin).is_empty() {
         match Plugin::connect("checked", &file(false, true), cwd) {

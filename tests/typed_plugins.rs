@@ -65,7 +65,13 @@ fn typed_experiment(dir: &Path, serves: &str, adapt: &str) -> PathBuf {
          [[problems]]\nid = \"typed\"\n\
          [[optimizers]]\nid = \"random\"\n\
          [[optimizers]]\nid = \"typed-random\"\n{adapt}\n{}{}",
-        plugin("typed", "problem", "typed_problem.py", &dir.join("problem.txt"), ""),
+        plugin(
+            "typed",
+            "problem",
+            "typed_problem.py",
+            &dir.join("problem.txt"),
+            ""
+        ),
         plugin(
             "typed-random",
             "optimizer",
@@ -180,7 +186,11 @@ fn an_optimizer_without_integer_capability_is_refused_before_any_run_unless_rela
         .collect();
     assert_eq!(relaxed.len(), 2);
     for r in relaxed {
-        assert_eq!(r["form"]["adaptations"], serde_json::json!(["relax"]), "{r}");
+        assert_eq!(
+            r["form"]["adaptations"],
+            serde_json::json!(["relax"]),
+            "{r}"
+        );
     }
 }
 
@@ -231,4 +241,51 @@ fn an_old_style_session_sends_the_bytes_it_sent_before_the_typed_protocol() {
     }
     let want = std::fs::read_to_string(&golden).unwrap();
     assert_eq!(got, want);
+}
+
+/// `optbench plugin check` of the typed optimiser serving `serves`, with `cheat` set.
+fn check_typed(serves: &str, cheat: bool) -> Output {
+    let mut cmd = Command::new(B);
+    cmd.args(["plugin", "check", "--evaluations", "60", "--"])
+        .arg("python3")
+        .arg(repo().join("tests/plugins/typed_optimizer.py"))
+        .env("PYTHONPATH", repo().join("python"))
+        .env("TYPED_SERVES", serves)
+        .env_remove("OPTBENCH_TEST_REQUESTS");
+    if cheat {
+        cmd.env("TYPED_CHEAT", "1");
+    }
+    cmd.output().unwrap()
+}
+
+#[test]
+fn plugin_check_runs_a_typed_problem_when_the_plugin_serves_more_and_fails_a_false_claim() {
+    if !have_python() {
+        return;
+    }
+    let out = check_typed("integer,constraints", false);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    assert!(
+        stdout.contains(
+            "pass  typed problem (2 integer variables, 1 constraint), seed 1: 60 evaluations"
+        ) && stdout.contains(
+            "pass  typed problem (2 integer variables, 1 constraint), seed 1 again: the same trace"
+        ),
+        "{stdout}"
+    );
+    // A plugin that serves nothing more is not asked.
+    let plain = check_typed("", false);
+    let stdout = String::from_utf8_lossy(&plain.stdout);
+    assert_eq!(plain.status.code(), Some(0), "{stdout}");
+    assert!(!stdout.contains("typed problem"), "{stdout}");
+    // Claiming integer variables and asking x + 0.5 there fails the check.
+    let cheat = check_typed("integer", true);
+    let stdout = String::from_utf8_lossy(&cheat.stdout);
+    assert_eq!(cheat.status.code(), Some(3), "{stdout}");
+    assert!(
+        stdout.contains("FAIL  typed problem (2 integer variables), seed 1:")
+            && stdout.contains("is not integral"),
+        "{stdout}"
+    );
 }

@@ -336,7 +336,10 @@ fn flat(
         (None, Some(text)) => unpack(&text).map_err(|e| fault(format!("packed_{name}: {e}")))?,
         (Some(rows), None) => {
             if rows.len() != n {
-                return Err(fault(format!("`{name}` has {} rows for {n} points", rows.len())));
+                return Err(fault(format!(
+                    "`{name}` has {} rows for {n} points",
+                    rows.len()
+                )));
             }
             let mut out = Vec::with_capacity(n * width);
             for (i, row) in rows.iter().enumerate() {
@@ -392,7 +395,14 @@ pub fn rows(phase: &str, reply: &Value, n: usize, form: &Form) -> Result<Rows, F
         None
     };
     let constraints = if k > 0 {
-        flat(phase, "constraints", v.constraints, v.packed_constraints, n, k)?
+        flat(
+            phase,
+            "constraints",
+            v.constraints,
+            v.packed_constraints,
+            n,
+            k,
+        )?
     } else {
         None
     };

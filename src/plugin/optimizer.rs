@@ -266,11 +266,15 @@ impl Search for ExternalSearch {
         let mut request = json!({"type": "tell", "ids": self.ids});
         let packed = self.plugin.packed();
         if form.objectives > 1 {
-            let flat: Vec<f64> = (0..n).flat_map(|i| evaluations.objectives(i).to_vec()).collect();
+            let flat: Vec<f64> = (0..n)
+                .flat_map(|i| evaluations.objectives(i).to_vec())
+                .collect();
             message::put_rows(&mut request, "objectives", &flat, form.objectives, packed);
         }
         if form.constraints > 0 {
-            let flat: Vec<f64> = (0..n).flat_map(|i| evaluations.constraints(i).to_vec()).collect();
+            let flat: Vec<f64> = (0..n)
+                .flat_map(|i| evaluations.constraints(i).to_vec())
+                .collect();
             message::put_rows(&mut request, "constraints", &flat, form.constraints, packed);
         }
         let first: Vec<f64> = (0..n).map(|i| evaluations.objectives(i)[0]).collect();

@@ -80,7 +80,13 @@ impl ExternalProblem {
         let d = define(&self.plugin, &mut p, &self.params)?;
         let first = &self.defined;
         if (d.dim, &d.lower, &d.upper, &d.domains, d.form)
-            != (first.dim, &first.lower, &first.upper, &first.domains, first.form)
+            != (
+                first.dim,
+                &first.lower,
+                &first.upper,
+                &first.domains,
+                first.form,
+            )
         {
             return Err(p.fail(Fault::protocol(
                 "define",

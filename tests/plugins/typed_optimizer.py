@@ -1,7 +1,8 @@
 """An optimiser plugin that serves what $TYPED_SERVES lists (tests/typed_plugins.rs):
 comma-separated words of ``integer``, ``categorical``, ``constraints``. It draws
 uniform points from ``random.Random(seed32)``, rounded in every integer or categorical
-variable, and keeps the best feasible point it was told of (in its log)."""
+variable (by half a unit off with $TYPED_CHEAT=1, which a claim of integer variables
+forbids), and keeps the best feasible point it was told of (in its log)."""
 
 import math
 import os
@@ -33,7 +34,9 @@ class TypedRandom(Optimizer):
             x = []
             for (lo, hi), d in zip(self.box, self.domains):
                 v = lo + (hi - lo) * self.rng.random()
-                x.append(float(round(v)) if d != "continuous" else min(v, hi))
+                if d != "continuous":
+                    v = float(round(v)) + (0.5 if os.environ.get("TYPED_CHEAT") and v < hi else 0.0)
+                x.append(min(v, hi))
             out.append(x)
         return out
 
