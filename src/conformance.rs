@@ -369,7 +369,10 @@ fn check_optimizer(
     }
     let serves = plugin.hello.capabilities.serves();
     if serves != optbench_core::Capabilities::default() {
-        let problem = typed::Mixed::new(&serves);
+        let problem = match typed::Mixed::new(&serves) {
+            Ok(p) => p,
+            Err(e) => return verdict.add(false, format!("internal: the typed problem: {e}")),
+        };
         let label = format!("typed problem ({})", problem.what());
         match run_on(&problem, plugin, params, a, n) {
             Ok(r) => {

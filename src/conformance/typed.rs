@@ -14,7 +14,10 @@ pub(super) struct Mixed {
 
 impl Mixed {
     /// The check problem for what `serves` says.
-    pub(super) fn new(serves: &Capabilities) -> Self {
+    ///
+    /// # Errors
+    /// None in practice (the bounds are integral, the labels fit `[0, 4]`).
+    pub(super) fn new(serves: &Capabilities) -> optbench_core::Result<Self> {
         let int = if serves.integer {
             Domain::Integer
         } else {
@@ -26,13 +29,12 @@ impl Mixed {
             int.clone()
         };
         let bounds = Bounds::new(vec![-5.0, -5.0, 0.0], vec![5.0, 5.0, 4.0])
-            .and_then(|b| b.with_domains(vec![int, Domain::Continuous, last]))
-            .expect("integral bounds, 5 labels on [0, 4]");
+            .and_then(|b| b.with_domains(vec![int, Domain::Continuous, last]))?;
         let form = Form {
             constraints: usize::from(serves.constraints),
             ..Form::single()
         };
-        Mixed { bounds, form }
+        Ok(Mixed { bounds, form })
     }
 
     /// What it holds, in words (`2 integer variables, 1 constraint`).

@@ -597,6 +597,77 @@ mod tests {
     }
 
     #[test]
+    fn rows_of_a_typed_reply_are_read_plain_or_packed_and_their_shapes_checked() {
+        let form = Form {
+            objectives: 2,
+            constraints: 1,
+            noisy: true,
+        };
+        let plain = json!({"type":"values","values":[1.0,null],
+            "objectives":[[1.0,2.0],[null,3.0]],"constraints":[[-1.0],[0.5]],
+            "noise_free":[[0.5,1.5],[2.0,2.5]]});
+        let (o, c, n) = rows("evaluate", &plain, 2, &form).unwrap();
+        let bits = |v: Vec<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(o.unwrap()), bits(vec![1.0, 2.0, f64::NAN, 3.0]));
+        assert_eq!(c.unwrap(), [-1.0, 0.5]);
+        assert_eq!(n.unwrap(), [0.5, 1.5, 2.0, 2.5]);
+        let packed = json!({"type":"values","packed":pack([1.0, 4.0]),
+            "packed_objectives":pack([1.0, 2.0, 4.0, 3.0]),"packed_constraints":pack([-1.0, 0.5]),
+            "packed_noise_free":pack([0.5, 1.5, 2.0, 2.5])});
+        let (o, c, _) = rows("evaluate", &packed, 2, &form).unwrap();
+        assert_eq!(
+            (o.unwrap(), c.unwrap()),
+            (vec![1.0, 2.0, 4.0, 3.0], vec![-1.0, 0.5])
+        );
+        let short = json!({"type":"values","values":[1.0],"objectives":[[1.0]],
+            "constraints":[[0.0]],"noise_free":[[1.0,1.0]]});
+        let e = rows("evaluate", &short, 1, &form).unwrap_err().to_string();
+        assert!(
+            e.contains("`objectives` row 0 has 1 numbers, the problem's form 2"),
+            "{e}"
+        );
+        let missing = json!({"type":"values","values":[1.0],"objectives":[[1.0,2.0]]});
+        let e = rows("evaluate", &missing, 1, &form)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("no `constraints`, which the problem's form needs"),
+            "{e}"
+        );
+        // One objective with noise: a row of width 1 may be its number.
+        let one = Form {
+            objectives: 1,
+            constraints: 0,
+            noisy: true,
+        };
+        let r = json!({"type":"values","values":[1.0],"noise_free":[0.75]});
+        assert_eq!(rows("evaluate", &r, 1, &one).unwrap().2.unwrap(), [0.75]);
+    }
+
+    #[test]
+    fn capabilities_absent_serve_nothing_more() {
+        let h: Hello = read(
+            "hello",
+            json!({"type":"hello","protocol":1,"name":"x","version":"1",
+                "capabilities":{"reusable":true}}),
+        )
+        .unwrap();
+        assert_eq!(
+            h.capabilities.serves(),
+            optbench_core::Capabilities::default()
+        );
+        let h: Hello = read(
+            "hello",
+            json!({"type":"hello","protocol":1,"name":"x","version":"1",
+                "capabilities":{"integer":true,"constraints":true,"objectives":2}}),
+        )
+        .unwrap();
+        let c = h.capabilities.serves();
+        assert!(c.integer && c.constraints && !c.categorical && !c.noise);
+        assert_eq!(c.objectives, 2);
+    }
+
+    #[test]
     fn packed_values_map_non_finite_floats_to_null() {
         let r = json!({"type":"values","packed":pack([2.5, f64::NAN, f64::INFINITY]),"failed":[1]});
         let v = values("evaluate", r).unwrap();
