@@ -36,12 +36,17 @@ fn run(file: &Path) -> Output {
         .unwrap()
 }
 
-fn records(dir: &Path) -> Vec<Value> {
-    std::fs::read_to_string(dir.join("results.jsonl"))
-        .unwrap()
+/// The JSON lines of `path` (none when it does not exist).
+fn json_lines(path: &Path) -> Vec<Value> {
+    std::fs::read_to_string(path)
+        .unwrap_or_default()
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect()
+}
+
+fn records(dir: &Path) -> Vec<Value> {
+    json_lines(&dir.join("results.jsonl"))
 }
 
 /// A `[plugins.<id>]` table of a test plugin (`script` in tests/plugins), logging its
@@ -87,12 +92,9 @@ fn typed_experiment(dir: &Path, serves: &str, adapt: &str) -> PathBuf {
 
 /// The request lines in `path` of `type`.
 fn requests(path: &Path, kind: &str) -> Vec<Value> {
-    std::fs::read_to_string(path)
-        .unwrap_or_default()
-        .lines()
-        .map(|l| serde_json::from_str::<Value>(l).unwrap())
-        .filter(|v| v["type"] == kind)
-        .collect()
+    let mut all = json_lines(path);
+    all.retain(|v| v["type"] == kind);
+    all
 }
 
 #[test]

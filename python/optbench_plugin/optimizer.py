@@ -340,21 +340,28 @@ class OptimizerSession(Session):
         """The objective rows (None when the form has one objective) and constraint rows
         of a ``tell`` of ``n`` ids, or None when it carries neither (a one-objective
         tell)."""
-        form = self.plugin.form or {}
-        m, k = form.get("objectives", 1), form.get("constraints", 0)
         has = [name for name in ("objectives", "constraints") if name in message or "packed_" + name in message]
         if not has:
             return None
-        objectives = self._matrix(message, "objectives", n, m) if m > 1 else None
-        constraints = self._matrix(message, "constraints", n, k) if k > 0 else [[] for _ in range(n)]
+        # The widths are the start's form, or (a caller that announced none) the rows'.
+        form = self.plugin.form or {}
+        m = form.get("objectives", 1) if form.get("objectives", 1) > 1 else None
+        k = form.get("constraints") or None
+        objectives = self._matrix(message, "objectives", n, m) if "objectives" in has else None
+        if "constraints" in has:
+            constraints = self._matrix(message, "constraints", n, k)
+        else:
+            constraints = [[] for _ in range(n)]
         return objectives, constraints
 
     def _matrix(self, message, name, n, width):
         """``n`` rows of ``width`` floats (``inf`` for ``null``) of field ``name`` or
-        ``packed_<name>``."""
+        ``packed_<name>``; ``width`` None: that of the rows themselves."""
         what = "tell: " + name
         if "packed_" + name in message and "packed" in self.taken:
             flat = self.unpack(message, "packed_" + name, "tell: packed_" + name)
+            if width is None:
+                width = len(flat) // n if n else 0
             if len(flat) != n * width:
                 raise PluginError("%s: %d numbers for %d ids x %d" % (what, len(flat), n, width))
             rows = [flat[i * width : (i + 1) * width] for i in range(n)]
@@ -362,6 +369,8 @@ class OptimizerSession(Session):
             rows = message.get(name)
             if not isinstance(rows, list) or len(rows) != n:
                 raise PluginError("%s: expected %d rows, got %r" % (what, n, rows))
+            if width is None:
+                width = len(rows[0]) if rows and isinstance(rows[0], list) else 0
         out = []
         for i, row in enumerate(rows):
             if not isinstance(row, list) or len(row) != width:

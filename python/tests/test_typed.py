@@ -91,6 +91,15 @@ class OptimizerSide(unittest.TestCase):
             self.assertEqual(p.told, ([[1.5], [math.inf]], [[-1.0, 0.5], [math.inf, 2.0]],
                                       [False, False]))
 
+    def test_rows_of_a_tell_without_an_announced_form_keep_their_own_width(self):
+        p = Rounded()
+        d = Driver(p)
+        d.request(typed_start())
+        ids = d.request({"type": "ask", "remaining": 10})["ids"]
+        d.request({"type": "tell", "ids": ids, "values": [1.0, 3.0],
+                   "constraints": [[0.5, -1.0], [-2.0, -3.0]]})
+        self.assertEqual(p.told, ([[1.0], [3.0]], [[0.5, -1.0], [-2.0, -3.0]], [False, False]))
+
     def test_two_objectives_come_as_rows(self):
         p = Rounded()
         d = Driver(p)

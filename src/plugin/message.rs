@@ -91,7 +91,6 @@ impl Capabilities {
 /// A problem's form on the wire (`start.form`, `defined.form`): `objectives` (default
 /// 1), `constraints` (default 0), `noisy` (default false).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(deny_unknown_fields)]
 pub struct FormWire {
     /// The number of objectives, at least 1.
     #[serde(default = "one")]
