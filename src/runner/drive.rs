@@ -81,7 +81,7 @@ pub struct RunTally {
     pub configuration: Option<String>,
     /// Improvements.
     pub trace: Vec<TraceEntry>,
-    /// What a run on a problem of another form keeps ([`super::form`]); `None` for one
+    /// What a run on a problem of another form keeps (the runner's full evaluations); `None` for one
     /// noise-free objective without constraints.
     pub form: Option<optbench_store::record::FormRecord>,
 }
