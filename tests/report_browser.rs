@@ -303,7 +303,7 @@ fn the_paper_reports_first_screen_reads_at_a_glance() {
     let page = std::fs::read_to_string(out.join("report.html")).unwrap();
     let probed = out.join("probed.html");
     std::fs::write(&probed, page.replace("</body>", &format!("{PROBE}</body>"))).unwrap();
-    let (dom, log) = load(&browser, &probed);
+    let (dom, log) = load_with(&browser, &probed, &["--window-size=1280,800"]);
     let errors = console_errors(&log);
     assert!(errors.is_empty(), "console errors:\n{}", errors.join("\n"));
     let json = dom

@@ -81,7 +81,7 @@ fn bad_suites_and_budgets_name_their_key() {
     assert!(e.contains("suites[0]: year = 2011"), "{e}");
     let e = error_of("year = 2010", "year = 2010\ninstances = 1");
     assert!(e.contains("not both"), "{e}");
-    let e = error_of("id = \"bbob\"", "id = \"bbob-noisy\"");
+    let e = error_of("id = \"bbob\"", "id = \"bbob-foo\"");
     assert!(e.contains("unknown suite; allowed: bbob"), "{e}");
     let e = error_of("dimensions = [3, 2]", "dimensions = [3.5]");
     assert!(e.contains("suites[0].dimensions"), "{e}");

@@ -226,7 +226,10 @@ pub(crate) fn place_figures(blocks: Vec<Block>, views: &[ViewModel]) -> Vec<Bloc
                 } else {
                     slugs.make(&format!("best_points-{view}"))
                 };
-                figures::best_points(v, format!("charts/{stem}.svg"))
+                figures::best_points(
+                    v,
+                    format!("{}/{stem}.svg", optbench_store::layout::CHARTS_DIR),
+                )
             }
             other => Some(other),
         })

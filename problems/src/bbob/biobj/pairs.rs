@@ -176,7 +176,7 @@ mod tests {
     fn pairs_follow_cocos_formula() {
         for idx in 0..55usize {
             let f1 = 10 - (-0.5 + (0.25 + 2.0 * (55 - idx - 1) as f64).sqrt()).floor() as usize - 1;
-            let f2 = idx - f1 * 10 + f1 * (f1 + 1) / 2;
+            let f2 = idx + f1 * (f1 + 1) / 2 - f1 * 10;
             assert_eq!(functions(idx as u32 + 1), (SELECTED[f1], SELECTED[f2]));
         }
         assert_eq!(functions(56), (1, 3));
