@@ -372,7 +372,7 @@ impl Search for DeRun {
     }
 
     /// The objective values, and with constraints each point's violations, which the
-    /// selection reads by the feasibility rules ([`DeRun::accept`]).
+    /// selection reads by the feasibility rules (see the [module](super) docs).
     fn tell_evaluations(
         &mut self,
         batch: &Batch,
