@@ -11,7 +11,7 @@ pub mod scoring;
 use super::MAX_DIM;
 use super::problem::{BbobParams, FINAL_PRECISION};
 use super::random;
-use super::transform::{Overflow, with_scratch};
+use super::transform::{Overflow, unevaluated, with_scratch};
 use linear::{Constraints, Recipe};
 use objective::{Kind, Objective, Warp};
 use optbench_core::{Bounds, Error, Evaluation, Form, Noise, Problem, Result};
@@ -207,7 +207,7 @@ impl ConstrainedProblem {
     /// every value `+inf`, else a NaN makes every value NaN; so does a point of the wrong
     /// length (NaN).
     pub fn evaluate_constraints(&self, x: &[f64], out: &mut [f64]) {
-        if let Some(v) = non_finite(x, self.params.dim) {
+        if let Some(v) = unevaluated(x, self.params.dim) {
             out.fill(v);
             return;
         }
@@ -243,25 +243,10 @@ impl ConstrainedProblem {
     /// the constraints are stacked (`+inf` everywhere for an infinite coordinate, else
     /// NaN for a NaN).
     fn constraints_at(&self, u: &[f64], out: &mut [f64]) {
-        match non_finite(u, u.len()) {
+        match unevaluated(u, u.len()) {
             Some(v) => out.fill(v),
             None => self.constraints.evaluate(u, out),
         }
-    }
-}
-
-/// What COCO returns for a point that is not finite (`coco_evaluate_function` and
-/// `coco_evaluate_constraint`): `+inf` if a coordinate is infinite, else NaN if one is
-/// NaN (or the length is not `dim`); `None` for a finite point.
-fn non_finite(x: &[f64], dim: usize) -> Option<f64> {
-    if x.len() != dim {
-        Some(f64::NAN)
-    } else if x.iter().any(|v| v.is_infinite()) {
-        Some(f64::INFINITY)
-    } else if x.iter().any(|v| v.is_nan()) {
-        Some(f64::NAN)
-    } else {
-        None
     }
 }
 
@@ -276,7 +261,7 @@ impl Problem for ConstrainedProblem {
 
     /// The objective alone, as cocoex's `problem(x)`.
     fn evaluate(&self, x: &[f64]) -> f64 {
-        if let Some(v) = non_finite(x, self.params.dim) {
+        if let Some(v) = unevaluated(x, self.params.dim) {
             return v;
         }
         with_scratch(x.len(), |u| {
@@ -299,7 +284,7 @@ impl Problem for ConstrainedProblem {
     /// (cocoex's `problem(x)` and `problem.constraint(x)`: COCO counts one evaluation of
     /// each, [`scoring::Counts`]).
     fn evaluate_full(&self, x: &[f64], _noise: &mut Noise, out: &mut Evaluation) {
-        if let Some(v) = non_finite(x, self.params.dim) {
+        if let Some(v) = unevaluated(x, self.params.dim) {
             out.objectives[0] = v;
             out.constraints.fill(v);
             return;
