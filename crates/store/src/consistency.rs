@@ -9,7 +9,7 @@
 //! optimiser only with both left; `stop = "failed"` only for a failed run; `seconds` is a
 //! duration.
 
-use crate::record::{Budget, RunRecord, Status, Stop};
+use crate::record::{Budget, FORM_SCHEMA, FormRecord, RunRecord, Score, Status, Stop};
 use serde::{Deserialize, Serialize};
 
 /// Why `r`'s counts, stop or time are impossible whatever its budget, naming the field,
@@ -33,6 +33,58 @@ pub fn impossible_counts(r: &RunRecord) -> Option<String> {
             "`stop` = \"failed\" with `status` = \"ok\" (only a failed run stops as failed)"
                 .to_owned(),
         );
+    }
+    r.form.as_ref().and_then(|f| impossible_form(r, f))
+}
+
+/// Why the `form` part of `r` is impossible: an unknown schema, more constraint
+/// evaluations than evaluations, a first feasible evaluation past the run, a negative
+/// violation, a best feasible value without a feasible point, or a two-objective archive
+/// of points that are not pairs; `None` if it is possible.
+fn impossible_form(r: &RunRecord, f: &FormRecord) -> Option<String> {
+    if f.schema != FORM_SCHEMA {
+        return Some(format!(
+            "`form.schema` = {}: this optbench reads form schema {FORM_SCHEMA}",
+            f.schema
+        ));
+    }
+    if f.constraint_evaluations > r.evaluations {
+        return Some(format!(
+            "`form.constraint_evaluations` = {} exceeds `evaluations` = {} (a point's \
+             constraints are evaluated with its objectives)",
+            f.constraint_evaluations, r.evaluations
+        ));
+    }
+    if let Some(at) = f.first_feasible
+        && !(1..=r.evaluations).contains(&at)
+    {
+        return Some(format!(
+            "`form.first_feasible` = {at}: an evaluation of the run, 1 to {}",
+            r.evaluations
+        ));
+    }
+    if let Some(v) = f.least_violation
+        && (v.is_nan() || v < 0.0)
+    {
+        return Some(format!(
+            "`form.least_violation` = {v}: a violation is a sum of positive parts, >= 0"
+        ));
+    }
+    if f.score == Score::BestFeasible
+        && r.best_f.is_some()
+        && (f.first_feasible.is_none() || f.least_violation != Some(0.0))
+    {
+        return Some(
+            "`best_f` is a best feasible value but `form` records no feasible point \
+             (`first_feasible`, `least_violation` = 0)"
+                .to_owned(),
+        );
+    }
+    if let Some(p) = f.front.iter().find(|p| p.len() != 2) {
+        return Some(format!(
+            "`form.front` holds a point of {} values: an archive of two objectives holds pairs",
+            p.len()
+        ));
     }
     None
 }
@@ -140,4 +192,64 @@ pub fn outside_box(r: &RunRecord, lower: &BoxSide, upper: &BoxSide) -> Option<St
             )
         })
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(form: serde_json::Value) -> RunRecord {
+        serde_json::from_value(serde_json::json!({
+            "problem": "p", "problem_params": {}, "optimizer": "o", "params": {}, "rep": 0,
+            "seed": 0, "status": "ok", "stop": "budget", "best_f": 1.0, "best_x": [0.5],
+            "evaluations": 10, "iterations": 1, "nonfinite": 0, "optimum": null,
+            "trace": [], "seconds": 0.0, "form": form
+        }))
+        .unwrap()
+    }
+
+    #[test]
+    fn the_form_part_is_checked_naming_its_field() {
+        let ok = serde_json::json!({"schema": 1, "score": "best_feasible",
+            "constraint_evaluations": 10, "first_feasible": 3, "least_violation": 0.0});
+        assert_eq!(impossible_counts(&record(ok.clone())), None);
+        for (key, value, named) in [
+            ("schema", serde_json::json!(2), "`form.schema` = 2"),
+            (
+                "constraint_evaluations",
+                serde_json::json!(11),
+                "`form.constraint_evaluations` = 11",
+            ),
+            (
+                "first_feasible",
+                serde_json::json!(0),
+                "`form.first_feasible` = 0",
+            ),
+            (
+                "first_feasible",
+                serde_json::json!(11),
+                "`form.first_feasible` = 11",
+            ),
+            (
+                "least_violation",
+                serde_json::json!(-1.0),
+                "`form.least_violation` = -1",
+            ),
+            (
+                "least_violation",
+                serde_json::json!(0.5),
+                "records no feasible point",
+            ),
+            (
+                "front",
+                serde_json::json!([[1.0, 2.0, 3.0]]),
+                "a point of 3 values",
+            ),
+        ] {
+            let mut f = ok.clone();
+            f[key] = value;
+            let why = impossible_counts(&record(f)).unwrap_or_default();
+            assert!(why.contains(named), "{key}: {why}");
+        }
+    }
 }
