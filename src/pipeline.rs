@@ -308,7 +308,7 @@ pub fn merge(
 /// an error when it holds none.
 fn checked_records(dir: &Path, grid: &Grid) -> Result<(Vec<RunRecord>, Vec<String>)> {
     let results = ResultsDir::new(dir).results();
-    optbench_store::io::remove_stale_temporaries(dir);
+    optbench_store::manifest::remove_stale_temporaries(dir);
     let checked = optbench_store::grid::read_checked(&results, grid)?;
     let notes = checked.torn_notice().into_iter().collect();
     let mut records = checked.into_records();

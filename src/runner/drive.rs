@@ -18,6 +18,15 @@ pub enum RunError {
     /// missed a deadline, broke the protocol ...).
     #[error("{0}")]
     Step(optbench_core::Error),
+    /// The problem's form cannot be scored: more than two objectives, or two without a
+    /// region of interest (see [`optbench_core::Problem::region`]).
+    #[error("problem `{problem}` {why}: it cannot be scored")]
+    Unscorable {
+        /// The problem's id.
+        problem: String,
+        /// What it has that cannot be scored.
+        why: String,
+    },
     /// The run took longer than its wall-clock limit.
     #[error(
         "the run took longer than its wall-clock limit of {limit} s: stopped after {seconds:.2} s \
@@ -163,8 +172,7 @@ fn drive_into(
     let mut rng = Rng::seed_from_u64(seed);
     let bounds = problem.bounds();
     let dim = bounds.dim();
-    let mut full = FullEvaluator::new(problem, seed)
-        .map_err(|m| RunError::Start(optbench_core::Error::Plugin(m.into())))?;
+    let mut full = FullEvaluator::new(problem, seed)?;
     // An optimiser that claims integer or categorical variables asks admissible values.
     let check_domains = !bounds.is_continuous() && {
         let c = optimizer.capabilities();

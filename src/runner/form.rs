@@ -17,6 +17,7 @@
 //!   problem of two objectives gives its region ([`Problem::region`]: ideal and nadir);
 //!   more than two objectives are not scored.
 
+use super::drive::RunError;
 use optbench_core::front::Indicator;
 use optbench_core::{Batch, Evaluation, Evaluations, Form, Noise, Problem};
 use optbench_store::record::{FORM_SCHEMA, FormRecord, Score};
@@ -49,9 +50,9 @@ impl FullEvaluator {
     /// noise-free objective without constraints (the scalar path).
     ///
     /// # Errors
-    /// A problem of more than two objectives, or of two without a region of interest:
-    /// it cannot be scored (the message says why).
-    pub(crate) fn new(problem: &dyn Problem, seed: u64) -> Result<Option<Self>, String> {
+    /// [`RunError::Unscorable`]: a problem of more than two objectives, or of two
+    /// without a region of interest.
+    pub(crate) fn new(problem: &dyn Problem, seed: u64) -> Result<Option<Self>, RunError> {
         let form = problem.form();
         if form.is_single() {
             return Ok(None);
@@ -63,20 +64,18 @@ impl FullEvaluator {
                     .region()
                     .as_ref()
                     .and_then(Indicator::for_region)
-                    .ok_or_else(|| {
-                        format!(
-                            "problem `{}` has two objectives and no region of interest (ideal \
-                             and nadir points, `Problem::region`): its hypervolume cannot be \
-                             scored",
-                            problem.id()
-                        )
+                    .ok_or_else(|| RunError::Unscorable {
+                        problem: problem.id().to_owned(),
+                        why: "has two objectives and no region of interest (ideal and nadir \
+                              points, `Problem::region`) to normalise its hypervolume"
+                            .to_owned(),
                     })?,
             ),
             m => {
-                return Err(format!(
-                    "problem `{}` has {m} objectives: the runner scores one or two",
-                    problem.id()
-                ));
+                return Err(RunError::Unscorable {
+                    problem: problem.id().to_owned(),
+                    why: format!("has {m} objectives (the runner scores one or two)"),
+                });
             }
         };
         let score = if form.objectives > 1 {

@@ -1,8 +1,8 @@
 //! File output: atomic writes and the append-only results file.
 
 use crate::error::{Error, Result};
+use crate::file::irregular;
 pub use crate::file::{MAX_METADATA_FILE, MAX_RESULTS_LINE, read_text, refuse_irregular};
-use crate::file::{irregular, temporary_of};
 use crate::record::RunRecord;
 use std::fs::{self, File, OpenOptions};
 use std::io::{BufRead, BufReader, Read, Write};
@@ -145,39 +145,6 @@ pub fn append_file(path: &Path) -> Result<File> {
         .append(true)
         .open(path)
         .map_err(|e| Error::io(path, e))
-}
-
-/// Removes the temporary files an interrupted [`write_atomic`] left behind (named
-/// `.<name>.tmp-<pid>-<n>`) in `dir` and its subdirectories (three levels deep, as the
-/// report's `charts/`, `tables/` and `ioh/` are), when `dir` is held and its manifest
-/// lists the file the temporary was for (so a user's file of that form stays). Best
-/// effort: a file that cannot be removed stays (it is never read). Returns how many were
-/// removed.
-pub fn remove_stale_temporaries(dir: &Path) -> usize {
-    remove_temporaries_below(dir, 3)
-}
-
-fn remove_temporaries_below(dir: &Path, depth: usize) -> usize {
-    let Ok(entries) = fs::read_dir(dir) else {
-        return 0;
-    };
-    let mut removed = 0;
-    for entry in entries.flatten() {
-        let Ok(kind) = entry.file_type() else {
-            continue;
-        };
-        let name = entry.file_name();
-        if kind.is_dir() && depth > 0 {
-            removed += remove_temporaries_below(&entry.path(), depth - 1);
-        } else if kind.is_file()
-            && temporary_of(&name.to_string_lossy())
-                .is_some_and(|target| crate::manifest::is_listed(&dir.join(target)))
-            && fs::remove_file(entry.path()).is_ok()
-        {
-            removed += 1;
-        }
-    }
-    removed
 }
 
 /// Appends records to `results.jsonl` (or items to another JSON-lines file such as

@@ -293,7 +293,7 @@ pub(crate) fn hold(dir: &Path, entries: Entries) -> Result<Owned> {
     let owned = Owned { open };
     // Before the reconcile, which drops a pending file that is not there yet (a kill
     // between a temporary's creation and its rename leaves only the temporary).
-    crate::io::remove_stale_temporaries(dir);
+    remove_stale_temporaries(dir);
     owned.close()?;
     Ok(owned)
 }
@@ -530,6 +530,39 @@ pub fn held(dir: &Path) -> bool {
 pub(crate) fn is_listed(path: &Path) -> bool {
     find(path)
         .is_some_and(|(open, rel)| bookkeeping(&rel) || open.state().entries.contains_key(&rel))
+}
+
+/// Removes the temporary files an interrupted [`crate::io::write_atomic`] left behind (named
+/// `.<name>.tmp-<pid>-<n>`) in `dir` and its subdirectories (three levels deep, as the
+/// report's `charts/`, `tables/` and `ioh/` are), when `dir` is held and its manifest
+/// lists the file the temporary was for (so a user's file of that form stays). Best
+/// effort: a file that cannot be removed stays (it is never read). Returns how many were
+/// removed.
+pub fn remove_stale_temporaries(dir: &Path) -> usize {
+    remove_temporaries_below(dir, 3)
+}
+
+fn remove_temporaries_below(dir: &Path, depth: usize) -> usize {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return 0;
+    };
+    let mut removed = 0;
+    for entry in entries.flatten() {
+        let Ok(kind) = entry.file_type() else {
+            continue;
+        };
+        let name = entry.file_name();
+        if kind.is_dir() && depth > 0 {
+            removed += remove_temporaries_below(&entry.path(), depth - 1);
+        } else if kind.is_file()
+            && crate::file::temporary_of(&name.to_string_lossy())
+                .is_some_and(|target| is_listed(&dir.join(target)))
+            && fs::remove_file(entry.path()).is_ok()
+        {
+            removed += 1;
+        }
+    }
+    removed
 }
 
 #[cfg(test)]

@@ -71,6 +71,8 @@ pub struct DeRun {
     cv: Vec<f64>,
     /// The violations of the last told points.
     trial_cv: Vec<f64>,
+    /// The objective values of the last told points (kept: no allocation per tell).
+    told: Vec<f64>,
 }
 
 impl DeRun {
@@ -101,6 +103,7 @@ impl DeRun {
             constraints: 0,
             cv: Vec::new(),
             trial_cv: Vec::new(),
+            told: Vec::new(),
             p,
         })
     }
@@ -381,13 +384,15 @@ impl Search for DeRun {
     ) -> optbench_core::Result<()> {
         self.constraints = evaluations.form().constraints;
         self.trial_cv.clear();
-        let mut values = Vec::with_capacity(evaluations.len());
+        let mut values = std::mem::take(&mut self.told);
+        values.clear();
         for i in 0..evaluations.len() {
             let v = evaluations.objectives(i)[0];
             values.push(if v.is_finite() { v } else { f64::INFINITY });
             violations(evaluations.constraints(i), &mut self.trial_cv);
         }
         self.tell(batch, &values, rng);
+        self.told = values;
         Ok(())
     }
 }
