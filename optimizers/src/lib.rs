@@ -6,8 +6,11 @@
 //! - [`de`]: differential evolution, SciPy's `differential_evolution` defaults.
 //! - [`ga`]: a real-coded genetic algorithm with MATLAB `ga` semantics by default.
 //! - [`nelder_mead`]: SciPy's Nelder-Mead with adaptive coefficients and restarts.
+//! - [`nsga2`]: NSGA-II (Deb et al. 2002), pymoo's defaults; two or more objectives.
 //! - [`pso`]: Standard PSO 2011 (Clerc).
 //! - [`random`]: uniform random search, the baseline every comparison needs.
+//! - [`sms_emoa`]: SMS-EMOA (Beume et al. 2007), steady state, exact 2-D hypervolume contributions.
+//! - [`moo`]: what NSGA-II and SMS-EMOA share (not an optimiser of the registry).
 //!
 //! # Registry ids, presets and budgets
 //! Without a preset no optimiser has an iteration limit of its own, so the experiment's
@@ -33,6 +36,9 @@
 //! | `cmaes` | Hansen's tutorial, active weights, no restarts | until a termination criterion | `4 + floor(3 ln n)` per ask (10 in 10-D); ends at `tolfun`/`tolx`/... |
 //! | `cmaes@ipop` | IPOP: population doubled at each restart | - | the framework's budget |
 //! | `cuckoo_search` | 25 nests, pa = 0.25, beta = 1.5, alpha = 0.01 | - | the framework's budget (25, then about 24 and 25 per ask) |
+//! | `nsga2` | pymoo's NSGA-II: 100 members, SBX 0.9/15, PM 0.9/20 | - | the budget; 100, then 100 children per ask |
+//! | `sms_emoa` | steady-state SMS-EMOA, pymoo's operators | - | the budget; 100, then 1 child per ask |
+//! | `sms_emoa@pymoo` | pymoo's 100 children a generation | - | the budget; 100 per ask |
 //! | `random` | 100 points per ask, no limit | - | the framework's budget |
 //! | `random@paper` | the budget of `ga@paper` | 381 | 200 × 381 = 76,200 |
 //! | `random@coa_paper` | the budget of `coa@paper` | 400 | 842 × 400 = 336,800 |
@@ -42,6 +48,7 @@
 
 pub mod builtin;
 mod kmeans;
+pub mod moo;
 mod normal;
 
 // Every optimiser of the default registry: its module and its parameters' type
@@ -53,6 +60,8 @@ builtin::optimizers! {
     de::DeParams,
     ga::GaParams,
     nelder_mead::NelderMeadParams,
+    nsga2::Nsga2Params,
     pso::PsoParams,
     random::RandomParams,
+    sms_emoa::SmsEmoaParams,
 }

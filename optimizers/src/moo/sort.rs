@@ -1,0 +1,163 @@
+//! Pareto dominance, constraint domination, non-dominated sorting (Deb et al. 2002's fast
+//! sort) and NSGA-II's crowding distance, as pymoo 0.6.2 computes them.
+
+use std::cmp::Ordering;
+
+/// Pareto dominance of two objective vectors (all minimised), pymoo's
+/// `Dominator.get_relation`: `Less` when `a` dominates `b` (no objective worse, one
+/// better), `Greater` when `b` dominates `a`, `Equal` when neither does.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::dominance;
+/// use std::cmp::Ordering::*;
+/// assert_eq!(dominance(&[1.0, 2.0], &[1.0, 3.0]), Less);
+/// assert_eq!(dominance(&[1.0, 3.0], &[2.0, 2.0]), Equal);
+/// assert_eq!(dominance(&[1.0, 3.0], &[1.0, 3.0]), Equal);
+/// ```
+pub fn dominance(a: &[f64], b: &[f64]) -> Ordering {
+    let mut rel = Ordering::Equal;
+    for (x, y) in a.iter().zip(b) {
+        if x < y {
+            if rel == Ordering::Greater {
+                return Ordering::Equal;
+            }
+            rel = Ordering::Less;
+        } else if y < x {
+            if rel == Ordering::Less {
+                return Ordering::Equal;
+            }
+            rel = Ordering::Greater;
+        }
+    }
+    rel
+}
+
+/// Constraint domination (Deb 2000; pymoo's `Dominator.get_relation` with the total
+/// violations `cv_a`, `cv_b`): the smaller total violation wins (a feasible point, of
+/// violation 0, beats every infeasible one; of two infeasible points the less violating
+/// one wins); at equal violation, Pareto dominance of the objectives decides.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::constrained_dominance;
+/// use std::cmp::Ordering::*;
+/// // Feasible beats infeasible, whatever the objectives.
+/// assert_eq!(constrained_dominance(&[9.0, 9.0], 0.0, &[0.0, 0.0], 0.5), Less);
+/// // Two infeasible: the smaller total violation.
+/// assert_eq!(constrained_dominance(&[0.0, 0.0], 2.0, &[9.0, 9.0], 1.0), Greater);
+/// ```
+pub fn constrained_dominance(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Ordering {
+    if cv_a < cv_b {
+        Ordering::Less
+    } else if cv_b < cv_a {
+        Ordering::Greater
+    } else {
+        dominance(a, b)
+    }
+}
+
+/// The non-dominated fronts of the rows `members` of `f` (`m` objectives a row), best
+/// first, each in ascending order of the members' positions in `members` (as pymoo's
+/// `NonDominatedSorting` lists them); the sort stops after the front that brings the
+/// number of sorted points to `stop` or more (pymoo's `n_stop_if_ranked`). Deb et al.'s
+/// fast non-dominated sort: `O(m n^2)` comparisons.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::fronts;
+/// let f = [1.0, 4.0, 2.0, 2.0, 3.0, 3.0, 4.0, 1.0, 2.0, 5.0];
+/// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 5), [vec![0, 1, 3], vec![2], vec![4]]);
+/// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 3), [vec![0, 1, 3]]);
+/// ```
+pub fn fronts(f: &[f64], m: usize, members: &[usize], stop: usize) -> Vec<Vec<usize>> {
+    let n = members.len();
+    let row = |i: usize| &f[members[i] * m..(members[i] + 1) * m];
+    // dominates[i * n + j]: member i dominates member j.
+    let mut dominates = vec![false; n * n];
+    let mut count = vec![0usize; n];
+    for i in 0..n {
+        for j in i + 1..n {
+            match dominance(row(i), row(j)) {
+                Ordering::Less => {
+                    dominates[i * n + j] = true;
+                    count[j] += 1;
+                }
+                Ordering::Greater => {
+                    dominates[j * n + i] = true;
+                    count[i] += 1;
+                }
+                Ordering::Equal => {}
+            }
+        }
+    }
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    let mut current: Vec<usize> = (0..n).filter(|&i| count[i] == 0).collect();
+    let mut ranked = 0;
+    while !current.is_empty() {
+        ranked += current.len();
+        let mut next = Vec::new();
+        for &i in &current {
+            for j in 0..n {
+                if dominates[i * n + j] {
+                    count[j] -= 1;
+                    if count[j] == 0 {
+                        next.push(j);
+                    }
+                }
+            }
+        }
+        out.push(current.iter().map(|&i| members[i]).collect());
+        if ranked >= stop {
+            break;
+        }
+        next.sort_unstable();
+        current = next;
+    }
+    out
+}
+
+/// NSGA-II's crowding distance of the rows `front` of `f` (`m` objectives a row), pymoo's
+/// `calc_crowding_distance`: per objective, the points sorted (stably) by it, each point's
+/// distance to its two neighbours divided by the objective's range, the extreme points
+/// infinite; summed over the objectives and divided by `m`. An objective of zero range
+/// adds 0 (even to the extremes); a front of at most two points is infinite throughout.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::crowding_distance;
+/// let f = [0.0, 4.0, 1.0, 2.0, 3.0, 1.0, 4.0, 0.0];
+/// let d = crowding_distance(&f, 2, &[0, 1, 2, 3]);
+/// assert_eq!(d[0], f64::INFINITY);
+/// assert_eq!(d[1], ((3.0 - 0.0) / 4.0 + (4.0 - 1.0) / 4.0) / 2.0);
+/// ```
+pub fn crowding_distance(f: &[f64], m: usize, front: &[usize]) -> Vec<f64> {
+    let k = front.len();
+    if k <= 2 {
+        return vec![f64::INFINITY; k];
+    }
+    let mut d = vec![0.0; k];
+    let mut order: Vec<usize> = (0..k).collect();
+    for o in 0..m {
+        let v = |i: usize| f[front[i] * m + o];
+        order.sort_by(|&a, &b| v(a).total_cmp(&v(b)));
+        let norm = v(order[k - 1]) - v(order[0]);
+        let norm = if norm == 0.0 { f64::NAN } else { norm };
+        let share = |gap: f64| {
+            let s = gap / norm;
+            if s.is_nan() { 0.0 } else { s }
+        };
+        for r in 0..k {
+            let here = v(order[r]);
+            let last = if r == 0 {
+                f64::NEG_INFINITY
+            } else {
+                v(order[r - 1])
+            };
+            let next = if r + 1 == k {
+                f64::INFINITY
+            } else {
+                v(order[r + 1])
+            };
+            d[order[r]] += share(here - last) + share(next - here);
+        }
+    }
+    d.iter_mut().for_each(|x| *x /= m as f64);
+    d
+}
