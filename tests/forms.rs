@@ -142,6 +142,43 @@ impl Problem for Line {
     }
 }
 
+/// ZDT1 (Zitzler, Deb and Thiele 2000) on [0, 1]^5: f1 = x1, g = 1 + 9 mean(x2..x5),
+/// f2 = g (1 - sqrt(f1 / g)); the front f2 = 1 - sqrt(f1) dominates 2/3 of the region
+/// ideal (0, 0), nadir (1, 1): the reference 2/3.
+struct Zdt1 {
+    bounds: Bounds,
+}
+
+impl Problem for Zdt1 {
+    fn id(&self) -> &str {
+        "zdt1"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        x[0]
+    }
+    fn form(&self) -> Form {
+        Form {
+            objectives: 2,
+            ..Form::single()
+        }
+    }
+    fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
+        let g = 1.0 + 9.0 * x[1..].iter().sum::<f64>() / (x.len() - 1) as f64;
+        out.objectives[0] = x[0];
+        out.objectives[1] = g * (1.0 - (x[0] / g).sqrt());
+    }
+    fn region(&self) -> Option<optbench_core::Region> {
+        Some(optbench_core::Region {
+            ideal: vec![0.0, 0.0],
+            nadir: vec![1.0, 1.0],
+            reference: Some(2.0 / 3.0),
+        })
+    }
+}
+
 /// Claims integer variables and asks 0.5 in every coordinate: a broken claim.
 struct Liar;
 struct LiarRun;
@@ -213,6 +250,16 @@ fn registry() -> Registry {
             })
         },
     );
+    r.add_problem(
+        "zdt1",
+        "two-objective test problem",
+        vec![],
+        |_: NoParams| {
+            Ok::<_, Error>(Zdt1 {
+                bounds: Bounds::uniform(5, 0.0, 1.0)?,
+            })
+        },
+    );
     r.add_problem("integers", "integer test problem", vec![], |_: NoParams| {
         Ok::<_, Error>(Lattice {
             bounds: Bounds::uniform(3, 0.0, 5.0)?.with_domains(vec![Domain::Integer; 3])?,
@@ -233,9 +280,16 @@ fn experiment(text: &str, out: &Path) -> optbench::Result<Experiment> {
 }
 
 fn run(text: &str, out: &Path) -> optbench::runner::RunSummary {
+    run_on(text, out, 2)
+}
+
+fn run_on(text: &str, out: &Path, threads: usize) -> optbench::runner::RunSummary {
     let exp = experiment(text, out).unwrap();
-    optbench::pipeline::run_records(&exp, &optbench::pipeline::RunOptions::default().threads(2))
-        .unwrap()
+    optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(threads),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -494,4 +548,60 @@ fn a_two_objective_run_scores_the_hypervolume_gap_of_its_archive() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("which has 2 objectives"), "{e}");
+}
+
+#[test]
+fn every_optimizer_claiming_two_objectives_reaches_the_zdt1_front_within_the_budget_at_any_thread_count()
+ {
+    // 5-D ZDT1, 4000 evaluations: random search leaves a gap of about 0.3 (it rarely
+    // gets g near 1); an optimiser that reads both objectives comes within 0.01 of 2/3.
+    let records = |id: &str, threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let s = run_on(
+            &format!(
+                "repetitions = 3\n[budget]\nevaluations = 4000\n[[problems]]\nid = \
+                 \"zdt1\"\n[[optimizers]]\nid = \"{id}\"\n"
+            ),
+            dir.path(),
+            threads,
+        );
+        s.records
+    };
+    let gaps = |id: &str| -> Vec<f64> {
+        let one = records(id, 1);
+        let two = records(id, 2);
+        for (a, b) in one.iter().zip(&two) {
+            assert_eq!(a.status, Status::Ok, "{id}: {:?}", a.message);
+            assert_eq!(
+                a.evaluations, 4000,
+                "{id}: the budget binds, never exceeded"
+            );
+            let (fa, fb) = (a.form.as_ref().unwrap(), b.form.as_ref().unwrap());
+            assert_eq!(fa.score, Score::HypervolumeGap);
+            // Bit for bit at 1 and 2 threads: the same archive, the same gap.
+            assert_eq!((a.best_f, &fa.front), (b.best_f, &fb.front), "{id}");
+        }
+        one.iter().map(|r| r.best_f.unwrap()).collect()
+    };
+    let random = gaps("random");
+    assert!(random.iter().all(|&g| g > 0.1), "{random:?}");
+    let claim: Vec<String> = registry()
+        .optimizers()
+        .into_iter()
+        .filter(|o| {
+            o.id != "random"
+                && o.serves
+                    .iter()
+                    .any(|s| s == "any number of objectives" || s.starts_with("up to "))
+        })
+        .map(|o| o.id)
+        .collect();
+    assert!(
+        claim.contains(&"nsga2".to_owned()) && claim.contains(&"sms_emoa".to_owned()),
+        "{claim:?}"
+    );
+    for id in claim {
+        let g = gaps(&id);
+        assert!(g.iter().all(|&g| g > 0.0 && g < 0.01), "{id}: {g:?}");
+    }
 }
