@@ -210,41 +210,27 @@ fn the_budget_binds_and_runs_reproduce() {
 
 #[test]
 fn constraint_domination_on_hand_cases() {
-    // Feasible beats infeasible, whatever the objectives.
-    assert_eq!(
-        constrained_dominance(&[5.0, 5.0], 0.0, &[0.0, 0.0], 1e-9),
-        Less
-    );
-    assert_eq!(
-        constrained_dominance(&[0.0, 0.0], 0.3, &[5.0, 5.0], 0.0),
-        Greater
-    );
-    // Two infeasible: the smaller total violation, whatever the objectives.
-    assert_eq!(
-        constrained_dominance(&[0.0, 0.0], 2.0, &[1.0, 1.0], 1.5),
-        Greater
-    );
-    assert_eq!(
-        constrained_dominance(&[3.0, 3.0], 0.5, &[1.0, 1.0], 1.5),
-        Less
-    );
-    // Equal violations (both feasible, or equally infeasible): Pareto dominance.
-    assert_eq!(
-        constrained_dominance(&[1.0, 2.0], 0.0, &[1.0, 3.0], 0.0),
-        Less
-    );
-    assert_eq!(
-        constrained_dominance(&[1.0, 3.0], 0.0, &[2.0, 1.0], 0.0),
-        Equal
-    );
-    assert_eq!(
-        constrained_dominance(&[2.0, 2.0], 1.0, &[1.0, 1.0], 1.0),
-        Greater
-    );
-    assert_eq!(
-        constrained_dominance(&[1.0, 1.0], 0.0, &[1.0, 1.0], 0.0),
-        Equal
-    );
+    // (a, violation of a, b, violation of b, the relation of a to b)
+    let cases = [
+        // Feasible beats infeasible, whatever the objectives.
+        ([5.0, 5.0], 0.0, [0.0, 0.0], 1e-9, Less),
+        ([0.0, 0.0], 0.3, [5.0, 5.0], 0.0, Greater),
+        // Two infeasible: the smaller total violation, whatever the objectives.
+        ([0.0, 0.0], 2.0, [1.0, 1.0], 1.5, Greater),
+        ([3.0, 3.0], 0.5, [1.0, 1.0], 1.5, Less),
+        // Equal violations (both feasible, or equally infeasible): Pareto dominance.
+        ([1.0, 2.0], 0.0, [1.0, 3.0], 0.0, Less),
+        ([1.0, 3.0], 0.0, [2.0, 1.0], 0.0, Equal),
+        ([2.0, 2.0], 1.0, [1.0, 1.0], 1.0, Greater),
+        ([1.0, 1.0], 0.0, [1.0, 1.0], 0.0, Equal),
+    ];
+    for (a, ca, b, cb, rel) in cases {
+        assert_eq!(
+            constrained_dominance(&a, ca, &b, cb),
+            rel,
+            "{a:?} {ca} {b:?} {cb}"
+        );
+    }
 }
 
 #[test]
@@ -267,20 +253,40 @@ fn sorting_crowding_and_contributions_on_hand_cases() {
 
 #[test]
 fn parameters_out_of_range_are_refused_by_name() {
-    let bad = |p: GeneticParams| Nsga2Params(p).build().unwrap_err().to_string();
-    let e = bad(GeneticParams {
-        crossover_prob: 1.5,
-        ..GeneticParams::default()
-    });
-    assert!(e.contains("crossover_prob"), "{e}");
-    let e = bad(GeneticParams {
-        mutation_eta: 0.0,
-        ..GeneticParams::default()
-    });
-    assert!(e.contains("mutation_eta"), "{e}");
-    let e = bad(GeneticParams {
-        pop_size: 1,
-        ..GeneticParams::default()
-    });
-    assert!(e.contains("pop_size"), "{e}");
+    let d = GeneticParams::default;
+    let cases = [
+        (
+            GeneticParams {
+                crossover_prob: 1.5,
+                ..d()
+            },
+            "crossover_prob",
+        ),
+        (
+            GeneticParams {
+                mutation_prob_var: Some(-0.1),
+                ..d()
+            },
+            "mutation_prob_var",
+        ),
+        (
+            GeneticParams {
+                mutation_eta: 0.0,
+                ..d()
+            },
+            "mutation_eta",
+        ),
+        (GeneticParams { pop_size: 1, ..d() }, "pop_size"),
+        (
+            GeneticParams {
+                offspring: Some(0),
+                ..d()
+            },
+            "offspring",
+        ),
+    ];
+    for (p, key) in cases {
+        let e = SmsEmoaParams(p).build().unwrap_err().to_string();
+        assert!(e.contains(key), "{key}: {e}");
+    }
 }

@@ -21,7 +21,6 @@ import argparse
 import glob
 import json
 import os
-import re
 import shutil
 import sys
 import tempfile
@@ -54,24 +53,26 @@ class Coco(Problem):
 
 def coco_indicator(f, d, instance, points):
     """COCO's final indicator (reference - hypervolume) of `points`, evaluated in order
-    on an observed problem, read from the bbob-biobj logger's .info file."""
+    on an observed problem: the last line of the bbob-biobj logger's .dat file
+    (evaluations, indicator at full precision; the .info file rounds to 2 digits)."""
+    here = os.getcwd()
     folder = tempfile.mkdtemp(prefix="pymoo-coco-")
     try:
+        # cocoex writes to exdata/<result_folder> under the working directory.
+        os.chdir(folder)
         suite = cocoex.Suite("bbob-biobj", "", f"dimensions:{d} function_indices:{f} instance_indices:{instance}")
-        observer = cocoex.Observer("bbob-biobj", f"result_folder: {folder} log_nondominated: none")
+        observer = cocoex.Observer("bbob-biobj", "result_folder: r log_nondominated: none")
         problem = suite[0]
         problem.observe_with(observer)
         for x in points:
             problem(x)
         problem.free()
-        observer = None
-        suite = None
-        infos = glob.glob(os.path.join(folder, "**", "*.info"), recursive=True)
-        text = open(infos[0]).read()
-        # "..., 1:10000|3.2e-03": instance:evaluations|final indicator value
-        m = re.findall(r"(\d+):(\d+)\|([-+0-9.eE]+)", text)
-        return float(m[-1][2]), int(m[-1][1])
+        del problem, observer, suite
+        (dat,) = glob.glob(os.path.join(folder, "exdata", "**", "*_hyp.dat"), recursive=True)
+        last = [l for l in open(dat) if not l.startswith("%")][-1].split()
+        return float(last[1]), int(last[0])
     finally:
+        os.chdir(here)
         shutil.rmtree(folder, ignore_errors=True)
 
 

@@ -270,15 +270,7 @@ impl GeneticRun {
     /// The population's ideal point and its largest objectives `+ 1e-32` (pymoo's
     /// SMS-EMOA normalises by them, from the population before it meets the children).
     fn objective_range(&self) -> (Vec<f64>, Vec<f64>) {
-        let m = self.m;
-        let mut lo = vec![f64::INFINITY; m];
-        let mut hi = vec![f64::NEG_INFINITY; m];
-        for row in self.f.chunks_exact(m) {
-            for o in 0..m {
-                lo[o] = lo[o].min(row[o]);
-                hi[o] = hi[o].max(row[o]);
-            }
-        }
+        let (lo, mut hi) = range(&self.f, self.m, 0..self.population());
         hi.iter_mut().for_each(|h| *h += 1e-32);
         (lo, hi)
     }
@@ -347,7 +339,9 @@ impl GeneticRun {
                 Survival::LeastContribution => {
                     let mut front = front;
                     if front.len() > room {
-                        let (ideal, nadir) = scale.clone().unwrap_or_else(|| range(f, m, members));
+                        let (ideal, nadir) = scale
+                            .clone()
+                            .unwrap_or_else(|| range(f, m, members.iter().copied()));
                         remove_least_contributors(f, m, &mut front, room, &ideal, &nadir);
                     }
                     crowding.resize(crowding.len() + front.len(), 0.0);
@@ -361,10 +355,10 @@ impl GeneticRun {
 
 /// The smallest and largest objectives of the rows `members` of `f` (pymoo's SMS-EMOA
 /// without a given ideal and nadir).
-fn range(f: &[f64], m: usize, members: &[usize]) -> (Vec<f64>, Vec<f64>) {
+fn range(f: &[f64], m: usize, members: impl Iterator<Item = usize>) -> (Vec<f64>, Vec<f64>) {
     let mut lo = vec![f64::INFINITY; m];
     let mut hi = vec![f64::NEG_INFINITY; m];
-    for &i in members {
+    for i in members {
         for o in 0..m {
             lo[o] = lo[o].min(f[i * m + o]);
             hi[o] = hi[o].max(f[i * m + o]);
