@@ -238,7 +238,9 @@ fn bad_specifications_say_what_is_allowed() {
     let e = r.optimizer(&spec("bfgs")).unwrap_err().to_string();
     assert!(
         e.contains("unknown optimizer `bfgs`")
-            && e.contains("cmaes, coa, cuckoo_search, de, ga, nelder_mead, pso, random"),
+            && e.contains(
+                "cmaes, coa, cuckoo_search, de, ga, nelder_mead, nsga2, pso, random, sms_emoa"
+            ),
         "{e}"
     );
     let e = r.problem(&spec("path@s9")).unwrap_err().to_string();

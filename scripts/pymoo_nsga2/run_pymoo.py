@@ -91,14 +91,14 @@ def main():
             for run in range(1, a.runs + 1):
                 suite = cocoex.Suite("bbob-biobj", "", f"dimensions:{d} function_indices:{f} instance_indices:{a.instance}")
                 pb = Coco(suite[0])
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 res = minimize(pb, NSGA2(), ("n_eval", a.evals), seed=run, verbose=False)
-                seconds = time.perf_counter() - t0
+                seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
                 X = np.concatenate(pb.seen)[: a.evals]
                 gap, logged = coco_indicator(f, d, a.instance, X)
                 rows.append(dict(function=f, dim=d, instance=a.instance, run=run,
                                  evaluations=int(res.algorithm.evaluator.n_eval),
-                                 logged=logged, seconds=seconds, gap=gap))
+                                 logged=logged, seconds=seconds, cpu_seconds=cpu, gap=gap))
                 print(json.dumps(rows[-1]), file=sys.stderr)
     meta = dict(pymoo=__import__("pymoo").__version__, numpy=np.__version__,
                 cocoex=cocoex.__version__, python=sys.version.split()[0])
