@@ -12,9 +12,8 @@ use serde::{Deserialize, Serialize};
 pub struct GeneticParams {
     /// The population size (>= 2). Default 100.
     pub pop_size: usize,
-    /// Offspring per generation (>= 1), absent: the algorithm's own (NSGA-II: `pop_size`;
+    /// Offspring per generation (>= 1); absent (null): the algorithm's own (NSGA-II: `pop_size`;
     /// SMS-EMOA: 1, steady state).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub offspring: Option<usize>,
     /// The probability that a mating is crossed by SBX, else the children are copies of
     /// the parents, in `[0, 1]`. Default 0.9.
@@ -29,7 +28,6 @@ pub struct GeneticParams {
     pub mutation_eta: f64,
     /// The probability that PM mutates a variable, in `[0, 1]`; absent: `min(0.5, 1 / n)`
     /// on `n` variables.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub mutation_prob_var: Option<f64>,
     /// Whether a child equal to a member, or to another child, is discarded and bred
     /// again (pymoo's `eliminate_duplicates`, up to 100 matings a generation). Default

@@ -134,12 +134,22 @@ pub fn pm(p: &Pm, bounds: &Bounds, x: &mut [f64], rng: &mut Rng) {
 }
 
 /// Whether `x` and `y` are duplicates by pymoo's `DefaultDuplicateElimination`: their
-/// Euclidean distance is at most `1e-16`.
+/// Euclidean distance is at most `1e-16`, here their squared distance at most `1e-32`,
+/// summed until it exceeds that (most pairs differ in their first variable already).
+///
+/// ```
+/// use optbench_optimizers::moo::variation::duplicate;
+/// assert!(duplicate(&[1.0, 2.0], &[1.0, 2.0]));
+/// assert!(duplicate(&[0.0, 0.0], &[5e-17, 0.0]));
+/// assert!(!duplicate(&[0.0, 0.0], &[0.0, 2e-16]));
+/// ```
 pub fn duplicate(x: &[f64], y: &[f64]) -> bool {
-    x.iter()
-        .zip(y)
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum::<f64>()
-        .sqrt()
-        <= 1e-16
+    let mut sum = 0.0;
+    for (a, b) in x.iter().zip(y) {
+        sum += (a - b) * (a - b);
+        if sum > 1e-32 {
+            return false;
+        }
+    }
+    true
 }
