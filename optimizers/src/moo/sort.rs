@@ -63,7 +63,8 @@ pub fn constrained_dominance(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Orde
 ///
 /// ```
 /// use optbench_optimizers::moo::sort::fronts;
-/// let f = [1.0, 4.0, 2.0, 2.0, 3.0, 3.0, 4.0, 1.0, 2.0, 5.0];
+/// // (1, 4), (2, 2), (3, 3), (4, 1), (3.5, 3.5)
+/// let f = [1.0, 4.0, 2.0, 2.0, 3.0, 3.0, 4.0, 1.0, 3.5, 3.5];
 /// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 5), [vec![0, 1, 3], vec![2], vec![4]]);
 /// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 3), [vec![0, 1, 3]]);
 /// ```
