@@ -1,6 +1,8 @@
 //! Optimisers for optbench, each an [`optbench_core::Optimizer`] driven by ask/tell.
 //!
-//! - [`cmaes`]: CMA-ES as in Hansen's tutorial (2016), with IPOP restarts as an option.
+//! - [`cmaes`]: CMA-ES as in Hansen's tutorial (2016), with IPOP restarts as an option;
+//!   constraints by pycma's augmented Lagrangian.
+//! - [`cmawm`]: CMA-ES with margin for integer variables (the `cmaes` package's CMAwM).
 //! - [`coa`]: the Cuckoo Optimization Algorithm, Rajabioun's original semantics by default.
 //! - [`cuckoo_search`]: Yang and Deb's cuckoo search (2009), Levy flights by Mantegna.
 //! - [`de`]: differential evolution, SciPy's `differential_evolution` defaults.
@@ -32,6 +34,8 @@
 //! | `pso@async` | as `pso`, particle by particle (Clerc's C code loop) | - | the budget; 1 point per ask after the initial 40 |
 //! | `cmaes` | Hansen's tutorial, active weights, no restarts | until a termination criterion | `4 + floor(3 ln n)` per ask (10 in 10-D); ends at `tolfun`/`tolx`/... |
 //! | `cmaes@ipop` | IPOP: population doubled at each restart | - | the framework's budget |
+//! | `cmawm` | CMA-ES with margin `1 / (n lambda)` for integer variables, no restarts | until a termination criterion | as `cmaes` |
+//! | `cmawm@ipop` | as `cmawm`, IPOP restarts | - | the framework's budget |
 //! | `cuckoo_search` | 25 nests, pa = 0.25, beta = 1.5, alpha = 0.01 | - | the framework's budget (25, then about 24 and 25 per ask) |
 //! | `random` | 100 points per ask, no limit | - | the framework's budget |
 //! | `random@paper` | the budget of `ga@paper` | 381 | 200 × 381 = 76,200 |
@@ -48,6 +52,7 @@ mod normal;
 // (`builtin::Builtin`). Adding one is its folder (or file) and one line here.
 builtin::optimizers! {
     cmaes::CmaesParams,
+    cmawm::CmawmParams,
     coa::CoaParams,
     cuckoo_search::CuckooParams,
     de::DeParams,

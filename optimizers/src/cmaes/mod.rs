@@ -81,6 +81,8 @@
 //! assert!(batch.rows().all(|x| bounds.contains(x)));
 //! ```
 
+mod lagrangian;
+mod margin;
 mod params;
 mod run;
 mod stop;
@@ -93,12 +95,15 @@ pub use run::CmaesRun;
 pub use stop::Termination;
 
 use optbench_core::limits::{RunLimits, StateSize};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Result, Rng, Search};
 
-/// A checked CMA-ES configuration; built by [`CmaesParams::check`].
+/// A checked CMA-ES configuration; built by [`CmaesParams::check`] (id `cmaes`) or
+/// [`crate::cmawm::CmawmParams`] (id `cmawm`: with the margin for integer variables).
 #[derive(Debug, Clone)]
 pub struct Cmaes {
     params: CmaesParams,
+    /// CMA-ES with margin: `Some(alpha)`, `Some(None)` for `1 / (n lambda)`.
+    margin: Option<Option<f64>>,
 }
 
 impl Cmaes {
@@ -122,16 +127,37 @@ impl Cmaes {
         &self.params
     }
 
+    /// The same configuration as CMA-ES with margin for integer variables (margin
+    /// `alpha`, `None`: `1 / (n lambda)`): the optimiser `cmawm`.
+    pub(crate) fn with_margin(mut self, alpha: Option<f64>) -> Self {
+        self.margin = Some(alpha);
+        self
+    }
+
     /// Begins a search; as [`Optimizer::start`] with the concrete run type. Draws
     /// nothing: the start point is drawn by the first ask.
     pub fn run(&self, bounds: &Bounds) -> CmaesRun {
-        CmaesRun::new(self.params.clone(), bounds)
+        let run = CmaesRun::new(self.params.clone(), bounds);
+        match self.margin {
+            Some(alpha) => run.with_margin(alpha),
+            None => run,
+        }
     }
 }
 
 impl Optimizer for Cmaes {
     fn id(&self) -> &str {
-        "cmaes"
+        if self.margin.is_some() { "cmawm" } else { "cmaes" }
+    }
+
+    /// Constraints by pycma's augmented Lagrangian; integer variables only with the
+    /// margin (`cmawm`).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: self.margin.is_some(),
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))

@@ -114,7 +114,10 @@ impl CmaesParams {
         if self.max_iter == Some(0) {
             return Err(Error::param("max_iter", 0, "an integer >= 1, or absent"));
         }
-        Ok(Cmaes { params: self })
+        Ok(Cmaes {
+            params: self,
+            margin: None,
+        })
     }
 }
 

@@ -1,12 +1,14 @@
 //! The state of one CMA-ES search across its restarts, and its ask/tell loop.
 
+use super::lagrangian::Lagrangian;
+use super::margin::Margin;
 use super::params::{CmaesParams, Restarts};
 use super::stop::Termination;
 use super::strategy::{Strategy, Tolerances, state_bytes};
 use super::transform::BoxTransform;
 use super::weights::Constants;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, RunLimits};
-use optbench_core::{Batch, Bounds, Rng, Search};
+use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
 
 /// One CMA-ES search: the current run (mean, step size, covariance, paths), the
@@ -30,6 +32,14 @@ pub struct CmaesRun {
     values: Vec<f64>,
     /// What a restart's population may cost (unlimited unless started by `try_start`).
     limits: RunLimits,
+    /// CMA-ES with margin: `Some(alpha)` (`None` inside: `1 / (n lambda)` for each
+    /// run); `None`: integer variables are searched as continuous ones.
+    margin_alpha: Option<Option<f64>>,
+    /// The current run's margin, when `margin_alpha` is set and a variable is integer.
+    margin: Option<Margin>,
+    /// The augmented Lagrangian, from the first tell of constraint values; kept across
+    /// restarts, as pycma's `ConstrainedFitnessAL` is across `fmin`'s.
+    lagrangian: Option<Lagrangian>,
 }
 
 impl CmaesRun {
@@ -53,8 +63,30 @@ impl CmaesRun {
             start: vec![0.0; n],
             values: Vec::new(),
             limits: RunLimits::unlimited(),
+            margin_alpha: None,
+            margin: None,
+            lagrangian: None,
             p,
         }
+    }
+
+    /// The same run as CMA-ES with margin for its integer variables, with the margin
+    /// `alpha` (`None`: `1 / (n lambda)`, the `cmaes` package's default).
+    pub fn with_margin(mut self, alpha: Option<f64>) -> Self {
+        self.margin_alpha = Some(alpha);
+        self
+    }
+
+    /// The augmented Lagrangian's multipliers `lam` and penalty coefficients `mu`
+    /// (none before the first tell of constraint values that sets them).
+    pub fn lagrangian(&self) -> Option<(&[f64], &[f64])> {
+        let al = self.lagrangian.as_ref()?;
+        Some((al.lam()?, al.mu()?))
+    }
+
+    /// The margin's `A_j` of each integer variable (none without the margin).
+    pub fn margin_scales(&self) -> Option<&[f64]> {
+        self.margin.as_ref().map(Margin::scales)
     }
 
     /// The same run, its IPOP restarts kept within `limits` (a restart whose state would
@@ -101,12 +133,20 @@ impl CmaesRun {
     }
 
     /// A new run: uniform start in the box, mapped to the genotype by the inverse
-    /// transform (as pycma maps `x0`), population `lambda`.
+    /// transform (as pycma maps `x0`; an integer variable under the margin starts at
+    /// the uniform value itself, as `CMAwM`'s mean), population `lambda`.
     fn begin(&mut self, lambda: usize, rng: &mut Rng) {
         let n = self.bounds.dim();
+        self.margin = self
+            .margin_alpha
+            .and_then(|alpha| Margin::new(&self.bounds, alpha.unwrap_or(1.0 / (n * lambda) as f64)));
         for j in 0..n {
             let x = self.bounds.from_unit(j, rng.random::<f64>());
-            self.start[j] = self.transform.inverse(j, x);
+            self.start[j] = if self.margin.as_ref().is_some_and(|m| m.is_integer(j)) {
+                x
+            } else {
+                self.transform.inverse(j, x)
+            };
         }
         let k = Constants::new(n, lambda, self.p.active);
         self.strategy = Some(Strategy::new(k, &self.start, self.sigma0, &self.c0));
@@ -143,8 +183,21 @@ impl Search for CmaesRun {
         };
         s.sample(rng);
         let t = &self.transform;
-        for k in 0..s.lambda() {
-            batch.push_with(|j| t.apply(j, s.candidate(k, j)));
+        match &self.margin {
+            None => {
+                for k in 0..s.lambda() {
+                    batch.push_with(|j| t.apply(j, s.candidate(k, j)));
+                }
+            }
+            Some(margin) => {
+                let m = s.mean();
+                for k in 0..s.lambda() {
+                    batch.push_with(|j| match margin.is_integer(j) {
+                        true => margin.encode(j, m[j], s.candidate(k, j)),
+                        false => t.apply(j, s.candidate(k, j)),
+                    });
+                }
+            }
         }
         self.asks += 1;
         self.pending = true;
@@ -171,5 +224,38 @@ impl Search for CmaesRun {
             condition: self.p.tolconditioncov,
         };
         self.stopped = s.update(&self.values, &tol);
+        if let Some(margin) = &mut self.margin {
+            let sigma = s.sigma();
+            let c: Vec<f64> = (0..self.bounds.dim()).map(|j| s.covariance()[(j, j)]).collect();
+            margin.correct(s.mean_mut(), sigma, |j| c[j]);
+        }
+    }
+
+    /// With constraints, pycma's `ConstrainedFitnessAL` (see the [module](super) docs):
+    /// the generation is ranked by `f + sum_i (lam_i g_i + mu_i g_i^2 / 2)` with the
+    /// current coefficients, then the coefficients are updated. Without constraints, the
+    /// first objective, as [`Search::tell`].
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        rng: &mut Rng,
+    ) -> optbench_core::Result<()> {
+        let k = evaluations.form().constraints;
+        let (n, len) = (self.bounds.dim(), evaluations.len());
+        if k == 0 {
+            let first: Vec<f64> = (0..len).map(|i| evaluations.objectives(i)[0]).collect();
+            self.tell(batch, &first, rng);
+            return Ok(());
+        }
+        let al = self.lagrangian.get_or_insert_with(|| Lagrangian::new(n, k));
+        let values: Vec<f64> = (0..len)
+            .map(|i| al.fitness(evaluations.objectives(i)[0], evaluations.constraints(i)))
+            .collect();
+        self.tell(batch, &values, rng);
+        if let Some(al) = &mut self.lagrangian {
+            al.end_generation();
+        }
+        Ok(())
     }
 }

@@ -99,6 +99,11 @@ impl Strategy {
         self.mean.as_slice()
     }
 
+    /// The mean (genotype), for a correction after the update (the margin's).
+    pub(crate) fn mean_mut(&mut self) -> &mut [f64] {
+        self.mean.as_mut_slice()
+    }
+
     /// The covariance matrix C.
     pub(crate) fn covariance(&self) -> &DMatrix<f64> {
         &self.c

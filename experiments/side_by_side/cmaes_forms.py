@@ -1,0 +1,167 @@
+"""Side by side: optbench's `cmaes` (pycma's augmented Lagrangian) against pycma 4.6.0's
+`cma.ConstrainedFitnessAL` on bbob-constrained, and optbench's `cmawm` against the
+`cmaes` 0.13.1 package's `CMAwM` on bbob-mixint, on the problems of cocoex 2.8.2.
+
+For every problem of an optbench results directory (experiments/side_by_side/
+cmaes_al.toml and cmawm.toml), the reference runs once per instance on the same cocoex problem with
+the same start distribution (a uniform point of the box, sigma0 = 0.3 of the width, no
+restarts) and the same budget. The statistic is the median over the instances of the
+evaluations until the best feasible value is within each target of the optimum
+(unsuccessful runs count as infinite), and the ratio optbench / reference.
+
+Run (about 15 minutes here):
+
+    cargo run --bin optbench -- run experiments/side_by_side/cmaes_al.toml --out /tmp/al
+    cargo run --bin optbench -- run experiments/side_by_side/cmawm.toml --out /tmp/wm
+    python3 -m venv /tmp/refs && /tmp/refs/bin/pip install coco-experiment==2.8.2 \
+        cma==4.6.0 cmaes==0.13.1 "numpy<2.4"
+    /tmp/refs/bin/python experiments/side_by_side/cmaes_forms.py /tmp/al /tmp/wm
+"""
+
+import json
+import math
+import statistics
+import sys
+import warnings
+from collections import defaultdict
+from pathlib import Path
+
+import cma
+import cocoex
+import numpy as np
+from cmaes import CMAwM
+
+TARGETS = [1e1, 1e0, 1e-1, 1e-2, 1e-3, 1e-5]
+# The budget of experiments/side_by_side/cmaes_al.toml and cmawm.toml.
+EVALUATIONS_PER_DIM = 2000
+
+
+class Hits:
+    """Evaluations until the best feasible value is within each target of `fopt`."""
+
+    def __init__(self, fopt):
+        self.fopt, self.count, self.hits = fopt, 0, [math.inf] * len(TARGETS)
+
+    def seen(self, f, feasible=True):
+        self.count += 1
+        if feasible:
+            for k, t in enumerate(TARGETS):
+                if self.hits[k] == math.inf and f - self.fopt <= t:
+                    self.hits[k] = self.count
+
+
+def start(problem, rng):
+    lb, ub = np.asarray(problem.lower_bounds), np.asarray(problem.upper_bounds)
+    return lb, ub, lb + rng.random(len(lb)) * (ub - lb)
+
+
+def pycma_al(problem, fopt, budget, seed):
+    """pycma's documented loop: tell the AL fitness, then `cfun.update(es)`."""
+    hits = Hits(fopt)
+    rng = np.random.default_rng(seed)
+    lb, ub, x0 = start(problem, rng)
+    w = ub - lb
+    last = {}
+
+    def constraints(x):
+        g = problem.constraint(x)
+        f = problem(x)
+        last["f"] = f
+        hits.seen(f, all(gi <= 0 for gi in g))
+        return list(g)
+
+    cfun = cma.ConstrainedFitnessAL(lambda x: last["f"], constraints, archives=False)
+    opts = {"bounds": [list(lb), list(ub)], "CMA_stds": list(w / w.max()),
+            "seed": seed, "verbose": -9}
+    es = cma.CMAEvolutionStrategy(list(x0), 0.3 * w.max(), opts)
+    while not es.stop() and hits.count < budget:
+        X = es.ask()
+        if hits.count + len(X) > budget:
+            for x in X[: budget - hits.count]:
+                cfun(x)
+            break
+        es.tell(X, [cfun(x) for x in X])
+        cfun.update(es)
+    return hits.hits
+
+
+def cmaes_cmawm(problem, fopt, budget, seed):
+    """The `cmaes` package's CMAwM loop: evaluate x_for_eval, tell x_for_tell."""
+    hits = Hits(fopt)
+    rng = np.random.default_rng(seed)
+    lb, ub, mean = start(problem, rng)
+    w = ub - lb
+    n, k = len(lb), problem.number_of_integer_variables
+    steps = np.zeros(n)
+    steps[:k] = 1.0  # cocoex's integer variables come first
+    opt = CMAwM(mean=mean, sigma=0.3 * w.max(), bounds=np.stack([lb, ub], axis=1),
+                steps=steps, seed=seed, cov=np.diag((w / w.max()) ** 2))
+    while hits.count < budget:
+        told = []
+        for _ in range(opt.population_size):
+            if hits.count >= budget:
+                break
+            x_eval, x_tell = opt.ask()
+            v = problem(x_eval)
+            hits.seen(v)
+            told.append((x_tell, v))
+        if len(told) < opt.population_size:
+            break
+        opt.tell(told)
+        if opt.should_stop():
+            break
+    return hits.hits
+
+
+def optbench_hits(record):
+    out = [math.inf] * len(TARGETS)
+    for e in record["trace"]:
+        for k, t in enumerate(TARGETS):
+            if out[k] == math.inf and e["best"] - record["optimum"] <= t:
+                out[k] = e["eval"]
+    return out
+
+
+def main(results):
+    records = [json.loads(line) for d in results
+               for line in Path(d, "results.jsonl").read_text().splitlines() if line.strip()]
+    groups = defaultdict(lambda: defaultdict(list))
+    for r in records:
+        p = r["problem_params"]
+        suite = r["problem"].split("?")[0]
+        fn, dim, inst = p["function"], p["dim"], p["instance"]
+        ours = optbench_hits(r)
+        if suite == "bbob-constrained":
+            name, reference = "bbob-constrained", pycma_al
+        else:
+            name, reference = "bbob-mixint", cmaes_cmawm
+        coco = cocoex.Suite(name, "year:2022",
+                            f"dimensions:{dim} function_indices:{fn} instance_indices:{inst}")
+        problem = coco[0]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ref = reference(problem, r["optimum"], EVALUATIONS_PER_DIM * dim, inst)
+        groups[(name, r["optimizer"], fn, dim)]["ours"].append(ours)
+        groups[(name, r["optimizer"], fn, dim)]["ref"].append(ref)
+        print(f"{problem.id}: ours {ours} reference {ref}", file=sys.stderr, flush=True)
+    ratios = defaultdict(list)
+    print("| suite | optimizer | f | dim | target | median evals optbench | reference | ratio |")
+    print("|---|---|---|---|---|---|---|---|")
+    for (name, opt, fn, dim), g in sorted(groups.items()):
+        for k, t in enumerate(TARGETS):
+            a = statistics.median(h[k] for h in g["ours"])
+            b = statistics.median(h[k] for h in g["ref"])
+            if math.isinf(a) and math.isinf(b):
+                continue
+            ratio = a / b
+            ratios[name].append(ratio)
+            print(f"| {name} | {opt} | {fn} | {dim} | {t:g} | {a:g} | {b:g} | {ratio:.2f} |")
+    for name, rs in ratios.items():
+        finite = [r for r in rs if 0 < r < math.inf]
+        gm = math.exp(sum(math.log(r) for r in finite) / len(finite)) if finite else math.nan
+        print(f"\n{name}: geometric mean ratio {gm:.3f} over {len(finite)} finite of "
+              f"{len(rs)} (function, dim, target); median ratio {statistics.median(rs):.3f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
