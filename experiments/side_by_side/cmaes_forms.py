@@ -9,13 +9,16 @@ restarts) and the same budget. The statistic is the median over the instances of
 evaluations until the best feasible value is within each target of the optimum
 (unsuccessful runs count as infinite), and the ratio optbench / reference.
 
-Run (about 15 minutes here):
+Run (the references take about 10 minutes of CPU here):
 
     cargo run --bin optbench -- run experiments/side_by_side/cmaes_al.toml --out /tmp/al
     cargo run --bin optbench -- run experiments/side_by_side/cmawm.toml --out /tmp/wm
     python3 -m venv /tmp/refs && /tmp/refs/bin/pip install coco-experiment==2.8.2 \
         cma==4.6.0 cmaes==0.13.1 "numpy<2.4"
-    /tmp/refs/bin/python experiments/side_by_side/cmaes_forms.py /tmp/al /tmp/wm
+    S=experiments/side_by_side/cmaes_forms.py
+    /tmp/refs/bin/python $S reference bbob-constrained /tmp/al.json
+    /tmp/refs/bin/python $S reference bbob-mixint /tmp/wm.json
+    /tmp/refs/bin/python $S compare /tmp/al.json,/tmp/wm.json /tmp/al /tmp/wm
 """
 
 import json
@@ -37,17 +40,16 @@ EVALUATIONS_PER_DIM = 2000
 
 
 class Hits:
-    """Evaluations until the best feasible value is within each target of `fopt`."""
+    """Every improvement of the best feasible value: (evaluation, value)."""
 
-    def __init__(self, fopt):
-        self.fopt, self.count, self.hits = fopt, 0, [math.inf] * len(TARGETS)
+    def __init__(self):
+        self.count, self.best, self.trace = 0, math.inf, []
 
     def seen(self, f, feasible=True):
         self.count += 1
-        if feasible:
-            for k, t in enumerate(TARGETS):
-                if self.hits[k] == math.inf and f - self.fopt <= t:
-                    self.hits[k] = self.count
+        if feasible and f < self.best:
+            self.best = f
+            self.trace.append((self.count, f))
 
 
 def start(problem, rng):
@@ -55,9 +57,9 @@ def start(problem, rng):
     return lb, ub, lb + rng.random(len(lb)) * (ub - lb)
 
 
-def pycma_al(problem, fopt, budget, seed):
+def pycma_al(problem, budget, seed):
     """pycma's documented loop: tell the AL fitness, then `cfun.update(es)`."""
-    hits = Hits(fopt)
+    hits = Hits()
     rng = np.random.default_rng(seed)
     lb, ub, x0 = start(problem, rng)
     w = ub - lb
@@ -82,12 +84,12 @@ def pycma_al(problem, fopt, budget, seed):
             break
         es.tell(X, [cfun(x) for x in X])
         cfun.update(es)
-    return hits.hits
+    return hits.trace
 
 
-def cmaes_cmawm(problem, fopt, budget, seed):
+def cmaes_cmawm(problem, budget, seed):
     """The `cmaes` package's CMAwM loop: evaluate x_for_eval, tell x_for_tell."""
-    hits = Hits(fopt)
+    hits = Hits()
     rng = np.random.default_rng(seed)
     lb, ub, mean = start(problem, rng)
     w = ub - lb
@@ -110,19 +112,49 @@ def cmaes_cmawm(problem, fopt, budget, seed):
         opt.tell(told)
         if opt.should_stop():
             break
-    return hits.hits
+    return hits.trace
 
 
-def optbench_hits(record):
+# The problems of experiments/side_by_side/cmaes_al.toml and cmawm.toml.
+PROBLEMS = {
+    "bbob-constrained": ([1, 8, 14], [2, 5, 10]),
+    "bbob-mixint": ([1, 2, 10], [5, 10]),
+}
+INSTANCES = range(1, 16)
+
+
+def hits(trace, fopt):
+    """Evaluations until the best value is within each target of `fopt` (inf: never)."""
     out = [math.inf] * len(TARGETS)
-    for e in record["trace"]:
+    for e, best in trace:
         for k, t in enumerate(TARGETS):
-            if out[k] == math.inf and e["best"] - record["optimum"] <= t:
-                out[k] = e["eval"]
+            if out[k] == math.inf and best - fopt <= t:
+                out[k] = e
     return out
 
 
-def main(results):
+def reference(suite, out):
+    """Runs the reference on every problem of `suite`; writes the traces to `out`."""
+    run = pycma_al if suite == "bbob-constrained" else cmaes_cmawm
+    functions, dims = PROBLEMS[suite]
+    traces = {}
+    for fn in functions:
+        for dim in dims:
+            for inst in INSTANCES:
+                coco = cocoex.Suite(suite, "year:2022", f"dimensions:{dim} "
+                                    f"function_indices:{fn} instance_indices:{inst}")
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    trace = run(coco[0], EVALUATIONS_PER_DIM * dim, inst)
+                traces[f"{suite} {fn} {dim} {inst}"] = trace
+                print(coco[0].id, len(trace), file=sys.stderr, flush=True)
+    Path(out).write_text(json.dumps(traces))
+
+
+def compare(reference_files, results):
+    traces = {}
+    for f in reference_files:
+        traces.update(json.loads(Path(f).read_text()))
     records = [json.loads(line) for d in results
                for line in Path(d, "results.jsonl").read_text().splitlines() if line.strip()]
     groups = defaultdict(lambda: defaultdict(list))
@@ -130,23 +162,16 @@ def main(results):
         p = r["problem_params"]
         suite = r["problem"].split("?")[0]
         fn, dim, inst = p["function"], p["dim"], p["instance"]
-        ours = optbench_hits(r)
-        if suite == "bbob-constrained":
-            name, reference = "bbob-constrained", pycma_al
-        else:
-            name, reference = "bbob-mixint", cmaes_cmawm
-        coco = cocoex.Suite(name, "year:2022",
-                            f"dimensions:{dim} function_indices:{fn} instance_indices:{inst}")
-        problem = coco[0]
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            ref = reference(problem, r["optimum"], EVALUATIONS_PER_DIM * dim, inst)
-        groups[(name, r["optimizer"], fn, dim)]["ours"].append(ours)
-        groups[(name, r["optimizer"], fn, dim)]["ref"].append(ref)
-        print(f"{problem.id}: ours {ours} reference {ref}", file=sys.stderr, flush=True)
+        key = f"{suite} {fn} {dim} {inst}"
+        if key not in traces:
+            continue
+        ours = hits([(e["eval"], e["best"]) for e in r["trace"]], r["optimum"])
+        ref = hits(traces[key], r["optimum"])
+        groups[(suite, r["optimizer"], fn, dim)]["ours"].append(ours)
+        groups[(suite, r["optimizer"], fn, dim)]["ref"].append(ref)
     ratios = defaultdict(list)
-    print("| suite | optimizer | f | dim | target | median evals optbench | reference | ratio |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| suite | optimizer | f | dim | runs | target | median evals optbench | reference | ratio |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for (name, opt, fn, dim), g in sorted(groups.items()):
         for k, t in enumerate(TARGETS):
             a = statistics.median(h[k] for h in g["ours"])
@@ -155,7 +180,8 @@ def main(results):
                 continue
             ratio = a / b
             ratios[name].append(ratio)
-            print(f"| {name} | {opt} | {fn} | {dim} | {t:g} | {a:g} | {b:g} | {ratio:.2f} |")
+            print(f"| {name} | {opt} | {fn} | {dim} | {len(g['ours'])} | {t:g} | {a:g} | "
+                  f"{b:g} | {ratio:.2f} |")
     for name, rs in ratios.items():
         finite = [r for r in rs if 0 < r < math.inf]
         gm = math.exp(sum(math.log(r) for r in finite) / len(finite)) if finite else math.nan
@@ -164,4 +190,7 @@ def main(results):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    if sys.argv[1] == "reference":
+        reference(sys.argv[2], sys.argv[3])
+    else:
+        compare(sys.argv[2].split(","), sys.argv[3:])

@@ -55,6 +55,23 @@
 //! [`MAX_POINTS_PER_ASK`](optbench_core::limits::MAX_POINTS_PER_ASK) or the run's memory
 //! limit ends the search instead (the next ask is empty).
 //!
+//! # Constraints: pycma's augmented Lagrangian ([`Optimizer::capabilities`])
+//! On a problem with inequality constraints `g_i(x) <= 0` the generation is ranked by
+//! pycma 4.6's `cma.ConstrainedFitnessAL` (its `AugmentedLagrangian` with the default
+//! `algorithm = 0`; Atamna et al., FOGA 2017, with pycma's later rules for `mu`):
+//! `f + sum_i (lam_i g_i + mu_i g_i^2 / 2)`, `g_i` raised to `-lam_i / mu_i` below it. In
+//! pycma's order: the values with the current coefficients, the CMA-ES update, then the
+//! coefficients: `set_coefficients` from the generation's interquartile ranges of `f`
+//! and `g` until every constraint is initialised, then `lam_i += mu_i g_i / 5` and the
+//! `mu_i` change by `2^(+-(1 + ramp) / (20 n))` from the `f` and `g` of the generation's
+//! best point by that ranking (`which = 'best'`). Every constant, condition and order is
+//! pycma's, line by line (`cmaes/lagrangian.rs`); the state is kept across IPOP
+//! restarts, as pycma keeps one `ConstrainedFitnessAL` across `fmin`'s restarts. The
+//! runner scores the best feasible value, as pycma's `best_feas` logs it. Without
+//! constraints nothing of this runs: `cmaes` is the same, record for record. Integer
+//! variables are served by `cmawm` ([`crate::cmawm`], CMA-ES with margin), which shares
+//! this implementation.
+//!
 //! # Memory
 //! A run holds `6 n²` numbers for its `n × n` matrices (C, B, `B D`, `C^(-1/2)`, and the
 //! copy and eigenvectors of the eigendecomposition) and `3 n lambda` for a generation,
