@@ -64,7 +64,11 @@ fn cmawm_on_bbob_mixint_asks_integers_at_any_thread_count() {
     for r in &records {
         assert_eq!(r.status, Status::Ok, "{}: {:?}", r.problem, r.message);
         assert!(r.evaluations <= 5000);
-        assert!(r.best_x[..4].iter().all(|v| v.fract() == 0.0), "{:?}", r.best_x);
+        assert!(
+            r.best_x[..4].iter().all(|v| v.fract() == 0.0),
+            "{:?}",
+            r.best_x
+        );
         let gap = r.best_f.unwrap() - r.optimum.unwrap();
         assert!(gap < 1e-2, "{}: gap {gap}", r.problem);
     }

@@ -236,11 +236,10 @@ fn parameters_resolve_defaults_then_preset_then_overrides() {
 fn bad_specifications_say_what_is_allowed() {
     let r = Registry::default();
     let e = r.optimizer(&spec("bfgs")).unwrap_err().to_string();
-    assert!(
-        e.contains("unknown optimizer `bfgs`")
-            && e.contains("cmaes, coa, cuckoo_search, de, ga, nelder_mead, pso, random"),
-        "{e}"
-    );
+    assert!(e.contains("unknown optimizer `bfgs`"), "{e}");
+    // Every id of the registry is listed, in order.
+    let ids: Vec<String> = r.optimizers().into_iter().map(|o| o.id).collect();
+    assert!(ids.len() >= 8 && e.contains(&ids.join(", ")), "{e}");
     let e = r.problem(&spec("path@s9")).unwrap_err().to_string();
     assert!(e.contains("`s9`") && e.contains("s1, s2, s3"), "{e}");
     let e = r

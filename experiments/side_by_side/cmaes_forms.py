@@ -35,8 +35,6 @@ import numpy as np
 from cmaes import CMAwM
 
 TARGETS = [1e1, 1e0, 1e-1, 1e-2, 1e-3, 1e-5]
-# The budget of experiments/side_by_side/cmaes_al.toml and cmawm.toml.
-EVALUATIONS_PER_DIM = 2000
 
 
 class Hits:
@@ -72,7 +70,8 @@ def pycma_al(problem, budget, seed):
         hits.seen(f, all(gi <= 0 for gi in g))
         return list(g)
 
-    cfun = cma.ConstrainedFitnessAL(lambda x: last["f"], constraints, archives=False)
+    cfun = cma.ConstrainedFitnessAL(lambda x: last["f"], constraints, archives=False,
+                                    logging=0)  # no files of its logger
     opts = {"bounds": [list(lb), list(ub)], "CMA_stds": list(w / w.max()),
             "seed": seed, "verbose": -9}
     es = cma.CMAEvolutionStrategy(list(x0), 0.3 * w.max(), opts)
@@ -115,10 +114,11 @@ def cmaes_cmawm(problem, budget, seed):
     return hits.trace
 
 
-# The problems of experiments/side_by_side/cmaes_al.toml and cmawm.toml.
+# The problems and budgets (evaluations per variable) of
+# experiments/side_by_side/cmaes_al.toml and cmawm.toml.
 PROBLEMS = {
-    "bbob-constrained": ([1, 8, 14], [2, 5, 10]),
-    "bbob-mixint": ([1, 2, 10], [5, 10]),
+    "bbob-constrained": ([1, 8, 14], [2, 5, 10], 2000),
+    "bbob-mixint": ([1, 2], [5, 10], 1000),
 }
 INSTANCES = range(1, 16)
 
@@ -134,21 +134,24 @@ def hits(trace, fopt):
 
 
 def reference(suite, out):
-    """Runs the reference on every problem of `suite`; writes the traces to `out`."""
+    """Runs the reference on every problem of `suite`; writes the traces to `out` after
+    each run (a run already in `out` is kept)."""
     run = pycma_al if suite == "bbob-constrained" else cmaes_cmawm
-    functions, dims = PROBLEMS[suite]
-    traces = {}
+    functions, dims, per_dim = PROBLEMS[suite]
+    traces = json.loads(Path(out).read_text()) if Path(out).exists() else {}
     for fn in functions:
         for dim in dims:
             for inst in INSTANCES:
+                if f"{suite} {fn} {dim} {inst}" in traces:
+                    continue
                 coco = cocoex.Suite(suite, "year:2022", f"dimensions:{dim} "
                                     f"function_indices:{fn} instance_indices:{inst}")
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore")
-                    trace = run(coco[0], EVALUATIONS_PER_DIM * dim, inst)
+                    trace = run(coco[0], per_dim * dim, inst)
                 traces[f"{suite} {fn} {dim} {inst}"] = trace
+                Path(out).write_text(json.dumps(traces))
                 print(coco[0].id, len(trace), file=sys.stderr, flush=True)
-    Path(out).write_text(json.dumps(traces))
 
 
 def compare(reference_files, results):

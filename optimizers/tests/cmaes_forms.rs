@@ -55,7 +55,10 @@ fn the_multiplier_converges_to_the_kkt_multiplier() {
         let best = drive_constrained(&mut run, &bounds, seed, 3000);
         let (lam, mu) = run.lagrangian().expect("coefficients set");
         assert!((lam[0] - 1.0).abs() < 1e-3, "seed {seed}: lam {lam:?}");
-        assert_eq!(lam[1], 0.0, "seed {seed}: the inactive constraint's multiplier");
+        assert_eq!(
+            lam[1], 0.0,
+            "seed {seed}: the inactive constraint's multiplier"
+        );
         assert!(mu[0] > 0.0);
         assert!(best >= 1.25 && best < 1.25 + 1e-6, "seed {seed}: {best}");
     }
@@ -99,10 +102,13 @@ fn mixed_sphere(x: &[f64]) -> f64 {
 fn mixed_bounds() -> Bounds {
     let mut d = vec![Domain::Integer; 4];
     d.push(Domain::Continuous);
-    Bounds::new(vec![-3.0, -3.0, -3.0, -3.0, -5.0], vec![4.0; 4].into_iter().chain([5.0]).collect())
-        .unwrap()
-        .with_domains(d)
-        .unwrap()
+    Bounds::new(
+        vec![-3.0, -3.0, -3.0, -3.0, -5.0],
+        vec![4.0; 4].into_iter().chain([5.0]).collect(),
+    )
+    .unwrap()
+    .with_domains(d)
+    .unwrap()
 }
 
 #[test]
@@ -183,5 +189,8 @@ fn margin_beats_the_relaxed_search_on_plateaus() {
     };
     let margin = solved(&CmawmParams::default().check().unwrap(), &bounds);
     let plain = solved(&CmaesParams::default().check().unwrap(), &relaxed);
-    assert!(margin >= 18 && margin > plain, "margin {margin}, relaxed {plain}");
+    assert!(
+        margin >= 18 && margin > plain,
+        "margin {margin}, relaxed {plain}"
+    );
 }

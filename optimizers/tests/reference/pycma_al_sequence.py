@@ -11,7 +11,7 @@ def values(t, i, s):
     g1 = s * (((i * 3 + t) % 7) - 3) / 4
     g2 = -1 + s * ((i + 2 * t) % 5) / 10
     return f, [g1, g2]
-cfun = cma.ConstrainedFitnessAL(lambda x: table[x[0]][0], lambda x: table[x[0]][1], dimension=n, archives=False)
+cfun = cma.ConstrainedFitnessAL(lambda x: table[x[0]][0], lambda x: table[x[0]][1], dimension=n, archives=False, logging=0)
 class Es: pass
 s = 1.0
 out = []
