@@ -10,7 +10,7 @@ use rand::SeedableRng;
 /// `min |x - c|^2` s.t. `g_1 = a.x - b <= 0` (active) and `g_2 = x_2 - 3 <= 0`
 /// (inactive), `c = (1, 1, 0)`, `a = (1, 2, 0)`, `b = 1/2`. KKT: `x* = c - t a` with
 /// `t = (a.c - b) / |a|^2 = 2.5 / 5 = 1/2`, so `x* = (1/2, 0, 0)`, `f* = 5/4`, and
-/// `2 (x* - c) + lam_1 a = 0` gives `lam_1 = 2 t = 1`; `lam_2 = 0`.
+/// `2 (x* - c) + lam_1 a = 0` gives `lam_1 = 2 t = 1`; `lam_2 = 0`, `g_2(x*) = -3`.
 fn kkt(x: &[f64]) -> (f64, [f64; 2]) {
     let f = (x[0] - 1.0).powi(2) + (x[1] - 1.0).powi(2) + x[2] * x[2];
     (f, [x[0] + 2.0 * x[1] - 0.5, x[2] - 3.0])
@@ -55,9 +55,13 @@ fn the_multiplier_converges_to_the_kkt_multiplier() {
         let best = drive_constrained(&mut run, &bounds, seed, 3000);
         let (lam, mu) = run.lagrangian().expect("coefficients set");
         assert!((lam[0] - 1.0).abs() < 1e-3, "seed {seed}: lam {lam:?}");
-        assert_eq!(
-            lam[1], 0.0,
-            "seed {seed}: the inactive constraint's multiplier"
+        // The inactive constraint: either never violated often enough to be set (lam 0),
+        // or, once set in the first generations, outside the penalised domain at x*
+        // (g_2(x*) = -3 < -lam_2 / mu_2), where pycma leaves lam_2 as it is and its
+        // penalty is the constant -lam_2^2 / (2 mu_2), which ranks nothing.
+        assert!(
+            lam[1] == 0.0 || mu[1] * -3.0 < -lam[1],
+            "seed {seed}: lam {lam:?} mu {mu:?}"
         );
         assert!(mu[0] > 0.0);
         assert!(best >= 1.25 && best < 1.25 + 1e-6, "seed {seed}: {best}");

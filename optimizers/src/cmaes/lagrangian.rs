@@ -20,7 +20,7 @@
 //! 2^(1 / (5 n))` (the factor of the `mu` change, `set_atamna2017`), the cdf horizon `5 +
 //! n` over a history of `n + 20` best-point constraint values, the thresholds 0.95 and
 //! 0.9 of `muplus3`/`muminus3`, and the ramp of `CountLastSameChanges` (threshold `2 +
-//! n`, factor `4 / (2 + n)`).
+//! m`, factor `4 / (2 + m)` for `m` constraints: pycma initialises it with `len(mu)`).
 
 use std::collections::VecDeque;
 
@@ -219,7 +219,9 @@ impl Lagrangian {
             self.same_changes[i] = 0.0;
         }
         self.same_changes[i] += change;
-        let threshold = 2.0 + self.n as f64;
+        // pycma initialises `CountLastSameChanges` with `len(mu)`: its "dimension" is
+        // the number of constraints.
+        let threshold = 2.0 + self.m as f64;
         let factor = 4.0 / threshold;
         let mut d = self.same_changes[i];
         let s = d.signum() * f64::from(u8::from(d != 0.0));
