@@ -10,17 +10,19 @@
 //! `cmaes` searches integer variables as continuous ones only when the experiment asks
 //! for it (`adapt = ["relax"]` on bbob-mixint, whose problems round by themselves), as a
 //! baseline; `cmawm` serves integer variables (its capabilities say so) and is what a
-//! user of the `cmaes` package's `CMAwM` runs. On a problem without integer variables
-//! `cmawm` is `cmaes`. Both read constraints through pycma's augmented Lagrangian.
+//! user of the `cmaes` package's `CMAwM` runs. Both read constraints through pycma's
+//! augmented Lagrangian.
 //!
 //! # The defaults: the `cmaes` package's
 //! `margin = 1 / (n lambda)`, `lambda = 4 + floor(3 ln n)`, active weights, and the
 //! tutorial's learning rates (which `cmaes`'s `CMA` uses too). Differences from
 //! `CMAwM`, as in [`crate::cmaes`]: the start is a uniform point of the box with
-//! `sigma0 = 0.3` of each variable's width (`CMAwM` is given a mean and `sigma`);
-//! continuous variables are kept in their bounds by pycma's transform, where `CMAwM`
-//! resamples a candidate up to 100 times and then clips it; the termination criteria are
-//! pycma's ([`crate::cmaes::Termination`]), and IPOP restarts are an option.
+//! `sigma0 = 0.3` of each variable's width (`CMAwM` is given a mean and `sigma`); the
+//! termination criteria are pycma's ([`crate::cmaes::Termination`]), and IPOP restarts
+//! are an option. As in `CMAwM` (and unlike `cmaes`, which uses pycma's transform), a
+//! candidate whose continuous coordinates leave their bounds is resampled, up to 100
+//! samples, and then clipped, the update seeing the clipped point; on a problem without
+//! integer variables `cmawm` is `cmaes`, transform included.
 //!
 //! ```
 //! use optbench_core::{Batch, Bounds, Domain, Optimizer, Rng};

@@ -11,6 +11,10 @@ use optbench_core::limits::{MAX_POINTS_PER_ASK, RunLimits};
 use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
 
+/// The most samples of one candidate of CMA-ES with margin before it is clipped (the
+/// `cmaes` package's `n_max_resampling`).
+const MAX_SAMPLES: usize = 100;
+
 /// One CMA-ES search: the current run (mean, step size, covariance, paths), the
 /// restart count and the pending generation.
 #[derive(Debug, Clone)]
@@ -133,8 +137,8 @@ impl CmaesRun {
     }
 
     /// A new run: uniform start in the box, mapped to the genotype by the inverse
-    /// transform (as pycma maps `x0`; an integer variable under the margin starts at
-    /// the uniform value itself, as `CMAwM`'s mean), population `lambda`.
+    /// transform (as pycma maps `x0`; under the margin, which uses no transform, the
+    /// uniform point itself, as `CMAwM`'s mean), population `lambda`.
     fn begin(&mut self, lambda: usize, rng: &mut Rng) {
         let n = self.bounds.dim();
         self.margin = self
@@ -142,7 +146,7 @@ impl CmaesRun {
             .and_then(|alpha| Margin::new(&self.bounds, alpha.unwrap_or(1.0 / (n * lambda) as f64)));
         for j in 0..n {
             let x = self.bounds.from_unit(j, rng.random::<f64>());
-            self.start[j] = if self.margin.as_ref().is_some_and(|m| m.is_integer(j)) {
+            self.start[j] = if self.margin.is_some() {
                 x
             } else {
                 self.transform.inverse(j, x)
@@ -190,11 +194,34 @@ impl Search for CmaesRun {
                 }
             }
             Some(margin) => {
-                let m = s.mean();
+                let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
                 for k in 0..s.lambda() {
+                    // `CMAwM.ask`: up to 100 samples until the continuous coordinates are
+                    // in their bounds, else one more, clipped (and told as clipped).
+                    let inside = |s: &Strategy| {
+                        (0..lo.len()).all(|j| {
+                            margin.is_integer(j) || (lo[j]..=hi[j]).contains(&s.candidate(k, j))
+                        })
+                    };
+                    let mut samples = 1;
+                    while !inside(s) && samples < MAX_SAMPLES {
+                        s.resample(k, rng);
+                        samples += 1;
+                    }
+                    if !inside(s) {
+                        s.resample(k, rng);
+                        let clipped: Vec<f64> = (0..lo.len())
+                            .map(|j| match margin.is_integer(j) {
+                                true => s.candidate(k, j),
+                                false => s.candidate(k, j).clamp(lo[j], hi[j]),
+                            })
+                            .collect();
+                        s.set_candidate(k, &clipped);
+                    }
+                    let m = s.mean();
                     batch.push_with(|j| match margin.is_integer(j) {
                         true => margin.encode(j, m[j], s.candidate(k, j)),
-                        false => t.apply(j, s.candidate(k, j)),
+                        false => s.candidate(k, j).clamp(lo[j], hi[j]),
                     });
                 }
             }

@@ -121,6 +121,24 @@ impl Strategy {
         }
     }
 
+    /// Redraws candidate `k` alone: `z_k ~ N(0, I)`, `y_k = B D z_k` (a rejected
+    /// candidate resampled, as the `cmaes` package's `CMAwM.ask`).
+    pub(crate) fn resample(&mut self, k: usize, rng: &mut Rng) {
+        let n = self.k.n;
+        crate::normal::fill(rng, &mut self.z.as_mut_slice()[k * n..(k + 1) * n]);
+        self.y
+            .column_mut(k)
+            .gemv(1.0, &self.bd, &self.z.column(k), 0.0);
+    }
+
+    /// Makes candidate `k` the genotype `x` (a repaired candidate, which the update then
+    /// sees): `y_k = (x - m) / sigma`.
+    pub(crate) fn set_candidate(&mut self, k: usize, x: &[f64]) {
+        for (j, &v) in x.iter().enumerate() {
+            self.y[(j, k)] = (v - self.mean[j]) / self.sigma;
+        }
+    }
+
     /// Genotype coordinate `j` of candidate `k`: `m_j + sigma y_jk`.
     pub(crate) fn candidate(&self, k: usize, j: usize) -> f64 {
         self.mean[j] + self.sigma * self.y[(j, k)]
