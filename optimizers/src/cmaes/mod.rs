@@ -55,6 +55,23 @@
 //! [`MAX_POINTS_PER_ASK`](optbench_core::limits::MAX_POINTS_PER_ASK) or the run's memory
 //! limit ends the search instead (the next ask is empty).
 //!
+//! # Constraints: pycma's augmented Lagrangian ([`Optimizer::capabilities`])
+//! On a problem with inequality constraints `g_i(x) <= 0` the generation is ranked by
+//! pycma 4.6's `cma.ConstrainedFitnessAL` (its `AugmentedLagrangian` with the default
+//! `algorithm = 0`; Atamna et al., FOGA 2017, with pycma's later rules for `mu`):
+//! `f + sum_i (lam_i g_i + mu_i g_i^2 / 2)`, `g_i` raised to `-lam_i / mu_i` below it. In
+//! pycma's order: the values with the current coefficients, the CMA-ES update, then the
+//! coefficients: `set_coefficients` from the generation's interquartile ranges of `f`
+//! and `g` until every constraint is initialised, then `lam_i += mu_i g_i / 5` and the
+//! `mu_i` change by `2^(+-(1 + ramp) / (20 n))` from the `f` and `g` of the generation's
+//! best point by that ranking (`which = 'best'`). Every constant, condition and order is
+//! pycma's, line by line (`cmaes/lagrangian.rs`); the state is kept across IPOP
+//! restarts, as pycma keeps one `ConstrainedFitnessAL` across `fmin`'s restarts. The
+//! runner scores the best feasible value, as pycma's `best_feas` logs it. Without
+//! constraints nothing of this runs: `cmaes` is the same, record for record. Integer
+//! variables are served by `cmawm` ([`crate::cmawm`], CMA-ES with margin), which shares
+//! this implementation.
+//!
 //! # Memory
 //! A run holds `6 n²` numbers for its `n × n` matrices (C, B, `B D`, `C^(-1/2)`, and the
 //! copy and eigenvectors of the eigendecomposition) and `3 n lambda` for a generation,
@@ -81,6 +98,8 @@
 //! assert!(batch.rows().all(|x| bounds.contains(x)));
 //! ```
 
+mod lagrangian;
+mod margin;
 mod params;
 mod run;
 mod stop;
@@ -93,12 +112,15 @@ pub use run::CmaesRun;
 pub use stop::Termination;
 
 use optbench_core::limits::{RunLimits, StateSize};
-use optbench_core::{Bounds, Optimizer, Result, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Result, Rng, Search};
 
-/// A checked CMA-ES configuration; built by [`CmaesParams::check`].
+/// A checked CMA-ES configuration; built by [`CmaesParams::check`] (id `cmaes`) or
+/// [`crate::cmawm::CmawmParams`] (id `cmawm`: with the margin for integer variables).
 #[derive(Debug, Clone)]
 pub struct Cmaes {
     params: CmaesParams,
+    /// CMA-ES with margin: `Some(alpha)`, `Some(None)` for `1 / (n lambda)`.
+    margin: Option<Option<f64>>,
 }
 
 impl Cmaes {
@@ -122,16 +144,37 @@ impl Cmaes {
         &self.params
     }
 
+    /// The same configuration as CMA-ES with margin for integer variables (margin
+    /// `alpha`, `None`: `1 / (n lambda)`): the optimiser `cmawm`.
+    pub(crate) fn with_margin(mut self, alpha: Option<f64>) -> Self {
+        self.margin = Some(alpha);
+        self
+    }
+
     /// Begins a search; as [`Optimizer::start`] with the concrete run type. Draws
     /// nothing: the start point is drawn by the first ask.
     pub fn run(&self, bounds: &Bounds) -> CmaesRun {
-        CmaesRun::new(self.params.clone(), bounds)
+        let run = CmaesRun::new(self.params.clone(), bounds);
+        match self.margin {
+            Some(alpha) => run.with_margin(alpha),
+            None => run,
+        }
     }
 }
 
 impl Optimizer for Cmaes {
     fn id(&self) -> &str {
-        "cmaes"
+        if self.margin.is_some() { "cmawm" } else { "cmaes" }
+    }
+
+    /// Constraints by pycma's augmented Lagrangian; integer variables only with the
+    /// margin (`cmawm`).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: self.margin.is_some(),
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))
