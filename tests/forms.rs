@@ -107,6 +107,25 @@ impl Problem for Lattice {
     }
 }
 
+/// `sum (x_j - 2.3)^2` over two integers 0..=5 plus the cost `[0.5, 0.9, 0]` of one
+/// categorical variable of three labels: the optimum is 2 * 0.09 = 0.18 at (2, 2, "c").
+struct Categories {
+    bounds: Bounds,
+}
+
+impl Problem for Categories {
+    fn id(&self) -> &str {
+        "categories"
+    }
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+    fn evaluate(&self, x: &[f64]) -> f64 {
+        let cost = [0.5, 0.9, 0.0];
+        x[..2].iter().map(|v| (v - 2.3) * (v - 2.3)).sum::<f64>() + cost[x[2] as usize]
+    }
+}
+
 /// Two objectives on [0, 1]: f = (x, 1 - x), every point Pareto-optimal; region ideal
 /// (0, 0), nadir (1, 1), reference 0.5 (the area under the front x + y = 1).
 struct Line {
@@ -218,6 +237,21 @@ fn registry() -> Registry {
             bounds: Bounds::uniform(3, 0.0, 5.0)?.with_domains(vec![Domain::Integer; 3])?,
         })
     });
+    r.add_problem(
+        "categories",
+        "categorical test problem",
+        vec![],
+        |_: NoParams| {
+            let labels = vec!["a".into(), "b".into(), "c".into()];
+            Ok::<_, Error>(Categories {
+                bounds: Bounds::new(vec![0.0; 3], vec![5.0, 5.0, 2.0])?.with_domains(vec![
+                    Domain::Integer,
+                    Domain::Integer,
+                    Domain::Categorical(labels),
+                ])?,
+            })
+        },
+    );
     r.add_optimizer(
         "liar",
         "claims integers, asks halves",
@@ -328,10 +362,11 @@ fn an_optimizer_that_breaks_its_integer_claim_fails_its_run() {
 fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
     let dir = tempfile::tempdir().unwrap();
     for (problem, optimizer, missing) in [
-        ("disk", "pso", "constraints"),
+        ("disk", "nelder_mead", "constraints"),
         ("noisy_sphere", "de", "noise"),
         ("lattice", "de", "categorical variables"),
-        ("lattice", "pso", "integer variables, categorical variables"),
+        ("lattice", "pso", "categorical variables"),
+        ("lattice", "nelder_mead", "integer variables, categorical variables"),
     ] {
         let text = format!(
             "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"{problem}\"\n\
@@ -348,7 +383,7 @@ fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
     }
     // Constraints have no adaptation; noise and integers do, and the message says so.
     let e = experiment(
-        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"pso\"\n",
+        "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"lattice\"\n[[optimizers]]\nid = \"nelder_mead\"\n",
         dir.path(),
     )
     .unwrap_err()
@@ -421,6 +456,28 @@ fn every_optimizer_claiming_integers_asks_integers_and_finds_the_lattice_optimum
             assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
             assert_eq!(r.best_x, [2.0, 2.0, 2.0], "{id}");
             assert!((r.best_f.unwrap() - 0.27).abs() < 1e-12, "{id}");
+        }
+    }
+}
+
+#[test]
+fn every_optimizer_claiming_categories_asks_codes_and_finds_the_best_category() {
+    let claim = claiming("categorical");
+    assert!(claim.contains(&"ga".to_owned()), "{claim:?}");
+    for id in claim {
+        let dir = tempfile::tempdir().unwrap();
+        let s = run(
+            &format!(
+                "repetitions = 2\n[budget]\nevaluations = 1500\n[[problems]]\nid = \
+                 \"categories\"\n[[optimizers]]\nid = \"{id}\"\n"
+            ),
+            dir.path(),
+        );
+        for r in &s.records {
+            // The runner fails a run whose ask is not a category's code.
+            assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
+            assert_eq!(r.best_x, [2.0, 2.0, 2.0], "{id}");
+            assert!((r.best_f.unwrap() - 0.18).abs() < 1e-12, "{id}");
         }
     }
 }

@@ -4,6 +4,8 @@
 //! - [`coa`]: the Cuckoo Optimization Algorithm, Rajabioun's original semantics by default.
 //! - [`cuckoo_search`]: Yang and Deb's cuckoo search (2009), Levy flights by Mantegna.
 //! - [`de`]: differential evolution, SciPy's `differential_evolution` defaults.
+//! - [`feasibility`]: the comparison of constrained points (Lampinen's, Deb's and the
+//!   ε-level rules) that DE, the GA, PSO and cuckoo search share.
 //! - [`ga`]: a real-coded genetic algorithm with MATLAB `ga` semantics by default.
 //! - [`nelder_mead`]: SciPy's Nelder-Mead with adaptive coefficients and restarts.
 //! - [`pso`]: Standard PSO 2011 (Clerc).
@@ -41,6 +43,8 @@
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod builtin;
+mod domain;
+pub mod feasibility;
 mod kmeans;
 mod normal;
 

@@ -1,7 +1,7 @@
 //! Uniform random search: the baseline.
 
 use optbench_core::limits::{MAX_POINTS_PER_ASK, StateSize, count, f64_bytes};
-use optbench_core::{Batch, Bounds, Capabilities, Domain, Error, Optimizer, Result, Rng, Search};
+use optbench_core::{Batch, Bounds, Capabilities, Error, Optimizer, Result, Rng, Search};
 use rand::Rng as _;
 use serde::{Deserialize, Serialize};
 
@@ -125,16 +125,7 @@ impl Search for RandomRun {
         }
         let b = &self.bounds;
         for _ in 0..self.batch {
-            batch.push_with(|j| {
-                let u = rng.random::<f64>();
-                match b.domain(j) {
-                    Domain::Continuous => b.from_unit(j, u),
-                    Domain::Integer | Domain::Categorical(_) => {
-                        let (lo, hi) = (b.lower()[j], b.upper()[j]);
-                        (lo + (u * (hi - lo + 1.0)).floor()).min(hi)
-                    }
-                }
-            });
+            batch.push_with(|j| crate::domain::uniform(b, j, rng.random::<f64>()));
         }
     }
     fn tell(&mut self, _: &Batch, _: &[f64], _: &mut Rng) {}

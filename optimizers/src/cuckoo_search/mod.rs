@@ -26,6 +26,19 @@
 //! value and is not asked: step 1 asks 24 points, step 2 usually 25, so a generation
 //! costs about 49 evaluations where Yang's code spends 50. `max_iter` counts asks.
 //!
+//! # Integer variables and constraints ([`Optimizer::capabilities`])
+//! - An integer variable: the initial nests draw each integer of the bounds with equal
+//!   probability, and every candidate (Levy flight or discovery) is rounded to the
+//!   nearest integer after clipping (halves away from zero). A Levy flight too short to
+//!   reach another integer leaves its candidate equal to its nest, which is then not
+//!   asked (above); the discovery step's differences of nests are integral, so it moves.
+//!   A categorical variable is not served (the steps assume an order).
+//! - Constraints by Deb's feasibility rules (the default; `feasibility = "epsilon"`:
+//!   the ε-level comparison, see [`crate::feasibility`]): a candidate replaces its nest
+//!   when the rule lets it (ties to the candidate, as Yang's `<=`), and the best nest is
+//!   the nest ranked first (feasible before infeasible, infeasible by total violation),
+//!   updated when one ranks strictly before it.
+//!
 //! ```
 //! use optbench_core::{Batch, Bounds, Optimizer, Rng};
 //! use optbench_optimizers::cuckoo_search::CuckooParams;
@@ -48,7 +61,7 @@ pub use params::CuckooParams;
 pub use run::CuckooRun;
 
 use optbench_core::limits::{StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Rng, Search};
 
 /// A checked cuckoo search configuration; built by [`CuckooParams::check`].
 #[derive(Debug, Clone)]
@@ -82,6 +95,13 @@ impl CuckooSearch {
 impl Optimizer for CuckooSearch {
     fn id(&self) -> &str {
         "cuckoo_search"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: true,
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))

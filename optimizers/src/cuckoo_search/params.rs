@@ -1,6 +1,7 @@
 //! The parameters of cuckoo search and their checks.
 
 use super::CuckooSearch;
+use crate::feasibility::{EpsilonLevel, Feasibility};
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
 use optbench_core::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -24,6 +25,12 @@ pub struct CuckooParams {
     /// Asks before the search stops by itself (the initial nests are ask 1, then two asks
     /// per generation); absent runs until the budget. Default absent.
     pub max_iter: Option<u64>,
+    /// How two points compare on a problem with constraints ([`crate::feasibility`]):
+    /// `deb` (Deb's feasibility rules, the default), `epsilon` (the ε-level comparison)
+    /// or `lampinen`.
+    pub feasibility: Feasibility,
+    /// The ε-level control of `feasibility = "epsilon"`.
+    pub epsilon: EpsilonLevel,
 }
 
 impl Default for CuckooParams {
@@ -34,6 +41,8 @@ impl Default for CuckooParams {
             beta: 1.5,
             alpha: 0.01,
             max_iter: None,
+            feasibility: Feasibility::Deb,
+            epsilon: EpsilonLevel::default(),
         }
     }
 }
@@ -54,6 +63,7 @@ impl CuckooParams {
         if self.max_iter == Some(0) {
             return Err(Error::param("max_iter", 0, "an integer >= 1, or absent"));
         }
+        self.epsilon.check()?;
         Ok(CuckooSearch { params: self })
     }
 }

@@ -2,8 +2,9 @@
 
 use super::levy::{mantegna_sigma, step};
 use super::params::CuckooParams;
-use crate::normal;
-use optbench_core::{Batch, Bounds, Rng, Search};
+use crate::feasibility::{Point, Rules, Scores};
+use crate::{domain, normal};
+use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -27,9 +28,16 @@ pub struct CuckooRun {
     sigma_u: f64,
     phase: Phase,
     nests: Vec<f64>,
-    fitness: Vec<f64>,
+    /// The nests' values and violations.
+    fitness: Scores,
     best: Vec<f64>,
     fmin: f64,
+    /// The best nest's total violation.
+    best_violation: f64,
+    /// The values and violations of the last told points.
+    told: Scores,
+    /// How points compare ([`CuckooParams::feasibility`]).
+    rules: Rules,
     candidates: Vec<f64>,
     /// The nests whose candidate was asked, in batch order.
     asked: Vec<usize>,
@@ -50,9 +58,12 @@ impl CuckooRun {
             bounds: bounds.clone(),
             phase: Phase::Initial,
             nests: vec![0.0; n * d],
-            fitness: vec![f64::INFINITY; n],
+            fitness: Scores::default(),
             best: vec![0.0; d],
             fmin: f64::INFINITY,
+            best_violation: 0.0,
+            told: Scores::default(),
+            rules: Rules::new(p.feasibility, p.epsilon, d),
             candidates: vec![0.0; n * d],
             asked: Vec::with_capacity(n),
             pending: None,
@@ -95,6 +106,7 @@ impl CuckooRun {
                 c[j] = s[j] + self.p.alpha * l * (s[j] - self.best[j]) * r[j];
             }
             self.bounds.clip(c);
+            domain::round_integers(&self.bounds, c);
         }
     }
 
@@ -122,7 +134,9 @@ impl CuckooRun {
                 let diff = self.nests[a * d + j] - self.nests[b * d + j];
                 self.candidates[i * d + j] = self.nests[i * d + j] + r * diff * k;
             }
-            self.bounds.clip(&mut self.candidates[i * d..(i + 1) * d]);
+            let c = &mut self.candidates[i * d..(i + 1) * d];
+            self.bounds.clip(c);
+            domain::round_integers(&self.bounds, c);
         }
     }
 
@@ -154,7 +168,7 @@ impl Search for CuckooRun {
         }
         if self.phase == Phase::Initial {
             for _ in 0..self.p.nests {
-                batch.push_with(|j| self.bounds.from_unit(j, rng.random::<f64>()));
+                batch.push_with(|j| domain::uniform(&self.bounds, j, rng.random::<f64>()));
             }
             self.asks += 1;
             self.pending = Some(Phase::Initial);
@@ -177,27 +191,49 @@ impl Search for CuckooRun {
     }
 
     /// Greedy replacement as Yang's `get_best_nest`: a candidate replaces its nest when
-    /// its value is `<=` the nest's. After the discovery phase (and the initial nests)
-    /// the best nest is updated if the smallest value is strictly below it.
+    /// its value is `<=` the nest's (on a constrained problem: when the rules let it,
+    /// [`Rules::replaces`]). After the discovery phase (and the initial nests) the best
+    /// nest is updated if the best nest ranks strictly before it.
     fn tell(&mut self, batch: &Batch, values: &[f64], _rng: &mut Rng) {
+        self.told.read_values(values);
+        self.select(batch);
+    }
+
+    /// The values and, on a constrained problem, the violations that the replacement
+    /// and the best nest read (see the [module](super) docs).
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        _rng: &mut Rng,
+    ) -> optbench_core::Result<()> {
+        self.told.read_evaluations(evaluations);
+        self.select(batch);
+        Ok(())
+    }
+}
+
+impl CuckooRun {
+    /// Takes the told points (`self.told`, of `batch`) into the nests.
+    fn select(&mut self, batch: &Batch) {
         let Some(phase) = self.pending.take() else {
             return;
         };
+        self.rules.observe(&self.told);
         let d = self.dim();
-        let value = |k: usize| match values.get(k) {
-            Some(v) if !v.is_nan() => *v,
-            _ => f64::INFINITY,
-        };
         if phase == Phase::Initial {
+            self.fitness.clear();
             for (i, x) in batch.rows().enumerate().take(self.p.nests) {
                 self.nests[i * d..(i + 1) * d].copy_from_slice(x);
-                self.fitness[i] = value(i);
+                self.fitness.push_from(&self.told, i);
             }
         } else {
             for (k, &i) in self.asked.iter().enumerate() {
-                let f = value(k);
-                if f <= self.fitness[i] {
-                    self.fitness[i] = f;
+                if self
+                    .rules
+                    .replaces(self.told.point(k), self.fitness.point(i))
+                {
+                    self.fitness.set(i, &self.told, k);
                     let (nest, cand) = (&mut self.nests, &self.candidates);
                     nest[i * d..(i + 1) * d].copy_from_slice(&cand[i * d..(i + 1) * d]);
                 }
@@ -205,9 +241,7 @@ impl Search for CuckooRun {
         }
         self.finish(phase);
     }
-}
 
-impl CuckooRun {
     /// Ends a phase: the next phase, and the best nest after the initial nests or a
     /// discovery step (Yang updates `bestnest` only there).
     fn finish(&mut self, phase: Phase) {
@@ -222,11 +256,18 @@ impl CuckooRun {
         if phase == Phase::Discovery {
             self.generation += 1;
         }
-        let k = (0..self.p.nests)
-            .min_by(|&a, &b| self.fitness[a].total_cmp(&self.fitness[b]))
+        let (fitness, rules) = (&self.fitness, &self.rules);
+        let k = (0..fitness.len())
+            .min_by(|&a, &b| rules.cmp(fitness.point(a), fitness.point(b)))
             .unwrap_or(0);
-        if phase == Phase::Initial || self.fitness[k] < self.fmin {
-            self.fmin = self.fitness[k];
+        let best = Point {
+            value: self.fmin,
+            violation: self.best_violation,
+            violations: &[],
+        };
+        if phase == Phase::Initial || rules.less(fitness.point(k), best) {
+            self.fmin = fitness.value(k);
+            self.best_violation = fitness.violation(k);
             self.best.copy_from_slice(&self.nests[k * d..(k + 1) * d]);
         }
     }

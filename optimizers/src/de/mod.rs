@@ -43,11 +43,16 @@
 //!   `[lower - 1/2, upper + 1/2]` and the point holds the nearest integer, so every
 //!   asked value is integral and each integer of the bounds is equally likely. A
 //!   categorical variable is not served (DE's differences assume an order).
-//! - Constraints by Lampinen's feasibility rules, as SciPy's `_accept_trial` with
-//!   `NonlinearConstraint`: a feasible trial beats an infeasible target; two feasible
-//!   points compare values; an infeasible trial replaces its target only when none of its
-//!   constraint violations `max(0, g_i)` exceeds the target's. The best member (slot 0) is
-//!   the best feasible one, or without one the least violating (total violation). Unlike
+//! - Constraints by Lampinen's feasibility rules by default, as SciPy's `_accept_trial`
+//!   with `NonlinearConstraint`: a feasible trial beats an infeasible target; two
+//!   feasible points compare values; an infeasible trial replaces its target only when
+//!   none of its constraint violations `max(0, g_i)` exceeds the target's. The best
+//!   member (slot 0) is the best feasible one, or without one the least violating (total
+//!   violation); an immediate trial that replaced its target is promoted when it passes
+//!   the same rule against the best member (SciPy's order). `feasibility = "deb"` (Deb's
+//!   feasibility rules) or `"epsilon"` (Takahama and Sakai's ε-level comparison) replace
+//!   the rule and the ranking of the best member, from the shared
+//!   [`crate::feasibility`]. Unlike
 //!   SciPy, every point's objective is evaluated (the framework evaluates a point's
 //!   objectives and constraints together), and an infeasible point keeps its objective
 //!   value in place of SciPy's `inf`, which no rule reads.

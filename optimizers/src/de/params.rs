@@ -1,6 +1,7 @@
 //! The parameters of DE, their presets and their checks.
 
 use super::De;
+use crate::feasibility::{EpsilonLevel, Feasibility};
 use optbench_core::limits::count;
 use optbench_core::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -89,6 +90,12 @@ pub struct DeParams {
     pub init: Init,
     /// When successful trials enter the population. Default `immediate`.
     pub updating: Updating,
+    /// How a trial and its target, and the members for the best, compare on a problem
+    /// with constraints ([`crate::feasibility`]): `lampinen` (SciPy's, the default),
+    /// `deb` or `epsilon`.
+    pub feasibility: Feasibility,
+    /// The ε-level control of `feasibility = "epsilon"`.
+    pub epsilon: EpsilonLevel,
 }
 
 impl Default for DeParams {
@@ -100,6 +107,8 @@ impl Default for DeParams {
             recombination: 0.7,
             init: Init::LatinHypercube,
             updating: Updating::Immediate,
+            feasibility: Feasibility::Lampinen,
+            epsilon: EpsilonLevel::default(),
         }
     }
 }
@@ -117,6 +126,7 @@ impl DeParams {
             recombination: 0.1,
             init: Init::Random,
             updating: Updating::Deferred,
+            ..DeParams::default()
         }
     }
 
@@ -157,6 +167,7 @@ impl DeParams {
                 "a number in [0, 1]",
             ));
         }
+        self.epsilon.check()?;
         Ok(De { params: self })
     }
 }

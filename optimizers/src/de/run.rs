@@ -1,6 +1,7 @@
 //! The state of one DE run and its ask/tell loop.
 
 use super::params::{DeParams, Init, Strategy, Updating};
+use crate::feasibility::{Rules, Scores};
 use optbench_core::limits::try_with_capacity;
 use optbench_core::{Batch, Bounds, Domain, Evaluations, Rng, Search};
 use rand::Rng as _;
@@ -18,15 +19,6 @@ fn to_box(bounds: &Bounds, j: usize, t: f64) -> f64 {
             (lo - 0.5 + t * (hi - lo + 1.0)).round().clamp(lo, hi)
         }
     }
-}
-
-/// The violation of each constraint value of `g`: `max(0, g_i)`, NaN as `+inf`
-/// (SciPy's `_constraint_violation_fn`).
-fn violations(g: &[f64], out: &mut Vec<f64>) {
-    out.extend(
-        g.iter()
-            .map(|&v| if v.is_nan() { f64::INFINITY } else { v.max(0.0) }),
-    );
 }
 
 /// Appends the rows of unit coordinates `rows`, mapped to the box (the batch's room for
@@ -56,7 +48,8 @@ pub struct DeRun {
     pending: Pending,
     /// `np × dim`, row-major, in `[0, 1]`; row 0 is the best member once told.
     pop: Vec<f64>,
-    energy: Vec<f64>,
+    /// The members' values and violations (row 0 the best once told).
+    members: Scores,
     /// The trials of the last ask (one row when updating is immediate), unit coordinates.
     trials: Vec<f64>,
     /// The next target (immediate updating).
@@ -65,14 +58,10 @@ pub struct DeRun {
     scale: f64,
     generation: u64,
     samples: [usize; 5],
-    /// Constraints per point (0: none told, the unconstrained rules).
-    constraints: usize,
-    /// `np × constraints` violations of the members ([`violations`]).
-    cv: Vec<f64>,
-    /// The violations of the last told points.
-    trial_cv: Vec<f64>,
-    /// The objective values of the last told points (kept: no allocation per tell).
-    told: Vec<f64>,
+    /// The values and violations of the last told points (kept: no allocation per tell).
+    told: Scores,
+    /// How points compare ([`DeParams::feasibility`]).
+    rules: Rules,
 }
 
 impl DeRun {
@@ -94,16 +83,14 @@ impl DeRun {
             np,
             pending: Pending::Nothing,
             pop: try_with_capacity(values, what("members"))?,
-            energy: try_with_capacity(np, what("values"))?,
+            members: Scores::try_with_capacity(np, what("values"))?,
             trials: try_with_capacity(values, what("trials"))?,
             candidate: 0,
             scale: p.mutation[0],
             generation: 0,
             samples: [0; 5],
-            constraints: 0,
-            cv: Vec::new(),
-            trial_cv: Vec::new(),
-            told: Vec::new(),
+            told: Scores::try_with_capacity(np, what("told values"))?,
+            rules: Rules::new(p.feasibility, p.epsilon, bounds.dim()),
             p,
         })
     }
@@ -121,7 +108,7 @@ impl DeRun {
     /// The best member and its value (none before the first tell): the best point told
     /// so far, since DE's selection never loses it.
     pub fn best(&self) -> Option<(Vec<f64>, f64)> {
-        let e = *self.energy.first()?;
+        let e = (!self.members.is_empty()).then(|| self.members.value(0))?;
         let d = self.bounds.dim();
         let mut x = vec![0.0; d];
         for (j, x) in x.iter_mut().enumerate() {
@@ -208,49 +195,17 @@ impl DeRun {
         }
     }
 
-    /// Whether member `i` is feasible (always, without constraints).
-    fn feasible(&self, i: usize) -> bool {
-        let k = self.constraints;
-        self.cv[i * k..(i + 1) * k].iter().all(|&v| v == 0.0)
-    }
-
     /// Swaps the best member into row 0 (SciPy `_promote_lowest_energy`: the first
-    /// minimum; with constraints, of the feasible members, or without one the member of
-    /// the least total violation).
+    /// minimum; with constraints, the first ranked first by the rules: for Lampinen's,
+    /// SciPy's, the feasible member of least value, or without one the member of the
+    /// least total violation).
     fn promote_lowest(&mut self) {
-        let l = if self.constraints == 0 {
-            (1..self.np).fold(0, |l, i| {
-                if self.energy[i] < self.energy[l] {
-                    i
-                } else {
-                    l
-                }
-            })
-        } else {
-            let k = self.constraints;
-            let total = |i: usize| self.cv[i * k..(i + 1) * k].iter().sum::<f64>();
-            let feasible: Vec<usize> = (0..self.np).filter(|&i| self.feasible(i)).collect();
-            match feasible.first() {
-                Some(&first) => feasible.iter().fold(first, |l, &i| {
-                    if self.energy[i] < self.energy[l] {
-                        i
-                    } else {
-                        l
-                    }
-                }),
-                None => (1..self.np).fold(0, |l, i| if total(i) < total(l) { i } else { l }),
-            }
-        };
+        let l = self.members.best(&self.rules).unwrap_or(0);
         if l != 0 {
-            self.energy.swap(0, l);
+            self.members.swap(0, l);
             let d = self.bounds.dim();
             let (head, tail) = self.pop.split_at_mut(l * d);
             head[..d].swap_with_slice(&mut tail[..d]);
-            let k = self.constraints;
-            if k > 0 {
-                let (head, tail) = self.cv.split_at_mut(l * k);
-                head[..k].swap_with_slice(&mut tail[..k]);
-            }
         }
     }
 
@@ -265,54 +220,52 @@ impl DeRun {
         self.generation += 1;
     }
 
-    /// Puts trial `row` into slot `target` if its value is not worse (SciPy accepts ties);
-    /// with constraints, by Lampinen's feasibility rules as SciPy's `_accept_trial`: a
-    /// feasible trial beats an infeasible target, two feasible ones compare values, and an
-    /// infeasible trial wins only if no constraint of it is violated more than the
-    /// target's.
-    fn accept(&mut self, target: usize, row: usize, value: f64) -> bool {
-        let k = self.constraints;
-        let better = if k == 0 {
-            value <= self.energy[target]
-        } else {
-            let trial = &self.trial_cv[row * k..(row + 1) * k];
-            let orig = &self.cv[target * k..(target + 1) * k];
-            let (tf, of) = (trial.iter().all(|&v| v == 0.0), self.feasible(target));
-            match (tf, of) {
-                (true, true) => value <= self.energy[target],
-                (true, false) => true,
-                (false, _) => trial.iter().zip(orig).all(|(t, o)| t <= o),
-            }
-        };
-        if !better {
+    /// Puts told trial `row` into slot `target` if it is not worse (SciPy accepts ties):
+    /// without constraints, a value `<=` the target's; with them, by the rules
+    /// ([`Rules::replaces`]; Lampinen's is SciPy's `_accept_trial`).
+    fn accept(&mut self, target: usize, row: usize) -> bool {
+        if !self
+            .rules
+            .replaces(self.told.point(row), self.members.point(target))
+        {
             return false;
         }
         let d = self.bounds.dim();
-        self.energy[target] = value;
+        self.members.set(target, &self.told, row);
         self.pop[target * d..(target + 1) * d]
             .copy_from_slice(&self.trials[row * d..(row + 1) * d]);
-        if k > 0 {
-            self.cv[target * k..(target + 1) * k]
-                .copy_from_slice(&self.trial_cv[row * k..(row + 1) * k]);
-        }
         true
     }
 
-    /// Whether trial 0 of an immediate update is the new best: not worse than the best
-    /// member by the same rules.
-    fn beats_best(&self, value: f64) -> bool {
-        if self.constraints == 0 {
-            return value <= self.energy[0];
-        }
-        let k = self.constraints;
-        let trial = &self.trial_cv[..k];
-        match (trial.iter().all(|&v| v == 0.0), self.feasible(0)) {
-            (true, true) => value <= self.energy[0],
-            (true, false) => true,
-            (false, true) => false,
-            (false, false) => {
-                trial.iter().sum::<f64>() <= self.cv[..k].iter().sum::<f64>()
+    /// Selection on the told points (`self.told`).
+    fn select(&mut self) {
+        self.rules.observe(&self.told);
+        match std::mem::replace(&mut self.pending, Pending::Nothing) {
+            Pending::Nothing => {}
+            Pending::Initial => {
+                std::mem::swap(&mut self.members, &mut self.told);
+                self.promote_lowest();
             }
+            Pending::Trials => match self.p.updating {
+                Updating::Immediate => {
+                    // SciPy: a trial that replaced its target and is not worse than the
+                    // best member (by the same rule) is promoted.
+                    let c = self.candidate;
+                    let best = self
+                        .rules
+                        .replaces(self.told.point(0), self.members.point(0));
+                    if self.accept(c, 0) && best {
+                        self.promote_lowest();
+                    }
+                    self.candidate = (c + 1) % self.np;
+                }
+                Updating::Deferred => {
+                    for i in 0..self.told.len() {
+                        self.accept(i, i);
+                    }
+                    self.promote_lowest();
+                }
+            },
         }
     }
 }
@@ -320,7 +273,7 @@ impl DeRun {
 impl Search for DeRun {
     fn ask(&mut self, rng: &mut Rng, batch: &mut Batch) {
         let d = self.bounds.dim();
-        if self.energy.is_empty() {
+        if self.members.is_empty() {
             self.initial_population(rng);
             push_rows(&self.bounds, &self.pop, batch);
             self.pending = Pending::Initial;
@@ -347,52 +300,20 @@ impl Search for DeRun {
     }
 
     fn tell(&mut self, _batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        match std::mem::replace(&mut self.pending, Pending::Nothing) {
-            Pending::Nothing => {}
-            Pending::Initial => {
-                self.energy.clear();
-                self.energy.extend_from_slice(values);
-                std::mem::swap(&mut self.cv, &mut self.trial_cv);
-                self.promote_lowest();
-            }
-            Pending::Trials => match self.p.updating {
-                Updating::Immediate => {
-                    let c = self.candidate;
-                    let best = self.beats_best(values[0]);
-                    if self.accept(c, 0, values[0]) && best {
-                        self.promote_lowest();
-                    }
-                    self.candidate = (c + 1) % self.np;
-                }
-                Updating::Deferred => {
-                    for (i, &v) in values.iter().enumerate() {
-                        self.accept(i, i, v);
-                    }
-                    self.promote_lowest();
-                }
-            },
-        }
+        self.told.read_values(values);
+        self.select();
     }
 
     /// The objective values, and with constraints each point's violations, which the
     /// selection reads by the feasibility rules (see the [module](super) docs).
     fn tell_evaluations(
         &mut self,
-        batch: &Batch,
+        _batch: &Batch,
         evaluations: &Evaluations,
-        rng: &mut Rng,
+        _rng: &mut Rng,
     ) -> optbench_core::Result<()> {
-        self.constraints = evaluations.form().constraints;
-        self.trial_cv.clear();
-        let mut values = std::mem::take(&mut self.told);
-        values.clear();
-        for i in 0..evaluations.len() {
-            let v = evaluations.objectives(i)[0];
-            values.push(if v.is_finite() { v } else { f64::INFINITY });
-            violations(evaluations.constraints(i), &mut self.trial_cv);
-        }
-        self.tell(batch, &values, rng);
-        self.told = values;
+        self.told.read_evaluations(evaluations);
+        self.select();
         Ok(())
     }
 }

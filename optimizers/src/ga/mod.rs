@@ -21,6 +21,21 @@
 //! - Sorting is stable (ties keep population order); NaN costs count as `+inf`.
 //! - Children are in the bounds by construction (scattered genes, convex blends,
 //!   in-range resets).
+//!
+//! # Integer and categorical variables, constraints ([`Optimizer::capabilities`])
+//! - An integer gene holds an integer: the initial population draws each integer of the
+//!   bounds with equal probability, scattered crossover copies parents' genes, blend
+//!   crossover rounds each blend to the nearest integer (halves away from zero; it stays
+//!   between the parents), and a mutation resets the gene to a uniform integer.
+//! - A categorical gene holds a category's code, never blended or ordered: uniform
+//!   crossover of categories (each child gene a parent's with probability 1/2, under
+//!   either crossover), and a mutation moves it to one of the *other* categories, each
+//!   equally likely.
+//! - Constraints by Deb's feasibility rules (the default; `feasibility = "epsilon"`: the
+//!   ε-level comparison, `"lampinen"`: ranked as SciPy ranks, see
+//!   [`crate::feasibility`]): the elites, the rank scaling and the tournaments rank the
+//!   members by the rule (feasible before infeasible, infeasible by total violation)
+//!   in place of their values.
 
 mod params;
 mod run;
@@ -29,7 +44,7 @@ pub use params::{Crossover, GaParams, Scheme};
 pub use run::GaRun;
 
 use optbench_core::limits::{StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Rng, Search};
 
 /// A checked GA configuration; built by [`GaParams::check`].
 ///
@@ -77,6 +92,14 @@ impl Ga {
 impl Optimizer for Ga {
     fn id(&self) -> &str {
         "ga"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: true,
+            categorical: true,
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))

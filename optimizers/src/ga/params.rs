@@ -1,6 +1,7 @@
 //! The parameters of the GA, their presets and their checks.
 
 use super::Ga;
+use crate::feasibility::{EpsilonLevel, Feasibility};
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
 use optbench_core::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -65,6 +66,12 @@ pub struct GaParams {
     pub scheme: Scheme,
     /// Crossover operator. Default `scattered`.
     pub crossover: Crossover,
+    /// How two points compare on a problem with constraints ([`crate::feasibility`]):
+    /// `deb` (Deb's feasibility rules, the default), `epsilon` (the ε-level comparison)
+    /// or `lampinen`.
+    pub feasibility: Feasibility,
+    /// The ε-level control of `feasibility = "epsilon"`.
+    pub epsilon: EpsilonLevel,
 }
 
 impl Default for GaParams {
@@ -77,6 +84,8 @@ impl Default for GaParams {
             mutation_rate: 0.01,
             scheme: Scheme::Matlab,
             crossover: Crossover::Scattered,
+            feasibility: Feasibility::Deb,
+            epsilon: EpsilonLevel::default(),
         }
     }
 }
@@ -132,6 +141,7 @@ impl GaParams {
                 return Err(Error::param(key, v, "a number in [0, 1]"));
             }
         }
+        self.epsilon.check()?;
         Ok(Ga { params: self })
     }
 }

@@ -1,7 +1,9 @@
 //! The state of one GA run and its ask/tell loop (COA.md §10.3-10.4).
 
 use super::params::{Crossover, GaParams, Scheme};
-use optbench_core::{Batch, Bounds, Rng, Search};
+use crate::domain;
+use crate::feasibility::{Rules, Scores};
+use optbench_core::{Batch, Bounds, Domain, Evaluations, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -24,9 +26,14 @@ pub struct GaRun {
     generation: u64,
     pending: Pending,
     pop: Vec<f64>,
-    cost: Vec<f64>,
+    /// The members' values and violations.
+    cost: Scores,
     next: Vec<f64>,
-    next_cost: Vec<f64>,
+    next_cost: Scores,
+    /// The values and violations of the last told points.
+    told: Scores,
+    /// How points compare ([`GaParams::feasibility`]).
+    rules: Rules,
     order: Vec<usize>,
     expectation: Vec<f64>,
     parents: Vec<usize>,
@@ -46,9 +53,11 @@ impl GaRun {
             generation: 0,
             pending: Pending::Nothing,
             pop: Vec::new(),
-            cost: Vec::new(),
+            cost: Scores::default(),
             next: Vec::new(),
-            next_cost: Vec::new(),
+            next_cost: Scores::default(),
+            told: Scores::default(),
+            rules: Rules::new(p.feasibility, p.epsilon, bounds.dim()),
             order: Vec::new(),
             expectation: Vec::new(),
             parents: Vec::new(),
@@ -68,11 +77,13 @@ impl GaRun {
     }
 
     /// The best member of the current population and its cost (none before the first
-    /// tell). With at least one elite it is the best point told so far.
+    /// tell), ranked by the rules on a constrained problem. With at least one elite it
+    /// is the best point told so far.
     pub fn best(&self) -> Option<(&[f64], f64)> {
         let d = self.dim();
-        let i = (0..self.cost.len()).min_by(|&a, &b| self.cost[a].total_cmp(&self.cost[b]))?;
-        Some((&self.pop[i * d..(i + 1) * d], self.cost[i]))
+        let (cost, rules) = (&self.cost, &self.rules);
+        let i = (0..cost.len()).min_by(|&a, &b| rules.cmp(cost.point(a), cost.point(b)))?;
+        Some((&self.pop[i * d..(i + 1) * d], self.cost.value(i)))
     }
 
     fn dim(&self) -> usize {
@@ -107,12 +118,16 @@ impl GaRun {
         self.parents.shuffle(rng);
     }
 
-    /// Binary tournament: two uniform draws with replacement, the lower cost wins (the
-    /// first drawn on ties).
+    /// Binary tournament: two uniform draws with replacement, the lower cost (by the
+    /// rules) wins (the first drawn on ties).
     fn tournament(&self, rng: &mut Rng) -> usize {
         let a = rng.random_range(0..self.p.pop_size);
         let b = rng.random_range(0..self.p.pop_size);
-        if self.cost[b] < self.cost[a] { b } else { a }
+        if self.rules.less(self.cost.point(b), self.cost.point(a)) {
+            b
+        } else {
+            a
+        }
     }
 
     /// Appends one or two children of parents `a` and `b` to `next`.
@@ -133,7 +148,19 @@ impl GaRun {
                 }
                 Crossover::Blend => {
                     let t = rng.random::<f64>();
-                    (t * p1[j] + (1.0 - t) * p2[j], (1.0 - t) * p1[j] + t * p2[j])
+                    match self.bounds.domain(j) {
+                        Domain::Continuous => {
+                            (t * p1[j] + (1.0 - t) * p2[j], (1.0 - t) * p1[j] + t * p2[j])
+                        }
+                        // The nearest integers of the blends, between the parents.
+                        Domain::Integer => (
+                            (t * p1[j] + (1.0 - t) * p2[j]).round(),
+                            ((1.0 - t) * p1[j] + t * p2[j]).round(),
+                        ),
+                        // Categories do not blend: each parent's with probability 1/2.
+                        Domain::Categorical(_) if t < 0.5 => (p1[j], p2[j]),
+                        Domain::Categorical(_) => (p2[j], p1[j]),
+                    }
                 }
             };
             c1[j] = x;
@@ -152,12 +179,18 @@ impl GaRun {
     }
 
     /// Resets each gene of the child in `next` starting at `start` with probability
-    /// `mutation_rate` to a uniform draw in its interval (MATLAB `mutationuniform`).
+    /// `mutation_rate` to a uniform draw in its interval (MATLAB `mutationuniform`): an
+    /// integer gene to one of its integers, a categorical gene to one of its other
+    /// categories (each equally likely).
     fn mutate(&mut self, start: usize, rng: &mut Rng) {
         let d = self.dim();
         for (j, x) in self.next[start..start + d].iter_mut().enumerate() {
             if rng.random::<f64>() < self.p.mutation_rate {
-                *x = self.bounds.from_unit(j, rng.random::<f64>());
+                let u = rng.random::<f64>();
+                *x = match self.bounds.domain(j) {
+                    Domain::Categorical(_) => domain::other_category(&self.bounds, j, *x, u),
+                    _ => domain::uniform(&self.bounds, j, u),
+                };
             }
         }
     }
@@ -167,14 +200,15 @@ impl GaRun {
         let d = self.dim();
         self.order.clear();
         self.order.extend(0..self.p.pop_size);
-        let cost = &self.cost;
-        self.order.sort_by(|&a, &b| cost[a].total_cmp(&cost[b]));
+        let (cost, rules) = (&self.cost, &self.rules);
+        self.order
+            .sort_by(|&a, &b| rules.cmp(cost.point(a), cost.point(b)));
         self.next.clear();
         self.next_cost.clear();
         for k in 0..self.elites {
             let i = self.order[k];
             self.next.extend_from_slice(&self.pop[i * d..(i + 1) * d]);
-            self.next_cost.push(self.cost[i]);
+            self.next_cost.push_from(&self.cost, i);
         }
         match self.p.scheme {
             Scheme::Matlab => {
@@ -222,7 +256,7 @@ impl Search for GaRun {
         let d = self.dim();
         if self.pop.is_empty() {
             for _ in 0..self.p.pop_size {
-                batch.push_with(|j| self.bounds.from_unit(j, rng.random::<f64>()));
+                batch.push_with(|j| domain::uniform(&self.bounds, j, rng.random::<f64>()));
             }
             self.pending = Pending::Initial;
             return;
@@ -239,10 +273,28 @@ impl Search for GaRun {
     }
 
     fn tell(&mut self, batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        let value = |k: usize| match values.get(k) {
-            Some(v) if !v.is_nan() => *v,
-            _ => f64::INFINITY,
-        };
+        self.told.read_values(values);
+        self.select(batch);
+    }
+
+    /// The values and, on a constrained problem, the violations that the ranking reads
+    /// (see the [module](super) docs).
+    fn tell_evaluations(
+        &mut self,
+        batch: &Batch,
+        evaluations: &Evaluations,
+        _rng: &mut Rng,
+    ) -> optbench_core::Result<()> {
+        self.told.read_evaluations(evaluations);
+        self.select(batch);
+        Ok(())
+    }
+}
+
+impl GaRun {
+    /// Takes the told points (`self.told`, of `batch`) into the population.
+    fn select(&mut self, batch: &Batch) {
+        self.rules.observe(&self.told);
         match self.pending {
             Pending::Nothing => return,
             Pending::Initial => {
@@ -250,12 +302,12 @@ impl Search for GaRun {
                 self.cost.clear();
                 for (k, x) in batch.rows().enumerate() {
                     self.pop.extend_from_slice(x);
-                    self.cost.push(value(k));
+                    self.cost.push_from(&self.told, k);
                 }
             }
             Pending::Children => {
                 for k in 0..self.p.pop_size - self.elites {
-                    self.next_cost.push(value(k));
+                    self.next_cost.push_from(&self.told, k);
                 }
                 std::mem::swap(&mut self.pop, &mut self.next);
                 std::mem::swap(&mut self.cost, &mut self.next_cost);
@@ -282,10 +334,10 @@ mod tests {
         };
         let mut run = GaRun::new(p, &bounds);
         // Costs in a scrambled order: ranks 1..10 are individuals 3, 7, 0, ...
-        run.cost = vec![3.0, 9.0, 5.0, 1.0, 8.0, 6.0, 10.0, 2.0, 7.0, 4.0];
+        let cost = vec![3.0, 9.0, 5.0, 1.0, 8.0, 6.0, 10.0, 2.0, 7.0, 4.0];
+        run.cost.read_values(&cost);
         run.pop = vec![0.5; 10];
         run.order = (0..10).collect();
-        let cost = run.cost.clone();
         run.order.sort_by(|&a, &b| cost[a].total_cmp(&cost[b]));
         let n = 23;
         let total: f64 = (1..=10).map(|r| 1.0 / f64::from(r).sqrt()).sum();

@@ -38,6 +38,19 @@
 //! - The hypersphere direction comes from standard normals by Box-Muller, the radius
 //!   from `r U^(1/n)`.
 //! - No iteration limit and no restart: the budget ends the run.
+//!
+//! # Integer variables and constraints ([`Optimizer::capabilities`])
+//! - An integer variable's position is rounded to the nearest integer after each move
+//!   and its confinement (halves away from zero), as Laskari, Parsopoulos and Vrahatis
+//!   round particles ("Particle swarm optimization for integer programming", IEEE CEC
+//!   2002); velocities stay real, and the initial position draws each integer of the
+//!   bounds with equal probability. Every point asked, every previous best, is integral
+//!   there. A categorical variable is not served (the moves assume an order).
+//! - Constraints by Deb's feasibility rules (the default; `feasibility = "epsilon"`:
+//!   the ε-level comparison, see [`crate::feasibility`]): a particle's previous best is
+//!   replaced by a point that ranks strictly before it (feasible before infeasible,
+//!   infeasible by total violation), the best informant and the swarm's best are the
+//!   first ranked first, and "the swarm's best improved" is ranked the same way.
 
 mod params;
 mod run;
@@ -46,7 +59,7 @@ pub use params::{PsoParams, PsoUpdating};
 pub use run::PsoRun;
 
 use optbench_core::limits::{StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Rng, Search};
 
 /// A checked SPSO 2011 configuration; built by [`PsoParams::check`].
 ///
@@ -96,6 +109,13 @@ impl Pso {
 impl Optimizer for Pso {
     fn id(&self) -> &str {
         "pso"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            integer: true,
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))

@@ -1,6 +1,7 @@
 //! The parameters of SPSO 2011, their presets and their checks.
 
 use super::Pso;
+use crate::feasibility::{EpsilonLevel, Feasibility};
 use optbench_core::limits::{MAX_POINTS_PER_ASK, count};
 use optbench_core::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -37,6 +38,12 @@ pub struct PsoParams {
     /// Synchronous (a swarm per ask) or asynchronous (a particle per ask) updating.
     /// Default `synchronous`.
     pub updating: PsoUpdating,
+    /// How two points compare on a problem with constraints ([`crate::feasibility`]):
+    /// `deb` (Deb's feasibility rules, the default), `epsilon` (the ε-level comparison)
+    /// or `lampinen`.
+    pub feasibility: Feasibility,
+    /// The ε-level control of `feasibility = "epsilon"`.
+    pub epsilon: EpsilonLevel,
 }
 
 impl Default for PsoParams {
@@ -47,6 +54,8 @@ impl Default for PsoParams {
             acceleration: 0.5 + std::f64::consts::LN_2,
             informants: 3,
             updating: PsoUpdating::Synchronous,
+            feasibility: Feasibility::Deb,
+            epsilon: EpsilonLevel::default(),
         }
     }
 }
@@ -81,6 +90,7 @@ impl PsoParams {
                 "an integer >= 1",
             ));
         }
+        self.epsilon.check()?;
         Ok(Pso { params: self })
     }
 }

@@ -1,7 +1,9 @@
 //! The state of one SPSO 2011 run and its ask/tell loop.
 
 use super::params::{PsoParams, PsoUpdating};
-use optbench_core::{Batch, Bounds, Rng, Search};
+use crate::domain;
+use crate::feasibility::{Point, Rules, Scores};
+use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -14,7 +16,12 @@ pub struct PsoRun {
     x: Vec<f64>,
     v: Vec<f64>,
     best_x: Vec<f64>,
-    best_f: Vec<f64>,
+    /// The values and violations of the previous bests.
+    best_f: Scores,
+    /// The values and violations of the last told points.
+    told: Scores,
+    /// How points compare ([`PsoParams::feasibility`]).
+    rules: Rules,
     /// `links[a * S + b]`: particle `a` informs particle `b`.
     links: Vec<bool>,
     /// Redraw the links before the next move (at the start and after an iteration
@@ -25,7 +32,8 @@ pub struct PsoRun {
     /// it, and the swarm's best value when the iteration began.
     order: Vec<usize>,
     next: usize,
-    best_before: f64,
+    /// The swarm's best (value, total violation) when the iteration began.
+    best_before: (f64, f64),
     /// Scratch: the centre `G` and the sampled point of one particle.
     g: Vec<f64>,
     u: Vec<f64>,
@@ -39,13 +47,15 @@ impl PsoRun {
             x: vec![0.0; s * n],
             v: vec![0.0; s * n],
             best_x: vec![0.0; s * n],
-            best_f: Vec::with_capacity(s),
+            best_f: Scores::default(),
+            told: Scores::default(),
+            rules: Rules::new(p.feasibility, p.epsilon, n),
             links: vec![false; s * s],
             relink: true,
             moves: 0,
             order: (0..s).collect(),
             next: 0,
-            best_before: f64::INFINITY,
+            best_before: (f64::INFINITY, 0.0),
             g: vec![0.0; n],
             u: vec![0.0; n],
             p,
@@ -62,26 +72,21 @@ impl PsoRun {
     pub fn best(&self) -> Option<(&[f64], f64)> {
         let n = self.bounds.dim();
         let i = self.swarm_best()?;
-        Some((&self.best_x[i * n..(i + 1) * n], self.best_f[i]))
+        Some((&self.best_x[i * n..(i + 1) * n], self.best_f.value(i)))
     }
 
     fn swarm_best(&self) -> Option<usize> {
-        (0..self.best_f.len()).reduce(|a, b| {
-            if self.best_f[b] < self.best_f[a] {
-                b
-            } else {
-                a
-            }
-        })
+        self.best_f.best(&self.rules)
     }
 
-    /// SPSO 2011 initialisation: `x ~ U(lower, upper)`, `v ~ U(lower - x, upper - x)`.
+    /// SPSO 2011 initialisation: `x ~ U(lower, upper)` (an integer variable: each of
+    /// its integers equally likely), `v ~ U(lower - x, upper - x)`.
     fn initialise(&mut self, rng: &mut Rng) {
         let n = self.bounds.dim();
         for (k, (x, v)) in self.x.iter_mut().zip(&mut self.v).enumerate() {
             let j = k % n;
             let (lo, hi) = (self.bounds.lower()[j], self.bounds.upper()[j]);
-            *x = self.bounds.from_unit(j, rng.random::<f64>()).min(hi);
+            *x = domain::uniform(&self.bounds, j, rng.random::<f64>()).min(hi);
             *v = (lo - *x) + (hi - lo) * rng.random::<f64>();
         }
     }
@@ -103,7 +108,7 @@ impl PsoRun {
     fn best_informant(&self, i: usize) -> usize {
         let s = self.p.swarm;
         (0..s).filter(|&a| self.links[a * s + i]).fold(i, |l, a| {
-            if self.best_f[a] < self.best_f[l] {
+            if self.rules.less(self.best_f.point(a), self.best_f.point(l)) {
                 a
             } else {
                 l
@@ -148,6 +153,7 @@ impl PsoRun {
             self.x[k] = pos;
             self.v[k] = vel;
         }
+        domain::round_integers(&self.bounds, &mut self.x[i * n..(i + 1) * n]);
     }
 }
 
@@ -176,9 +182,11 @@ fn ball(u: &mut [f64], r: f64, rng: &mut Rng) {
 }
 
 impl PsoRun {
-    /// The swarm's best value.
-    fn best_value(&self) -> f64 {
-        self.swarm_best().map_or(f64::INFINITY, |i| self.best_f[i])
+    /// The swarm's best value and total violation.
+    fn best_value(&self) -> (f64, f64) {
+        self.swarm_best().map_or((f64::INFINITY, 0.0), |i| {
+            (self.best_f.value(i), self.best_f.violation(i))
+        })
     }
 
     /// Begins an iteration: redraws the links if the last one did not improve.
@@ -191,15 +199,24 @@ impl PsoRun {
 
     /// Ends an iteration: the links are redrawn next time unless the best improved.
     fn end_iteration(&mut self) {
-        self.relink = self.best_value() >= self.best_before;
+        let point = |(value, violation): (f64, f64)| Point {
+            value,
+            violation,
+            violations: &[],
+        };
+        let improved = self
+            .rules
+            .less(point(self.best_value()), point(self.best_before));
+        self.relink = !improved;
         self.moves += 1;
     }
 
-    /// Particle `i`'s new position and value: its previous best if strictly better.
-    fn update_best(&mut self, i: usize, f: f64) {
+    /// Particle `i`'s new position (told point `k`): its previous best if strictly
+    /// better (by the rules on a constrained problem).
+    fn update_best(&mut self, i: usize, k: usize) {
         let n = self.bounds.dim();
-        if f < self.best_f[i] {
-            self.best_f[i] = f;
+        if self.rules.less(self.told.point(k), self.best_f.point(i)) {
+            self.best_f.set(i, &self.told, k);
             self.best_x[i * n..(i + 1) * n].copy_from_slice(&self.x[i * n..(i + 1) * n]);
         }
     }
@@ -238,21 +255,43 @@ impl Search for PsoRun {
     }
 
     fn tell(&mut self, _batch: &Batch, values: &[f64], _rng: &mut Rng) {
+        self.told.read_values(values);
+        self.select();
+    }
+
+    /// The values and, on a constrained problem, the violations that the previous and
+    /// informants' bests are chosen by (see the [module](super) docs).
+    fn tell_evaluations(
+        &mut self,
+        _batch: &Batch,
+        evaluations: &Evaluations,
+        _rng: &mut Rng,
+    ) -> optbench_core::Result<()> {
+        self.told.read_evaluations(evaluations);
+        self.select();
+        Ok(())
+    }
+}
+
+impl PsoRun {
+    /// Updates the previous bests from the told points (`self.told`).
+    fn select(&mut self) {
+        self.rules.observe(&self.told);
         if self.best_f.is_empty() {
-            self.best_f.extend_from_slice(values);
+            std::mem::swap(&mut self.best_f, &mut self.told);
             self.best_x.copy_from_slice(&self.x);
             self.relink = true;
             return;
         }
         match self.p.updating {
             PsoUpdating::Synchronous => {
-                for (i, &f) in values.iter().enumerate() {
-                    self.update_best(i, f);
+                for i in 0..self.told.len() {
+                    self.update_best(i, i);
                 }
                 self.end_iteration();
             }
             PsoUpdating::Asynchronous => {
-                self.update_best(self.order[self.next], values[0]);
+                self.update_best(self.order[self.next], 0);
                 self.next += 1;
                 if self.next == self.p.swarm {
                     self.next = 0;
