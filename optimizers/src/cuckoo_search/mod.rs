@@ -26,13 +26,11 @@
 //! value and is not asked: step 1 asks 24 points, step 2 usually 25, so a generation
 //! costs about 49 evaluations where Yang's code spends 50. `max_iter` counts asks.
 //!
-//! # Integer variables and constraints ([`Optimizer::capabilities`])
-//! - An integer variable: the initial nests draw each integer of the bounds with equal
-//!   probability, and every candidate (Levy flight or discovery) is rounded to the
-//!   nearest integer after clipping (halves away from zero). A Levy flight too short to
-//!   reach another integer leaves its candidate equal to its nest, which is then not
-//!   asked (above); the discovery step's differences of nests are integral, so it moves.
-//!   A categorical variable is not served (the steps assume an order).
+//! # Constraints ([`Optimizer::capabilities`])
+//! - Integer and categorical variables are not served: rounding the candidates was tried
+//!   and stalls (Levy steps `0.01 (x - best)` round to no move, and the discovery step
+//!   dies once the nests agree: 3 integers in 0..=5 were not solved in 1,500
+//!   evaluations), so bbob-mixint runs it only with `adapt = ["relax"]`.
 //! - Constraints by Deb's feasibility rules (the default; `feasibility = "epsilon"`:
 //!   the ε-level comparison, see [`crate::feasibility`]): a candidate replaces its nest
 //!   when the rule lets it (ties to the candidate, as Yang's `<=`), and the best nest is
@@ -98,7 +96,6 @@ impl Optimizer for CuckooSearch {
     }
     fn capabilities(&self) -> Capabilities {
         Capabilities {
-            integer: true,
             constraints: true,
             ..Capabilities::default()
         }

@@ -3,7 +3,7 @@
 use super::levy::{mantegna_sigma, step};
 use super::params::CuckooParams;
 use crate::feasibility::{Point, Rules, Scores};
-use crate::{domain, normal};
+use crate::normal;
 use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
@@ -106,7 +106,6 @@ impl CuckooRun {
                 c[j] = s[j] + self.p.alpha * l * (s[j] - self.best[j]) * r[j];
             }
             self.bounds.clip(c);
-            domain::round_integers(&self.bounds, c);
         }
     }
 
@@ -134,9 +133,7 @@ impl CuckooRun {
                 let diff = self.nests[a * d + j] - self.nests[b * d + j];
                 self.candidates[i * d + j] = self.nests[i * d + j] + r * diff * k;
             }
-            let c = &mut self.candidates[i * d..(i + 1) * d];
-            self.bounds.clip(c);
-            domain::round_integers(&self.bounds, c);
+            self.bounds.clip(&mut self.candidates[i * d..(i + 1) * d]);
         }
     }
 
@@ -168,7 +165,7 @@ impl Search for CuckooRun {
         }
         if self.phase == Phase::Initial {
             for _ in 0..self.p.nests {
-                batch.push_with(|j| domain::uniform(&self.bounds, j, rng.random::<f64>()));
+                batch.push_with(|j| self.bounds.from_unit(j, rng.random::<f64>()));
             }
             self.asks += 1;
             self.pending = Some(Phase::Initial);
