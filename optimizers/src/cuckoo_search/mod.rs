@@ -26,6 +26,17 @@
 //! value and is not asked: step 1 asks 24 points, step 2 usually 25, so a generation
 //! costs about 49 evaluations where Yang's code spends 50. `max_iter` counts asks.
 //!
+//! # Constraints ([`Optimizer::capabilities`])
+//! - Integer and categorical variables are not served: rounding the candidates was tried
+//!   and stalls (Levy steps `0.01 (x - best)` round to no move, and the discovery step
+//!   dies once the nests agree: 3 integers in 0..=5 were not solved in 1,500
+//!   evaluations), so bbob-mixint runs it only with `adapt = ["relax"]`.
+//! - Constraints by Deb's feasibility rules (the default; `feasibility = "epsilon"`:
+//!   the ε-level comparison, see [`crate::feasibility`]): a candidate replaces its nest
+//!   when the rule lets it (ties to the candidate, as Yang's `<=`), and the best nest is
+//!   the nest ranked first (feasible before infeasible, infeasible by total violation),
+//!   updated when one ranks strictly before it.
+//!
 //! ```
 //! use optbench_core::{Batch, Bounds, Optimizer, Rng};
 //! use optbench_optimizers::cuckoo_search::CuckooParams;
@@ -48,7 +59,7 @@ pub use params::CuckooParams;
 pub use run::CuckooRun;
 
 use optbench_core::limits::{StateSize, f64_bytes};
-use optbench_core::{Bounds, Optimizer, Rng, Search};
+use optbench_core::{Bounds, Capabilities, Optimizer, Rng, Search};
 
 /// A checked cuckoo search configuration; built by [`CuckooParams::check`].
 #[derive(Debug, Clone)]
@@ -82,6 +93,12 @@ impl CuckooSearch {
 impl Optimizer for CuckooSearch {
     fn id(&self) -> &str {
         "cuckoo_search"
+    }
+    fn capabilities(&self) -> Capabilities {
+        Capabilities {
+            constraints: true,
+            ..Capabilities::default()
+        }
     }
     fn start(&self, bounds: &Bounds, _rng: &mut Rng) -> Box<dyn Search> {
         Box::new(self.run(bounds))
