@@ -37,6 +37,8 @@ the Parzen estimator's parameters, its strategies' classes, ...), the distributi
 and the directions.
 """
 
+import inspect
+import json
 import math
 
 import numpy
@@ -118,8 +120,6 @@ class Optuna(Optimizer):
         fixed = sorted(set(options) & set(SET_BY_ADAPTER))
         if fixed:
             raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(fixed))
-        import inspect
-
         known = sorted(set(inspect.signature(cls.__init__).parameters) - {"self"} - set(SET_BY_ADAPTER))
         unknown = sorted(set(options) - set(known))
         if unknown:
@@ -129,8 +129,6 @@ class Optuna(Optimizer):
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
         """Build the sampler and the study; return the effective configuration."""
-        import inspect
-
         cls, options, self.batch = self.check(params)
         m, k = self.form["objectives"], self.form["constraints"]
         name = params["sampler"]
@@ -175,7 +173,7 @@ class Optuna(Optimizer):
             "seed": seed32,
             "batch": self.batch,
             "directions": ["minimize"] * m,
-            "distributions": {n: optuna.distributions.distribution_to_json(d)
+            "distributions": {n: json_safe(json.loads(optuna.distributions.distribution_to_json(d)))
                               for n, d in self.distributions.items()},
             "constraints": "constraints_func (the told rows)" if k else None,
             "optuna": optuna.__version__,
