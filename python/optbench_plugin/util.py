@@ -111,6 +111,26 @@ def real(params, name, minimum=None, maximum=None, positive=False):
     return value
 
 
+def keyword_options(params, owner, known, fixed):
+    """``params["options"]`` as a dict of keyword arguments of ``owner`` (its name, for
+    the messages): none of ``fixed`` (those the adapter sets), each among ``known``
+    (an unknown one is named with the nearest), else InvalidParams."""
+    from .session import did_you_mean
+
+    options = params["options"]
+    if not isinstance(options, dict):
+        raise InvalidParams("options must be an object of %s arguments, not %r" % (owner, options))
+    given = sorted(set(options) & set(fixed))
+    if given:
+        raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(given))
+    allowed = sorted(set(known) - set(fixed))
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        raise InvalidParams("%s takes no argument %s%s"
+                            % (owner, ", ".join(unknown), did_you_mean(unknown[0], allowed)))
+    return options
+
+
 def seed_everything(seed32, import_numpy=True):
     """Seed Python's ``random`` and numpy's global generator with ``seed32``.
 

@@ -307,9 +307,30 @@ class Cmaes(Adapter):
 
         return Driver(Cmaes())
 
-    def test_selftest_cma_and_ipop(self):
-        self.assert_conforming("cmaes")
-        self.assert_conforming("cmaes", "--param", "restarts=ipop", "--budget", "3000")
+    def test_selftest_cma_and_cmawm_with_ipop(self):
+        self.assert_conforming("cmaes", "--budget", "300")
+        self.assert_conforming("cmaes", "--param", "restarts=ipop", "--param", "method=CMAwM",
+                               "--budget", "300")
+
+    def test_ipop_doubles_the_population_and_none_finishes(self):
+        # Flat values: the strategy stops once its generation count exceeds its tolfun
+        # history of 10 + ceil(30 d / popsize) generations (the library's funhist_term).
+        for restarts in ("ipop", "none"):
+            d = self.driver()
+            d.request(start_message(dim=2, params={"restarts": restarts}))
+            sizes = []
+            for _ in range(60):
+                reply = d.request({"type": "ask", "remaining": 10**6})
+                if not reply["points"]:
+                    break
+                sizes.append(len(reply["ids"]))
+                d.request({"type": "tell", "ids": reply["ids"], "values": [1.0] * len(reply["ids"])})
+            # popsize 4 + floor(3 ln 2) = 6: 10 + ceil(60 / 6) + 1 = 21 generations, then
+            # popsize 12: 10 + ceil(60 / 12) + 1 = 16, then 24
+            if restarts == "ipop":
+                self.assertEqual(sizes[:38], [6] * 21 + [12] * 16 + [24])
+            else:
+                self.assertEqual(sizes, [6] * 21)
 
     def reference(self, make, evaluations, f):
         """The cmaes package's own loop (its README's): every point evaluated."""

@@ -51,7 +51,7 @@ from ..errors import InvalidParams, Unsupported
 from ..optimizer import Optimizer
 from ..session import did_you_mean
 from ..typed import CONTINUOUS, INTEGER, labels
-from ..util import integer, json_safe
+from ..util import integer, json_safe, keyword_options
 
 SAMPLERS = ("TPESampler", "NSGAIISampler", "NSGAIIISampler", "RandomSampler", "CmaEsSampler",
             "QMCSampler", "GPSampler")
@@ -113,18 +113,8 @@ class Optuna(Optimizer):
     def check(self, params):
         """A sampler of ``SAMPLERS``, options its constructor takes, a batch size."""
         cls = _sampler_class(params["sampler"])
-        options = params["options"]
-        if not isinstance(options, dict):
-            raise InvalidParams("options must be an object of %s arguments, not %r"
-                                % (params["sampler"], options))
-        fixed = sorted(set(options) & set(SET_BY_ADAPTER))
-        if fixed:
-            raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(fixed))
-        known = sorted(set(inspect.signature(cls.__init__).parameters) - {"self"} - set(SET_BY_ADAPTER))
-        unknown = sorted(set(options) - set(known))
-        if unknown:
-            raise InvalidParams("%s takes no argument %s%s" % (
-                params["sampler"], ", ".join(unknown), did_you_mean(unknown[0], known)))
+        known = set(inspect.signature(cls.__init__).parameters) - {"self"}
+        options = keyword_options(params, params["sampler"], known, SET_BY_ADAPTER)
         return cls, options, integer(params, "batch", 1)
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):

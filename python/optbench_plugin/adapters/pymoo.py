@@ -69,7 +69,7 @@ from .. import __version__, main
 from ..errors import InvalidParams, Unsupported
 from ..optimizer import Optimizer
 from ..session import did_you_mean
-from ..util import choice, integer, json_safe
+from ..util import choice, integer, json_safe, keyword_options
 
 _MOO = "pymoo.algorithms.moo."
 _SOO = "pymoo.algorithms.soo.nonconvex."
@@ -236,18 +236,8 @@ class Pymoo(Optimizer):
         pop_size = integer(params, "pop_size", 1, allow_none=True)
         partitions = integer(params, "n_partitions", 1)
         termination = choice(params, "termination", ("budget", "default"))
-        options = params["options"]
-        if not isinstance(options, dict):
-            raise InvalidParams("options must be an object of %s arguments, not %r"
-                                % (params["algorithm"], options))
-        fixed = sorted(set(options) & set(SET_BY_ADAPTER))
-        if fixed:
-            raise InvalidParams("options may not set %s: the adapter sets them" % ", ".join(fixed))
-        known = _constructor_names(cls) - set(SET_BY_ADAPTER)
-        unknown = sorted(set(options) - known)
-        if unknown:
-            raise InvalidParams("%s takes no argument %s%s" % (
-                params["algorithm"], ", ".join(unknown), did_you_mean(unknown[0], sorted(known))))
+        options = keyword_options(params, params["algorithm"], _constructor_names(cls),
+                                  SET_BY_ADAPTER)
         return cls, pop_size, partitions, termination, options
 
     def start(self, dim, lower, upper, x0, seed, seed32, budget, params):
