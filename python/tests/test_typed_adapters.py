@@ -3,6 +3,7 @@ categorical variables, constraints, two objectives), and each run equal, point f
 point, to the library's own loop with the same seed (``pymoo.optimize.minimize``,
 ``study.optimize``, the ``cmaes`` README loop). Skipped without the library."""
 
+import importlib.util
 import math
 
 from support import Driver, start_message
@@ -287,6 +288,10 @@ class Optuna(Adapter):
                                 form={"objectives": 1, "constraints": 1, "noisy": False}))
         self.assertEqual(error_kind(reply), "unsupported")
         self.assertIn("RandomSampler takes no constraints_func", reply["message"])
+        if importlib.util.find_spec("torch") is None:  # GPSampler imports it at trial 11
+            reply = d.request(start_message(params={"sampler": "GPSampler"}))
+            self.assertEqual(error_kind(reply), "unsupported")
+            self.assertIn("GPSampler needs torch", reply["message"])
 
     def test_a_failed_evaluation_is_a_failed_trial(self):
         from optbench_plugin.adapters.optuna import Optuna as Adapted

@@ -6,7 +6,7 @@ Parameters:
 
 - ``sampler`` ("TPESampler"): a name of ``SAMPLERS``: TPESampler, NSGAIISampler,
   NSGAIIISampler, RandomSampler, CmaEsSampler, QMCSampler, GPSampler (GPSampler
-  needs PyTorch; without it the run is refused, ``unsupported``).
+  needs PyTorch; without it the run is refused at start, ``unsupported``).
 - ``options`` ({}): more keyword arguments of the sampler (plain JSON values:
   ``{"n_startup_trials": 20, "multivariate": false}``, ``{"population_size":
   20}``), checked against its signature; not ``seed``, ``constraints_func`` or
@@ -37,6 +37,7 @@ the Parzen estimator's parameters, its strategies' classes, ...), the distributi
 and the directions.
 """
 
+import importlib.util
 import inspect
 import json
 import math
@@ -58,6 +59,9 @@ SAMPLERS = ("TPESampler", "NSGAIISampler", "NSGAIIISampler", "RandomSampler", "C
 """The samplers by Optuna class name."""
 
 ONE_OBJECTIVE = ("CmaEsSampler",)
+NEEDS = {"GPSampler": "torch"}
+"""Samplers that import a library only when they first sample (after their startup
+trials): checked at start instead."""
 SET_BY_ADAPTER = ("seed", "constraints_func", "x0")
 _STATE = ("rng", "cma_rng", "thread_lock", "search_space", "random_sampler", "independent_sampler")
 """Sampler attributes that are run state or helpers, not configuration."""
@@ -148,11 +152,10 @@ class Optuna(Optimizer):
             kwargs["x0"] = {n: (v if d == CONTINUOUS else int(round(v)) if d == INTEGER
                                 else labels(d)[int(round(v))])
                             for n, d, v in zip(self.names, self.domains, x0)}
+        if name in NEEDS and importlib.util.find_spec(NEEDS[name]) is None:
+            raise Unsupported("%s needs %s, which is not installed" % (name, NEEDS[name]))
         optuna.logging.set_verbosity(optuna.logging.WARNING)
-        try:
-            sampler = cls(**kwargs)
-        except ImportError as e:
-            raise Unsupported("%s needs a library that is not installed: %s" % (name, e)) from None
+        sampler = cls(**kwargs)
         self.study = optuna.create_study(directions=["minimize"] * m, sampler=sampler)
         self.trials = []
         config = {
