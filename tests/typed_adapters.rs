@@ -73,7 +73,10 @@ fn plugin_check_passes_each_typed_adapter_on_its_typed_problem() {
         ),
         (
             "optuna",
-            &["sampler=\"NSGAIISampler\"", "options={\"population_size\": 10}"][..],
+            &[
+                "sampler=\"NSGAIISampler\"",
+                "options={\"population_size\": 10}",
+            ][..],
             "1 integer variable, 1 categorical variable, 1 constraint",
         ),
         ("cmaes", &[][..], "2 integer variables"),
@@ -165,6 +168,12 @@ fn reproducible_records(dir: &Path, file: &Path) -> Vec<Value> {
     one
 }
 
+/// Whether record `r` is of optimiser `id` (its label is `id[?k=v&...]`).
+fn of(r: &Value, id: &str) -> bool {
+    let label = r["optimizer"].as_str().unwrap();
+    label == id || label.starts_with(&format!("{id}?"))
+}
+
 fn best_x(r: &Value) -> Vec<f64> {
     serde_json::from_value(r["best_x"].clone()).unwrap()
 }
@@ -205,7 +214,7 @@ fn the_typed_adapters_solve_an_integer_constrained_external_problem() {
     }
     let config = |id: &str| {
         recs.iter()
-            .find(|r| r["optimizer"] == id)
+            .find(|r| of(r, id))
             .map(|r| r["plugin"]["config"].clone())
             .unwrap()
     };
@@ -240,7 +249,7 @@ fn pymoo_and_optuna_serve_two_objectives_and_cmaes_integer_variables() {
             ("py-nsga2", "pymoo", "pop_size = 20"),
             ("py-sms", "pymoo", "algorithm = \"SMSEMOA\"\npop_size = 20"),
             (
-                "py-nsga2-optuna",
+                "optuna-nsga2",
                 "optuna",
                 "sampler = \"NSGAIISampler\"\noptions = { population_size = 20 }",
             ),
@@ -250,29 +259,49 @@ fn pymoo_and_optuna_serve_two_objectives_and_cmaes_integer_variables() {
     assert_eq!(recs.len(), 8);
     let gap = |id: &str| -> f64 {
         recs.iter()
-            .filter(|r| r["optimizer"] == id)
+            .filter(|r| of(r, id))
             .map(|r| {
                 assert_eq!(r["form"]["score"], "hypervolume_gap", "{r}");
                 r["best_f"].as_f64().unwrap()
             })
             .fold(f64::INFINITY, f64::min)
     };
-    // Evolutionary multi-objective search on sphere/sphere reaches a smaller gap than
-    // uniform sampling of the same 400 points.
-    for id in ["py-nsga2", "py-sms", "py-nsga2-optuna"] {
-        assert!(gap(id) < gap("random"), "{id}: {} vs random {}", gap(id), gap("random"));
+    // pymoo's NSGA-II and SMS-EMOA (SBX and polynomial mutation) on sphere/sphere reach a
+    // smaller gap than uniform sampling of the same 400 points. Optuna's NSGA-II
+    // (uniform crossover, mutation by resampling a coordinate) need not: measured here
+    // its best of 2 runs was 0.79 against random's 0.48; its runs equal Optuna's own
+    // study.optimize (python/tests/test_typed_adapters.py), so only its finite gap and
+    // its two directions are checked.
+    for id in ["py-nsga2", "py-sms"] {
+        assert!(
+            gap(id) < gap("random"),
+            "{id}: {} vs random {}",
+            gap(id),
+            gap("random")
+        );
     }
+    assert!(gap("optuna-nsga2").is_finite());
+    let optuna = recs.iter().find(|r| of(r, "optuna-nsga2")).unwrap();
+    assert_eq!(
+        optuna["plugin"]["config"]["directions"],
+        serde_json::json!(["minimize", "minimize"])
+    );
     let mixint = "[[problems]]\nid = \"bbob-mixint\"\nfunction = 1\ndim = 5\ninstance = 1\n";
     let file = experiment(
         &python,
         dir.path(),
         "mixint",
         mixint,
-        &[("py-cmawm", "cmaes", ""), ("py-pymoo-int", "pymoo", "pop_size = 20")],
+        &[
+            ("py-cmawm", "cmaes", ""),
+            ("py-pymoo-int", "pymoo", "pop_size = 20"),
+        ],
     );
     let recs = reproducible_records(&dir.path().join("mixint"), &file);
     assert_eq!(recs.len(), 6);
-    for r in recs.iter().filter(|r| r["optimizer"] == "py-cmawm") {
+    let cmawm: Vec<&Value> = recs.iter().filter(|r| of(r, "py-cmawm")).collect();
+    assert_eq!(cmawm.len(), 2);
+    for r in cmawm {
         assert_eq!(r["plugin"]["config"]["class"], "cmaes.CMAwM", "{r}");
         // bbob-mixint 5-D: the first four variables integer, the last continuous.
         let x = best_x(r);
