@@ -1,7 +1,9 @@
 //! A small bbob experiment from a `[[suites]]` table, its COCO export, and cocopp reading
 //! it: the number of runs and instances of every data set, and cocopp's aRT at a few
-//! targets equal to optbench's ERT; and the same for a small bbob-mixint experiment,
-//! exported to its own folders and read by cocopp as the bbob-mixint test bed.
+//! targets equal to optbench's ERT; and the same for small bbob-mixint, bbob-noisy,
+//! bbob-constrained and bbob-biobj experiments, each exported to its own folders and read
+//! by cocopp as that suite's test bed (bbob-constrained: cocopp's runtime adds the
+//! constraint evaluations; bbob-biobj: the biobj logger's format, the hypervolume gap).
 //!
 //! cocopp runs from a Python venv: `$OPTBENCH_COCOPP_PYTHON`, else
 //! `.venv/cocopp/bin/python` under the workspace root, made with
@@ -72,7 +74,8 @@ fn ert(runs: &[&RunRecord], delta: f64) -> Option<f64> {
     let outcomes: Vec<(Option<u64>, u64)> = runs
         .iter()
         .map(|r| {
-            let fopt = r.optimum.expect("bbob problems know their optimum");
+            // One objective: the known optimum; two: the hypervolume gap's target, 0.
+            let fopt = r.optimum.unwrap_or(0.0);
             let trace = r.trace.iter().map(|t| (t.eval, t.best - fopt));
             (stats::hitting_time(trace, delta), r.evaluations)
         })
@@ -116,7 +119,7 @@ fn cocopp_reads_the_export_and_agrees_on_ert() {
             .iter()
             .any(|f| f.ends_with("tables/coco_ecdf.csv"))
     );
-    cocopp_agrees(dir.path(), &records, "bbob", &[2, 3]);
+    cocopp_agrees(dir.path(), &records, "bbob", &[2, 3], 1);
 }
 
 /// [`EXPERIMENT`] on bbob-mixint in 5 and 10-D: its export goes to
@@ -153,7 +156,76 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
         info.starts_with("suite = 'bbob-mixint', funcId = 8, DIM = 5,"),
         "{info}"
     );
-    cocopp_agrees(dir.path(), &records, "bbob-mixint", &[5, 10]);
+    cocopp_agrees(dir.path(), &records, "bbob-mixint", &[5, 10], 1);
+}
+
+/// [`EXPERIMENT`] on another suite: `functions` of `suite`, optimisers as given.
+fn suite_experiment(suite: &str, functions: &str, optimizers: &str) -> String {
+    let start = EXPERIMENT.find("[[optimizers]]").unwrap();
+    EXPERIMENT[..start]
+        .replace("name = \"bbob-small\"", &format!("name = \"{suite}-small\""))
+        .replace("id = \"bbob\"", &format!("id = \"{suite}\""))
+        .replace("functions = [1, 2, 8]", &format!("functions = {functions}"))
+        + optimizers
+}
+
+/// Runs the small experiment of `suite` and checks its report and cocopp's reading of its
+/// export; returns the report's markdown.
+fn suite_case(suite: &str, functions: &str, optimizers: &str, runtime_factor: u64) -> String {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let text = suite_experiment(suite, functions, optimizers);
+    let exp = Experiment::parse(&text, Path::new("small.toml"), &registry)
+        .unwrap()
+        .with_out(dir.path().join("out"));
+    let (records, out) = run_and_render(&registry, &exp);
+    let report = std::fs::read_to_string(exp.out().join("report.md")).unwrap();
+    assert!(
+        report.contains(&format!("## {suite}: runtime ECDFs per dimension and function group")),
+        "{report}"
+    );
+    for d in [2, 3] {
+        let chart = format!("charts/coco_ecdf_{suite}_d{d:02}.svg");
+        assert!(out.files.iter().any(|f| f.ends_with(&chart)), "{chart}");
+    }
+    cocopp_agrees(dir.path(), &records, suite, &[2, 3], runtime_factor);
+    report
+}
+
+#[test]
+fn cocopp_reads_the_noisy_export_and_agrees_on_ert() {
+    let report = suite_case(
+        "bbob-noisy",
+        "[101, 104, 122]",
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"ga\"\nadapt = [\"ignore_noise\"]\n",
+        1,
+    );
+    assert!(report.contains("51 targets"), "{report}");
+}
+
+/// cocopp counts a constrained run's runtime as its objective plus its constraint
+/// evaluations (`weight_evaluations_constraints = [1, 1]`): twice optbench's evaluations,
+/// each point's constraints being evaluated with it.
+#[test]
+fn cocopp_reads_the_constrained_export_and_agrees_on_ert() {
+    let report = suite_case(
+        "bbob-constrained",
+        "[1, 8, 43]",
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+        2,
+    );
+    assert!(report.contains("41 targets"), "{report}");
+}
+
+#[test]
+fn cocopp_reads_the_biobj_export_and_agrees_on_ert() {
+    let report = suite_case(
+        "bbob-biobj",
+        "[1, 20, 55]",
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n",
+        1,
+    );
+    assert!(report.contains("58 hypervolume indicator gap targets"), "{report}");
 }
 
 /// Runs `exp` on 2 threads (every run must succeed) and renders its report without sweeps
@@ -191,9 +263,16 @@ fn run_and_render(
 
 /// Runs cocopp on `dir/out/coco` (skipped with a message without it) and checks that it
 /// reads every (optimiser, function, dimension) of `records` as `suite` with optbench's
-/// runs and aRT. The folders are the optimisers' ids (`random`, `ga`), followed by
-/// `_<suite>` for suites but bbob.
-fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
+/// runs and aRT, cocopp's runtimes being `runtime_factor` times optbench's evaluations.
+/// The folders are the optimisers' ids (`random`, `ga`), followed by `_<suite>` for suites
+/// but bbob.
+fn cocopp_agrees(
+    dir: &Path,
+    records: &[RunRecord],
+    suite: &str,
+    dims: &[u64],
+    runtime_factor: u64,
+) {
     let coco = dir.join("out").join("coco");
     let python = python();
     if !python.exists() {
@@ -230,7 +309,9 @@ fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
         .filter(|l| l.starts_with('{'))
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(sets.len(), 2 * 3 * dims.len(), "{stdout}");
+    let optimizers: std::collections::BTreeSet<&str> =
+        records.iter().map(|r| r.optimizer.as_str()).collect();
+    assert_eq!(sets.len(), optimizers.len() * 3 * dims.len(), "{stdout}");
     let suffix = if suite == "bbob" {
         String::new()
     } else {
@@ -242,7 +323,7 @@ fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
         let get = |k: &str| p[k].as_u64().unwrap();
         by_cell
             .entry((
-                format!("{}{suffix}", r.optimizer),
+                format!("{}{suffix}", r.optimizer.replace('@', "_")),
                 get("function"),
                 get("dim"),
             ))
@@ -261,11 +342,14 @@ fn cocopp_agrees(dir: &Path, records: &[RunRecord], suite: &str, dims: &[u64]) {
         assert!(dims.contains(&d), "{s}");
         assert_eq!(s["runs"].as_u64().unwrap(), 3, "{s}");
         assert_eq!(s["instances"], serde_json::json!([1, 2, 3]), "{s}");
-        let maxevals: Vec<u64> = runs.iter().map(|r| r.evaluations).collect();
+        let maxevals: Vec<u64> = runs
+            .iter()
+            .map(|r| runtime_factor * r.evaluations)
+            .collect();
         assert_eq!(s["maxevals"], serde_json::json!(maxevals), "{s}");
         for (k, &delta) in DELTAS.iter().enumerate() {
             let theirs = s["ert"][k].as_f64();
-            let ours = ert(runs, delta);
+            let ours = ert(runs, delta).map(|e| e * runtime_factor as f64);
             match (theirs, ours) {
                 (Some(a), Some(b)) => {
                     assert!(

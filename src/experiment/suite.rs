@@ -22,9 +22,12 @@
 //! multiples of 5; four fifths of the variables integer, rounded by the problem);
 //! `bbob-noisy` (functions 101-130, noisy values scored on their noise-free values);
 //! `bbob-constrained` (functions 1-54: nine objectives with six numbers of linear
-//! constraints each). Each expands to problems of the family of the same name, equal to
+//! constraints each); `bbob-biobj` (functions 1-55: pairs of bbob functions, two
+//! objectives scored by COCO's hypervolume indicator), `bbob-biobj-ext` (1-92) and
+//! `bbob-biobj-mixint` (1-92, dimensions 5-160 by default, four fifths of the variables
+//! integer). Each expands to problems of the family of the same name, equal to
 //! cocoex 2.8.2's. `functions` are a suite's own numbers: 1-24, 101-130 in bbob-noisy,
-//! 1-54 in bbob-constrained.
+//! 1-54 in bbob-constrained, 1-55 in bbob-biobj, 1-92 in bbob-biobj-ext and -mixint.
 //!
 //! `functions`, `dimensions` and `instances` each take an integer (`3`), an array of
 //! integers (`[1, 2, 5]`: those, not a range) or a string of comma-separated integers and
@@ -49,22 +52,26 @@
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
 //! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
 //! (`1-15`); bbob-largescale and bbob-constrained 0 and 2009 on, bbob-mixint every year,
-//! bbob-noisy 2009 and before (`1-15`).
+//! bbob-noisy 2009 and before (`1-15`); bbob-biobj and -ext 0 and 2016 (`1-10`) and 2017
+//! on (`1-15`), bbob-biobj-mixint every year (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
-/// The suites an experiment file can name: COCO's suites of the bbob functions in a
-/// continuous box, each a problem family of the same name.
-pub const SUITES: [&str; 6] = [
+/// The suites an experiment file can name: COCO's suites of the bbob functions, each a
+/// problem family of the same name.
+pub const SUITES: [&str; 9] = [
     "bbob",
     "bbob-boxed",
     "bbob-largescale",
     "bbob-mixint",
     "bbob-noisy",
     "bbob-constrained",
+    "bbob-biobj",
+    "bbob-biobj-ext",
+    "bbob-biobj-mixint",
 ];
 
 /// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
@@ -80,18 +87,23 @@ pub const MIXINT_DIMENSIONS: [u64; 6] = [5, 10, 20, 40, 80, 160];
 fn default_dimensions(suite: &str) -> &'static [u64] {
     match suite {
         "bbob-largescale" => &LARGESCALE_DIMENSIONS,
-        "bbob-mixint" => &MIXINT_DIMENSIONS,
+        "bbob-mixint" | "bbob-biobj-mixint" => &MIXINT_DIMENSIONS,
         _ => &BBOB_DIMENSIONS,
     }
 }
 
-/// The function numbers of a suite of [`SUITES`]: 1-24, 101-130 in bbob-noisy, and 1-54
-/// in bbob-constrained
-/// ([`CONSTRAINED_FUNCTIONS`](optbench_problems::bbob::CONSTRAINED_FUNCTIONS)).
+/// The function numbers of a suite of [`SUITES`]: 1-24, 101-130 in bbob-noisy, 1-54 in
+/// bbob-constrained
+/// ([`CONSTRAINED_FUNCTIONS`](optbench_problems::bbob::CONSTRAINED_FUNCTIONS)), and the
+/// two-objective suites' ([`BiobjSuite::functions`](optbench_problems::bbob::BiobjSuite::functions)).
 fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
+    use optbench_problems::bbob::BiobjSuite;
     match suite {
         "bbob-noisy" => 101..=130,
         "bbob-constrained" => 1..=u64::from(optbench_problems::bbob::CONSTRAINED_FUNCTIONS),
+        "bbob-biobj" => 1..=u64::from(BiobjSuite::Biobj.functions()),
+        "bbob-biobj-ext" => 1..=u64::from(BiobjSuite::Ext.functions()),
+        "bbob-biobj-mixint" => 1..=u64::from(BiobjSuite::Mixint.functions()),
         _ => 1..=BBOB_FUNCTIONS,
     }
 }
@@ -99,7 +111,8 @@ fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
 /// COCO's instances of a year in a suite of [`SUITES`] (`suite_*_get_instances_by_year`):
 /// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
 /// and bbob-constrained `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every
-/// year; bbob-noisy `1-15` up to 2009 (its only set).
+/// year; bbob-noisy `1-15` up to 2009 (its only set); bbob-biobj and bbob-biobj-ext
+/// `1-10` for 0 and 2016, `1-15` from 2017 on; bbob-biobj-mixint `1-15` for every year.
 ///
 /// ```
 /// use optbench::suite::year_instances;
@@ -114,7 +127,14 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
     let fifteen = || (1..=15).collect::<Vec<u64>>();
     match (suite, year) {
         ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
-        ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint", _) => Ok(fifteen()),
+        ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint" | "bbob-biobj-mixint", _) => {
+            Ok(fifteen())
+        }
+        ("bbob-biobj" | "bbob-biobj-ext", 0 | 2016) => Ok((1..=10).collect()),
+        ("bbob-biobj" | "bbob-biobj-ext", y) if y >= 2017 => Ok(fifteen()),
+        ("bbob-biobj" | "bbob-biobj-ext", _) => Err(format!(
+            "year = {year}: COCO defines {suite} instances for 0 and 2016 (1-10) and 2017 on (1-15)"
+        )),
         ("bbob-largescale" | "bbob-constrained", y) if y == 0 || y >= 2009 => Ok(fifteen()),
         ("bbob-noisy", y) if y <= 2009 => Ok(fifteen()),
         ("bbob-noisy", _) => Err(format!(

@@ -44,10 +44,6 @@ impl Default for Registry {
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| MixintProblem::new(p.0),
         );
-        r.add_section(
-            optbench_report::coco::CocoSuites,
-            &optbench_report::coco::SUITES,
-        );
         r.add_problem(
             "bbob-noisy",
             "COCO's bbob-noisy suite, equal to cocoex: function 101-130, noisy values, scored noise-free",
@@ -78,6 +74,9 @@ impl Default for Registry {
             Vec::<(&str, MixintParams)>::new(),
             |p: MixintParams| BiobjProblem::new(BiobjSuite::Mixint, p.0),
         );
+        // COCO's suites (every `[[suites]]` id) register the COCO section: runtime ECDFs
+        // per dimension and function group, and the `coco/` export cocopp reads.
+        r.add_section(optbench_report::coco::CocoSuites, &crate::suite::SUITES);
         r.add_problem(
             "path",
             "the paper's spline path planning among obstacles (n control points, nop samples)",

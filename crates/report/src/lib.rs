@@ -58,6 +58,7 @@ mod partial;
 mod plugin;
 mod sections;
 mod settings;
+mod suite;
 mod text;
 mod views;
 

@@ -2,8 +2,12 @@
 //! dimension over all functions and instances, and per function group.
 //!
 //! For one suite, one dimension and a set of functions, every finished run of an optimiser
-//! on a problem of the suite with those parameters contributes 51 (run, target) pairs, the targets being
-//! fopt + Δf with Δf = 10^2, 10^1.8, ..., 10^-8 (cocopp's `10**np.arange(2, -8.2, -0.2)`).
+//! on a problem of the suite with those parameters contributes one (run, target) pair per
+//! target of cocopp's testbed for its kind (`Kind::precisions`): 51 targets fopt + Δf
+//! with Δf = 10^2, 10^1.8, ..., 10^-8 for bbob and the suites of one objective (noisy
+//! runs on their noise-free values), 41 down to 10^-6 on the best feasible value for
+//! bbob-constrained, and 58 hypervolume indicator gaps for the two-objective suites
+//! (10^0 ... 10^-5, 0, and six negative gaps beyond COCO's reference).
 //! A pair is solved after the first evaluation whose best-so-far minus fopt is <= Δf; the
 //! ECDF at a budget b is the fraction of pairs solved within b evaluations. cocopp draws
 //! the same function of the data against evaluations / dimension and, where some runs
@@ -16,40 +20,12 @@
 //! that budget, normalised to [0, 1]: the mean over pairs of `ln(B / t) / ln B` for a
 //! pair solved at `t <= B` (0 if unsolved), which rewards solving early.
 
-use super::export::{BbobProblem, SUITES, coco_problem};
 use crate::analysis::{self, Analysis};
+use crate::suite::{CocoProblem, SUITES, coco_problem, group};
 use optbench_stats as stats;
 use optbench_store::record::RunRecord;
 use serde::Serialize;
 use std::collections::BTreeSet;
-use std::ops::RangeInclusive;
-
-/// The number of functions of each of the COCO suites ([`SUITES`]).
-const BBOB_FUNCTIONS: u64 = 24;
-
-/// cocopp's five function groups of the bbob suite (and the suites built on its functions).
-pub(crate) const GROUPS: [(&str, &str, RangeInclusive<u64>); 5] = [
-    ("separable", "separable", 1..=5),
-    ("moderate", "low or moderate conditioning", 6..=9),
-    ("ill-conditioned", "high conditioning, unimodal", 10..=14),
-    (
-        "multimodal",
-        "multimodal with adequate global structure",
-        15..=19,
-    ),
-    (
-        "weakly-structured",
-        "multimodal with weak global structure",
-        20..=24,
-    ),
-];
-
-/// The 51 target precisions Δf of cocopp's runtime ECDFs, 10^2 down to 10^-8.
-pub(crate) fn precisions() -> Vec<f64> {
-    (0..=50)
-        .map(|k| 10f64.powf(f64::from(10 - k) / 5.0))
-        .collect()
-}
 
 /// The aggregated ECDF of one optimiser over one (dimension, functions) cell.
 #[derive(Debug, Clone, PartialEq)]
@@ -100,22 +76,17 @@ fn hits(runs: &[&RunRecord], fopt: f64, deltas: &[f64]) -> Vec<Option<u64>> {
         .collect()
 }
 
-/// The aggregates of every optimiser over the problems of `suite` in `dim` whose function
-/// is in `functions`, and the largest evaluations any of their runs spent; optimisers
+/// The aggregates of every optimiser over `problems` (of one suite and dimension) on the
+/// targets of their kind, and the largest evaluations any of their runs spent; optimisers
 /// without runs there are left out.
-pub(crate) fn aggregate(
+fn aggregate(
     a: &Analysis<'_>,
-    suite: &str,
-    dim: u64,
-    functions: &RangeInclusive<u64>,
+    problems: &[(CocoProblem, &analysis::ProblemAnalysis<'_>)],
 ) -> (Vec<Aggregate>, u64) {
-    let deltas = precisions();
-    let problems: Vec<(BbobProblem, &analysis::ProblemAnalysis<'_>)> = a
-        .problems
-        .iter()
-        .filter_map(|p| coco_problem(p).map(|b| (b, p)))
-        .filter(|(b, _)| b.suite == suite && b.dim == dim && functions.contains(&b.function))
-        .collect();
+    let Some(kind) = problems.first().map(|(b, _)| b.kind) else {
+        return (Vec::new(), 0);
+    };
+    let deltas = kind.precisions();
     let mut max_evals = 0;
     let mut out = Vec::new();
     for o in &a.optimizers {
@@ -124,7 +95,7 @@ pub(crate) fn aggregate(
             runs: 0,
             hits: Vec::new(),
         };
-        for (b, p) in &problems {
+        for (b, p) in problems {
             for g in p.groups.iter().filter(|g| &g.optimizer == o) {
                 agg.runs += g.runs.len();
                 agg.hits.extend(hits(&g.runs, b.fopt, &deltas));
@@ -157,21 +128,48 @@ fn ranked(aggs: &[Aggregate], budget: u64) -> Vec<usize> {
 
 /// The aggregated ECDFs of every (suite, dimension, function group) cell of the runs of
 /// `a` on COCO's suites (nothing without such runs): suites in the order of [`SUITES`],
-/// dimensions ascending, per dimension all functions first, then cocopp's five groups;
-/// optimisers ranked best first.
+/// dimensions ascending, per dimension all functions first, then cocopp's groups with
+/// runs (`suite::group`); optimisers ranked best first.
 pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
-    let present: BTreeSet<(usize, u64)> = a
+    let coco: Vec<(CocoProblem, &analysis::ProblemAnalysis<'_>)> = a
         .problems
         .iter()
-        .filter_map(coco_problem)
-        .filter_map(|b| Some((SUITES.iter().position(|s| *s == b.suite)?, b.dim)))
+        .filter_map(|p| coco_problem(p).map(|b| (b, p)))
         .collect();
-    let all = ("all", "all functions", 1..=BBOB_FUNCTIONS);
+    let present: BTreeSet<(usize, u64)> = coco
+        .iter()
+        .filter_map(|(b, _)| Some((SUITES.iter().position(|s| *s == b.suite)?, b.dim)))
+        .collect();
     let mut out = Vec::new();
     for &(suite, dim) in &present {
         let suite = SUITES[suite];
-        for (key, name, functions) in std::iter::once(&all).chain(GROUPS.iter()) {
-            let (aggs, budget) = aggregate(a, suite, dim, functions);
+        let here: Vec<(CocoProblem, &analysis::ProblemAnalysis<'_>)> = coco
+            .iter()
+            .filter(|(b, _)| b.suite == suite && b.dim == dim)
+            .copied()
+            .collect();
+        let kind = here[0].0.kind;
+        // All functions, then each group in the order of its first function.
+        let mut groups: Vec<(String, String, Vec<u64>)> = vec![("all".into(), "all functions".into(), Vec::new())];
+        let mut functions: Vec<u64> = here.iter().map(|(b, _)| b.function).collect();
+        functions.sort_unstable();
+        functions.dedup();
+        for &f in &functions {
+            groups[0].2.push(f);
+            if let Some(g) = group(suite, kind, f) {
+                match groups[1..].iter_mut().find(|(k, _, _)| *k == g.key) {
+                    Some(entry) => entry.2.push(f),
+                    None => groups.push((g.key, g.name, vec![f])),
+                }
+            }
+        }
+        for (key, name, functions) in groups {
+            let members: Vec<_> = here
+                .iter()
+                .filter(|(b, _)| functions.contains(&b.function))
+                .copied()
+                .collect();
+            let (aggs, budget) = aggregate(a, &members);
             if aggs.is_empty() {
                 continue;
             }
@@ -193,14 +191,26 @@ pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
             out.push(SuiteCell {
                 suite: suite.to_owned(),
                 dim,
-                key: (*key).to_owned(),
-                functions: format!("f{}-f{} ({name})", functions.start(), functions.end()),
+                key,
+                functions: format!("{} ({name})", function_list(&functions)),
+                targets: kind.describe_targets(),
                 budget,
                 ranking,
             });
         }
     }
     out
+}
+
+/// Functions as cocopp lists them: `f1-f5` for a run of consecutive numbers, else
+/// `f1, f2, f11`.
+fn function_list(functions: &[u64]) -> String {
+    match (functions.first(), functions.last()) {
+        (Some(a), Some(b)) if functions.len() > 2 && b - a + 1 == functions.len() as u64 => {
+            format!("f{a}-f{b}")
+        }
+        _ => functions.iter().map(|f| format!("f{f}")).collect::<Vec<_>>().join(", "),
+    }
 }
 
 /// One (suite, dimension, functions) cell of the aggregation.
@@ -214,6 +224,8 @@ pub(crate) struct SuiteCell {
     pub(crate) key: String,
     /// The functions, as `f1-f5 (separable)`.
     pub(crate) functions: String,
+    /// The targets, in words.
+    pub(crate) targets: &'static str,
     /// The largest evaluations of a run in the cell.
     pub(crate) budget: u64,
     /// The optimisers, best first.
@@ -243,17 +255,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn targets_are_cocopps() {
-        let t = precisions();
-        assert_eq!(t.len(), 51);
-        assert_eq!(t[0], 100.0);
-        assert_eq!(t[10], 1.0);
-        assert_eq!(t[50], 1e-8);
-        assert!((t[1] - 63.095_734_448_019_32).abs() < 1e-12);
-        assert!(t.windows(2).all(|w| w[1] < w[0]));
-    }
-
-    #[test]
     fn solved_fraction_and_area_have_closed_forms() {
         let g = Aggregate {
             optimizer: "a".into(),
@@ -264,8 +265,7 @@ mod tests {
         assert_eq!(g.solved(1000), 0.75);
         // Budget 100: ln(100/1)/ln 100 = 1, ln(100/10)/ln 100 = 0.5, the rest 0.
         assert!((g.area(100) - 1.5 / 4.0).abs() < 1e-15);
-        // The groups cover 1-24 once.
-        let covered: Vec<u64> = GROUPS.iter().flat_map(|g| g.2.clone()).collect();
-        assert_eq!(covered, (1..=24).collect::<Vec<_>>());
+        assert_eq!(function_list(&[1, 2, 3, 4, 5]), "f1-f5");
+        assert_eq!(function_list(&[1, 2, 11]), "f1, f2, f11");
     }
 }

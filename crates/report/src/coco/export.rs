@@ -9,14 +9,25 @@
 //! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.dat     rows at improvements over targets
 //! coco/<optimizer>/data_f<f>/bbobexp_f<f>_DIM<d>.tdat    rows at fixed evaluation counts
 //! ```
-//! Only problems of COCO's families (`bbob`, `bbob-boxed`, `bbob-largescale`,
-//! `bbob-mixint`) with a known optimum, in their own box, are exported, and only runs that finished (a failed
-//! run has no trustworthy trace). Each suite but bbob gets folders of its own,
-//! `coco/<optimizer>_<suite>/`, whose `.info` files name it (`suite = 'bbob-mixint'`), as
-//! cocoex writes one folder per suite. The runs of a function and
-//! dimension are ordered by instance, then repetition; a run is one `%` header line and
-//! its rows `evals 0 best-fopt f best` (`%+10.9e`), with best = max(best-so-far, fopt) as
-//! COCO's logger clips it.
+//! Only problems of COCO's suites ([`SUITES`]) with a known optimum, in their own box,
+//! are exported, and only runs that finished (a failed run has no trustworthy trace). Each
+//! suite but bbob gets folders of its own, `coco/<optimizer>_<suite>/`, whose `.info`
+//! files name it (`suite = 'bbob-mixint'`), as cocoex writes one folder per suite. The
+//! two-objective suites are written in the biobj logger's format (the `biobj` module). The
+//! runs of a function and dimension are ordered by instance, then repetition; a run is
+//! one `%` header line and its rows `evals g-evals best-fopt f best` (`%+10.9e`), with
+//! best = max(best-so-far, fopt) as COCO's logger clips it.
+//!
+//! - bbob-noisy: the trace holds the noise-free values, the column cocopp reads ("best
+//!   noise-free fitness - Fopt"); the "measured" columns hold them too (a record does not
+//!   keep the noisy values).
+//! - bbob-constrained: the second column holds the constraint evaluations (as many as
+//!   the evaluations: each point's constraints are evaluated with it), which cocopp adds
+//!   to the runtime, as for cocoex's files. The value is the best *feasible* value
+//!   minus fopt. cocoex's logger logs the best of `f - fopt + sum of g_i+` over every
+//!   point, feasible or not, so an infeasible point of small penalised value counts there
+//!   and not here: the runtimes here are those of feasible points, never shorter than
+//!   cocoex's (a record does not keep the violation of each evaluation).
 //!
 //! The rows are those cocoex writes for the same sequence of values: `.dat` at evaluation
 //! 1 and at every improvement that reaches a new target of 20 per decade down to 1e-8, or
@@ -32,11 +43,11 @@
 //! `coco_version` and `settings`.
 
 use crate::analysis::{Analysis, ProblemAnalysis};
+use crate::suite::{CocoProblem, Kind, SUITES, coco_problem};
 use crate::text::Slugs;
 use optbench_store::Result;
 use optbench_store::io::write_derived;
 use optbench_store::record::RunRecord;
-use optbench_store::record::{label_sets, plugin_id};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -80,51 +91,6 @@ pub(crate) fn c_exp(x: f64, digits: usize, plus: bool) -> String {
         ""
     };
     format!("{lead}{mantissa}e{sign}{digits:0>2}")
-}
-
-/// The COCO suites exported, each the problem family of the same name.
-pub const SUITES: [&str; 4] = ["bbob", "bbob-boxed", "bbob-largescale", "bbob-mixint"];
-
-/// A problem of a COCO suite as its record's parameters name it, with its best value.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct BbobProblem {
-    /// The suite, one of [`SUITES`].
-    pub(crate) suite: &'static str,
-    /// Function number, 1-24.
-    pub(crate) function: u64,
-    /// Dimension.
-    pub(crate) dim: u64,
-    /// Instance number.
-    pub(crate) instance: u64,
-    /// COCO's best value (the problem's known optimum).
-    pub(crate) fopt: f64,
-}
-
-/// The problem of a COCO suite a problem of the analysis is, if it is one with a known
-/// optimum.
-pub(crate) fn coco_problem(p: &ProblemAnalysis<'_>) -> Option<BbobProblem> {
-    let id = plugin_id(&p.label);
-    let suite = SUITES.into_iter().find(|s| *s == id)?;
-    // A bbob problem searched in another box (`lower`, `upper`) is not COCO's problem.
-    if label_sets(&p.label, "lower") || label_sets(&p.label, "upper") {
-        return None;
-    }
-    let reference = p.reference.filter(|r| r.known)?;
-    // Every record carries the problem's resolved parameters: the report needs no plugin.
-    let params = p
-        .groups
-        .iter()
-        .flat_map(|g| &g.runs)
-        .map(|r| &r.problem_params)
-        .next()?;
-    let get = |key: &str| params.get(key).and_then(serde_json::Value::as_u64);
-    Some(BbobProblem {
-        suite,
-        function: get("function")?,
-        dim: get("dim")?,
-        instance: get("instance")?,
-        fopt: reference.value,
-    })
 }
 
 /// COCO's `coco_double_round_up_with_precision`.
@@ -179,7 +145,7 @@ impl Targets {
 }
 
 /// The evaluation counts up to `n` that trigger a `.tdat` row in dimension `dim`.
-fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
+pub(crate) fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
     let mut out = Vec::new();
     // First trigger: floor(10^(k/20)), each value once.
     let (mut value, mut k) = (1u64, 0i32);
@@ -217,10 +183,25 @@ fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
     out
 }
 
-/// One row: evaluations, 0 g-evaluations, best - fopt, the measured value, the best.
-fn row(out: &mut String, evals: u64, fopt: f64, measured: f64, best: f64) {
+/// The constraint evaluations of `run` after `evals` evaluations: each evaluated point's
+/// constraints are evaluated with its objectives, so as many as the evaluations when the
+/// run counted any (0 without constraints).
+fn g_evals(run: &RunRecord, evals: u64) -> u64 {
+    let g = run.form.as_ref().map_or(0, |f| f.constraint_evaluations);
+    if g == 0 || run.evaluations == 0 {
+        0
+    } else {
+        u64::try_from(u128::from(evals) * u128::from(g) / u128::from(run.evaluations))
+            .unwrap_or(u64::MAX)
+    }
+}
+
+/// One row: evaluations, constraint evaluations, best - fopt, the measured value, the
+/// best.
+fn row(out: &mut String, run: &RunRecord, evals: u64, fopt: f64, measured: f64, best: f64) {
     out.push_str(&format!(
-        "{evals} 0 {} {} {}\n",
+        "{evals} {} {} {} {}\n",
+        g_evals(run, evals),
         c_exp(best - fopt, 9, true),
         c_exp(measured, 9, true),
         c_exp(best, 9, true)
@@ -241,6 +222,7 @@ pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
     if run.trace.first().is_none_or(|t| t.eval != 1) && run.evaluations >= 1 {
         row(
             &mut out,
+            run,
             1,
             fopt,
             INFINITY_FOR_LOGGING,
@@ -252,18 +234,18 @@ pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
         let kept = clip(t.best, fopt);
         if t.eval == 1 {
             best = kept;
-            row(&mut out, 1, fopt, t.best, best);
+            row(&mut out, run, 1, fopt, t.best, best);
             last = 1;
         } else if kept < best {
             best = kept;
             if targets.trigger(best - fopt) {
-                row(&mut out, t.eval, fopt, t.best, best);
+                row(&mut out, run, t.eval, fopt, t.best, best);
                 last = t.eval;
             }
         }
     }
     if run.evaluations != last {
-        row(&mut out, run.evaluations, fopt, best, best);
+        row(&mut out, run, run.evaluations, fopt, best, best);
     }
     (out, best)
 }
@@ -282,22 +264,23 @@ pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
                 measured = Some(t.best);
             }
         }
-        row(&mut out, e, fopt, measured.unwrap_or(best), best);
+        row(&mut out, run, e, fopt, measured.unwrap_or(best), best);
         last = e;
     }
     for t in trace {
         best = best.min(clip(t.best, fopt));
     }
     if run.evaluations != last {
-        row(&mut out, run.evaluations, fopt, best, best);
+        row(&mut out, run, run.evaluations, fopt, best, best);
     }
     out
 }
 
 /// The runs of one function and dimension, by instance then repetition.
-type Runs<'a> = Vec<(BbobProblem, &'a RunRecord)>;
+pub(crate) type Runs<'a> = Vec<(CocoProblem, &'a RunRecord)>;
 
-/// The files of one optimiser on one suite: `(path relative to its folder, text)`.
+/// The files of one optimiser on one suite of one objective: `(path relative to its
+/// folder, text)`.
 pub(crate) fn files(
     suite: &str,
     algorithm: &str,
@@ -342,7 +325,7 @@ pub(crate) fn files(
 
 /// Writes the export under `dir/coco`; returns the files written (none without bbob runs).
 pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>> {
-    let coco: Vec<(BbobProblem, &ProblemAnalysis<'_>)> = analysis
+    let coco: Vec<(CocoProblem, &ProblemAnalysis<'_>)> = analysis
         .problems
         .iter()
         .filter_map(|p| coco_problem(p).map(|b| (b, p)))
@@ -375,7 +358,13 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
             let info = params.map_or_else(String::new, |p| format!("{optimizer} {p}"));
             let base = dir.join(optbench_store::layout::COCO_DIR).join(&folder);
             // Written in parallel, listed in order.
-            let paths: Vec<PathBuf> = files(suite, &folder, &info, &runs)
+            let kind = runs.values().flatten().next().map(|(b, _)| b.kind);
+            let written_files = if kind == Some(Kind::Biobj) {
+                super::biobj::files(suite, &folder, &info, &runs)
+            } else {
+                files(suite, &folder, &info, &runs)
+            };
+            let paths: Vec<PathBuf> = written_files
                 .into_par_iter()
                 .map(|(file, text)| {
                     let path = base.join(file);
@@ -489,12 +478,13 @@ mod tests {
                     best: bits(&t[1]),
                 })
                 .collect();
-            let p = BbobProblem {
+            let p = CocoProblem {
                 suite: "bbob",
                 function: int("function"),
                 dim: int("dim"),
                 instance: int("instance"),
                 fopt: bits(&run["fopt"]),
+                kind: Kind::Single,
             };
             let record = RunRecord {
                 fingerprint: String::new(),

@@ -2,30 +2,35 @@
 //! ([`CocoSuites`]): the runtime ECDFs per dimension and function group, as cocopp opens
 //! its report, the ranking they give, and the `coco/` export cocopp reads.
 //!
-//! - `ecdf`: the aggregation (51 targets, cocopp's five function groups, the ranking).
+//! - `ecdf`: the aggregation (cocopp's targets and function groups per suite, the
+//!   ranking).
 //! - `section`: its blocks (one figure of six panels per suite and dimension, the ranking,
 //!   the table).
-//! - `export`: the runs in the COCO format (`coco/<optimizer>/`).
+//! - `export`: the runs in the COCO format (`coco/<optimizer>/`), with `biobj` for the
+//!   two-objective suites; the `Coco` output writes it behind a stamp.
+//!
+//! Which problems are COCO's, and their kinds, targets and groups, is `crate::suite`'s.
 //!
 //! The application registers the section for the problem ids of [`SUITES`]
 //! (`Registry::add_section`), as the path problem registers the paper's claims; an
 //! experiment of other problems asks for it with `[report] sections = ["coco"]`.
 
+mod biobj;
 mod ecdf;
 mod export;
 mod section;
 
-pub use export::SUITES;
-pub(crate) use export::export;
+pub use crate::suite::SUITES;
 
-use crate::output::{Context, Output};
+use crate::output::{Context, Output, exports, stamp};
+use optbench_store::layout::COCO_DIR;
 use crate::plugin::{Section, SectionInput, SectionOutput};
 use optbench_store::Result;
 use serde::Serialize;
 use std::path::PathBuf;
 
 /// The section "runtime ECDFs per dimension and function group" of COCO's suites
-/// (`bbob`, `bbob-boxed`, `bbob-largescale`, `bbob-mixint`), placed right after the
+/// ([`SUITES`]: one objective, noisy, constrained, two objectives), placed right after the
 /// report's introduction; its model is `sections.coco` of `summary.json`, and it writes
 /// `coco/` (unless `[report] coco = false`). Nothing for a report without runs on those
 /// suites.
@@ -49,17 +54,28 @@ struct ViewCells {
     cells: Vec<ecdf::SuiteCell>,
 }
 
-/// The name cocopp gives the cell (a function in a dimension, instances pooled) of a
-/// problem of COCO's suites: `f1 2-D` on bbob, `bbob-mixint f1 5-D` on the others (a
-/// report may hold several suites); `None` for any other problem.
-pub(crate) fn cell_name(p: &crate::analysis::ProblemAnalysis<'_>) -> Option<String> {
-    let b = export::coco_problem(p)?;
-    let name = format!("f{} {}-D", b.function, b.dim);
-    Some(if b.suite == "bbob" {
-        name
-    } else {
-        format!("{} {name}", b.suite)
-    })
+/// The COCO export's format version, in its stamp: bump it when `export::export` writes
+/// other bytes for the same inputs (2: constraint evaluations in the second column, the
+/// noisy, constrained and two-objective suites).
+const COCO_FORMAT: u32 = 2;
+
+/// `coco/`: the runs of COCO's suites in the COCO format, rewritten only when its inputs
+/// changed (the stamp's rule).
+struct Coco;
+
+impl Output for Coco {
+    fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
+        let Some(a) = cx.first else {
+            return Ok(Vec::new());
+        };
+        let inputs = cx.export_inputs();
+        stamp::write_or_keep(
+            &cx.dir.join(COCO_DIR),
+            &exports::format("coco", COCO_FORMAT),
+            &inputs,
+            || export::export(cx.dir, a),
+        )
+    }
 }
 
 impl Section for CocoSuites {
@@ -94,7 +110,7 @@ impl Section for CocoSuites {
 
     fn files(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
         if cx.model.settings.coco {
-            crate::output::Coco.write(cx)
+            Coco.write(cx)
         } else {
             Ok(Vec::new())
         }

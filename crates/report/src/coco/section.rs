@@ -40,7 +40,9 @@ pub(crate) fn blocks(d: &mut Doc, view: &str, several: bool, cells: &[SuiteCell]
     // Pictures first (the definitions follow them). One figure per (suite, dimension): its cells are consecutive.
     for group in cells.chunk_by(|a, b| a.suite == b.suite && a.dim == b.dim) {
         let (suite, dim) = (&group[0].suite, group[0].dim);
-        let title = format!("{suite} {dim}-D: runtime ECDFs, 51 targets");
+        let targets = group[0].targets;
+        let count = &targets[..targets.find(" targets").unwrap_or(targets.len())];
+        let title = format!("{suite} {dim}-D: runtime ECDFs, {count} targets");
         d.chart(
             &format!("coco_ecdf_{suite}_d{dim:02}"),
             title.clone(),
@@ -85,16 +87,24 @@ pub(crate) fn blocks(d: &mut Doc, view: &str, several: bool, cells: &[SuiteCell]
             })
             .collect(),
     );
-    d.p(
+    let mut targets: Vec<String> = Vec::new();
+    for c in cells {
+        let line = format!("{}: {}", c.suite, c.targets);
+        if !targets.contains(&line) {
+            targets.push(line);
+        }
+    }
+    d.p(format!(
         "As cocopp aggregates: for each dimension, the fraction of (run, target) pairs solved within a \
-         number of evaluations, over all functions and instances and over cocopp's five function groups \
-         (separable f1-f5, low or moderate conditioning f6-f9, high conditioning f10-f14, multimodal with \
-         adequate global structure f15-f19, with weak global structure f20-f24); 51 targets fopt + Δf, \
-         Δf = 10^2 ... 10^-8 in steps of 10^0.2. Ranked by the fraction solved at the largest budget, then \
-         by the area under the ECDF on log(evaluations) (1 = every pair solved at the first evaluation). \
-         Plain empirical ECDFs, without cocopp's simulated restarts; `coco/` holds the runs for cocopp \
-         itself.",
-    );
+         number of evaluations, over all functions and instances and over cocopp's function groups \
+         (on bbob: separable f1-f5, low or moderate conditioning f6-f9, high conditioning f10-f14, \
+         multimodal with adequate global structure f15-f19, with weak global structure f20-f24; on the \
+         two-objective suites, the pairs of those groups, as COCO's folders). Targets: {}. Ranked by the \
+         fraction solved at the largest budget, then by the area under the ECDF on log(evaluations) (1 = \
+         every pair solved at the first evaluation). Plain empirical ECDFs, without cocopp's simulated \
+         restarts; `coco/` holds the runs for cocopp itself.",
+        targets.join("; ")
+    ));
     let mut table = Table::new(
         &d.name("coco_ecdf"),
         &[

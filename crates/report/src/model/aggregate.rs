@@ -92,7 +92,7 @@ pub(crate) fn build(a: &Analysis<'_>, precisions: &[f64]) -> Aggregate {
             Some(i) => i,
             None => {
                 cells.push(PooledCell {
-                    name: crate::coco::cell_name(p).unwrap_or_else(|| key.clone()),
+                    name: crate::suite::cell_name(p).unwrap_or_else(|| key.clone()),
                     cell: key,
                     dim: p.info.map_or(0, |i| i.dim),
                     instances: 0,

@@ -1,7 +1,6 @@
 //! The report's outputs: each writes one format of the drawn [`Document`] (or of the
-//! model) into the report directory, behind one trait, [`Output`]. The COCO export
-//! ([`Coco`]) is written by the COCO suites' section ([`crate::coco`]), not listed in
-//! [`all`].
+//! model) into the report directory, behind one trait, [`Output`]. The COCO export is
+//! written by the COCO suites' section ([`crate::coco`]), not listed in [`all`].
 //!
 //! [`all`] lists the outputs a report writes, in order; [`super::render`] fans the
 //! document out to each. An output reads the [`Context`] only: the model, the drawn
@@ -18,14 +17,12 @@
 //!    exist and that a reader of the format loads them.
 
 mod charts;
-mod exports;
+pub(crate) mod exports;
 mod html;
 mod markdown;
-mod stamp;
+pub(crate) mod stamp;
 mod summary;
 mod tables;
-
-pub(crate) use exports::Coco;
 
 use super::analysis::Analysis;
 use super::doc::Document;
