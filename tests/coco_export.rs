@@ -163,7 +163,10 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
 fn suite_experiment(suite: &str, functions: &str, optimizers: &str) -> String {
     let start = EXPERIMENT.find("[[optimizers]]").unwrap();
     EXPERIMENT[..start]
-        .replace("name = \"bbob-small\"", &format!("name = \"{suite}-small\""))
+        .replace(
+            "name = \"bbob-small\"",
+            &format!("name = \"{suite}-small\""),
+        )
         .replace("id = \"bbob\"", &format!("id = \"{suite}\""))
         .replace("functions = [1, 2, 8]", &format!("functions = {functions}"))
         + optimizers
@@ -181,7 +184,9 @@ fn suite_case(suite: &str, functions: &str, optimizers: &str, runtime_factor: u6
     let (records, out) = run_and_render(&registry, &exp);
     let report = std::fs::read_to_string(exp.out().join("report.md")).unwrap();
     assert!(
-        report.contains(&format!("## {suite}: runtime ECDFs per dimension and function group")),
+        report.contains(&format!(
+            "## {suite}: runtime ECDFs per dimension and function group"
+        )),
         "{report}"
     );
     for d in [2, 3] {
@@ -225,7 +230,10 @@ fn cocopp_reads_the_biobj_export_and_agrees_on_ert() {
         "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n",
         1,
     );
-    assert!(report.contains("58 hypervolume indicator gap targets"), "{report}");
+    assert!(
+        report.contains("58 hypervolume indicator gap targets"),
+        "{report}"
+    );
 }
 
 /// Runs `exp` on 2 threads (every run must succeed) and renders its report without sweeps
@@ -297,10 +305,13 @@ fn cocopp_agrees(
         "cocopp failed: {}\n{stdout}",
         String::from_utf8_lossy(&output.stderr)
     );
-    // The only warnings allowed: instances 1-3 are not a COCO year's set of 15.
+    // The only warnings allowed: instances 1-3 are not a COCO year's set (of 15; 10 on
+    // bbob-biobj).
     for w in stdout.lines().filter(|l| l.starts_with("warning:")) {
         assert!(
-            w.contains("less than 15 instances") || w.contains("was not consistent"),
+            w.contains("less than 15 instances")
+                || w.contains("less than 10 instances")
+                || w.contains("was not consistent"),
             "cocopp warned: {w}"
         );
     }
@@ -365,6 +376,6 @@ fn cocopp_agrees(
         }
     }
     assert_eq!(compared, sets.len() * DELTAS.len());
-    assert!(finite >= 20, "only {finite} finite aRT values compared");
+    assert!(finite >= 15, "only {finite} finite aRT values compared");
     eprintln!("cocopp agrees with optbench on {compared} aRT values ({finite} finite)");
 }

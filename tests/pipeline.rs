@@ -462,3 +462,47 @@ fn a_full_suite_report_stays_within_200_files_and_10_mb() {
     assert!(files <= 200, "{files} files");
     assert!(bytes <= 10_000_000, "{bytes} bytes");
 }
+
+/// The reports of experiments/bbob-constrained.toml and bbob-biobj.toml, at their size in
+/// functions x dimensions (the whole constrained suite in 2 and 5-D with both optimisers;
+/// all 55 bbob-biobj functions in 2 and 5-D) but with 2 instances and 20 x d evaluations,
+/// keep their report (report.md, report.html, charts/, tables/) within 200 files and
+/// 10 MB: per-problem detail is pooled per function and dimension, and the COCO section
+/// draws one figure per suite and dimension.
+#[test]
+fn constrained_and_biobj_reports_stay_within_200_files_and_10_mb() {
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    for (name, suite, optimizers) in [
+        (
+            "constrained",
+            "id = \"bbob-constrained\"\nfunctions = \"1-54\"",
+            "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+        ),
+        (
+            "biobj",
+            "id = \"bbob-biobj\"\nfunctions = \"1-55\"",
+            "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n",
+        ),
+    ] {
+        let out = dir.path().join(name);
+        let exp = experiment(
+            &out,
+            &format!(
+                "repetitions = 1\n[budget]\nevaluations_per_dim = 20\n\
+                 [report]\nsweeps = false\ndownstream = false\nioh = false\n\
+                 [[suites]]\n{suite}\ndimensions = [2, 5]\ninstances = \"1-2\"\n{optimizers}"
+            ),
+        );
+        pipeline::run(&registry, &exp, &RunOptions::default().threads(2)).unwrap();
+        let (files, bytes) = report_size(&out);
+        eprintln!("{name}: {files} files, {bytes} bytes");
+        assert!(files <= 200, "{name}: {files} files");
+        assert!(bytes <= 10_000_000, "{name}: {bytes} bytes");
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        assert!(
+            md.contains("runtime ECDFs per dimension and function group"),
+            "{md}"
+        );
+    }
+}

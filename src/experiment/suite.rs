@@ -52,8 +52,8 @@
 //! `1-5,101-110`. 2011 and 2014 had no new set; they are errors, as in COCO. The other
 //! suites' years are [`year_instances`]'s: bbob-boxed 2023 (`1-5,101-110`) and 0
 //! (`1-15`); bbob-largescale and bbob-constrained 0 and 2009 on, bbob-mixint every year,
-//! bbob-noisy 2009 and before (`1-15`); bbob-biobj and -ext 0 and 2016 (`1-10`) and 2017
-//! on (`1-15`), bbob-biobj-mixint every year (`1-15`).
+//! bbob-noisy 2009 and before (`1-15`); bbob-biobj and -ext 0 and 2016 (`1-10`), every
+//! other year `1-15`; bbob-biobj-mixint every year (`1-15`).
 
 use super::PluginFile;
 use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
@@ -112,7 +112,8 @@ fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
 /// bbob's as [`bbob_year`]; bbob-boxed 2023 `1-5,101-110` and 0 `1-15`; bbob-largescale
 /// and bbob-constrained `1-15` for 0 and from 2009 on; bbob-mixint `1-15` for every
 /// year; bbob-noisy `1-15` up to 2009 (its only set); bbob-biobj and bbob-biobj-ext
-/// `1-10` for 0 and 2016, `1-15` from 2017 on; bbob-biobj-mixint `1-15` for every year.
+/// `1-10` for 0 and 2016, `1-15` for every other year (cocoex 2.8.2 takes any);
+/// bbob-biobj-mixint `1-15` for every year.
 ///
 /// ```
 /// use optbench::suite::year_instances;
@@ -131,10 +132,7 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
             Ok(fifteen())
         }
         ("bbob-biobj" | "bbob-biobj-ext", 0 | 2016) => Ok((1..=10).collect()),
-        ("bbob-biobj" | "bbob-biobj-ext", y) if y >= 2017 => Ok(fifteen()),
-        ("bbob-biobj" | "bbob-biobj-ext", _) => Err(format!(
-            "year = {year}: COCO defines {suite} instances for 0 and 2016 (1-10) and 2017 on (1-15)"
-        )),
+        ("bbob-biobj" | "bbob-biobj-ext", _) => Ok(fifteen()),
         ("bbob-largescale" | "bbob-constrained", y) if y == 0 || y >= 2009 => Ok(fifteen()),
         ("bbob-noisy", y) if y <= 2009 => Ok(fifteen()),
         ("bbob-noisy", _) => Err(format!(
@@ -642,6 +640,31 @@ mod tests {
     }
 
     /// The sets of BBOB.md §1 (`suite_bbob.c:52-77`).
+    /// Every suite an experiment names is one the report recognises (its COCO section is
+    /// registered for every id here, `registry::builtin`), and each has a function range,
+    /// default dimensions and a year.
+    #[test]
+    fn every_suite_is_the_reports_and_expands() {
+        for suite in SUITES {
+            assert!(optbench_report::coco::SUITES.contains(&suite), "{suite}");
+            assert!(!function_range(suite).is_empty() && !default_dimensions(suite).is_empty());
+            assert!(year_instances(suite, 2023).is_ok(), "{suite}");
+        }
+        // cocoex 2.8.2: Suite("bbob-biobj", "year: Y", ...) has instances 1-10 for Y = 0
+        // and 2016, 1-15 for 1, 1999, 2009, 2010, 2015, 2017, 2018, 2022 and 2023.
+        assert_eq!(
+            year_instances("bbob-biobj", 2016).unwrap(),
+            (1..=10).collect::<Vec<_>>()
+        );
+        assert_eq!(year_instances("bbob-biobj-ext", 0).unwrap().len(), 10);
+        for y in [1, 2009, 2010, 2017, 2023] {
+            assert_eq!(year_instances("bbob-biobj", y).unwrap().len(), 15, "{y}");
+        }
+        assert_eq!(function_range("bbob-biobj"), 1..=55);
+        assert_eq!(function_range("bbob-biobj-mixint"), 1..=92);
+        assert_eq!(default_dimensions("bbob-biobj-mixint"), MIXINT_DIMENSIONS);
+    }
+
     #[test]
     fn years_are_cocos_sets() {
         let text = |s: &str| Numbers::Text(s.into()).values().unwrap();

@@ -1,6 +1,7 @@
 //! What a report says of runs on problems of other forms (records with `form`): which
 //! scalar each statistic uses ([`Score`]), the adaptations the experiment asked for, and
-//! for constraints the feasible fraction and the first feasible evaluation per optimiser.
+//! for constraints the feasible fraction and the first feasible evaluation per optimiser
+//! and dimension.
 //! Nothing for an experiment whose records have no `form` (their report is as before).
 
 use crate::doc::{Block, Cell, Table};
@@ -16,8 +17,8 @@ pub(crate) struct Forms {
     pub(crate) scores: BTreeMap<String, ScoreUse>,
     /// Each (optimiser, adaptation) asked for, with its number of runs.
     pub(crate) adaptations: Vec<AdaptationUse>,
-    /// Per optimiser on constrained problems: feasible runs and first feasible
-    /// evaluations.
+    /// Per optimiser and dimension on constrained problems: feasible runs and first
+    /// feasible evaluations.
     pub(crate) feasibility: Vec<Feasibility>,
 }
 
@@ -41,11 +42,13 @@ pub(crate) struct AdaptationUse {
     pub(crate) runs: usize,
 }
 
-/// One optimiser's feasibility on the constrained problems.
+/// One optimiser's feasibility on the constrained problems of one dimension.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub(crate) struct Feasibility {
     /// The optimiser's label.
     pub(crate) optimizer: String,
+    /// The problems' dimension (`dim` of their parameters; `None` for problems without).
+    pub(crate) dim: Option<u64>,
     /// Completed runs on constrained problems.
     pub(crate) runs: usize,
     /// Of those, the runs that found a feasible point.
@@ -65,7 +68,7 @@ pub(crate) fn forms(records: &[RunRecord]) -> Option<Forms> {
     }
     let mut scores: BTreeMap<String, ScoreUse> = BTreeMap::new();
     let mut adaptations: BTreeMap<(String, &'static str), usize> = BTreeMap::new();
-    let mut feasibility: BTreeMap<String, (usize, Vec<f64>)> = BTreeMap::new();
+    let mut feasibility: BTreeMap<(String, Option<u64>), (usize, Vec<f64>)> = BTreeMap::new();
     for r in &with {
         let Some(f) = r.form.as_ref() else { continue };
         let key = serde_json::to_value(f.score)
@@ -85,7 +88,11 @@ pub(crate) fn forms(records: &[RunRecord]) -> Option<Forms> {
                 .or_default() += 1;
         }
         if f.score == Score::BestFeasible {
-            let e = feasibility.entry(r.optimizer.clone()).or_default();
+            let dim = r
+                .problem_params
+                .get("dim")
+                .and_then(serde_json::Value::as_u64);
+            let e = feasibility.entry((r.optimizer.clone(), dim)).or_default();
             e.0 += 1;
             if let Some(at) = f.first_feasible {
                 e.1.push(at as f64);
@@ -104,8 +111,9 @@ pub(crate) fn forms(records: &[RunRecord]) -> Option<Forms> {
             .collect(),
         feasibility: feasibility
             .into_iter()
-            .map(|(optimizer, (runs, firsts))| Feasibility {
+            .map(|((optimizer, dim), (runs, firsts))| Feasibility {
                 optimizer,
+                dim,
                 runs,
                 feasible: firsts.len(),
                 median_first_feasible: summarize(&firsts).map(|s| s.median),
@@ -140,6 +148,7 @@ pub(crate) fn blocks(f: &Forms) -> Vec<Block> {
             "feasibility",
             &[
                 "optimizer",
+                "dimension",
                 "runs",
                 "feasible runs",
                 "feasible fraction",
@@ -149,6 +158,7 @@ pub(crate) fn blocks(f: &Forms) -> Vec<Block> {
         for r in &f.feasibility {
             t.push(vec![
                 Cell::Text(r.optimizer.clone()),
+                r.dim.map_or(Cell::Text(String::new()), Cell::Int),
                 Cell::Int(r.runs as u64),
                 Cell::Int(r.feasible as u64),
                 Cell::Num(r.feasible as f64 / r.runs as f64),
@@ -156,8 +166,10 @@ pub(crate) fn blocks(f: &Forms) -> Vec<Block> {
             ]);
         }
         out.push(Block::Para(
-            "Constrained problems: the runs that found a feasible point, and when (a run \
-             without one has no best value and ranks after every run that has)."
+            "Constrained problems, per optimiser and dimension: the runs that found a feasible \
+             point, and when (the median over those runs of the evaluation of their first \
+             feasible point; a run without one has no best value and ranks after every run \
+             that has)."
                 .into(),
         ));
         out.push(Block::Table(t));
@@ -170,8 +182,12 @@ mod tests {
     use super::*;
 
     fn record(optimizer: &str, form: serde_json::Value) -> RunRecord {
+        record_in(optimizer, 2, form)
+    }
+
+    fn record_in(optimizer: &str, dim: u64, form: serde_json::Value) -> RunRecord {
         serde_json::from_value(serde_json::json!({
-            "problem": "p", "problem_params": {}, "optimizer": optimizer, "params": {}, "rep": 0,
+            "problem": "p", "problem_params": {"dim": dim}, "optimizer": optimizer, "params": {}, "rep": 0,
             "seed": 0, "status": "ok", "stop": "budget", "best_f": null, "best_x": [],
             "evaluations": 10, "iterations": 1, "nonfinite": 0, "optimum": null,
             "trace": [], "seconds": 0.0, "form": form
@@ -186,13 +202,14 @@ mod tests {
             record("de", c(Some(10))),
             record("de", c(None)),
             record("de", c(Some(30))),
+            record_in("de", 5, c(None)),
             record(
                 "ga",
                 serde_json::json!({"schema": 1, "score": "noise_free", "adaptations": ["ignore_noise"]}),
             ),
         ];
         let f = forms(&records).unwrap();
-        assert_eq!(f.scores["best_feasible"].runs, 3);
+        assert_eq!(f.scores["best_feasible"].runs, 4);
         assert_eq!(f.scores["noise_free"].runs, 1);
         assert_eq!(
             f.adaptations,
@@ -204,12 +221,22 @@ mod tests {
         );
         assert_eq!(
             f.feasibility,
-            [Feasibility {
-                optimizer: "de".into(),
-                runs: 3,
-                feasible: 2,
-                median_first_feasible: Some(20.0)
-            }]
+            [
+                Feasibility {
+                    optimizer: "de".into(),
+                    dim: Some(2),
+                    runs: 3,
+                    feasible: 2,
+                    median_first_feasible: Some(20.0)
+                },
+                Feasibility {
+                    optimizer: "de".into(),
+                    dim: Some(5),
+                    runs: 1,
+                    feasible: 0,
+                    median_first_feasible: None
+                }
+            ]
         );
         assert!(forms(&[record("de", serde_json::Value::Null)]).is_none());
     }

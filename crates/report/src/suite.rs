@@ -55,8 +55,12 @@ impl Kind {
     /// (58 indicator-gap targets, the last six beyond COCO's reference).
     pub(crate) fn precisions(self) -> Vec<f64> {
         match self {
-            Kind::Single => (0..=50).map(|k| 10f64.powf(f64::from(10 - k) / 5.0)).collect(),
-            Kind::Constrained => (0..=40).map(|k| 10f64.powf(f64::from(10 - k) / 5.0)).collect(),
+            Kind::Single => (0..=50)
+                .map(|k| 10f64.powf(f64::from(10 - k) / 5.0))
+                .collect(),
+            Kind::Constrained => (0..=40)
+                .map(|k| 10f64.powf(f64::from(10 - k) / 5.0))
+                .collect(),
             Kind::Biobj => (0..=50)
                 .map(|k| 10f64.powf(-f64::from(k) / 10.0))
                 .chain(std::iter::once(0.0))
@@ -115,7 +119,11 @@ pub(crate) fn coco_problem(p: &ProblemAnalysis<'_>) -> Option<CocoProblem> {
         Kind::Biobj => 0.0,
         _ => p.reference.filter(|r| r.known)?.value,
     };
-    let get = |key: &str| run.problem_params.get(key).and_then(serde_json::Value::as_u64);
+    let get = |key: &str| {
+        run.problem_params
+            .get(key)
+            .and_then(serde_json::Value::as_u64)
+    };
     Some(CocoProblem {
         suite,
         function: get("function")?,
@@ -154,8 +162,16 @@ const BBOB_GROUPS: [(&str, &str, u64); 5] = [
     ("separable", "separable", 1),
     ("moderate", "low or moderate conditioning", 6),
     ("ill-conditioned", "high conditioning, unimodal", 10),
-    ("multimodal", "multimodal with adequate global structure", 15),
-    ("weakly-structured", "multimodal with weak global structure", 20),
+    (
+        "multimodal",
+        "multimodal with adequate global structure",
+        15,
+    ),
+    (
+        "weakly-structured",
+        "multimodal with weak global structure",
+        20,
+    ),
 ];
 
 /// COCO's names of the bbob groups in its two-objective folders (`1-separable`).
@@ -262,7 +278,10 @@ mod tests {
     #[test]
     fn biobj_groups_are_cocos_folders() {
         let folders: [(&str, &[u64]); 15] = [
-            ("1-separable_1-separable", &[1, 2, 11, 56, 57, 58, 59, 60, 61, 62, 63, 64]),
+            (
+                "1-separable_1-separable",
+                &[1, 2, 11, 56, 57, 58, 59, 60, 61, 62, 63, 64],
+            ),
             ("1-separable_2-moderate", &[3, 4, 12, 13]),
             ("1-separable_3-ill-conditioned", &[5, 6, 14, 15]),
             ("1-separable_4-multi-modal", &[7, 8, 16, 17]),
@@ -271,12 +290,21 @@ mod tests {
             ("2-moderate_3-ill-conditioned", &[22, 23, 29, 30]),
             ("2-moderate_4-multi-modal", &[24, 25, 31, 32]),
             ("2-moderate_5-weakly-structured", &[26, 27, 33, 34]),
-            ("3-ill-conditioned_3-ill-conditioned", &[35, 36, 41, 70, 71, 72, 73, 74, 75, 76, 77, 78]),
+            (
+                "3-ill-conditioned_3-ill-conditioned",
+                &[35, 36, 41, 70, 71, 72, 73, 74, 75, 76, 77, 78],
+            ),
             ("3-ill-conditioned_4-multi-modal", &[37, 38, 42, 43]),
             ("3-ill-conditioned_5-weakly-structured", &[39, 40, 44, 45]),
-            ("4-multi-modal_4-multi-modal", &[46, 47, 50, 79, 80, 81, 82, 83]),
+            (
+                "4-multi-modal_4-multi-modal",
+                &[46, 47, 50, 79, 80, 81, 82, 83],
+            ),
             ("4-multi-modal_5-weakly-structured", &[48, 49, 51, 52]),
-            ("5-weakly-structured_5-weakly-structured", &[53, 54, 55, 84, 85, 86, 87, 88, 89, 90, 91, 92]),
+            (
+                "5-weakly-structured_5-weakly-structured",
+                &[53, 54, 55, 84, 85, 86, 87, 88, 89, 90, 91, 92],
+            ),
         ];
         let mut seen = 0;
         for (folder, functions) in folders {
@@ -293,13 +321,23 @@ mod tests {
     #[test]
     fn single_objective_groups_cover_each_suite_once() {
         let keys = |suite: &str, kind: Kind, fs: std::ops::RangeInclusive<u64>| {
-            fs.map(|f| group(suite, kind, f).unwrap().key).collect::<Vec<_>>()
+            fs.map(|f| group(suite, kind, f).unwrap().key)
+                .collect::<Vec<_>>()
         };
         let bbob = keys("bbob", Kind::Single, 1..=24);
-        assert_eq!((bbob[0].as_str(), bbob[5].as_str(), bbob[23].as_str()), ("separable", "moderate", "weakly-structured"));
+        assert_eq!(
+            (bbob[0].as_str(), bbob[5].as_str(), bbob[23].as_str()),
+            ("separable", "moderate", "weakly-structured")
+        );
         let noisy = keys("bbob-noisy", Kind::Single, 101..=130);
-        assert_eq!((noisy[5].as_str(), noisy[6].as_str(), noisy[21].as_str()), ("moderate-noise", "severe-noise", "severe-noise-multimodal"));
+        assert_eq!(
+            (noisy[5].as_str(), noisy[6].as_str(), noisy[21].as_str()),
+            ("moderate-noise", "severe-noise", "severe-noise-multimodal")
+        );
         let cons = keys("bbob-constrained", Kind::Constrained, 1..=54);
-        assert_eq!((cons[17].as_str(), cons[18].as_str(), cons[42].as_str()), ("separable", "ill-conditioned", "multimodal"));
+        assert_eq!(
+            (cons[17].as_str(), cons[18].as_str(), cons[42].as_str()),
+            ("separable", "ill-conditioned", "multimodal")
+        );
     }
 }

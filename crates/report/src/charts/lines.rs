@@ -1,4 +1,5 @@
-//! Plain line charts: sweep curves, and the panels of downstream time series.
+//! Plain line charts: sweep curves, and the panels of downstream time series; and
+//! scatter charts of point sets (the final fronts of two-objective runs).
 
 use super::{Axis, ChartResult, SIZE, cartesian, colour, emptiest_corner, legend, svg};
 use plotters::coord::Shift;
@@ -29,6 +30,34 @@ pub(crate) fn lines(
         .ok_or("no finite point to draw")?;
     let y = Axis::fit(all.iter().map(|p| p.1), log_y, y_label).ok_or("no finite point to draw")?;
     svg(SIZE, |root| draw_lines(root, title, &x, &y, data))
+}
+
+/// One point set per entry, each point a dot (no line): linear axes fitted to the data.
+pub(crate) fn scatter(title: &str, x_label: &str, y_label: &str, data: &[Line]) -> ChartResult {
+    let all = finite_points(data);
+    let x = Axis::fit(all.iter().map(|p| p.0), Some(false), x_label)
+        .ok_or("no finite point to draw")?;
+    let y = Axis::fit(all.iter().map(|p| p.1), Some(false), y_label)
+        .ok_or("no finite point to draw")?;
+    svg(SIZE, |root| {
+        cartesian!(root, title, &x, &y, |chart| {
+            for (i, set) in data.iter().enumerate() {
+                let c = colour(i);
+                chart
+                    .draw_series(
+                        set.points
+                            .iter()
+                            .filter(|p| p.0.is_finite() && p.1.is_finite())
+                            .map(|&p| Circle::new(p, 3, c.filled())),
+                    )
+                    .map_err(super::err)?
+                    .label(set.label.clone())
+                    .legend(move |(lx, ly)| Circle::new((lx + 10, ly), 3, c.filled()));
+            }
+            legend!(chart, emptiest_corner(all.clone(), &x, &y));
+            Ok(())
+        })
+    })
 }
 
 /// The finite points of every line.

@@ -19,7 +19,7 @@ pub(crate) use cd::{cd_diagram, nemenyi_groups};
 pub(crate) use convergence::{Band, convergence};
 pub(crate) use ecdf::{Curve, EcdfPanel, ecdf, ecdf_grid};
 pub(crate) use figure::{Overlay, figure, figure_row, overlay};
-pub(crate) use lines::{Line, lines};
+pub(crate) use lines::{Line, lines, scatter};
 pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};
 pub(crate) use simplex::simplex;
 pub(crate) use spec::ChartSpec;

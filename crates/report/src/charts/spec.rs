@@ -5,7 +5,7 @@ use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
     Axis, Band, BoxData, ChartResult, Curve, EcdfPanel, Line, box_plot, cd_diagram, convergence,
-    ecdf, ecdf_grid, figure, figure_row, lines, simplex,
+    ecdf, ecdf_grid, figure, figure_row, lines, scatter, simplex,
 };
 
 /// One chart to draw, with its data.
@@ -82,6 +82,17 @@ pub(crate) enum ChartSpec {
         /// The lines.
         data: Vec<Line>,
     },
+    /// Point sets, a dot per point ([`scatter`]).
+    Scatter {
+        /// Title.
+        title: String,
+        /// Label of the x axis.
+        x_label: String,
+        /// Label of the y axis.
+        y_label: String,
+        /// The sets (their `marker` unused).
+        data: Vec<Line>,
+    },
     /// A problem's figure, several best points overlaid ([`figure`]).
     Figure(Overlay),
     /// Several problems' figures side by side, each captioned ([`figure_row`]).
@@ -139,6 +150,12 @@ impl ChartSpec {
                 log_y,
                 data,
             } => lines(title, x_label, y_label, *log_y, data),
+            ChartSpec::Scatter {
+                title,
+                x_label,
+                y_label,
+                data,
+            } => scatter(title, x_label, y_label, data),
             ChartSpec::Figure(o) => figure(o),
             ChartSpec::FigureRow { title, scenes } => figure_row(title, scenes),
             ChartSpec::Panels {

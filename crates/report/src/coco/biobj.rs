@@ -27,7 +27,7 @@
 //! reference value (cocopp reads it only to compare reference algorithms), and there is
 //! no `archive/*.adat` (a record keeps the final front only).
 
-use super::export::{Runs, c_exp, tdat_evaluations};
+use super::format::{Runs, c_exp, tdat_evaluations};
 use crate::suite::{Kind, group};
 use optbench_store::record::RunRecord;
 use std::collections::BTreeMap;
@@ -97,7 +97,12 @@ pub(crate) fn dat_rows(run: &RunRecord) -> (String, f64) {
         gap = t.best;
         hit_last = targets.trigger(gap);
         if hit_last {
-            out.push_str(&format!("{}\t{}\t{}\n", t.eval, e15(gap), e15(targets.value)));
+            out.push_str(&format!(
+                "{}\t{}\t{}\n",
+                t.eval,
+                e15(gap),
+                e15(targets.value)
+            ));
         }
         hit_last = hit_last && t.eval == run.evaluations;
     }
@@ -253,7 +258,11 @@ mod tests {
                 let gap = ind.add([hex(&y[0]), hex(&y[1])]);
                 if trace.last().is_none_or(|t| gap < t.best) {
                     let eval = k as u64 + 1;
-                    trace.push(TraceEntry { eval, iter: eval, best: gap });
+                    trace.push(TraceEntry {
+                        eval,
+                        iter: eval,
+                        best: gap,
+                    });
                 }
             }
             let p = CocoProblem {
@@ -282,7 +291,8 @@ mod tests {
         for (p, r) in &records {
             runs.entry((p.function, p.dim)).or_default().push((*p, r));
         }
-        let ours: BTreeMap<String, String> = files("bbob-biobj", "A", "", &runs).into_iter().collect();
+        let ours: BTreeMap<String, String> =
+            files("bbob-biobj", "A", "", &runs).into_iter().collect();
         let theirs = fixture["files"].as_object().unwrap();
         assert_eq!(
             ours.keys().collect::<Vec<_>>(),
@@ -299,9 +309,16 @@ mod tests {
             let text = text.as_str().unwrap();
             let mine = &ours[name];
             if name.ends_with(".info") {
-                let data = |t: &str| t.lines().filter(|l| l.starts_with("function")).map(str::to_owned).collect::<Vec<_>>();
+                let data = |t: &str| {
+                    t.lines()
+                        .filter(|l| l.starts_with("function"))
+                        .map(str::to_owned)
+                        .collect::<Vec<_>>()
+                };
                 assert_eq!(data(mine), data(text), "{name}");
-                assert!(mine.starts_with("suite = 'bbob-biobj', algorithm = 'A', indicator = 'hyp', folder = "));
+                assert!(mine.starts_with(
+                    "suite = 'bbob-biobj', algorithm = 'A', indicator = 'hyp', folder = "
+                ));
                 continue;
             }
             assert_eq!(rows(mine), rows(text), "{name}");

@@ -150,7 +150,8 @@ pub(crate) fn cells(a: &Analysis<'_>) -> Vec<SuiteCell> {
             .collect();
         let kind = here[0].0.kind;
         // All functions, then each group in the order of its first function.
-        let mut groups: Vec<(String, String, Vec<u64>)> = vec![("all".into(), "all functions".into(), Vec::new())];
+        let mut groups: Vec<(String, String, Vec<u64>)> =
+            vec![("all".into(), "all functions".into(), Vec::new())];
         let mut functions: Vec<u64> = here.iter().map(|(b, _)| b.function).collect();
         functions.sort_unstable();
         functions.dedup();
@@ -209,7 +210,11 @@ fn function_list(functions: &[u64]) -> String {
         (Some(a), Some(b)) if functions.len() > 2 && b - a + 1 == functions.len() as u64 => {
             format!("f{a}-f{b}")
         }
-        _ => functions.iter().map(|f| format!("f{f}")).collect::<Vec<_>>().join(", "),
+        _ => functions
+            .iter()
+            .map(|f| format!("f{f}"))
+            .collect::<Vec<_>>()
+            .join(", "),
     }
 }
 

@@ -42,6 +42,7 @@
 //! `algId`, `data_format = 'bbob-new2'`, and `logger = 'optbench'`), not cocoex's
 //! `coco_version` and `settings`.
 
+use super::format::{Runs, c_exp, tdat_evaluations};
 use crate::analysis::{Analysis, ProblemAnalysis};
 use crate::suite::{CocoProblem, Kind, SUITES, coco_problem};
 use crate::text::Slugs;
@@ -64,9 +65,6 @@ const LOG_PRECISION: f64 = 1e-8;
 /// The step of the linear targets (`lin_target_precision`).
 const LIN_PRECISION: f64 = 1e5;
 
-/// Evaluation triggers per decade (`OBSERVER_DEFAULT_NUMBER_OF_EVALUATION_TRIGGERS`).
-const EVALS_PER_DECADE: f64 = 20.0;
-
 /// The header of every run in a `.dat` or `.tdat` file, with fopt in `%13.12e`.
 fn run_header(fopt: f64) -> String {
     format!(
@@ -74,23 +72,6 @@ fn run_header(fopt: f64) -> String {
          measured fitness | best measured fitness or single-digit g-values | x1 | x2...\n",
         c_exp(fopt, 12, false)
     )
-}
-
-/// C's `%.<digits>e` (with `+` when `plus`): a mantissa, `e`, a sign and at least two
-/// exponent digits (`+9.475901789e+06`).
-pub(crate) fn c_exp(x: f64, digits: usize, plus: bool) -> String {
-    let s = format!("{x:.digits$e}");
-    let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
-    let (sign, digits) = match exponent.strip_prefix('-') {
-        Some(d) => ('-', d),
-        None => ('+', exponent),
-    };
-    let lead = if plus && !mantissa.starts_with('-') {
-        "+"
-    } else {
-        ""
-    };
-    format!("{lead}{mantissa}e{sign}{digits:0>2}")
 }
 
 /// COCO's `coco_double_round_up_with_precision`.
@@ -142,45 +123,6 @@ impl Targets {
         }
         log || lin
     }
-}
-
-/// The evaluation counts up to `n` that trigger a `.tdat` row in dimension `dim`.
-pub(crate) fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
-    let mut out = Vec::new();
-    // First trigger: floor(10^(k/20)), each value once.
-    let (mut value, mut k) = (1u64, 0i32);
-    while value <= n {
-        out.push(value);
-        let at = |k: i32| {
-            (10f64.powf(f64::from(k) / EVALS_PER_DECADE))
-                .floor()
-                .round() as u64
-        };
-        while at(k) <= value {
-            k += 1;
-        }
-        value = at(k);
-    }
-    // Second trigger: dim * {1, 2, 5} * 10^k.
-    let mut decade = 1u64;
-    'outer: loop {
-        for base in [1, 2, 5] {
-            let Some(v) = dim.checked_mul(base).and_then(|v| v.checked_mul(decade)) else {
-                break 'outer;
-            };
-            if v > n {
-                break 'outer;
-            }
-            out.push(v);
-        }
-        decade = match decade.checked_mul(10) {
-            Some(d) => d,
-            None => break,
-        };
-    }
-    out.sort_unstable();
-    out.dedup();
-    out
 }
 
 /// The constraint evaluations of `run` after `evals` evaluations: each evaluated point's
@@ -275,9 +217,6 @@ pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
     }
     out
 }
-
-/// The runs of one function and dimension, by instance then repetition.
-pub(crate) type Runs<'a> = Vec<(CocoProblem, &'a RunRecord)>;
 
 /// The files of one optimiser on one suite of one objective: `(path relative to its
 /// folder, text)`.
@@ -380,31 +319,6 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn c_formats_match_printf() {
-        // Values printed by C's printf (glibc).
-        assert_eq!(c_exp(9_475_901.789_2, 9, true), "+9.475901789e+06");
-        assert_eq!(c_exp(-3.132_902_457_1, 9, true), "-3.132902457e+00");
-        assert_eq!(c_exp(-54.94, 12, false), "-5.494000000000e+01");
-        assert_eq!(c_exp(1e-8, 3, false), "1.000e-08");
-        assert_eq!(c_exp(6.14, 1, false), "6.1e+00");
-        assert_eq!(c_exp(3e21, 9, true), "+3.000000000e+21");
-        assert_eq!(c_exp(0.0, 1, false), "0.0e+00");
-        assert_eq!(c_exp(1.5e-100, 1, false), "1.5e-100");
-    }
-
-    /// The `.tdat` evaluations cocoex wrote for a 2-D run of 400 evaluations
-    /// (tests/fixtures/coco/reference.json, f10).
-    #[test]
-    fn tdat_triggers_are_cocoexs() {
-        let want = [
-            1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 17, 19, 20, 22, 25, 28, 31, 35, 39, 40, 44,
-            50, 56, 63, 70, 79, 89, 100, 112, 125, 141, 158, 177, 199, 200, 223, 251, 281, 316,
-            354, 398, 400,
-        ];
-        assert_eq!(tdat_evaluations(400, 2), want);
-    }
 
     #[test]
     fn linear_targets_round_up_to_steps() {

@@ -6,8 +6,10 @@
 //!   ranking).
 //! - `section`: its blocks (one figure of six panels per suite and dimension, the ranking,
 //!   the table).
+//! - `fronts`: the final fronts of two-objective runs on the problems asked for.
 //! - `export`: the runs in the COCO format (`coco/<optimizer>/`), with `biobj` for the
-//!   two-objective suites; the `Coco` output writes it behind a stamp.
+//!   two-objective suites and `format` for what both share; the `Coco` output writes it
+//!   behind a stamp.
 //!
 //! Which problems are COCO's, and their kinds, targets and groups, is `crate::suite`'s.
 //!
@@ -18,14 +20,16 @@
 mod biobj;
 mod ecdf;
 mod export;
+mod format;
+mod fronts;
 mod section;
 
 pub use crate::suite::SUITES;
 
 use crate::output::{Context, Output, exports, stamp};
-use optbench_store::layout::COCO_DIR;
 use crate::plugin::{Section, SectionInput, SectionOutput};
 use optbench_store::Result;
+use optbench_store::layout::COCO_DIR;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -84,23 +88,28 @@ impl Section for CocoSuites {
     }
 
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput {
-        let views: Vec<ViewCells> = input
+        let views: Vec<(ViewCells, &crate::analysis::Analysis<'_>)> = input
             .views
             .iter()
-            .map(|v| ViewCells {
-                view: v.name.to_owned(),
-                cells: ecdf::cells(v.analysis),
+            .map(|v| {
+                let cells = ViewCells {
+                    view: v.name.to_owned(),
+                    cells: ecdf::cells(v.analysis),
+                };
+                (cells, v.analysis)
             })
-            .filter(|v| !v.cells.is_empty())
+            .filter(|(v, _)| !v.cells.is_empty())
             .collect();
         if views.is_empty() {
             return SectionOutput::default();
         }
         let several = input.views.len() > 1;
         let mut d = crate::sections::Doc::default();
-        for v in &views {
+        for (v, analysis) in &views {
             section::blocks(&mut d, &v.view, several, &v.cells);
+            fronts::blocks(&mut d, analysis, &input.settings.problems);
         }
+        let views = views.into_iter().map(|(v, _)| v).collect();
         let model = Model { views };
         SectionOutput {
             blocks: d.blocks,

@@ -1,6 +1,6 @@
 //! The report's outputs: each writes one format of the drawn [`Document`] (or of the
 //! model) into the report directory, behind one trait, [`Output`]. The COCO export is
-//! written by the COCO suites' section ([`crate::coco`]), not listed in [`all`].
+//! written by the COCO suites' section (the `coco` module), not listed in [`all`].
 //!
 //! [`all`] lists the outputs a report writes, in order; [`super::render`] fans the
 //! document out to each. An output reads the [`Context`] only: the model, the drawn
