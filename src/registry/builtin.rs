@@ -8,7 +8,7 @@ use optbench_problems::bbob::{
     MixintProblem, NoisyParams, NoisyProblem, Suite,
 };
 use optbench_problems::functions::{Function, FunctionParams, Instance};
-use optbench_problems::path::{PathParams, PathProblem};
+use optbench_problems::path::{PathParams, PathProblem, PathTypedProblem};
 
 impl Default for Registry {
     /// Every problem and optimiser that ships with optbench.
@@ -87,6 +87,15 @@ impl Default for Registry {
             PathProblem::new,
         );
         r.file_param("path", "scenario");
+        r.add_problem(
+            "path-typed",
+            "the paper's path planning with typed variables: k control points (integer, up to n), obstacles as constraints",
+            ["s1", "s2", "s3"]
+                .map(|s| (s, PathParams::scenario(s)))
+                .into(),
+            PathTypedProblem::new,
+        );
+        r.file_param("path-typed", "scenario");
         r.add_section(crate::paper::PaperClaims, &["path"]);
         // Optimizers: every one the optimizers crate lists (`optbench_optimizers::for_each`).
         optbench_optimizers::for_each(&mut AddOptimizer(&mut r));

@@ -3,6 +3,8 @@
 //!
 //! - [`PathProblem`] / [`PathParams`]: the [`optbench_core::Problem`] (registered as
 //!   `path`, presets `s1`, `s2`, `s3`).
+//! - [`PathTypedProblem`]: the same planning with the number of control points as an
+//!   integer variable and the obstacles as constraints (registered as `path-typed`).
 //! - [`CubicSpline`], [`PlanarSpline`]: the not-a-knot interpolating spline (MATLAB
 //!   `spline`); [`PlanarSpline`] implements [`crate::curve::Curve`] for tracking.
 //! - [`Scenario`]: start, goal, box and obstacles, from TOML files (the paper's three are
@@ -20,6 +22,7 @@ pub mod scenario;
 mod shortest;
 mod spline;
 mod tracking;
+mod typed;
 
 pub use clearance::curve_clearance;
 pub use cost::{CostParts, knots, sample_parameters};
@@ -29,3 +32,4 @@ pub use random::RandomScenario;
 pub use scenario::{MAX_OBSTACLES, PAPER_BOX, Scenario, ScenarioError};
 pub use shortest::{ShortestPath, shortest_path};
 pub use spline::{CubicSpline, PlanarSpline};
+pub use typed::PathTypedProblem;

@@ -330,7 +330,7 @@ impl PathProblem {
     /// The cost and its parts at `x`; `per_obstacle(o, amount)` receives every penalty
     /// contribution (a circle's `1 - d/r` per sample, not yet divided by `nop`; a
     /// rectangle's 1 per sample inside). `x.len()` must be `2 n`.
-    fn parts(&self, x: &[f64], mut per_obstacle: impl FnMut(usize, f64)) -> CostParts {
+    pub(super) fn parts(&self, x: &[f64], mut per_obstacle: impl FnMut(usize, f64)) -> CostParts {
         let nc = self.penalties.circles();
         let (mut circle_sum, mut inside) = (0.0, 0.0);
         let length = walk(&self.sampler, &self.penalties, x, |o, amount| {
@@ -351,13 +351,22 @@ impl PathProblem {
         if x.len() != self.bounds.dim() {
             return None;
         }
-        let nc = self.penalties.circles();
         let mut per = vec![0.0; self.grown.len()];
+        let parts = self.parts_into(x, &mut per);
+        Some((parts, per))
+    }
+
+    /// The cost's parts at `x` (of length `2 n`), with the `OB` of each obstacle written
+    /// to `per` (one entry per obstacle, in [`PathProblem::obstacles`] order): what
+    /// [`PathProblem::cost_parts`] returns, without allocating.
+    pub(super) fn parts_into(&self, x: &[f64], per: &mut [f64]) -> CostParts {
+        per.fill(0.0);
         let parts = self.parts(x, |o, a| per[o] += a);
+        let nc = self.penalties.circles();
         per[..nc]
             .iter_mut()
             .for_each(|v| *v /= self.params.nop as f64);
-        Some((parts, per))
+        parts
     }
 }
 
