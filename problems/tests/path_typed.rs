@@ -5,6 +5,7 @@
 mod path_support;
 
 use approx::assert_abs_diff_eq;
+use optbench_core::Rng;
 use optbench_core::{Domain, Evaluation, Form, Noise, Problem};
 use optbench_problems::path::{Circle, PathParams, PathProblem, PathTypedProblem, Rect};
 use path_support::{LINE, line_scenario, measure, straight};
@@ -32,7 +33,9 @@ fn typed_point(n: usize, points: &[f64], filler: f64) -> Vec<f64> {
 /// `j / (k + 1)`: the spline is that segment at constant speed, whatever `k`.
 fn straight_points(start: [f64; 2], goal: [f64; 2], k: usize) -> Vec<f64> {
     (0..2)
-        .flat_map(|a| (1..=k).map(move |j| start[a] + j as f64 / (k + 1) as f64 * (goal[a] - start[a])))
+        .flat_map(|a| {
+            (1..=k).map(move |j| start[a] + j as f64 / (k + 1) as f64 * (goal[a] - start[a]))
+        })
         .collect()
 }
 
@@ -75,7 +78,7 @@ fn on_random_points_the_constraints_are_paths_penalties_and_feasible_values_its_
         .unwrap();
         let path = PathProblem::new(PathParams::scenario(s)).unwrap();
         assert_eq!(p.form().constraints, path.obstacles().len());
-        let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+        let mut rng = Rng::seed_from_u64(3);
         let (mut feasible, mut infeasible) = (0, 0);
         for _ in 0..4000 {
             let v: Vec<f64> = (0..6).map(|_| rng.random_range(0.0..0.1)).collect();
@@ -97,7 +100,10 @@ fn on_random_points_the_constraints_are_paths_penalties_and_feasible_values_its_
                 infeasible += 1;
             }
         }
-        assert!(feasible > 10 && infeasible > 10, "{s}: {feasible} feasible, {infeasible} not");
+        assert!(
+            feasible > 10 && infeasible > 10,
+            "{s}: {feasible} feasible, {infeasible} not"
+        );
     }
 }
 
@@ -127,8 +133,9 @@ fn a_point_crossing_obstacles_has_the_hand_computed_constraint_values() {
         min: [0.0485, -0.001],
         max: [0.0515, 0.001],
     };
-    let p = PathTypedProblem::with_scenario(line_scenario(circles, vec![rect]), PathParams::default())
-        .unwrap();
+    let p =
+        PathTypedProblem::with_scenario(line_scenario(circles, vec![rect]), PathParams::default())
+            .unwrap();
     assert_eq!(p.form().constraints, 3);
     for k in 1..=3 {
         let x = typed_point(3, &straight_points(LINE[0], LINE[1], k), 0.02);
@@ -192,11 +199,41 @@ fn the_number_of_control_points_is_an_integer_variable() {
 #[test]
 fn bad_parameters_are_refused_naming_the_key() {
     for (params, key) in [
-        (PathParams { n: 1, ..PathParams::default() }, "n"),
-        (PathParams { n: 65, ..PathParams::default() }, "n"),
-        (PathParams { alpha: 10.0, ..PathParams::default() }, "alpha"),
-        (PathParams { beta: 0.0, ..PathParams::default() }, "beta"),
-        (PathParams { nop: 1, ..PathParams::default() }, "nop"),
+        (
+            PathParams {
+                n: 1,
+                ..PathParams::default()
+            },
+            "n",
+        ),
+        (
+            PathParams {
+                n: 65,
+                ..PathParams::default()
+            },
+            "n",
+        ),
+        (
+            PathParams {
+                alpha: 10.0,
+                ..PathParams::default()
+            },
+            "alpha",
+        ),
+        (
+            PathParams {
+                beta: 0.0,
+                ..PathParams::default()
+            },
+            "beta",
+        ),
+        (
+            PathParams {
+                nop: 1,
+                ..PathParams::default()
+            },
+            "nop",
+        ),
     ] {
         let e = PathTypedProblem::new(params).unwrap_err().to_string();
         assert!(e.contains(key), "{key}: {e}");
