@@ -187,7 +187,7 @@ type Run = (Vec<u64>, u64, u64, f64, bool);
 enum CheckError {
     /// The run or the evaluation panicked (the panic's message).
     #[error("panicked: {0}")]
-    Panicked(String),
+    Panicked(#[from] crate::runner::Panicked),
     /// The plugin could not be set up or define its problem.
     #[error(transparent)]
     Setup(#[from] SetupError),

@@ -47,6 +47,7 @@ fn optimizer_properties(r: &Registry) {
                         )
                         .map_err(|e| e.to_string())
                     })
+                    .map_err(|e| e.to_string())
                     .and_then(|run| run)
                     .unwrap_or_else(|e| panic!("{s} on {problem}: {e}"))
                 };

@@ -187,7 +187,7 @@ pub fn points(phase: &str, reply: Value, dim: usize) -> Result<Points, Fault> {
             rows.concat()
         }
         (None, Some(text)) => {
-            let coords = unpack(&text).map_err(|e| Fault::protocol(phase, e))?;
+            let coords = unpack(&text).map_err(|e| Fault::protocol(phase, e.to_string()))?;
             if coords.len() != wire.ids.len() * dim {
                 return Err(Fault::protocol(
                     phase,
@@ -222,20 +222,26 @@ pub fn pack(values: impl IntoIterator<Item = f64>) -> String {
     base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
+/// Why a packed string holds no floats.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UnpackError {
+    /// Not base64.
+    #[error("packed is not base64: {0}")]
+    Base64(#[from] base64::DecodeError),
+    /// A length that is not a multiple of 8 bytes (the length).
+    #[error("packed holds {0} bytes, not a whole number of 8-byte floats")]
+    Length(usize),
+}
+
 /// The floats of a packed string.
 ///
 /// # Errors
 /// Not base64, or a length that is not a multiple of 8 bytes.
-pub fn unpack(text: &str) -> Result<Vec<f64>, String> {
+pub fn unpack(text: &str) -> Result<Vec<f64>, UnpackError> {
     use base64::Engine as _;
-    let bytes = base64::engine::general_purpose::STANDARD
-        .decode(text)
-        .map_err(|e| format!("packed is not base64: {e}"))?;
+    let bytes = base64::engine::general_purpose::STANDARD.decode(text)?;
     if bytes.len() % 8 != 0 {
-        return Err(format!(
-            "packed holds {} bytes, not a whole number of 8-byte floats",
-            bytes.len()
-        ));
+        return Err(UnpackError::Length(bytes.len()));
     }
     Ok(bytes
         .chunks_exact(8)
@@ -437,7 +443,7 @@ pub fn values(phase: &str, reply: Value) -> Result<Values, Fault> {
         (false, None) => Err(Fault::protocol(phase, "neither `values` nor `packed`")),
         (true, None) => Ok(v),
         (false, Some(text)) => {
-            let floats = unpack(&text).map_err(|e| Fault::protocol(phase, e))?;
+            let floats = unpack(&text).map_err(|e| Fault::protocol(phase, e.to_string()))?;
             v.values = floats
                 .into_iter()
                 .map(|x| x.is_finite().then_some(x))
@@ -564,8 +570,8 @@ mod tests {
         let back = unpack(&pack(odd)).unwrap();
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&back), bits(&odd));
-        assert!(unpack("AAAA").unwrap_err().contains("3 bytes"));
-        assert!(unpack("not base64!").unwrap_err().contains("not base64"));
+        assert_eq!(unpack("AAAA").unwrap_err(), UnpackError::Length(3));
+        assert!(matches!(unpack("not base64!"), Err(UnpackError::Base64(_))));
     }
 
     #[test]

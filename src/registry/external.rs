@@ -1,7 +1,7 @@
 //! External plugins in the registry: a [`Plugin`] after its `hello` becomes an entry like
 //! a built-in one, its parameters the ones its `hello` listed.
 
-use super::{Entry, Registry};
+use super::{BuildError, Entry, Registry};
 use crate::error::{Error, Result};
 use crate::plugin::optimizer::ExternalOptimizer;
 use crate::plugin::problem::ExternalProblem;
@@ -37,7 +37,7 @@ impl Registry {
                 let p = plugin.clone();
                 // Values are checked by the plugin before any run, when it can.
                 let entry = external_entry(summary, defaults, move |v| {
-                    p.check_params(v).map_err(|e| e.to_string())?;
+                    p.check_params(v)?;
                     Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone()))
                         as Arc<dyn Optimizer>)
                 });
@@ -49,7 +49,7 @@ impl Registry {
                 let entry = external_entry(summary, defaults, move |v| {
                     ExternalProblem::new(p.clone(), v.clone())
                         .map(|e| Arc::new(e) as Arc<dyn Problem>)
-                        .map_err(|e| e.to_string())
+                        .map_err(BuildError::from)
                 });
                 let fresh = self.problems.insert(id.clone(), entry).is_none();
                 assert!(fresh, "problem `{id}` registered twice");
@@ -105,7 +105,7 @@ impl Registry {
 fn external_entry<T>(
     summary: String,
     defaults: Value,
-    build: impl Fn(&Value) -> std::result::Result<T, String> + Send + Sync + 'static,
+    build: impl Fn(&Value) -> std::result::Result<T, BuildError> + Send + Sync + 'static,
 ) -> Entry<T> {
     Entry {
         summary,

@@ -26,7 +26,27 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
 
 /// What a factory turns resolved parameters into.
-type Build<T> = Arc<dyn Fn(&Value) -> Result<T, String> + Send + Sync>;
+type Build<T> = Arc<dyn Fn(&Value) -> Result<T, BuildError> + Send + Sync>;
+
+/// Why a factory did not build from resolved parameters.
+#[derive(Debug, thiserror::Error)]
+enum BuildError {
+    /// A parameter that does not deserialise into the plugin's parameters (unknown,
+    /// ill-typed).
+    #[error("parameter `{key}`: {message}")]
+    Parameter {
+        /// Its path in the parameters.
+        key: String,
+        /// What serde said.
+        message: String,
+    },
+    /// The plugin refused the values, in its own words (they name the parameter).
+    #[error("{0}")]
+    Refused(String),
+    /// An external plugin refused them or could not be set up.
+    #[error(transparent)]
+    External(#[from] crate::plugin::SetupError),
+}
 
 /// One registered plugin (problem or optimiser) of kind `T`.
 #[derive(Clone)]
@@ -430,11 +450,11 @@ where
             .collect(),
         file_params: Vec::new(),
         build: Arc::new(move |v: &Value| {
-            let p: P = serde_path_to_error::deserialize(v).map_err(|e| {
-                let key = e.path().to_string();
-                format!("parameter `{key}`: {}", e.into_inner())
+            let p: P = serde_path_to_error::deserialize(v).map_err(|e| BuildError::Parameter {
+                key: e.path().to_string(),
+                message: e.into_inner().to_string(),
             })?;
-            build(p).map_err(|e| e.to_string())
+            build(p).map_err(|e| BuildError::Refused(e.to_string()))
         }),
     }
 }
@@ -491,9 +511,9 @@ fn resolve<T: Clone>(
             inputs.push(f);
         }
     }
-    let built = (entry.build)(&located).map_err(|message| Error::Param {
+    let built = (entry.build)(&located).map_err(|e| Error::Param {
         target: spec.label(),
-        message,
+        message: e.to_string(),
     })?;
     Ok((params, built, inputs))
 }

@@ -95,6 +95,24 @@ pub struct RunTally {
     pub form: Option<optbench_store::record::FormRecord>,
 }
 
+impl RunTally {
+    /// A run that did nothing yet, stopped for `stop`.
+    pub(crate) fn stopped(stop: Stop) -> Self {
+        RunTally {
+            stop,
+            best_f: None,
+            best_x: Vec::new(),
+            evaluations: 0,
+            iterations: 0,
+            nonfinite: 0,
+            failed: 0,
+            configuration: None,
+            trace: Vec::new(),
+            form: None,
+        }
+    }
+}
+
 /// Runs `optimizer` on `problem` from `seed` until the budget is spent, the iteration
 /// limit is reached, or the optimiser stops.
 ///
@@ -134,18 +152,7 @@ pub fn drive_keeping(
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
 ) -> (RunTally, Result<(), RunError>) {
-    let mut out = RunTally {
-        stop: Stop::Budget,
-        best_f: None,
-        best_x: Vec::new(),
-        evaluations: 0,
-        iterations: 0,
-        nonfinite: 0,
-        failed: 0,
-        configuration: None,
-        trace: Vec::new(),
-        form: None,
-    };
+    let mut out = RunTally::stopped(Stop::Budget);
     let outcome = drive_into(
         problem,
         optimizer,

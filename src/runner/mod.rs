@@ -16,7 +16,7 @@ mod panic;
 pub use drive::{RunError, RunTally, drive, drive_keeping};
 pub use optbench_store::hash::derive_seed;
 pub use options::RunOptions;
-pub use panic::catch;
+pub use panic::{Panicked, catch};
 
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
@@ -435,7 +435,6 @@ fn sorted_ranks<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<usize> {
         .collect()
 }
 
-/// Executes one run, catching any panic of the plugins.
 /// The results writer as a run observer: appends each record to `results.jsonl` as its
 /// run ends (the first write error is kept and ends the session) and keeps the records.
 struct ResultsSink {
@@ -469,15 +468,7 @@ fn execute(
     generations: bool,
     max_seconds: Option<f64>,
 ) {
-    let problem = job.problem.problem.as_ref();
-    let seed = derive_seed(
-        exp.seed(),
-        &job.problem.label,
-        &job.problem.params.to_string(),
-        &job.optimizer.label,
-        &job.optimizer.params.to_string(),
-        job.rep,
-    );
+    let seed = job.seed(exp.seed());
     let info = RunInfo {
         view: &job.view.name,
         problem: &job.problem.label,
@@ -488,135 +479,188 @@ fn execute(
     observers.on_run_start(&info);
     let started = Instant::now();
     let budget = job.view.budget_for(job.problem);
-    let run = match job.view.name.as_str() {
-        "" => format!("{}/{}/{}", job.problem.label, job.optimizer.label, job.rep),
-        v => format!(
-            "{v}:{}/{}/{}",
-            job.problem.label, job.optimizer.label, job.rep
-        ),
-    };
-    // What an external plugin needs of the run (its log file, budget and deadline).
-    let context = RunContext {
+    let context = run_context(exp, job, budget, started, max_seconds);
+    let watch = generations.then_some((&observers as &dyn Observer, &info));
+    // What the run did, kept even when it failed, and what its plugin said of itself.
+    let (ran, plugin) = crate::plugin::context::scope(context, || {
+        let ran = drive_caught(job, budget, seed, watch, max_seconds);
+        (ran, crate::plugin::context::current().plugin)
+    });
+    let record = record(exp, job, seed, ran, plugin, started);
+    // A run cut short by SIGINT or SIGTERM is not recorded (`--resume` runs it again).
+    crate::plugin::signals::park_if_stopping();
+    observers.on_run_end(&info, &record);
+}
+
+impl Job<'_> {
+    /// The run's seed, derived from the experiment's `master` seed.
+    fn seed(&self, master: u64) -> u64 {
+        derive_seed(
+            master,
+            &self.problem.label,
+            &self.problem.params.to_string(),
+            &self.optimizer.label,
+            &self.optimizer.params.to_string(),
+            self.rep,
+        )
+    }
+
+    /// The run's name in logs: `problem/optimizer/rep`, with a `view:` prefix for a view.
+    fn name(&self) -> String {
+        let (p, o, rep) = (&self.problem.label, &self.optimizer.label, self.rep);
+        match self.view.name.as_str() {
+            "" => format!("{p}/{o}/{rep}"),
+            v => format!("{v}:{p}/{o}/{rep}"),
+        }
+    }
+}
+
+/// What an external plugin needs of the run: its log file, budget and deadline.
+fn run_context(
+    exp: &Experiment,
+    job: &Job,
+    budget: optbench_store::record::Budget,
+    started: Instant,
+    max_seconds: Option<f64>,
+) -> RunContext {
+    let run = job.name();
+    RunContext {
         log: Some(crate::plugin::log_path(exp.out(), &run)),
         run,
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
         deadline: max_seconds.and_then(|s| Deadline::after(started, s)),
-        form: problem.form(),
+        form: job.problem.problem.form(),
         plugin: None,
+    }
+}
+
+/// How a run went: what it did (`None` when a plugin panicked before anything was kept)
+/// and whether it failed (its message and the resource limit that ended it, if any).
+struct Ran {
+    tally: Option<RunTally>,
+    outcome: std::result::Result<(), (String, Option<optbench_store::record::Limit>)>,
+}
+
+/// Drives the run, its plugins' panics caught.
+fn drive_caught(
+    job: &Job,
+    budget: optbench_store::record::Budget,
+    seed: u64,
+    observer: Option<(&dyn Observer, &RunInfo<'_>)>,
+    max_seconds: Option<f64>,
+) -> Ran {
+    let problem = job.problem.problem.as_ref();
+    let optimizer = job.optimizer.optimizer.as_ref();
+    match catch(|| drive_keeping(problem, optimizer, budget, seed, observer, max_seconds)) {
+        Ok((tally, outcome)) => Ran {
+            tally: Some(tally),
+            outcome: outcome.map_err(|e| (e.message(), e.limit())),
+        },
+        Err(panic) => Ran {
+            tally: None,
+            outcome: Err((panic.message, None)),
+        },
+    }
+}
+
+/// The run's record: what it did (kept also when it failed; a failed run is in no
+/// statistic), the quality of its best point, its status, and what its external
+/// optimiser said of itself (`plugin`, which wins over the configuration text: its
+/// identity even when it failed to start, and notes).
+fn record(
+    exp: &Experiment,
+    job: &Job,
+    seed: u64,
+    ran: Ran,
+    plugin: Option<serde_json::Value>,
+    started: Instant,
+) -> RunRecord {
+    let problem = job.problem.problem.as_ref();
+    let tally = ran.tally.unwrap_or_else(|| RunTally::stopped(Stop::Failed));
+    let nothing = || (BTreeMap::new(), None);
+    let (stop, limit, message, (quality, downstream)) = match ran.outcome {
+        Ok(()) => match postprocess(problem, exp, &tally.best_x) {
+            Ok(measured) => (tally.stop, None, None, measured),
+            Err(panic) => (tally.stop, None, Some(panic.message), nothing()),
+        },
+        Err((message, limit)) => (Stop::Failed, limit, Some(message), nothing()),
     };
-    // What the run did, kept even when it failed, and what its plugin said of itself.
-    let (outcome, kept, plugin) = crate::plugin::context::scope(context, || {
-        let (kept, outcome) = match catch(|| {
-            drive_keeping(
-                problem,
-                job.optimizer.optimizer.as_ref(),
-                budget,
-                seed,
-                generations.then_some((&observers as &dyn Observer, &info)),
-                max_seconds,
-            )
-        }) {
-            Ok((tally, outcome)) => (Some(tally), outcome.map_err(|e| (e.message(), e.limit()))),
-            Err(panic) => (None, Err((panic, None))),
-        };
-        (outcome, kept, crate::plugin::context::current().plugin)
-    });
-    let mut record = RunRecord {
+    let viewed = !job.view.name.is_empty();
+    RunRecord {
         fingerprint: exp.fingerprint().to_owned(),
         problem: job.problem.label.clone(),
         problem_params: job.problem.params.clone(),
         optimizer: job.optimizer.label.clone(),
         params: job.optimizer.params.clone(),
         rep: job.rep,
-        view: (!job.view.name.is_empty()).then(|| job.view.name.clone()),
-        budget: (!job.view.name.is_empty()).then(|| job.view.budget_for(job.problem)),
+        view: viewed.then(|| job.view.name.clone()),
+        budget: viewed.then(|| job.view.budget_for(job.problem)),
         seed,
-        status: Status::Ok,
-        stop: Stop::Failed,
-        message: None,
-        limit: None,
-        best_f: None,
-        best_x: Vec::new(),
-        evaluations: 0,
-        iterations: 0,
-        nonfinite: 0,
-        failed_evaluations: 0,
-        plugin: None,
+        status: if message.is_some() {
+            Status::Failed
+        } else {
+            Status::Ok
+        },
+        stop,
+        message,
+        limit,
+        best_f: tally.best_f,
+        best_x: tally.best_x,
+        evaluations: tally.evaluations,
+        iterations: tally.iterations,
+        nonfinite: tally.nonfinite,
+        failed_evaluations: tally.failed,
+        plugin: plugin.or_else(|| {
+            let c = tally.configuration.as_deref()?;
+            serde_json::from_str(c).ok()
+        }),
         optimum: problem.optimum(),
-        trace: Vec::new(),
-        quality: BTreeMap::new(),
-        downstream: None,
-        form: None,
-        seconds: 0.0,
-    };
-    // What the run did, kept also when it failed (a failed run is in no statistic):
-    // evaluations, trace and its best point, configuration.
-    if let Some(o) = kept {
-        record.stop = o.stop;
-        record.best_f = o.best_f;
-        record.best_x = o.best_x;
-        record.evaluations = o.evaluations;
-        record.iterations = o.iterations;
-        record.nonfinite = o.nonfinite;
-        record.failed_evaluations = o.failed;
-        record.plugin = o
-            .configuration
-            .as_deref()
-            .and_then(|c| serde_json::from_str(c).ok());
-        record.trace = o.trace;
-        record.form = o.form;
+        trace: tally.trace,
+        quality,
+        downstream,
+        form: with_adaptations(tally.form, job),
+        seconds: started.elapsed().as_secs_f64(),
     }
-    let adaptations = crate::experiment::capability::used(job.optimizer, job.problem);
-    if !adaptations.is_empty() {
-        record
-            .form
-            .get_or_insert_with(|| FormRecord {
-                schema: optbench_store::record::FORM_SCHEMA,
-                ..FormRecord::default()
-            })
-            .adaptations = adaptations;
-    }
-    let outcome = match outcome {
-        Ok(()) => postprocess(problem, exp, &mut record),
-        Err((message, limit)) => {
-            record.stop = Stop::Failed;
-            record.limit = limit;
-            Err(message)
-        }
-    };
-    if let Err(message) = outcome {
-        record.status = Status::Failed;
-        record.message = Some(message);
-    }
-    // An external optimiser's own account (its identity even when it failed to start,
-    // and notes: a late exit, a truncated log) wins over the configuration text.
-    if plugin.is_some() {
-        record.plugin = plugin;
-    }
-    record.seconds = started.elapsed().as_secs_f64();
-    // A run cut short by SIGINT or SIGTERM is not recorded (`--resume` runs it again).
-    crate::plugin::signals::park_if_stopping();
-    observers.on_run_end(&info, &record);
 }
 
-/// Quality measures (and, if asked, the downstream check) of the run's best point.
+/// `form` with the adaptations the runner made for the pairing (a form part created for
+/// them when the run kept none).
+fn with_adaptations(form: Option<FormRecord>, job: &Job) -> Option<FormRecord> {
+    let adaptations = crate::experiment::capability::used(job.optimizer, job.problem);
+    if adaptations.is_empty() {
+        return form;
+    }
+    let mut form = form.unwrap_or_else(|| FormRecord {
+        schema: optbench_store::record::FORM_SCHEMA,
+        ..FormRecord::default()
+    });
+    form.adaptations = adaptations;
+    Some(form)
+}
+
+/// What is measured of a run's best point: its quality measures and downstream check.
+type Measured = (BTreeMap<String, Option<f64>>, Option<DownstreamRecord>);
+
+/// The quality measures (and, if asked, the downstream check) of the run's best point
+/// `x` (none without one); a panic of the problem's, as its message.
 fn postprocess(
     problem: &dyn Problem,
     exp: &Experiment,
-    record: &mut RunRecord,
-) -> Result<(), String> {
-    if record.best_x.is_empty() {
-        return Ok(());
+    x: &[f64],
+) -> std::result::Result<Measured, Panicked> {
+    if x.is_empty() {
+        return Ok((BTreeMap::new(), None));
     }
-    let x = record.best_x.clone();
-    record.quality = catch(|| problem.quality(&x)).map(measures_to_map)?;
-    if exp.downstream().every_run
-        && let Some(check) = problem.downstream()
-    {
-        record.downstream = Some(downstream_record(check, &x));
-    }
-    Ok(())
+    let quality = catch(|| problem.quality(x)).map(measures_to_map)?;
+    let downstream = if exp.downstream().every_run {
+        problem
+            .downstream()
+            .map(|check| downstream_record(check, x))
+    } else {
+        None
+    };
+    Ok((quality, downstream))
 }
 
 /// Runs a downstream check, catching its panics and errors into the record.

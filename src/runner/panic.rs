@@ -49,17 +49,25 @@ fn payload_message(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// Runs `f`; a panic inside it becomes `Err(message)` (with its source location) and is
-/// not printed. This is the only place optbench catches panics.
-pub fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+/// A plugin's panic, caught by [`catch`]: its message with its source location.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct Panicked {
+    /// The panic's message, then ` at file:line:column` when the hook saw where.
+    pub message: String,
+}
+
+/// Runs `f`; a panic inside it becomes [`Panicked`] (its message with its source
+/// location) and is not printed. This is the only place optbench catches panics.
+pub fn catch<T>(f: impl FnOnce() -> T) -> Result<T, Panicked> {
     install_hook();
     let outer = CAPTURE.with(|c| c.borrow_mut().replace(None));
     let result = panic::catch_unwind(AssertUnwindSafe(f));
     let captured = CAPTURE.with(|c| std::mem::replace(&mut *c.borrow_mut(), outer));
-    result.map_err(|payload| {
-        captured
+    result.map_err(|payload| Panicked {
+        message: captured
             .flatten()
-            .unwrap_or_else(|| payload_message(payload.as_ref()))
+            .unwrap_or_else(|| payload_message(payload.as_ref())),
     })
 }
 
@@ -69,7 +77,9 @@ mod tests {
 
     #[test]
     fn panic_becomes_message_with_location() {
-        let err = catch(|| -> u32 { panic!("boom {}", 7) }).unwrap_err();
+        let err = catch(|| -> u32 { panic!("boom {}", 7) })
+            .unwrap_err()
+            .message;
         assert!(err.starts_with("boom 7 at "), "{err}");
         assert!(err.contains("panic.rs"), "{err}");
         assert_eq!(catch(|| 3), Ok(3));

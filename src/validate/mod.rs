@@ -467,8 +467,8 @@ fn check(t: &Task<'_>, settings: &ValidationSettings) -> Entry {
     }
 }
 
-/// The outcome of a check that panicked with message `m`.
-fn panicked<T>(m: String) -> Outcome<T> {
+/// The outcome of a check that panicked.
+fn panicked<T>(m: crate::runner::Panicked) -> Outcome<T> {
     Outcome::Failed(format!("panicked: {m}"))
 }
 

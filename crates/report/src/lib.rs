@@ -62,6 +62,7 @@ mod suite;
 mod text;
 mod views;
 
+pub use charts::ChartError;
 pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
@@ -83,7 +84,7 @@ use std::path::{Path, PathBuf};
 pub fn series_svgs(
     series: &[optbench_core::Series],
     title_suffix: &str,
-) -> Vec<(String, std::result::Result<String, String>)> {
+) -> Vec<(String, std::result::Result<String, ChartError>)> {
     charts::series_figures(series, title_suffix)
         .into_iter()
         .map(|(chart, _, svg)| (chart, svg))
@@ -172,32 +173,156 @@ pub fn render(
     extensions: &Extensions,
 ) -> Result<Rendered> {
     settings.check()?;
-    // A caller that does not hold `dir` (a library render): held for this rendering, so
-    // it writes and removes only what the manifest allows.
-    let held = if optbench_store::manifest::held(dir) {
-        None
-    } else {
-        Some(optbench_store::claim::open(dir)?)
+    let held = hold(dir)?;
+    check_problems(records, settings)?;
+    let (name, title) = name_and_title(dir, settings);
+    // Who made these results (absent file: not stated, no "Environment" section).
+    let provenance = optbench_store::provenance::Provenance::read(dir)?;
+    let producer = provenance.producers();
+    let parts = views::split(records, &settings.views);
+    // The validation (sweeps, downstream checks, figures) is of each view's best runs.
+    let mut analyses: Vec<analysis::Analysis<'_>> = parts
+        .iter()
+        .map(|(_, recs)| analysis::analyse(recs, validation, settings))
+        .collect();
+    let adjusted = adjust_family(&parts, &mut analyses, validation, settings, extensions);
+    let view_data = view_inputs(&parts, &analyses);
+    let input = SectionInput {
+        views: &view_data,
+        validation,
+        settings,
+        adjusted: &[],
     };
-    if !settings.problems.is_empty() {
-        let have: std::collections::HashSet<&str> =
-            records.iter().map(|r| r.problem.as_str()).collect();
-        if let Some(unknown) = settings
-            .problems
-            .iter()
-            .find(|p| !have.contains(p.as_str()))
-        {
-            let example = records.first().map_or_else(String::new, |r| {
-                format!(" (labels as in `results.jsonl`, such as `{}`)", r.problem)
-            });
-            return Err(Error::Param {
-                target: "[report]".into(),
-                message: format!(
-                    "`problems`: `{unknown}` is not a problem of these results{example}"
-                ),
-            });
+    let (extension_blocks, extension_models) = extension_sections(extensions, &input, &adjusted);
+    let heads = Heads {
+        name: &name,
+        title: &title,
+        producer: &producer,
+    };
+    let (blocks, models) = view_sections(
+        &parts,
+        &analyses,
+        validation,
+        settings,
+        &heads,
+        extension_blocks,
+    );
+    let (blocks, partial, forms) = front_notes(dir, records, blocks);
+    let mut blocks = sections::place_figures(blocks, &models);
+    sections::files(&mut blocks, settings);
+    environment::section(&mut blocks, &provenance);
+
+    let report = model::Report {
+        name,
+        title,
+        producer,
+        settings: settings.clone(),
+        partial,
+        forms,
+        body: body(parts.len() == 1 && parts[0].0.is_empty(), models),
+        sections: extension_models,
+    };
+    let document = doc::Document::draw(&report.title, blocks);
+    let cx = output::Context {
+        dir,
+        model: &report,
+        doc: &document,
+        first: analyses.first(),
+        export_inputs: std::sync::OnceLock::new(),
+    };
+    let out = write_outputs(&cx, settings, extensions)?;
+    remove_stale(dir, &out.files)?;
+    if let Some(held) = held {
+        held.close()?;
+    }
+    Ok(out)
+}
+
+/// The model's body: the one view's model (`single`: no `[[views]]`), else every view's
+/// by name.
+fn body(single: bool, mut models: Vec<model::ViewModel>) -> model::Body {
+    if single {
+        model::Body::Single(Box::new(models.pop().unwrap_or_default()))
+    } else {
+        model::Body::Views {
+            views: models
+                .into_iter()
+                .map(|m| model::NamedView {
+                    view: m.view.clone(),
+                    summary: m,
+                })
+                .collect(),
         }
     }
+}
+
+/// Writes the built-in outputs, the extension sections' files and the extension outputs,
+/// in that order; what was written and the charts that could not be drawn.
+///
+/// # Errors
+/// A file that cannot be written (naming it).
+fn write_outputs(
+    cx: &output::Context<'_>,
+    settings: &ReportSettings,
+    extensions: &Extensions,
+) -> Result<Rendered> {
+    let mut out = Rendered {
+        warnings: cx.doc.warnings.clone(),
+        ..Rendered::default()
+    };
+    for o in output::all(settings) {
+        out.files.extend(o.write(cx)?);
+    }
+    for s in &extensions.sections {
+        out.files.extend(s.files(cx)?);
+    }
+    for o in &extensions.outputs {
+        out.files.extend(o.write(cx)?);
+    }
+    Ok(out)
+}
+
+/// The hold [`render`] takes of `dir` when its caller does not hold it (a library render),
+/// so it writes and removes only what the manifest allows; `None` when the caller holds it.
+///
+/// # Errors
+/// The directory cannot be held.
+fn hold(dir: &Path) -> Result<Option<optbench_store::manifest::Owned>> {
+    if optbench_store::manifest::held(dir) {
+        Ok(None)
+    } else {
+        optbench_store::claim::open(dir).map(Some)
+    }
+}
+
+/// `[report] problems` names only problems of `records`.
+///
+/// # Errors
+/// The first name that is not, with an example of the labels.
+fn check_problems(records: &[RunRecord], settings: &ReportSettings) -> Result<()> {
+    if settings.problems.is_empty() {
+        return Ok(());
+    }
+    let have: std::collections::HashSet<&str> =
+        records.iter().map(|r| r.problem.as_str()).collect();
+    let Some(unknown) = settings
+        .problems
+        .iter()
+        .find(|p| !have.contains(p.as_str()))
+    else {
+        return Ok(());
+    };
+    let example = records.first().map_or_else(String::new, |r| {
+        format!(" (labels as in `results.jsonl`, such as `{}`)", r.problem)
+    });
+    Err(Error::Param {
+        target: "[report]".into(),
+        message: format!("`problems`: `{unknown}` is not a problem of these results{example}"),
+    })
+}
+
+/// The experiment's name (the settings', else the directory's) and the report's title.
+fn name_and_title(dir: &Path, settings: &ReportSettings) -> (String, String) {
     let name = if settings.name.is_empty() {
         dir.file_name().map_or_else(
             || "experiment".to_owned(),
@@ -211,63 +336,91 @@ pub fn render(
     } else {
         settings.title.clone()
     };
-    // Who made these results (absent file: not stated, no "Environment" section).
-    let provenance = optbench_store::provenance::Provenance::read(dir)?;
-    let producer = provenance.producers();
-    let parts = views::split(records, &settings.views);
-    // The validation (sweeps, downstream checks, figures) is of each view's best runs.
-    let mut analyses: Vec<analysis::Analysis<'_>> = parts
-        .iter()
-        .map(|(_, recs)| analysis::analyse(recs, validation, settings))
-        .collect();
-    // One family of every pairwise test: the report's own and those the sections make.
-    let adjusted: Vec<Vec<f64>> = if settings.holm_family == HolmFamily::Report {
-        let own: Vec<Vec<f64>> = {
-            let views = view_inputs(&parts, &analyses);
-            let input = SectionInput {
-                views: &views,
-                validation,
-                settings,
-                adjusted: &[],
-            };
-            extensions
-                .sections
-                .iter()
-                .map(|s| s.tests(&input))
-                .collect()
+    (name, title)
+}
+
+/// With `[report] holm_family = "report"`, one family of every pairwise test (the report's
+/// own in `analyses`, adjusted in place, and those the sections make); returns each
+/// section's adjusted p-values, empty ones otherwise.
+fn adjust_family(
+    parts: &[(String, Vec<RunRecord>)],
+    analyses: &mut [analysis::Analysis<'_>],
+    validation: &ValidationSet,
+    settings: &ReportSettings,
+    extensions: &Extensions,
+) -> Vec<Vec<f64>> {
+    if settings.holm_family != HolmFamily::Report {
+        return vec![Vec::new(); extensions.sections.len()];
+    }
+    let own: Vec<Vec<f64>> = {
+        let views = view_inputs(parts, analyses);
+        let input = SectionInput {
+            views: &views,
+            validation,
+            settings,
+            adjusted: &[],
         };
-        analysis::one_family(&mut analyses, settings, &own)
-    } else {
-        vec![Vec::new(); extensions.sections.len()]
+        extensions
+            .sections
+            .iter()
+            .map(|s| s.tests(&input))
+            .collect()
     };
-    let view_data = view_inputs(&parts, &analyses);
-    let input = SectionInput {
-        views: &view_data,
-        validation,
-        settings,
-        adjusted: &[],
-    };
-    let mut plugin_blocks = Vec::new();
-    let mut plugin_models = std::collections::BTreeMap::new();
-    for (s, adjusted) in extensions.sections.iter().zip(&adjusted) {
-        let out = s.render(&SectionInput { adjusted, ..input });
-        plugin_blocks.extend(out.blocks);
+    analysis::one_family(analyses, settings, &own)
+}
+
+/// The extension sections' blocks, in order, and their models by section id.
+fn extension_sections(
+    extensions: &Extensions,
+    input: &SectionInput<'_>,
+    adjusted: &[Vec<f64>],
+) -> (
+    Vec<doc::Block>,
+    std::collections::BTreeMap<String, serde_json::Value>,
+) {
+    let mut blocks = Vec::new();
+    let mut models = std::collections::BTreeMap::new();
+    for (s, adjusted) in extensions.sections.iter().zip(adjusted) {
+        let out = s.render(&SectionInput { adjusted, ..*input });
+        blocks.extend(out.blocks);
         if let Some(m) = out.model {
-            plugin_models.insert(s.id().to_owned(), m);
+            models.insert(s.id().to_owned(), m);
         }
     }
+    (blocks, models)
+}
+
+/// What the report's own sections say of the experiment: its name, title and producers.
+struct Heads<'a> {
+    name: &'a str,
+    title: &'a str,
+    producer: &'a str,
+}
+
+/// The report's blocks and each view's model: one view's
+/// sections (the extensions' blocks after its title and introduction) or, for several
+/// views, a title, a line naming them, the extensions' blocks, then each view nested under
+/// its heading.
+fn view_sections(
+    parts: &[(String, Vec<RunRecord>)],
+    analyses: &[analysis::Analysis<'_>],
+    validation: &ValidationSet,
+    settings: &ReportSettings,
+    heads: &Heads<'_>,
+    extension_blocks: Vec<doc::Block>,
+) -> (Vec<doc::Block>, Vec<model::ViewModel>) {
     let single = parts.len() == 1 && parts[0].0.is_empty();
     let mut blocks = Vec::new();
     let mut models = Vec::new();
-    for ((view, recs), a) in parts.iter().zip(&analyses) {
+    for ((view, recs), a) in parts.iter().zip(analyses) {
         let checks = checks::Checks::from_stored(a, validation, settings, view);
         let m = model::build(view, recs, a, &checks, settings);
-        let view_blocks = sections::view(&m, &name, &title, &producer, settings);
+        let view_blocks = sections::view(&m, heads.name, heads.title, heads.producer, settings);
         if single {
             blocks = view_blocks;
-            // Plugin sections come right after the title and the introduction.
+            // Extension sections come right after the title and the introduction.
             let at = blocks.len().min(2);
-            blocks.splice(at..at, plugin_blocks.iter().cloned());
+            blocks.splice(at..at, extension_blocks.iter().cloned());
         } else {
             let heading = format!("View `{view}`: {} runs", recs.len());
             blocks.extend(views::nest(view_blocks, view, heading));
@@ -276,10 +429,11 @@ pub fn render(
     }
     if !single {
         let mut head = vec![
-            doc::Block::Heading(1, title.clone()),
+            doc::Block::Heading(1, heads.title.to_owned()),
             doc::Block::Para(format!(
-                "Experiment `{name}`: {} comparisons (views), each at its own budget and read on \
+                "Experiment `{}`: {} comparisons (views), each at its own budget and read on \
                  its own, never mixed: {}.",
+                heads.name,
                 parts.len(),
                 parts
                     .iter()
@@ -288,11 +442,25 @@ pub fn render(
                     .join(", ")
             )),
         ];
-        head.extend(plugin_blocks);
+        head.extend(extension_blocks);
         head.append(&mut blocks);
         blocks = head;
     }
-    // Runs of the grid missing from the results: said at the top, before any number.
+    (blocks, models)
+}
+
+/// `blocks` with the notes said at the top, before any number: the runs of the grid
+/// missing from the results, and which scalar each statistic uses for problems of other
+/// forms; and those notes.
+fn front_notes(
+    dir: &Path,
+    records: &[RunRecord],
+    mut blocks: Vec<doc::Block>,
+) -> (
+    Vec<doc::Block>,
+    Option<partial::Partial>,
+    Option<forms::Forms>,
+) {
     let partial = optbench_store::grid::Grid::read(dir)
         .ok()
         .and_then(|grid| partial::partial(&grid, records));
@@ -300,63 +468,10 @@ pub fn render(
         let at = blocks.len().min(1);
         blocks.splice(at..at, partial::blocks(p));
     }
-    // Which scalar each statistic uses, and the adaptations, for problems of other forms.
     let forms = forms::forms(records);
     if let Some(f) = &forms {
         let at = blocks.len().min(1);
         blocks.splice(at..at, forms::blocks(f));
     }
-    let mut blocks = sections::place_figures(blocks, &models);
-    sections::files(&mut blocks, settings);
-    environment::section(&mut blocks, &provenance);
-
-    let body = if single {
-        model::Body::Single(Box::new(models.pop().unwrap_or_default()))
-    } else {
-        model::Body::Views {
-            views: models
-                .into_iter()
-                .map(|m| model::NamedView {
-                    view: m.view.clone(),
-                    summary: m,
-                })
-                .collect(),
-        }
-    };
-    let report = model::Report {
-        name,
-        title,
-        producer,
-        settings: settings.clone(),
-        partial,
-        forms,
-        body,
-        sections: plugin_models,
-    };
-    let document = doc::Document::draw(&report.title, blocks);
-    let cx = output::Context {
-        dir,
-        model: &report,
-        doc: &document,
-        first: analyses.first(),
-        export_inputs: std::sync::OnceLock::new(),
-    };
-    let mut out = Rendered {
-        warnings: document.warnings.clone(),
-        ..Rendered::default()
-    };
-    for o in output::all(settings) {
-        out.files.extend(o.write(&cx)?);
-    }
-    for s in &extensions.sections {
-        out.files.extend(s.files(&cx)?);
-    }
-    for o in &extensions.outputs {
-        out.files.extend(o.write(&cx)?);
-    }
-    remove_stale(dir, &out.files)?;
-    if let Some(held) = held {
-        held.close()?;
-    }
-    Ok(out)
+    (blocks, partial, forms)
 }

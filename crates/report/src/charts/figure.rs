@@ -1,6 +1,6 @@
 //! Problem figures: the best point of each optimiser drawn over the problem's scene.
 
-use super::{Axis, ChartResult, Scale, cartesian, colour, svg};
+use super::{Axis, ChartError, ChartResult, Scale, cartesian, colour, svg};
 use optbench_core::{Figure, Shape};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -87,10 +87,10 @@ type LegendEntry = (String, RGBColor, bool);
 fn scene_axes(o: &Overlay, plot: u32, max_h: f64) -> ChartResult<(Axis, Axis, f64)> {
     let ((x0, x1), (y0, y1)) = o.extent;
     if !(x1 > x0 && y1 > y0 && [x0, x1, y0, y1].iter().all(|v| v.is_finite())) {
-        return Err(format!(
+        return Err(ChartError::from(format!(
             "figure extent {:?} is empty or not finite",
             o.extent
-        ));
+        )));
     }
     let plot_w = f64::from(plot - 100);
     let plot_h = (plot_w * (y1 - y0) / (x1 - x0)).clamp(240.0, max_h);

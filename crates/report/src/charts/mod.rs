@@ -1,5 +1,5 @@
 //! Charts, drawn with plotters into SVG strings. Each chart takes its data as plain
-//! structs and returns `Result<String, String>` (the error says what failed); nothing here
+//! structs and returns `Result<String, ChartError>` (the error says what failed); nothing here
 //! panics or writes files. Sections ask for charts as data ([`ChartSpec`]), drawn once
 //! when the document is assembled.
 
@@ -29,7 +29,31 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// What a chart function returns: the SVG text, or what went wrong.
-pub(crate) type ChartResult<T = String> = Result<T, String>;
+pub(crate) type ChartResult<T = String> = Result<T, ChartError>;
+
+/// Why a chart was not drawn: the plotting library's error, or what its data lack.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ChartError(String);
+
+impl std::fmt::Display for ChartError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ChartError {}
+
+impl From<&str> for ChartError {
+    fn from(why: &str) -> Self {
+        ChartError(why.to_owned())
+    }
+}
+
+impl From<String> for ChartError {
+    fn from(why: String) -> Self {
+        ChartError(why)
+    }
+}
 
 /// Default chart size in pixels.
 pub(crate) const SIZE: (u32, u32) = (760, 460);
@@ -38,8 +62,8 @@ pub(crate) const SIZE: (u32, u32) = (760, 460);
 pub(crate) const FONT: &str = "sans-serif";
 
 /// Turns any plotting error into the chart error.
-pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
-    e.to_string()
+pub(crate) fn err<E: std::fmt::Display>(e: E) -> ChartError {
+    ChartError(e.to_string())
 }
 
 /// The i-th colour of the Okabe-Ito palette (distinguishable with colour blindness),

@@ -3,7 +3,7 @@
 //! figure; the three actuator forces in another).
 
 use super::lines::{draw_lines, finite_points};
-use super::{Axis, ChartResult, FONT, Line, SIZE, err, svg};
+use super::{Axis, ChartError, ChartResult, FONT, Line, SIZE, err, svg};
 use optbench_core::Series;
 
 /// Height in pixels of one panel.
@@ -40,7 +40,9 @@ pub(crate) fn panels(title: &str, x_label: &str, panels: &[Panel]) -> ChartResul
                 Some(false),
                 &p.y_label,
             )
-            .ok_or_else(|| format!("panel `{}` has no finite point to draw", p.title))
+            .ok_or_else(|| {
+                ChartError::from(format!("panel `{}` has no finite point to draw", p.title))
+            })
         })
         .collect::<ChartResult<Vec<Axis>>>()?;
     let n = u32::try_from(panels.len()).map_err(err)?;

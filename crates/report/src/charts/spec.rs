@@ -163,7 +163,7 @@ impl ChartSpec {
                 x_label,
                 panels: p,
             } => panels(title, x_label, p),
-            ChartSpec::Unavailable(why) => Err(why.clone()),
+            ChartSpec::Unavailable(why) => Err(why.as_str().into()),
         }
     }
 }
