@@ -420,7 +420,11 @@ fn an_incapable_pairing_is_refused_before_any_run_naming_what_is_missing() {
         ("noisy_sphere", "de", "noise"),
         ("lattice", "de", "categorical variables"),
         ("lattice", "pso", "categorical variables"),
-        ("lattice", "nelder_mead", "integer variables, categorical variables"),
+        (
+            "lattice",
+            "nelder_mead",
+            "integer variables, categorical variables",
+        ),
     ] {
         let text = format!(
             "repetitions = 1\n[budget]\nevaluations = 100\n[[problems]]\nid = \"{problem}\"\n\

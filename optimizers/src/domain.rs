@@ -42,7 +42,11 @@ mod tests {
         let labels = vec!["a".into(), "b".into(), "c".into()];
         Bounds::new(vec![-1.0, 0.0, 0.0], vec![2.0, 2.0, 1.0])
             .unwrap()
-            .with_domains(vec![Domain::Integer, Domain::Categorical(labels), Domain::Continuous])
+            .with_domains(vec![
+                Domain::Integer,
+                Domain::Categorical(labels),
+                Domain::Continuous,
+            ])
             .unwrap()
     }
 
@@ -50,7 +54,9 @@ mod tests {
     fn uniform_gives_each_integer_an_equal_share_of_u() {
         let b = mixed();
         // [-1, 2]: four integers, a quarter of [0, 1) each.
-        let got: Vec<f64> = [0.0, 0.24, 0.25, 0.5, 0.75, 0.999_999].map(|u| uniform(&b, 0, u)).to_vec();
+        let got: Vec<f64> = [0.0, 0.24, 0.25, 0.5, 0.75, 0.999_999]
+            .map(|u| uniform(&b, 0, u))
+            .to_vec();
         assert_eq!(got, [-1.0, -1.0, 0.0, 1.0, 2.0, 2.0]);
         assert_eq!(uniform(&b, 1, 0.7), 2.0);
         assert_eq!(uniform(&b, 2, 0.25), 0.25);

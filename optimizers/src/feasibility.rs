@@ -81,7 +81,11 @@ impl EpsilonLevel {
     /// Checks every field; the error names the parameter `epsilon.<field>`.
     pub fn check(&self) -> Result<()> {
         if !(self.theta > 0.0 && self.theta <= 1.0) {
-            return Err(Error::param("epsilon.theta", self.theta, "a number in (0, 1]"));
+            return Err(Error::param(
+                "epsilon.theta",
+                self.theta,
+                "a number in (0, 1]",
+            ));
         }
         if !(self.cp >= 0.0 && self.cp.is_finite()) {
             return Err(Error::param("epsilon.cp", self.cp, "a finite number >= 0"));
@@ -291,13 +295,19 @@ impl Scores {
             self.constraints = g.len();
         }
         debug_assert_eq!(g.len(), self.constraints, "constraints per point");
-        self.values
-            .push(if value.is_finite() { value } else { f64::INFINITY });
+        self.values.push(if value.is_finite() {
+            value
+        } else {
+            f64::INFINITY
+        });
         let start = self.each.len();
-        self.each.extend(
-            g.iter()
-                .map(|&v| if v.is_nan() { f64::INFINITY } else { v.max(0.0) }),
-        );
+        self.each.extend(g.iter().map(|&v| {
+            if v.is_nan() {
+                f64::INFINITY
+            } else {
+                v.max(0.0)
+            }
+        }));
         self.totals.push(self.each[start..].iter().sum());
     }
 
@@ -380,7 +390,11 @@ mod tests {
 
     #[test]
     fn a_feasible_point_beats_an_infeasible_one_whatever_their_values() {
-        for rule in [Feasibility::Deb, Feasibility::Lampinen, Feasibility::Epsilon] {
+        for rule in [
+            Feasibility::Deb,
+            Feasibility::Lampinen,
+            Feasibility::Epsilon,
+        ] {
             let r = rules(rule);
             let (feasible, infeasible) = (p(100.0, &[0.0, 0.0]), p(-5.0, &[0.0, 0.1]));
             assert!(r.less(feasible, infeasible), "{rule:?}");
@@ -393,18 +407,29 @@ mod tests {
 
     #[test]
     fn two_feasible_points_compare_values_with_ties_to_the_trial() {
-        for rule in [Feasibility::Deb, Feasibility::Lampinen, Feasibility::Epsilon] {
+        for rule in [
+            Feasibility::Deb,
+            Feasibility::Lampinen,
+            Feasibility::Epsilon,
+        ] {
             let r = rules(rule);
             let (a, b) = (p(1.0, &[0.0]), p(2.0, &[0.0]));
             assert!(r.less(a, b) && !r.less(b, a) && !r.less(a, a), "{rule:?}");
-            assert!(r.replaces(a, b) && !r.replaces(b, a) && r.replaces(a, a), "{rule:?}");
+            assert!(
+                r.replaces(a, b) && !r.replaces(b, a) && r.replaces(a, a),
+                "{rule:?}"
+            );
         }
     }
 
     #[test]
     fn two_infeasible_points_compare_total_violation_by_deb_each_violation_by_lampinen() {
         // a: violations (0.5, 0.5), total 1; b: (0.1, 1.5), total 1.6; c: (0.6, 0.6).
-        let (a, b, c) = (p(9.0, &[0.5, 0.5]), p(0.0, &[0.1, 1.5]), p(0.0, &[0.6, 0.6]));
+        let (a, b, c) = (
+            p(9.0, &[0.5, 0.5]),
+            p(0.0, &[0.1, 1.5]),
+            p(0.0, &[0.6, 0.6]),
+        );
         let deb = rules(Feasibility::Deb);
         assert!(deb.less(a, b) && !deb.less(b, a));
         assert!(deb.replaces(a, b) && !deb.replaces(b, a));
@@ -464,7 +489,11 @@ mod tests {
         s.read_values(&[3.0, f64::NAN, -1.0, -1.0, f64::NEG_INFINITY]);
         assert_eq!(s.value(1), f64::INFINITY);
         assert_eq!(s.value(4), f64::INFINITY);
-        for rule in [Feasibility::Deb, Feasibility::Lampinen, Feasibility::Epsilon] {
+        for rule in [
+            Feasibility::Deb,
+            Feasibility::Lampinen,
+            Feasibility::Epsilon,
+        ] {
             let mut r = rules(rule);
             r.observe(&s);
             assert_eq!(r.level(), 0.0);
@@ -489,7 +518,10 @@ mod tests {
         assert_eq!(s.violation(0), 0.5);
         assert_eq!(s.violation(1), f64::INFINITY);
         s.swap(0, 1);
-        assert_eq!((s.value(0), s.point(0).violations), (2.0, &[f64::INFINITY, 0.0][..]));
+        assert_eq!(
+            (s.value(0), s.point(0).violations),
+            (2.0, &[f64::INFINITY, 0.0][..])
+        );
         let mut t = Scores::default();
         t.push_from(&s, 1);
         assert_eq!(t.point(0), s.point(1));
@@ -504,6 +536,12 @@ mod tests {
         assert!(d.check().is_ok());
         assert!(bad(EpsilonLevel { theta: 0.0, ..d }).contains("epsilon.theta"));
         assert!(bad(EpsilonLevel { cp: -1.0, ..d }).contains("epsilon.cp"));
-        assert!(bad(EpsilonLevel { control_per_dim: 0, ..d }).contains("epsilon.control_per_dim"));
+        assert!(
+            bad(EpsilonLevel {
+                control_per_dim: 0,
+                ..d
+            })
+            .contains("epsilon.control_per_dim")
+        );
     }
 }

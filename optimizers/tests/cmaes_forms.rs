@@ -64,7 +64,7 @@ fn the_multiplier_converges_to_the_kkt_multiplier() {
             "seed {seed}: lam {lam:?} mu {mu:?}"
         );
         assert!(mu[0] > 0.0);
-        assert!(best >= 1.25 && best < 1.25 + 1e-6, "seed {seed}: {best}");
+        assert!((1.25..1.25 + 1e-6).contains(&best), "seed {seed}: {best}");
     }
 }
 
