@@ -1,5 +1,5 @@
 """pymoo 0.6.2's NSGA-II on COCO's bbob-biobj (cocoex 2.8.2): the reference side of
-optbench's NSGA-II comparison (scripts/pymoo_nsga2/README.md).
+optbench's NSGA-II comparison (experiments/side_by_side/pymoo_nsga2/README.md).
 
 For each function, dimension and run: pymoo's ``NSGA2()`` with every default
 (pop_size 100, SBX 0.9/15, PM 0.9/20, duplicate elimination), seed = run number, until

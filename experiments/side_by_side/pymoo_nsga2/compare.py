@@ -1,4 +1,4 @@
-"""optbench's NSGA-II against pymoo's, side by side (scripts/pymoo_nsga2/README.md):
+"""optbench's NSGA-II against pymoo's, side by side (experiments/side_by_side/pymoo_nsga2/README.md):
 final hypervolume gap per function and dimension compared by the two-sided Wilcoxon
 rank-sum test (normal approximation with the tie correction), Holm-corrected over the
 problems, and the time per evaluation of each framework.
