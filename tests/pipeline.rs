@@ -390,6 +390,8 @@ fn every_registered_section_is_in_the_reports_of_its_problems_only() {
     let sections = registry.sections();
     assert!(!sections.is_empty());
     let dir = tempfile::tempdir().unwrap();
+    // Random search serves every kind of problem (noise, integers, constraints, two
+    // objectives), so every registered section's problems can be run.
     let report_of = |problem: &str| -> serde_json::Value {
         let out = dir.path().join(problem);
         let exp = experiment(
@@ -398,7 +400,7 @@ fn every_registered_section_is_in_the_reports_of_its_problems_only() {
                 "repetitions = 2\n[budget]\nevaluations = 60\n\
                  [report]\nsweeps = false\ndownstream = false\nioh = false\n\
                  [[problems]]\nid = \"{problem}\"\n\
-                 [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n"
+                 [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n"
             ),
         );
         pipeline::run(&registry, &exp, &RunOptions::default().threads(2)).unwrap();

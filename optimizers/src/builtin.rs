@@ -15,6 +15,12 @@ pub trait Builtin: Serialize + DeserializeOwned + Default + 'static {
     const ID: &'static str;
     /// One line for `optbench list`.
     const SUMMARY: &'static str;
+    /// Parameters added after the optimiser's first records were written: at their
+    /// default value they are left out of a run's recorded parameters, and so of its
+    /// seed and of the experiment's fingerprint, so that adding them changed no earlier
+    /// record (the paper's among them); set to another value, they are recorded. None by
+    /// default; `optbench list` shows them with the others.
+    const LATE: &'static [&'static str] = &[];
     /// Named parameter sets, `id@name` (none by default).
     fn presets() -> Vec<(&'static str, Self)> {
         Vec::new()

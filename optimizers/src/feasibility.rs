@@ -51,6 +51,11 @@ pub enum Feasibility {
     Epsilon,
 }
 
+/// The parameters these rules add to an optimiser (`feasibility`, `epsilon`): late ones
+/// ([`Builtin::LATE`](crate::builtin::Builtin::LATE)), added after the optimisers' first
+/// records, so at their defaults they leave those records as they were.
+pub const PARAMETERS: &[&str] = &["feasibility", "epsilon"];
+
 /// The control of the ε level ([`Feasibility::Epsilon`]); read by no other rule.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

@@ -61,18 +61,9 @@ use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
 /// The suites an experiment file can name: COCO's suites of the bbob functions, each a
-/// problem family of the same name.
-pub const SUITES: [&str; 9] = [
-    "bbob",
-    "bbob-boxed",
-    "bbob-largescale",
-    "bbob-mixint",
-    "bbob-noisy",
-    "bbob-constrained",
-    "bbob-biobj",
-    "bbob-biobj-ext",
-    "bbob-biobj-mixint",
-];
+/// problem family of the same name, and each one the report's COCO section serves (the
+/// one list, the report's).
+pub use optbench_report::coco::SUITES;
 
 /// COCO's bbob dimensions, the default of `dimensions` (bbob and bbob-boxed).
 pub const BBOB_DIMENSIONS: [u64; 6] = [2, 3, 5, 10, 20, 40];
@@ -639,16 +630,18 @@ mod tests {
         }
     }
 
-    /// The sets of BBOB.md §1 (`suite_bbob.c:52-77`).
-    /// Every suite an experiment names is one the report recognises (its COCO section is
-    /// registered for every id here, `registry::builtin`), and each has a function range,
-    /// default dimensions and a year.
+    /// Every suite an experiment names has a function range, default dimensions and a
+    /// year of COCO's (0, 2009 or 2023).
     #[test]
-    fn every_suite_is_the_reports_and_expands() {
+    fn every_suite_expands() {
         for suite in SUITES {
-            assert!(optbench_report::coco::SUITES.contains(&suite), "{suite}");
             assert!(!function_range(suite).is_empty() && !default_dimensions(suite).is_empty());
-            assert!(year_instances(suite, 2023).is_ok(), "{suite}");
+            assert!(
+                [0, 2009, 2023]
+                    .iter()
+                    .any(|&y| year_instances(suite, y).is_ok()),
+                "{suite}"
+            );
         }
         // cocoex 2.8.2: Suite("bbob-biobj", "year: Y", ...) has instances 1-10 for Y = 0
         // and 2016, 1-15 for 1, 1999, 2009, 2010, 2015, 2017, 2018, 2022 and 2023.
@@ -665,6 +658,7 @@ mod tests {
         assert_eq!(default_dimensions("bbob-biobj-mixint"), MIXINT_DIMENSIONS);
     }
 
+    /// The sets of BBOB.md §1 (`suite_bbob.c:52-77`).
     #[test]
     fn years_are_cocos_sets() {
         let text = |s: &str| Numbers::Text(s.into()).values().unwrap();
@@ -825,11 +819,11 @@ mod tests {
         assert!(expand(&s, 1).unwrap_err().contains("allowed: >= 1"));
         s.instances = None;
         assert!(expand(&s, 1).unwrap_err().contains("give `year`"));
-        s.id = "bbob-biobj".into();
+        s.id = "bbob-triobj".into();
+        let e = expand(&s, 1).unwrap_err();
         assert!(
-            expand(&s, 1)
-                .unwrap_err()
-                .contains("allowed: bbob, bbob-boxed, bbob-largescale, bbob-mixint, bbob-noisy")
+            e.contains("\"bbob-triobj\"") && e.contains(&format!("allowed: {}", SUITES.join(", "))),
+            "{e}"
         );
     }
 

@@ -108,7 +108,6 @@ struct AddOptimizer<'a>(&'a mut Registry);
 
 impl Visitor for AddOptimizer<'_> {
     fn visit<P: Builtin>(&mut self) {
-        self.0
-            .add_optimizer(P::ID, P::SUMMARY, P::presets(), P::build);
+        self.0.add_builtin::<P>();
     }
 }

@@ -112,6 +112,7 @@ fn external_entry<T>(
         defaults,
         presets: BTreeMap::new(),
         file_params: Vec::new(),
+        late: Vec::new(),
         build: Arc::new(build),
     }
 }

@@ -56,6 +56,9 @@ struct Entry<T> {
     presets: BTreeMap<String, Value>,
     /// Parameters whose values may name a file (see [`optbench_store::inputs`]).
     file_params: Vec<String>,
+    /// Parameters left out of the resolved parameters at their default value
+    /// ([`optbench_optimizers::builtin::Builtin::LATE`]).
+    late: Vec<String>,
     build: Build<T>,
 }
 
@@ -328,9 +331,28 @@ impl Registry {
         T: Optimizer + 'static,
         E: std::fmt::Display,
     {
-        let entry = entry::<P, _, _, _>(summary, presets, move |p| {
+        self.add_optimizer_with_late(id, summary, presets, &[], build)
+    }
+
+    /// [`Registry::add_optimizer`] with parameters `late` that are left out of the
+    /// resolved parameters at their default value ([`Builtin::LATE`](optbench_optimizers::builtin::Builtin::LATE)).
+    fn add_optimizer_with_late<P, T, E>(
+        &mut self,
+        id: &str,
+        summary: &str,
+        presets: Vec<(&str, P)>,
+        late: &[&str],
+        build: impl Fn(P) -> Result<T, E> + Send + Sync + 'static,
+    ) -> &mut Self
+    where
+        P: Serialize + DeserializeOwned + Default + 'static,
+        T: Optimizer + 'static,
+        E: std::fmt::Display,
+    {
+        let mut entry = entry::<P, _, _, _>(summary, presets, move |p| {
             build(p).map(|t| Arc::new(t) as Arc<dyn Optimizer>)
         });
+        entry.late = late.iter().map(|&k| k.to_owned()).collect();
         let fresh = self.optimizers.insert(id.to_owned(), entry).is_none();
         assert!(fresh, "optimizer `{id}` registered twice");
         self
@@ -343,7 +365,7 @@ impl Registry {
     /// # Panics
     /// As [`Registry::add_optimizer`].
     pub fn add_builtin<P: optbench_optimizers::builtin::Builtin>(&mut self) -> &mut Self {
-        self.add_optimizer(P::ID, P::SUMMARY, P::presets(), P::build)
+        self.add_optimizer_with_late(P::ID, P::SUMMARY, P::presets(), P::LATE, P::build)
     }
 
     /// Declares that parameter `key` of problem `id` may name a file (a scenario file):
@@ -449,6 +471,7 @@ where
             .map(|(name, p)| ((*name).to_owned(), table(p)))
             .collect(),
         file_params: Vec::new(),
+        late: Vec::new(),
         build: Arc::new(move |v: &Value| {
             let p: P = serde_path_to_error::deserialize(v).map_err(|e| BuildError::Parameter {
                 key: e.path().to_string(),
@@ -515,6 +538,13 @@ fn resolve<T: Clone>(
         target: spec.label(),
         message: e.to_string(),
     })?;
+    if let Value::Object(table) = &mut params {
+        for key in &entry.late {
+            if table.get(key) == entry.defaults.get(key) {
+                table.remove(key);
+            }
+        }
+    }
     Ok((params, built, inputs))
 }
 

@@ -249,6 +249,7 @@ impl Search for CmaesRun {
             fun: self.p.tolfun,
             x: self.p.tolx,
             condition: self.p.tolconditioncov,
+            stagnation: self.lagrangian.is_none(),
         };
         self.stopped = s.update(&self.values, &tol);
         if let Some(margin) = &mut self.margin {

@@ -33,7 +33,8 @@ pub enum Termination {
     /// function testbed", GECCO 2009): over the last 20% of the generations, at least
     /// `120 + 30 n / lambda` and at most 20,000, the median of the newest 30% of both the
     /// best and the median values per generation is not better than the median of the
-    /// oldest 30%. (pycma's `tolstagnation` is a variant of this rule.)
+    /// oldest 30%. (pycma's `tolstagnation` is a variant of this rule.) Not checked under
+    /// the augmented Lagrangian, as pycma's `fmin_con2` sets `tolstagnation = 0`.
     Stagnation,
 }
 
@@ -69,8 +70,14 @@ impl Watch {
     }
 
     /// Records a generation given its values sorted ascending; returns the criteria on
-    /// values that fire (`TolFun`, `FlatFitness`, `Stagnation`), first one first.
-    pub(crate) fn record(&mut self, sorted: &[f64], tolfun: f64) -> Option<Termination> {
+    /// values that fire (`TolFun`, `FlatFitness`, and `Stagnation` when `stagnation`
+    /// asks for it), first one first.
+    pub(crate) fn record(
+        &mut self,
+        sorted: &[f64],
+        tolfun: f64,
+        stagnation: bool,
+    ) -> Option<Termination> {
         let (best, worst) = (sorted[0], sorted[sorted.len() - 1]);
         if self.best_recent.len() == self.tolfun_len {
             self.best_recent.pop_front();
@@ -100,7 +107,7 @@ impl Watch {
         if self.flat > 1 {
             return Some(Termination::FlatFitness);
         }
-        if self.stagnates() {
+        if stagnation && self.stagnates() {
             return Some(Termination::Stagnation);
         }
         None
@@ -145,17 +152,17 @@ mod tests {
     #[test]
     fn tolfun_needs_both_ranges() {
         let mut w = Watch::new(2, 6);
-        assert_eq!(w.record(&[1.0, 1.5, 2.0, 3.0, 4.0, 5.0], 1e-11), None);
+        assert_eq!(w.record(&[1.0, 1.5, 2.0, 3.0, 4.0, 5.0], 1e-11, true), None);
         // Flat current generation, but the history still holds 1.0 vs 0.5.
         assert_eq!(
-            w.record(&[0.5, 0.5, 0.5, 0.5, 0.5, 0.5 + 1e-12], 1e-11),
+            w.record(&[0.5, 0.5, 0.5, 0.5, 0.5, 0.5 + 1e-12], 1e-11, true),
             None
         );
         // 10 + ceil(30 * 2 / 6) = 20 generations of history: after 20 flat ones it fires.
         let mut fired = 0;
         for k in 0..20 {
             let v = 0.25 + 1e-13 * f64::from(k);
-            if w.record(&[v, v + 2.0, v + 3.0, v + 4.0, v + 5.0, v + 6.0], 1e-11)
+            if w.record(&[v, v + 2.0, v + 3.0, v + 4.0, v + 5.0, v + 6.0], 1e-11, true)
                 .is_some()
             {
                 fired += 1;
@@ -163,7 +170,7 @@ mod tests {
         }
         assert_eq!(fired, 0, "the current range is 6");
         let flat = [0.25; 6];
-        assert_eq!(w.record(&flat, 1e-11), Some(Termination::TolFun));
+        assert_eq!(w.record(&flat, 1e-11, true), Some(Termination::TolFun));
     }
 
     /// Two flat generations in a row (best = value at index floor(0.75 lambda) of the
@@ -174,13 +181,13 @@ mod tests {
         let mut w = Watch::new(2, 5);
         let flat = [1.0, 1.0, 1.0, 1.0, 2.0];
         let not_flat = [1.0, 1.0, 1.0, 2.0, 2.0];
-        assert_eq!(w.record(&flat, 0.0), None);
-        assert_eq!(w.record(&not_flat, 0.0), None);
-        assert_eq!(w.record(&flat, 0.0), None);
-        assert_eq!(w.record(&flat, 0.0), Some(Termination::FlatFitness));
+        assert_eq!(w.record(&flat, 0.0, true), None);
+        assert_eq!(w.record(&not_flat, 0.0, true), None);
+        assert_eq!(w.record(&flat, 0.0, true), None);
+        assert_eq!(w.record(&flat, 0.0, true), Some(Termination::FlatFitness));
         let mut w = Watch::new(2, 4);
         for _ in 0..5 {
-            assert_eq!(w.record(&[1.0, 1.0, 1.0, 2.0], 0.0), None);
+            assert_eq!(w.record(&[1.0, 1.0, 1.0, 2.0], 0.0, true), None);
         }
     }
 
@@ -192,7 +199,7 @@ mod tests {
         for g in 0..1000 {
             let b = 1.0 / f64::from(g + 1);
             assert_eq!(
-                w.record(&[b, 2.0 * b, 3.0 * b, 4.0 * b, 5.0 * b, 6.0 * b], 0.0),
+                w.record(&[b, 2.0 * b, 3.0 * b, 4.0 * b, 5.0 * b, 6.0 * b], 0.0, true),
                 None
             );
         }
@@ -200,10 +207,17 @@ mod tests {
         let first = (0..200)
             .position(|g| {
                 let b = 1.0 + f64::from(g % 2);
-                w.record(&[b, b + 1.0, b + 2.0, b + 3.0, b + 4.0, b + 5.0], 0.0)
+                w.record(&[b, b + 1.0, b + 2.0, b + 3.0, b + 4.0, b + 5.0], 0.0, true)
                     .is_some()
             })
             .map(|g| g + 1);
         assert_eq!(first, Some(130));
+        // Not asked for (under the augmented Lagrangian): the same values never stop.
+        let mut w = Watch::new(2, 6);
+        for g in 0..1000 {
+            let b = 1.0 + f64::from(g % 2);
+            let fired = w.record(&[b, b + 1.0, b + 2.0, b + 3.0, b + 4.0, b + 5.0], 0.0, false);
+            assert_eq!(fired, None, "generation {g}");
+        }
     }
 }

@@ -241,7 +241,7 @@ impl Strategy {
 
     /// The criteria on the distribution, after those on the values.
     fn check(&mut self, tol: &Tolerances) -> Option<Termination> {
-        if let Some(t) = self.watch.record(&self.sorted, tol.fun) {
+        if let Some(t) = self.watch.record(&self.sorted, tol.fun, tol.stagnation) {
             return Some(t);
         }
         let n = self.k.n;
@@ -281,4 +281,8 @@ pub(crate) struct Tolerances {
     pub x: f64,
     /// `tolconditioncov`.
     pub condition: f64,
+    /// Whether the stagnation criterion applies: not under the augmented Lagrangian,
+    /// whose values move with its multipliers (pycma's `fmin_con2` and
+    /// `ConstrainedFitnessAL`'s example set `tolstagnation = 0` for that reason).
+    pub stagnation: bool,
 }

@@ -72,6 +72,7 @@ impl crate::builtin::Builtin for CuckooParams {
     type Optimizer = CuckooSearch;
     const ID: &'static str = "cuckoo_search";
     const SUMMARY: &'static str = "Yang and Deb's cuckoo search (2009), Levy flights by Mantegna";
+    const LATE: &'static [&'static str] = crate::feasibility::PARAMETERS;
 
     fn build(self) -> Result<CuckooSearch> {
         self.check()

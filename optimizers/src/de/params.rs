@@ -176,6 +176,7 @@ impl crate::builtin::Builtin for DeParams {
     type Optimizer = De;
     const ID: &'static str = "de";
     const SUMMARY: &'static str = "differential evolution, SciPy `differential_evolution` defaults (best1bin, immediate)";
+    const LATE: &'static [&'static str] = crate::feasibility::PARAMETERS;
 
     fn presets() -> Vec<(&'static str, Self)> {
         vec![

@@ -150,6 +150,7 @@ impl crate::builtin::Builtin for GaParams {
     type Optimizer = Ga;
     const ID: &'static str = "ga";
     const SUMMARY: &'static str = "real-coded genetic algorithm, MATLAB `ga` semantics (COA.md §10)";
+    const LATE: &'static [&'static str] = crate::feasibility::PARAMETERS;
 
     fn presets() -> Vec<(&'static str, Self)> {
         vec![

@@ -99,6 +99,7 @@ impl crate::builtin::Builtin for PsoParams {
     type Optimizer = Pso;
     const ID: &'static str = "pso";
     const SUMMARY: &'static str = "Standard PSO 2011 (Clerc), adaptive random topology";
+    const LATE: &'static [&'static str] = crate::feasibility::PARAMETERS;
 
     fn presets() -> Vec<(&'static str, Self)> {
         vec![
