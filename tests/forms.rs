@@ -5,7 +5,7 @@
 
 use optbench::Registry;
 use optbench::experiment::Experiment;
-use optbench::record::{Score, Status};
+use optbench::record::{RunRecord, Score, Status};
 use optbench_core::{
     Batch, Bounds, Capabilities, Domain, Error, Evaluation, Form, Noise, Optimizer, Problem, Rng,
     Search,
@@ -326,6 +326,45 @@ fn run_on(text: &str, out: &Path, threads: usize) -> optbench::runner::RunSummar
     .unwrap()
 }
 
+/// The records of `repetitions` runs of the optimiser `optimizer` (its TOML table's
+/// lines: `id = "de"` and any parameters) on the problem `problem`, `evaluations` each, run
+/// at 1 and at 2 threads: the two must be equal field for field but `seconds` (returned as
+/// 0), and no run may spend more than its budget.
+fn at_one_and_two_threads(
+    problem: &str,
+    optimizer: &str,
+    repetitions: u32,
+    evaluations: u64,
+) -> Vec<RunRecord> {
+    let text = format!(
+        "repetitions = {repetitions}\n[budget]\nevaluations = {evaluations}\n[[problems]]\n\
+         id = \"{problem}\"\n[[optimizers]]\n{optimizer}\n"
+    );
+    let records = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        let mut records = run_on(&text, dir.path(), threads).records;
+        for r in &mut records {
+            r.seconds = 0.0;
+        }
+        records
+    };
+    let one = records(1);
+    assert_eq!(one.len(), repetitions as usize, "{optimizer}");
+    assert_eq!(
+        one,
+        records(2),
+        "{optimizer} on {problem}: 1 and 2 threads differ"
+    );
+    for r in &one {
+        assert!(
+            r.evaluations <= evaluations,
+            "{optimizer} on {problem}: {} evaluations of a budget of {evaluations}",
+            r.evaluations
+        );
+    }
+    one
+}
+
 #[test]
 fn a_constrained_run_scores_its_best_feasible_value_and_counts_constraints_apart() {
     let dir = tempfile::tempdir().unwrap();
@@ -497,19 +536,12 @@ fn claiming(word: &str) -> Vec<String> {
 }
 
 #[test]
-fn every_optimizer_claiming_integers_asks_integers_and_finds_the_lattice_optimum() {
+fn every_optimizer_claiming_integers_asks_integers_and_finds_the_lattice_optimum_within_the_budget_at_any_thread_count()
+ {
     let claim = claiming("integer");
     assert!(claim.contains(&"de".to_owned()), "{claim:?}");
     for id in claim {
-        let dir = tempfile::tempdir().unwrap();
-        let s = run(
-            &format!(
-                "repetitions = 2\n[budget]\nevaluations = 1500\n[[problems]]\nid = \
-                 \"integers\"\n[[optimizers]]\nid = \"{id}\"\n"
-            ),
-            dir.path(),
-        );
-        for r in &s.records {
+        for r in &at_one_and_two_threads("integers", &format!("id = \"{id}\""), 2, 1500) {
             // The runner fails a run whose ask breaks the claim.
             assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
             assert_eq!(r.best_x, [2.0, 2.0, 2.0], "{id}");
@@ -519,19 +551,12 @@ fn every_optimizer_claiming_integers_asks_integers_and_finds_the_lattice_optimum
 }
 
 #[test]
-fn every_optimizer_claiming_categories_asks_codes_and_finds_the_best_category() {
+fn every_optimizer_claiming_categories_asks_codes_and_finds_the_best_category_within_the_budget_at_any_thread_count()
+ {
     let claim = claiming("categorical");
     assert!(claim.contains(&"ga".to_owned()), "{claim:?}");
     for id in claim {
-        let dir = tempfile::tempdir().unwrap();
-        let s = run(
-            &format!(
-                "repetitions = 2\n[budget]\nevaluations = 1500\n[[problems]]\nid = \
-                 \"categories\"\n[[optimizers]]\nid = \"{id}\"\n"
-            ),
-            dir.path(),
-        );
-        for r in &s.records {
+        for r in &at_one_and_two_threads("categories", &format!("id = \"{id}\""), 2, 1500) {
             // The runner fails a run whose ask is not a category's code.
             assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
             assert_eq!(r.best_x, [2.0, 2.0, 2.0], "{id}");
@@ -541,7 +566,7 @@ fn every_optimizer_claiming_categories_asks_codes_and_finds_the_best_category() 
 }
 
 #[test]
-fn every_optimizer_claiming_constraints_reads_them() {
+fn every_optimizer_claiming_constraints_reads_them_within_the_budget_at_any_thread_count() {
     // On `disk` the unconstrained minimum (the origin) is infeasible; an optimiser that
     // never read the constraints would crowd there. One that reads them reaches the
     // feasible minimum 0.5 far closer than random search does: five times at least. Median
@@ -554,20 +579,13 @@ fn every_optimizer_claiming_constraints_reads_them() {
     // that sample's grid, behind random search with or without constraints (sphere 2-D:
     // 0.05 against random's 0.006).
     let median_gap = |id: &str| {
-        let dir = tempfile::tempdir().unwrap();
-        let s = run(
-            &format!(
-                "repetitions = 3\n[budget]\nevaluations = 3000\n[[problems]]\nid = \
-                 \"disk\"\n[[optimizers]]\nid = \"{id}\"\n{}",
-                if id == "ga" {
-                    "crossover = \"blend\"\n"
-                } else {
-                    ""
-                }
-            ),
-            dir.path(),
-        );
-        let mut gaps: Vec<f64> = s.records.iter().map(|r| r.best_f.unwrap() - 0.5).collect();
+        let blend = if id == "ga" {
+            "\ncrossover = \"blend\""
+        } else {
+            ""
+        };
+        let records = at_one_and_two_threads("disk", &format!("id = \"{id}\"{blend}"), 3, 3000);
+        let mut gaps: Vec<f64> = records.iter().map(|r| r.best_f.unwrap() - 0.5).collect();
         gaps.sort_by(f64::total_cmp);
         gaps[1]
     };
@@ -629,33 +647,15 @@ fn every_optimizer_claiming_two_objectives_reaches_the_zdt1_front_within_the_bud
  {
     // 5-D ZDT1, 4000 evaluations: random search leaves a gap of about 0.3 (it rarely
     // gets g near 1); an optimiser that reads both objectives comes within 0.01 of 2/3.
-    let records = |id: &str, threads: usize| {
-        let dir = tempfile::tempdir().unwrap();
-        let s = run_on(
-            &format!(
-                "repetitions = 3\n[budget]\nevaluations = 4000\n[[problems]]\nid = \
-                 \"zdt1\"\n[[optimizers]]\nid = \"{id}\"\n"
-            ),
-            dir.path(),
-            threads,
-        );
-        s.records
-    };
+    // The same records at 1 and 2 threads: the same archive, the same gap.
     let gaps = |id: &str| -> Vec<f64> {
-        let one = records(id, 1);
-        let two = records(id, 2);
-        for (a, b) in one.iter().zip(&two) {
-            assert_eq!(a.status, Status::Ok, "{id}: {:?}", a.message);
-            assert_eq!(
-                a.evaluations, 4000,
-                "{id}: the budget binds, never exceeded"
-            );
-            let (fa, fb) = (a.form.as_ref().unwrap(), b.form.as_ref().unwrap());
-            assert_eq!(fa.score, Score::HypervolumeGap);
-            // Bit for bit at 1 and 2 threads: the same archive, the same gap.
-            assert_eq!((a.best_f, &fa.front), (b.best_f, &fb.front), "{id}");
+        let records = at_one_and_two_threads("zdt1", &format!("id = \"{id}\""), 3, 4000);
+        for r in &records {
+            assert_eq!(r.status, Status::Ok, "{id}: {:?}", r.message);
+            assert_eq!(r.evaluations, 4000, "{id}: the budget binds");
+            assert_eq!(r.form.as_ref().unwrap().score, Score::HypervolumeGap);
         }
-        one.iter().map(|r| r.best_f.unwrap()).collect()
+        records.iter().map(|r| r.best_f.unwrap()).collect()
     };
     let random = gaps("random");
     assert!(random.iter().all(|&g| g > 0.1), "{random:?}");
