@@ -1,9 +1,11 @@
 //! A small bbob experiment from a `[[suites]]` table, its COCO export, and cocopp reading
 //! it: the number of runs and instances of every data set, and cocopp's aRT at a few
-//! targets equal to optbench's ERT; and the same for small bbob-mixint, bbob-noisy,
-//! bbob-constrained and bbob-biobj experiments, each exported to its own folders and read
-//! by cocopp as that suite's test bed (bbob-constrained: cocopp's runtime adds the
-//! constraint evaluations; bbob-biobj: the biobj logger's format, the hypervolume gap).
+//! targets equal to optbench's ERT; and the same for small experiments on each of COCO's
+//! eight other suites (bbob-boxed, bbob-largescale, bbob-mixint, bbob-noisy,
+//! bbob-constrained, bbob-biobj, bbob-biobj-ext, bbob-biobj-mixint), each exported to its
+//! own folders and read by cocopp as that suite's test bed (bbob-constrained: cocopp's
+//! runtime adds the constraint evaluations; the biobj suites: the biobj logger's format,
+//! the hypervolume gap).
 //!
 //! cocopp runs from a Python venv: `$OPTBENCH_COCOPP_PYTHON`, else
 //! `.venv/cocopp/bin/python` under the workspace root, made with
@@ -69,16 +71,21 @@ for alg in sorted(a for a in os.listdir(sys.argv[1]) if not a.startswith(".")):
                       "maxevals": [int(e) for e in ds.maxevals], "ert": ert}))
 "#;
 
+/// The final target Δf of every export (its `.info` files' `Precision`).
+const PRECISION: f64 = 1e-8;
+
+/// The evaluations `run` took to come within `delta` of its target: the known optimum
+/// (one objective) or 0 (the hypervolume gap of two).
+fn hitting_time(run: &RunRecord, delta: f64) -> Option<u64> {
+    let fopt = run.optimum.unwrap_or(0.0);
+    stats::hitting_time(run.trace.iter().map(|t| (t.eval, t.best - fopt)), delta)
+}
+
 /// optbench's ERT over the runs of one optimiser, function and dimension.
 fn ert(runs: &[&RunRecord], delta: f64) -> Option<f64> {
     let outcomes: Vec<(Option<u64>, u64)> = runs
         .iter()
-        .map(|r| {
-            // One objective: the known optimum; two: the hypervolume gap's target, 0.
-            let fopt = r.optimum.unwrap_or(0.0);
-            let trace = r.trace.iter().map(|t| (t.eval, t.best - fopt));
-            (stats::hitting_time(trace, delta), r.evaluations)
-        })
+        .map(|r| (hitting_time(r, delta), r.evaluations))
         .collect();
     let e = stats::ert(&outcomes).ert;
     e.is_finite().then_some(e)
@@ -159,8 +166,8 @@ fn cocopp_reads_the_mixint_export_and_agrees_on_ert() {
     cocopp_agrees(dir.path(), &records, "bbob-mixint", &[5, 10], 1);
 }
 
-/// [`EXPERIMENT`] on another suite: `functions` of `suite`, optimisers as given.
-fn suite_experiment(suite: &str, functions: &str, optimizers: &str) -> String {
+/// [`EXPERIMENT`] on another suite: `functions` of `suite` in `dims`, optimisers as given.
+fn suite_experiment(suite: &str, functions: &str, dims: &[u64], optimizers: &str) -> String {
     let start = EXPERIMENT.find("[[optimizers]]").unwrap();
     EXPERIMENT[..start]
         .replace(
@@ -169,15 +176,27 @@ fn suite_experiment(suite: &str, functions: &str, optimizers: &str) -> String {
         )
         .replace("id = \"bbob\"", &format!("id = \"{suite}\""))
         .replace("functions = [1, 2, 8]", &format!("functions = {functions}"))
+        .replace("dimensions = \"2-3\"", &format!("dimensions = {dims:?}"))
         + optimizers
 }
 
-/// Runs the small experiment of `suite` and checks its report and cocopp's reading of its
-/// export; returns the report's markdown.
+/// Runs the small experiment of `suite` (`functions` in 2 and 3-D) and checks its report
+/// and cocopp's reading of its export; returns the report's markdown.
 fn suite_case(suite: &str, functions: &str, optimizers: &str, runtime_factor: u64) -> String {
+    suite_case_in(suite, functions, &[2, 3], optimizers, runtime_factor)
+}
+
+/// [`suite_case`] in the dimensions `dims` (a suite whose dimensions are not 2 and 3).
+fn suite_case_in(
+    suite: &str,
+    functions: &str,
+    dims: &[u64],
+    optimizers: &str,
+    runtime_factor: u64,
+) -> String {
     let registry = Registry::default();
     let dir = tempfile::tempdir().unwrap();
-    let text = suite_experiment(suite, functions, optimizers);
+    let text = suite_experiment(suite, functions, dims, optimizers);
     let exp = Experiment::parse(&text, Path::new("small.toml"), &registry)
         .unwrap()
         .with_out(dir.path().join("out"));
@@ -189,11 +208,11 @@ fn suite_case(suite: &str, functions: &str, optimizers: &str, runtime_factor: u6
         )),
         "{report}"
     );
-    for d in [2, 3] {
+    for d in dims {
         let chart = format!("charts/coco_ecdf_{suite}_d{d:02}.svg");
         assert!(out.files.iter().any(|f| f.ends_with(&chart)), "{chart}");
     }
-    cocopp_agrees(dir.path(), &records, suite, &[2, 3], runtime_factor);
+    cocopp_agrees(dir.path(), &records, suite, dims, runtime_factor);
     report
 }
 
@@ -228,6 +247,60 @@ fn cocopp_reads_the_biobj_export_and_agrees_on_ert() {
         "bbob-biobj",
         "[1, 20, 55]",
         "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n",
+        1,
+    );
+    assert!(
+        report.contains("58 hypervolume indicator gap targets"),
+        "{report}"
+    );
+}
+
+#[test]
+fn cocopp_reads_the_boxed_export_and_agrees_on_ert() {
+    let report = suite_case(
+        "bbob-boxed",
+        "[1, 8, 21]",
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"ga\"\n",
+        1,
+    );
+    assert!(report.contains("51 targets"), "{report}");
+}
+
+/// bbob-largescale starts at 20-D: 20 and 40-D, 3,000 and 6,000 evaluations a run.
+#[test]
+fn cocopp_reads_the_largescale_export_and_agrees_on_ert() {
+    let report = suite_case_in(
+        "bbob-largescale",
+        "[1, 21, 22]",
+        &[20, 40],
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"cmaes\"\n",
+        1,
+    );
+    assert!(report.contains("51 targets"), "{report}");
+}
+
+#[test]
+fn cocopp_reads_the_biobj_ext_export_and_agrees_on_ert() {
+    let report = suite_case(
+        "bbob-biobj-ext",
+        "[1, 56, 92]",
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"random@paper\"\n",
+        1,
+    );
+    assert!(
+        report.contains("58 hypervolume indicator gap targets"),
+        "{report}"
+    );
+}
+
+/// bbob-biobj-mixint starts at 5-D, as bbob-mixint: 5 and 10-D.
+#[test]
+fn cocopp_reads_the_biobj_mixint_export_and_agrees_on_ert() {
+    let report = suite_case_in(
+        "bbob-biobj-mixint",
+        "[1, 56, 92]",
+        &[5, 10],
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"nsga2\"\n",
         1,
     );
     assert!(
@@ -353,9 +426,11 @@ fn cocopp_agrees(
         assert!(dims.contains(&d), "{s}");
         assert_eq!(s["runs"].as_u64().unwrap(), 3, "{s}");
         assert_eq!(s["instances"], serde_json::json!([1, 2, 3]), "{s}");
+        // cocopp's maxevals of a run that reached its final target (the `.info`'s
+        // `Precision`, 1e-8) are the evaluations it took (`DataSet._detMaxEvals`).
         let maxevals: Vec<u64> = runs
             .iter()
-            .map(|r| runtime_factor * r.evaluations)
+            .map(|r| runtime_factor * hitting_time(r, PRECISION).unwrap_or(r.evaluations))
             .collect();
         assert_eq!(s["maxevals"], serde_json::json!(maxevals), "{s}");
         for (k, &delta) in DELTAS.iter().enumerate() {
