@@ -22,12 +22,25 @@
 //!   noise-free fitness - Fopt"); the "measured" columns hold them too (a record does not
 //!   keep the noisy values).
 //! - bbob-constrained: the second column holds the constraint evaluations (as many as
-//!   the evaluations: each point's constraints are evaluated with it), which cocopp adds
-//!   to the runtime, as for cocoex's files. The value is the best *feasible* value
-//!   minus fopt. cocoex's logger logs the best of `f - fopt + sum of g_i+` over every
-//!   point, feasible or not, so an infeasible point of small penalised value counts there
-//!   and not here: the runtimes here are those of feasible points, never shorter than
-//!   cocoex's (a record does not keep the violation of each evaluation).
+//!   the evaluations: each point's constraints are evaluated with it, as cocoex counts
+//!   them when `problem.constraint(x)` is called before `problem(x)`), which cocopp adds
+//!   to the runtime, as for cocoex's files. The value is the best *feasible* value minus
+//!   fopt, which is not what cocoex logs. COCO's bbob logger (`logger_bbob_evaluate` in
+//!   `logger_bbob.c`, `weight_constraints = 1`) logs, at every evaluation, the best so far
+//!   of `max(f, fopt) - fopt + sum_i max(g_i, 0)` over every evaluated point, feasible or
+//!   not, and always a row at evaluation 1. A record cannot give that sequence: its trace
+//!   holds the improvements of the best feasible value, `form.first_feasible` the first
+//!   feasible evaluation and `form.least_violation` the least violation alone, at a point
+//!   whose value is not kept. Writing COCO's value needs a second trace in the record,
+//!   the improvements `(evaluation, max(f, fopt) + sum_i max(g_i, 0))` over every
+//!   evaluation (the runner sees each point's f and g in `src/runner/form.rs`, the record
+//!   holds fopt as `optimum`), in a new `FORM_SCHEMA`. Until then the runtimes here are
+//!   never shorter than cocoex's: a penalised value <= Δf needs a violation <= Δf, so a
+//!   target cocoex counts earlier is one reached by a point within Δf of feasible.
+//!   Measured on the same points (`experiments/side_by_side/constrained_logging.py`:
+//!   uniform random points, 1000 x d, bbob-constrained instance 1, all 54 functions in 2
+//!   and 5-D, cocoex 2.8.2's logger): 40 of the 4,428 (problem, target) pairs of cocopp's
+//!   41 targets differ, in 14 of the 108 problems, all reached earlier in cocoex's files.
 //!
 //! The rows are those cocoex writes for the same sequence of values: `.dat` at evaluation
 //! 1 and at every improvement that reaches a new target of 20 per decade down to 1e-8, or
