@@ -50,6 +50,14 @@ pub enum Error {
         /// The key and what is allowed.
         message: String,
     },
+    /// A `[[suites]]` table of an experiment file that is invalid ([`crate::suite`]).
+    #[error("{file}: {error}", file = .file.display())]
+    Suite {
+        /// The experiment file.
+        file: PathBuf,
+        /// The suite, the key and what is allowed.
+        error: crate::suite::SuiteError,
+    },
     /// A number that must be finite but is NaN or infinite.
     #[error("{key} = {value}: a finite number is required (NaN and infinities are not allowed)")]
     NonFinite {

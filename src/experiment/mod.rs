@@ -642,6 +642,10 @@ impl Experiment {
         let base = origin.parent().unwrap_or(Path::new(""));
         let mut exp = Self::validate_in(file, stem, registry, &files).map_err(|e| match e {
             Error::Experiment { message, .. } => fail(message),
+            Error::Suite { error, .. } => Error::Suite {
+                file: origin.to_path_buf(),
+                error,
+            },
             other => fail(other.to_string()),
         })?;
         if let Some(out) = &exp.file.out {
@@ -752,7 +756,12 @@ impl Experiment {
         let (mut problems, inputs): (Vec<_>, Vec<_>) = built.into_iter().unzip();
         let inputs: Vec<InputFile> = inputs.into_iter().flatten().collect();
         refuse_same_problem(&problems)?;
-        suite::build_into(&mut problems, &file.suites, file.repetitions, registry).map_err(fail)?;
+        suite::build_into(&mut problems, &file.suites, file.repetitions, registry).map_err(
+            |error| Error::Suite {
+                file: PathBuf::from("<experiment>"),
+                error,
+            },
+        )?;
         let per_dim = file.budget.evaluations_per_dim;
         let evaluations = match (file.budget.evaluations, per_dim) {
             (Some(e), _) => e,

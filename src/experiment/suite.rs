@@ -60,6 +60,185 @@ use crate::registry::{BuiltProblem, Registry, Spec, toml_table_to_json};
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 
+/// What is wrong with a `[[suites]]` table: each error names the key and what is allowed.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SuiteError {
+    /// `id` is not one of [`SUITES`].
+    #[error("id = {id:?}: unknown suite; allowed: {allowed}")]
+    UnknownSuite {
+        /// The suite asked for.
+        id: String,
+        /// [`SUITES`], comma-separated.
+        allowed: String,
+    },
+    /// A `year` COCO defines no instances for in the suite.
+    #[error("year = {year}: COCO defines {}instances {allowed}", suite.as_ref().map_or(String::new(), |s| format!("{s} ")))]
+    UnknownYear {
+        /// The suite, or `None` for bbob's years ([`bbob_year`]).
+        suite: Option<String>,
+        /// The year asked for.
+        year: u32,
+        /// The years COCO defines, and their instances.
+        allowed: &'static str,
+    },
+    /// An item of a string of ranges that is neither an integer nor a range `a-b`.
+    #[error("`{item}` in \"{text}\" is not an integer (0 to {max}) or a range such as 1-5", max = u64::MAX)]
+    NotAnInteger {
+        /// The item.
+        item: String,
+        /// The whole string.
+        text: String,
+    },
+    /// A range `a-b` with `a > b`.
+    #[error("range `{item}` in \"{text}\" is descending")]
+    DescendingRange {
+        /// The range.
+        item: String,
+        /// The whole string.
+        text: String,
+    },
+    /// More than [`MAX_LISTED`] integers in one key.
+    #[error("{written} stands for {count} integers; at most {max} are allowed")]
+    TooManyIntegers {
+        /// The value as written (the string, or how many integers the array lists).
+        written: String,
+        /// How many integers it stands for.
+        count: u64,
+        /// [`MAX_LISTED`].
+        max: u64,
+    },
+    /// More than [`MAX_SUITE_PROBLEMS`] problems in one suite.
+    #[error(
+        "functions x dimensions x instances = {count} problems; at most {max} are allowed in \
+         one suite"
+    )]
+    TooManyProblems {
+        /// functions × dimensions × instances.
+        count: u64,
+        /// [`MAX_SUITE_PROBLEMS`].
+        max: u64,
+    },
+    /// A value listed twice in `key`.
+    #[error("{key}: {value} is listed twice")]
+    ListedTwice {
+        /// `functions` or `dimensions`.
+        key: &'static str,
+        /// The value.
+        value: u64,
+    },
+    /// A key that lists no value.
+    #[error("{key}: at least one value is needed")]
+    NoValue {
+        /// `functions` or `dimensions`.
+        key: &'static str,
+    },
+    /// A function number outside the suite's.
+    #[error("functions: {function} is not a {suite} function; allowed {first}-{last}")]
+    UnknownFunction {
+        /// The suite.
+        suite: String,
+        /// The function number.
+        function: u64,
+        /// The suite's first function number.
+        first: u64,
+        /// The suite's last function number.
+        last: u64,
+    },
+    /// A dimension below 2.
+    #[error("dimensions: {dimension} is below 2; allowed: >= 2")]
+    DimensionBelowTwo {
+        /// The dimension.
+        dimension: u64,
+    },
+    /// Instance 0 (COCO numbers instances from 1).
+    #[error("instances: {instance} is not an instance; allowed: >= 1")]
+    NotAnInstance {
+        /// The instance number.
+        instance: u64,
+    },
+    /// No instance at all.
+    #[error("instances: at least one instance is needed")]
+    NoInstance,
+    /// Instances listed unequally often.
+    #[error("instances: list every instance equally often (each listing is one run)")]
+    UnevenInstances,
+    /// Every instance listed `listed` times, but `repetitions` is another number.
+    #[error(
+        "every instance is listed {listed} times, which means {listed} runs of each: set \
+         repetitions = {listed} (it is {repetitions}), or list each instance once"
+    )]
+    RepetitionsMismatch {
+        /// How often every instance is listed.
+        listed: u32,
+        /// The experiment's `repetitions`.
+        repetitions: u32,
+    },
+    /// Both `year` and `instances`.
+    #[error("give `year` or `instances`, not both")]
+    YearAndInstances,
+    /// Neither `year` nor `instances`.
+    #[error(
+        "give `year` (a COCO year, e.g. 2023 for instances 1-5,101-110) or `instances` \
+         (e.g. \"1-15\")"
+    )]
+    NoYearOrInstances,
+    /// A function, dimension or instance too large for a TOML integer.
+    #[error("{key} = {value}: too large")]
+    TooLarge {
+        /// `function`, `dim` or `instance`.
+        key: &'static str,
+        /// The value.
+        value: u64,
+    },
+    /// An error in the value of one key (`functions`, `dimensions`, `instances`).
+    #[error("{key}: {error}")]
+    InKey {
+        /// The key.
+        key: &'static str,
+        /// What is wrong with its value.
+        error: Box<SuiteError>,
+    },
+    /// An error in the `index`th `[[suites]]` table.
+    #[error("suites[{index}]: {error}")]
+    InSuite {
+        /// The table's index.
+        index: usize,
+        /// What is wrong with it.
+        error: Box<SuiteError>,
+    },
+    /// A problem of the `index`th suite that the registry cannot build.
+    #[error("suites[{index}]: {error}")]
+    Problem {
+        /// The suite's index.
+        index: usize,
+        /// The registry's error.
+        error: Box<crate::Error>,
+    },
+    /// A problem of the `index`th suite that is listed already.
+    #[error(
+        "suites[{index}]: `{label}` is listed twice (as `{first}` in problems or another suite)"
+    )]
+    ProblemListedTwice {
+        /// The suite's index.
+        index: usize,
+        /// The problem's label in the suite.
+        label: String,
+        /// Its label where it was listed first.
+        first: String,
+    },
+}
+
+impl SuiteError {
+    /// This error, in the value of `key`.
+    fn in_key(key: &'static str) -> impl Fn(SuiteError) -> SuiteError {
+        move |error| SuiteError::InKey {
+            key,
+            error: Box::new(error),
+        }
+    }
+}
+
 /// The suites an experiment file can name: COCO's suites of the bbob functions, each a
 /// problem family of the same name, and each one the report's COCO section serves (the
 /// one list, the report's).
@@ -110,13 +289,18 @@ fn function_range(suite: &str) -> std::ops::RangeInclusive<u64> {
 /// use optbench::suite::year_instances;
 /// assert_eq!(year_instances("bbob-boxed", 2023).unwrap().len(), 15);
 /// assert_eq!(year_instances("bbob-mixint", 2019).unwrap(), (1..=15).collect::<Vec<_>>());
-/// assert!(year_instances("bbob-boxed", 2022).unwrap_err().contains("2023"));
+/// assert!(year_instances("bbob-boxed", 2022).unwrap_err().to_string().contains("2023"));
 /// ```
 ///
 /// # Errors
 /// A year the suite defines no set for, naming the allowed ones.
-pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
+pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, SuiteError> {
     let fifteen = || (1..=15).collect::<Vec<u64>>();
+    let unknown = |allowed| SuiteError::UnknownYear {
+        suite: Some(suite.to_owned()),
+        year,
+        allowed,
+    };
     match (suite, year) {
         ("bbob-boxed", 2023) => Ok((1..=5).chain(101..=110).collect()),
         ("bbob-boxed", 0) | ("bbob-largescale", 0) | ("bbob-mixint" | "bbob-biobj-mixint", _) => {
@@ -126,15 +310,9 @@ pub fn year_instances(suite: &str, year: u32) -> Result<Vec<u64>, String> {
         ("bbob-biobj" | "bbob-biobj-ext", _) => Ok(fifteen()),
         ("bbob-largescale" | "bbob-constrained", y) if y == 0 || y >= 2009 => Ok(fifteen()),
         ("bbob-noisy", y) if y <= 2009 => Ok(fifteen()),
-        ("bbob-noisy", _) => Err(format!(
-            "year = {year}: COCO defines bbob-noisy instances up to 2009 (1-15)"
-        )),
-        ("bbob-boxed", _) => Err(format!(
-            "year = {year}: COCO defines bbob-boxed instances for 2023 (1-5,101-110) and 0 (1-15)"
-        )),
-        ("bbob-largescale" | "bbob-constrained", _) => Err(format!(
-            "year = {year}: COCO defines {suite} instances for 0 and 2009 on (1-15)"
-        )),
+        ("bbob-noisy", _) => Err(unknown("up to 2009 (1-15)")),
+        ("bbob-boxed", _) => Err(unknown("for 2023 (1-5,101-110) and 0 (1-15)")),
+        ("bbob-largescale" | "bbob-constrained", _) => Err(unknown("for 0 and 2009 on (1-15)")),
         _ => bbob_year(year),
     }
 }
@@ -178,8 +356,8 @@ pub struct SuiteFile {
 ///
 /// ```
 /// use optbench::suite::Numbers;
-/// assert_eq!(Numbers::Text("1-3,7".into()).values(), Ok(vec![1, 2, 3, 7]));
-/// assert_eq!(Numbers::List(vec![1, 24]).values(), Ok(vec![1, 24]));
+/// assert_eq!(Numbers::Text("1-3,7".into()).values().unwrap(), [1, 2, 3, 7]);
+/// assert_eq!(Numbers::List(vec![1, 24]).values().unwrap(), [1, 24]);
 /// assert!(Numbers::Text("5-1".into()).values().is_err());
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -199,7 +377,7 @@ impl Numbers {
     /// # Errors
     /// A malformed item, a descending range, or more than [`MAX_LISTED`] integers in all
     /// (counted before a range is expanded), as a message naming the item.
-    pub fn values(&self) -> Result<Vec<u64>, String> {
+    pub fn values(&self) -> Result<Vec<u64>, SuiteError> {
         let count = self.count()?;
         match self {
             Numbers::One(n) => Ok(vec![*n]),
@@ -220,14 +398,14 @@ impl Numbers {
     ///
     /// ```
     /// use optbench::suite::Numbers;
-    /// assert_eq!(Numbers::Text("1-5,101-110".into()).count(), Ok(15));
-    /// let e = Numbers::Text("1-18446744073709551615".into()).count().unwrap_err();
+    /// assert_eq!(Numbers::Text("1-5,101-110".into()).count().unwrap(), 15);
+    /// let e = Numbers::Text("1-18446744073709551615".into()).count().unwrap_err().to_string();
     /// assert!(e.contains("at most 1000000"), "{e}");
     /// ```
     ///
     /// # Errors
     /// A malformed item, a descending range, or more than [`MAX_LISTED`] integers.
-    pub fn count(&self) -> Result<u64, String> {
+    pub fn count(&self) -> Result<u64, SuiteError> {
         let (n, what) = match self {
             Numbers::One(_) => (1, String::new()),
             Numbers::List(v) => (v.len() as u64, format!("{} listed integers", v.len())),
@@ -241,30 +419,35 @@ impl Numbers {
             }
         };
         if n > MAX_LISTED {
-            return Err(format!(
-                "{what} stands for {n} integers; at most {MAX_LISTED} are allowed"
-            ));
+            return Err(SuiteError::TooManyIntegers {
+                written: what,
+                count: n,
+                max: MAX_LISTED,
+            });
         }
         Ok(n)
     }
 
     /// The items of `s` as inclusive ranges `(a, b)`, `a <= b` (an integer is `(a, a)`).
-    fn ranges(s: &str) -> Result<Vec<(u64, u64)>, String> {
+    fn ranges(s: &str) -> Result<Vec<(u64, u64)>, SuiteError> {
         let mut out = Vec::new();
         for item in s.split(',').map(str::trim) {
             let int = |t: &str| {
-                t.trim().parse::<u64>().map_err(|_| {
-                    format!(
-                        "`{item}` in \"{s}\" is not an integer (0 to {}) or a range such as 1-5",
-                        u64::MAX
-                    )
-                })
+                t.trim()
+                    .parse::<u64>()
+                    .map_err(|_| SuiteError::NotAnInteger {
+                        item: item.to_owned(),
+                        text: s.to_owned(),
+                    })
             };
             match item.split_once('-') {
                 Some((a, b)) => {
                     let (a, b) = (int(a)?, int(b)?);
                     if a > b {
-                        return Err(format!("range `{item}` in \"{s}\" is descending"));
+                        return Err(SuiteError::DescendingRange {
+                            item: item.to_owned(),
+                            text: s.to_owned(),
+                        });
                     }
                     out.push((a, b));
                 }
@@ -329,7 +512,7 @@ impl<'de> Deserialize<'de> for Numbers {
 ///
 /// # Errors
 /// A year COCO defines no set for, naming the allowed ones.
-pub fn bbob_year(year: u32) -> Result<Vec<u64>, String> {
+pub fn bbob_year(year: u32) -> Result<Vec<u64>, SuiteError> {
     let new = |first: u64| (1..=5).chain(first..first + 10).collect::<Vec<u64>>();
     Ok(match year {
         2009 => (0..3).flat_map(|_| 1..=5).collect(),
@@ -343,10 +526,11 @@ pub fn bbob_year(year: u32) -> Result<Vec<u64>, String> {
         2021 | 2022 => new(91),
         y if y >= 2023 => new(101),
         _ => {
-            return Err(format!(
-                "year = {year}: COCO defines instances for 2009, 2010, 2012, 2013, 2015-2022 \
-                 and 2023 on"
-            ));
+            return Err(SuiteError::UnknownYear {
+                suite: None,
+                year,
+                allowed: "for 2009, 2010, 2012, 2013, 2015-2022 and 2023 on",
+            });
         }
     })
 }
@@ -373,24 +557,23 @@ pub fn bbob_year(year: u32) -> Result<Vec<u64>, String> {
 /// # Errors
 /// An unknown suite, a value out of range, both or neither of `year` and `instances`,
 /// or repeated instances that `repetitions` does not match: a message naming the key.
-pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, String> {
+pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, SuiteError> {
     if !SUITES.contains(&suite.id.as_str()) {
-        return Err(format!(
-            "id = {:?}: unknown suite; allowed: {}",
-            suite.id,
-            SUITES.join(", ")
-        ));
+        return Err(SuiteError::UnknownSuite {
+            id: suite.id.clone(),
+            allowed: SUITES.join(", "),
+        });
     }
     let dimensions_default = default_dimensions(&suite.id);
     let year = |year: u32| year_instances(&suite.id, year);
     // Sizes first: the product of the three counts, before anything is expanded.
-    let count = |key: &str, n: &Option<Numbers>, default: usize| {
+    let count = |key: &'static str, n: &Option<Numbers>, default: usize| {
         n.as_ref()
             .map_or(Ok(default as u64), Numbers::count)
-            .map_err(|e| format!("{key}: {e}"))
+            .map_err(SuiteError::in_key(key))
     };
     let listed_instances = match (&suite.instances, suite.year) {
-        (Some(n), None) => n.count().map_err(|e| format!("instances: {e}"))?,
+        (Some(n), None) => n.count().map_err(SuiteError::in_key("instances"))?,
         (None, Some(y)) => year(y).map_or(0, |v| v.len() as u64),
         _ => 0, // both or neither: refused below
     };
@@ -404,45 +587,37 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
         )?)
         .saturating_mul(listed_instances);
     if problems > MAX_SUITE_PROBLEMS {
-        return Err(format!(
-            "functions x dimensions x instances = {problems} problems; at most \
-             {MAX_SUITE_PROBLEMS} are allowed in one suite"
-        ));
+        return Err(SuiteError::TooManyProblems {
+            count: problems,
+            max: MAX_SUITE_PROBLEMS,
+        });
     }
-    let read = |key: &str, n: &Option<Numbers>, default: &[u64]| {
+    let read = |key: &'static str, n: &Option<Numbers>, default: &[u64]| {
         n.as_ref()
             .map_or_else(|| Ok(default.to_vec()), Numbers::values)
-            .map_err(|e| format!("{key}: {e}"))
+            .map_err(SuiteError::in_key(key))
     };
     let functions = distinct("functions", read("functions", &suite.functions, &all)?)?;
     if let Some(f) = functions.iter().find(|f| !range.contains(f)) {
-        return Err(format!(
-            "functions: {f} is not a {} function; allowed {}-{}",
-            suite.id,
-            range.start(),
-            range.end()
-        ));
+        return Err(SuiteError::UnknownFunction {
+            suite: suite.id.clone(),
+            function: *f,
+            first: *range.start(),
+            last: *range.end(),
+        });
     }
     let dimensions = distinct(
         "dimensions",
         read("dimensions", &suite.dimensions, dimensions_default)?,
     )?;
     if let Some(d) = dimensions.iter().find(|&&d| d < 2) {
-        return Err(format!("dimensions: {d} is below 2; allowed: >= 2"));
+        return Err(SuiteError::DimensionBelowTwo { dimension: *d });
     }
     let listed = match (&suite.instances, suite.year) {
-        (Some(n), None) => n.values().map_err(|e| format!("instances: {e}"))?,
+        (Some(n), None) => n.values().map_err(SuiteError::in_key("instances"))?,
         (None, Some(y)) => year(y)?,
-        (Some(_), Some(_)) => {
-            return Err("give `year` or `instances`, not both".into());
-        }
-        (None, None) => {
-            return Err(
-                "give `year` (a COCO year, e.g. 2023 for instances 1-5,101-110) or \
-                 `instances` (e.g. \"1-15\")"
-                    .into(),
-            );
-        }
+        (Some(_), Some(_)) => return Err(SuiteError::YearAndInstances),
+        (None, None) => return Err(SuiteError::NoYearOrInstances),
     };
     let instances = instances_once(&listed, repetitions)?;
     let mut out = Vec::new();
@@ -452,7 +627,7 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
                 let mut params = toml::Table::new();
                 for (key, value) in [("function", function), ("dim", dim), ("instance", instance)] {
                     let value =
-                        i64::try_from(value).map_err(|_| format!("{key} = {value}: too large"))?;
+                        i64::try_from(value).map_err(|_| SuiteError::TooLarge { key, value })?;
                     params.insert(key.into(), toml::Value::Integer(value));
                 }
                 out.push(PluginFile {
@@ -467,28 +642,26 @@ pub fn expand(suite: &SuiteFile, repetitions: u32) -> Result<Vec<PluginFile>, St
 }
 
 /// `values` without duplicates (an error names the first one).
-fn distinct(key: &str, values: Vec<u64>) -> Result<Vec<u64>, String> {
+fn distinct(key: &'static str, values: Vec<u64>) -> Result<Vec<u64>, SuiteError> {
     let mut set = std::collections::HashSet::with_capacity(values.len());
     let mut seen = Vec::with_capacity(values.len());
     for v in values {
         if !set.insert(v) {
-            return Err(format!("{key}: {v} is listed twice"));
+            return Err(SuiteError::ListedTwice { key, value: v });
         }
         seen.push(v);
     }
     if seen.is_empty() {
-        return Err(format!("{key}: at least one value is needed"));
+        return Err(SuiteError::NoValue { key });
     }
     Ok(seen)
 }
 
 /// The distinct instances of a listing in first-seen order, checking that every instance
 /// is listed equally often (`m` times) and, when `m > 1`, that `repetitions == m`.
-fn instances_once(listed: &[u64], repetitions: u32) -> Result<Vec<u64>, String> {
-    if let Some(zero) = listed.iter().find(|&&i| i == 0) {
-        return Err(format!(
-            "instances: {zero} is not an instance; allowed: >= 1"
-        ));
+fn instances_once(listed: &[u64], repetitions: u32) -> Result<Vec<u64>, SuiteError> {
+    if let Some(&instance) = listed.iter().find(|&&i| i == 0) {
+        return Err(SuiteError::NotAnInstance { instance });
     }
     let mut counts: BTreeMap<u64, u32> = BTreeMap::new();
     let mut order = Vec::new();
@@ -501,18 +674,16 @@ fn instances_once(listed: &[u64], repetitions: u32) -> Result<Vec<u64>, String> 
     }
     let m = counts.values().copied().max().unwrap_or(0);
     if m == 0 {
-        return Err("instances: at least one instance is needed".into());
+        return Err(SuiteError::NoInstance);
     }
     if counts.values().any(|&c| c != m) {
-        return Err(
-            "instances: list every instance equally often (each listing is one run)".into(),
-        );
+        return Err(SuiteError::UnevenInstances);
     }
     if m > 1 && repetitions != m {
-        return Err(format!(
-            "every instance is listed {m} times, which means {m} runs of each: set \
-             repetitions = {m} (it is {repetitions}), or list each instance once"
-        ));
+        return Err(SuiteError::RepetitionsMismatch {
+            listed: m,
+            repetitions,
+        });
     }
     Ok(order)
 }
@@ -524,7 +695,7 @@ pub(crate) fn build_into(
     suites: &[SuiteFile],
     repetitions: u32,
     registry: &Registry,
-) -> Result<(), String> {
+) -> Result<(), SuiteError> {
     // Labels and (id, parameters) already present, so that a suite of many problems is
     // checked in linear time.
     let mut labels: HashMap<String, usize> = HashMap::new();
@@ -535,21 +706,26 @@ pub(crate) fn build_into(
             .or_insert(k);
     }
     for (i, suite) in suites.iter().enumerate() {
-        let tables = expand(suite, repetitions).map_err(|e| format!("suites[{i}]: {e}"))?;
+        let tables = expand(suite, repetitions).map_err(|e| SuiteError::InSuite {
+            index: i,
+            error: Box::new(e),
+        })?;
+        let problem = |e| SuiteError::Problem {
+            index: i,
+            error: Box::new(e),
+        };
         for table in tables {
-            let spec = Spec::new(&table.id, toml_table_to_json(&table.params))
-                .map_err(|e| format!("suites[{i}]: {e}"))?;
-            let built = registry
-                .problem(&spec)
-                .map_err(|e| format!("suites[{i}]: {e}"))?;
+            let spec = Spec::new(&table.id, toml_table_to_json(&table.params)).map_err(problem)?;
+            let built = registry.problem(&spec).map_err(problem)?;
             // The same problem under another label (`bbob?dim=2` is function 1, instance
             // 1) counts as listed twice too.
             let key = (built.problem.id().to_owned(), built.params.to_string());
             if let Some(&k) = labels.get(&built.label).or_else(|| same.get(&key)) {
-                return Err(format!(
-                    "suites[{i}]: `{}` is listed twice (as `{}` in problems or another suite)",
-                    built.label, problems[k].label
-                ));
+                return Err(SuiteError::ProblemListedTwice {
+                    index: i,
+                    label: built.label,
+                    first: problems[k].label.clone(),
+                });
             }
             labels.insert(built.label.clone(), problems.len());
             same.insert(key, problems.len());
@@ -572,7 +748,9 @@ mod tests {
             "0-18446744073709551615",
         ] {
             let started = std::time::Instant::now();
-            let e = expand(&suite(text(range), None), 1).unwrap_err();
+            let e = expand(&suite(text(range), None), 1)
+                .unwrap_err()
+                .to_string();
             assert!(e.starts_with("instances: "), "{e}");
             assert!(e.contains(range) && e.contains("at most 1000000"), "{e}");
             assert!(started.elapsed().as_secs() < 1);
@@ -581,15 +759,16 @@ mod tests {
         let many = (0..20).map(|k| format!("{}-{}", k * 100_000 + 1, (k + 1) * 100_000));
         let e = Numbers::Text(many.collect::<Vec<_>>().join(","))
             .count()
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("2000000 integers"), "{e}");
         let mut s = suite(None, Some(2023));
         s.functions = text("1-99999999999");
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(e.starts_with("functions: ") && e.contains("at most"), "{e}");
         let mut s = suite(None, Some(2023));
         s.dimensions = text("2-18446744073709551615");
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(
             e.starts_with("dimensions: ") && e.contains("at most"),
             "{e}"
@@ -597,7 +776,8 @@ mod tests {
         // An integer beyond u64 names the item and the range of integers.
         let e = Numbers::Text("1-18446744073709551616".into())
             .values()
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("`1-18446744073709551616`") && e.contains("0 to"),
             "{e}"
@@ -610,7 +790,7 @@ mod tests {
         let mut s = suite(None, Some(2023));
         s.functions = None;
         s.dimensions = Some(Numbers::Text("2-1001".into()));
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(
             e.contains("360000 problems") && e.contains("at most 100000"),
             "{e}"
@@ -670,7 +850,13 @@ mod tests {
         assert_eq!(bbob_year(2023).unwrap(), text("1-5,101-110"));
         assert_eq!(bbob_year(2026).unwrap(), text("1-5,101-110"));
         for bad in [0, 2008, 2011, 2014] {
-            assert!(bbob_year(bad).unwrap_err().contains("2009, 2010"), "{bad}");
+            assert!(
+                bbob_year(bad)
+                    .unwrap_err()
+                    .to_string()
+                    .contains("2009, 2010"),
+                "{bad}"
+            );
         }
     }
 
@@ -738,9 +924,11 @@ mod tests {
         let t = expand(&of("bbob-boxed", 2023), 1).unwrap();
         let boxed: Vec<i64> = (1..=5).chain(101..=110).collect();
         assert_eq!(dims_instances(&t), (vec![2, 3, 5, 10, 20, 40], boxed));
-        let e = expand(&of("bbob-boxed", 2019), 1).unwrap_err();
+        let e = expand(&of("bbob-boxed", 2019), 1).unwrap_err().to_string();
         assert!(e.contains("2023") && e.contains("bbob-boxed"), "{e}");
-        let e = expand(&of("bbob-largescale", 2008), 1).unwrap_err();
+        let e = expand(&of("bbob-largescale", 2008), 1)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("2009 on"), "{e}");
         // bbob-constrained: 54 functions (`suite_cons_bbob.c`), year 2022's 1-15.
         let t = expand(&of("bbob-constrained", 2022), 1).unwrap();
@@ -752,9 +940,11 @@ mod tests {
         all.functions = None;
         assert_eq!(expand(&all, 1).unwrap().len(), 54 * 6 * 15);
         all.functions = Some(Numbers::One(55));
-        let e = expand(&all, 1).unwrap_err();
+        let e = expand(&all, 1).unwrap_err().to_string();
         assert!(e.contains("allowed 1-54"), "{e}");
-        let e = expand(&of("bbob-constrained", 2008), 1).unwrap_err();
+        let e = expand(&of("bbob-constrained", 2008), 1)
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains("bbob-constrained") && e.contains("2009 on"),
             "{e}"
@@ -779,10 +969,15 @@ mod tests {
         assert_eq!((g(&t[449], "function"), g(&t[449], "instance")), (130, 15));
         assert!(t.iter().all(|t| t.id == "bbob-noisy"));
         s.year = Some(2010);
-        assert!(expand(&s, 1).unwrap_err().contains("up to 2009"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .contains("up to 2009")
+        );
         s.year = Some(2009);
         s.functions = Some(Numbers::One(24));
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(
             e.contains("functions: 24") && e.contains("allowed 101-130"),
             "{e}"
@@ -793,38 +988,95 @@ mod tests {
     fn the_2009_set_is_three_runs_per_instance() {
         let s = suite(None, Some(2009));
         assert_eq!(expand(&s, 3).unwrap().len(), 2 * 2 * 5);
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(e.contains("repetitions = 3"), "{e}");
         let uneven = suite(Some(Numbers::Text("1,1,2".into())), None);
-        assert!(expand(&uneven, 2).unwrap_err().contains("equally often"));
+        assert!(
+            expand(&uneven, 2)
+                .unwrap_err()
+                .to_string()
+                .contains("equally often")
+        );
     }
 
     #[test]
     fn bad_values_name_their_key() {
         let mut s = suite(None, Some(2023));
         s.functions = Some(Numbers::List(vec![25]));
-        assert!(expand(&s, 1).unwrap_err().starts_with("functions: 25"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .starts_with("functions: 25")
+        );
         s.functions = Some(Numbers::Text("1,x".into()));
-        assert!(expand(&s, 1).unwrap_err().contains("`x`"));
+        assert!(expand(&s, 1).unwrap_err().to_string().contains("`x`"));
         s.functions = None;
         s.dimensions = Some(Numbers::One(1));
-        assert!(expand(&s, 1).unwrap_err().starts_with("dimensions: 1"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .starts_with("dimensions: 1")
+        );
         s.dimensions = Some(Numbers::Text("2,2".into()));
-        assert!(expand(&s, 1).unwrap_err().contains("listed twice"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .contains("listed twice")
+        );
         s.dimensions = None;
         s.instances = Some(Numbers::One(1));
-        assert!(expand(&s, 1).unwrap_err().contains("not both"));
+        assert!(expand(&s, 1).unwrap_err().to_string().contains("not both"));
         s.year = None;
         s.instances = Some(Numbers::One(0));
-        assert!(expand(&s, 1).unwrap_err().contains("allowed: >= 1"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .contains("allowed: >= 1")
+        );
         s.instances = None;
-        assert!(expand(&s, 1).unwrap_err().contains("give `year`"));
+        assert!(
+            expand(&s, 1)
+                .unwrap_err()
+                .to_string()
+                .contains("give `year`")
+        );
         s.id = "bbob-triobj".into();
-        let e = expand(&s, 1).unwrap_err();
+        let e = expand(&s, 1).unwrap_err().to_string();
         assert!(
             e.contains("\"bbob-triobj\"") && e.contains(&format!("allowed: {}", SUITES.join(", "))),
             "{e}"
         );
+    }
+
+    /// The errors are values a caller can match: COCO has no set for 2011, and `x` is no
+    /// integer.
+    #[test]
+    fn errors_carry_the_key_and_the_allowed_values() {
+        let mut s = suite(None, Some(2011));
+        match expand(&s, 1).unwrap_err() {
+            SuiteError::UnknownYear {
+                suite: None,
+                year: 2011,
+                allowed,
+            } => assert!(allowed.contains("2010, 2012"), "{allowed}"),
+            e => panic!("{e:?}"),
+        }
+        s.year = Some(2023);
+        s.functions = Some(Numbers::Text("1,x".into()));
+        match expand(&s, 1).unwrap_err() {
+            SuiteError::InKey { key, error } => {
+                assert_eq!(key, "functions");
+                assert!(
+                    matches!(*error, SuiteError::NotAnInteger { ref item, ref text } if item == "x" && text == "1,x"),
+                    "{error:?}"
+                );
+            }
+            e => panic!("{e:?}"),
+        }
     }
 
     #[test]

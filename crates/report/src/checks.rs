@@ -34,7 +34,24 @@ pub(crate) struct DownstreamResult {
     /// The check's id.
     pub(crate) check: String,
     /// The verdict, or why the check could not run (or is not stored).
-    pub(crate) outcome: Result<Verdict, String>,
+    pub(crate) outcome: Result<Verdict, NoVerdict>,
+}
+
+/// Why a downstream check of a best point has no verdict.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub(crate) enum NoVerdict {
+    /// The validation file holds no such check.
+    #[error("not checked (no check `{check}` in `{file}`)", file = FILE)]
+    NotStored {
+        /// The check's id.
+        check: String,
+    },
+    /// The check was not run: the stored reason.
+    #[error("{0}")]
+    Skipped(String),
+    /// The check returned an error or panicked: the stored message.
+    #[error("{0}")]
+    Failed(String),
 }
 
 /// The figure of the best point of one optimiser on one problem.
@@ -190,7 +207,9 @@ impl Checks {
             };
             for id in ids {
                 let outcome = match index.downstream_of(view, &p.label, &g.optimizer, id) {
-                    None => Err(format!("not checked (no check `{id}` in `{FILE}`)")),
+                    None => Err(NoVerdict::NotStored {
+                        check: id.to_owned(),
+                    }),
                     Some(found) => {
                         if let Some(reason) = found.stale(&current.key(Kind::Downstream), run) {
                             let what = format!(
@@ -211,7 +230,8 @@ impl Checks {
                         }
                         match &found.outcome {
                             Outcome::Done(v) => Ok(v.clone()),
-                            Outcome::Skipped(why) | Outcome::Failed(why) => Err(why.clone()),
+                            Outcome::Skipped(why) => Err(NoVerdict::Skipped(why.clone())),
+                            Outcome::Failed(why) => Err(NoVerdict::Failed(why.clone())),
                         }
                     }
                 };

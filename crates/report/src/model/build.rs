@@ -358,7 +358,7 @@ fn downstream(a: &Analysis<'_>, checks: &Checks) -> Vec<DownstreamModel> {
                     m.failures.clone_from(&v.failures);
                     m.series.clone_from(&v.series);
                 }
-                Err(e) => m.error = Some(e.clone()),
+                Err(e) => m.error = Some(e.to_string()),
             }
             m
         })
