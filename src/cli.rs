@@ -23,6 +23,7 @@ use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::{Registry, Spec};
 use crate::runner::MAX_THREADS;
 use crate::shard::Shard;
+use crate::track::TrackError;
 use clap::{Args, Parser, Subcommand};
 use optbench_core::ProblemExt;
 use optbench_report::Rendered;
@@ -341,6 +342,7 @@ where
             return ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2));
         }
     };
+    crate::plugin::signals::on_stopping(|note| console::note(&note.to_string()));
     let producer = registry.producer(&binary_name());
     match dispatch(cli.command, &registry, &producer) {
         Ok(Exit::Passed) => ExitCode::SUCCESS,
@@ -447,7 +449,15 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
                 phi_d,
                 json,
                 out.as_deref(),
-            )?;
+            )
+            .map_err(|e| match e {
+                Error::Track(TrackError::PointLength {
+                    problem,
+                    given,
+                    dim,
+                }) => at_length(given, &problem, dim),
+                other => other,
+            })?;
             for w in &tracked.warnings {
                 console::note(w);
             }
@@ -836,19 +846,20 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
     })
 }
 
+/// The error of an `--at` point of `given` values for `problem` of `dim` variables.
+fn at_length(given: usize, problem: &str, dim: usize) -> Error {
+    Error::Experiment {
+        file: "<command line>".into(),
+        message: format!("--at has {given} values; `{problem}` has {dim} variables"),
+    }
+}
+
 fn eval(registry: &Registry, problem: &str, at: &[f64], as_json: bool) -> Result<()> {
     let built = registry.problem(&problem.parse()?)?;
     let p = built.problem.as_ref();
     let dim = p.bounds().dim();
     if at.len() != dim {
-        return Err(Error::Experiment {
-            file: "<command line>".into(),
-            message: format!(
-                "--at has {} values; `{}` has {dim} variables",
-                at.len(),
-                built.label
-            ),
-        });
+        return Err(at_length(at.len(), &built.label, dim));
     }
     let f = p.evaluate_finite(at);
     if !as_json {

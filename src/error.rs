@@ -82,6 +82,9 @@ pub enum Error {
         /// The underlying error.
         source: std::io::Error,
     },
+    /// A downstream check that gave no verdict ([`crate::track`]).
+    #[error(transparent)]
+    Track(#[from] crate::track::TrackError),
     /// A results directory or one of its files (see [`optbench_store`]).
     #[error(transparent)]
     Store(#[from] optbench_store::Error),

@@ -1,9 +1,9 @@
 //! `optbench track`: one run of a problem's downstream check at a given point.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::registry::{Registry, Spec, finite_json};
-use crate::runner::{catch, measures_to_map};
-use optbench_core::{Series, Verdict};
+use crate::runner::{Panicked, catch, measures_to_map};
+use optbench_core::{BoxError, Series, Verdict};
 use optbench_store::io::write_atomic;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -20,14 +20,52 @@ pub struct Tracked {
     pub warnings: Vec<String>,
 }
 
+/// Why [`track`] has no verdict; each names the problem or the check.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum TrackError {
+    /// The point has not as many values as the problem has variables.
+    #[error("the point has {given} values; `{problem}` has {dim} variables")]
+    PointLength {
+        /// The problem's label.
+        problem: String,
+        /// How many values the point has.
+        given: usize,
+        /// How many the problem takes (its dimension).
+        dim: usize,
+    },
+    /// The problem offers no downstream check.
+    #[error("`{problem}` has no downstream check")]
+    NoCheck {
+        /// The problem's label.
+        problem: String,
+    },
+    /// The check returned an error.
+    #[error("{check}: {error}")]
+    Failed {
+        /// The check's id.
+        check: String,
+        /// Its error.
+        error: BoxError,
+    },
+    /// The check panicked.
+    #[error("{check} panicked: {panic}")]
+    Panicked {
+        /// The check's id.
+        check: String,
+        /// The panic.
+        panic: Panicked,
+    },
+}
+
 /// Runs the downstream check of `problem` at `x` and gives its verdict (text, or JSON
 /// with `as_json`); prints nothing. `phi_d` sets the problem's `phi_d` parameter (path
 /// problems). With `out`, also writes `verdict.json`, one CSV per chart of the time
 /// series, and their SVG charts into that directory.
 ///
 /// # Errors
-/// A bad specification or point, a check that fails or panics, a file that cannot be
-/// written.
+/// A bad specification, a non-finite `phi_d`, a point of the wrong length or a check
+/// that fails or panics ([`TrackError`]), a file that cannot be written.
 pub fn track(
     registry: &Registry,
     problem: &str,
@@ -39,29 +77,32 @@ pub fn track(
     let mut spec: Spec = problem.parse()?;
     if let Some(phi) = phi_d {
         spec.params
-            .insert("phi_d".into(), finite_json("--phi-d", phi)?);
+            .insert("phi_d".into(), finite_json("phi_d", phi)?);
     }
     let built = registry.problem(&spec)?;
     let p = built.problem.as_ref();
-    let cli = |message: String| Error::Experiment {
-        file: "<command line>".into(),
-        message,
-    };
     let dim = p.bounds().dim();
     if x.len() != dim {
-        return Err(cli(format!(
-            "--at has {} values; `{}` has {dim} variables",
-            x.len(),
-            built.label
-        )));
+        return Err(TrackError::PointLength {
+            problem: built.label.clone(),
+            given: x.len(),
+            dim,
+        }
+        .into());
     }
-    let check = p
-        .downstream()
-        .ok_or_else(|| cli(format!("`{}` has no downstream check", built.label)))?;
+    let check = p.downstream().ok_or_else(|| TrackError::NoCheck {
+        problem: built.label.clone(),
+    })?;
     let verdict: Verdict = match catch(|| check.check(x)) {
         Ok(Ok(v)) => v,
-        Ok(Err(e)) => return Err(cli(format!("{}: {e}", check.id()))),
-        Err(panic) => return Err(cli(format!("{} panicked: {panic}", check.id()))),
+        Ok(Err(error)) => {
+            let check = check.id().to_owned();
+            return Err(TrackError::Failed { check, error }.into());
+        }
+        Err(panic) => {
+            let check = check.id().to_owned();
+            return Err(TrackError::Panicked { check, panic }.into());
+        }
     };
     let doc = json!({
         "problem": built.label,
@@ -142,4 +183,36 @@ fn write_outputs(
         }
     }
     Ok(warnings)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Error;
+
+    /// The library names the value that is wrong, never a flag of the CLI.
+    #[test]
+    fn errors_name_the_value_not_a_flag() {
+        let registry = Registry::default();
+        let e = track(&registry, "sphere?dim=2", &[0.0; 3], None, false, None).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                Error::Track(TrackError::PointLength {
+                    given: 3,
+                    dim: 2,
+                    ..
+                })
+            ),
+            "{e:?}"
+        );
+        assert!(!e.to_string().contains("--"), "{e}");
+        let e = track(&registry, "sphere?dim=2", &[0.0; 2], None, false, None).unwrap_err();
+        assert!(
+            matches!(e, Error::Track(TrackError::NoCheck { .. })),
+            "{e:?}"
+        );
+        let e = track(&registry, "path@s1", &[0.0; 6], Some(f64::NAN), false, None).unwrap_err();
+        assert!(e.to_string().starts_with("phi_d = NaN: "), "{e}");
+    }
 }

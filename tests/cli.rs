@@ -136,4 +136,12 @@ fn track_of_a_problem_without_a_check_says_so() {
     let o = optbench(&["track", "sphere?dim=2", "--at", "0,0"]);
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("no downstream check"));
+    // A point of the wrong length: the CLI names its flag.
+    let o = optbench(&["track", "sphere?dim=2", "--at", "0,0,0"]);
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("--at has 3 values; `sphere?dim=2` has 2 variables"),
+        "{stderr}"
+    );
 }

@@ -719,21 +719,21 @@ fn a_plugin_log_is_cut_at_its_cap_and_the_cut_is_marked_in_the_log_and_the_recor
 
 /// Starts `optbench run file` in the background, waits until `hung` pids of sleeping
 /// grandchildren are written (`pids` has `at_least` lines), sends it `signals` (one
-/// after another, `gap` apart) and returns how it ended and how long after the first
-/// signal.
+/// after another, `gap` apart) and returns how it ended, how long after the first
+/// signal, and its stderr.
 fn interrupt(
     file: &Path,
     pids: &Path,
     at_least: usize,
     signals: &[i32],
     gap: std::time::Duration,
-) -> (std::process::ExitStatus, f64) {
+) -> (std::process::ExitStatus, f64, String) {
     use std::time::{Duration, Instant};
     let mut child = Command::new(B)
         .arg("run")
         .arg(file)
         .args(["--quiet", "--threads", "2"])
-        .stderr(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let until = Instant::now() + Duration::from_secs(60);
@@ -759,8 +759,9 @@ fn interrupt(
             libc::kill(pid, *signal);
         }
     }
-    let status = child.wait().unwrap();
-    (status, sent.elapsed().as_secs_f64())
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    (out.status, sent.elapsed().as_secs_f64(), stderr)
 }
 
 #[test]
@@ -778,7 +779,7 @@ fn ctrl_c_stops_hung_plugins_within_the_stop_deadline_and_a_second_one_kills_at_
         "deadlines = { message = 600, stop = 1 }",
         "",
     );
-    let (status, seconds) = interrupt(
+    let (status, seconds, stderr) = interrupt(
         &file,
         &dir.path().join("pids"),
         4,
@@ -787,6 +788,11 @@ fn ctrl_c_stops_hung_plugins_within_the_stop_deadline_and_a_second_one_kills_at_
     );
     assert_eq!(status.signal(), Some(libc::SIGINT), "{status:?}");
     assert!(seconds < 2.0, "optbench took {seconds} s to end");
+    // The CLI says what the library is doing: the stop deadline of the experiment, 1 s.
+    assert!(
+        stderr.contains("optbench: SIGINT: stopping its plugins (up to 1 s;"),
+        "{stderr}"
+    );
     std::thread::sleep(std::time::Duration::from_millis(200));
     assert!(
         left_alive(dir.path()).is_empty(),
@@ -805,7 +811,7 @@ fn ctrl_c_stops_hung_plugins_within_the_stop_deadline_and_a_second_one_kills_at_
         "deadlines = { message = 600, stop = 30 }",
         "",
     );
-    let (status, seconds) = interrupt(
+    let (status, seconds, _) = interrupt(
         &file,
         &dir.path().join("pids"),
         4,

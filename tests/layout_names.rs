@@ -2,8 +2,11 @@
 //! no other library source holds them as literals (a test module or a comment may). The
 //! names come from the layout itself, so a name added there is checked here untouched.
 
+mod common;
+
+use common::{before_tests, rust_sources};
 use optbench::store::layout;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The quoted literals that spell a name of the layout: each file name exactly
 /// (`"results.jsonl"`), each folder as the start of a path (`"charts/`).
@@ -36,28 +39,11 @@ fn needles() -> Vec<String> {
         .collect()
 }
 
-/// Every `.rs` file under `dir`.
-fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let p = e.path();
-        if p.is_dir() {
-            sources(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
-}
-
 /// `file:line: text` of every literal of `needles` in the code of `text` (comments and
 /// the unit-test module left out).
 fn literals(file: &str, text: &str, needles: &[String]) -> Vec<String> {
-    let code = text
-        .find("#[cfg(test)]\nmod tests")
-        .map_or(text, |at| &text[..at]);
-    code.lines()
+    before_tests(text)
+        .lines()
         .enumerate()
         .filter(|(_, l)| !l.trim_start().starts_with("//"))
         .filter(|(_, l)| needles.iter().any(|n| l.contains(n.as_str())))
@@ -84,9 +70,9 @@ fn the_detector_finds_a_literal_and_skips_comments_and_tests() {
 fn results_directory_names_are_spelled_only_in_the_layout() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut files = Vec::new();
-    sources(&root.join("src"), &mut files);
+    rust_sources(&root.join("src"), &mut files);
     for e in std::fs::read_dir(root.join("crates")).unwrap().flatten() {
-        sources(&e.path().join("src"), &mut files);
+        rust_sources(&e.path().join("src"), &mut files);
     }
     let layout_rs = root.join("crates/store/src/layout.rs");
     assert!(

@@ -10,13 +10,47 @@
 //! SIGKILL of optbench cannot be caught: its plugins then see end of file on their
 //! request channel at their next read and, conforming, exit (`docs/protocol.md` §6); a
 //! plugin busy in its library's computation finishes that first.
+//!
+//! The library prints nothing: what it is doing on a signal reaches the front end as a
+//! [`Stopping`] note, handed to the function set with [`on_stopping`] (the CLI writes it
+//! to stderr).
 #![allow(unsafe_code)]
 
 use std::collections::BTreeMap;
 use std::os::fd::{AsRawFd, IntoRawFd};
 use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
-use std::sync::{Mutex, Once};
+use std::sync::{Mutex, Once, OnceLock};
 use std::time::{Duration, Instant};
+
+/// What optbench does on a first SIGINT or SIGTERM while plugins run, for the front end
+/// to tell the user: `optbench: SIGINT: stopping its plugins (up to 5 s; again to kill
+/// them now)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stopping {
+    /// The signal: `"SIGINT"` or `"SIGTERM"`.
+    pub signal: &'static str,
+    /// How long the plugins get to end, in seconds (the longest stop deadline).
+    pub seconds: f64,
+}
+
+impl std::fmt::Display for Stopping {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "optbench: {}: stopping its plugins (up to {} s; again to kill them now)",
+            self.signal, self.seconds
+        )
+    }
+}
+
+/// Where a [`Stopping`] note goes; unset, it is dropped.
+static ON_STOPPING: OnceLock<fn(&Stopping)> = OnceLock::new();
+
+/// Hands the [`Stopping`] note to `notify` when a signal stops the plugins (the CLI
+/// writes it to stderr). The first call counts; without one, the note is dropped.
+pub fn on_stopping(notify: fn(&Stopping)) {
+    let _ = ON_STOPPING.set(notify);
+}
 
 /// The live plugin groups: leader pid -> its stop deadline in seconds.
 static GROUPS: Mutex<BTreeMap<u32, f64>> = Mutex::new(BTreeMap::new());
@@ -133,10 +167,12 @@ fn watch(reader: std::io::PipeReader) {
         groups.values().copied().fold(0.0, f64::max)
     };
     if signal_all(libc::SIGTERM) > 0 {
-        eprintln!(
-            "optbench: {}: stopping its plugins (up to {stop} s; again to kill them now)",
-            name(signal)
-        );
+        if let Some(notify) = ON_STOPPING.get() {
+            notify(&Stopping {
+                signal: name(signal),
+                seconds: stop,
+            });
+        }
         let until = Instant::now() + Duration::try_from_secs_f64(stop).unwrap_or_default();
         loop {
             let left = until.saturating_duration_since(Instant::now());
