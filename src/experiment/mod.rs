@@ -61,7 +61,6 @@
 //! (same fingerprint) from any directory. TOML integers are 64-bit signed, so a seed above
 //! `i64::MAX` (9223372036854775807) is written as a decimal string (`seed = "18446744073709551615"`);
 //! `seed` accepts an integer or such a string.
-
 //!
 //! # Views: several comparisons in one experiment
 //!

@@ -325,6 +325,7 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64, adjusted: &[f64]) 
             let early_p_holm = raw_p.and_then(|_| adjusted.get(k).copied());
             let early_p = early_p_holm.or(raw_p).unwrap_or(f64::NAN);
             let early_a = stats::a12(&eg, &ec).unwrap_or(f64::NAN);
+            let median = |v: &[f64]| stats::median(v).unwrap_or(f64::NAN);
             let (mc, mg) = (median(&ec), median(&eg));
             let optimum = p.reference.filter(|r| r.known).map(|r| r.value);
             let early_effect = stats::relative_difference(
@@ -754,16 +755,6 @@ fn forces(scenarios: &[Tracked<'_>]) -> Claim {
          the actuator limits and the chattering (total variation of the leg forces per second) \
          within the limit of the scenario's `[tracking]` thresholds",
     )
-}
-
-fn median(values: &[f64]) -> f64 {
-    let mut v: Vec<f64> = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    if v.is_empty() {
-        f64::NAN
-    } else {
-        stats::quantile(&v, 0.5)
-    }
 }
 
 /// Four significant digits (as the report's tables); "n/a" for a missing (NaN) number.

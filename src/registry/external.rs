@@ -1,7 +1,7 @@
 //! External plugins in the registry: a [`Plugin`] after its `hello` becomes an entry like
 //! a built-in one, its parameters the ones its `hello` listed.
 
-use super::{BuildError, Entry, Registry};
+use super::{BuildError, Entry, Registry, insert_new};
 use crate::error::{Error, Result};
 use crate::plugin::optimizer::ExternalOptimizer;
 use crate::plugin::problem::ExternalProblem;
@@ -41,8 +41,7 @@ impl Registry {
                     Ok(Arc::new(ExternalOptimizer::new(p.clone(), v.clone()))
                         as Arc<dyn Optimizer>)
                 });
-                let fresh = self.optimizers.insert(id.clone(), entry).is_none();
-                assert!(fresh, "optimizer `{id}` registered twice");
+                insert_new(&mut self.optimizers, "optimizer", &id, entry);
             }
             Kind::Problem => {
                 let p = plugin.clone();
@@ -51,8 +50,7 @@ impl Registry {
                         .map(|e| Arc::new(e) as Arc<dyn Problem>)
                         .map_err(BuildError::from)
                 });
-                let fresh = self.problems.insert(id.clone(), entry).is_none();
-                assert!(fresh, "problem `{id}` registered twice");
+                insert_new(&mut self.problems, "problem", &id, entry);
             }
         }
         self

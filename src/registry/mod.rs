@@ -273,11 +273,15 @@ impl Registry {
         T: Problem + 'static,
         E: std::fmt::Display,
     {
-        let entry = entry::<P, _, _, _>(summary, presets, move |p| {
-            build(p).map(|t| Arc::new(t) as Arc<dyn Problem>)
-        });
-        let fresh = self.problems.insert(id.to_owned(), entry).is_none();
-        assert!(fresh, "problem `{id}` registered twice");
+        register(
+            &mut self.problems,
+            "problem",
+            id,
+            summary,
+            presets,
+            &[],
+            move |p| build(p).map(|t| Arc::new(t) as Arc<dyn Problem>),
+        );
         self
     }
 
@@ -349,12 +353,15 @@ impl Registry {
         T: Optimizer + 'static,
         E: std::fmt::Display,
     {
-        let mut entry = entry::<P, _, _, _>(summary, presets, move |p| {
-            build(p).map(|t| Arc::new(t) as Arc<dyn Optimizer>)
-        });
-        entry.late = late.iter().map(|&k| k.to_owned()).collect();
-        let fresh = self.optimizers.insert(id.to_owned(), entry).is_none();
-        assert!(fresh, "optimizer `{id}` registered twice");
+        register(
+            &mut self.optimizers,
+            "optimizer",
+            id,
+            summary,
+            presets,
+            late,
+            move |p| build(p).map(|t| Arc::new(t) as Arc<dyn Optimizer>),
+        );
         self
     }
 
@@ -453,6 +460,39 @@ impl Registry {
     }
 }
 
+/// Adds the entry of a typed plugin under `id` to `entries`, the problems or the
+/// optimisers (`kind`); `late` as in [`Entry::late`].
+///
+/// # Panics
+/// As [`Registry::add_problem`].
+fn register<P, T, E, F>(
+    entries: &mut BTreeMap<String, Entry<T>>,
+    kind: &str,
+    id: &str,
+    summary: &str,
+    presets: Vec<(&str, P)>,
+    late: &[&str],
+    build: F,
+) where
+    P: Serialize + DeserializeOwned + Default + 'static,
+    E: std::fmt::Display,
+    F: Fn(P) -> Result<T, E> + Send + Sync + 'static,
+{
+    let mut entry = entry(summary, presets, build);
+    entry.late = late.iter().map(|&k| k.to_owned()).collect();
+    insert_new(entries, kind, id, entry);
+}
+
+/// Adds `entry` under `id` to `entries`, the problems or the optimisers (`kind`).
+///
+/// # Panics
+/// If `id` is already registered: a programming error of the caller.
+fn insert_new<T>(entries: &mut BTreeMap<String, Entry<T>>, kind: &str, id: &str, entry: Entry<T>) {
+    let fresh = entries.insert(id.to_owned(), entry).is_none();
+    assert!(fresh, "{kind} `{id}` registered twice");
+}
+
+/// The entry of a typed plugin: `P`'s defaults and presets as tables, and its build.
 fn entry<P, T, E, F>(summary: &str, presets: Vec<(&str, P)>, build: F) -> Entry<T>
 where
     P: Serialize + DeserializeOwned + Default + 'static,

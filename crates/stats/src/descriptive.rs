@@ -41,8 +41,7 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
     if values.is_empty() {
         return None;
     }
-    let mut sorted = values.to_vec();
-    sorted.sort_by(f64::total_cmp);
+    let sorted = ascending(values);
     let n = sorted.len();
     let mean = if sorted[n - 1].is_finite() {
         compensated_sum(sorted.iter().copied()) / n as f64
@@ -72,6 +71,25 @@ pub fn summarize(values: &[f64]) -> Option<Summary> {
         mean,
         sd,
     })
+}
+
+/// The median of `values` (in any order): [`quantile`] at 0.5 of the sorted values, the
+/// mean of the two middle ones for an even count; `None` if it is empty.
+///
+/// ```
+/// assert_eq!(optbench_stats::median(&[4.0, 1.0, 3.0, 2.0]), Some(2.5));
+/// assert_eq!(optbench_stats::median(&[3.0, 1.0, 2.0]), Some(2.0));
+/// assert_eq!(optbench_stats::median(&[]), None);
+/// ```
+pub fn median(values: &[f64]) -> Option<f64> {
+    (!values.is_empty()).then(|| quantile(&ascending(values), 0.5))
+}
+
+/// `values` sorted ascending (NaN last).
+fn ascending(values: &[f64]) -> Vec<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted
 }
 
 /// Neumaier's (1974) compensated sum: Kahan's, also exact when an addend is larger than the

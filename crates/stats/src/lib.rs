@@ -2,6 +2,7 @@
 //!
 //! - [`summarize`]: best / quartiles / median / mean / sd / worst of a sample (mean by a
 //!   compensated sum, sd by the corrected two-pass algorithm: exact to a few ulps).
+//!   [`median`] and [`quantile`] alone (type 7, R's and NumPy's default).
 //! - [`erfc`], [`normal_sf`], [`normal_cdf`], [`normal_quantile`]: the standard normal to a
 //!   few ulps relative, tails included (`erfc` is msun's `s_erf.c`, as the C library's
 //!   and so Python's `math.erfc`); every normal-approximation p-value here uses them.
@@ -65,7 +66,7 @@ mod score;
 mod signed_rank;
 
 pub use bayes_signed_rank::{BAYCOMP_PRIOR, BayesSignedRank, PLOT_POINTS, bayes_signed_rank};
-pub use descriptive::{Summary, quantile, summarize};
+pub use descriptive::{Summary, median, quantile, summarize};
 pub use effect::{Magnitude, a12};
 pub use friedman::{Friedman, friedman, nemenyi_cd, nemenyi_p, nemenyi_q, studentized_range_cdf};
 pub use friedman_exact::{MONTE_CARLO_DRAWS, Permutation, PermutationMethod};

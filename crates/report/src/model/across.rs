@@ -184,11 +184,6 @@ pub(crate) fn design(r: &Ranking, alpha: f64) -> super::DesignModel {
     }
 }
 
-/// The median of `values` (0 for none).
-fn median(values: &[f64]) -> f64 {
-    stats::summarize(values).map_or(0.0, |s| s.median)
-}
-
 /// The signed-rank model of a ranking, at `alpha`.
 pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
     let s = r.signed_rank.as_ref()?;
@@ -203,7 +198,7 @@ pub(crate) fn signed_rank(r: &Ranking, alpha: f64) -> Option<SignedRankModel> {
                 .iter()
                 .map(|b| stats::relative_difference(b[pair.i], b[pair.j]))
                 .collect();
-            let effect = median(&scores);
+            let effect = stats::median(&scores).unwrap_or(0.0);
             let first_lower = t.is_some_and(|t| t.x_tends_lower());
             SignedRankRow {
                 effect,
