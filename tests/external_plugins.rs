@@ -729,7 +729,7 @@ fn interrupt(
     gap: std::time::Duration,
 ) -> (std::process::ExitStatus, f64, String) {
     use std::time::{Duration, Instant};
-    let mut child = Command::new(B)
+    let child = Command::new(B)
         .arg("run")
         .arg(file)
         .args(["--quiet", "--threads", "2"])
