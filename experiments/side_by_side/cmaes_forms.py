@@ -72,8 +72,10 @@ def pycma_al(problem, budget, seed):
 
     cfun = cma.ConstrainedFitnessAL(lambda x: last["f"], constraints, archives=False,
                                     logging=0)  # no files of its logger
+    # tolstagnation 0: as pycma's fmin_con2 (and ConstrainedFitnessAL's example) set it
+    # under the augmented Lagrangian, and as optbench's cmaes skips its stagnation rule there.
     opts = {"bounds": [list(lb), list(ub)], "CMA_stds": list(w / w.max()),
-            "seed": seed, "verbose": -9}
+            "seed": seed, "verbose": -9, "tolstagnation": 0}
     es = cma.CMAEvolutionStrategy(list(x0), 0.3 * w.max(), opts)
     while not es.stop() and hits.count < budget:
         X = es.ask()

@@ -7,9 +7,10 @@ For each function, dimension and run: pymoo's ``NSGA2()`` with every default
 ``Problem``. The wall time of ``minimize`` over its evaluations is pymoo's time per
 evaluation, the problem's evaluations included (optbench's ``seconds`` include its own).
 Then every evaluated point is fed, in order, to a fresh cocoex problem observed by
-COCO's bbob-biobj logger, and the final hypervolume indicator is read from the logger's
-``.info`` file: COCO's value ``reference - hypervolume`` of all non-dominated points
-evaluated (optbench's ``best_f`` of a ``HypervolumeGap`` run).
+COCO's bbob-biobj logger, and the final hypervolume indicator is read from the last line
+of the logger's ``.dat`` file (full precision; the ``.info`` file rounds it): COCO's value
+``reference - hypervolume`` of all non-dominated points evaluated (optbench's ``best_f``
+of a ``HypervolumeGap`` run).
 
     python run_pymoo.py --out pymoo.json [--functions 1,2,20,55] [--dims 5,10]
                         [--runs 15] [--evals 10000] [--instance 1]
