@@ -13,6 +13,7 @@
 
 use optbench_problems::robot;
 use optbench_report::analysis::ProblemAnalysis;
+use optbench_report::tools::{Doc, short};
 use optbench_report::{
     Block, Cell, FigureRef, Mark, Section, SectionInput, SectionOutput, Table, Tone, ViewInput,
 };
@@ -32,6 +33,9 @@ pub(crate) const SHORT_ENOUGH: f64 = 0.01;
 /// Relative gap below which a path counts as shorter than the exact shortest
 /// collision-free path (above it, the difference is rounding: 1e-9).
 pub(crate) const SHORTER_TOL: f64 = 1e-9;
+
+/// The section's id (its key under `sections` in summary.json).
+const SECTION_ID: &str = "claims";
 
 /// A claim's verdict.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -189,7 +193,7 @@ pub struct PaperClaims;
 
 impl Section for PaperClaims {
     fn id(&self) -> &str {
-        "claims"
+        SECTION_ID
     }
 
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput {
@@ -340,20 +344,20 @@ fn convergence(views: &[ViewData<'_>], alpha: f64, rope: f64, adjusted: &[f64]) 
                 evidence: format!(
                     "final median COA {} vs GA {} (score {}, Holm p = {}, A12 = {}: {}); at {at} \
                      {axis} median COA {} vs GA {} (score {}, {}p = {}, A12 = {}: {}); margin {}",
-                    g4(sc.median),
-                    g4(sg.median),
-                    g4(pair.effect),
-                    g4(pair.p_holm),
-                    g4(pair.a_better),
+                    short_or_na(sc.median),
+                    short_or_na(sg.median),
+                    short_or_na(pair.effect),
+                    short_or_na(pair.p_holm),
+                    short_or_na(pair.a_better),
                     final_verdict.as_str(),
-                    g4(mc),
-                    g4(mg),
-                    g4(early_effect),
+                    short_or_na(mc),
+                    short_or_na(mg),
+                    short_or_na(early_effect),
                     if early_p_holm.is_some() { "Holm " } else { "" },
-                    g4(early_p),
-                    g4(early_a),
+                    short_or_na(early_p),
+                    short_or_na(early_a),
                     early_verdict.as_str(),
-                    g4(rope),
+                    short_or_na(rope),
                 ),
                 comparison: Some(final_verdict),
                 early_p: raw_p,
@@ -381,7 +385,7 @@ fn standing(v: &ViewData<'_>, p: &ProblemAnalysis<'_>) -> String {
         .filter_map(|i| {
             let g = &p.groups[i];
             g.summary
-                .map(|s| format!("{} ({})", g.optimizer, g4(s.median)))
+                .map(|s| format!("{} ({})", g.optimizer, short_or_na(s.median)))
         })
         .collect();
     format!(
@@ -408,9 +412,9 @@ fn cost_per_iteration(v: &ViewData<'_>) -> Option<String> {
     Some(format!(
         "{}one COA iteration costs {} evaluations on average, one GA generation {} ({}x)",
         view_label(v),
-        g4(c),
-        g4(g),
-        g4(c / g)
+        short_or_na(c),
+        short_or_na(g),
+        short_or_na(c / g)
     ))
 }
 
@@ -448,7 +452,7 @@ fn paths(view: Option<&ViewData<'_>>) -> Claim {
                     .filter_map(|r| quality(r, "min_clearance"))
                     .fold(f64::INFINITY, f64::min);
                 let worst = if worst.is_finite() {
-                    g4(worst)
+                    short_or_na(worst)
                 } else {
                     "none (no obstacles)".to_owned()
                 };
@@ -706,12 +710,12 @@ fn tracking(scenarios: &[Tracked<'_>]) -> Claim {
             format!(
                 "largest position error after settling {} m (limit {} m), settling time {} s \
                  (limit {} s), largest orientation error {} rad (limit {} rad)",
-                g4(metric(v, "max_position_error")),
-                g4(metric(v, "position_error_limit")),
-                g4(metric(v, "settling_time")),
-                g4(metric(v, "settling_time_limit")),
-                g4(metric(v, "max_orientation_error")),
-                g4(metric(v, "orientation_error_limit")),
+                short_or_na(metric(v, "max_position_error")),
+                short_or_na(metric(v, "position_error_limit")),
+                short_or_na(metric(v, "settling_time")),
+                short_or_na(metric(v, "settling_time_limit")),
+                short_or_na(metric(v, "max_orientation_error")),
+                short_or_na(metric(v, "orientation_error_limit")),
             )
         },
         "a case is the scenario's best path (the lowest final cost of any optimiser's best run) \
@@ -733,19 +737,19 @@ fn forces(scenarios: &[Tracked<'_>]) -> Claim {
             let mut text = format!(
                 "peak force {} N (actuator limit {} N), RMS force {} N (limit {} N), \
                  chattering {} N/s (limit {} N/s)",
-                g4(metric(v, "peak_force")),
-                g4(metric(v, "force_limit")),
-                g4(metric(v, "rms_force")),
-                g4(metric(v, "rms_force_limit")),
-                g4(metric(v, "chattering")),
-                g4(metric(v, "chattering_limit")),
+                short_or_na(metric(v, "peak_force")),
+                short_or_na(metric(v, "force_limit")),
+                short_or_na(metric(v, "rms_force")),
+                short_or_na(metric(v, "rms_force_limit")),
+                short_or_na(metric(v, "chattering")),
+                short_or_na(metric(v, "chattering_limit")),
             );
             if l == 1
                 && let Some(layer) = t.best(0)
             {
                 text.push_str(&format!(
                     ", {}x the boundary layer's",
-                    g4(metric(v, "chattering") / metric(layer, "chattering"))
+                    short_or_na(metric(v, "chattering") / metric(layer, "chattering"))
                 ));
             }
             text
@@ -766,13 +770,10 @@ fn median(values: &[f64]) -> f64 {
     }
 }
 
-/// Four significant digits (as the report's tables); "n/a" for a missing (NaN) number.
-fn g4(x: f64) -> String {
-    if x.is_nan() {
-        "n/a".into()
-    } else {
-        optbench_report::Cell::from(x).display()
-    }
+/// The report's reading format ([`short`]: 4 significant digits); "n/a" for a missing
+/// (NaN) number.
+fn short_or_na(x: f64) -> String {
+    if x.is_nan() { "n/a".into() } else { short(x) }
 }
 
 fn pct(x: f64) -> String {
@@ -787,14 +788,12 @@ impl Claims {
     /// The report section "The paper's claims against this run": the verdicts first (a
     /// table, then the best paths of the first view), how they are judged after.
     pub(crate) fn blocks(&self, first_view: &str) -> Vec<Block> {
-        let mut out = vec![
-            Block::Heading(2, "The paper's claims against this run".into()),
-            Block::Para(
-                "The paper's four claims (PAPER.md section 8), each judged on this run's records and \
-                 stored validation; how, and every case's numbers, below the figure."
-                    .into(),
-            ),
-        ];
+        let mut d = Doc::for_section(SECTION_ID);
+        d.h(2, "The paper's claims against this run");
+        d.p(
+            "The paper's four claims (PAPER.md section 8), each judged on this run's records and \
+             stored validation; how, and every case's numbers, below the figure.",
+        );
         let mut t = Table::new(
             "claims",
             &["claim", "verdict", "COA vs GA (final)", "where it holds"],
@@ -807,11 +806,11 @@ impl Claims {
                 c.condition.clone().unwrap_or_default().into(),
             ]);
         }
-        out.push(Block::Table(t));
-        out.push(Block::Figure(FigureRef::BestPoints {
+        d.table(t);
+        d.push(Block::Figure(FigureRef::BestPoints {
             view: first_view.to_owned(),
         }));
-        out.push(Block::Para(format!(
+        d.p(format!(
             "\"holds\" when every case tested holds, \"holds only when\" names the cases where it \
              does, \"not tested\" when the run holds no data for it. \"Lower\" and \"faster\" need \
              a three-way verdict of \"better\": COA's median beyond the margin below GA's (score \
@@ -822,12 +821,12 @@ impl Claims {
              otherwise. \"Faster\" compares the best-so-far at 10 % of the view's axis. Family \
              and correction: {}.",
             self.family
-        )));
+        ));
         for c in &self.claims {
-            out.push(Block::Heading(
+            d.h(
                 3,
                 format!("{} {}", c.statement, c.verdict.text().to_uppercase()),
-            ));
+            );
             let mut items: Vec<String> = c
                 .cases
                 .iter()
@@ -844,9 +843,9 @@ impl Claims {
             if items.is_empty() {
                 items.push("no data in this run".into());
             }
-            out.push(Block::List(items));
+            d.list(items);
         }
-        out
+        d.into_blocks()
     }
 }
 

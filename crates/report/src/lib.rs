@@ -37,6 +37,8 @@
 //!   a statistic.
 //! - `output`: one implementation of its `Output` trait per format; the module docs say
 //!   how to add one.
+//! - [`tools`]: what every section, built-in or an extension's, builds its blocks with
+//!   (the `Doc` builder, the number formats, charts as data).
 //! - [`coco`]: the section COCO's suites register (runtime ECDFs per dimension and function
 //!   group, the ranking, the `coco/` export), built as any [`Section`] is.
 
@@ -60,6 +62,7 @@ mod sections;
 mod settings;
 mod suite;
 mod text;
+pub mod tools;
 mod views;
 
 pub use charts::ChartError;

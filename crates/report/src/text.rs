@@ -55,8 +55,16 @@ impl Slugs {
 }
 
 /// Formats a number for tables and data files: shortest round-trip digits, in exponent
-/// form outside [1e-4, 1e15); `inf` for infinity, empty for NaN.
-pub(crate) fn num(x: f64) -> String {
+/// form outside [1e-4, 1e15); `inf` for infinity, empty for NaN (a CSV cell's "no value").
+///
+/// ```
+/// use optbench_report::tools::num;
+/// assert_eq!(num(0.1), "0.1");
+/// assert_eq!(num(1e-10), "1e-10");
+/// assert_eq!(num(f64::NEG_INFINITY), "-inf");
+/// assert_eq!(num(f64::NAN), "");
+/// ```
+pub fn num(x: f64) -> String {
     if x.is_nan() {
         String::new()
     } else if x.is_infinite() {
@@ -68,8 +76,18 @@ pub(crate) fn num(x: f64) -> String {
     }
 }
 
-/// Formats a number for reading: 4 significant digits (`0.07912`, `1.235e-7`, `12350`).
-pub(crate) fn short(x: f64) -> String {
+/// Formats a number for reading, as the report's tables and sentences show it: 4
+/// significant digits (`0.07912`, `1.235e-7`, `12350`), trailing zeros dropped; infinity
+/// and NaN as [`num`] writes them.
+///
+/// ```
+/// use optbench_report::tools::short;
+/// assert_eq!(short(0.079123), "0.07912");
+/// assert_eq!(short(1.23456e-7), "1.235e-7");
+/// assert_eq!(short(12345.0), "12345");
+/// assert_eq!(short(2.0), "2");
+/// ```
+pub fn short(x: f64) -> String {
     if !x.is_finite() {
         return num(x);
     }

@@ -7,11 +7,11 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The final values of one optimiser.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct BoxData {
+pub struct BoxData {
     /// Name under the box.
-    pub(crate) label: String,
+    pub label: String,
     /// Finite final values.
-    pub(crate) values: Vec<f64>,
+    pub values: Vec<f64>,
 }
 
 /// Tukey box plots, one per optimiser: the box spans the quartiles (type 7), the line is

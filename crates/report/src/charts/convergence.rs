@@ -6,11 +6,11 @@ use plotters::prelude::*;
 /// The convergence of one optimiser: `(x, q1, median, q3)` of the best-so-far over its
 /// runs at each grid point (`+inf` where runs have no finite value yet).
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Band {
+pub struct Band {
     /// Legend label.
-    pub(crate) label: String,
+    pub label: String,
     /// Grid points.
-    pub(crate) points: Vec<(f64, f64, f64, f64)>,
+    pub points: Vec<(f64, f64, f64, f64)>,
 }
 
 /// Median lines with shaded interquartile bands, one per optimiser. Points whose median is

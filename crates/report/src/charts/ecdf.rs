@@ -9,22 +9,22 @@ use plotters::prelude::*;
 
 /// The ECDF of one optimiser: `(evaluations, fraction)` at each grid point.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Curve {
+pub struct Curve {
     /// Legend label.
-    pub(crate) label: String,
+    pub label: String,
     /// Points, ascending in evaluations.
-    pub(crate) points: Vec<(f64, f64)>,
+    pub points: Vec<(f64, f64)>,
 }
 
-/// One panel of an [`ecdf_grid`].
+/// One panel of a grid of runtime ECDFs ([`ChartSpec::EcdfGrid`](super::ChartSpec::EcdfGrid)).
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct EcdfPanel {
+pub struct EcdfPanel {
     /// Caption of the panel.
-    pub(crate) title: String,
+    pub title: String,
     /// The right end of its evaluations axis.
-    pub(crate) max_evals: f64,
+    pub max_evals: f64,
     /// One curve per optimiser, in the same order in every panel (same colours).
-    pub(crate) curves: Vec<Curve>,
+    pub curves: Vec<Curve>,
 }
 
 /// Columns of an [`ecdf_grid`].

@@ -7,17 +7,17 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Figures of several optimisers' best points merged into one scene.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Overlay {
+pub struct Overlay {
     /// Title.
-    pub(crate) title: String,
+    pub title: String,
     /// Axis labels.
-    pub(crate) axes: (String, String),
+    pub axes: (String, String),
     /// Union of the figures' extents.
-    pub(crate) extent: ((f64, f64), (f64, f64)),
+    pub extent: ((f64, f64), (f64, f64)),
     /// Shapes every figure has (obstacles, start, goal): drawn once, in grey.
-    pub(crate) background: Vec<Shape>,
+    pub background: Vec<Shape>,
     /// Per optimiser, the shapes of its figure that are not background.
-    pub(crate) layers: Vec<(String, Vec<Shape>)>,
+    pub layers: Vec<(String, Vec<Shape>)>,
 }
 
 /// Merges `(optimiser, figure)` pairs. Background (drawn once, in grey, labelled once)
@@ -26,7 +26,7 @@ pub(crate) struct Overlay {
 /// there are at least two: a line the same in the figures of different points does not
 /// depend on the point (a reference shortest path). Otherwise lines belong to their
 /// optimiser, even when two optimisers found the same path. `None` for no figure.
-pub(crate) fn overlay(figures: &[(String, Figure)], distinct_points: bool) -> Option<Overlay> {
+pub fn overlay(figures: &[(String, Figure)], distinct_points: bool) -> Option<Overlay> {
     let (_, first) = figures.first()?;
     let lines_too = distinct_points && figures.len() >= 2;
     let background: Vec<Shape> = first

@@ -7,13 +7,13 @@ use plotters::prelude::*;
 
 /// One line, with an optional highlighted point (a sweep's x*).
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Line {
+pub struct Line {
     /// Legend label.
-    pub(crate) label: String,
+    pub label: String,
     /// Points in order (non-finite ones are left out).
-    pub(crate) points: Vec<(f64, f64)>,
+    pub points: Vec<(f64, f64)>,
     /// A point drawn as a marker on the line.
-    pub(crate) marker: Option<(f64, f64)>,
+    pub marker: Option<(f64, f64)>,
 }
 
 /// One line per entry; `y` is fitted to the data (log when it spans decades and is

@@ -14,15 +14,21 @@ mod simplex;
 mod spec;
 mod ticks;
 
-pub(crate) use boxplot::{BoxData, box_plot};
+pub use boxplot::BoxData;
+pub(crate) use boxplot::box_plot;
 pub(crate) use cd::{cd_diagram, nemenyi_groups};
-pub(crate) use convergence::{Band, convergence};
-pub(crate) use ecdf::{Curve, EcdfPanel, ecdf, ecdf_grid};
-pub(crate) use figure::{Overlay, figure, figure_row, overlay};
-pub(crate) use lines::{Line, lines, scatter};
+pub use convergence::Band;
+pub(crate) use convergence::convergence;
+pub use ecdf::{Curve, EcdfPanel};
+pub(crate) use ecdf::{ecdf, ecdf_grid};
+pub use figure::{Overlay, overlay};
+pub(crate) use figure::{figure, figure_row};
+pub use lines::Line;
+pub(crate) use lines::{lines, scatter};
+pub use panels::Panel;
 pub(crate) use panels::{TIME_AXIS, series_figures, series_panels};
 pub(crate) use simplex::simplex;
-pub(crate) use spec::ChartSpec;
+pub use spec::ChartSpec;
 pub(crate) use ticks::{LABELS, TickFormat};
 
 use plotters::coord::Shift;
@@ -84,7 +90,7 @@ pub(crate) fn colour(i: usize) -> RGBColor {
 
 /// Linear or logarithmic axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Scale {
+pub enum Scale {
     /// Linear.
     Linear,
     /// Base-10 logarithmic (positive values only).
@@ -93,15 +99,15 @@ pub(crate) enum Scale {
 
 /// One axis: its range, scale and label.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Axis {
+pub struct Axis {
     /// Lower end.
-    pub(crate) lo: f64,
+    pub lo: f64,
     /// Upper end.
-    pub(crate) hi: f64,
+    pub hi: f64,
     /// Scale.
-    pub(crate) scale: Scale,
+    pub scale: Scale,
     /// Label.
-    pub(crate) label: String,
+    pub label: String,
 }
 
 impl Axis {
@@ -109,7 +115,7 @@ impl Axis {
     /// by 5 % (a factor on log axes); `None` if there is no usable value. `log`: `Some`
     /// forces the scale, `None` chooses log when every value is positive and they span at
     /// least two decades.
-    pub(crate) fn fit(
+    pub fn fit(
         values: impl IntoIterator<Item = f64>,
         log: Option<bool>,
         label: &str,
@@ -161,7 +167,7 @@ impl Axis {
     }
 
     /// An axis with a given range and scale.
-    pub(crate) fn new(lo: f64, hi: f64, scale: Scale, label: &str) -> Axis {
+    pub fn new(lo: f64, hi: f64, scale: Scale, label: &str) -> Axis {
         Axis {
             lo,
             hi,

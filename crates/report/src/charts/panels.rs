@@ -14,13 +14,13 @@ const TITLE_HEIGHT: u32 = 34;
 
 /// One panel: its caption, y-axis label and lines.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Panel {
+pub struct Panel {
     /// Caption above the panel.
-    pub(crate) title: String,
+    pub title: String,
     /// Label of its y axis.
-    pub(crate) y_label: String,
+    pub y_label: String,
     /// Its lines.
-    pub(crate) lines: Vec<Line>,
+    pub lines: Vec<Line>,
 }
 
 /// The panels stacked top to bottom under `title`, all with the same x axis (fitted to

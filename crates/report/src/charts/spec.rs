@@ -1,4 +1,4 @@
-//! Charts as data: what a section asks to draw, drawn later by [`ChartSpec::draw`]
+//! Charts as data: what a section asks to draw, drawn later, when the report is written
 //! (so a section never draws, and the drawing of all charts can run in parallel).
 
 use super::figure::Overlay;
@@ -10,8 +10,8 @@ use super::{
 
 /// One chart to draw, with its data.
 #[derive(Debug, Clone, PartialEq)]
-pub(crate) enum ChartSpec {
-    /// Box plots of values per label ([`box_plot`]).
+pub enum ChartSpec {
+    /// Box plots of values per label.
     Box {
         /// Title.
         title: String,
@@ -20,7 +20,7 @@ pub(crate) enum ChartSpec {
         /// One box per label.
         data: Vec<BoxData>,
     },
-    /// Median lines with interquartile bands ([`convergence`]).
+    /// Median lines with interquartile bands.
     Convergence {
         /// Title.
         title: String,
@@ -31,7 +31,7 @@ pub(crate) enum ChartSpec {
         /// One band per label.
         bands: Vec<Band>,
     },
-    /// Runtime ECDFs ([`ecdf`]).
+    /// Runtime ECDFs.
     Ecdf {
         /// Title.
         title: String,
@@ -40,14 +40,14 @@ pub(crate) enum ChartSpec {
         /// One curve per label.
         curves: Vec<Curve>,
     },
-    /// Runtime ECDFs in a grid of panels ([`ecdf_grid`]).
+    /// Runtime ECDFs in a grid of panels.
     EcdfGrid {
         /// Title.
         title: String,
         /// The panels, row by row.
         panels: Vec<EcdfPanel>,
     },
-    /// A critical-difference diagram ([`cd_diagram`]).
+    /// A critical-difference diagram.
     Cd {
         /// Title.
         title: String,
@@ -60,7 +60,7 @@ pub(crate) enum ChartSpec {
         /// The groups joined by a bar (method indices).
         bars: Vec<Vec<usize>>,
     },
-    /// The samples of a Bayesian comparison on the probability simplex ([`simplex`]).
+    /// The samples of a Bayesian comparison on the probability simplex.
     Simplex {
         /// Title.
         title: String,
@@ -69,7 +69,7 @@ pub(crate) enum ChartSpec {
         /// The sampled probabilities `(left, rope, right)`.
         points: Vec<[f64; 3]>,
     },
-    /// Lines with a marker each ([`lines`]).
+    /// Lines with a marker each.
     Lines {
         /// Title.
         title: String,
@@ -82,7 +82,7 @@ pub(crate) enum ChartSpec {
         /// The lines.
         data: Vec<Line>,
     },
-    /// Point sets, a dot per point ([`scatter`]).
+    /// Point sets, a dot per point.
     Scatter {
         /// Title.
         title: String,
@@ -93,16 +93,16 @@ pub(crate) enum ChartSpec {
         /// The sets (their `marker` unused).
         data: Vec<Line>,
     },
-    /// A problem's figure, several best points overlaid ([`figure`]).
+    /// A problem's figure, several best points overlaid.
     Figure(Overlay),
-    /// Several problems' figures side by side, each captioned ([`figure_row`]).
+    /// Several problems' figures side by side, each captioned.
     FigureRow {
         /// Title.
         title: String,
         /// `(caption, overlay)` of each scene, left to right.
         scenes: Vec<(String, Overlay)>,
     },
-    /// Stacked panels on one time axis ([`panels`]).
+    /// Stacked panels on one time axis.
     Panels {
         /// Title.
         title: String,

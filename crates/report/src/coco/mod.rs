@@ -104,7 +104,7 @@ impl Section for CocoSuites {
             return SectionOutput::default();
         }
         let several = input.views.len() > 1;
-        let mut d = crate::sections::Doc::default();
+        let mut d = crate::sections::Doc::new();
         for (v, analysis) in &views {
             section::blocks(&mut d, &v.view, several, &v.cells);
             fronts::blocks(&mut d, analysis, &input.settings.problems);

@@ -30,52 +30,119 @@ use super::settings::ReportSettings;
 use super::text::Slugs;
 use optbench_store::layout::CHARTS_DIR;
 
-/// A document being built: blocks, with unique chart file names.
-#[derive(Debug, Default)]
-pub(crate) struct Doc {
+/// A section's blocks being built: headings, paragraphs, lists, tables and charts, with
+/// chart file names unique within the document. The built-in sections and the extension
+/// sections ([`Section`](crate::Section)) build theirs with it.
+///
+/// ```
+/// use optbench_report::tools::{ChartSpec, Doc, Line};
+/// use optbench_report::{Block, Table};
+/// let mut d = Doc::for_section("mine");
+/// d.h(2, "My section");
+/// d.p("One paragraph.");
+/// let mut t = Table::new("mine", &["optimiser", "median"]);
+/// t.push(vec!["random".into(), 0.5.into()]);
+/// d.table(t);
+/// d.table(Table::new("empty", &["a"])); // no rows: left out
+/// let line = Line { label: "random".into(), points: vec![(1.0, 2.0), (2.0, 1.0)], marker: None };
+/// let spec = ChartSpec::Lines {
+///     title: "Cost".into(),
+///     x_label: "evaluations".into(),
+///     y_label: "cost".into(),
+///     log_y: None,
+///     data: vec![line],
+/// };
+/// d.chart("cost", "The cost".into(), spec.clone());
+/// d.chart("cost", "The cost again".into(), spec);
+/// let blocks = d.into_blocks();
+/// assert_eq!(blocks.len(), 5);
+/// assert!(matches!(&blocks[0], Block::Heading(2, h) if h == "My section"));
+/// let files: Vec<&str> = blocks
+///     .iter()
+///     .filter_map(|b| match b {
+///         Block::Chart(c) => Some(c.file()),
+///         _ => None,
+///     })
+///     .collect();
+/// assert_eq!(files, ["charts/mine-cost.svg", "charts/mine-cost-2.svg"]);
+/// ```
+#[derive(Debug)]
+pub struct Doc {
     /// The blocks so far.
     pub(crate) blocks: Vec<Block>,
     slugs: Slugs,
+    /// What every file stem starts with (an extension section's id and `-`).
+    prefix: String,
 }
 
 impl Doc {
-    /// A heading.
-    pub(crate) fn h(&mut self, level: u8, text: impl Into<String>) {
+    /// A document of the report's own sections (file stems as they come).
+    pub(crate) fn new() -> Doc {
+        Doc {
+            blocks: Vec::new(),
+            slugs: Slugs::default(),
+            prefix: String::new(),
+        }
+    }
+
+    /// A document of the extension section `id`: its chart file names start with `id-`,
+    /// so they never collide with the report's own.
+    pub fn for_section(id: &str) -> Doc {
+        Doc {
+            prefix: format!("{id}-"),
+            ..Doc::new()
+        }
+    }
+
+    /// A heading of `level` (1 is the report's title, a section's heading is 2).
+    pub fn h(&mut self, level: u8, text: impl Into<String>) {
         self.blocks.push(Block::Heading(level, text.into()));
     }
 
-    /// A paragraph.
-    pub(crate) fn p(&mut self, text: impl Into<String>) {
+    /// A paragraph (Markdown inline syntax: `code`, *emphasis*).
+    pub fn p(&mut self, text: impl Into<String>) {
         self.blocks.push(Block::Para(text.into()));
     }
 
     /// A bulleted list (nothing when empty).
-    pub(crate) fn list(&mut self, items: Vec<String>) {
+    pub fn list(&mut self, items: Vec<String>) {
         if !items.is_empty() {
             self.blocks.push(Block::List(items));
         }
     }
 
     /// A table (nothing when it has no rows).
-    pub(crate) fn table(&mut self, t: Table) {
+    pub fn table(&mut self, t: Table) {
         if !t.rows.is_empty() {
             self.blocks.push(Block::Table(t));
         }
     }
 
-    /// A file stem for `label`, safe and distinct from every other stem of the document.
-    pub(crate) fn name(&mut self, label: &str) -> String {
-        self.slugs.make(label)
+    /// Any other block, as it is (such as a [`Block::Figure`]).
+    pub fn push(&mut self, block: Block) {
+        self.blocks.push(block);
     }
 
-    /// A chart under `charts/<stem>.svg` (the stem made safe and unique).
-    pub(crate) fn chart(&mut self, stem: &str, title: String, spec: ChartSpec) {
-        let stem = self.slugs.make(stem);
+    /// A file stem for `label`, safe and distinct from every other stem of the document.
+    pub fn name(&mut self, label: &str) -> String {
+        self.slugs.make(&format!("{}{label}", self.prefix))
+    }
+
+    /// A chart under `charts/<stem>.svg` (the stem made safe and unique, as [`Doc::name`]
+    /// makes it), drawn when the report is written; one that cannot be drawn is a line in
+    /// the report and a warning.
+    pub fn chart(&mut self, stem: &str, title: String, spec: ChartSpec) {
+        let stem = self.name(stem);
         self.blocks.push(Block::Chart(Chart {
             title,
             file: format!("{CHARTS_DIR}/{stem}.svg"),
             spec,
         }));
+    }
+
+    /// The blocks built, in order (a section's [`SectionOutput::blocks`](crate::SectionOutput)).
+    pub fn into_blocks(self) -> Vec<Block> {
+        self.blocks
     }
 }
 
@@ -159,7 +226,7 @@ pub(crate) fn view(
     producer: &str,
     settings: &ReportSettings,
 ) -> Vec<Block> {
-    let mut d = Doc::default();
+    let mut d = Doc::new();
     overview::intro(&mut d, v, name, title, producer);
     overview::experiment(&mut d, v, settings);
     // The per-problem detail: of every problem unless the view is aggregated, or of the
@@ -238,7 +305,7 @@ pub(crate) fn place_figures(blocks: Vec<Block>, views: &[ViewModel]) -> Vec<Bloc
 
 /// The closing "Files" section.
 pub(crate) fn files(blocks: &mut Vec<Block>, settings: &ReportSettings) {
-    let mut d = Doc::default();
+    let mut d = Doc::new();
     overview::files(&mut d, settings);
     blocks.append(&mut d.blocks);
 }
