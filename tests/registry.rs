@@ -266,3 +266,112 @@ fn plugin_types_are_send_and_sync() {
     send_sync::<optbench::registry::BuiltProblem>();
     send_sync::<optbench::registry::BuiltOptimizer>();
 }
+
+/// The default registry holds every problem the problems crate lists, with its presets;
+/// those that state file parameters find a scenario file beside the experiment file and
+/// report it as an input (copied with the results, part of the fingerprint).
+#[test]
+fn every_listed_problem_is_registered_with_its_files() {
+    use optbench_problems::builtin::{Builtin, Visitor};
+    #[derive(Default)]
+    struct Listed(Vec<(&'static str, usize, &'static [&'static str])>);
+    impl Visitor for Listed {
+        fn visit<P: Builtin>(&mut self) {
+            self.0.push((P::ID, P::presets().len(), P::FILE_PARAMS));
+        }
+    }
+    let mut listed = Listed::default();
+    optbench_problems::for_each(&mut listed);
+    assert!(!listed.0.is_empty());
+    let r = Registry::default();
+    let held = r.problems();
+    let dir = tempfile::tempdir().unwrap();
+    let s2 = concat!(env!("CARGO_MANIFEST_DIR"), "/problems/scenarios/s2.toml");
+    std::fs::copy(s2, dir.path().join("mine.toml")).unwrap();
+    let files = optbench_store::inputs::Locator::beside(
+        &dir.path().join("experiment.toml"),
+        &Default::default(),
+    );
+    for (id, presets, file_params) in listed.0 {
+        let l = held.iter().find(|l| l.id == id).unwrap_or_else(|| panic!("{id}"));
+        assert_eq!(l.presets.len(), presets, "{id}");
+        for key in file_params {
+            let (_, inputs) = r
+                .problem_in(&spec(&format!("{id}?{key}=mine.toml")), &files)
+                .unwrap_or_else(|e| panic!("{id}?{key}=mine.toml: {e}"));
+            assert_eq!(inputs.len(), 1, "{id}: {inputs:?}");
+        }
+    }
+}
+
+/// A newcomer's problem (Booth's function, minimum 0 at (1, 3)) states its registry entry
+/// beside itself and registers with one line.
+mod newcomer_problem {
+    use optbench_core::prelude::*;
+    use serde::{Deserialize, Serialize};
+
+    /// Parameters of Booth's function.
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    #[serde(deny_unknown_fields, default)]
+    pub struct BoothParams {
+        /// Half the width of the box `[-w, w]^2`, > 0.
+        half_width: f64,
+    }
+
+    impl Default for BoothParams {
+        fn default() -> Self {
+            BoothParams { half_width: 10.0 }
+        }
+    }
+
+    impl optbench_problems::builtin::Builtin for BoothParams {
+        type Problem = Booth;
+        const ID: &'static str = "booth";
+        const SUMMARY: &'static str = "Booth's function on [-w, w]^2; minimum 0 at (1, 3)";
+        fn presets() -> Vec<(&'static str, Self)> {
+            vec![("narrow", BoothParams { half_width: 5.0 })]
+        }
+        fn build(self) -> Result<Booth, Error> {
+            let w = self.half_width;
+            if !(w > 0.0 && w.is_finite()) {
+                return Err(Error::param("half_width", w, "a finite number > 0"));
+            }
+            Ok(Booth {
+                bounds: Bounds::new(vec![-w; 2], vec![w; 2])?,
+            })
+        }
+    }
+
+    /// Booth's function.
+    #[derive(Debug)]
+    pub struct Booth {
+        bounds: Bounds,
+    }
+
+    impl Problem for Booth {
+        fn id(&self) -> &str {
+            "booth"
+        }
+        fn bounds(&self) -> &Bounds {
+            &self.bounds
+        }
+        fn evaluate(&self, x: &[f64]) -> f64 {
+            (x[0] + 2.0 * x[1] - 7.0).powi(2) + (2.0 * x[0] + x[1] - 5.0).powi(2)
+        }
+    }
+}
+
+#[test]
+fn a_problem_registered_with_one_line_builds_with_its_presets() {
+    let mut r = Registry::default();
+    r.add_builtin_problem::<newcomer_problem::BoothParams>();
+    let l = r.problems().into_iter().find(|l| l.id == "booth").unwrap();
+    assert_eq!(l.defaults, serde_json::json!({"half_width": 10.0}));
+    let p = r.problem(&spec("booth@narrow")).unwrap();
+    assert_eq!(p.problem.bounds().lower(), &[-5.0, -5.0]);
+    // Booth's closed form: 0 at (1, 3), (0 + 0 - 7)^2 + (0 + 0 - 5)^2 = 74 at the origin.
+    assert_eq!(p.problem.evaluate(&[1.0, 3.0]), 0.0);
+    assert_eq!(p.problem.evaluate(&[0.0, 0.0]), 74.0);
+    let refused = r.problem(&spec("booth?half_width=0")).unwrap_err().to_string();
+    assert!(refused.contains("half_width"), "{refused}");
+}

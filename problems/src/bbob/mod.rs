@@ -40,6 +40,7 @@
 
 mod biobj;
 mod blocks;
+mod builtin;
 mod coco_random;
 pub mod constrained;
 mod gallagher;
@@ -60,6 +61,10 @@ mod weak_structure;
 
 pub use biobj::{BIOBJ_MAX_INSTANCE, BiobjProblem, BiobjSuite};
 pub use blocks::{BlockRotation, block_sizes, swap_permutation};
+pub use builtin::{
+    BiobjExtParams, BiobjMixintParams, BiobjParams, BoxedParams, ConstrainedParams,
+    LargeScaleParams,
+};
 pub use coco_random::CocoRandom;
 pub use constrained::{CONSTRAINED_FUNCTIONS, CONSTRAINED_MAX_INSTANCE, ConstrainedProblem};
 pub use matrix::Matrix;

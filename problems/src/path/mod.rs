@@ -3,8 +3,9 @@
 //!
 //! - [`PathProblem`] / [`PathParams`]: the [`optbench_core::Problem`] (registered as
 //!   `path`, presets `s1`, `s2`, `s3`).
-//! - [`PathTypedProblem`]: the same planning with the number of control points as an
-//!   integer variable and the obstacles as constraints (registered as `path-typed`).
+//! - [`PathTypedProblem`] / [`PathTypedParams`]: the same planning with the number of
+//!   control points as an integer variable and the obstacles as constraints (registered
+//!   as `path-typed`, with the same presets and parameters).
 //! - [`CubicSpline`], [`PlanarSpline`]: the not-a-knot interpolating spline (MATLAB
 //!   `spline`); [`PlanarSpline`] implements [`crate::curve::Curve`] for tracking.
 //! - [`Scenario`]: start, goal, box and obstacles, from TOML files (the paper's three are
@@ -13,6 +14,7 @@
 //! - [`shortest_path`]: the exact shortest collision-free path (tangent graph), and
 //!   [`curve_clearance`]: the continuous curve's clearance, for the quality measures.
 
+mod builtin;
 mod clearance;
 mod cost;
 mod obstacle;
@@ -24,6 +26,7 @@ mod spline;
 mod tracking;
 mod typed;
 
+pub use builtin::PathTypedParams;
 pub use clearance::curve_clearance;
 pub use cost::{CostParts, knots, sample_parameters};
 pub use obstacle::{Circle, Obstacle, Rect};
