@@ -827,7 +827,7 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
         report: Default::default(),
         inputs: Default::default(),
     };
-    Experiment::validate(file, "quick", registry).map_err(|e| match e {
+    Experiment::from_file(file, "quick", registry).map_err(|e| match e {
         Error::Experiment { message, .. } => Error::Experiment {
             file: "<command line>".into(),
             message,

@@ -344,7 +344,7 @@ fn charts_named(dir: &Path, prefixes: &[&str]) -> Vec<String> {
         .collect()
 }
 
-/// A plugin section named like a built-in key of `summary.json` (`runs`).
+/// An extension section named like a built-in key of `summary.json` (`runs`).
 struct Shadow;
 
 impl optbench::report::Section for Shadow {

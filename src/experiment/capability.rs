@@ -1,7 +1,7 @@
 //! Which optimiser may run on which problem: an optimiser's [`Capabilities`] against a
 //! problem's form and domains, and the adaptations an experiment asks for (`adapt = [...]`
 //! in an `[[optimizers]]` table). An incapable pairing is refused when the experiment is
-//! validated, before any run starts.
+//! checked, before any run starts.
 //!
 //! [`Capabilities`]: optbench_core::Capabilities
 

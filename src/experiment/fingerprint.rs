@@ -50,7 +50,7 @@ use serde_json::{Value, json};
 /// fields). Part of the fingerprint, so records of another format are never mixed in.
 pub const RECORD_FORMAT: u32 = 2;
 
-/// What the fingerprint is computed from (borrowed from a validated experiment).
+/// What the fingerprint is computed from (borrowed from a checked experiment).
 #[derive(Debug, Clone, Copy)]
 pub struct Identity<'a> {
     /// Master seed.

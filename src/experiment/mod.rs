@@ -1,4 +1,4 @@
-//! Experiment files: what to run, parsed and validated before anything runs.
+//! Experiment files: what to run, parsed and checked before anything runs.
 //!
 //! ```toml
 //! name = "paper"              # names the output directory reports/<name>
@@ -124,7 +124,7 @@ pub const MAX_REPETITIONS: u32 = 100_000;
 /// kilobyte, so a million runs is about a gigabyte, what an ordinary machine holds.
 pub const MAX_RUNS: usize = 1_000_000;
 
-/// The file as written, before validation. Its fields mirror the TOML keys.
+/// The file as written, before it is checked. Its fields mirror the TOML keys.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExperimentFile {
@@ -252,7 +252,7 @@ impl ExperimentFile {
         })
     }
 
-    /// The `[report]` table as validated settings; their `name` defaults to `name`.
+    /// The `[report]` table as checked settings; their `name` defaults to `name`.
     ///
     /// # Errors
     /// An unknown, ill-typed or invalid key, named as `report.<key>`.
@@ -308,7 +308,7 @@ pub enum Axis {
     Iterations,
 }
 
-/// A validated view.
+/// A checked view.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct View {
     /// Name; empty for the implicit view of an experiment without `[[views]]`.
@@ -416,9 +416,9 @@ pub struct Overrides {
     pub out: Option<PathBuf>,
 }
 
-/// A validated experiment: every plugin built, every value checked, everything derived
+/// A checked experiment: every plugin built, every value in range, everything derived
 /// (fingerprint, grid, output directory) computed once. It cannot be edited afterwards:
-/// settings that change the records go through [`Overrides`] before validation, and the
+/// settings that change the records go through [`Overrides`] before the check, and the
 /// only change allowed after it is the output directory ([`Experiment::with_out`]), which
 /// no record depends on.
 #[derive(Debug, Clone)]
@@ -494,13 +494,13 @@ impl Experiment {
         self.downstream
     }
 
-    /// Report settings (the `[report]` table), validated; `name` defaults to the
+    /// Report settings (the `[report]` table), checked; `name` defaults to the
     /// experiment's.
     pub fn report(&self) -> &ReportSettings {
         &self.report
     }
 
-    /// The file as validated (overrides applied; written to the output directory as
+    /// The file as checked (overrides applied; written to the output directory as
     /// `experiment.toml`, see [`Experiment::resolved`]).
     pub fn file(&self) -> &ExperimentFile {
         &self.file
@@ -529,7 +529,7 @@ impl Experiment {
         self
     }
 
-    /// Reads, parses and validates an experiment file; the paths in it are relative to it.
+    /// Reads, parses and checks an experiment file; the paths in it are relative to it.
     ///
     /// # Errors
     /// The file cannot be read, does not parse, or a setting is invalid (naming the file
@@ -548,7 +548,7 @@ impl Experiment {
     }
 }
 
-/// The grid of a validated experiment (see [`Experiment::grid`]), from its identity and
+/// The grid of a checked experiment (see [`Experiment::grid`]), from its identity and
 /// its fingerprint.
 fn build_grid(id: &Identity<'_>, fingerprint: &str) -> Grid {
     Grid {
@@ -599,7 +599,7 @@ fn build_grid(id: &Identity<'_>, fingerprint: &str) -> Grid {
 }
 
 impl Experiment {
-    /// Parses and validates experiment text; `origin` names it in errors, and the paths in
+    /// Parses and checks experiment text; `origin` names it in errors, and the paths in
     /// it are relative to `origin`'s directory.
     ///
     /// # Errors
@@ -608,7 +608,7 @@ impl Experiment {
         Self::parse_with(text, origin, registry, &Overrides::default())
     }
 
-    /// [`Experiment::parse`] with `overrides` applied before validation.
+    /// [`Experiment::parse`] with `overrides` applied before the check.
     ///
     /// # Errors
     /// As [`Experiment::load`].
@@ -640,7 +640,7 @@ impl Experiment {
             )));
         }
         let base = origin.parent().unwrap_or(Path::new(""));
-        let mut exp = Self::validate_in(file, stem, registry, &files).map_err(|e| match e {
+        let mut exp = Self::from_file_in(file, stem, registry, &files).map_err(|e| match e {
             Error::Experiment { message, .. } => fail(message),
             other => fail(other.to_string()),
         })?;
@@ -655,14 +655,25 @@ impl Experiment {
         Ok(exp)
     }
 
-    /// Validates a parsed file (files relative to the current directory); `default_name`
-    /// names it when the file has no `name`.
-    pub fn validate(file: ExperimentFile, default_name: &str, registry: &Registry) -> Result<Self> {
-        Self::validate_in(file, default_name, registry, &Locator::cwd())
+    /// The experiment of a parsed file: its settings checked against `registry` and
+    /// everything derived from them (files relative to the current directory);
+    /// `default_name` names it when the file has no `name`.
+    ///
+    /// # Errors
+    /// As [`Experiment::load`].
+    pub fn from_file(
+        file: ExperimentFile,
+        default_name: &str,
+        registry: &Registry,
+    ) -> Result<Self> {
+        Self::from_file_in(file, default_name, registry, &Locator::cwd())
     }
 
-    /// Validates a parsed file, finding the files its parameters name with `files`.
-    pub fn validate_in(
+    /// [`Experiment::from_file`], finding the files its parameters name with `files`.
+    ///
+    /// # Errors
+    /// As [`Experiment::load`].
+    pub fn from_file_in(
         file: ExperimentFile,
         default_name: &str,
         registry: &Registry,

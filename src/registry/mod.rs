@@ -153,7 +153,7 @@ pub struct Registry {
     /// The ids of [`Registry::default`]'s problems and optimisers.
     stock: (BTreeSet<String>, BTreeSet<String>),
     /// Report sections and outputs.
-    report: sections::ReportPlugins,
+    report: sections::ReportExtensions,
     /// The identities of external plugins, by id.
     identities: BTreeMap<String, Value>,
 }
@@ -191,7 +191,7 @@ impl Registry {
             problems: BTreeMap::new(),
             optimizers: BTreeMap::new(),
             stock: (BTreeSet::new(), BTreeSet::new()),
-            report: sections::ReportPlugins::default(),
+            report: sections::ReportExtensions::default(),
             identities: BTreeMap::new(),
         }
     }

@@ -18,12 +18,12 @@ struct SectionEntry {
 
 /// The sections and outputs of a [`Registry`].
 #[derive(Clone, Default)]
-pub(super) struct ReportPlugins {
+pub(super) struct ReportExtensions {
     sections: Vec<SectionEntry>,
     outputs: Vec<Arc<dyn Output>>,
 }
 
-impl ReportPlugins {
+impl ReportExtensions {
     /// The section ids, in registration order.
     pub(super) fn ids(&self) -> Vec<&str> {
         self.sections.iter().map(|s| s.section.id()).collect()

@@ -203,8 +203,8 @@ pub enum Block {
     Table(Table),
     /// A chart, as data: drawn once when the document is assembled.
     Chart(Chart),
-    /// One of the report's own figures, placed by a section (a plugin section brings
-    /// text and tables; with this it shows a figure the report draws from its data). The
+    /// One of the report's own figures, placed by a section (an extension section
+    /// brings text and tables; with this it shows a figure the report draws from its data). The
     /// report turns it into a [`Block::Chart`], or into nothing when it has no such
     /// figure, before any output reads the blocks.
     Figure(FigureRef),
@@ -224,7 +224,7 @@ pub enum FigureRef {
 }
 
 /// A chart of the report: its caption, its file and what to draw (built by the report's
-/// own sections; a plugin section brings text and tables).
+/// own sections and by extension sections, with [`Doc::chart`](crate::tools::Doc::chart)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chart {
     /// Caption.

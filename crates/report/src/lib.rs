@@ -57,7 +57,7 @@ mod ioh;
 mod model;
 mod output;
 mod partial;
-mod plugin;
+mod extension;
 mod sections;
 mod settings;
 mod suite;
@@ -69,7 +69,7 @@ pub use charts::ChartError;
 pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
-pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
+pub use extension::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
 pub use settings::{HolmFamily, ReportSettings};
 
 use optbench_store::record::RunRecord;

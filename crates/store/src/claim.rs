@@ -19,7 +19,7 @@ use crate::layout::{
     EXPERIMENT_FILE, GRID_FILE, LOCK_FILE, MANIFEST_FILE, MARKER_FILE, Marker, RESULTS_FILE,
     WRITTEN,
 };
-use crate::manifest::{Entries, Entry, Owned};
+use crate::manifest::{Entries, Listed, Owned};
 use std::ffi::OsString;
 use std::fs;
 use std::path::Path;
@@ -216,7 +216,7 @@ fn older(dir: &Path) -> Entries {
     for entry in fs::read_dir(dir).into_iter().flatten().flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
         if crate::file::is_temporary(&name) && entry.file_type().is_ok_and(|t| t.is_file()) {
-            entries.insert(name, Entry::Pending);
+            entries.insert(name, Listed::Pending);
         }
     }
     entries
@@ -228,9 +228,9 @@ fn walk(dir: &Path, rel: &str, entries: &mut Entries) {
         return;
     };
     if meta.is_file() {
-        entries.insert(rel.to_owned(), Entry::Pending);
+        entries.insert(rel.to_owned(), Listed::Pending);
     } else if meta.is_dir() {
-        entries.insert(rel.to_owned(), Entry::Dir);
+        entries.insert(rel.to_owned(), Listed::Dir);
         for e in fs::read_dir(&path).into_iter().flatten().flatten() {
             if let Some(name) = e.file_name().to_str() {
                 walk(dir, &format!("{rel}/{name}"), entries);

@@ -44,7 +44,7 @@ const HEADER: &str = "optbench manifest 1";
 
 /// What the manifest lists at a path.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Entry {
+pub enum Listed {
     /// A folder optbench created.
     Dir,
     /// A file optbench wrote: its size and SHA-256 (hex) when last hashed.
@@ -60,7 +60,7 @@ pub enum Entry {
 }
 
 /// The entries of a manifest, by path relative to its directory (`/`-separated).
-pub type Entries = BTreeMap<String, Entry>;
+pub type Entries = BTreeMap<String, Listed>;
 
 /// Reads `dir`'s manifest: `None` when there is none.
 ///
@@ -105,10 +105,10 @@ fn apply(entries: &mut Entries, line: &str) -> Option<()> {
     let (tag, rest) = line.split_once(' ')?;
     match tag {
         "d" => {
-            entries.insert(path_of(rest)?, Entry::Dir);
+            entries.insert(path_of(rest)?, Listed::Dir);
         }
         "+" => {
-            entries.insert(path_of(rest)?, Entry::Pending);
+            entries.insert(path_of(rest)?, Listed::Pending);
         }
         "-" => {
             entries.remove(&path_of(rest)?);
@@ -118,7 +118,7 @@ fn apply(entries: &mut Entries, line: &str) -> Option<()> {
             let (sha256, rest) = rest.split_once(' ')?;
             let ok = sha256.len() == 64 && sha256.bytes().all(|b| b.is_ascii_hexdigit());
             ok.then_some(())?;
-            let entry = Entry::File {
+            let entry = Listed::File {
                 size: size.parse().ok()?,
                 sha256: sha256.to_owned(),
             };
@@ -149,9 +149,9 @@ fn text(entries: &Entries) -> String {
     let mut s = format!("{HEADER}\n");
     for (rel, e) in entries {
         match e {
-            Entry::Dir => s.push_str(&line("d", rel)),
-            Entry::Pending => s.push_str(&line("+", rel)),
-            Entry::File { size, sha256 } => s.push_str(&line(&format!("f {size} {sha256}"), rel)),
+            Listed::Dir => s.push_str(&line("d", rel)),
+            Listed::Pending => s.push_str(&line("+", rel)),
+            Listed::File { size, sha256 } => s.push_str(&line(&format!("f {size} {sha256}"), rel)),
         }
     }
     s
@@ -205,15 +205,15 @@ fn reconcile(root: &Path, entries: &mut Entries) {
             continue;
         };
         let now = match e {
-            Entry::Dir | Entry::Pending if meta.is_dir() => Entry::Dir,
-            Entry::File { size, sha256 } if meta.is_file() && meta.len() == size => {
-                Entry::File { size, sha256 }
+            Listed::Dir | Listed::Pending if meta.is_dir() => Listed::Dir,
+            Listed::File { size, sha256 } if meta.is_file() && meta.len() == size => {
+                Listed::File { size, sha256 }
             }
-            Entry::File { .. } | Entry::Pending if meta.is_file() => {
+            Listed::File { .. } | Listed::Pending if meta.is_file() => {
                 let Ok(sha256) = sha256_file(&path) else {
                     continue;
                 };
-                Entry::File {
+                Listed::File {
                     size: meta.len(),
                     sha256,
                 }
@@ -334,12 +334,12 @@ impl Owned {
             .filter_map(|p| std::path::absolute(p).ok())
             .collect();
         let mut st = self.open.state();
-        let listed: Vec<(String, Entry)> = st
+        let listed: Vec<(String, Listed)> = st
             .entries
             .iter()
             .map(|(k, v)| (k.clone(), v.clone()))
             .collect();
-        for (rel, _) in listed.iter().filter(|(_, e)| *e != Entry::Dir) {
+        for (rel, _) in listed.iter().filter(|(_, e)| *e != Listed::Dir) {
             let path = root.join(rel);
             if keep.contains(&path) {
                 continue;
@@ -354,7 +354,7 @@ impl Owned {
         }
         let mut dirs: Vec<&String> = listed
             .iter()
-            .filter(|(_, e)| *e == Entry::Dir)
+            .filter(|(_, e)| *e == Listed::Dir)
             .map(|(rel, _)| rel)
             .collect();
         dirs.sort_by_key(|rel| std::cmp::Reverse(rel.len()));
@@ -435,7 +435,7 @@ pub(crate) fn before_write(path: &Path) -> Result<()> {
             Ok(_) => return Err(not_ours(&at, "is a file where optbench writes a folder")),
             Err(_) => {
                 lines.push_str(&line("d", &so_far));
-                st.entries.insert(so_far.clone(), Entry::Dir);
+                st.entries.insert(so_far.clone(), Listed::Dir);
             }
         }
     }
@@ -446,12 +446,12 @@ pub(crate) fn before_write(path: &Path) -> Result<()> {
             if m.is_file()
                 && matches!(
                     st.entries.get(&rel),
-                    Some(Entry::File { .. } | Entry::Pending)
+                    Some(Listed::File { .. } | Listed::Pending)
                 ) => {}
         Ok(_) => return Err(not_ours(path, "was not written by optbench")),
     }
     lines.push_str(&line("+", &rel));
-    st.entries.insert(rel, Entry::Pending);
+    st.entries.insert(rel, Listed::Pending);
     st.log
         .write_all(lines.as_bytes())
         .map_err(|e| Error::io(open.root.join(MANIFEST_FILE), e))
@@ -488,7 +488,7 @@ pub fn remove(path: &Path) -> Result<bool> {
     let mut st = open.state();
     let listed = matches!(
         st.entries.get(&rel),
-        Some(Entry::File { .. } | Entry::Pending)
+        Some(Listed::File { .. } | Listed::Pending)
     );
     let file = fs::symlink_metadata(path).is_ok_and(|m| m.is_file());
     if !listed || !file || through_link(&open.root, &rel) {
@@ -514,7 +514,7 @@ pub fn listed_in(dir: &Path) -> Vec<PathBuf> {
     st.entries
         .iter()
         .filter(|(k, e)| {
-            **e != Entry::Dir && Path::new(k.as_str()).parent() == Some(Path::new(&rel))
+            **e != Listed::Dir && Path::new(k.as_str()).parent() == Some(Path::new(&rel))
         })
         .filter_map(|(k, _)| Some(dir.join(Path::new(k.as_str()).file_name()?)))
         .collect()
@@ -579,8 +579,8 @@ mod tests {
         fs::write(d.path().join(MANIFEST_FILE), log).unwrap();
         let e = read(d.path()).unwrap().unwrap();
         let want: Entries = [
-            ("charts".to_owned(), Entry::Dir),
-            ("report.md".to_owned(), Entry::File { size: 3, sha256: h }),
+            ("charts".to_owned(), Listed::Dir),
+            ("report.md".to_owned(), Listed::File { size: 3, sha256: h }),
         ]
         .into_iter()
         .collect();
@@ -606,10 +606,10 @@ mod tests {
         // SHA-256("abc"), FIPS 180-2 appendix B.1.
         let abc = "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad";
         let e = read(d.path()).unwrap().unwrap();
-        assert_eq!(e.get("sub"), Some(&Entry::Dir));
+        assert_eq!(e.get("sub"), Some(&Listed::Dir));
         assert_eq!(
             e.get("sub/a.txt"),
-            Some(&Entry::File {
+            Some(&Listed::File {
                 size: 3,
                 sha256: abc.into()
             })

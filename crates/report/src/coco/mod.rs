@@ -27,7 +27,7 @@ mod section;
 pub use crate::suite::SUITES;
 
 use crate::output::{Context, Output, exports, stamp};
-use crate::plugin::{Section, SectionInput, SectionOutput};
+use crate::extension::{Section, SectionInput, SectionOutput};
 use optbench_store::Result;
 use optbench_store::layout::COCO_DIR;
 use serde::Serialize;

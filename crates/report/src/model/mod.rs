@@ -49,7 +49,7 @@ pub(crate) struct Report {
     /// experiment has no views, else as `views: [{view, summary}]`.
     #[serde(flatten)]
     pub(crate) body: Body,
-    /// The models of the plugin sections, by section id, under `sections` (a namespace of
+    /// The models of the extension sections, by section id, under `sections` (a namespace of
     /// their own: a section named like a built-in key, `runs` say, cannot shadow it).
     #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
     pub(crate) sections: std::collections::BTreeMap<String, serde_json::Value>,

@@ -79,7 +79,7 @@ impl Context<'_> {
     }
 }
 
-/// One output format: the built-in ones (listed in `output::all`) and those a plugin brings
+/// One output format: the built-in ones (listed in `output::all`) and the extension outputs
 /// ([`crate::Extensions::outputs`]).
 pub trait Output: Send + Sync {
     /// Writes its files; returns them in the order written.

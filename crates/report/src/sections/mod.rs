@@ -196,7 +196,7 @@ pub(crate) fn family_text(f: &crate::model::FamilyModel, of: &str) -> String {
         crate::settings::HolmFamily::Problem => format!("Holm over the {} of {of}", pairs(f.tests)),
         crate::settings::HolmFamily::Report => format!(
             "Holm over all {} pairwise tests of the report (every view's rank-sum pairs of each \
-             problem and signed-rank pairs across problems, and the tests of the report's plugin \
+             problem and signed-rank pairs across problems, and the tests of the report's extension \
              sections, such as the paper claims' early comparisons, one family: `[report] \
              holm_family = \"report\"`)",
             f.tests

@@ -1,5 +1,7 @@
-//! What a plugin brings to a report: sections ([`Section`]) and output formats
-//! ([`Output`](crate::Output)), passed to [`render`](crate::render) in [`Extensions`].
+//! A report's extensions, what it has beyond its own sections and formats: extension
+//! sections ([`Section`]) and output formats ([`Output`](crate::Output)), passed to
+//! [`render`](crate::render) in [`Extensions`]. An extension section builds its blocks
+//! with the tools of the report's own ([`crate::tools`]).
 //!
 //! A section reads what the report's own sections read, the analysis of every view
 //! ([`crate::analysis`]), the stored validation and the settings, and returns text and
@@ -60,8 +62,8 @@ pub struct SectionOutput {
     pub model: Option<serde_json::Value>,
 }
 
-/// A report section a plugin brings (the paper's claims are the path problem's, the
-/// runtime ECDFs and the COCO export those of COCO's suites).
+/// An extension section: a report section beyond the report's own (the paper's claims
+/// are the path problem's, the runtime ECDFs and the COCO export those of COCO's suites).
 ///
 /// # Implementing
 /// Deterministic in its input (the same files give the same bytes); no panics (a
