@@ -293,7 +293,10 @@ fn every_listed_problem_is_registered_with_its_files() {
         &Default::default(),
     );
     for (id, presets, file_params) in listed.0 {
-        let l = held.iter().find(|l| l.id == id).unwrap_or_else(|| panic!("{id}"));
+        let l = held
+            .iter()
+            .find(|l| l.id == id)
+            .unwrap_or_else(|| panic!("{id}"));
         assert_eq!(l.presets.len(), presets, "{id}");
         for key in file_params {
             let (_, inputs) = r
@@ -372,6 +375,9 @@ fn a_problem_registered_with_one_line_builds_with_its_presets() {
     // Booth's closed form: 0 at (1, 3), (0 + 0 - 7)^2 + (0 + 0 - 5)^2 = 74 at the origin.
     assert_eq!(p.problem.evaluate(&[1.0, 3.0]), 0.0);
     assert_eq!(p.problem.evaluate(&[0.0, 0.0]), 74.0);
-    let refused = r.problem(&spec("booth?half_width=0")).unwrap_err().to_string();
+    let refused = r
+        .problem(&spec("booth?half_width=0"))
+        .unwrap_err()
+        .to_string();
     assert!(refused.contains("half_width"), "{refused}");
 }

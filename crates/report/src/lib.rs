@@ -52,12 +52,12 @@ mod checks;
 pub mod coco;
 mod doc;
 mod environment;
+mod extension;
 mod forms;
 mod ioh;
 mod model;
 mod output;
 mod partial;
-mod extension;
 mod sections;
 mod settings;
 mod suite;
@@ -67,9 +67,9 @@ mod views;
 
 pub use charts::ChartError;
 pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
+pub use extension::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
-pub use extension::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
 pub use settings::{HolmFamily, ReportSettings};
 
 use optbench_store::record::RunRecord;

@@ -26,8 +26,8 @@ mod section;
 
 pub use crate::suite::SUITES;
 
-use crate::output::{Context, Output, exports, stamp};
 use crate::extension::{Section, SectionInput, SectionOutput};
+use crate::output::{Context, Output, exports, stamp};
 use optbench_store::Result;
 use optbench_store::layout::COCO_DIR;
 use serde::Serialize;
