@@ -37,6 +37,8 @@
 //!   a statistic.
 //! - `output`: one implementation of its `Output` trait per format; the module docs say
 //!   how to add one.
+//! - [`tools`]: what every section, built-in or an extension's, builds its blocks with
+//!   (the `Doc` builder, the number formats, charts as data).
 //! - [`coco`]: the section COCO's suites register (runtime ECDFs per dimension and function
 //!   group, the ranking, the `coco/` export), built as any [`Section`] is.
 
@@ -50,23 +52,24 @@ mod checks;
 pub mod coco;
 mod doc;
 mod environment;
+mod extension;
 mod forms;
 mod ioh;
 mod model;
 mod output;
 mod partial;
-mod plugin;
 mod sections;
 mod settings;
 mod suite;
 mod text;
+pub mod tools;
 mod views;
 
 pub use charts::ChartError;
 pub use doc::{Block, Cell, Chart, Document, FigureRef, Mark, Table, Tone};
+pub use extension::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
 pub use optbench_store::io::write_atomic;
 pub use output::{Context, Output};
-pub use plugin::{Extensions, Section, SectionInput, SectionOutput, ViewInput};
 pub use settings::{HolmFamily, ReportSettings};
 
 use optbench_store::record::RunRecord;

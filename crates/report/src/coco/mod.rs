@@ -26,8 +26,8 @@ mod section;
 
 pub use crate::suite::SUITES;
 
+use crate::extension::{Section, SectionInput, SectionOutput};
 use crate::output::{Context, Output, exports, stamp};
-use crate::plugin::{Section, SectionInput, SectionOutput};
 use optbench_store::Result;
 use optbench_store::layout::COCO_DIR;
 use serde::Serialize;
@@ -104,7 +104,7 @@ impl Section for CocoSuites {
             return SectionOutput::default();
         }
         let several = input.views.len() > 1;
-        let mut d = crate::sections::Doc::default();
+        let mut d = crate::sections::Doc::new();
         for (v, analysis) in &views {
             section::blocks(&mut d, &v.view, several, &v.cells);
             fronts::blocks(&mut d, analysis, &input.settings.problems);
