@@ -377,6 +377,49 @@ impl Scores {
     }
 }
 
+/// The `tell` and `tell_evaluations` of a [`Search`](optbench_core::Search) that reads
+/// every tell into its buffer `self.told` (a [`Scores`]) and then takes the told points
+/// in by its own `fn select(&mut self, batch: &Batch)`: `tell` reads the values
+/// ([`Scores::read_values`]), `tell_evaluations` the first objective and the constraint
+/// values ([`Scores::read_evaluations`]). Written inside the `impl Search`, each method
+/// named with its doc comment:
+///
+/// ```text
+/// crate::feasibility::tell_then_select! {
+///     /// What a tell does to the search.
+///     fn tell;
+///     /// What it reads of the evaluations.
+///     fn tell_evaluations;
+/// }
+/// ```
+macro_rules! tell_then_select {
+    ($(#[$tell:meta])* fn tell; $(#[$evaluations:meta])* fn tell_evaluations;) => {
+        $(#[$tell])*
+        fn tell(
+            &mut self,
+            batch: &optbench_core::Batch,
+            values: &[f64],
+            _rng: &mut optbench_core::Rng,
+        ) {
+            self.told.read_values(values);
+            self.select(batch);
+        }
+
+        $(#[$evaluations])*
+        fn tell_evaluations(
+            &mut self,
+            batch: &optbench_core::Batch,
+            evaluations: &optbench_core::Evaluations,
+            _rng: &mut optbench_core::Rng,
+        ) -> optbench_core::Result<()> {
+            self.told.read_evaluations(evaluations);
+            self.select(batch);
+            Ok(())
+        }
+    };
+}
+pub(crate) use tell_then_select;
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,7 +4,7 @@ use super::levy::{mantegna_sigma, step};
 use super::params::CuckooParams;
 use crate::feasibility::{Point, Rules, Scores};
 use crate::normal;
-use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
+use optbench_core::{Batch, Bounds, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -187,26 +187,15 @@ impl Search for CuckooRun {
         }
     }
 
-    /// Greedy replacement as Yang's `get_best_nest`: a candidate replaces its nest when
-    /// its value is `<=` the nest's (on a constrained problem: when the rules let it,
-    /// [`Rules::replaces`]). After the discovery phase (and the initial nests) the best
-    /// nest is updated if the best nest ranks strictly before it.
-    fn tell(&mut self, batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        self.told.read_values(values);
-        self.select(batch);
-    }
-
-    /// The values and, on a constrained problem, the violations that the replacement
-    /// and the best nest read (see the [module](super) docs).
-    fn tell_evaluations(
-        &mut self,
-        batch: &Batch,
-        evaluations: &Evaluations,
-        _rng: &mut Rng,
-    ) -> optbench_core::Result<()> {
-        self.told.read_evaluations(evaluations);
-        self.select(batch);
-        Ok(())
+    crate::feasibility::tell_then_select! {
+        /// Greedy replacement as Yang's `get_best_nest`: a candidate replaces its nest when
+        /// its value is `<=` the nest's (on a constrained problem: when the rules let it,
+        /// [`Rules::replaces`]). After the discovery phase (and the initial nests) the best
+        /// nest is updated if the best nest ranks strictly before it.
+        fn tell;
+        /// The values and, on a constrained problem, the violations that the replacement
+        /// and the best nest read (see the [module](super) docs).
+        fn tell_evaluations;
     }
 }
 

@@ -3,7 +3,7 @@
 use super::params::{Crossover, GaParams, Scheme};
 use crate::domain;
 use crate::feasibility::{Rules, Scores};
-use optbench_core::{Batch, Bounds, Domain, Evaluations, Rng, Search};
+use optbench_core::{Batch, Bounds, Domain, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -272,22 +272,11 @@ impl Search for GaRun {
         self.pending = Pending::Children;
     }
 
-    fn tell(&mut self, batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        self.told.read_values(values);
-        self.select(batch);
-    }
-
-    /// The values and, on a constrained problem, the violations that the ranking reads
-    /// (see the [module](super) docs).
-    fn tell_evaluations(
-        &mut self,
-        batch: &Batch,
-        evaluations: &Evaluations,
-        _rng: &mut Rng,
-    ) -> optbench_core::Result<()> {
-        self.told.read_evaluations(evaluations);
-        self.select(batch);
-        Ok(())
+    crate::feasibility::tell_then_select! {
+        fn tell;
+        /// The values and, on a constrained problem, the violations that the ranking reads
+        /// (see the [module](super) docs).
+        fn tell_evaluations;
     }
 }
 
