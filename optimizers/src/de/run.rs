@@ -3,7 +3,7 @@
 use super::params::{DeParams, Init, Strategy, Updating};
 use crate::feasibility::{Rules, Scores};
 use optbench_core::limits::try_with_capacity;
-use optbench_core::{Batch, Bounds, Domain, Evaluations, Rng, Search};
+use optbench_core::{Batch, Bounds, Domain, Rng, Search};
 use rand::Rng as _;
 
 /// `lower_j + t (upper_j - lower_j)`, capped at `upper_j` against rounding. An integer
@@ -237,8 +237,9 @@ impl DeRun {
         true
     }
 
-    /// Selection on the told points (`self.told`).
-    fn select(&mut self) {
+    /// Selection on the told points (`self.told`; the trials are kept in `self.trials`,
+    /// so the batch itself is not read).
+    fn select(&mut self, _batch: &Batch) {
         self.rules.observe(&self.told);
         match std::mem::replace(&mut self.pending, Pending::Nothing) {
             Pending::Nothing => {}
@@ -299,21 +300,10 @@ impl Search for DeRun {
         self.pending = Pending::Trials;
     }
 
-    fn tell(&mut self, _batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        self.told.read_values(values);
-        self.select();
-    }
-
-    /// The objective values, and with constraints each point's violations, which the
-    /// selection reads by the feasibility rules (see the [module](super) docs).
-    fn tell_evaluations(
-        &mut self,
-        _batch: &Batch,
-        evaluations: &Evaluations,
-        _rng: &mut Rng,
-    ) -> optbench_core::Result<()> {
-        self.told.read_evaluations(evaluations);
-        self.select();
-        Ok(())
+    crate::feasibility::tell_then_select! {
+        fn tell;
+        /// The objective values, and with constraints each point's violations, which the
+        /// selection reads by the feasibility rules (see the [module](super) docs).
+        fn tell_evaluations;
     }
 }

@@ -3,7 +3,7 @@
 use super::params::{PsoParams, PsoUpdating};
 use crate::domain;
 use crate::feasibility::{Point, Rules, Scores};
-use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
+use optbench_core::{Batch, Bounds, Rng, Search};
 use rand::Rng as _;
 use rand::seq::SliceRandom;
 
@@ -254,28 +254,18 @@ impl Search for PsoRun {
         }
     }
 
-    fn tell(&mut self, _batch: &Batch, values: &[f64], _rng: &mut Rng) {
-        self.told.read_values(values);
-        self.select();
-    }
-
-    /// The values and, on a constrained problem, the violations that the previous and
-    /// informants' bests are chosen by (see the [module](super) docs).
-    fn tell_evaluations(
-        &mut self,
-        _batch: &Batch,
-        evaluations: &Evaluations,
-        _rng: &mut Rng,
-    ) -> optbench_core::Result<()> {
-        self.told.read_evaluations(evaluations);
-        self.select();
-        Ok(())
+    crate::feasibility::tell_then_select! {
+        fn tell;
+        /// The values and, on a constrained problem, the violations that the previous and
+        /// informants' bests are chosen by (see the [module](super) docs).
+        fn tell_evaluations;
     }
 }
 
 impl PsoRun {
-    /// Updates the previous bests from the told points (`self.told`).
-    fn select(&mut self) {
+    /// Updates the previous bests from the told points (`self.told`; every point of the
+    /// batch is a particle's, so the batch itself is not read).
+    fn select(&mut self, _batch: &Batch) {
         self.rules.observe(&self.told);
         if self.best_f.is_empty() {
             std::mem::swap(&mut self.best_f, &mut self.told);
