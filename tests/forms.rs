@@ -126,57 +126,37 @@ impl Problem for Categories {
     }
 }
 
-/// Two objectives on [0, 1]: f = (x, 1 - x), every point Pareto-optimal; region ideal
-/// (0, 0), nadir (1, 1), reference 0.5 (the area under the front x + y = 1).
-struct Line {
+/// A two-objective problem on [0, 1]^n of region ideal (0, 0), nadir (1, 1): its
+/// objectives `f` ([`line`], [`zdt1`]) and the area its front dominates, `reference`.
+struct TwoObjectives {
+    id: &'static str,
     bounds: Bounds,
+    f: fn(&[f64]) -> [f64; 2],
+    reference: f64,
 }
 
-impl Problem for Line {
-    fn id(&self) -> &str {
-        "line"
-    }
-    fn bounds(&self) -> &Bounds {
-        &self.bounds
-    }
-    fn evaluate(&self, x: &[f64]) -> f64 {
-        x[0]
-    }
-    fn form(&self) -> Form {
-        Form {
-            objectives: 2,
-            ..Form::single()
-        }
-    }
-    fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
-        out.objectives[0] = x[0];
-        out.objectives[1] = 1.0 - x[0];
-    }
-    fn region(&self) -> Option<optbench_core::Region> {
-        Some(optbench_core::Region {
-            ideal: vec![0.0, 0.0],
-            nadir: vec![1.0, 1.0],
-            reference: Some(0.5),
-        })
-    }
+/// f = (x, 1 - x) on [0, 1], every point Pareto-optimal: the front x + y = 1 dominates
+/// 0.5 of the region.
+fn line(x: &[f64]) -> [f64; 2] {
+    [x[0], 1.0 - x[0]]
 }
 
 /// ZDT1 (Zitzler, Deb and Thiele 2000) on [0, 1]^5: f1 = x1, g = 1 + 9 mean(x2..x5),
-/// f2 = g (1 - sqrt(f1 / g)); the front f2 = 1 - sqrt(f1) dominates 2/3 of the region
-/// ideal (0, 0), nadir (1, 1): the reference 2/3.
-struct Zdt1 {
-    bounds: Bounds,
+/// f2 = g (1 - sqrt(f1 / g)); the front f2 = 1 - sqrt(f1) dominates 2/3 of the region.
+fn zdt1(x: &[f64]) -> [f64; 2] {
+    let g = 1.0 + 9.0 * x[1..].iter().sum::<f64>() / (x.len() - 1) as f64;
+    [x[0], g * (1.0 - (x[0] / g).sqrt())]
 }
 
-impl Problem for Zdt1 {
+impl Problem for TwoObjectives {
     fn id(&self) -> &str {
-        "zdt1"
+        self.id
     }
     fn bounds(&self) -> &Bounds {
         &self.bounds
     }
     fn evaluate(&self, x: &[f64]) -> f64 {
-        x[0]
+        (self.f)(x)[0]
     }
     fn form(&self) -> Form {
         Form {
@@ -185,15 +165,13 @@ impl Problem for Zdt1 {
         }
     }
     fn evaluate_full(&self, x: &[f64], _: &mut Noise, out: &mut Evaluation) {
-        let g = 1.0 + 9.0 * x[1..].iter().sum::<f64>() / (x.len() - 1) as f64;
-        out.objectives[0] = x[0];
-        out.objectives[1] = g * (1.0 - (x[0] / g).sqrt());
+        out.objectives.copy_from_slice(&(self.f)(x));
     }
     fn region(&self) -> Option<optbench_core::Region> {
         Some(optbench_core::Region {
             ideal: vec![0.0, 0.0],
             nadir: vec![1.0, 1.0],
-            reference: Some(2.0 / 3.0),
+            reference: Some(self.reference),
         })
     }
 }
@@ -259,26 +237,18 @@ fn registry() -> Registry {
             )?,
         })
     });
-    r.add_problem(
-        "line",
-        "two-objective test problem",
-        vec![],
-        |_: NoParams| {
-            Ok::<_, Error>(Line {
-                bounds: Bounds::uniform(1, 0.0, 1.0)?,
+    let two: [(&'static str, usize, fn(&[f64]) -> [f64; 2], f64); 2] =
+        [("line", 1, line, 0.5), ("zdt1", 5, zdt1, 2.0 / 3.0)];
+    for (id, dim, f, reference) in two {
+        r.add_problem(id, "two-objective test problem", vec![], move |_: NoParams| {
+            Ok::<_, Error>(TwoObjectives {
+                id,
+                bounds: Bounds::uniform(dim, 0.0, 1.0)?,
+                f,
+                reference,
             })
-        },
-    );
-    r.add_problem(
-        "zdt1",
-        "two-objective test problem",
-        vec![],
-        |_: NoParams| {
-            Ok::<_, Error>(Zdt1 {
-                bounds: Bounds::uniform(5, 0.0, 1.0)?,
-            })
-        },
-    );
+        });
+    }
     r.add_problem("integers", "integer test problem", vec![], |_: NoParams| {
         Ok::<_, Error>(Lattice {
             bounds: Bounds::uniform(3, 0.0, 5.0)?.with_domains(vec![Domain::Integer; 3])?,
