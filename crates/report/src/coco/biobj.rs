@@ -197,6 +197,7 @@ pub(crate) fn files(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::coco::format::{lines_starting, runs_by_problem};
     use crate::suite::CocoProblem;
     use optbench_core::front::Indicator;
     use optbench_store::record::TraceEntry;
@@ -287,10 +288,7 @@ mod tests {
             };
             records.push((p, record));
         }
-        let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
-        for (p, r) in &records {
-            runs.entry((p.function, p.dim)).or_default().push((*p, r));
-        }
+        let runs = runs_by_problem(&records);
         let ours: BTreeMap<String, String> =
             files("bbob-biobj", "A", "", &runs).into_iter().collect();
         let theirs = fixture["files"].as_object().unwrap();
@@ -309,13 +307,11 @@ mod tests {
             let text = text.as_str().unwrap();
             let mine = &ours[name];
             if name.ends_with(".info") {
-                let data = |t: &str| {
-                    t.lines()
-                        .filter(|l| l.starts_with("function"))
-                        .map(str::to_owned)
-                        .collect::<Vec<_>>()
-                };
-                assert_eq!(data(mine), data(text), "{name}");
+                assert_eq!(
+                    lines_starting(mine, "function"),
+                    lines_starting(text, "function"),
+                    "{name}"
+                );
                 assert!(mine.starts_with(
                     "suite = 'bbob-biobj', algorithm = 'A', indicator = 'hyp', folder = "
                 ));

@@ -332,6 +332,7 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::coco::format::{lines_starting, runs_by_problem};
 
     #[test]
     fn linear_targets_round_up_to_steps() {
@@ -446,10 +447,7 @@ mod tests {
             };
             records.push((p, record));
         }
-        let mut runs: BTreeMap<(u64, u64), Runs<'_>> = BTreeMap::new();
-        for (p, r) in &records {
-            runs.entry((p.function, p.dim)).or_default().push((*p, r));
-        }
+        let runs = runs_by_problem(&records);
         let ours: BTreeMap<String, String> = files("bbob", "A", "", &runs).into_iter().collect();
         let theirs = fixture["files"].as_object().unwrap();
         assert_eq!(ours.len(), theirs.len());
@@ -465,14 +463,9 @@ mod tests {
             let text = text.as_str().unwrap();
             let mine = &ours[name];
             if name.ends_with(".info") {
-                let data = |t: &str| {
-                    t.lines()
-                        .filter(|l| l.starts_with("data_f"))
-                        .map(str::to_owned)
-                        .collect::<Vec<_>>()
-                };
-                assert_eq!(data(mine), data(text), "{name}");
-                info_lines += data(text).len();
+                let want = lines_starting(text, "data_f");
+                assert_eq!(lines_starting(mine, "data_f"), want, "{name}");
+                info_lines += want.len();
                 assert!(mine.starts_with("suite = 'bbob', funcId = "), "{name}");
                 assert!(
                     !mine.ends_with('\n'),

@@ -66,6 +66,28 @@ pub(crate) fn tdat_evaluations(n: u64, dim: u64) -> Vec<u64> {
 /// The runs of one function and dimension, by instance then repetition.
 pub(crate) type Runs<'a> = Vec<(CocoProblem, &'a RunRecord)>;
 
+/// The runs of `records` by function and dimension, each in the records' order (the
+/// tests' stand-in for the grouping of [`export`](super::export::export)).
+#[cfg(test)]
+pub(crate) fn runs_by_problem(
+    records: &[(CocoProblem, RunRecord)],
+) -> std::collections::BTreeMap<(u64, u64), Runs<'_>> {
+    let mut runs = std::collections::BTreeMap::<(u64, u64), Runs<'_>>::new();
+    for (p, r) in records {
+        runs.entry((p.function, p.dim)).or_default().push((*p, r));
+    }
+    runs
+}
+
+/// The lines of `text` that start with `prefix` (the data lines of an `.info` file).
+#[cfg(test)]
+pub(crate) fn lines_starting(text: &str, prefix: &str) -> Vec<String> {
+    text.lines()
+        .filter(|l| l.starts_with(prefix))
+        .map(str::to_owned)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
