@@ -26,7 +26,7 @@ mod section;
 
 pub use crate::suite::SUITES;
 
-use crate::output::{Context, Output, exports, stamp};
+use crate::output::{Context, Output, exports};
 use crate::plugin::{Section, SectionInput, SectionOutput};
 use optbench_store::Result;
 use optbench_store::layout::COCO_DIR;
@@ -69,16 +69,7 @@ struct Coco;
 
 impl Output for Coco {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        let Some(a) = cx.first else {
-            return Ok(Vec::new());
-        };
-        let inputs = cx.export_inputs();
-        stamp::write_or_keep(
-            &cx.dir.join(COCO_DIR),
-            &exports::format("coco", COCO_FORMAT),
-            &inputs,
-            || export::export(cx.dir, a),
-        )
+        exports::write_first_view(cx, COCO_DIR, "coco", COCO_FORMAT, export::export)
     }
 }
 

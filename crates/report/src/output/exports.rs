@@ -7,7 +7,8 @@
 use super::{Context, Output, stamp};
 use optbench_store::Result;
 use optbench_store::layout::IOH_DIR;
-use std::path::PathBuf;
+use crate::analysis::Analysis;
+use std::path::{Path, PathBuf};
 
 /// The IOH export's format version, in its stamp: bump it when `ioh::export` writes
 /// other bytes for the same inputs.
@@ -17,21 +18,38 @@ const IOH_FORMAT: u32 = 1;
 pub(crate) struct Ioh;
 
 /// A stamp's format line: the export, its format version and this crate's version.
-pub(crate) fn format(export: &str, version: u32) -> String {
+fn format(export: &str, version: u32) -> String {
     format!("{export} {version} optbench {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// The export `name` of the first view's runs under `cx.dir/folder`: the files
+/// `export(cx.dir, first view)` writes, or those kept by the stamp's rule
+/// ([`stamp::write_or_keep`], the stamp naming `name` and its format `version`); none
+/// without a view.
+///
+/// # Errors
+/// As [`stamp::write_or_keep`].
+pub(crate) fn write_first_view(
+    cx: &Context<'_>,
+    folder: &str,
+    name: &str,
+    version: u32,
+    export: impl FnOnce(&Path, &Analysis<'_>) -> Result<Vec<PathBuf>>,
+) -> Result<Vec<PathBuf>> {
+    let Some(a) = cx.first else {
+        return Ok(Vec::new());
+    };
+    let inputs = cx.export_inputs();
+    stamp::write_or_keep(
+        &cx.dir.join(folder),
+        &format(name, version),
+        &inputs,
+        || export(cx.dir, a),
+    )
 }
 
 impl Output for Ioh {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        let Some(a) = cx.first else {
-            return Ok(Vec::new());
-        };
-        let inputs = cx.export_inputs();
-        stamp::write_or_keep(
-            &cx.dir.join(IOH_DIR),
-            &format("ioh", IOH_FORMAT),
-            &inputs,
-            || crate::ioh::export(cx.dir, a),
-        )
+        write_first_view(cx, IOH_DIR, "ioh", IOH_FORMAT, crate::ioh::export)
     }
 }
