@@ -131,9 +131,12 @@ impl Problem for Categories {
 struct TwoObjectives {
     id: &'static str,
     bounds: Bounds,
-    f: fn(&[f64]) -> [f64; 2],
+    f: Objectives,
     reference: f64,
 }
+
+/// The two objectives of a point.
+type Objectives = fn(&[f64]) -> [f64; 2];
 
 /// f = (x, 1 - x) on [0, 1], every point Pareto-optimal: the front x + y = 1 dominates
 /// 0.5 of the region.
@@ -237,17 +240,22 @@ fn registry() -> Registry {
             )?,
         })
     });
-    let two: [(&'static str, usize, fn(&[f64]) -> [f64; 2], f64); 2] =
+    let two: [(&'static str, usize, Objectives, f64); 2] =
         [("line", 1, line, 0.5), ("zdt1", 5, zdt1, 2.0 / 3.0)];
     for (id, dim, f, reference) in two {
-        r.add_problem(id, "two-objective test problem", vec![], move |_: NoParams| {
-            Ok::<_, Error>(TwoObjectives {
-                id,
-                bounds: Bounds::uniform(dim, 0.0, 1.0)?,
-                f,
-                reference,
-            })
-        });
+        r.add_problem(
+            id,
+            "two-objective test problem",
+            vec![],
+            move |_: NoParams| {
+                Ok::<_, Error>(TwoObjectives {
+                    id,
+                    bounds: Bounds::uniform(dim, 0.0, 1.0)?,
+                    f,
+                    reference,
+                })
+            },
+        );
     }
     r.add_problem("integers", "integer test problem", vec![], |_: NoParams| {
         Ok::<_, Error>(Lattice {

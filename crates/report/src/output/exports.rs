@@ -5,9 +5,9 @@
 //! hash of what it reads and the files it wrote (see the `stamp` module for the rule).
 
 use super::{Context, Output, stamp};
+use crate::analysis::Analysis;
 use optbench_store::Result;
 use optbench_store::layout::IOH_DIR;
-use crate::analysis::Analysis;
 use std::path::{Path, PathBuf};
 
 /// The IOH export's format version, in its stamp: bump it when `ioh::export` writes
