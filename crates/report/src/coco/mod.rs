@@ -27,7 +27,7 @@ mod section;
 pub use crate::suite::SUITES;
 
 use crate::extension::{Section, SectionInput, SectionOutput};
-use crate::output::{Context, Output, exports, stamp};
+use crate::output::{Context, Output, exports};
 use optbench_store::Result;
 use optbench_store::layout::COCO_DIR;
 use serde::Serialize;
@@ -69,16 +69,7 @@ struct Coco;
 
 impl Output for Coco {
     fn write(&self, cx: &Context<'_>) -> Result<Vec<PathBuf>> {
-        let Some(a) = cx.first else {
-            return Ok(Vec::new());
-        };
-        let inputs = cx.export_inputs();
-        stamp::write_or_keep(
-            &cx.dir.join(COCO_DIR),
-            &exports::format("coco", COCO_FORMAT),
-            &inputs,
-            || export::export(cx.dir, a),
-        )
+        exports::write_first_view(cx, COCO_DIR, "coco", COCO_FORMAT, export::export)
     }
 }
 
