@@ -2,8 +2,8 @@
 
 use crate::error::Result;
 use crate::registry::{Registry, Spec, finite_json};
-use crate::runner::{Panicked, catch, measures_to_map};
-use optbench_core::{BoxError, Series, Verdict};
+use crate::runner::{catch, measures_to_map};
+use optbench_core::{Series, Verdict};
 use optbench_store::io::write_atomic;
 use serde_json::json;
 use std::fmt::Write as _;
@@ -20,43 +20,7 @@ pub struct Tracked {
     pub warnings: Vec<String>,
 }
 
-/// Why [`track`] has no verdict; each names the problem or the check.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum TrackError {
-    /// The point has not as many values as the problem has variables.
-    #[error("the point has {given} values; `{problem}` has {dim} variables")]
-    PointLength {
-        /// The problem's label.
-        problem: String,
-        /// How many values the point has.
-        given: usize,
-        /// How many the problem takes (its dimension).
-        dim: usize,
-    },
-    /// The problem offers no downstream check.
-    #[error("`{problem}` has no downstream check")]
-    NoCheck {
-        /// The problem's label.
-        problem: String,
-    },
-    /// The check returned an error.
-    #[error("{check}: {error}")]
-    Failed {
-        /// The check's id.
-        check: String,
-        /// Its error.
-        error: BoxError,
-    },
-    /// The check panicked.
-    #[error("{check} panicked: {panic}")]
-    Panicked {
-        /// The check's id.
-        check: String,
-        /// The panic.
-        panic: Panicked,
-    },
-}
+pub use crate::error::TrackError;
 
 /// Runs the downstream check of `problem` at `x` and gives its verdict (text, or JSON
 /// with `as_json`); prints nothing. `phi_d` sets the problem's `phi_d` parameter (path
@@ -101,7 +65,11 @@ pub fn track(
         }
         Err(panic) => {
             let check = check.id().to_owned();
-            return Err(TrackError::Panicked { check, panic }.into());
+            return Err(TrackError::Panicked {
+                check,
+                panic: panic.message,
+            }
+            .into());
         }
     };
     let doc = json!({

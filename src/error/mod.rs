@@ -1,6 +1,11 @@
 //! The framework's error type.
 
+mod suite;
+mod track;
+
 use std::path::PathBuf;
+pub use suite::SuiteError;
+pub use track::TrackError;
 
 /// `Result` with the framework's [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
@@ -56,7 +61,7 @@ pub enum Error {
         /// The experiment file.
         file: PathBuf,
         /// The suite, the key and what is allowed.
-        error: crate::suite::SuiteError,
+        error: SuiteError,
     },
     /// A number that must be finite but is NaN or infinite.
     #[error("{key} = {value}: a finite number is required (NaN and infinities are not allowed)")]
@@ -84,7 +89,7 @@ pub enum Error {
     },
     /// A downstream check that gave no verdict ([`crate::track`]).
     #[error(transparent)]
-    Track(#[from] crate::track::TrackError),
+    Track(#[from] TrackError),
     /// A results directory or one of its files (see [`optbench_store`]).
     #[error(transparent)]
     Store(#[from] optbench_store::Error),
