@@ -3,6 +3,16 @@
 //! The plugin API lives in [`optbench_core`] (re-exported as [`core`]); this crate holds the
 //! framework: the [`registry`], experiment files ([`experiment`]), the seeded parallel
 //! [`runner`], the run [`record`]s, their stored [`validate`]ion, and the reports.
+//!
+//! The public modules are what a library user reaches for: build a [`Registry`], read an
+//! [`experiment`], run it through the [`pipeline`] (the one way into the runner, under the
+//! results directory's write rule), observe runs ([`observe`]), drive one run by hand
+//! ([`runner::drive`]), sweep a point ([`sweep`]), compare two results directories
+//! ([`compare`]), shard a grid ([`shard`]), speak the external [`plugin`] protocol and
+//! check a plugin ([`conformance`]), and embed the command line ([`cli`]). How a merge,
+//! the paper's claims and tracking, and the provenance's build facts are computed stays
+//! inside the crate (`merge`, `paper`, `track`, `build`): they are reached through
+//! [`pipeline::merge`], the registry's sections and downstream checks, and the records.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
@@ -13,16 +23,16 @@ pub use optbench_stats as stats;
 pub use optbench_store as store;
 pub use optbench_store::record;
 
-pub mod build;
+pub(crate) mod build;
 pub mod cli;
 pub mod compare;
 pub mod conformance;
 mod console;
 pub mod error;
 pub mod experiment;
-pub mod merge;
+pub(crate) mod merge;
 pub mod observe;
-pub mod paper;
+pub(crate) mod paper;
 pub mod pipeline;
 pub mod plugin;
 mod progress;
@@ -30,7 +40,7 @@ pub mod registry;
 pub mod runner;
 pub mod shard;
 pub mod sweep;
-pub mod track;
+pub(crate) mod track;
 pub mod validate;
 
 pub use error::{Error, Result};

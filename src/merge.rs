@@ -28,7 +28,7 @@ use optbench_store::record::RunRecord;
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
-/// What [`merge`] produced.
+/// What a merge produced ([`crate::pipeline::merge`]).
 #[derive(Debug)]
 pub struct Merged {
     /// The experiment (as read from the first input, its output set to `out`).

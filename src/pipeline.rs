@@ -22,7 +22,7 @@
 
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, ExperimentFile};
-use crate::merge::Merged;
+pub use crate::merge::Merged;
 use crate::registry::Registry;
 pub use crate::runner::RunOptions;
 use crate::runner::{RunSummary, Runner};
@@ -289,7 +289,9 @@ pub fn report(
 /// rendered.
 ///
 /// # Errors
-/// As [`crate::merge::merge`] and [`finish`].
+/// No input; `out` among the inputs; an input of another experiment, with a record that
+/// does not belong, or locked by a running process; a run in two inputs; missing runs
+/// unless `allow_partial`; a file that cannot be read or written; and as [`finish`].
 pub fn merge(
     registry: &Registry,
     dirs: &[PathBuf],

@@ -87,7 +87,7 @@ pub enum Error {
         /// The underlying error.
         source: std::io::Error,
     },
-    /// A downstream check that gave no verdict ([`crate::track`]).
+    /// A downstream check that gave no verdict (the paper's tracking, see [`TrackError`]).
     #[error(transparent)]
     Track(#[from] TrackError),
     /// A results directory or one of its files (see [`optbench_store`]).
