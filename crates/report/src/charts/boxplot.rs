@@ -1,6 +1,6 @@
 //! Box plots of final values.
 
-use super::{Axis, ChartResult, FONT, SIZE, Scale, cartesian, colour, svg};
+use super::{Axis, ChartError, ChartResult, FONT, SIZE, Scale, cartesian, colour, svg};
 use optbench_stats::quantile;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -23,7 +23,7 @@ pub(crate) fn box_plot(title: &str, y_label: &str, data: &[BoxData]) -> ChartRes
         None,
         y_label,
     )
-    .ok_or("no finite value to draw")?;
+    .ok_or_else(|| ChartError::NoData("no finite value to draw".into()))?;
     let x = Axis::new(-0.5, data.len() as f64 - 0.5, Scale::Linear, "");
     let no_ticks = |_: &f64| String::new();
     svg(SIZE, |root| {

@@ -2,7 +2,7 @@
 //! explicitly: Nemenyi's cliques ([`nemenyi_groups`]) or the groups of pairwise
 //! signed-rank tests (`PairwiseSignedRank::groups`), so one chart draws both.
 
-use super::{ChartResult, FONT, svg};
+use super::{ChartError, ChartResult, FONT, svg};
 use crate::text::short;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -48,7 +48,9 @@ pub(crate) fn cd_diagram(
 ) -> ChartResult {
     let k = ranks.len();
     if k < 2 || names.len() != k {
-        return Err("a CD diagram needs at least 2 methods".into());
+        return Err(ChartError::NoData(
+            "a CD diagram needs at least 2 methods".into(),
+        ));
     }
     let mut order: Vec<usize> = (0..k).collect();
     order.sort_by(|&a, &b| ranks[a].total_cmp(&ranks[b]));

@@ -2,7 +2,8 @@
 //! or as a grid of panels (a COCO suite's dimension: all functions and each group).
 
 use super::{
-    Axis, ChartResult, FONT, SIZE, Scale, cartesian, colour, emptiest_corner, err, legend, svg,
+    Axis, ChartError, ChartResult, FONT, SIZE, Scale, cartesian, colour, emptiest_corner, err,
+    legend, svg,
 };
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -58,7 +59,7 @@ pub(crate) fn ecdf(title: &str, max_evals: f64, curves: &[Curve]) -> ChartResult
 /// same colours in every panel) in the first panel only.
 pub(crate) fn ecdf_grid(title: &str, panels: &[EcdfPanel]) -> ChartResult {
     if panels.is_empty() {
-        return Err("no panel to draw".into());
+        return Err(ChartError::NoData("no panel to draw".into()));
     }
     let rows = panels.len().div_ceil(GRID_COLUMNS);
     let height = TITLE_HEIGHT + GRID_ROW_HEIGHT * u32::try_from(rows).map_err(err)?;

@@ -87,7 +87,7 @@ type LegendEntry = (String, RGBColor, bool);
 fn scene_axes(o: &Overlay, plot: u32, max_h: f64) -> ChartResult<(Axis, Axis, f64)> {
     let ((x0, x1), (y0, y1)) = o.extent;
     if !(x1 > x0 && y1 > y0 && [x0, x1, y0, y1].iter().all(|v| v.is_finite())) {
-        return Err(ChartError::from(format!(
+        return Err(ChartError::NoData(format!(
             "figure extent {:?} is empty or not finite",
             o.extent
         )));
@@ -173,7 +173,7 @@ const ROW_PLOT: u32 = 420;
 /// colour in every scene (by first appearance), a background shape one legend entry.
 pub(crate) fn figure_row(title: &str, scenes: &[(String, Overlay)]) -> ChartResult {
     if scenes.is_empty() {
-        return Err("no figure to draw".into());
+        return Err(ChartError::NoData("no figure to draw".into()));
     }
     let axes = scenes
         .iter()

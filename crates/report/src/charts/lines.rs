@@ -1,7 +1,7 @@
 //! Plain line charts: sweep curves, and the panels of downstream time series; and
 //! scatter charts of point sets (the final fronts of two-objective runs).
 
-use super::{Axis, ChartResult, SIZE, cartesian, colour, emptiest_corner, legend, svg};
+use super::{Axis, ChartError, ChartResult, SIZE, cartesian, colour, emptiest_corner, legend, svg};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -27,8 +27,9 @@ pub(crate) fn lines(
 ) -> ChartResult {
     let all = finite_points(data);
     let x = Axis::fit(all.iter().map(|p| p.0), Some(false), x_label)
-        .ok_or("no finite point to draw")?;
-    let y = Axis::fit(all.iter().map(|p| p.1), log_y, y_label).ok_or("no finite point to draw")?;
+        .ok_or_else(|| ChartError::NoData("no finite point to draw".into()))?;
+    let y = Axis::fit(all.iter().map(|p| p.1), log_y, y_label)
+        .ok_or_else(|| ChartError::NoData("no finite point to draw".into()))?;
     svg(SIZE, |root| draw_lines(root, title, &x, &y, data))
 }
 
@@ -36,9 +37,9 @@ pub(crate) fn lines(
 pub(crate) fn scatter(title: &str, x_label: &str, y_label: &str, data: &[Line]) -> ChartResult {
     let all = finite_points(data);
     let x = Axis::fit(all.iter().map(|p| p.0), Some(false), x_label)
-        .ok_or("no finite point to draw")?;
+        .ok_or_else(|| ChartError::NoData("no finite point to draw".into()))?;
     let y = Axis::fit(all.iter().map(|p| p.1), Some(false), y_label)
-        .ok_or("no finite point to draw")?;
+        .ok_or_else(|| ChartError::NoData("no finite point to draw".into()))?;
     svg(SIZE, |root| {
         cartesian!(root, title, &x, &y, |chart| {
             for (i, set) in data.iter().enumerate() {

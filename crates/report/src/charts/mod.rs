@@ -37,28 +37,16 @@ use plotters::prelude::*;
 /// What a chart function returns: the SVG text, or what went wrong.
 pub(crate) type ChartResult<T = String> = Result<T, ChartError>;
 
-/// Why a chart was not drawn: the plotting library's error, or what its data lack.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ChartError(String);
-
-impl std::fmt::Display for ChartError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.0)
-    }
-}
-
-impl std::error::Error for ChartError {}
-
-impl From<&str> for ChartError {
-    fn from(why: &str) -> Self {
-        ChartError(why.to_owned())
-    }
-}
-
-impl From<String> for ChartError {
-    fn from(why: String) -> Self {
-        ChartError(why)
-    }
+/// Why a chart was not drawn.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ChartError {
+    /// Its data hold nothing it can draw (no panel, no finite point, an empty extent,
+    /// fewer methods than the chart compares); says what is missing.
+    #[error("{0}")]
+    NoData(String),
+    /// The plotting library failed (its message).
+    #[error("{0}")]
+    Drawing(String),
 }
 
 /// Default chart size in pixels.
@@ -69,7 +57,7 @@ pub(crate) const FONT: &str = "sans-serif";
 
 /// Turns any plotting error into the chart error.
 pub(crate) fn err<E: std::fmt::Display>(e: E) -> ChartError {
-    ChartError(e.to_string())
+    ChartError::Drawing(e.to_string())
 }
 
 /// The i-th colour of the Okabe-Ito palette (distinguishable with colour blindness),

@@ -31,7 +31,7 @@ pub(crate) fn panels(title: &str, x_label: &str, panels: &[Panel]) -> ChartResul
         .flat_map(|p| finite_points(&p.lines))
         .collect();
     let x = Axis::fit(all.iter().map(|p| p.0), Some(false), x_label)
-        .ok_or("no finite point to draw")?;
+        .ok_or_else(|| ChartError::NoData("no finite point to draw".into()))?;
     let ys = panels
         .iter()
         .map(|p| {
@@ -41,7 +41,7 @@ pub(crate) fn panels(title: &str, x_label: &str, panels: &[Panel]) -> ChartResul
                 &p.y_label,
             )
             .ok_or_else(|| {
-                ChartError::from(format!("panel `{}` has no finite point to draw", p.title))
+                ChartError::NoData(format!("panel `{}` has no finite point to draw", p.title))
             })
         })
         .collect::<ChartResult<Vec<Axis>>>()?;

@@ -4,7 +4,7 @@
 //! the three regions where one probability is the largest separated by lines from the
 //! centre to the edges' midpoints.
 
-use super::{ChartResult, FONT, colour, svg};
+use super::{ChartError, ChartResult, FONT, colour, svg};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -14,7 +14,7 @@ const SIZE: (u32, u32) = (520, 480);
 /// The simplex plot of `points` (`[left, rope, right]`, each summing to 1).
 pub(crate) fn simplex(title: &str, labels: &[String; 3], points: &[[f64; 3]]) -> ChartResult {
     if points.is_empty() {
-        return Err("no sample to draw".into());
+        return Err(ChartError::NoData("no sample to draw".into()));
     }
     let (l, t, r) = (
         (60.0, 410.0),

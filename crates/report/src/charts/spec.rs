@@ -4,8 +4,8 @@
 use super::figure::Overlay;
 use super::panels::{Panel, panels};
 use super::{
-    Axis, Band, BoxData, ChartResult, Curve, EcdfPanel, Line, box_plot, cd_diagram, convergence,
-    ecdf, ecdf_grid, figure, figure_row, lines, scatter, simplex,
+    Axis, Band, BoxData, ChartError, ChartResult, Curve, EcdfPanel, Line, box_plot, cd_diagram,
+    convergence, ecdf, ecdf_grid, figure, figure_row, lines, scatter, simplex,
 };
 
 /// One chart to draw, with its data.
@@ -163,7 +163,7 @@ impl ChartSpec {
                 x_label,
                 panels: p,
             } => panels(title, x_label, p),
-            ChartSpec::Unavailable(why) => Err(why.as_str().into()),
+            ChartSpec::Unavailable(why) => Err(ChartError::NoData(why.clone())),
         }
     }
 }
