@@ -8,6 +8,7 @@
 //! `rand` version of its own.
 
 use optbench::Registry;
+use optbench::report::tools::Doc;
 use optbench::report::{Block, Context, Output, Section, SectionInput, SectionOutput, Table};
 use optbench_core::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -106,6 +107,12 @@ impl Section for Leaderboard {
     }
 
     fn render(&self, input: &SectionInput<'_>) -> SectionOutput {
+        // The report's own tools: `Doc` (headings, paragraphs, tables, and charts whose
+        // file names cannot collide with the report's); table cells take the report's
+        // number format.
+        let mut doc = Doc::for_section(self.id());
+        doc.h(2, "Leaderboard");
+        doc.p("The optimiser with the lowest median final value on each problem.");
         let mut table = Table::new("leaderboard", &["view", "problem", "leader", "median"]);
         let mut leaders = Vec::new();
         for view in input.views {
@@ -124,14 +131,9 @@ impl Section for Leaderboard {
                 leaders.push(serde_json::json!({"problem": p.label, "leader": g.optimizer}));
             }
         }
+        doc.table(table);
         SectionOutput {
-            blocks: vec![
-                Block::Heading(2, "Leaderboard".into()),
-                Block::Para(
-                    "The optimiser with the lowest median final value on each problem.".into(),
-                ),
-                Block::Table(table),
-            ],
+            blocks: doc.into_blocks(),
             model: Some(serde_json::Value::Array(leaders)),
         }
     }
