@@ -196,56 +196,13 @@ fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
     assert!(m["top"].as_f64() > m["height"].as_f64(), "{m}");
     assert_eq!(m["figure_first"], false, "{m}");
 
-    let out = dir.path().join("out");
-    let registry = optbench::Registry::default();
-    let text = format!(
-        "name = \"suite\"\nseed = 1\nrepetitions = 1\nout = \"{}\"\n\
-         [budget]\nevaluations_per_dim = 20\n\
-         [report]\nsweeps = false\ndownstream = false\nioh = false\n\
-         [[suites]]\nid = \"bbob\"\nfunctions = \"1-24\"\ndimensions = [2, 5, 10]\ninstances = \"1-2\"\n\
-         [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n\
-         [[optimizers]]\nid = \"cmaes@ipop\"\n[[optimizers]]\nid = \"nelder_mead\"\n",
-        out.display()
+    let out = suite_report(
+        dir.path(),
+        "id = \"bbob\"\nfunctions = \"1-24\"\ndimensions = [2, 5, 10]\ninstances = \"1-2\"",
+        &["random", "de", "cmaes@ipop", "nelder_mead"],
     );
-    let exp = optbench::experiment::Experiment::parse(&text, &dir.path().join("s.toml"), &registry)
-        .unwrap();
-    optbench::pipeline::run(
-        &registry,
-        &exp,
-        &optbench::pipeline::RunOptions::default().threads(2),
-    )
-    .unwrap();
-    let m = measure(&browser, &out.join("report.html"));
-    assert!(
-        m["scroll"].as_f64() <= m["inner"].as_f64(),
-        "the page scrolls sideways: {m}"
-    );
-    assert!(
-        m["widest"].as_f64() <= m["inner"].as_f64() && m["tables"].as_u64() > Some(3),
-        "{m}"
-    );
-    assert_eq!(
-        m["figure_first"], true,
-        "a table before the first figure: {m}"
-    );
-    assert!(
-        m["caption"]
-            .as_str()
-            .unwrap()
-            .starts_with("bbob 2-D: runtime ECDFs"),
-        "{m}"
-    );
-    // Above the fold: the figure starts in the first half of the window, and its first
-    // row of panels (its upper half) shows.
-    let (top, bottom, height) = (
-        m["top"].as_f64().unwrap(),
-        m["bottom"].as_f64().unwrap(),
-        m["height"].as_f64().unwrap(),
-    );
-    assert!(
-        top < height / 2.0 && top + 0.5 * (bottom - top) < height,
-        "{m}"
-    );
+    let m = opens_with_ecdfs(&browser, &out, "bbob");
+    assert!(m["tables"].as_u64() > Some(3), "{m}");
     // The ranking follows the pictures, then the tables.
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     let at = |s: &str| md.find(s).unwrap_or_else(|| panic!("no `{s}` in {md}"));
@@ -256,6 +213,118 @@ fn a_suite_report_opens_with_ecdfs_and_fits_1280_px() {
         md.contains("| f24 10-D | "),
         "cells named as cocopp names them"
     );
+}
+
+/// Runs a one-repetition experiment on the `[[suites]]` entry `suite` (its TOML keys) with
+/// `optimizers` (ids, or an `[[optimizers]]` table's keys), 20 evaluations per dimension, into `dir/out`, and returns that directory.
+fn suite_report(dir: &Path, suite: &str, optimizers: &[&str]) -> PathBuf {
+    let out = dir.join("out");
+    let registry = optbench::Registry::default();
+    let mut text = format!(
+        "name = \"suite\"\nseed = 1\nrepetitions = 1\nout = \"{}\"\n\
+         [budget]\nevaluations_per_dim = 20\n\
+         [report]\nsweeps = false\ndownstream = false\nioh = false\n\
+         [[suites]]\n{suite}\n",
+        out.display()
+    );
+    for o in optimizers {
+        // An id, or the table's keys.
+        let table = if o.contains('=') {
+            o.to_string()
+        } else {
+            format!("id = \"{o}\"")
+        };
+        text.push_str(&format!("[[optimizers]]\n{table}\n"));
+    }
+    let exp =
+        optbench::experiment::Experiment::parse(&text, &dir.join("s.toml"), &registry).unwrap();
+    optbench::pipeline::run(
+        &registry,
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
+    out
+}
+
+/// Asserts that the report in `out` of suite `id`, at 1280 x 800, scrolls not sideways,
+/// has no table wider than the window, and opens with the suite's 2-D runtime ECDFs,
+/// above the fold, before any table; returns the measures.
+fn opens_with_ecdfs(browser: &Path, out: &Path, id: &str) -> serde_json::Value {
+    let m = measure(browser, &out.join("report.html"));
+    assert!(
+        m["scroll"].as_f64() <= m["inner"].as_f64(),
+        "{id}: the page scrolls sideways: {m}"
+    );
+    assert!(
+        m["widest"].as_f64() <= m["inner"].as_f64() && m["tables"].as_u64() > Some(0),
+        "{id}: {m}"
+    );
+    assert_eq!(
+        m["figure_first"], true,
+        "{id}: a table before the first figure: {m}"
+    );
+    assert!(
+        m["caption"]
+            .as_str()
+            .unwrap()
+            .starts_with(&format!("{id} 2-D: runtime ECDFs")),
+        "{id}: {m}"
+    );
+    // Above the fold: the figure starts in the first half of the window, and its first
+    // row of panels (its upper half) shows.
+    let (top, bottom, height) = (
+        m["top"].as_f64().unwrap(),
+        m["bottom"].as_f64().unwrap(),
+        m["height"].as_f64().unwrap(),
+    );
+    assert!(
+        top < height / 2.0 && top + 0.5 * (bottom - top) < height,
+        "{id}: {m}"
+    );
+    m
+}
+
+/// Issue 28: the other kinds of suite open their reports as bbob does: two objectives
+/// (hypervolume-target ECDFs), constraints (their feasibility table after the pictures
+/// and the ranking, not before) and noise.
+#[test]
+fn other_suite_reports_open_with_ecdfs_and_fit_1280_px() {
+    let Some(browser) = find_browser() else {
+        eprintln!(
+            "SKIPPED other_suite_reports_open_with_ecdfs_and_fit_1280_px: no chromium on PATH (apt-get install -y chromium)"
+        );
+        return;
+    };
+    for (id, functions, optimizers) in [
+        ("bbob-biobj", "1-10", ["random", "nsga2"]),
+        ("bbob-constrained", "1-12", ["random", "de"]),
+        (
+            "bbob-noisy",
+            "101-112",
+            ["random", "id = \"de\"\nadapt = [\"ignore_noise\"]"],
+        ),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let suite = format!(
+            "id = \"{id}\"\nfunctions = \"{functions}\"\ndimensions = [2, 5]\ninstances = \"1-2\""
+        );
+        let out = suite_report(dir.path(), &suite, &optimizers);
+        opens_with_ecdfs(&browser, &out, id);
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        let at = |s: &str| {
+            md.find(s)
+                .unwrap_or_else(|| panic!("{id}: no `{s}` in {md}"))
+        };
+        assert!(
+            at(&format!("coco_ecdf_{id}_d05.svg")) < at("### Ranking"),
+            "{id}"
+        );
+        assert!(at("### Ranking") < at("## Experiment"), "{id}");
+        if id == "bbob-constrained" {
+            assert!(at("### Ranking") < at("| optimizer | dimension | runs | feasible runs"));
+        }
+    }
 }
 
 /// Appended to a copy of a report page: measures the laid-out page at the window's size

@@ -202,7 +202,7 @@ pub fn render(
         title: &title,
         producer: &producer,
     };
-    let (blocks, models) = view_sections(
+    let (blocks, models, after_extensions) = view_sections(
         &parts,
         &analyses,
         validation,
@@ -210,7 +210,7 @@ pub fn render(
         &heads,
         extension_blocks,
     );
-    let (blocks, partial, forms) = front_notes(dir, records, blocks);
+    let (blocks, partial, forms) = front_notes(dir, records, blocks, after_extensions);
     let mut blocks = sections::place_figures(blocks, &models);
     sections::files(&mut blocks, settings);
     environment::section(&mut blocks, &provenance);
@@ -411,10 +411,12 @@ fn view_sections(
     settings: &ReportSettings,
     heads: &Heads<'_>,
     extension_blocks: Vec<doc::Block>,
-) -> (Vec<doc::Block>, Vec<model::ViewModel>) {
+) -> (Vec<doc::Block>, Vec<model::ViewModel>, usize) {
     let single = parts.len() == 1 && parts[0].0.is_empty();
     let mut blocks = Vec::new();
     let mut models = Vec::new();
+    let extensions = extension_blocks.len();
+    let mut after_extensions = 0;
     for ((view, recs), a) in parts.iter().zip(analyses) {
         let checks = checks::Checks::from_stored(a, validation, settings, view);
         let m = model::build(view, recs, a, &checks, settings);
@@ -424,6 +426,7 @@ fn view_sections(
             // Extension sections come right after the title and the introduction.
             let at = blocks.len().min(2);
             blocks.splice(at..at, extension_blocks.iter().cloned());
+            after_extensions = at + extensions;
         } else {
             let heading = format!("View `{view}`: {} runs", recs.len());
             blocks.extend(views::nest(view_blocks, view, heading));
@@ -446,35 +449,40 @@ fn view_sections(
             )),
         ];
         head.extend(extension_blocks);
+        after_extensions = head.len();
         head.append(&mut blocks);
         blocks = head;
     }
-    (blocks, models)
+    (blocks, models, after_extensions)
 }
 
-/// `blocks` with the notes said at the top, before any number: the runs of the grid
-/// missing from the results, and which scalar each statistic uses for problems of other
-/// forms; and those notes.
+/// `blocks` with the report's notes: at the top, before any number, the runs of the grid
+/// missing from the results; after the extension sections (a suite's runtime ECDFs and
+/// ranking, which open the report) at block `after_extensions`, which scalar each
+/// statistic uses for problems of other forms, with their feasibility table; and those
+/// notes.
 fn front_notes(
     dir: &Path,
     records: &[RunRecord],
     mut blocks: Vec<doc::Block>,
+    after_extensions: usize,
 ) -> (
     Vec<doc::Block>,
     Option<partial::Partial>,
     Option<forms::Forms>,
 ) {
+    // The forms' notes first: the missing runs' note goes before them, at the top.
+    let forms = forms::forms(records);
+    if let Some(f) = &forms {
+        let at = after_extensions.min(blocks.len());
+        blocks.splice(at..at, forms::blocks(f));
+    }
     let partial = optbench_store::grid::Grid::read(dir)
         .ok()
         .and_then(|grid| partial::partial(&grid, records));
     if let Some(p) = &partial {
         let at = blocks.len().min(1);
         blocks.splice(at..at, partial::blocks(p));
-    }
-    let forms = forms::forms(records);
-    if let Some(f) = &forms {
-        let at = blocks.len().min(1);
-        blocks.splice(at..at, forms::blocks(f));
     }
     (blocks, partial, forms)
 }
