@@ -657,3 +657,67 @@ fn every_optimizer_claiming_two_objectives_reaches_the_zdt1_front_within_the_bud
         assert!(g.iter().all(|&g| g > 0.0 && g < 0.01), "{id}: {g:?}");
     }
 }
+
+/// Issue 28: `optbench report DIR --problem ID` on a two-objective suite draws each
+/// optimiser's final front as a scatter: its run of (lower) median final hypervolume gap,
+/// found here from the records independently, named in the legend, one dot per point of
+/// that run's stored front (and one per legend entry).
+#[test]
+fn a_report_asked_for_a_two_objective_problem_draws_each_optimizers_median_front() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let text = "name = \"fronts\"\nseed = 5\nrepetitions = 3\n\
+                [budget]\nevaluations = 400\n\
+                [report]\nsweeps = false\ndownstream = false\nioh = false\n\
+                [[suites]]\nid = \"bbob-biobj\"\nfunctions = \"1-2\"\ndimensions = [2]\ninstances = \"1\"\n\
+                [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"nsga2\"\n";
+    let exp = experiment(text, &out).unwrap();
+    let registry = registry();
+    optbench::pipeline::run(
+        &registry,
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap();
+    let records: Vec<RunRecord> = std::fs::read_to_string(out.join("results.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let label = records[0].problem.clone();
+    optbench::pipeline::report(&registry, &out, std::slice::from_ref(&label)).unwrap();
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains(&format!("Final fronts: {label}")), "{md}");
+    let svg_name = md
+        .split(['(', ')'])
+        .find(|s| s.starts_with("charts/coco_front_") && s.ends_with(".svg"))
+        .unwrap_or_else(|| panic!("no front chart in {md}"));
+    let svg = std::fs::read_to_string(out.join(svg_name)).unwrap();
+    let mut points = 0;
+    for optimizer in ["random", "nsga2"] {
+        // The lower median of the runs by final gap (ties by repetition).
+        let mut runs: Vec<&RunRecord> = records
+            .iter()
+            .filter(|r| r.problem == label && r.optimizer == optimizer)
+            .collect();
+        assert_eq!(runs.len(), 3);
+        runs.sort_by(|a, b| {
+            a.best_f
+                .unwrap()
+                .total_cmp(&b.best_f.unwrap())
+                .then(a.rep.cmp(&b.rep))
+        });
+        let median = runs[1];
+        let front = &median.form.as_ref().unwrap().front;
+        assert!(!front.is_empty(), "{optimizer}: an empty front");
+        points += front.len();
+        let legend = format!("{optimizer} (rep {}, gap ", median.rep);
+        assert!(svg.contains(&legend), "no `{legend}` in the chart");
+    }
+    let dots = svg.matches("<circle").count();
+    assert_eq!(
+        dots,
+        points + 2,
+        "dots: the fronts' points and 2 legend entries"
+    );
+}
