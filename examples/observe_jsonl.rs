@@ -2,7 +2,10 @@
 //! written to `evaluations.jsonl` as JSON lines, while the pipeline runs, validates and
 //! reports as `optbench run` does.
 //!
-//! `cargo run --release --example observe_jsonl -- OUT_DIR`
+//! `cargo run --release --example observe_jsonl -- OUT_DIR [EXPERIMENT.toml]`: the
+//! experiment file's runs instead of the small one below, its output in `OUT_DIR`, its
+//! evaluations in `OUT_DIR.evaluations.jsonl` (as
+//! `experiments/side_by_side/constrained_logging.py` reads them).
 
 use optbench::Registry;
 use optbench::experiment::Experiment;
@@ -21,7 +24,11 @@ fn main() -> optbench::Result<()> {
          [[problems]]\nid = \"sphere\"\ndim = 3\n\
          [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n"
     );
-    let exp = Experiment::parse(&text, "observe.toml".as_ref(), &registry)?;
+    let exp = match std::env::args().nth(2) {
+        Some(file) => Experiment::load(file.as_ref(), &registry)?
+            .with_out(std::path::PathBuf::from(&out)),
+        None => Experiment::parse(&text, "observe.toml".as_ref(), &registry)?,
+    };
     std::fs::create_dir_all(&out).map_err(|e| optbench::Error::io(&out, e))?;
     let log_path = std::path::Path::new(&out).with_extension("evaluations.jsonl");
     let log = Arc::new(EvaluationLog::create(&log_path)?);

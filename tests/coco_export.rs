@@ -78,7 +78,12 @@ const PRECISION: f64 = 1e-8;
 /// (one objective) or 0 (the hypervolume gap of two).
 fn hitting_time(run: &RunRecord, delta: f64) -> Option<u64> {
     let fopt = run.optimum.unwrap_or(0.0);
-    stats::hitting_time(run.trace.iter().map(|t| (t.eval, t.best - fopt)), delta)
+    // A constrained run is scored by COCO's logged value (its penalised trace).
+    let trace = match &run.form {
+        Some(f) if !f.penalized_trace.is_empty() => &f.penalized_trace,
+        _ => &run.trace,
+    };
+    stats::hitting_time(trace.iter().map(|t| (t.eval, t.best - fopt)), delta)
 }
 
 /// optbench's ERT over the runs of one optimiser, function and dimension.
@@ -241,6 +246,80 @@ fn cocopp_reads_the_constrained_export_and_agrees_on_ert() {
     assert!(report.contains("41 targets"), "{report}");
 }
 
+/// The Python with cocoex: `$OPTBENCH_COCOEX_PYTHON`, else `.venv/cocoex/bin/python`
+/// under the workspace root.
+fn cocoex_python() -> PathBuf {
+    std::env::var_os("OPTBENCH_COCOEX_PYTHON").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join(".venv/cocoex/bin/python"),
+        PathBuf::from,
+    )
+}
+
+/// The export of bbob-constrained runs equals what cocoex's own logger writes for the
+/// same points: `experiments/side_by_side/constrained_logging.py` evaluates every point
+/// of every run (logged by `EvaluationLog`), in order, with cocoex's observer, and
+/// compares each `.dat` and `.tdat` row in the columns cocopp reads, the `.info` data
+/// lines, and the evaluation at which each of cocopp's 41 targets is first reached.
+/// Functions with 1 to 6 + 3d constraints (f1, f8, f20, f43, f54) in 2 and 5-D, two
+/// optimisers. Skipped with a printed reason without cocoex.
+#[test]
+fn the_constrained_export_equals_cocoexs_logger_on_the_same_points() {
+    let python = cocoex_python();
+    if !python.exists() {
+        eprintln!(
+            "skipped: no Python with cocoex at {} (set OPTBENCH_COCOEX_PYTHON, or run \
+             `python3 -m venv .venv/cocoex && .venv/cocoex/bin/pip install coco-experiment \
+             numpy`)",
+            python.display()
+        );
+        return;
+    }
+    let registry = Registry::default();
+    let dir = tempfile::tempdir().unwrap();
+    let text = suite_experiment(
+        "bbob-constrained",
+        "[1, 8, 20, 43, 54]",
+        &[2, 5],
+        "[[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n",
+    );
+    let out = dir.path().join("out");
+    let exp = Experiment::parse(&text, Path::new("small.toml"), &registry)
+        .unwrap()
+        .with_out(out.clone());
+    let log = std::sync::Arc::new(
+        optbench::observe::EvaluationLog::create(&dir.path().join("out.evaluations.jsonl"))
+            .unwrap(),
+    );
+    let options = optbench::pipeline::RunOptions::default().observe(log.clone());
+    let (records, _) = run_and_render_with(&registry, &exp, options);
+    log.finish().unwrap();
+    assert_eq!(records.len(), 60);
+    assert!(records.iter().all(|r| r.form.as_ref().is_some_and(|f| f.schema == 2
+        && f.penalized_trace.first().is_some_and(|t| t.eval == 1))));
+    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("experiments/side_by_side/constrained_logging.py");
+    let scratch = tempfile::tempdir().unwrap();
+    let output = Command::new(&python)
+        .arg(&script)
+        .arg(&out)
+        .current_dir(scratch.path())
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    // 5 functions x 2 dimensions x 3 instances x 2 optimisers, 41 targets each.
+    assert!(
+        stdout.contains("10 problems, 60 runs, 2460 (run, target) pairs: 0 differ"),
+        "{stdout}"
+    );
+    assert!(stdout.contains(" 0 of "), "{stdout}");
+    eprintln!("{stdout}");
+}
+
 #[test]
 fn cocopp_reads_the_biobj_export_and_agrees_on_ert() {
     let report = suite_case(
@@ -315,9 +394,16 @@ fn run_and_render(
     registry: &Registry,
     exp: &Experiment,
 ) -> (Vec<RunRecord>, optbench::report::Rendered) {
-    let summary =
-        optbench::pipeline::run_records(exp, &optbench::pipeline::RunOptions::default().threads(2))
-            .unwrap();
+    run_and_render_with(registry, exp, optbench::pipeline::RunOptions::default())
+}
+
+/// [`run_and_render`] with `options` (an observer), on 2 threads.
+fn run_and_render_with(
+    registry: &Registry,
+    exp: &Experiment,
+    options: optbench::pipeline::RunOptions,
+) -> (Vec<RunRecord>, optbench::report::Rendered) {
+    let summary = optbench::pipeline::run_records(exp, &options.threads(2)).unwrap();
     assert!(summary.records.iter().all(|r| r.status == Status::Ok));
     let settings = ReportSettings {
         sweeps: false,

@@ -258,7 +258,7 @@ fn drive_into(
             let score = match full.as_mut() {
                 None => *v,
                 Some(f) => {
-                    f.note(i, out.evaluations);
+                    f.note(i, out.evaluations, out.iterations);
                     f.score(i)
                 }
             };

@@ -8,7 +8,13 @@
 //! - Constraints: the score is the objective of a feasible point (violation 0) and
 //!   `+inf` for an infeasible one, so `best_f` is the best feasible value and a run that
 //!   found no feasible point has none. Constraint evaluations are counted apart: each
-//!   evaluated point's constraints are evaluated with its objectives.
+//!   evaluated point's constraints are evaluated with its objectives, as cocoex counts
+//!   `evaluations_constraints` when `problem.constraint(x)` is called with `problem(x)`.
+//!   With a known optimum fopt the record also keeps the trace COCO's bbob logger scores
+//!   (`form.penalized_trace`, schema 2): the improvements of COCO's logged value
+//!   `max(f, fopt) + sum_i max(g_i, 0)` over every evaluation, feasible or not
+//!   ([`logged_value`], `logger_bbob_evaluate`, whose fopt is the problem's best value,
+//!   `best_value`), for the COCO export.
 //! - Two objectives: the score after each evaluation is COCO's hypervolume indicator of
 //!   every non-dominated point evaluated so far ([`Indicator`], bit for bit cocoex's
 //!   logger): the reference minus the normalised hypervolume (plus the distance to the
@@ -20,7 +26,8 @@
 use super::drive::RunError;
 use optbench_core::front::Indicator;
 use optbench_core::{Batch, Evaluation, Evaluations, Form, Noise, Problem};
-use optbench_store::record::{FORM_SCHEMA, FormRecord, Score};
+use optbench_problems::bbob::constrained::scoring::logged_value;
+use optbench_store::record::{FormRecord, Score, TraceEntry};
 
 /// The state of a run's full evaluations.
 pub(crate) struct FullEvaluator {
@@ -31,6 +38,10 @@ pub(crate) struct FullEvaluator {
     scores: Vec<f64>,
     /// The archive and indicator of a two-objective run.
     indicator: Option<Indicator>,
+    /// The problem's known optimum, with constraints: COCO's logged values are kept.
+    fopt: Option<f64>,
+    /// COCO's logged value of each point of the last batch (with `fopt`).
+    logged: Vec<f64>,
     record: FormRecord,
 }
 
@@ -92,8 +103,10 @@ impl FullEvaluator {
             evaluations: Evaluations::new(form),
             scores: Vec::new(),
             indicator,
+            fopt: problem.optimum().filter(|_| form.constraints > 0),
+            logged: Vec::new(),
             record: FormRecord {
-                schema: FORM_SCHEMA,
+                schema: FormRecord::schema_for(form.constraints),
                 score,
                 ..FormRecord::default()
             },
@@ -112,6 +125,7 @@ impl FullEvaluator {
     ) -> optbench_core::Result<u64> {
         self.evaluations.clear();
         self.scores.clear();
+        self.logged.clear();
         let mut failed = 0;
         for (i, x) in batch.rows().take(n).enumerate() {
             self.point.objectives.fill(f64::NAN);
@@ -135,6 +149,10 @@ impl FullEvaluator {
                 };
                 ind.add([o[0], o[1]])
             } else if self.form.constraints > 0 {
+                if let Some(fopt) = self.fopt {
+                    self.logged
+                        .push(logged_value(value, fopt, &self.point.constraints));
+                }
                 let violation = self.point.violation();
                 self.record.constraint_evaluations += 1;
                 let least = self.record.least_violation.get_or_insert(f64::INFINITY);
@@ -164,14 +182,26 @@ impl FullEvaluator {
         Ok(failed)
     }
 
-    /// Marks the first feasible evaluation: `at` is the 1-based index of the run's
-    /// evaluation of point `i` of the last batch.
-    pub(crate) fn note(&mut self, i: usize, at: u64) {
-        if self.form.constraints > 0
-            && self.record.first_feasible.is_none()
-            && self.evaluations.violation(i) == 0.0
-        {
+    /// Marks the first feasible evaluation and an improvement of COCO's logged value:
+    /// `at` is the 1-based index of the run's evaluation of point `i` of the last batch,
+    /// in iteration `iter`.
+    pub(crate) fn note(&mut self, i: usize, at: u64, iter: u64) {
+        if self.form.constraints == 0 {
+            return;
+        }
+        if self.record.first_feasible.is_none() && self.evaluations.violation(i) == 0.0 {
             self.record.first_feasible = Some(at);
+        }
+        if let Some(&value) = self.logged.get(i) {
+            let trace = &mut self.record.penalized_trace;
+            // COCO's logger takes evaluation 1 whatever its value, then improvements.
+            if trace.last().is_none_or(|t| value < t.best) {
+                trace.push(TraceEntry {
+                    eval: at,
+                    iter,
+                    best: value,
+                });
+            }
         }
     }
 

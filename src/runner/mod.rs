@@ -632,7 +632,7 @@ fn with_adaptations(form: Option<FormRecord>, job: &Job) -> Option<FormRecord> {
         return form;
     }
     let mut form = form.unwrap_or_else(|| FormRecord {
-        schema: optbench_store::record::FORM_SCHEMA,
+        schema: FormRecord::schema_for(job.problem.problem.form().constraints),
         ..FormRecord::default()
     });
     form.adaptations = adaptations;

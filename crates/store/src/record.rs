@@ -197,9 +197,20 @@ pub struct RunRecord {
     pub seconds: f64,
 }
 
-/// The version of [`FormRecord`]'s fields; a record without `form` is of a problem of one
-/// noise-free objective in a continuous box, as every record was before.
-pub const FORM_SCHEMA: u32 = 1;
+/// The newest version of [`FormRecord`]'s fields; this optbench reads every version from
+/// 1 to it. A record without `form` is of a problem of one noise-free objective in a
+/// continuous box, as every record was before.
+///
+/// - 1: the fields but `penalized_trace`.
+/// - 2: `penalized_trace`, COCO's logged value of a constrained problem. Only records of
+///   constrained problems are written as version 2 ([`FormRecord::schema_for`]): the form
+///   part of every other record holds the fields of version 1 and is written as before,
+///   byte for byte. A version-1 record of a constrained problem has no penalised trace
+///   (its COCO export falls back to the best feasible value).
+pub const FORM_SCHEMA: u32 = 2;
+
+/// The first version of [`FormRecord`]'s fields (without `penalized_trace`).
+pub const FORM_SCHEMA_V1: u32 = 1;
 
 /// Which scalar of a run `best_f` and the trace hold: the one the statistics, profiles
 /// and `compare` use, as COCO scores each kind of problem.
@@ -252,6 +263,16 @@ pub struct FormRecord {
     /// The smallest constraint violation seen (0 once a feasible point was found).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least_violation: Option<f64>,
+    /// Every improvement of the best-so-far of COCO's logged value of a constrained
+    /// problem with a known optimum fopt, over every evaluation, feasible or not
+    /// (`logger_bbob_evaluate` in COCO's `logger_bbob.c`): `max(f, fopt) + sum_i max(g_i,
+    /// 0)`, the absolute value, as the trace holds values and the export subtracts fopt
+    /// (the record's `optimum`). A NaN `f` or violation counts as COCO's `2e21`, an
+    /// infinite one as `3e21`, so every evaluation has a finite value and the first
+    /// entry is at evaluation 1. Empty for other problems, a run without evaluations, and
+    /// records of schema 1 (since schema 2).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub penalized_trace: Vec<TraceEntry>,
     /// The objectives the optimiser saw at `best_x` (noisy problem: the noisy value of
     /// the noise-free best).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -262,6 +283,19 @@ pub struct FormRecord {
     /// The adaptations the experiment asked for this pairing (`relax`, `ignore_noise`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub adaptations: Vec<optbench_core::Adaptation>,
+}
+
+impl FormRecord {
+    /// The schema a form part is written with: [`FORM_SCHEMA`] for a problem with
+    /// constraints, [`FORM_SCHEMA_V1`] for the others, whose fields are those of version 1
+    /// (their records do not change).
+    pub fn schema_for(constraints: usize) -> u32 {
+        if constraints > 0 {
+            FORM_SCHEMA
+        } else {
+            FORM_SCHEMA_V1
+        }
+    }
 }
 
 /// A run's cell: (view name, problem label, optimiser label, repetition); the view is

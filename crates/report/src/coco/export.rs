@@ -21,26 +21,28 @@
 //! - bbob-noisy: the trace holds the noise-free values, the column cocopp reads ("best
 //!   noise-free fitness - Fopt"); the "measured" columns hold them too (a record does not
 //!   keep the noisy values).
-//! - bbob-constrained: the second column holds the constraint evaluations (as many as
-//!   the evaluations: each point's constraints are evaluated with it, as cocoex counts
-//!   them when `problem.constraint(x)` is called before `problem(x)`), which cocopp adds
-//!   to the runtime, as for cocoex's files. The value is the best *feasible* value minus
-//!   fopt, which is not what cocoex logs. COCO's bbob logger (`logger_bbob_evaluate` in
-//!   `logger_bbob.c`, `weight_constraints = 1`) logs, at every evaluation, the best so far
-//!   of `max(f, fopt) - fopt + sum_i max(g_i, 0)` over every evaluated point, feasible or
-//!   not, and always a row at evaluation 1. A record cannot give that sequence: its trace
-//!   holds the improvements of the best feasible value, `form.first_feasible` the first
-//!   feasible evaluation and `form.least_violation` the least violation alone, at a point
-//!   whose value is not kept. Writing COCO's value needs a second trace in the record,
-//!   the improvements `(evaluation, max(f, fopt) + sum_i max(g_i, 0))` over every
-//!   evaluation (the runner sees each point's f and g in `src/runner/form.rs`, the record
-//!   holds fopt as `optimum`), in a new `FORM_SCHEMA`. Until then the runtimes here are
-//!   never shorter than cocoex's: a penalised value <= Δf needs a violation <= Δf, so a
-//!   target cocoex counts earlier is one reached by a point within Δf of feasible.
-//!   Measured on the same points (`experiments/side_by_side/constrained_logging.py`:
-//!   uniform random points, 1000 x d, bbob-constrained instance 1, all 54 functions in 2
-//!   and 5-D, cocoex 2.8.2's logger): 40 of the 4,428 (problem, target) pairs of cocopp's
-//!   41 targets differ, in 14 of the 108 problems, all reached earlier in cocoex's files.
+//! - bbob-constrained: the value is COCO's. COCO's bbob logger (`logger_bbob_evaluate` in
+//!   `logger_bbob.c`, `weight_constraints = 1`) logs, at every objective evaluation, the
+//!   best so far of `max(f, fopt) - fopt + sum_i max(g_i, 0)` over every evaluated point,
+//!   feasible or not, with fopt the problem's best value, and always a row at evaluation
+//!   1. The runner keeps the improvements of `max(f, fopt) + sum_i max(g_i, 0)` (absolute,
+//!   as the trace; fopt is the record's `optimum`, subtracted here) in
+//!   `form.penalized_trace` (form schema 2), and the rows are written from it. The second
+//!   column holds the constraint evaluations (as many as the evaluations: each point's
+//!   constraints are evaluated with it, as cocoex counts `evaluations_constraints` when
+//!   `problem.constraint(x)` is called before `problem(x)`); cocopp adds them to the
+//!   runtime, and the logger triggers `.tdat` rows on that sum (objective plus constraint
+//!   evaluations), as here. The fourth and fifth columns are not cocoex's (it writes the
+//!   point's own `f` and one digit per constraint value, which a record does not keep):
+//!   here the logged value and its best, as for bbob. cocopp reads neither.
+//!   A record of form schema 1 (written before) has no penalised trace: its trace of the
+//!   best feasible value stands in for it, as this export wrote before, and the `.info`
+//!   comment line of its function and dimension says how many runs did. Its runtimes are
+//!   never shorter than cocoex's (a penalised value <= Δf needs a violation <= Δf); on the
+//!   same points (`experiments/side_by_side/constrained_logging.py`: random search, 1000 x
+//!   d, bbob-constrained instance 1, all 54 functions in 2 and 5-D) 40 of the 4,428
+//!   (problem, target) pairs of cocopp's 41 targets differed that way, in 14 of the 108
+//!   problems; from the penalised trace none does.
 //!
 //! The rows are those cocoex writes for the same sequence of values: `.dat` at evaluation
 //! 1 and at every improvement that reaches a new target of 20 per decade down to 1e-8, or
@@ -50,18 +52,19 @@
 //! to what a record keeps: no x columns (the record holds only the final best point);
 //! the `.tdat` "measured fitness" column is the best-so-far unless that evaluation
 //! improved it (the value of other evaluations is not stored); and a non-finite first
-//! evaluation is written as COCO's infinity, 3e21 (NaN, 2e21 in COCO, is not told apart).
+//! evaluation is written as COCO's infinity, 3e21 (NaN, 2e21 in COCO, is not told apart;
+//! bbob-constrained's penalised trace keeps COCO's 2e21 and 3e21 as they are logged).
 //! The `.info` header holds the keys cocopp reads (`suite`, `funcId`, `DIM`, `Precision`,
 //! `algId`, `data_format = 'bbob-new2'`, and `logger = 'optbench'`), not cocoex's
 //! `coco_version` and `settings`.
 
-use super::format::{Runs, c_exp, tdat_evaluations};
+use super::format::{Runs, c_exp, tdat_evaluations_by};
 use crate::analysis::{Analysis, ProblemAnalysis};
 use crate::suite::{CocoProblem, Kind, SUITES, coco_problem};
 use crate::text::Slugs;
 use optbench_store::Result;
 use optbench_store::io::write_derived;
-use optbench_store::record::RunRecord;
+use optbench_store::record::{RunRecord, Score, TraceEntry};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -168,13 +171,31 @@ fn clip(f: f64, fopt: f64) -> f64 {
     if f >= fopt { f } else { fopt }
 }
 
+/// The trace COCO's bbob logger scores for `run`: a constrained run's penalised trace
+/// (`form.penalized_trace`, COCO's logged value `max(f, fopt) + sum_i max(g_i, 0)`) from
+/// form schema 2, else the trace; `false` with it for a constrained record of schema 1,
+/// which has none: its trace of the best feasible value stands in for it.
+fn logged_trace(run: &RunRecord) -> (&[TraceEntry], bool) {
+    match &run.form {
+        Some(f) if f.score == Score::BestFeasible => {
+            if f.schema >= 2 {
+                (&f.penalized_trace, true)
+            } else {
+                (&run.trace, false)
+            }
+        }
+        _ => (&run.trace, true),
+    }
+}
+
 /// The `.dat` rows of one run (without its header) and its final best value.
 pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
     let mut out = String::new();
     let mut targets = Targets::new();
     let mut best = INFINITY_FOR_LOGGING;
     let mut last = 0;
-    if run.trace.first().is_none_or(|t| t.eval != 1) && run.evaluations >= 1 {
+    let (trace, _) = logged_trace(run);
+    if trace.first().is_none_or(|t| t.eval != 1) && run.evaluations >= 1 {
         row(
             &mut out,
             run,
@@ -185,7 +206,7 @@ pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
         );
         last = 1;
     }
-    for t in &run.trace {
+    for t in trace {
         let kept = clip(t.best, fopt);
         if t.eval == 1 {
             best = kept;
@@ -205,13 +226,15 @@ pub(crate) fn dat_rows(run: &RunRecord, fopt: f64) -> (String, f64) {
     (out, best)
 }
 
-/// The `.tdat` rows of one run (without its header) in dimension `dim`.
+/// The `.tdat` rows of one run (without its header) in dimension `dim`: at the
+/// evaluations whose runtime, objective plus constraint evaluations, triggers a row.
 pub(crate) fn tdat_rows(run: &RunRecord, fopt: f64, dim: u64) -> String {
     let mut out = String::new();
-    let mut trace = run.trace.iter().peekable();
+    let (trace, _) = logged_trace(run);
+    let mut trace = trace.iter().peekable();
     let mut best = INFINITY_FOR_LOGGING;
     let mut last = 0;
-    for e in tdat_evaluations(run.evaluations, dim) {
+    for e in tdat_evaluations_by(run.evaluations, dim, |e| e + g_evals(run, e)) {
         let mut measured = None;
         while let Some(t) = trace.next_if(|t| t.eval <= e) {
             best = best.min(clip(t.best, fopt));
@@ -248,9 +271,19 @@ pub(crate) fn files(
         if !text.is_empty() {
             text.push('\n');
         }
+        let stand_ins = cell.iter().filter(|(_, r)| !logged_trace(r).1).count();
+        let note = if stand_ins == 0 {
+            String::new()
+        } else {
+            format!(
+                " (optbench: {stand_ins} of {} runs from records of form schema 1, without \
+                 COCO's logged value: their best feasible value stands in for it)",
+                cell.len()
+            )
+        };
         text.push_str(&format!(
             "suite = '{suite}', funcId = {function}, DIM = {dim}, Precision = {}, algId = '{algorithm}', \
-             logger = 'optbench', data_format = 'bbob-new2'\n% {info}\n{stem}.dat",
+             logger = 'optbench', data_format = 'bbob-new2'\n% {info}{note}\n{stem}.dat",
             c_exp(LOG_PRECISION, 3, false)
         ));
         for (p, run) in cell {

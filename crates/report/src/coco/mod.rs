@@ -60,8 +60,10 @@ struct ViewCells {
 
 /// The COCO export's format version, in its stamp: bump it when `export::export` writes
 /// other bytes for the same inputs (2: constraint evaluations in the second column, the
-/// noisy, constrained and two-objective suites).
-const COCO_FORMAT: u32 = 2;
+/// noisy, constrained and two-objective suites; 3: bbob-constrained from COCO's logged
+/// value, `form.penalized_trace`, with `.tdat` rows triggered by objective plus constraint
+/// evaluations).
+const COCO_FORMAT: u32 = 3;
 
 /// `coco/`: the runs of COCO's suites in the COCO format, rewritten only when its inputs
 /// changed (the stamp's rule).
