@@ -241,6 +241,70 @@ fn real_records_of_the_paper_problem_and_bbob_pass() {
     assert!(grid["problems"][0]["optimum"].is_f64(), "{grid}");
 }
 
+/// A constrained problem's records keep COCO's logged value (`form.penalized_trace`, form
+/// schema 2): real ones pass, edited ones are refused naming it, and a record of form
+/// schema 1 (written before, without it) still reads, its COCO export falling back to the
+/// best feasible value and saying so in the `.info` comment line.
+#[test]
+fn a_constrained_records_penalized_trace_is_checked_and_schema_1_still_reads() {
+    let tmp = tempfile::tempdir().unwrap();
+    let good = quick(
+        tmp.path(),
+        "constrained",
+        "bbob-constrained?function=8&dim=2&instance=1",
+        "200",
+    );
+    ok(&optbench(&["report", good.to_str().unwrap()]));
+    let first = &lines(&good.join("results.jsonl"))[0];
+    assert_eq!(first["form"]["schema"], 2, "{first}");
+    assert_eq!(first["form"]["penalized_trace"][0]["eval"], 1, "{first}");
+    let info = |dir: &Path| {
+        std::fs::read_to_string(dir.join("coco/random_bbob-constrained/bbobexp_f8.info")).unwrap()
+    };
+    assert!(!info(&good).contains("form schema 1"), "{}", info(&good));
+    type Edit = fn(&mut Value);
+    let edits: &[(&str, &str, Edit)] = &[
+        ("penalized_late_start", "starts at evaluation 2", |r| {
+            r["form"]["penalized_trace"][0]["eval"] = json!(2);
+        }),
+        ("penalized_below_optimum", "is below the optimum", |r| {
+            let fopt = r["optimum"].as_f64().unwrap();
+            let t = r["form"]["penalized_trace"].as_array_mut().unwrap();
+            let last = t.len() - 1;
+            t[last]["best"] = json!(fopt - 1.0);
+        }),
+        ("penalized_in_schema_1", "record of form schema 1", |r| {
+            r["form"]["schema"] = json!(1);
+        }),
+        ("penalized_not_improving", "values strictly decrease", |r| {
+            let t = r["form"]["penalized_trace"].as_array_mut().unwrap();
+            t.push(t[t.len() - 1].clone());
+            let last = t.len() - 1;
+            t[last]["eval"] = json!(200);
+        }),
+    ];
+    for (name, field, edit) in edits {
+        let dir = copy(&good, tmp.path(), name);
+        edit_first(&dir, edit);
+        let err = refused(&dir, field);
+        eprintln!("{name}: {err}");
+    }
+    let old = copy(&good, tmp.path(), "schema_1");
+    let path = old.join("results.jsonl");
+    let mut records = lines(&path);
+    for r in &mut records {
+        r["form"]["schema"] = json!(1);
+        r["form"].as_object_mut().unwrap().remove("penalized_trace");
+    }
+    write_lines(&path, &records);
+    ok(&optbench(&["report", old.to_str().unwrap()]));
+    assert!(
+        info(&old).contains("3 of 3 runs from records of form schema 1"),
+        "{}",
+        info(&old)
+    );
+}
+
 /// The report's line of the sweep of `random` on the problem.
 fn sweep_line(dir: &Path) -> String {
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();

@@ -30,8 +30,9 @@ pub(crate) enum Kind {
     /// One objective (noisy problems included: the trace holds noise-free values), the
     /// bbob logger's format.
     Single,
-    /// Constraints: the trace holds the best feasible value; the bbob logger's format with
-    /// constraint evaluations in its second column.
+    /// Constraints: the trace holds the best feasible value (the report's statistics); the
+    /// bbob logger's format with constraint evaluations in its second column, written from
+    /// COCO's logged value (`form.penalized_trace`, the `coco::export` module).
     Constrained,
     /// Two objectives: the trace holds COCO's hypervolume indicator gap; the biobj
     /// logger's format.

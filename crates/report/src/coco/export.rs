@@ -413,6 +413,81 @@ mod tests {
         assert!(tdat.starts_with("1 0 +3.000000000e+21"));
     }
 
+    /// A constrained run of 4 evaluations (fopt 1): infeasible points at 1 and 2 whose
+    /// logged values are 7 and 2.5, a feasible one of value 4 at 3. From form schema 2 the
+    /// rows are COCO's logged value (the penalised trace); a record of schema 1 has none,
+    /// and its best feasible value stands in, the `.info` comment saying so.
+    #[test]
+    fn a_constrained_run_is_written_from_its_penalized_trace_or_falls_back() {
+        let entry = |eval, best| optbench_store::record::TraceEntry {
+            eval,
+            iter: eval,
+            best,
+        };
+        let record = |schema: u32| RunRecord {
+            trace: vec![entry(3, 4.0)],
+            evaluations: 4,
+            form: Some(optbench_store::record::FormRecord {
+                schema,
+                score: Score::BestFeasible,
+                constraint_evaluations: 4,
+                first_feasible: Some(3),
+                least_violation: Some(0.0),
+                penalized_trace: if schema >= 2 {
+                    vec![entry(1, 7.0), entry(2, 2.5)]
+                } else {
+                    Vec::new()
+                },
+                ..Default::default()
+            }),
+            ..serde_json::from_value(serde_json::json!({
+                "problem": "bbob-constrained", "problem_params": {}, "optimizer": "o",
+                "params": {}, "rep": 0, "seed": 0, "status": "ok", "stop": "budget",
+                "best_f": 4.0, "best_x": [], "evaluations": 0, "iterations": 4,
+                "nonfinite": 0, "optimum": 1.0, "trace": [], "seconds": 0.0
+            }))
+            .unwrap()
+        };
+        let (new, old) = (record(2), record(1));
+        let (dat, best) = dat_rows(&new, 1.0);
+        assert_eq!(
+            dat,
+            "1 1 +6.000000000e+00 +7.000000000e+00 +7.000000000e+00\n\
+             2 2 +1.500000000e+00 +2.500000000e+00 +2.500000000e+00\n\
+             4 4 +1.500000000e+00 +2.500000000e+00 +2.500000000e+00\n"
+        );
+        assert_eq!(best, 2.5);
+        let (dat, best) = dat_rows(&old, 1.0);
+        assert!(dat.starts_with("1 1 +3.000000000e+21"), "{dat}");
+        assert!(dat.contains("\n3 3 +3.000000000e+00 "), "{dat}");
+        assert_eq!(best, 4.0);
+        let p = CocoProblem {
+            suite: "bbob-constrained",
+            function: 1,
+            dim: 2,
+            instance: 1,
+            fopt: 1.0,
+            kind: Kind::Constrained,
+        };
+        let info = |r: &RunRecord| {
+            let records = vec![(p, r.clone())];
+            let runs = runs_by_problem(&records);
+            files("bbob-constrained", "A", "A {}", &runs)
+                .into_iter()
+                .find(|(name, _)| name.ends_with(".info"))
+                .unwrap()
+                .1
+        };
+        assert!(!info(&new).contains("form schema 1"), "{}", info(&new));
+        assert!(
+            info(&old).contains("% A {} (optbench: 1 of 1 runs from records of form schema 1"),
+            "{}",
+            info(&old)
+        );
+        assert!(info(&old).ends_with(", 1:4|3.0e+00"), "{}", info(&old));
+        assert!(info(&new).ends_with(", 1:4|1.5e+00"), "{}", info(&new));
+    }
+
     /// Rebuilds the runs of `tests/fixtures/coco/reference.json` (written by cocoex's
     /// observer, see `make_reference.py` there) from their traces and compares the export
     /// with cocoex's files: `.dat` rows in every column but x, `.tdat` rows in every column
