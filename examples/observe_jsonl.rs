@@ -25,8 +25,9 @@ fn main() -> optbench::Result<()> {
          [[optimizers]]\nid = \"random\"\n[[optimizers]]\nid = \"de\"\n"
     );
     let exp = match std::env::args().nth(2) {
-        Some(file) => Experiment::load(file.as_ref(), &registry)?
-            .with_out(std::path::PathBuf::from(&out)),
+        Some(file) => {
+            Experiment::load(file.as_ref(), &registry)?.with_out(std::path::PathBuf::from(&out))
+        }
         None => Experiment::parse(&text, "observe.toml".as_ref(), &registry)?,
     };
     std::fs::create_dir_all(&out).map_err(|e| optbench::Error::io(&out, e))?;

@@ -294,8 +294,11 @@ fn the_constrained_export_equals_cocoexs_logger_on_the_same_points() {
     let (records, _) = run_and_render_with(&registry, &exp, options);
     log.finish().unwrap();
     assert_eq!(records.len(), 60);
-    assert!(records.iter().all(|r| r.form.as_ref().is_some_and(|f| f.schema == 2
-        && f.penalized_trace.first().is_some_and(|t| t.eval == 1))));
+    assert!(records.iter().all(|r| {
+        r.form.as_ref().is_some_and(|f| {
+            f.schema == 2 && f.penalized_trace.first().is_some_and(|t| t.eval == 1)
+        })
+    }));
     let script = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("experiments/side_by_side/constrained_logging.py");
     let scratch = tempfile::tempdir().unwrap();

@@ -57,10 +57,8 @@ fn real() -> (Vec<RunRecord>, Grid) {
 /// in 2-D, instance 1.
 fn real_constrained() -> (Vec<RunRecord>, Grid) {
     static REAL: std::sync::OnceLock<(Vec<RunRecord>, Grid)> = std::sync::OnceLock::new();
-    REAL.get_or_init(|| {
-        run_real("id = \"bbob-constrained\"\nfunction = 2\ndim = 2\ninstance = 1")
-    })
-    .clone()
+    REAL.get_or_init(|| run_real("id = \"bbob-constrained\"\nfunction = 2\ndim = 2\ninstance = 1"))
+        .clone()
 }
 
 /// Whether a record of the run (its identity untouched, its point inside the box
@@ -256,7 +254,13 @@ enum Penalized {
 
 /// An offset from fopt: at it, just below it, or above it.
 fn offset() -> impl Strategy<Value = f64> {
-    prop_oneof![Just(0.0), Just(-1e-9), -2.0..0.0f64, 0.0..50.0f64, Just(1e3)]
+    prop_oneof![
+        Just(0.0),
+        Just(-1e-9),
+        -2.0..0.0f64,
+        0.0..50.0f64,
+        Just(1e3)
+    ]
 }
 
 fn penalized_mutation() -> impl Strategy<Value = Penalized> {

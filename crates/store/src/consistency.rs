@@ -116,20 +116,16 @@ pub fn impossible_penalized(r: &RunRecord, f: &FormRecord) -> Option<String> {
             f.score
         ));
     }
-    let expected = f.schema >= 2
-        && f.score == Score::BestFeasible
-        && r.optimum.is_some()
-        && r.evaluations > 0;
+    let expected =
+        f.schema >= 2 && f.score == Score::BestFeasible && r.optimum.is_some() && r.evaluations > 0;
     if expected && trace.first().is_none_or(|t| t.eval != 1) {
         return Some(format!(
             "`form.penalized_trace` starts at {}: every evaluation of a constrained problem \
              with a known optimum has a logged value, so it starts at evaluation 1",
-            trace
-                .first()
-                .map_or_else(|| "no evaluation (it is empty)".to_owned(), |t| format!(
-                    "evaluation {}",
-                    t.eval
-                ))
+            trace.first().map_or_else(
+                || "no evaluation (it is empty)".to_owned(),
+                |t| format!("evaluation {}", t.eval)
+            )
         ));
     }
     let mut previous: Option<&TraceEntry> = None;
@@ -163,15 +159,15 @@ pub fn impossible_penalized(r: &RunRecord, f: &FormRecord) -> Option<String> {
                 t.iter, r.iterations
             ));
         }
-        if let Some(p) = previous {
-            if t.eval <= p.eval || t.iter < p.iter || t.best >= p.best {
-                return Some(format!(
-                    "{at} = (eval {}, iter {}, best {}) after (eval {}, iter {}, best {}): \
-                     each entry is an improvement (evaluations strictly increase, \
-                     iterations do not decrease, values strictly decrease)",
-                    t.eval, t.iter, t.best, p.eval, p.iter, p.best
-                ));
-            }
+        if let Some(p) = previous
+            && (t.eval <= p.eval || t.iter < p.iter || t.best >= p.best)
+        {
+            return Some(format!(
+                "{at} = (eval {}, iter {}, best {}) after (eval {}, iter {}, best {}): \
+                 each entry is an improvement (evaluations strictly increase, iterations \
+                 do not decrease, values strictly decrease)",
+                t.eval, t.iter, t.best, p.eval, p.iter, p.best
+            ));
         }
         previous = Some(t);
     }
@@ -357,8 +353,10 @@ mod tests {
     /// 4 iterations, its best feasible value 3 at evaluation 6; `trace` its penalised
     /// trace as (eval, iter, best).
     fn penalized(schema: u32, trace: &[(u64, u64, f64)]) -> RunRecord {
-        let mut r = record(serde_json::json!({"schema": schema, "score": "best_feasible",
-            "constraint_evaluations": 10, "first_feasible": 6, "least_violation": 0.0}));
+        let mut r = record(
+            serde_json::json!({"schema": schema, "score": "best_feasible",
+            "constraint_evaluations": 10, "first_feasible": 6, "least_violation": 0.0}),
+        );
         if let Some(f) = r.form.as_mut() {
             f.penalized_trace = trace
                 .iter()
@@ -397,7 +395,11 @@ mod tests {
             (&[(1, 1, 9.0), (3, 5, 5.0)], 2, ".iter = 5 is not"),
             (&[(1, 1, f64::INFINITY)], 2, "logged values are finite"),
             (&[(1, 1, 9.0), (3, 1, 0.5)], 2, "below the optimum 1"),
-            (&[(1, 1, 9.0), (3, 1, 4.0)], 2, "above max(`best_f`, fopt) = 3"),
+            (
+                &[(1, 1, 9.0), (3, 1, 4.0)],
+                2,
+                "above max(`best_f`, fopt) = 3",
+            ),
         ] {
             let why = impossible_counts(&penalized(schema, trace)).unwrap_or_default();
             assert!(why.contains(named), "{trace:?}: {why}");

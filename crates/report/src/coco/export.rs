@@ -24,8 +24,8 @@
 //! - bbob-constrained: the value is COCO's. COCO's bbob logger (`logger_bbob_evaluate` in
 //!   `logger_bbob.c`, `weight_constraints = 1`) logs, at every objective evaluation, the
 //!   best so far of `max(f, fopt) - fopt + sum_i max(g_i, 0)` over every evaluated point,
-//!   feasible or not, with fopt the problem's best value, and always a row at evaluation
-//!   1. The runner keeps the improvements of `max(f, fopt) + sum_i max(g_i, 0)` (absolute,
+//!   feasible or not, with fopt the problem's best value, and always a row at the first
+//!   evaluation. The runner keeps the improvements of `max(f, fopt) + sum_i max(g_i, 0)` (absolute,
 //!   as the trace; fopt is the record's `optimum`, subtracted here) in
 //!   `form.penalized_trace` (form schema 2), and the rows are written from it. The second
 //!   column holds the constraint evaluations (as many as the evaluations: each point's
