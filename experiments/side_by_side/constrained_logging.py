@@ -19,7 +19,7 @@ export:
   best - fopt), as the printed strings; and the .info data lines.
 
 Measure (random search, 1000 x d, all 54 functions in 2 and 5-D, instance 1; the
-optbench run takes about a minute, cocoex about 10 s):
+optbench run takes a few seconds in a dev build, cocoex about 15 s):
 
     cargo run --example observe_jsonl -- /tmp/cl \\
         experiments/side_by_side/constrained_logging.toml
