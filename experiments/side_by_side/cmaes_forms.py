@@ -19,6 +19,11 @@ Run (the references take about 10 minutes of CPU here):
     /tmp/refs/bin/python $S reference bbob-constrained /tmp/al.json
     /tmp/refs/bin/python $S reference bbob-mixint /tmp/wm.json
     /tmp/refs/bin/python $S compare /tmp/al.json,/tmp/wm.json /tmp/al /tmp/wm
+
+More runs per instance (an experiment with `repetitions = R`, as cmaes_al_f8.toml): `reference
+SUITE OUT R [FUNCTIONS [DIMS]]` (comma-separated lists) runs repetition r of each instance
+with seed `instance + 1000 r`; compare pairs the runs by (problem, repetition), so a reference
+with fewer repetitions than the optbench run compares only those it has.
 """
 
 import json
@@ -135,25 +140,33 @@ def hits(trace, fopt):
     return out
 
 
-def reference(suite, out):
-    """Runs the reference on every problem of `suite`; writes the traces to `out` after
-    each run (a run already in `out` is kept)."""
+def key(suite, fn, dim, inst, rep):
+    """The trace's key: repetition 0 as before, later ones with an ` r<rep>` suffix."""
+    return f"{suite} {fn} {dim} {inst}" + (f" r{rep}" if rep else "")
+
+
+def reference(suite, out, reps=1, functions=None, dims=None):
+    """Runs the reference on every problem of `suite` (or of `functions` x `dims`),
+    `reps` runs per instance (seed `inst + 1000 rep`: repetition 0 is seed `inst`); writes
+    the traces to `out` after each run (a run already in `out` is kept)."""
     run = pycma_al if suite == "bbob-constrained" else cmaes_cmawm
-    functions, dims, per_dim = PROBLEMS[suite]
+    all_functions, all_dims, per_dim = PROBLEMS[suite]
     traces = json.loads(Path(out).read_text()) if Path(out).exists() else {}
-    for fn in functions:
-        for dim in dims:
+    for fn in functions or all_functions:
+        for dim in dims or all_dims:
             for inst in INSTANCES:
-                if f"{suite} {fn} {dim} {inst}" in traces:
-                    continue
-                coco = cocoex.Suite(suite, "year:2022", f"dimensions:{dim} "
-                                    f"function_indices:{fn} instance_indices:{inst}")
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
-                    trace = run(coco[0], per_dim * dim, inst)
-                traces[f"{suite} {fn} {dim} {inst}"] = trace
-                Path(out).write_text(json.dumps(traces))
-                print(coco[0].id, len(trace), file=sys.stderr, flush=True)
+                for rep in range(reps):
+                    k = key(suite, fn, dim, inst, rep)
+                    if k in traces:
+                        continue
+                    coco = cocoex.Suite(suite, "year:2022", f"dimensions:{dim} "
+                                        f"function_indices:{fn} instance_indices:{inst}")
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        trace = run(coco[0], per_dim * dim, inst + 1000 * rep)
+                    traces[k] = trace
+                    Path(out).write_text(json.dumps(traces))
+                    print(coco[0].id, rep, len(trace), file=sys.stderr, flush=True)
 
 
 def compare(reference_files, results):
@@ -167,11 +180,11 @@ def compare(reference_files, results):
         p = r["problem_params"]
         suite = r["problem"].split("?")[0]
         fn, dim, inst = p["function"], p["dim"], p["instance"]
-        key = f"{suite} {fn} {dim} {inst}"
-        if key not in traces:
+        k = key(suite, fn, dim, inst, r.get("rep", 0))
+        if k not in traces:
             continue
         ours = hits([(e["eval"], e["best"]) for e in r["trace"]], r["optimum"])
-        ref = hits(traces[key], r["optimum"])
+        ref = hits(traces[k], r["optimum"])
         groups[(suite, r["optimizer"], fn, dim)]["ours"].append(ours)
         groups[(suite, r["optimizer"], fn, dim)]["ref"].append(ref)
     ratios = defaultdict(list)
@@ -196,6 +209,9 @@ def compare(reference_files, results):
 
 if __name__ == "__main__":
     if sys.argv[1] == "reference":
-        reference(sys.argv[2], sys.argv[3])
+        # reference SUITE OUT [REPS [FUNCTIONS [DIMS]]], lists comma-separated
+        extra = sys.argv[4:]
+        ints = lambda i: [int(v) for v in extra[i].split(",")] if len(extra) > i else None
+        reference(sys.argv[2], sys.argv[3], int(extra[0]) if extra else 1, ints(1), ints(2))
     else:
         compare(sys.argv[2].split(","), sys.argv[3:])
