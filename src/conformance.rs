@@ -18,9 +18,10 @@ mod typed;
 use crate::observe::{Generation, Observer, RunInfo};
 use crate::plugin::optimizer::ExternalOptimizer;
 use crate::plugin::problem::ExternalProblem;
-use crate::plugin::{Failure, Kind, Plugin, PluginFile, SetupError, context};
-use crate::runner::drive;
+use crate::plugin::{Failure, Kind, Plugin, PluginFile, SetupError};
+use crate::runner::drive_keeping;
 use optbench_core::testing::Sphere;
+use optbench_core::run::RunStart;
 use optbench_core::{Batch, Problem};
 use optbench_store::record::Budget;
 use rand::{Rng as _, SeedableRng};
@@ -231,27 +232,21 @@ fn run_on(
         seed,
     };
     let started = Instant::now();
-    let ctx = context::RunContext {
-        run: "sphere/checked/0".into(),
+    let run = RunStart {
+        name: "sphere/checked/0".into(),
         evaluations: Some(evaluations),
         form: problem.form(),
-        ..Default::default()
+        ..RunStart::default()
     };
     let budget = Budget {
         evaluations,
         iterations: None,
     };
-    let tally = context::scope(ctx, || {
-        crate::runner::catch(|| {
-            drive(
-                problem,
-                &optimizer,
-                budget,
-                seed,
-                Some((&trace, &info)),
-                None,
-            )
-        })
+    let observer = Some((&trace as &dyn Observer, &info));
+    let tally = crate::runner::catch(|| {
+        let (tally, outcome) =
+            drive_keeping(problem, &optimizer, budget, seed, observer, None, &run);
+        outcome.map(|()| tally)
     })
     .map_err(CheckError::Panicked)??;
     let seconds = started.elapsed().as_secs_f64();

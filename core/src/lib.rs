@@ -15,6 +15,7 @@ pub mod limits;
 mod optimizer;
 pub mod prelude;
 mod problem;
+pub mod run;
 #[cfg(feature = "serde")]
 pub mod serde_float;
 pub mod testing;

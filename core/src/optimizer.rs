@@ -1,6 +1,7 @@
 //! The optimiser traits: a factory ([`Optimizer`]) and the state of one run ([`Search`]).
 
 use crate::limits::{RunLimits, StateSize};
+use crate::run::RunStart;
 use crate::{Batch, Bounds, Capabilities, Evaluations, Result, Rng};
 
 /// A configured optimiser: a factory of [`Search`]es, one per run.
@@ -149,6 +150,30 @@ pub trait Optimizer: Send + Sync {
         limits.check(self.state_size(bounds.dim()))?;
         Ok(self.start(bounds, rng))
     }
+
+    /// Begins one run on `bounds` as [`try_start`](Optimizer::try_start) does, told the
+    /// run's facts ([`RunStart`]: its name, budget, deadline, log file, problem's form,
+    /// and the report in which the optimiser says what the run's record keeps of it). The
+    /// framework starts every run with this; the default ignores `run` and calls
+    /// [`try_start`](Optimizer::try_start), which is all an optimiser computed in the
+    /// framework's process needs. Override it for one that runs elsewhere (optbench's
+    /// external optimisers name the run, direct its log and bound their waits by its
+    /// deadline).
+    ///
+    /// # Errors
+    /// As [`try_start`](Optimizer::try_start), and whatever stops the optimiser from
+    /// starting (its process failed); the framework records the run as failed, with what
+    /// [`RunStart::report`] holds by then.
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        let _ = run;
+        self.try_start(bounds, rng, limits)
+    }
 }
 
 /// The state of one optimisation run, driven by the framework with ask/tell.
@@ -293,6 +318,15 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
     ) -> Result<Box<dyn Search>> {
         (**self).try_start(bounds, rng, limits)
     }
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        (**self).start_run(bounds, rng, limits, run)
+    }
 }
 
 impl<O: Optimizer + ?Sized> Optimizer for &O {
@@ -315,6 +349,15 @@ impl<O: Optimizer + ?Sized> Optimizer for &O {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         (**self).try_start(bounds, rng, limits)
+    }
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        (**self).start_run(bounds, rng, limits, run)
     }
 }
 

@@ -1,5 +1,6 @@
 //! The problem trait: a black-box objective to minimise inside a box.
 
+use crate::run::RunStart;
 use crate::{Batch, Bounds, Downstream, Evaluation, Figure, Form, Noise, Region};
 
 /// A named number a problem reports about a point: a part of its cost (`eval --json`) or
@@ -233,6 +234,17 @@ pub trait Problem: Send + Sync {
     fn downstream_checks(&self) -> Vec<&dyn Downstream> {
         self.downstream().into_iter().collect()
     }
+
+    /// The problem as the run `run` evaluates it: the framework asks this when a run
+    /// starts and evaluates the run's points with what it returns. `None` (the default):
+    /// the problem itself, which is all a problem computed in the framework's process
+    /// needs. A problem that evaluates elsewhere returns a view bound to the run's facts
+    /// ([`RunStart`]: its log file, its deadline); a problem that wraps another forwards
+    /// it, wrapping the inner view.
+    fn for_run(&self, run: &RunStart) -> Option<Box<dyn Problem + '_>> {
+        let _ = run;
+        None
+    }
 }
 
 macro_rules! forward_problem {
@@ -256,6 +268,7 @@ macro_rules! forward_problem {
             fn figure(&self, x: &[f64]) -> Option<Figure> { (**self).figure(x) }
             fn downstream(&self) -> Option<&dyn Downstream> { (**self).downstream() }
             fn downstream_checks(&self) -> Vec<&dyn Downstream> { (**self).downstream_checks() }
+            fn for_run(&self, run: &RunStart) -> Option<Box<dyn Problem + '_>> { (**self).for_run(run) }
         }
     )*};
 }

@@ -14,7 +14,6 @@
 //! on address space, so a runtime that reserves much virtual memory (the JVM, some
 //! JavaScript engines) may need a larger `memory`.
 
-pub mod context;
 mod error;
 mod fault;
 pub mod files;
@@ -54,6 +53,18 @@ impl Kind {
             Kind::Problem => "problem",
         }
     }
+}
+
+/// The record's `plugin` object from what a run's optimiser said of itself in `report`
+/// (identity, then configuration and library seed), with its notes as `notes`; `None`
+/// when it said nothing (a built-in optimiser, a run that failed before starting it).
+pub fn reported(report: &optbench_core::run::RunReport) -> Option<Value> {
+    let mut about: Value = serde_json::from_str(&report.about()?).ok()?;
+    let notes = report.notes();
+    if let (Value::Object(p), false) = (&mut about, notes.is_empty()) {
+        p.insert("notes".into(), json!(notes));
+    }
+    Some(about)
 }
 
 /// The default address-space limit of a plugin process: 8 GiB.
@@ -407,7 +418,7 @@ impl Plugin {
     }
 
     /// The wait for an ordinary reply: the message deadline, or what is left of the run.
-    pub fn wait(&self, run: Option<context::Deadline>) -> Wait {
+    pub fn wait(&self, run: Option<optbench_core::run::Deadline>) -> Wait {
         let message = Wait::of(self.deadlines.message, "message");
         match run {
             Some(d) => {

@@ -1,10 +1,10 @@
 //! An external optimiser: [`Optimizer`] and [`Search`] over the protocol.
 
-use super::context;
 use super::fault::{Failure, Fault};
 use super::message::{self, Points, Started, wire_value};
 use super::{Plugin, Process};
 use optbench_core::limits::RunLimits;
+use optbench_core::run::{Deadline, RunReport, RunStart};
 use optbench_core::rand::{Rng as _, RngCore as _};
 use optbench_core::{Batch, Bounds, Capabilities, Evaluations, Optimizer, Result, Rng, Search};
 use serde_json::{Value, json};
@@ -39,7 +39,7 @@ impl Optimizer for ExternalOptimizer {
     }
 
     /// # Panics
-    /// When the plugin fails to start (the framework calls [`Optimizer::try_start`],
+    /// When the plugin fails to start (the framework calls [`Optimizer::start_run`],
     /// which returns the failure instead).
     fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
         match self.try_start(bounds, rng, &RunLimits::unlimited()) {
@@ -48,45 +48,66 @@ impl Optimizer for ExternalOptimizer {
         }
     }
 
+    /// [`start_run`](Optimizer::start_run) of a run the framework knows nothing of
+    /// ([`RunStart::default`]: no name, budget, deadline or log file).
+    fn try_start(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+    ) -> Result<Box<dyn Search>> {
+        self.start_run(bounds, rng, limits, &RunStart::default())
+    }
+
     /// Draws the run's plugin seed (`rng.next_u64()`), then `x0` (one uniform draw per
-    /// coordinate, [`Bounds::from_unit`]), takes a process and sends `start`; `start`
-    /// carries the variables' `domains` when one is not continuous and the problem's
-    /// `form` (from the run's context) when it is not one noise-free objective, so a
-    /// plugin on a continuous single-objective problem sees what it always saw.
-    fn try_start(&self, bounds: &Bounds, rng: &mut Rng, _: &RunLimits) -> Result<Box<dyn Search>> {
-        let mut ctx = context::current();
+    /// coordinate, [`Bounds::from_unit`]), takes a process (its log the run's) and sends
+    /// `start` with the run's name and budget; `start` carries the variables' `domains`
+    /// when one is not continuous and the problem's `form` when it is not one noise-free
+    /// objective, so a plugin on a continuous single-objective problem sees what it
+    /// always saw. The run's report holds the plugin's identity before the process is
+    /// taken (a run that fails to start keeps it), then its effective configuration and
+    /// library seed.
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        _: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
         // The plugin's own run deadline, if it is sooner than the run's.
-        if let Some(run) = self.plugin.deadlines.run {
-            let own = context::Deadline::after(std::time::Instant::now(), run);
-            ctx.deadline = context::Deadline::sooner(ctx.deadline, own);
-        }
+        let own = self
+            .plugin
+            .deadlines
+            .run
+            .and_then(|s| Deadline::after(std::time::Instant::now(), s));
+        let deadline = Deadline::sooner(run.deadline, own);
         let seed: u64 = rng.next_u64();
         let x0: Vec<f64> = (0..bounds.dim())
             .map(|j| bounds.from_unit(j, rng.random()))
             .collect();
         // The record keeps who ran, even if the start fails.
         let identity = self.plugin.identity();
-        context::amend(|c| c.plugin = Some(json!({"identity": identity})));
-        let mut process = self.plugin.take(ctx.log.clone())?;
+        run.report.set(json!({"identity": identity}).to_string());
+        let mut process = self.plugin.take(run.log.clone())?;
         let mut request = json!({
             "type": "start",
-            "run": ctx.run,
+            "run": run.name,
             "dim": bounds.dim(),
             "lower": bounds.lower(),
             "upper": bounds.upper(),
             "x0": x0,
             "seed": seed,
             "seed32": message::seed32(seed),
-            "budget": {"evaluations": ctx.evaluations, "iterations": ctx.iterations},
+            "budget": {"evaluations": run.evaluations, "iterations": run.iterations},
             "params": self.params,
         });
         if !bounds.is_continuous() {
             request["domains"] = json!(bounds.domains());
         }
-        if !ctx.form.is_single() {
-            request["form"] = message::form(&ctx.form);
+        if !run.form.is_single() {
+            request["form"] = message::form(&run.form);
         }
-        let wait = self.plugin.wait(ctx.deadline);
+        let wait = self.plugin.wait(deadline);
         let reply = process.request("start", &request, "started", wait)?;
         let started: Started = message::read("start", reply).map_err(|f| process.fail(f))?;
         let mut record = json!({
@@ -97,7 +118,8 @@ impl Optimizer for ExternalOptimizer {
         if let Some(at) = started.library_seed_at {
             record["library_seed_at"] = json!(at);
         }
-        context::amend(|c| c.plugin = Some(record.clone()));
+        let record = record.to_string();
+        run.report.set(record.clone());
         Ok(Box::new(ExternalSearch {
             plugin: self.plugin.clone(),
             process: Some(process),
@@ -105,9 +127,10 @@ impl Optimizer for ExternalOptimizer {
             ids: Vec::new(),
             next: None,
             told: 0,
-            budget: ctx.evaluations,
-            deadline: ctx.deadline,
-            record: record.to_string(),
+            budget: run.evaluations,
+            deadline,
+            report: run.report.clone(),
+            record,
         }))
     }
 }
@@ -125,7 +148,9 @@ struct ExternalSearch {
     /// Evaluations told so far.
     told: u64,
     budget: Option<u64>,
-    deadline: Option<context::Deadline>,
+    deadline: Option<Deadline>,
+    /// The run's report, for notes.
+    report: RunReport,
     /// What the record keeps (identity, effective configuration, library seed), as JSON.
     record: String,
 }
@@ -148,9 +173,10 @@ impl ExternalSearch {
         let wait = self.plugin.wait(self.deadline);
         let process = self.process(phase)?;
         let reply = process.request(phase, request, expect, wait);
-        if reply.is_err() {
-            note_log(process);
-            self.process = None;
+        if reply.is_err()
+            && let Some(p) = self.process.take()
+        {
+            note_log(&p, &self.report);
         }
         reply
     }
@@ -159,7 +185,7 @@ impl ExternalSearch {
     fn fail(&mut self, fault: Fault) -> Failure {
         match self.process.take() {
             Some(mut p) => {
-                note_log(&p);
+                note_log(&p, &self.report);
                 p.fail(fault)
             }
             None => fault.with_log(String::new(), None),
@@ -293,13 +319,13 @@ impl Search for ExternalSearch {
         );
         let ended = stopped.and_then(|_| match self.process.take() {
             Some(p) => {
-                note_log(&p);
+                note_log(&p, &self.report);
                 self.plugin.finish(p)
             }
             None => Ok(()),
         });
         if let Err(e) = ended {
-            context::note(format!("after stop: {}", e.fault));
+            self.report.note(format!("after stop: {}", e.fault));
         }
         Ok(())
     }
@@ -309,10 +335,10 @@ impl Search for ExternalSearch {
     }
 }
 
-/// Notes in the run's record that `process`'s log was cut at its cap, if it was.
-fn note_log(process: &Process) {
+/// Notes in the run's `report` that `process`'s log was cut at its cap, if it was.
+fn note_log(process: &Process, report: &RunReport) {
     if let Some(note) = process.log_note() {
-        context::note(note);
+        report.note(note);
     }
 }
 

@@ -1,24 +1,42 @@
 //! An external problem: [`Problem`] over the protocol, one process per concurrent run.
 
-use super::context;
 use super::fault::{Failure, Fault};
 use super::message::{self, Defined, Rows, Values};
 use super::{Plugin, Process, SetupError};
+use optbench_core::run::{Deadline, RunStart};
 use optbench_core::{Batch, Bounds, Evaluation, Form, Measure, Noise, Problem};
 use serde_json::{Value, json};
+use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 /// A problem evaluated by a plugin process. Processes hold no per-run state: each batch
 /// is evaluated by an idle process (a new one when all are busy, checked to define the
-/// same problem), which is then idle again.
+/// same problem), which is then idle again. A run evaluates through its own view of the
+/// problem ([`Problem::for_run`]), which sends the processes' output to the run's log
+/// and bounds their replies by the run's deadline.
 #[derive(Debug)]
 pub struct ExternalProblem {
+    shared: Arc<Shared>,
+    /// The log and deadline of the run this view serves (none outside a run).
+    run: RunIo,
+}
+
+/// What every run's view of an [`ExternalProblem`] shares.
+#[derive(Debug)]
+struct Shared {
     plugin: Arc<Plugin>,
     params: Value,
     defined: Defined,
     bounds: Bounds,
     form: Form,
     idle: Mutex<Vec<Process>>,
+}
+
+/// Where a run's evaluations write their processes' output, and when they must be done.
+#[derive(Debug, Clone, Default)]
+struct RunIo {
+    log: Option<PathBuf>,
+    deadline: Option<Deadline>,
 }
 
 impl ExternalProblem {
@@ -49,13 +67,17 @@ impl ExternalProblem {
                 "the plugin's form: objectives = 0; a problem has at least 1".into(),
             ));
         }
-        Ok(ExternalProblem {
+        let shared = Shared {
             plugin,
             params,
             defined,
             bounds,
             form,
             idle: Mutex::new(vec![process]),
+        };
+        Ok(ExternalProblem {
+            shared: Arc::new(shared),
+            run: RunIo::default(),
         })
     }
 
@@ -63,23 +85,25 @@ impl ExternalProblem {
     ///
     /// # Errors
     /// The first that does not.
-    pub fn close(mut self) -> Result<(), Failure> {
-        let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
-        let stop = self.plugin.deadlines.stop;
+    pub fn close(self) -> Result<(), Failure> {
+        let idle = std::mem::take(&mut *self.shared.idle());
+        let stop = self.shared.plugin.deadlines.stop;
         idle.into_iter().try_for_each(|p| p.close(stop))
     }
 
-    /// An idle process, or a new one that defines the same problem.
+    /// An idle process, or a new one that defines the same problem; its output goes to
+    /// the run's log.
     fn take(&self) -> Result<Process, Failure> {
-        let log = context::current().log;
-        let idle = self.idle.lock().unwrap_or_else(|e| e.into_inner()).pop();
+        let log = self.run.log.clone();
+        let shared = &*self.shared;
+        let idle = shared.idle().pop();
         if let Some(p) = idle {
             p.set_log(log);
             return Ok(p);
         }
-        let mut p = self.plugin.take(log)?;
-        let d = define(&self.plugin, &mut p, &self.params)?;
-        let first = &self.defined;
+        let mut p = shared.plugin.take(log)?;
+        let d = define(&shared.plugin, &mut p, &shared.params)?;
+        let first = &shared.defined;
         if (d.dim, &d.lower, &d.upper, &d.domains, d.form)
             != (
                 first.dim,
@@ -108,22 +132,23 @@ impl ExternalProblem {
         noise_seed: u64,
     ) -> Result<(Values, Rows), Failure> {
         let mut p = self.take()?;
+        let shared = &*self.shared;
         let mut request = json!({"type": "evaluate", "quality": quality});
-        if self.form.noisy {
+        if shared.form.noisy {
             request["noise_seed"] = json!(noise_seed);
         }
-        if self.plugin.packed() {
+        if shared.plugin.packed() {
             let flat = points.iter().flat_map(|x| x.iter().copied());
             request["packed_points"] = json!(message::pack(flat));
         } else {
             request["points"] = json!(points);
         }
-        let wait = self.plugin.wait(context::current().deadline);
+        let wait = shared.plugin.wait(self.run.deadline);
         let reply = p.request("evaluate", &request, "values", wait)?;
-        let rows = if self.form.is_single() {
+        let rows = if shared.form.is_single() {
             (None, None, None)
         } else {
-            message::rows("evaluate", &reply, points.len(), &self.form).map_err(|f| p.fail(f))?
+            message::rows("evaluate", &reply, points.len(), &shared.form).map_err(|f| p.fail(f))?
         };
         let values = message::values("evaluate", reply).map_err(|f| p.fail(f))?;
         if values.values.len() != points.len() {
@@ -144,7 +169,7 @@ impl ExternalProblem {
             return Err(p.fail(Fault::protocol("evaluate", m)));
         }
         if let Some(objectives) = &rows.0 {
-            let m = self.form.objectives;
+            let m = shared.form.objectives;
             let differs = values.values.iter().enumerate().find(|(i, v)| {
                 let first = objectives[i * m];
                 v.map_or(first.is_finite(), |v| v.to_bits() != first.to_bits())
@@ -154,7 +179,7 @@ impl ExternalProblem {
                 return Err(p.fail(Fault::protocol("evaluate", m)));
             }
         }
-        self.idle.lock().unwrap_or_else(|e| e.into_inner()).push(p);
+        shared.idle().push(p);
         Ok((values, rows))
     }
 }
@@ -166,7 +191,7 @@ impl ExternalProblem {
         let (values, (_, _, noise_free)) = self.evaluate_points(points, false, 0)?;
         match noise_free {
             Some(n) => {
-                let m = self.form.objectives;
+                let m = self.shared.form.objectives;
                 for (i, o) in out.iter_mut().enumerate() {
                     *o = n[i * m];
                 }
@@ -213,11 +238,11 @@ fn define(plugin: &Plugin, p: &mut Process, params: &Value) -> Result<Defined, F
 
 impl Problem for ExternalProblem {
     fn id(&self) -> &str {
-        &self.plugin.id
+        &self.shared.plugin.id
     }
 
     fn bounds(&self) -> &Bounds {
-        &self.bounds
+        &self.shared.bounds
     }
 
     /// The value at `x` (for a noisy problem its noise-free value, as
@@ -247,7 +272,7 @@ impl Problem for ExternalProblem {
     }
 
     fn form(&self) -> Form {
-        self.form
+        self.shared.form
     }
 
     /// # Panics
@@ -290,25 +315,37 @@ impl Problem for ExternalProblem {
 
     /// For a noisy problem, the seeds of each evaluation's noise, drawn from `seed`.
     fn noise(&self, seed: u64) -> Noise {
-        if self.form.noisy {
+        if self.shared.form.noisy {
             Noise::new(NoiseSeeds(seed))
         } else {
             Noise::none()
         }
     }
 
+    /// The view of `run`: its processes' output goes to the run's log, their replies
+    /// are awaited until the run's deadline.
+    fn for_run(&self, run: &RunStart) -> Option<Box<dyn Problem + '_>> {
+        Some(Box::new(ExternalProblem {
+            shared: Arc::clone(&self.shared),
+            run: RunIo {
+                log: run.log.clone(),
+                deadline: run.deadline,
+            },
+        }))
+    }
+
     fn optimum(&self) -> Option<f64> {
-        self.defined.optimum
+        self.shared.defined.optimum
     }
 
     fn optimum_location(&self) -> Option<Vec<f64>> {
-        self.defined.optimum_location.clone()
+        self.shared.defined.optimum_location.clone()
     }
 
     /// # Panics
     /// As [`ExternalProblem::evaluate`] (the run is recorded as failed).
     fn quality(&self, x: &[f64]) -> Vec<Measure> {
-        if self.defined.quality.is_empty() {
+        if self.shared.defined.quality.is_empty() {
             return Vec::new();
         }
         let values = match self.evaluate_points(&[x], true, 0) {
@@ -316,7 +353,8 @@ impl Problem for ExternalProblem {
             Err(e) => panic!("{e}"),
         };
         let measures = values.quality.unwrap_or_default().swap_remove(0);
-        self.defined
+        self.shared
+            .defined
             .quality
             .iter()
             .map(|name| {
@@ -327,7 +365,15 @@ impl Problem for ExternalProblem {
     }
 }
 
-impl Drop for ExternalProblem {
+impl Shared {
+    /// The idle processes.
+    fn idle(&self) -> std::sync::MutexGuard<'_, Vec<Process>> {
+        self.idle.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+impl Drop for Shared {
+    /// Closes the idle processes when the problem and every run's view of it are gone.
     fn drop(&mut self) {
         let idle = std::mem::take(self.idle.get_mut().unwrap_or_else(|e| e.into_inner()));
         for p in idle {

@@ -3,19 +3,20 @@
 
 use super::BuiltProblem;
 use crate::error::{Error, Result};
+use optbench_core::run::RunStart;
 use optbench_core::{Batch, Bounds, Downstream, Figure, Measure, Problem};
 use serde_json::Value;
 use std::sync::Arc;
 
 /// A problem searched over other bounds than its own. Everything but the bounds (and the
 /// known optimum, kept only when its location lies inside the new box) is the inner
-/// problem's.
-struct Rebounded {
-    inner: Arc<dyn Problem>,
+/// problem's. `P` is the shared problem, or a run's view of it ([`Problem::for_run`]).
+struct Rebounded<P> {
+    inner: P,
     bounds: Bounds,
 }
 
-impl Problem for Rebounded {
+impl<P: Problem> Problem for Rebounded<P> {
     fn id(&self) -> &str {
         self.inner.id()
     }
@@ -56,6 +57,14 @@ impl Problem for Rebounded {
     }
     fn downstream_checks(&self) -> Vec<&dyn Downstream> {
         self.inner.downstream_checks()
+    }
+    /// The inner problem's view of `run`, over these bounds.
+    fn for_run(&self, run: &RunStart) -> Option<Box<dyn Problem + '_>> {
+        let inner = self.inner.for_run(run)?;
+        Some(Box::new(Rebounded {
+            inner,
+            bounds: self.bounds.clone(),
+        }))
     }
 }
 

@@ -4,6 +4,7 @@ use super::form::FullEvaluator;
 use crate::experiment::Budget;
 use crate::observe::{Generation, Observer, RunInfo};
 use optbench_core::limits::RunLimits;
+use optbench_core::run::RunStart;
 use optbench_core::{Batch, Optimizer, Problem, Rng};
 use optbench_store::record::{Limit, Stop, TraceEntry};
 use rand::SeedableRng;
@@ -125,6 +126,8 @@ impl RunTally {
 /// wall-clock time is checked after each generation: a run past it fails. The check is
 /// between generations, so one generation (one batch of evaluations) may overrun it; a
 /// run never ends as a success because of the clock, so the records stay reproducible.
+/// The run is one the optimiser and problem are told nothing of ([`RunStart::default`]:
+/// no name, budget, deadline or log file); [`drive_keeping`] tells them.
 ///
 /// # Errors
 /// The optimiser's state does not fit in the run's memory limit ([`RunLimits::from_env`],
@@ -138,12 +141,17 @@ pub fn drive(
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
 ) -> Result<RunTally, RunError> {
-    let (tally, outcome) = drive_keeping(problem, optimizer, budget, seed, observer, max_seconds);
+    let run = RunStart::default();
+    let (tally, outcome) =
+        drive_keeping(problem, optimizer, budget, seed, observer, max_seconds, &run);
     outcome.map(|()| tally)
 }
 
-/// [`drive`], keeping what the run did before a failure: the tally (evaluations,
-/// iterations, trace, the best point so far, configuration) beside the outcome.
+/// [`drive`] of the run `run` describes, keeping what the run did before a failure: the
+/// tally (evaluations, iterations, trace, the best point so far, configuration) beside the
+/// outcome. The optimiser starts with `run` ([`Optimizer::start_run`]) and the run
+/// evaluates through the problem's view of it ([`Problem::for_run`]); what the optimiser
+/// says of itself is in `run.report` afterwards, whatever the outcome.
 pub fn drive_keeping(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
@@ -151,28 +159,30 @@ pub fn drive_keeping(
     seed: u64,
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
+    run: &RunStart,
 ) -> (RunTally, Result<(), RunError>) {
     let mut out = RunTally::stopped(Stop::Budget);
+    let view = problem.for_run(run);
+    let problem = view.as_deref().unwrap_or(problem);
     let outcome = drive_into(
         problem,
         optimizer,
         budget,
         seed,
-        observer,
-        max_seconds,
+        (observer, max_seconds),
+        run,
         &mut out,
     );
     (out, outcome)
 }
 
-#[allow(clippy::too_many_arguments)]
 fn drive_into(
     problem: &dyn Problem,
     optimizer: &dyn Optimizer,
     budget: Budget,
     seed: u64,
-    observer: Option<(&dyn Observer, &RunInfo<'_>)>,
-    max_seconds: Option<f64>,
+    (observer, max_seconds): (Option<(&dyn Observer, &RunInfo<'_>)>, Option<f64>),
+    run: &RunStart,
     out: &mut RunTally,
 ) -> Result<(), RunError> {
     let started = std::time::Instant::now();
@@ -189,7 +199,7 @@ fn drive_into(
         let c = optimizer.capabilities();
         c.constraints || c.objectives > 1
     };
-    let mut search = optimizer.try_start(bounds, &mut rng, &RunLimits::from_env()?)?;
+    let mut search = optimizer.start_run(bounds, &mut rng, &RunLimits::from_env()?, run)?;
     let mut batch = Batch::new(dim);
     let mut values: Vec<f64> = Vec::new();
     out.configuration = search.effective_configuration();

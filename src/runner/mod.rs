@@ -21,8 +21,8 @@ pub use panic::{Panicked, catch};
 use crate::error::{Error, Result};
 use crate::experiment::{Experiment, View};
 use crate::observe::{Fanout, Observer, RunInfo};
-use crate::plugin::context::{Deadline, RunContext};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
+use optbench_core::run::{Deadline, RunStart};
 use optbench_core::{Measure, Problem};
 use optbench_store::grid::{Checked, read_checked};
 use optbench_store::io::{ResultsWriter, read_numbered, to_jsonl, write_atomic};
@@ -479,13 +479,11 @@ fn execute(
     observers.on_run_start(&info);
     let started = Instant::now();
     let budget = job.view.budget_for(job.problem);
-    let context = run_context(exp, job, budget, started, max_seconds);
+    let run = run_start(exp, job, budget, started, max_seconds);
     let watch = generations.then_some((&observers as &dyn Observer, &info));
     // What the run did, kept even when it failed, and what its plugin said of itself.
-    let (ran, plugin) = crate::plugin::context::scope(context, || {
-        let ran = drive_caught(job, budget, seed, watch, max_seconds);
-        (ran, crate::plugin::context::current().plugin)
-    });
+    let ran = drive_caught(job, budget, seed, watch, max_seconds, &run);
+    let plugin = crate::plugin::reported(&run.report);
     let record = record(exp, job, seed, ran, plugin, started);
     // A run cut short by SIGINT or SIGTERM is not recorded (`--resume` runs it again).
     crate::plugin::signals::park_if_stopping();
@@ -515,23 +513,24 @@ impl Job<'_> {
     }
 }
 
-/// What an external plugin needs of the run: its log file, budget and deadline.
-fn run_context(
+/// What the run's optimiser and problem are told of it: its name, log file, budget,
+/// deadline and problem's form, and an empty report for what the optimiser says of itself.
+fn run_start(
     exp: &Experiment,
     job: &Job,
     budget: optbench_store::record::Budget,
     started: Instant,
     max_seconds: Option<f64>,
-) -> RunContext {
-    let run = job.name();
-    RunContext {
-        log: Some(crate::plugin::log_path(exp.out(), &run)),
-        run,
+) -> RunStart {
+    let name = job.name();
+    RunStart {
+        log: Some(crate::plugin::log_path(exp.out(), &name)),
+        name,
         evaluations: Some(budget.evaluations),
         iterations: budget.iterations,
         deadline: max_seconds.and_then(|s| Deadline::after(started, s)),
         form: job.problem.problem.form(),
-        plugin: None,
+        report: Default::default(),
     }
 }
 
@@ -542,17 +541,18 @@ struct Ran {
     outcome: std::result::Result<(), (String, Option<optbench_store::record::Limit>)>,
 }
 
-/// Drives the run, its plugins' panics caught.
+/// Drives the run `run` describes, its plugins' panics caught.
 fn drive_caught(
     job: &Job,
     budget: optbench_store::record::Budget,
     seed: u64,
     observer: Option<(&dyn Observer, &RunInfo<'_>)>,
     max_seconds: Option<f64>,
+    run: &RunStart,
 ) -> Ran {
     let problem = job.problem.problem.as_ref();
     let optimizer = job.optimizer.optimizer.as_ref();
-    match catch(|| drive_keeping(problem, optimizer, budget, seed, observer, max_seconds)) {
+    match catch(|| drive_keeping(problem, optimizer, budget, seed, observer, max_seconds, run)) {
         Ok((tally, outcome)) => Ran {
             tally: Some(tally),
             outcome: outcome.map_err(|e| (e.message(), e.limit())),
