@@ -17,7 +17,7 @@
 //! a file.
 
 use crate::console;
-use crate::error::{Error, Result};
+use crate::error::{CommandLineError, Error, Result};
 use crate::experiment::{BudgetFile, Experiment, ExperimentFile, Overrides, PluginFile};
 use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::{Registry, Spec};
@@ -242,12 +242,10 @@ struct RunArgs {
 /// Reads `--plugin ID=KIND:COMMAND ARGS...`.
 fn plugin_flag(text: &str) -> Result<(String, crate::plugin::PluginFile)> {
     use crate::plugin::{Kind, PluginFile};
-    let fail = || Error::Experiment {
-        file: "<command line>".into(),
-        message: format!(
-            "--plugin {text:?}: write ID=KIND:COMMAND ARGS..., KIND optimizer or problem, \
-             e.g. --plugin 'js-es=optimizer:node plugins/js/one_plus_one.mjs'"
-        ),
+    let fail = || {
+        Error::from(CommandLineError::PluginFlag {
+            given: text.to_owned(),
+        })
     };
     let (id, rest) = text.split_once('=').ok_or_else(fail)?;
     let (kind, command) = rest.split_once(':').ok_or_else(fail)?;
@@ -511,10 +509,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
 
 fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> {
     if args.reps == Some(0) {
-        return Err(Error::Experiment {
-            file: "<command line>".into(),
-            message: "--reps 0: must be >= 1".into(),
-        });
+        return Err(CommandLineError::NoRepetitions.into());
     }
     let exp = match &args.file {
         Some(path) => {
@@ -618,10 +613,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
 /// `--threads`: at least 1; more than [`MAX_THREADS`] is clamped, with a note.
 fn threads_arg(threads: Option<usize>) -> Result<Option<usize>> {
     match threads {
-        Some(0) => Err(Error::Experiment {
-            file: "<command line>".into(),
-            message: format!("--threads 0: must be from 1 to {MAX_THREADS}"),
-        }),
+        Some(0) => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
         Some(n) if n > MAX_THREADS => {
             console::note(&format!(
                 "note: --threads {n} clamped to {MAX_THREADS} (the most optbench uses)"
@@ -750,10 +742,9 @@ fn plugin_check(
     use crate::plugin::Kind;
     let mut map = serde_json::Map::new();
     for p in params {
-        let (k, v) = p.split_once('=').ok_or_else(|| Error::Experiment {
-            file: "<command line>".into(),
-            message: format!("--param {p:?}: write key=value"),
-        })?;
+        let (k, v) = p
+            .split_once('=')
+            .ok_or_else(|| CommandLineError::ParamFlag { given: p.clone() })?;
         let v = serde_json::from_str(v).unwrap_or_else(|_| json!(v));
         map.insert(k.to_owned(), v);
     }
@@ -780,10 +771,7 @@ fn plugin_check(
 
 /// Builds an experiment from `--problem/--optimizer/--reps/--evals`.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
-    let missing = |flag: &str| Error::Experiment {
-        file: "<command line>".into(),
-        message: format!("{flag} is required without an experiment file"),
-    };
+    let missing = |flag: &'static str| Error::from(CommandLineError::Required { flag });
     if args.problems.is_empty() {
         return Err(missing("--problem"));
     }
@@ -837,21 +825,17 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
         report: Default::default(),
         inputs: Default::default(),
     };
-    Experiment::from_file(file, "quick", registry).map_err(|e| match e {
-        Error::Experiment { message, .. } => Error::Experiment {
-            file: "<command line>".into(),
-            message,
-        },
-        other => other,
-    })
+    Experiment::from_file(file, "quick", registry).map_err(|e| e.in_file("<command line>"))
 }
 
 /// The error of an `--at` point of `given` values for `problem` of `dim` variables.
 fn at_length(given: usize, problem: &str, dim: usize) -> Error {
-    Error::Experiment {
-        file: "<command line>".into(),
-        message: format!("--at has {given} values; `{problem}` has {dim} variables"),
+    CommandLineError::AtLength {
+        given,
+        problem: problem.to_owned(),
+        dim,
     }
+    .into()
 }
 
 fn eval(registry: &Registry, problem: &str, at: &[f64], as_json: bool) -> Result<()> {

@@ -35,7 +35,7 @@
 //! # }
 //! ```
 
-use crate::error::{Error, Result};
+use crate::error::{CommandLineError, Error, Result, ResultsError};
 pub use optbench_stats::Verdict;
 use optbench_stats::{self as stats, RankSumMethod, SignedRankMethod};
 use optbench_store::best::final_value;
@@ -84,10 +84,11 @@ impl Allow {
                 "inputs" => a.inputs = true,
                 "partial" => a.partial = true,
                 other => {
-                    return Err(Error::Experiment {
-                        file: "<command line>".into(),
-                        message: format!("--allow {other}: allowed: {}", Allow::NAMES.join(", ")),
-                    });
+                    return Err(CommandLineError::Allow {
+                        given: other.to_owned(),
+                        allowed: Allow::NAMES.join(", "),
+                    }
+                    .into());
                 }
             }
         }
@@ -259,12 +260,7 @@ impl Side {
         let mut partial = Vec::new();
         match Marker::read(dir) {
             Some(Marker::Writing(command)) if command == "merge" => {
-                return Err(Error::Experiment {
-                    file: dir.to_path_buf(),
-                    message: "an interrupted `merge` left it incomplete; merge the shards again \
-                              into a new directory before comparing"
-                        .into(),
-                });
+                return Err(Error::results(dir, ResultsError::InterruptedMerge));
             }
             Some(Marker::Writing(command)) => partial.push(format!(
                 "{}: an interrupted `{command}` wrote it last",
@@ -319,10 +315,10 @@ impl Side {
             }
         }
         if groups.is_empty() {
-            return Err(Error::Experiment {
-                file: layout.results(),
-                message: "holds no run to compare".into(),
-            });
+            return Err(Error::results(
+                layout.results(),
+                ResultsError::NothingToCompare,
+            ));
         }
         let inputs = std::fs::read_dir(layout.inputs())
             .map(|entries| {
@@ -384,46 +380,27 @@ fn sort(grid: &Grid, records: &mut [RunRecord]) {
 /// or without a (problem, optimiser) in common when matched by label (the message names
 /// both sides' problems or optimisers).
 pub fn compare(base: &Path, new: &Path, options: &Options) -> Result<CompareReport> {
-    let command_line = |message: String| Error::Experiment {
-        file: "<command line>".into(),
-        message,
-    };
     if !(options.alpha > 0.0 && options.alpha < 1.0) {
-        return Err(command_line(format!(
-            "--alpha = {}: a number in (0, 1)",
-            options.alpha
-        )));
+        return Err(CommandLineError::Alpha(options.alpha).into());
     }
     if !(options.margin.is_finite() && options.margin >= 0.0) {
-        return Err(command_line(format!(
-            "--margin = {}: a finite number >= 0",
-            options.margin
-        )));
+        return Err(CommandLineError::Margin(options.margin).into());
     }
     let (b, n) = (Side::read(base)?, Side::read(new)?);
     let partial: Vec<String> = b.partial.iter().chain(&n.partial).cloned().collect();
     if !partial.is_empty() && !options.allow.partial {
-        return Err(Error::Experiment {
-            file: new.to_path_buf(),
-            message: format!(
-                "cannot compare partial results: {}. Finish the run (`optbench run FILE \
-                 --resume`), or pass `--allow partial` to compare what is there",
-                partial.join("; ")
-            ),
-        });
+        let why = partial.join("; ");
+        return Err(Error::results(new, ResultsError::Partial { why }));
     }
     let (bp, np) = (b.problems(), n.problems());
     let list = |s: &BTreeSet<&str>| s.iter().copied().collect::<Vec<_>>().join(", ");
     if bp.is_disjoint(&np) {
-        return Err(Error::Experiment {
-            file: new.to_path_buf(),
-            message: format!(
-                "no problem in common with {}: BASE has {}; NEW has {}",
-                base.display(),
-                list(&bp),
-                list(&np)
-            ),
-        });
+        let error = ResultsError::NoCommonProblem {
+            base_dir: base.to_path_buf(),
+            base: list(&bp),
+            new: list(&np),
+        };
+        return Err(Error::results(new, error));
     }
     let (bo, no) = (b.optimizers(), n.optimizers());
     let matching = if bo.len() == 1 && no.len() == 1 {
@@ -460,15 +437,12 @@ pub fn compare(base: &Path, new: &Path, options: &Options) -> Result<CompareRepo
         .map(|g| format!("{} / {}", g.problem, g.optimizer))
         .collect();
     if matched.is_empty() {
-        return Err(Error::Experiment {
-            file: new.to_path_buf(),
-            message: format!(
-                "no optimiser in common with {} on the common problems: BASE has {}; NEW has {}",
-                base.display(),
-                list(&bo),
-                list(&no)
-            ),
-        });
+        let error = ResultsError::NoCommonOptimizer {
+            base_dir: base.to_path_buf(),
+            base: list(&bo),
+            new: list(&no),
+        };
+        return Err(Error::results(new, error));
     }
     let differences = differences(&b, &n, &matched, options.allow)?;
     let mut comparisons: Vec<Comparison> = matched.iter().map(|(bg, ng)| one(bg, ng)).collect();
@@ -565,15 +539,11 @@ fn differences(
     if !refused.is_empty() {
         let what: Vec<&str> = refused.iter().map(|f| f.1).collect();
         let why: Vec<&str> = refused.iter().map(|f| f.2.as_str()).collect();
-        return Err(Error::Experiment {
-            file: n.dir.clone(),
-            message: format!(
-                "not comparable: {}. Compare runs of the same seeds, budgets and inputs, or pass \
-                 `--allow {}` to compare them anyway (the summary then states the difference)",
-                why.join("; "),
-                what.join(",")
-            ),
-        });
+        let error = ResultsError::NotComparable {
+            why: why.join("; "),
+            allow: what.join(","),
+        };
+        return Err(Error::results(&n.dir, error));
     }
     Ok(found.into_iter().map(|f| f.2).collect())
 }

@@ -11,7 +11,7 @@
 //! fingerprint compared; a grid that cannot be read is an error), none of which the
 //! merge would drop.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, MergeError, Result, ResultsError};
 use crate::experiment::Experiment;
 use crate::registry::Registry;
 use crate::runner::sort_records;
@@ -58,22 +58,15 @@ pub fn merge(
     allow_partial: bool,
     producer: &Producer,
 ) -> Result<Merged> {
-    let cli = |message: String| Error::Experiment {
-        file: PathBuf::from("<command line>"),
-        message,
-    };
     let Some(first) = dirs.first() else {
-        return Err(cli("merge: give at least one results directory".into()));
+        return Err(MergeError::NoInput.into());
     };
     let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
         (Ok(x), Ok(y)) => x == y,
         _ => a == b,
     };
     if let Some(d) = dirs.iter().find(|d| same(d, out)) {
-        return Err(cli(format!(
-            "out {}: is one of the inputs; merge into a new directory",
-            d.display()
-        )));
+        return Err(MergeError::OutIsInput(d.clone()).into());
     }
     let lock = DirLock::acquire(out)?;
     // What `out` holds already, checked before anything is written: the records of the
@@ -100,16 +93,12 @@ pub fn merge(
         }
         let this = Experiment::load(&dir.join(EXPERIMENT_FILE), registry)?;
         if this.fingerprint() != exp.fingerprint() {
-            return Err(Error::Experiment {
-                file: dir.join(EXPERIMENT_FILE),
-                message: format!(
-                    "is another experiment (fingerprint {}; {}'s is {}): merge only the shards \
-                     of one experiment",
-                    short(this.fingerprint()),
-                    first.display(),
-                    short(exp.fingerprint())
-                ),
-            });
+            let error = ResultsError::OtherExperiment {
+                this: short(this.fingerprint()),
+                first_dir: first.clone(),
+                first: short(exp.fingerprint()),
+            };
+            return Err(Error::results(dir.join(EXPERIMENT_FILE), error));
         }
         let checked = read_checked(&dir.join(RESULTS_FILE), grid)?;
         notices.extend(checked.torn_notice());
@@ -138,19 +127,18 @@ pub fn merge(
     }
     let missing = missing_cells(&exp, &seen);
     if !missing.is_empty() && !allow_partial {
-        return Err(cli(format!(
-            "merge: {} of {} runs are in no input{}, e.g. {}; add the missing directories, or \
-             pass --allow-partial to render a report marked partial",
-            missing.len(),
-            exp.run_count(),
-            missing_shards(&exp, &provenance, &missing),
-            missing
+        return Err(MergeError::Missing {
+            missing: missing.len(),
+            total: exp.run_count(),
+            shards: missing_shards(&exp, &provenance, &missing),
+            examples: missing
                 .iter()
                 .take(3)
                 .map(|(v, p, o, rep)| format!("({}{p}, {o}, rep {rep})", view_part(v, ": ")))
                 .collect::<Vec<_>>()
-                .join(", ")
-        )));
+                .join(", "),
+        }
+        .into());
     }
     if let Some((line, r)) = there.iter().find(|(_, r)| !seen.contains_key(&r.key())) {
         return Err(optbench_store::Error::Results {
@@ -196,16 +184,12 @@ pub fn merge(
 /// not optbench's or holds another experiment's results; a grid that cannot be read
 /// where there are records or a grid is an error, never a skipped check.
 fn records_there(out: &Path, merged: &Experiment) -> Result<Vec<(usize, RunRecord)>> {
-    let cli = |message: String| Error::Experiment {
-        file: PathBuf::from("<command line>"),
-        message,
-    };
     if let claim::Holds::Foreign(name) = claim::holds(out)? {
-        return Err(cli(format!(
-            "out {}: holds `{}`, which optbench did not write; merge into a new directory",
-            out.display(),
-            name.to_string_lossy()
-        )));
+        return Err(MergeError::OutForeign {
+            out: out.to_path_buf(),
+            name: name.to_string_lossy().into_owned(),
+        }
+        .into());
     }
     let layout = optbench_store::layout::ResultsDir::new(out);
     let results = layout.results();
@@ -213,21 +197,17 @@ fn records_there(out: &Path, merged: &Experiment) -> Result<Vec<(usize, RunRecor
     if !has(&results) && !has(&layout.grid()) {
         return Ok(Vec::new());
     }
-    let there = Grid::read(out).map_err(|e| {
-        cli(format!(
-            "out {}: holds results whose grid cannot be read ({e}), so they cannot be checked \
-             to be of this experiment; merge into a new directory",
-            out.display()
-        ))
+    let there = Grid::read(out).map_err(|error| MergeError::OutGrid {
+        out: out.to_path_buf(),
+        error,
     })?;
     if there.fingerprint != merged.fingerprint() {
-        return Err(cli(format!(
-            "out {}: holds the results of another experiment (fingerprint {}; the shards' \
-             is {}); merge into a new directory",
-            out.display(),
-            short(&there.fingerprint),
-            short(merged.fingerprint())
-        )));
+        return Err(MergeError::OutOtherExperiment {
+            out: out.to_path_buf(),
+            there: short(&there.fingerprint),
+            shards: short(merged.fingerprint()),
+        }
+        .into());
     }
     Ok(read_checked(&results, &there)?.records)
 }

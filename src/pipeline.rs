@@ -20,7 +20,7 @@
 //! # Ok(()) }
 //! ```
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, ResultsError};
 use crate::experiment::{Experiment, ExperimentFile};
 use crate::merge::Merged;
 use crate::registry::Registry;
@@ -261,13 +261,9 @@ pub fn report(
     let path = layout.experiment();
     let file = ExperimentFile::read(&path)?;
     let name = file.name.clone().unwrap_or_else(|| "experiment".to_owned());
-    let mut settings = file.report_settings(&name).map_err(|e| match e {
-        Error::Experiment { message, .. } => Error::Experiment {
-            file: path.clone(),
-            message,
-        },
-        other => other,
-    })?;
+    let mut settings = file
+        .report_settings(&name)
+        .map_err(|e| e.in_file(&path))?;
     for p in problems {
         if !settings.problems.contains(p) {
             settings.problems.push(p.clone());
@@ -313,10 +309,7 @@ fn checked_records(dir: &Path, grid: &Grid) -> Result<(Vec<RunRecord>, Vec<Strin
     let notes = checked.torn_notice().into_iter().collect();
     let mut records = checked.into_records();
     if records.is_empty() {
-        return Err(Error::Experiment {
-            file: results,
-            message: "holds no complete run to report".into(),
-        });
+        return Err(Error::results(results, ResultsError::NothingToReport));
     }
     grid.sort(&mut records);
     Ok((records, notes))

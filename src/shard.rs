@@ -18,8 +18,7 @@
 //! an array such as `--array=1,4,7-9` is no arithmetic progression, so its ids cannot
 //! be numbered as shards (use a contiguous or stepped range, or `--shard K/N`).
 
-use crate::error::{Error, Result};
-use std::path::PathBuf;
+use crate::error::{Error, Result, ShardError};
 
 /// Shard `k` of `n`, `1 <= k <= n`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,9 +34,7 @@ impl Shard {
     /// Unless `1 <= k <= n`.
     pub fn new(k: u32, n: u32) -> Result<Self> {
         if n == 0 || k == 0 || k > n {
-            return Err(cli_error(format!(
-                "--shard {k}/{n}: K and N must satisfy 1 <= K <= N"
-            )));
+            return Err(ShardError::Range { k, n }.into());
         }
         Ok(Shard { k, n })
     }
@@ -58,9 +55,9 @@ impl Shard {
             return Self::from_slurm(|k| std::env::var(k).ok());
         }
         let bad = || {
-            cli_error(format!(
-                "--shard {text:?}: use K/N (1 <= K <= N, e.g. 2/3) or `slurm`"
-            ))
+            Error::from(ShardError::Syntax {
+                given: text.to_owned(),
+            })
         };
         let (k, n) = text.split_once('/').ok_or_else(bad)?;
         let k = k.trim().parse().map_err(|_| bad())?;
@@ -97,37 +94,30 @@ impl Shard {
             var(name)
                 .map(|v| {
                     v.trim().parse::<u32>().map(u64::from).map_err(|_| {
-                        cli_error(format!(
-                            "--shard slurm: {name}={v:?} is not a whole number (0 to {})",
-                            u32::MAX
-                        ))
+                        Error::from(ShardError::SlurmNumber {
+                            name: name.to_owned(),
+                            value: v.clone(),
+                        })
                     })
                 })
                 .transpose()
         };
         let required = |name: &str| -> Result<u64> {
             get(name)?.ok_or_else(|| {
-                cli_error(format!(
-                    "--shard slurm: {name} is not set; run it as a task of a Slurm job \
-                     array (sbatch --array=1-N), or pass --shard K/N"
-                ))
+                Error::from(ShardError::SlurmUnset {
+                    name: name.to_owned(),
+                })
             })
-        };
-        let fail = |why: String| {
-            cli_error(format!(
-                "--shard slurm: {why}; shards need an array of evenly spaced ids \
-                 (--array=MIN-MAX or --array=MIN-MAX:STEP), or pass --shard K/N"
-            ))
         };
         let id = required("SLURM_ARRAY_TASK_ID")?;
         let count = required("SLURM_ARRAY_TASK_COUNT")?;
         let min = get("SLURM_ARRAY_TASK_MIN")?.unwrap_or(1);
         let step = get("SLURM_ARRAY_TASK_STEP")?.unwrap_or(1);
         if step == 0 {
-            return Err(fail("SLURM_ARRAY_TASK_STEP=0 is not a step".into()));
+            return Err(ShardError::SlurmStep.into());
         }
         if count == 0 {
-            return Err(fail("SLURM_ARRAY_TASK_COUNT=0: an array of no task".into()));
+            return Err(ShardError::SlurmCount.into());
         }
         // u32 values: (count - 1) * step + min fits in u64.
         let max = get("SLURM_ARRAY_TASK_MAX")?.unwrap_or(min + (count - 1) * step);
@@ -135,27 +125,26 @@ impl Shard {
             "SLURM_ARRAY_TASK_MIN={min}, SLURM_ARRAY_TASK_MAX={max}, SLURM_ARRAY_TASK_STEP={step}"
         );
         if max < min || (max - min) % step != 0 {
-            return Err(fail(format!("{names} is no range of ids")));
+            return Err(ShardError::SlurmRange { names }.into());
         }
         let tasks = (max - min) / step + 1;
         if count != tasks {
-            return Err(fail(format!(
-                "SLURM_ARRAY_TASK_COUNT={count}, but {names} stand for {tasks} tasks: the \
-                 array's ids are not a contiguous or stepped range (a list such as \
-                 --array=1,4,7-9)"
-            )));
+            return Err(ShardError::SlurmList {
+                count,
+                names,
+                tasks,
+            }
+            .into());
         }
         if id < min || id > max || (id - min) % step != 0 {
-            return Err(fail(format!(
-                "SLURM_ARRAY_TASK_ID={id} is not one of the array's ids ({names})"
-            )));
+            return Err(ShardError::SlurmId { id, names }.into());
         }
         let k = (id - min) / step + 1;
         // k <= count <= u32::MAX, checked above.
         let (k, n) = (u32::try_from(k), u32::try_from(count));
         match (k, n) {
             (Ok(k), Ok(n)) => Self::new(k, n),
-            _ => Err(fail(format!("task {id} of {count} is too large"))),
+            _ => Err(ShardError::SlurmTooLarge { id, count }.into()),
         }
     }
 
@@ -207,13 +196,6 @@ pub fn stable_order<'a>(
         }
     }
     cells
-}
-
-fn cli_error(message: String) -> Error {
-    Error::Experiment {
-        file: PathBuf::from("<command line>"),
-        message,
-    }
 }
 
 #[cfg(test)]

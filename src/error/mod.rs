@@ -1,8 +1,14 @@
 //! The framework's error type.
 
+mod command_line;
+mod experiment;
+mod results;
 mod suite;
 mod track;
 
+pub use command_line::{CommandLineError, MergeError, ShardError};
+pub use experiment::ExperimentError;
+pub use results::ResultsError;
 use std::path::PathBuf;
 pub use suite::SuiteError;
 pub use track::TrackError;
@@ -47,13 +53,25 @@ pub enum Error {
     /// A malformed specification string.
     #[error("{0}")]
     Spec(String),
-    /// An experiment file or option that is malformed or invalid.
-    #[error("{file}: {message}", file = .file.display())]
+    /// An experiment file that is malformed or invalid.
+    #[error("{file}: {error}", file = .file.display())]
     Experiment {
-        /// The file (or `<command line>`).
+        /// The file (`<experiment>` until the caller that read it names it, `<command
+        /// line>` for the experiment of `run --problem ... --optimizer ...`).
         file: PathBuf,
-        /// The key and what is allowed.
-        message: String,
+        /// What is wrong: the key and what is allowed.
+        error: ExperimentError,
+    },
+    /// An option or argument of the command line that cannot be used.
+    #[error("<command line>: {0}")]
+    CommandLine(#[from] CommandLineError),
+    /// A results directory, or one of its files, that cannot serve as asked.
+    #[error("{path}: {error}", path = .path.display())]
+    Results {
+        /// The directory or file.
+        path: PathBuf,
+        /// What is wrong with it, and how to go on.
+        error: ResultsError,
     },
     /// A `[[suites]]` table of an experiment file that is invalid ([`crate::suite`]).
     #[error("{file}: {error}", file = .file.display())]
@@ -98,7 +116,49 @@ pub enum Error {
     Core(#[from] optbench_core::Error),
 }
 
+impl From<ShardError> for Error {
+    fn from(e: ShardError) -> Self {
+        Error::CommandLine(e.into())
+    }
+}
+
+impl From<MergeError> for Error {
+    fn from(e: MergeError) -> Self {
+        Error::CommandLine(e.into())
+    }
+}
+
 impl Error {
+    /// An error of the experiment file `file`.
+    pub fn experiment(file: impl Into<PathBuf>, error: ExperimentError) -> Self {
+        Error::Experiment {
+            file: file.into(),
+            error,
+        }
+    }
+
+    /// An invalid setting of an experiment not yet named by its file (`<experiment>`):
+    /// `message` names the key and what is allowed.
+    pub fn setting(message: String) -> Self {
+        Error::experiment("<experiment>", ExperimentError::Setting(message))
+    }
+
+    /// An error of the results directory or file `path`.
+    pub fn results(path: impl Into<PathBuf>, error: ResultsError) -> Self {
+        Error::Results {
+            path: path.into(),
+            error,
+        }
+    }
+
+    /// This error with its experiment file named `file` (others unchanged).
+    pub fn in_file(self, file: impl Into<PathBuf>) -> Self {
+        match self {
+            Error::Experiment { error, .. } => Error::experiment(file, error),
+            other => other,
+        }
+    }
+
     /// Wraps an I/O error with its path.
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Error::Io {

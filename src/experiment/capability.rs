@@ -5,8 +5,8 @@
 //!
 //! [`Capabilities`]: optbench_core::Capabilities
 
-use super::{PluginFile, View, experiment_error};
-use crate::error::Result;
+use super::{PluginFile, View};
+use crate::error::{Error, Result};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
 use optbench_core::Adaptation;
 
@@ -27,7 +27,7 @@ pub(super) fn adaptations(
     optimizers: &mut [BuiltOptimizer],
 ) -> Result<()> {
     if let Some(i) = problems.iter().position(|p| !p.adapt.is_empty()) {
-        return Err(experiment_error(format!(
+        return Err(Error::setting(format!(
             "problems[{i}].adapt: `adapt` belongs to an `[[optimizers]]` table (what the \
              optimiser may run on without serving it)"
         )));
@@ -36,7 +36,7 @@ pub(super) fn adaptations(
         let mut asked = Vec::new();
         for name in &file.adapt {
             let Some(a) = Adaptation::ALL.iter().find(|a| a.name() == name) else {
-                return Err(experiment_error(format!(
+                return Err(Error::setting(format!(
                     "optimizers[{i}].adapt: unknown adaptation `{name}`; allowed: {} (relax: \
                      integer and categorical variables searched as continuous ones, the \
                      problem rounding them; ignore_noise: noisy values taken as exact)",
@@ -44,7 +44,7 @@ pub(super) fn adaptations(
                 )));
             };
             if asked.contains(a) {
-                return Err(experiment_error(format!(
+                return Err(Error::setting(format!(
                     "optimizers[{i}].adapt: `{name}` is listed twice"
                 )));
             }
@@ -118,7 +118,7 @@ pub(super) fn refuse_incapable(
                 } else {
                     String::new()
                 };
-                return Err(experiment_error(format!(
+                return Err(Error::setting(format!(
                     "optimizers[{i}]: `{}` cannot serve problem `{}`, which has {}: the \
                      optimiser does not serve {} (`optbench list` shows what each optimiser \
                      serves){hint}",

@@ -97,7 +97,7 @@
 //! (problem, optimiser, repetition) starts from the same seed in every view, so a run at a
 //! smaller budget is the prefix of the same run at a larger one.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ExperimentError, Result};
 pub mod capability;
 pub mod fingerprint;
 pub mod suite;
@@ -225,29 +225,21 @@ impl ExperimentFile {
     /// # Errors
     /// The text is not TOML, or a key is unknown or ill-typed (naming the line or key).
     pub fn parse(text: &str, origin: &Path) -> Result<Self> {
-        let fail = |message: String| Error::Experiment {
-            file: origin.to_path_buf(),
-            message,
-        };
-        let table: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| fail(one_line_toml_error(text, &e)))?;
+        let fail = |e: ExperimentError| Error::experiment(origin, e);
+        let table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            fail(ExperimentError::Toml(one_line_toml_error(text, &e)))
+        })?;
         if table.is_empty() {
-            return Err(fail(
-                "the file holds no setting; an experiment needs at least `repetitions`, \
-                 `[budget] evaluations`, one `[[problems]]` and one `[[optimizers]]` \
-                 (see experiments/*.toml)"
-                    .into(),
-            ));
+            return Err(fail(ExperimentError::Empty));
         }
         serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
             let key = e.path().to_string();
             let message = e.into_inner().message().to_owned();
-            if key == "." {
-                fail(format!("top level: {message}"))
+            fail(ExperimentError::Setting(if key == "." {
+                format!("top level: {message}")
             } else {
-                fail(format!("{key}: {message}"))
-            }
+                format!("{key}: {message}")
+            }))
         })
     }
 
@@ -256,10 +248,7 @@ impl ExperimentFile {
     /// # Errors
     /// An unknown, ill-typed or invalid key, named as `report.<key>`.
     pub fn report_settings(&self, name: &str) -> Result<ReportSettings> {
-        let fail = |message: String| Error::Experiment {
-            file: PathBuf::from("<experiment>"),
-            message,
-        };
+        let fail = Error::setting;
         let mut report: ReportSettings = serde_path_to_error::deserialize(toml::Value::Table(
             self.report.clone(),
         ))
@@ -617,10 +606,7 @@ impl Experiment {
         registry: &Registry,
         overrides: &Overrides,
     ) -> Result<Self> {
-        let fail = |message: String| Error::Experiment {
-            file: origin.to_path_buf(),
-            message,
-        };
+        let fail = |message: String| Error::experiment(origin, ExperimentError::Setting(message));
         let mut file = ExperimentFile::parse(text, origin)?;
         let more_or_fewer = overrides.repetitions.filter(|&n| n != file.repetitions);
         if let Some(n) = overrides.repetitions {
@@ -640,12 +626,12 @@ impl Experiment {
         }
         let base = origin.parent().unwrap_or(Path::new(""));
         let mut exp = Self::from_file_in(file, stem, registry, &files).map_err(|e| match e {
-            Error::Experiment { message, .. } => fail(message),
+            e @ Error::Experiment { .. } => e.in_file(origin),
             Error::Suite { error, .. } => Error::Suite {
                 file: origin.to_path_buf(),
                 error,
             },
-            other => fail(other.to_string()),
+            other => Error::experiment(origin, ExperimentError::Part(Box::new(other))),
         })?;
         if let Some(out) = &exp.file.out {
             exp.out = base.join(out);
@@ -682,10 +668,7 @@ impl Experiment {
         registry: &Registry,
         files: &Locator,
     ) -> Result<Self> {
-        let fail = |message: String| Error::Experiment {
-            file: PathBuf::from("<experiment>"),
-            message,
-        };
+        let fail = Error::setting;
         let name = file.name.clone().unwrap_or_else(|| default_name.to_owned());
         if name.is_empty()
             || !name
@@ -869,9 +852,11 @@ impl Experiment {
     /// A file that cannot be read or written (naming it).
     pub fn store(&self, out: &Path) -> Result<()> {
         let mapping = optbench_store::inputs::copy_inputs(out, &self.inputs)?;
-        let spec = toml::to_string(&self.resolved(mapping)).map_err(|e| Error::Experiment {
-            file: out.join(optbench_store::layout::EXPERIMENT_FILE),
-            message: e.to_string(),
+        let spec = toml::to_string(&self.resolved(mapping)).map_err(|e| {
+            Error::experiment(
+                out.join(optbench_store::layout::EXPERIMENT_FILE),
+                ExperimentError::Write(e),
+            )
         })?;
         optbench_store::io::write_atomic(
             &out.join(optbench_store::layout::EXPERIMENT_FILE),
@@ -919,18 +904,11 @@ impl Experiment {
     }
 }
 
-fn experiment_error(message: String) -> Error {
-    Error::Experiment {
-        file: PathBuf::from("<experiment>"),
-        message,
-    }
-}
-
 /// Validates a view's `budget` table; `key` names it in errors. A view's budget is in
 /// evaluations per run: `evaluations_per_dim` belongs to `[budget]` only.
 fn check_view_budget(b: &BudgetFile, key: &str) -> Result<Budget> {
     if b.evaluations_per_dim.is_some() {
-        return Err(experiment_error(format!(
+        return Err(Error::setting(format!(
             "{key}.evaluations_per_dim: a view's budget takes `evaluations` (per run) and \
              `iterations`; leave the view's `budget` out to run it at `[budget]`, \
              evaluations_per_dim included"
@@ -938,19 +916,19 @@ fn check_view_budget(b: &BudgetFile, key: &str) -> Result<Budget> {
     }
     let evaluations = match b.evaluations {
         None => {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "{key}.evaluations: required (objective evaluations per run, >= 1)"
             )));
         }
         Some(0) => {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "{key}.evaluations = 0: must be >= 1"
             )));
         }
         Some(e) => e,
     };
     if b.iterations == Some(0) {
-        return Err(experiment_error(format!(
+        return Err(Error::setting(format!(
             "{key}.iterations = 0: must be >= 1, or left out"
         )));
     }
@@ -987,19 +965,19 @@ fn build_views(
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || "_-".contains(c))
         {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "{key}.name = {:?}: use letters, digits, `_` and `-`",
                 v.name
             )));
         }
         if views.iter().any(|w| w.name == v.name) {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "{key}.name: `{}` is used twice",
                 v.name
             )));
         }
         if v.optimizers.is_empty() {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "{key}.optimizers: at least one label is needed"
             )));
         }
@@ -1007,13 +985,13 @@ fn build_views(
         for label in &v.optimizers {
             let Some(j) = optimizers.iter().position(|o| &o.label == label) else {
                 let known: Vec<&str> = optimizers.iter().map(|o| o.label.as_str()).collect();
-                return Err(experiment_error(format!(
+                return Err(Error::setting(format!(
                     "{key}.optimizers: `{label}` is not an [[optimizers]] label (known: {})",
                     known.join(", ")
                 )));
             };
             if idx.contains(&j) {
-                return Err(experiment_error(format!(
+                return Err(Error::setting(format!(
                     "{key}.optimizers: `{label}` is listed twice"
                 )));
             }
@@ -1042,10 +1020,7 @@ fn build_all<T>(
     key: &str,
     build: impl Fn(&Spec) -> Result<T>,
 ) -> Result<Vec<T>> {
-    let fail = |message: String| Error::Experiment {
-        file: PathBuf::from("<experiment>"),
-        message,
-    };
+    let fail = Error::setting;
     if list.is_empty() {
         return Err(fail(format!("{key}: at least one entry is needed")));
     }
@@ -1073,7 +1048,7 @@ fn refuse_same_problem(problems: &[BuiltProblem]) -> Result<()> {
     for (i, p) in problems.iter().enumerate() {
         let key = (p.problem.id(), p.params.to_string());
         if let Some(first) = seen.insert(key, &p.label) {
-            return Err(experiment_error(format!(
+            return Err(Error::setting(format!(
                 "problems[{i}]: `{}` is the same problem as `{first}` (equal once defaults are \
                  filled in: {}); list it once",
                 p.label, p.params

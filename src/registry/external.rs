@@ -9,7 +9,7 @@ use crate::plugin::{Kind, Plugin, PluginFile};
 use optbench_core::{Optimizer, Problem};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 impl Registry {
@@ -69,10 +69,7 @@ impl Registry {
     ) -> Result<Registry> {
         let mut registry = self.clone();
         for (id, file) in plugins {
-            let fail = |message: String| Error::Experiment {
-                file: PathBuf::from("<experiment>"),
-                message: format!("plugins.{id}: {message}"),
-            };
+            let fail = |message: String| Error::setting(format!("plugins.{id}: {message}"));
             let taken = match file.kind {
                 Kind::Optimizer => self.optimizers.contains_key(id),
                 Kind::Problem => self.problems.contains_key(id),

@@ -18,7 +18,7 @@ pub use optbench_store::hash::derive_seed;
 pub use options::RunOptions;
 pub use panic::{Panicked, catch};
 
-use crate::error::{Error, Result};
+use crate::error::{CommandLineError, Error, Result, ResultsError};
 use crate::experiment::{Experiment, View};
 use crate::observe::{Fanout, Observer, RunInfo};
 use crate::registry::{BuiltOptimizer, BuiltProblem};
@@ -103,10 +103,8 @@ impl Runner {
     pub(crate) fn run_locked(&self, exp: &Experiment, lock: &DirLock) -> Result<RunSummary> {
         let out = exp.out().to_path_buf();
         if lock.dir() != out {
-            return Err(Error::Experiment {
-                file: out,
-                message: format!("the lock held is of {}", lock.dir().display()),
-            });
+            let held = lock.dir().to_path_buf();
+            return Err(Error::results(out, ResultsError::OtherLock { held }));
         }
         let results = out.join(optbench_store::layout::RESULTS_FILE);
         let previous = self.previous_records(&results, exp)?;
@@ -133,10 +131,7 @@ impl Runner {
             if let Some(n) = self.options.threads {
                 b = b.num_threads(n.min(total).clamp(1, MAX_THREADS));
             }
-            b.build().map_err(|e| Error::Experiment {
-                file: PathBuf::from("<command line>"),
-                message: format!("threads (the number of worker threads): {e}"),
-            })?
+            b.build().map_err(CommandLineError::ThreadPool)?
         };
         let mut session = Session::begin(
             "run",
@@ -173,10 +168,8 @@ impl Runner {
         });
         bar.finish_and_clear();
         drop(observers);
-        let sink = Arc::into_inner(sink).ok_or_else(|| Error::Experiment {
-            file: out.clone(),
-            message: "an observer of the runs is still in use".into(),
-        })?;
+        let sink = Arc::into_inner(sink)
+            .ok_or_else(|| Error::results(&out, ResultsError::ObserverInUse))?;
         if let Some(e) = sink.error.into_inner().unwrap_or_else(|e| e.into_inner()) {
             return Err(e.into());
         }
@@ -314,23 +307,11 @@ impl Runner {
             return Ok(empty);
         }
         if let Some(change) = plugin_change(&records, exp) {
-            return Err(Error::Experiment {
-                file: results.to_path_buf(),
-                message: format!(
-                    "{change}: the records were made by another plugin build, so resuming \
-                     would mix two algorithms; start over (`fresh`, `run --fresh`) or \
-                     write to another directory (`out`, `--out`)"
-                ),
-            });
+            return Err(Error::results(results, ResultsError::PluginChanged { change }));
         }
         if !self.options.resume {
-            return Err(Error::Experiment {
-                file: results.to_path_buf(),
-                message: format!(
-                    "holds {} runs already; resume it (`resume`, `run --resume`) or start over (`fresh`, `run --fresh`)",
-                    records.len()
-                ),
-            });
+            let runs = records.len();
+            return Err(Error::results(results, ResultsError::HoldsRuns { runs }));
         }
         Ok(read_checked(results, exp.grid())?)
     }

@@ -53,7 +53,7 @@ pub use optbench_store::validation::{
     Check, Entry, Kind, Outcome, ProblemInfo, Source, ValidationSet, ValidationSettings, read,
 };
 
-use crate::error::{Error, Result};
+use crate::error::{CommandLineError, Error, Result};
 use crate::registry::BuiltProblem;
 use crate::runner::catch;
 use crate::sweep::{agree, reevaluated, sweep};
@@ -62,7 +62,7 @@ use optbench_store::io::{ResultsWriter, to_jsonl, write_atomic};
 use optbench_store::record::{RunKey, RunRecord};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Mutex;
 
 /// What [`update`] did.
@@ -491,8 +491,6 @@ fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
     if let Some(n) = threads {
         b = b.num_threads(n);
     }
-    b.build().map_err(|e| Error::Experiment {
-        file: PathBuf::from("<command line>"),
-        message: format!("threads (the number of worker threads): {e}"),
-    })
+    b.build()
+        .map_err(|e| CommandLineError::ThreadPool(e).into())
 }
