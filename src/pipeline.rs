@@ -261,9 +261,7 @@ pub fn report(
     let path = layout.experiment();
     let file = ExperimentFile::read(&path)?;
     let name = file.name.clone().unwrap_or_else(|| "experiment".to_owned());
-    let mut settings = file
-        .report_settings(&name)
-        .map_err(|e| e.in_file(&path))?;
+    let mut settings = file.report_settings(&name).map_err(|e| e.in_file(&path))?;
     for p in problems {
         if !settings.problems.contains(p) {
             settings.problems.push(p.clone());

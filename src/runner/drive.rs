@@ -142,8 +142,15 @@ pub fn drive(
     max_seconds: Option<f64>,
 ) -> Result<RunTally, RunError> {
     let run = RunStart::default();
-    let (tally, outcome) =
-        drive_keeping(problem, optimizer, budget, seed, observer, max_seconds, &run);
+    let (tally, outcome) = drive_keeping(
+        problem,
+        optimizer,
+        budget,
+        seed,
+        observer,
+        max_seconds,
+        &run,
+    );
     outcome.map(|()| tally)
 }
 

@@ -307,7 +307,10 @@ impl Runner {
             return Ok(empty);
         }
         if let Some(change) = plugin_change(&records, exp) {
-            return Err(Error::results(results, ResultsError::PluginChanged { change }));
+            return Err(Error::results(
+                results,
+                ResultsError::PluginChanged { change },
+            ));
         }
         if !self.options.resume {
             let runs = records.len();
