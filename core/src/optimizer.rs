@@ -419,6 +419,72 @@ mod tests {
         }
     }
 
+    /// Says the run's name in its report and refuses to start: shows whether
+    /// `start_run` reaches the implementation with the run.
+    struct Named;
+
+    impl Optimizer for Named {
+        fn id(&self) -> &str {
+            "named"
+        }
+        fn start(&self, _: &Bounds, _: &mut Rng) -> Box<dyn Search> {
+            unreachable!("the framework starts runs with start_run")
+        }
+        fn start_run(
+            &self,
+            _: &Bounds,
+            _: &mut Rng,
+            _: &RunLimits,
+            run: &RunStart,
+        ) -> Result<Box<dyn Search>> {
+            run.report.set(format!("{{\"run\":\"{}\"}}", run.name));
+            Err(crate::Error::param("named", 0, "never"))
+        }
+    }
+
+    #[test]
+    fn dyn_optimizers_forward_start_run_with_the_run() {
+        let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();
+        let mut rng = Rng::seed_from_u64(0);
+        let boxed: Box<dyn Optimizer> = Box::new(Named);
+        let by_ref: &dyn Optimizer = &boxed;
+        for (i, o) in [&boxed as &dyn Optimizer, &by_ref].into_iter().enumerate() {
+            let run = RunStart {
+                name: format!("sphere/named/{i}"),
+                ..RunStart::default()
+            };
+            assert!(
+                o.start_run(&bounds, &mut rng, &RunLimits::unlimited(), &run)
+                    .is_err()
+            );
+            let said = format!("{{\"run\":\"sphere/named/{i}\"}}");
+            assert_eq!(run.report.about(), Some(said));
+        }
+    }
+
+    #[test]
+    fn start_run_defaults_to_try_start_with_the_limits() {
+        let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();
+        let mut rng = Rng::seed_from_u64(0);
+        let run = RunStart::default();
+        let e = Refuses
+            .start_run(&bounds, &mut rng, &RunLimits::new(8), &run)
+            .err()
+            .unwrap();
+        assert!(
+            matches!(
+                e,
+                crate::Error::Memory {
+                    needed: 16,
+                    limit: 8,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert_eq!(run.report.about(), None);
+    }
+
     #[test]
     fn dyn_optimizers_forward_try_start() {
         let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();

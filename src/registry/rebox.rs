@@ -121,3 +121,54 @@ pub fn rebound(
         plugin: built.plugin,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Evaluates to `value`; a run's view evaluates to the run's evaluation budget.
+    struct Counted {
+        bounds: Bounds,
+        value: f64,
+    }
+
+    impl Problem for Counted {
+        fn id(&self) -> &str {
+            "counted"
+        }
+        fn bounds(&self) -> &Bounds {
+            &self.bounds
+        }
+        fn evaluate(&self, _: &[f64]) -> f64 {
+            self.value
+        }
+        fn for_run(&self, run: &RunStart) -> Option<Box<dyn Problem + '_>> {
+            Some(Box::new(Counted {
+                bounds: self.bounds.clone(),
+                value: run.evaluations? as f64,
+            }))
+        }
+    }
+
+    #[test]
+    fn a_run_evaluates_through_the_inner_problems_view_over_the_new_bounds() {
+        let inner = Counted {
+            bounds: Bounds::uniform(2, -5.0, 5.0).unwrap(),
+            value: 1.0,
+        };
+        let rebounded = Rebounded {
+            inner: Arc::new(inner) as Arc<dyn Problem>,
+            bounds: Bounds::uniform(2, 0.0, 1.0).unwrap(),
+        };
+        let run = RunStart {
+            evaluations: Some(40),
+            ..RunStart::default()
+        };
+        let view = rebounded.for_run(&run).unwrap();
+        assert_eq!(view.bounds(), &Bounds::uniform(2, 0.0, 1.0).unwrap());
+        assert_eq!(view.evaluate(&[0.5, 0.5]), 40.0);
+        assert_eq!(rebounded.evaluate(&[0.5, 0.5]), 1.0);
+        // A run the inner problem keeps no view of is evaluated by the problem itself.
+        assert!(rebounded.for_run(&RunStart::default()).is_none());
+    }
+}
