@@ -9,7 +9,8 @@ use crate::{Batch, Bounds, Capabilities, Evaluations, Result, Rng};
 /// Built by the framework's registry from validated parameters; `start` must not fail
 /// (validate parameters when the optimiser is built, not here). What depends on the
 /// problem's dimension, and so can only be known at the start of a run, is the size of
-/// the run's state: the framework starts runs with [`Optimizer::try_start`], which an
+/// the run's state: the framework starts runs with [`Optimizer::start_run`], which
+/// defaults to [`Optimizer::try_start`], which an
 /// optimiser whose buffers grow with the dimension overrides to check them against the
 /// run's memory limit ([`RunLimits`], 2 GiB unless the user sets
 /// `OPTBENCH_MAX_RUN_MEMORY`) before `start` allocates them.
@@ -134,7 +135,8 @@ pub trait Optimizer: Send + Sync {
 
     /// Begins one run on `bounds` as [`start`](Optimizer::start) does, after checking
     /// [`state_size`](Optimizer::state_size) against `limits`. The framework starts every
-    /// run with this; override it only to hand the limits to the run itself (an optimiser
+    /// run with this (through [`start_run`](Optimizer::start_run), whose default it is);
+    /// override it only to hand the limits to the run itself (an optimiser
     /// that grows its state while it runs, such as CMA-ES's IPOP restarts). Nothing is
     /// drawn from `rng` before the check, so a run's points do not depend on the limit.
     ///
