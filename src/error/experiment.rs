@@ -19,6 +19,56 @@ pub enum ExperimentError {
     /// `table.key`, `list[i].key`) and what is allowed.
     #[error("{0}")]
     Setting(String),
+    /// A count of the `[budget]` table that is 0.
+    #[error("budget.{key} = 0: must be >= 1{or}")]
+    ZeroBudget {
+        /// The key (`evaluations`, `evaluations_per_dim`, `iterations`).
+        key: &'static str,
+        /// What else is allowed (`, or left out`), or nothing.
+        or: &'static str,
+    },
+    /// `[budget]` with both `evaluations` and `evaluations_per_dim`.
+    #[error("budget: give `evaluations` or `evaluations_per_dim`, not both")]
+    BudgetTwice,
+    /// `[budget]` with neither `evaluations` nor `evaluations_per_dim`.
+    #[error("budget: `evaluations` (per run) or `evaluations_per_dim` is required")]
+    NoBudget,
+    /// An empty list of `[[problems]]` or `[[optimizers]]`.
+    #[error("{key}: at least one entry is needed")]
+    NoEntry {
+        /// The list (`problems`, `optimizers`).
+        key: &'static str,
+    },
+    /// An entry of a list whose `id` is not a specification.
+    #[error("{key}[{index}].id: {error}")]
+    EntryId {
+        /// The list.
+        key: &'static str,
+        /// The entry's index.
+        index: usize,
+        /// Why the id is not one.
+        error: Box<crate::Error>,
+    },
+    /// An entry of a list that is there twice.
+    #[error("{key}[{index}]: `{label}` is listed twice")]
+    EntryTwice {
+        /// The list.
+        key: &'static str,
+        /// The second entry's index.
+        index: usize,
+        /// The entry's label.
+        label: String,
+    },
+    /// An entry of a list that cannot be built (an unknown id or preset, a parameter).
+    #[error("{key}[{index}]: {error}")]
+    Entry {
+        /// The list.
+        key: &'static str,
+        /// The entry's index.
+        index: usize,
+        /// Why it cannot be built.
+        error: Box<crate::Error>,
+    },
     /// Something the file names cannot be built (an unknown id, a parameter, a plugin
     /// that fails to start).
     #[error(transparent)]

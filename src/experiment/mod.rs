@@ -669,6 +669,8 @@ impl Experiment {
         files: &Locator,
     ) -> Result<Self> {
         let fail = Error::setting;
+        let in_file = |e: ExperimentError| Error::experiment("<experiment>", e);
+        let zero_budget = |key, or| in_file(ExperimentError::ZeroBudget { key, or });
         let name = file.name.clone().unwrap_or_else(|| default_name.to_owned());
         if name.is_empty()
             || !name
@@ -703,26 +705,14 @@ impl Experiment {
         }
         finite_toml(&file.report, "report").map_err(|e| fail(e.to_string()))?;
         match (file.budget.evaluations, file.budget.evaluations_per_dim) {
-            (Some(0), _) => return Err(fail("budget.evaluations = 0: must be >= 1".into())),
-            (_, Some(0)) => {
-                return Err(fail("budget.evaluations_per_dim = 0: must be >= 1".into()));
-            }
-            (Some(_), Some(_)) => {
-                return Err(fail(
-                    "budget: give `evaluations` or `evaluations_per_dim`, not both".into(),
-                ));
-            }
-            (None, None) => {
-                return Err(fail(
-                    "budget: `evaluations` (per run) or `evaluations_per_dim` is required".into(),
-                ));
-            }
+            (Some(0), _) => return Err(zero_budget("evaluations", "")),
+            (_, Some(0)) => return Err(zero_budget("evaluations_per_dim", "")),
+            (Some(_), Some(_)) => return Err(in_file(ExperimentError::BudgetTwice)),
+            (None, None) => return Err(in_file(ExperimentError::NoBudget)),
             _ => {}
         }
         if file.budget.iterations == Some(0) {
-            return Err(fail(
-                "budget.iterations = 0: must be >= 1, or left out".into(),
-            ));
+            return Err(zero_budget("iterations", ", or left out"));
         }
         let report = file.report_settings(&name)?;
         let mut file = file;
@@ -1017,23 +1007,35 @@ fn build_views(
 /// list and duplicate labels.
 fn build_all<T>(
     list: &[PluginFile],
-    key: &str,
+    key: &'static str,
     build: impl Fn(&Spec) -> Result<T>,
 ) -> Result<Vec<T>> {
-    let fail = Error::setting;
+    let fail = |e: ExperimentError| Error::experiment("<experiment>", e);
     if list.is_empty() {
-        return Err(fail(format!("{key}: at least one entry is needed")));
+        return Err(fail(ExperimentError::NoEntry { key }));
     }
     let mut labels = Vec::new();
     let mut built = Vec::new();
-    for (i, entry) in list.iter().enumerate() {
-        let spec = Spec::new(&entry.id, toml_table_to_json(&entry.params))
-            .map_err(|e| fail(format!("{key}[{i}].id: {e}")))?;
+    for (index, entry) in list.iter().enumerate() {
+        let spec = Spec::new(&entry.id, toml_table_to_json(&entry.params)).map_err(|e| {
+            fail(ExperimentError::EntryId {
+                key,
+                index,
+                error: Box::new(e),
+            })
+        })?;
         let label = spec.label();
         if labels.contains(&label) {
-            return Err(fail(format!("{key}[{i}]: `{label}` is listed twice")));
+            return Err(fail(ExperimentError::EntryTwice { key, index, label }));
         }
-        built.push(build(&spec).map_err(|e| fail(format!("{key}[{i}]: {e}")))?);
+        let entry = build(&spec).map_err(|e| {
+            fail(ExperimentError::Entry {
+                key,
+                index,
+                error: Box::new(e),
+            })
+        })?;
+        built.push(entry);
         labels.push(label);
     }
     Ok(built)
