@@ -167,3 +167,28 @@ impl Error {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn in_file_names_the_file_of_an_experiment_error_only() {
+        let e = Error::setting("budget.evaluations: expected an integer".into()).in_file("a.toml");
+        assert_eq!(
+            e.to_string(),
+            "a.toml: budget.evaluations: expected an integer"
+        );
+        let e = Error::Spec("`sphere?` has no parameter".into()).in_file("a.toml");
+        assert_eq!(e.to_string(), "`sphere?` has no parameter");
+    }
+
+    #[test]
+    fn a_shard_error_reads_as_the_command_line_it_comes_from() {
+        // The text the message had when it was built by hand (before the typed errors).
+        let before = "<command line>: --shard slurm: SLURM_ARRAY_TASK_STEP=0 is not a step; \
+                      shards need an array of evenly spaced ids (--array=MIN-MAX or \
+                      --array=MIN-MAX:STEP), or pass --shard K/N";
+        assert_eq!(Error::from(ShardError::SlurmStep).to_string(), before);
+    }
+}
