@@ -1,6 +1,7 @@
 //! The optimiser traits: a factory ([`Optimizer`]) and the state of one run ([`Search`]).
 
 use crate::limits::{RunLimits, StateSize};
+use crate::run::RunStart;
 use crate::{Batch, Bounds, Capabilities, Evaluations, Result, Rng};
 
 /// A configured optimiser: a factory of [`Search`]es, one per run.
@@ -8,7 +9,8 @@ use crate::{Batch, Bounds, Capabilities, Evaluations, Result, Rng};
 /// Built by the framework's registry from validated parameters; `start` must not fail
 /// (validate parameters when the optimiser is built, not here). What depends on the
 /// problem's dimension, and so can only be known at the start of a run, is the size of
-/// the run's state: the framework starts runs with [`Optimizer::try_start`], which an
+/// the run's state: the framework starts runs with [`Optimizer::start_run`], which
+/// defaults to [`Optimizer::try_start`], which an
 /// optimiser whose buffers grow with the dimension overrides to check them against the
 /// run's memory limit ([`RunLimits`], 2 GiB unless the user sets
 /// `OPTBENCH_MAX_RUN_MEMORY`) before `start` allocates them.
@@ -133,7 +135,8 @@ pub trait Optimizer: Send + Sync {
 
     /// Begins one run on `bounds` as [`start`](Optimizer::start) does, after checking
     /// [`state_size`](Optimizer::state_size) against `limits`. The framework starts every
-    /// run with this; override it only to hand the limits to the run itself (an optimiser
+    /// run with this (through [`start_run`](Optimizer::start_run), whose default it is);
+    /// override it only to hand the limits to the run itself (an optimiser
     /// that grows its state while it runs, such as CMA-ES's IPOP restarts). Nothing is
     /// drawn from `rng` before the check, so a run's points do not depend on the limit.
     ///
@@ -148,6 +151,30 @@ pub trait Optimizer: Send + Sync {
     ) -> Result<Box<dyn Search>> {
         limits.check(self.state_size(bounds.dim()))?;
         Ok(self.start(bounds, rng))
+    }
+
+    /// Begins one run on `bounds` as [`try_start`](Optimizer::try_start) does, told the
+    /// run's facts ([`RunStart`]: its name, budget, deadline, log file, problem's form,
+    /// and the report in which the optimiser says what the run's record keeps of it). The
+    /// framework starts every run with this; the default ignores `run` and calls
+    /// [`try_start`](Optimizer::try_start), which is all an optimiser computed in the
+    /// framework's process needs. Override it for one that runs elsewhere (optbench's
+    /// external optimisers name the run, direct its log and bound their waits by its
+    /// deadline).
+    ///
+    /// # Errors
+    /// As [`try_start`](Optimizer::try_start), and whatever stops the optimiser from
+    /// starting (its process failed); the framework records the run as failed, with what
+    /// [`RunStart::report`] holds by then.
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        let _ = run;
+        self.try_start(bounds, rng, limits)
     }
 }
 
@@ -293,6 +320,15 @@ impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
     ) -> Result<Box<dyn Search>> {
         (**self).try_start(bounds, rng, limits)
     }
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        (**self).start_run(bounds, rng, limits, run)
+    }
 }
 
 impl<O: Optimizer + ?Sized> Optimizer for &O {
@@ -315,6 +351,15 @@ impl<O: Optimizer + ?Sized> Optimizer for &O {
         limits: &RunLimits,
     ) -> Result<Box<dyn Search>> {
         (**self).try_start(bounds, rng, limits)
+    }
+    fn start_run(
+        &self,
+        bounds: &Bounds,
+        rng: &mut Rng,
+        limits: &RunLimits,
+        run: &RunStart,
+    ) -> Result<Box<dyn Search>> {
+        (**self).start_run(bounds, rng, limits, run)
     }
 }
 
@@ -374,6 +419,72 @@ mod tests {
             )?;
             unreachable!("the limit is below one number")
         }
+    }
+
+    /// Says the run's name in its report and refuses to start: shows whether
+    /// `start_run` reaches the implementation with the run.
+    struct Named;
+
+    impl Optimizer for Named {
+        fn id(&self) -> &str {
+            "named"
+        }
+        fn start(&self, _: &Bounds, _: &mut Rng) -> Box<dyn Search> {
+            unreachable!("the framework starts runs with start_run")
+        }
+        fn start_run(
+            &self,
+            _: &Bounds,
+            _: &mut Rng,
+            _: &RunLimits,
+            run: &RunStart,
+        ) -> Result<Box<dyn Search>> {
+            run.report.set(format!("{{\"run\":\"{}\"}}", run.name));
+            Err(crate::Error::param("named", 0, "never"))
+        }
+    }
+
+    #[test]
+    fn dyn_optimizers_forward_start_run_with_the_run() {
+        let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();
+        let mut rng = Rng::seed_from_u64(0);
+        let boxed: Box<dyn Optimizer> = Box::new(Named);
+        let by_ref: &dyn Optimizer = &boxed;
+        for (i, o) in [&boxed as &dyn Optimizer, &by_ref].into_iter().enumerate() {
+            let run = RunStart {
+                name: format!("sphere/named/{i}"),
+                ..RunStart::default()
+            };
+            assert!(
+                o.start_run(&bounds, &mut rng, &RunLimits::unlimited(), &run)
+                    .is_err()
+            );
+            let said = format!("{{\"run\":\"sphere/named/{i}\"}}");
+            assert_eq!(run.report.about(), Some(said));
+        }
+    }
+
+    #[test]
+    fn start_run_defaults_to_try_start_with_the_limits() {
+        let bounds = Bounds::uniform(2, 0.0, 1.0).unwrap();
+        let mut rng = Rng::seed_from_u64(0);
+        let run = RunStart::default();
+        let e = Refuses
+            .start_run(&bounds, &mut rng, &RunLimits::new(8), &run)
+            .err()
+            .unwrap();
+        assert!(
+            matches!(
+                e,
+                crate::Error::Memory {
+                    needed: 16,
+                    limit: 8,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert_eq!(run.report.about(), None);
     }
 
     #[test]
