@@ -1,11 +1,15 @@
 //! A small experiment end to end, as `optbench run FILE --fresh` runs it: parse and
 //! validate the file, claim the directory, run every (problem, optimiser, repetition),
 //! write the records (`experiment/runs`), then the validation and the report as well
-//! (`experiment/run_validate_report`). Issue 27 item 6 found the cost of `optbench run
-//! experiments/paper.toml` in what the experiment does around its runs (the grid, the
-//! fingerprint, the records), not in the evaluations; this bench guards that path on the
-//! paper's problem with two of its optimisers. Each iteration writes into a fresh
-//! directory.
+//! (`experiment/run_validate_report`), on the paper's problem with two of its optimisers.
+//! Each iteration writes into a fresh directory.
+//!
+//! It guards the main job's cost around its runs. Issue 27 item 6 measured 83604c3 20-25 %
+//! cheaper than 164fe20 on `run experiments/paper.toml --fresh`; reproduced, that was not
+//! the code: at 83604c3 `--fresh` kept `validation.jsonl`, so alternated runs into one
+//! directory reused the previous run's sweeps and tracking (the SMC tracking is about a
+//! quarter of the job's CPU), which `--fresh` now recomputes. Into new directories the
+//! three builds cost the same (the numbers are in `experiments/side_by_side/RESULTS.md`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use optbench::experiment::Experiment;
