@@ -5,11 +5,13 @@
 use optbench_core::front::hypervolume;
 use optbench_core::{Batch, Bounds, Domain, Evaluations, Form, Optimizer, Rng, Search};
 use optbench_optimizers::builtin::Builtin;
-use optbench_optimizers::moo::sort::{constrained_dominance, crowding_distance, fronts};
+use optbench_optimizers::moo::sort::{
+    constrained_dominance, crowding_distance, dominance, fast_fronts, fronts, fronts_of_two,
+};
 use optbench_optimizers::moo::{GeneticParams, hypervolume::contributions};
 use optbench_optimizers::nsga2::Nsga2Params;
 use optbench_optimizers::sms_emoa::SmsEmoaParams;
-use rand::SeedableRng;
+use rand::{Rng as _, SeedableRng};
 use std::cmp::Ordering::{Equal, Greater, Less};
 
 /// ZDT1 on `[0, 1]^n`: `f1 = x1`, `g = 1 + 9 mean(x2..xn)`, `f2 = g (1 - sqrt(f1 / g))`.
@@ -249,6 +251,57 @@ fn sorting_crowding_and_contributions_on_hand_cases() {
     let mut out = Vec::new();
     contributions(&[[1.0, 5.0], [2.0, 3.0], [4.0, 1.0]], [6.0, 6.0], &mut out);
     assert_eq!(out, [1.0, 4.0, 4.0]);
+}
+
+/// The two-objective sweep against the definition of the fronts and Deb's fast sort, on
+/// random points of a coarse grid (many ties, duplicates, -0 and 0, infinities), random
+/// subsets of members and every stop.
+#[test]
+fn the_sweep_of_two_objectives_gives_debs_fronts() {
+    let mut rng = Rng::seed_from_u64(7);
+    let grid = [f64::NEG_INFINITY, -1.0, -0.0, 0.0, 0.5, 1.0, 2.0, f64::INFINITY];
+    for case in 0..300 {
+        let n = 1 + case % 60;
+        let f: Vec<f64> = (0..2 * n)
+            .map(|_| {
+                if case % 3 == 0 {
+                    grid[rng.random_range(0..grid.len())]
+                } else {
+                    f64::from(rng.random_range(0..6u8))
+                }
+            })
+            .collect();
+        let members: Vec<usize> = (0..n).filter(|_| rng.random_bool(0.8)).collect();
+        let row = |i: usize| &f[2 * i..2 * i + 2];
+        let all = fronts_of_two(&f, &members, members.len());
+        // The definition: no member of a front is dominated by one of it or a later
+        // front, each member of front k + 1 is dominated by one of front k, and the
+        // fronts hold every member once, in the members' order.
+        let mut seen: Vec<usize> = all.iter().flatten().copied().collect();
+        seen.sort_unstable();
+        let mut want = members.clone();
+        want.sort_unstable();
+        assert_eq!(seen, want, "case {case}");
+        for (k, front) in all.iter().enumerate() {
+            let position = |i: &usize| members.iter().position(|m| m == i);
+            assert!(front.windows(2).all(|w| position(&w[0]) < position(&w[1])));
+            for &p in front {
+                for later in &all[k..] {
+                    assert!(later.iter().all(|&q| dominance(row(q), row(p)) != Less));
+                }
+                if k > 0 {
+                    assert!(all[k - 1].iter().any(|&q| dominance(row(q), row(p)) == Less));
+                }
+            }
+        }
+        for stop in 0..=members.len() {
+            assert_eq!(
+                fronts_of_two(&f, &members, stop),
+                fast_fronts(&f, 2, &members, stop),
+                "case {case}, stop {stop}"
+            );
+        }
+    }
 }
 
 #[test]

@@ -58,8 +58,9 @@ pub fn constrained_dominance(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Orde
 /// The non-dominated fronts of the rows `members` of `f` (`m` objectives a row), best
 /// first, each in ascending order of the members' positions in `members` (as pymoo's
 /// `NonDominatedSorting` lists them); the sort stops after the front that brings the
-/// number of sorted points to `stop` or more (pymoo's `n_stop_if_ranked`). Deb et al.'s
-/// fast non-dominated sort: `O(m n^2)` comparisons.
+/// number of sorted points to `stop` or more (pymoo's `n_stop_if_ranked`). Two
+/// objectives without NaN: a sweep in `O(n log n)` ([`fronts_of_two`]); otherwise Deb et
+/// al.'s fast non-dominated sort, `O(m n^2)` comparisons. Both give the same fronts.
 ///
 /// ```
 /// use optbench_optimizers::moo::sort::fronts;
@@ -69,6 +70,21 @@ pub fn constrained_dominance(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Orde
 /// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 3), [vec![0, 1, 3]]);
 /// ```
 pub fn fronts(f: &[f64], m: usize, members: &[usize], stop: usize) -> Vec<Vec<usize>> {
+    if m == 2 && !members.iter().any(|&i| f[2 * i].is_nan() || f[2 * i + 1].is_nan()) {
+        return fronts_of_two(f, members, stop);
+    }
+    fast_fronts(f, m, members, stop)
+}
+
+/// [`fronts`] by Deb et al.'s fast non-dominated sort (any `m`, NaN compared as
+/// [`dominance`] compares it): `O(m n^2)` comparisons and an `n x n` table.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::fast_fronts;
+/// let f = [1.0, 4.0, 2.0, 2.0, 3.0, 3.0, 4.0, 1.0, 3.5, 3.5];
+/// assert_eq!(fast_fronts(&f, 2, &[0, 1, 2, 3, 4], 5), [vec![0, 1, 3], vec![2], vec![4]]);
+/// ```
+pub fn fast_fronts(f: &[f64], m: usize, members: &[usize], stop: usize) -> Vec<Vec<usize>> {
     let n = members.len();
     let row = |i: usize| &f[members[i] * m..(members[i] + 1) * m];
     // dominates[i * n + j]: member i dominates member j.
@@ -111,6 +127,65 @@ pub fn fronts(f: &[f64], m: usize, members: &[usize], stop: usize) -> Vec<Vec<us
         }
         next.sort_unstable();
         current = next;
+    }
+    out
+}
+
+/// [`fronts`] of two objectives (no NaN) by a sweep (Jensen 2003, "Reducing the run-time
+/// complexity of multiobjective EAs: the NSGA-II and other algorithms", IEEE Trans.
+/// Evol. Comput. 7(5), for two objectives): the members in lexicographic order of
+/// `(f1, f2)`, each goes to the first front whose last member (the one of least `f2` so
+/// far) does not dominate it, found by binary search, since a point dominated by a
+/// member of front `k` is dominated by a member of every earlier front. `O(n log n)`.
+///
+/// ```
+/// use optbench_optimizers::moo::sort::fronts_of_two;
+/// // (1, 4), (2, 2), (3, 3), (4, 1), (3.5, 3.5), (2, 2)
+/// let f = [1.0, 4.0, 2.0, 2.0, 3.0, 3.0, 4.0, 1.0, 3.5, 3.5, 2.0, 2.0];
+/// assert_eq!(fronts_of_two(&f, &[0, 1, 2, 3, 4, 5], 6), [vec![0, 1, 3, 5], vec![2], vec![4]]);
+/// ```
+pub fn fronts_of_two(f: &[f64], members: &[usize], stop: usize) -> Vec<Vec<usize>> {
+    let n = members.len();
+    let row = |i: usize| [f[2 * members[i]], f[2 * members[i] + 1]];
+    // `+ 0.0` makes -0 equal to 0 in the order, as `dominance` compares them.
+    let key = |i: usize| {
+        let r = row(i);
+        (r[0] + 0.0, r[1] + 0.0)
+    };
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_unstable_by(|&a, &b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.total_cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+    });
+    let mut rank = vec![0usize; n];
+    // The last member (in the sweep) of each front so far.
+    let mut last: Vec<usize> = Vec::new();
+    for &i in &order {
+        let p = row(i);
+        let k = last.partition_point(|&q| dominance(&row(q), &p) == Ordering::Less);
+        if k == last.len() {
+            last.push(i);
+        } else {
+            last[k] = i;
+        }
+        rank[i] = k;
+    }
+    let mut sizes = vec![0usize; last.len()];
+    rank.iter().for_each(|&k| sizes[k] += 1);
+    let mut kept = 0;
+    let mut ranked = 0;
+    while kept < sizes.len() {
+        ranked += sizes[kept];
+        kept += 1;
+        if ranked >= stop {
+            break;
+        }
+    }
+    let mut out: Vec<Vec<usize>> = sizes[..kept].iter().map(|&s| Vec::with_capacity(s)).collect();
+    for (i, &k) in rank.iter().enumerate() {
+        if k < kept {
+            out[k].push(members[i]);
+        }
     }
     out
 }
