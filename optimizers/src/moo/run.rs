@@ -56,6 +56,51 @@ pub struct GeneticRun {
     told_f: Vec<f64>,
     told_cv: Vec<f64>,
     generation: u64,
+    /// The rows a new one must not duplicate (reused between rounds).
+    seen: RowIndex,
+}
+
+/// Rows (copied) ordered by their first variable, so that a duplicate test by pymoo's
+/// rule ([`duplicate`]) compares a row only with the rows whose first variable is
+/// within `1e-16` of its own: `O(log n)` to find them, instead of one test a row.
+#[derive(Debug, Clone, Default)]
+struct RowIndex {
+    dim: usize,
+    rows: Vec<f64>,
+    /// `(first variable, row)`, by increasing first variable.
+    keys: Vec<(f64, usize)>,
+}
+
+impl RowIndex {
+    /// Empties the index for rows of `dim` variables.
+    fn clear(&mut self, dim: usize) {
+        self.dim = dim;
+        self.rows.clear();
+        self.keys.clear();
+    }
+
+    /// Adds a row.
+    fn insert(&mut self, x: &[f64]) {
+        let r = self.keys.len();
+        self.rows.extend_from_slice(x);
+        let at = self.keys.partition_point(|k| k.0 <= x[0]);
+        self.keys.insert(at, (x[0], r));
+    }
+
+    /// Whether `x` duplicates a row of the index ([`duplicate`]). `duplicate` rejects a
+    /// pair as soon as the squared difference of the first variables exceeds `1e-32`;
+    /// that difference grows with the distance of the first variables (rounding is
+    /// monotone), so the rows it accepts are one run of `keys` around `x[0]`.
+    fn contains(&self, x: &[f64]) -> bool {
+        let a = x[0];
+        let near = |b: f64| (a - b) * (a - b) <= 1e-32;
+        let start = self.keys.partition_point(|k| k.0 < a && !near(k.0));
+        let d = self.dim;
+        self.keys[start..]
+            .iter()
+            .take_while(|k| near(k.0))
+            .any(|&(_, r)| duplicate(x, &self.rows[r * d..(r + 1) * d]))
+    }
 }
 
 impl GeneticRun {
@@ -82,6 +127,7 @@ impl GeneticRun {
             told_f: Vec::new(),
             told_cv: Vec::new(),
             generation: 0,
+            seen: RowIndex::default(),
         }
     }
 
@@ -108,16 +154,42 @@ impl GeneticRun {
         &self.f[i * self.m..(i + 1) * self.m]
     }
 
-    /// Whether `row` (of `rows`, `dim` a row) duplicates an earlier row of `rows`, a
-    /// member of the population or one of the first `kept` rows of `self.asked`.
-    fn is_duplicate(&self, rows: &[f64], row: usize, kept: usize) -> bool {
+    /// Starts the duplicate tests of a round: the population and the children kept so far
+    /// (`self.asked`) are what a new row must not duplicate.
+    fn index_population_and_kept(&mut self) {
         let d = self.dim();
-        let x = &rows[row * d..(row + 1) * d];
-        rows[..row * d].chunks_exact(d).any(|y| duplicate(x, y))
-            || self.x.chunks_exact(d).any(|y| duplicate(x, y))
-            || self.asked[..kept * d]
-                .chunks_exact(d)
-                .any(|y| duplicate(x, y))
+        self.seen.clear(d);
+        for row in self.x.chunks_exact(d).chain(self.asked.chunks_exact(d)) {
+            self.seen.insert(row);
+        }
+    }
+
+    /// Appends to `self.asked` each row of `rows` (`dim` a row) that duplicates no
+    /// earlier row of `rows`, member of the population or child kept before (all of them
+    /// when duplicates are not eliminated), until `self.asked` holds `wanted` rows.
+    /// Returns how many it holds.
+    fn keep_new(&mut self, rows: &[f64], wanted: usize) -> usize {
+        let d = self.dim();
+        let mut kept = self.asked.len() / d;
+        if self.eliminate_duplicates {
+            self.index_population_and_kept();
+        }
+        for row in rows.chunks_exact(d) {
+            if kept == wanted {
+                break;
+            }
+            if !self.eliminate_duplicates {
+                self.asked.extend_from_slice(row);
+                kept += 1;
+                continue;
+            }
+            if !self.seen.contains(row) {
+                self.asked.extend_from_slice(row);
+                kept += 1;
+            }
+            self.seen.insert(row);
+        }
+        kept
     }
 
     /// The initial population: `pop_size` random points (integers for integer
@@ -129,11 +201,7 @@ impl GeneticRun {
             sample(&self.bounds, rng, row);
         }
         self.asked.clear();
-        for r in 0..self.pop_size {
-            if !self.eliminate_duplicates || !self.is_duplicate(&rows, r, 0) {
-                self.asked.extend_from_slice(&rows[r * d..(r + 1) * d]);
-            }
-        }
+        self.keep_new(&rows, self.pop_size);
     }
 
     /// The winner of the binary tournament of members `a` and `b` (pymoo's
@@ -222,15 +290,7 @@ impl GeneticRun {
                     round_integers(&self.bounds, child);
                 }
             }
-            for r in 0..2 * matings {
-                if kept == self.offspring {
-                    break;
-                }
-                if !self.eliminate_duplicates || !self.is_duplicate(&brood, r, kept) {
-                    self.asked.extend_from_slice(&brood[r * d..(r + 1) * d]);
-                    kept += 1;
-                }
-            }
+            kept = self.keep_new(&brood, self.offspring);
         }
     }
 
