@@ -6,6 +6,11 @@ use super::random;
 use super::suite::Suite;
 use super::transform::{oscillate, with_scratch};
 
+/// The least `ln w + z` of a peak whose value `w exp(z)` may rule out others without
+/// computing them: its value is then a normal number, of relative rounding error below
+/// `1e-15`, where a margin of `1e-6` in the logarithm is a factor `1 + 1e-6`.
+const LEAD_FLOOR: f64 = -600.0;
+
 /// The two Gallagher variants.
 #[derive(Debug, Clone, Copy)]
 struct Variant {
@@ -45,6 +50,8 @@ struct Gallagher {
     r: Matrix,
     /// Peak heights `w_i`.
     heights: Vec<f64>,
+    /// Their logarithms `ln w_i`, to skip the peaks that cannot be the largest.
+    log_heights: Vec<f64>,
     /// Per peak `i`, the scales `C_i[j]` at `i * n + j`.
     scales: Vec<f64>,
     /// Per peak `i`, its centre in rotated coordinates `y[j][i]` at `i * n + j`.
@@ -90,6 +97,7 @@ impl Gallagher {
         }
         Gallagher {
             r,
+            log_heights: heights.iter().map(|w| w.ln()).collect(),
             heights,
             scales,
             centres,
@@ -113,18 +121,31 @@ impl Gallagher {
             for (t, row) in t.iter_mut().zip(self.r.rows()) {
                 *t = matrix::dot(row, x);
             }
+            // `g`: the largest peak value `w exp(z)`, as COCO computes each. A peak whose
+            // `ln w + z` is below the largest of the peaks computed so far (`lead`) by
+            // more than any rounding of these values can bridge has a smaller value, so
+            // its `exp` is skipped: the maximum, and so every value, is COCO's to the bit.
+            // Only while that peak's value is a normal number (`lead >= LEAD_FLOOR`).
             let mut g: f64 = 0.0;
+            let mut lead = f64::NEG_INFINITY;
             let peaks = self
                 .scales
                 .chunks_exact(n)
-                .zip(self.centres.chunks_exact(n));
-            for ((scales, centres), w) in peaks.zip(&self.heights) {
+                .zip(self.centres.chunks_exact(n))
+                .zip(self.heights.iter().zip(&self.log_heights));
+            for ((scales, centres), (w, log_w)) in peaks {
                 let mut sum = 0.0;
                 for ((t, y), c) in t.iter().zip(centres).zip(scales) {
                     let d = t - y;
                     sum += c * d * d;
                 }
-                g = g.max(w * (factor * sum).exp());
+                let z = factor * sum;
+                let s = z + log_w;
+                if lead >= LEAD_FLOOR && s < lead - (1e-6 + 1e-12 * lead.abs()) {
+                    continue;
+                }
+                g = g.max(w * z.exp());
+                lead = lead.max(s);
             }
             let h = oscillate(10.0 - g);
             h * h + pen * self.penalty
