@@ -26,6 +26,12 @@
 //! point and its neighbour, amortised `O(log n)` per accepted point (a removed point was
 //! accepted once). The same sequence of points gives COCO's values to the bit.
 //!
+//! Most points of a long run are rejected; while the archive has not changed for as many
+//! points as it holds, a flat copy of it answers first: a point that its left neighbour
+//! certainly dominates, by a margin no rounding bridges, is rejected after one binary
+//! search, without COCO's divisions or a tree walk; every other point takes COCO's exact
+//! path, so the values are the same.
+//!
 //! A point with a NaN objective is ignored (COCO's archive would take it when empty and
 //! compare it as equal to anything afterwards).
 //!
@@ -55,6 +61,12 @@ use std::ops::Bound::{Excluded, Unbounded};
 /// Two normalised values closer than this are equal (`mo_precision`).
 const PRECISION: f64 = 1e-13;
 
+/// The relative margin of [`Indicator::rejects`]: `(y - ideal) * inverse` is within
+/// `TOLERANCE (1 + |u|)` of COCO's normalised value (which differs from it by at most
+/// half of [`DISCRETIZATION`] and a few roundings of `1.1e-16 |u|` each), four times
+/// over.
+const TOLERANCE: f64 = 1e-12;
+
 /// Normalised values are rounded to multiples of this (`mo_discretization`, written as
 /// COCO writes it).
 const DISCRETIZATION: f64 = 5.0 * 1e-13;
@@ -82,7 +94,10 @@ struct Node {
 #[derive(Debug, Clone)]
 pub struct Indicator {
     ideal: [f64; 2],
-    nadir: [f64; 2],
+    /// `nadir - ideal`, and its reciprocal (for the approximate normalisation of
+    /// [`Indicator::rejects`]).
+    scale: [f64; 2],
+    inverse: [f64; 2],
     reference: f64,
     /// Keyed by the bits of the normalised second objective (non-negative, so the bits
     /// order as the values).
@@ -91,6 +106,12 @@ pub struct Indicator {
     distance: f64,
     value: f64,
     evaluations: u64,
+    /// The archive's normalised points by increasing second objective, as a flat copy
+    /// for [`Indicator::rejects`]; valid while `fresh`.
+    snapshot: Vec<[f64; 2]>,
+    fresh: bool,
+    /// Points added since the archive last changed while the snapshot was stale.
+    stale_queries: usize,
 }
 
 impl Indicator {
@@ -98,15 +119,20 @@ impl Indicator {
     /// coordinate above the ideal one) and COCO's reference hypervolume (1.0 where COCO
     /// knows none).
     pub fn new(ideal: [f64; 2], nadir: [f64; 2], reference: f64) -> Self {
+        let scale = [nadir[0] - ideal[0], nadir[1] - ideal[1]];
         Indicator {
             ideal,
-            nadir,
+            scale,
+            inverse: [1.0 / scale[0], 1.0 / scale[1]],
             reference,
             archive: BTreeMap::new(),
             hypervolume: 0.0,
             distance: f64::MAX,
             value: f64::INFINITY,
             evaluations: 0,
+            snapshot: Vec::new(),
+            fresh: true,
+            stale_queries: 0,
         }
     }
 
@@ -134,6 +160,61 @@ impl Indicator {
     /// it ([`value`](Indicator::value)).
     pub fn add(&mut self, objectives: [f64; 2]) -> f64 {
         self.evaluations += 1;
+        if !self.fresh {
+            self.stale_queries += 1;
+            if self.stale_queries >= self.archive.len() {
+                // O(n) once n points have been added since the archive changed: O(1)
+                // amortised per point.
+                self.snapshot.clear();
+                self.snapshot
+                    .extend(self.archive.values().map(|n| n.normalised));
+                self.fresh = true;
+            }
+        }
+        if self.fresh && self.rejects(objectives) {
+            return self.value;
+        }
+        self.add_exactly(objectives)
+    }
+
+    /// Whether the archive certainly rejects `objectives` (its left neighbour, by the
+    /// normalised second objective, dominates or equals it), decided without COCO's
+    /// normalisation: from `(y - ideal) * inverse`, which is within
+    /// `TOLERANCE (1 + |u|)` of it, on the fresh snapshot. `false` when any comparison
+    /// is closer than that margin (or a value is not finite, or near 0 where COCO's
+    /// normalisation moves values): the exact path then decides, so the result is
+    /// always [`add_exactly`](Self::add_exactly)'s. The common case of a long run: a
+    /// binary search, no division, no allocation.
+    fn rejects(&self, y: [f64; 2]) -> bool {
+        let u = [
+            (y[0] - self.ideal[0]) * self.inverse[0],
+            (y[1] - self.ideal[1]) * self.inverse[1],
+        ];
+        let tol = |v: f64| TOLERANCE * (1.0 + v.abs());
+        // Both normalised values certainly above PRECISION (no clamping to 0, no
+        // special rule), finite (the tolerance of an infinity is not).
+        if !(u[0] - tol(u[0]) > PRECISION && u[1] - tol(u[1]) > PRECISION) {
+            return false;
+        }
+        let t1 = tol(u[1]);
+        // The left neighbour: the last point whose second objective is not above the new
+        // one's; both neighbours certainly on their side of it.
+        let at = self.snapshot.partition_point(|p| p[1] <= u[1]);
+        if at == 0 || self.snapshot[at - 1][1] > u[1] - t1 {
+            return false;
+        }
+        if self.snapshot.get(at).is_some_and(|p| p[1] <= u[1] + t1) {
+            return false;
+        }
+        // Then the new point is not better in the second objective; COCO rejects it
+        // unless it is better in the first, by PRECISION or more.
+        let left = self.snapshot[at - 1];
+        u[0] - tol(u[0]) > left[0] - PRECISION
+    }
+
+    /// [`add`](Self::add) without the shortcut of [`rejects`](Self::rejects): COCO's
+    /// update as COCO computes it.
+    fn add_exactly(&mut self, objectives: [f64; 2]) -> f64 {
         if objectives.iter().any(|v| v.is_nan()) {
             return self.value;
         }
@@ -200,7 +281,7 @@ impl Indicator {
     fn normalise(&self, y: [f64; 2]) -> [f64; 2] {
         let mut n = [0.0; 2];
         for i in 0..2 {
-            let v = (y[i] - self.ideal[i]) / (self.nadir[i] - self.ideal[i]);
+            let v = (y[i] - self.ideal[i]) / self.scale[i];
             let v = (v / DISCRETIZATION + 0.5).floor() * DISCRETIZATION;
             // `+ 0.0` makes a zero positive, so that its bits order as its value.
             n[i] = if v < 0.0 { 0.0 } else { v + 0.0 };
@@ -218,6 +299,9 @@ impl Indicator {
     /// (`logger_biobj_tree_update`). Returns whether it was archived.
     fn update(&mut self, y: [f64; 2], point: FrontPoint) -> bool {
         let key = y[1].to_bits();
+        // Any change below makes the snapshot stale (a rejection changes nothing).
+        let fresh = std::mem::replace(&mut self.fresh, false);
+        let stale_queries = std::mem::replace(&mut self.stale_queries, 0);
         // The archived point with the largest second objective not above the new one's.
         if let Some((&k, left)) = self.archive.range(..=key).next_back() {
             match dominance(y, left.normalised) {
@@ -226,7 +310,11 @@ impl Indicator {
                     self.archive.remove(&k);
                 }
                 Dominance::Neither => {}
-                Dominance::Dominated | Dominance::Equal => return false,
+                Dominance::Dominated | Dominance::Equal => {
+                    self.fresh = fresh;
+                    self.stale_queries = stale_queries;
+                    return false;
+                }
             }
         }
         let mut node = Node {
@@ -511,6 +599,55 @@ mod tests {
                 prop_assert!((value - want).abs() <= 1e-12, "point {}: {} vs {}", k, value, want);
             }
         }
+    }
+
+    /// The shortcut of `add` (`rejects`) changes nothing: the values after each point
+    /// and the archive equal those of COCO's exact path (`add_exactly`) to the bit, on
+    /// points near the margins of the shortcut: on and next to the archived values, the
+    /// discretisation's steps and 0, in a space whose scale is no power of two.
+    #[test]
+    fn the_shortcut_gives_the_exact_paths_values() {
+        use rand::{Rng as _, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let (ideal, nadir) = ([-3.7, 0.3], [11.9, 7.1]);
+        let mut shortcuts = 0;
+        for case in 0..40 {
+            let mut fast = Indicator::new(ideal, nadir, 0.7);
+            let mut exact = Indicator::new(ideal, nadir, 0.7);
+            let mut made: Vec<[f64; 2]> = Vec::new();
+            for k in 0..3000 {
+                let mut n = [0.0; 2];
+                for v in &mut n {
+                    *v = match rng.random_range(0..6) {
+                        0 if !made.is_empty() => {
+                            let p = made[rng.random_range(0..made.len())];
+                            let shift = f64::from(rng.random_range(-3i8..=3));
+                            p[rng.random_range(0..2)] + shift * 1e-13 * (case % 4) as f64
+                        }
+                        1 => f64::from(rng.random_range(-2i32..40)) * 2.5e-13,
+                        2 => rng.random_range(-0.1..1.5f64),
+                        _ => rng.random_range(0.0..1.0f64).powi(3) + 0.02 * (k % 7) as f64,
+                    };
+                }
+                let y = [
+                    ideal[0] + n[0] * (nadir[0] - ideal[0]),
+                    ideal[1] + n[1] * (nadir[1] - ideal[1]),
+                ];
+                made.push(fast.normalise(y));
+                exact.evaluations += 1;
+                shortcuts += usize::from(fast.fresh && fast.rejects(y));
+                let (a, b) = (fast.add(y), exact.add_exactly(y));
+                assert_bits(a, b, case, k);
+            }
+            let front = |i: &Indicator| i.front().collect::<Vec<_>>();
+            assert_eq!(front(&fast), front(&exact));
+            assert_eq!(fast.hypervolume().to_bits(), exact.hypervolume().to_bits());
+        }
+        assert!(shortcuts > 20_000, "the shortcut was taken {shortcuts} times");
+    }
+
+    fn assert_bits(a: f64, b: f64, case: usize, k: usize) {
+        assert_eq!(a.to_bits(), b.to_bits(), "case {case}, point {k}: {a} vs {b}");
     }
 
     /// The distance to `[0, 1]^2`, written the plain way.
