@@ -643,11 +643,18 @@ mod tests {
             assert_eq!(front(&fast), front(&exact));
             assert_eq!(fast.hypervolume().to_bits(), exact.hypervolume().to_bits());
         }
-        assert!(shortcuts > 20_000, "the shortcut was taken {shortcuts} times");
+        assert!(
+            shortcuts > 20_000,
+            "the shortcut was taken {shortcuts} times"
+        );
     }
 
     fn assert_bits(a: f64, b: f64, case: usize, k: usize) {
-        assert_eq!(a.to_bits(), b.to_bits(), "case {case}, point {k}: {a} vs {b}");
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "case {case}, point {k}: {a} vs {b}"
+        );
     }
 
     /// The distance to `[0, 1]^2`, written the plain way.

@@ -259,7 +259,16 @@ fn sorting_crowding_and_contributions_on_hand_cases() {
 #[test]
 fn the_sweep_of_two_objectives_gives_debs_fronts() {
     let mut rng = Rng::seed_from_u64(7);
-    let grid = [f64::NEG_INFINITY, -1.0, -0.0, 0.0, 0.5, 1.0, 2.0, f64::INFINITY];
+    let grid = [
+        f64::NEG_INFINITY,
+        -1.0,
+        -0.0,
+        0.0,
+        0.5,
+        1.0,
+        2.0,
+        f64::INFINITY,
+    ];
     for case in 0..300 {
         let n = 1 + case % 60;
         let f: Vec<f64> = (0..2 * n)
@@ -290,7 +299,11 @@ fn the_sweep_of_two_objectives_gives_debs_fronts() {
                     assert!(later.iter().all(|&q| dominance(row(q), row(p)) != Less));
                 }
                 if k > 0 {
-                    assert!(all[k - 1].iter().any(|&q| dominance(row(q), row(p)) == Less));
+                    assert!(
+                        all[k - 1]
+                            .iter()
+                            .any(|&q| dominance(row(q), row(p)) == Less)
+                    );
                 }
             }
         }

@@ -56,8 +56,10 @@ pub struct GeneticRun {
     told_f: Vec<f64>,
     told_cv: Vec<f64>,
     generation: u64,
-    /// The rows a new one must not duplicate (reused between rounds).
-    seen: RowIndex,
+    /// The population's rows and those of the current round of breeding (the children
+    /// kept before it, then its rows so far), which a new row must not duplicate.
+    members: RowIndex,
+    round: RowIndex,
 }
 
 /// Rows (copied) ordered by their first variable, so that a duplicate test by pymoo's
@@ -72,11 +74,15 @@ struct RowIndex {
 }
 
 impl RowIndex {
-    /// Empties the index for rows of `dim` variables.
-    fn clear(&mut self, dim: usize) {
+    /// The index of `rows` (`dim` a row), rebuilt in place.
+    fn build(&mut self, dim: usize, rows: &[f64]) {
         self.dim = dim;
         self.rows.clear();
+        self.rows.extend_from_slice(rows);
         self.keys.clear();
+        self.keys
+            .extend(rows.chunks_exact(dim).enumerate().map(|(r, x)| (x[0], r)));
+        self.keys.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     }
 
     /// Adds a row.
@@ -127,7 +133,8 @@ impl GeneticRun {
             told_f: Vec::new(),
             told_cv: Vec::new(),
             generation: 0,
-            seen: RowIndex::default(),
+            members: RowIndex::default(),
+            round: RowIndex::default(),
         }
     }
 
@@ -154,40 +161,29 @@ impl GeneticRun {
         &self.f[i * self.m..(i + 1) * self.m]
     }
 
-    /// Starts the duplicate tests of a round: the population and the children kept so far
-    /// (`self.asked`) are what a new row must not duplicate.
-    fn index_population_and_kept(&mut self) {
-        let d = self.dim();
-        self.seen.clear(d);
-        for row in self.x.chunks_exact(d).chain(self.asked.chunks_exact(d)) {
-            self.seen.insert(row);
-        }
-    }
-
     /// Appends to `self.asked` each row of `rows` (`dim` a row) that duplicates no
     /// earlier row of `rows`, member of the population or child kept before (all of them
     /// when duplicates are not eliminated), until `self.asked` holds `wanted` rows.
-    /// Returns how many it holds.
+    /// Returns how many it holds. The population's index ([`RowIndex`]) is built by the
+    /// caller, once for all rounds of a generation.
     fn keep_new(&mut self, rows: &[f64], wanted: usize) -> usize {
         let d = self.dim();
         let mut kept = self.asked.len() / d;
-        if self.eliminate_duplicates {
-            self.index_population_and_kept();
+        if !self.eliminate_duplicates {
+            let take = (wanted.saturating_sub(kept)).min(rows.len() / d);
+            self.asked.extend_from_slice(&rows[..take * d]);
+            return kept + take;
         }
+        self.round.build(d, &self.asked);
         for row in rows.chunks_exact(d) {
             if kept == wanted {
                 break;
             }
-            if !self.eliminate_duplicates {
-                self.asked.extend_from_slice(row);
-                kept += 1;
-                continue;
-            }
-            if !self.seen.contains(row) {
+            if !self.members.contains(row) && !self.round.contains(row) {
                 self.asked.extend_from_slice(row);
                 kept += 1;
             }
-            self.seen.insert(row);
+            self.round.insert(row);
         }
         kept
     }
@@ -201,6 +197,7 @@ impl GeneticRun {
             sample(&self.bounds, rng, row);
         }
         self.asked.clear();
+        self.members.build(d, &self.x);
         self.keep_new(&rows, self.pop_size);
     }
 
@@ -259,6 +256,9 @@ impl GeneticRun {
     fn breed(&mut self, rng: &mut Rng) {
         let d = self.dim();
         self.asked.clear();
+        if self.eliminate_duplicates {
+            self.members.build(d, &self.x);
+        }
         let mut kept = 0;
         for _ in 0..MAX_MATINGS {
             if kept >= self.offspring {

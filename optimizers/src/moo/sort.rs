@@ -70,7 +70,11 @@ pub fn constrained_dominance(a: &[f64], cv_a: f64, b: &[f64], cv_b: f64) -> Orde
 /// assert_eq!(fronts(&f, 2, &[0, 1, 2, 3, 4], 3), [vec![0, 1, 3]]);
 /// ```
 pub fn fronts(f: &[f64], m: usize, members: &[usize], stop: usize) -> Vec<Vec<usize>> {
-    if m == 2 && !members.iter().any(|&i| f[2 * i].is_nan() || f[2 * i + 1].is_nan()) {
+    if m == 2
+        && !members
+            .iter()
+            .any(|&i| f[2 * i].is_nan() || f[2 * i + 1].is_nan())
+    {
         return fronts_of_two(f, members, stop);
     }
     fast_fronts(f, m, members, stop)
@@ -181,7 +185,10 @@ pub fn fronts_of_two(f: &[f64], members: &[usize], stop: usize) -> Vec<Vec<usize
             break;
         }
     }
-    let mut out: Vec<Vec<usize>> = sizes[..kept].iter().map(|&s| Vec::with_capacity(s)).collect();
+    let mut out: Vec<Vec<usize>> = sizes[..kept]
+        .iter()
+        .map(|&s| Vec::with_capacity(s))
+        .collect();
     for (i, &k) in rank.iter().enumerate() {
         if k < kept {
             out[k].push(members[i]);
