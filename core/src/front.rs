@@ -67,6 +67,10 @@ const PRECISION: f64 = 1e-13;
 /// over.
 const TOLERANCE: f64 = 1e-12;
 
+/// Up to this many archived points, [`Indicator::rejects`] counts the second objectives
+/// below the new one's in one vectorised pass instead of a binary search.
+const LINEAR_SEARCH: usize = 64;
+
 /// Normalised values are rounded to multiples of this (`mo_discretization`, written as
 /// COCO writes it).
 const DISCRETIZATION: f64 = 5.0 * 1e-13;
@@ -112,6 +116,8 @@ pub struct Indicator {
     fresh: bool,
     /// Points added since the archive last changed while the snapshot was stale.
     stale_queries: usize,
+    /// The snapshot's second objectives, searched.
+    seconds: Vec<f64>,
 }
 
 impl Indicator {
@@ -133,6 +139,7 @@ impl Indicator {
             snapshot: Vec::new(),
             fresh: true,
             stale_queries: 0,
+            seconds: Vec::new(),
         }
     }
 
@@ -168,6 +175,8 @@ impl Indicator {
                 self.snapshot.clear();
                 self.snapshot
                     .extend(self.archive.values().map(|n| n.normalised));
+                self.seconds.clear();
+                self.seconds.extend(self.snapshot.iter().map(|p| p[1]));
                 self.fresh = true;
             }
         }
@@ -183,8 +192,9 @@ impl Indicator {
     /// `TOLERANCE (1 + |u|)` of it, on the fresh snapshot. `false` when any comparison
     /// is closer than that margin (or a value is not finite, or near 0 where COCO's
     /// normalisation moves values): the exact path then decides, so the result is
-    /// always [`add_exactly`](Self::add_exactly)'s. The common case of a long run: a
-    /// binary search, no division, no allocation.
+    /// always [`add_exactly`](Self::add_exactly)'s. The common case of a long run: one
+    /// search of the snapshot (`O(log n)`; a vectorised count up to
+    /// [`LINEAR_SEARCH`] points), no division, no allocation.
     fn rejects(&self, y: [f64; 2]) -> bool {
         let u = [
             (y[0] - self.ideal[0]) * self.inverse[0],
@@ -199,7 +209,13 @@ impl Indicator {
         let t1 = tol(u[1]);
         // The left neighbour: the last point whose second objective is not above the new
         // one's; both neighbours certainly on their side of it.
-        let at = self.snapshot.partition_point(|p| p[1] <= u[1]);
+        // The snapshot is sorted: the count of second objectives not above the new one's,
+        // by a loop the compiler vectorises while the archive is small.
+        let at = if self.seconds.len() <= LINEAR_SEARCH {
+            self.seconds.iter().map(|&v| usize::from(v <= u[1])).sum()
+        } else {
+            self.seconds.partition_point(|&v| v <= u[1])
+        };
         if at == 0 || self.snapshot[at - 1][1] > u[1] - t1 {
             return false;
         }

@@ -6,7 +6,7 @@
 //!
 //! Divide by 10^5 for the cost per evaluation. On a loaded machine wall-clock times
 //! swing, so the bench also prints the CPU time of this thread per evaluation (Linux:
-//! `/proc/thread-self/schedstat`; the least of five runs), as the Python script measures
+//! `/proc/thread-self/schedstat`; the least of five samples of 40 runs each), as the Python script measures
 //! cocoex (`time.thread_time`). `problems/benches/biobj_cocoex.py` times
 //! cocoex's own biobj observer on the same points: run this bench with
 //! `OPTBENCH_BIOBJ_POINTS=FILE` to write them (little-endian f64, row by row), then
@@ -97,8 +97,9 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-/// The least CPU time of this thread, in ns, of five calls of `f` (`None` where
-/// `/proc/thread-self/schedstat` is not readable).
+/// The CPU time of this thread, in ns, of one call of `f`: the least of five samples of
+/// [`REPEATS`] calls each (`None` where `/proc/thread-self/schedstat` is not readable).
+/// The scheduler updates that time at its ticks (a few ms), so a sample spans many.
 fn cpu_ns(mut f: impl FnMut() -> f64) -> Option<f64> {
     let now = || -> Option<u64> {
         let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
@@ -107,11 +108,16 @@ fn cpu_ns(mut f: impl FnMut() -> f64) -> Option<f64> {
     let mut least = u64::MAX;
     for _ in 0..5 {
         let t = now()?;
-        black_box(f());
+        for _ in 0..REPEATS {
+            black_box(f());
+        }
         least = least.min(now()? - t);
     }
-    Some(least as f64)
+    Some(least as f64 / REPEATS as f64)
 }
+
+/// Calls of a closure in one sample of [`cpu_ns`].
+const REPEATS: u32 = 40;
 
 criterion_group!(benches, bench);
 criterion_main!(benches);
