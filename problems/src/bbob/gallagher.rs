@@ -11,6 +11,22 @@ use super::transform::{oscillate, with_scratch};
 /// `1e-15`, where a margin of `1e-6` in the logarithm is a factor `1 + 1e-6`.
 const LEAD_FLOOR: f64 = -600.0;
 
+/// Peaks whose sums are computed side by side (vectorised).
+const LANES: usize = 4;
+
+/// Per-peak rows of `n` values (`values[i * n + j]`) in the layout of
+/// [`Gallagher::scales`].
+fn lanes(values: &[f64], n: usize) -> Vec<[f64; LANES]> {
+    let peaks = values.len() / n;
+    let mut out = vec![[0.0; LANES]; peaks.div_ceil(LANES) * n];
+    for (i, row) in values.chunks_exact(n).enumerate() {
+        for (j, v) in row.iter().enumerate() {
+            out[(i / LANES) * n + j][i % LANES] = *v;
+        }
+    }
+    out
+}
+
 /// The two Gallagher variants.
 #[derive(Debug, Clone, Copy)]
 struct Variant {
@@ -52,10 +68,12 @@ struct Gallagher {
     heights: Vec<f64>,
     /// Their logarithms `ln w_i`, to skip the peaks that cannot be the largest.
     log_heights: Vec<f64>,
-    /// Per peak `i`, the scales `C_i[j]` at `i * n + j`.
-    scales: Vec<f64>,
-    /// Per peak `i`, its centre in rotated coordinates `y[j][i]` at `i * n + j`.
-    centres: Vec<f64>,
+    /// The scales `C_i[j]` of peak `i = LANES g + l` at `[g * n + j][l]`: the peaks in
+    /// groups of [`LANES`], whose sums are computed side by side (each in COCO's order
+    /// of `j`, so each to the bit); the last group padded with zeros.
+    scales: Vec<[f64; LANES]>,
+    /// Their centres in rotated coordinates `y[j][i]`, laid out as `scales`.
+    centres: Vec<[f64; LANES]>,
     /// The factor of the boundary penalty (1; 0 in bbob-noisy).
     penalty: f64,
     fo: f64,
@@ -96,11 +114,11 @@ impl Gallagher {
             }
         }
         Gallagher {
+            scales: lanes(&scales, n),
+            centres: lanes(&centres, n),
             r,
             log_heights: heights.iter().map(|w| w.ln()).collect(),
             heights,
-            scales,
-            centres,
             penalty: s.penalty_factor(1.0),
             fo: s.fopt(),
         }
@@ -128,24 +146,26 @@ impl Gallagher {
             // Only while that peak's value is a normal number (`lead >= LEAD_FLOOR`).
             let mut g: f64 = 0.0;
             let mut lead = f64::NEG_INFINITY;
-            let peaks = self
-                .scales
-                .chunks_exact(n)
-                .zip(self.centres.chunks_exact(n))
-                .zip(self.heights.iter().zip(&self.log_heights));
-            for ((scales, centres), (w, log_w)) in peaks {
-                let mut sum = 0.0;
+            let groups = self.scales.chunks_exact(n).zip(self.centres.chunks_exact(n));
+            for (k, (scales, centres)) in groups.enumerate() {
+                let mut sums = [0.0; LANES];
                 for ((t, y), c) in t.iter().zip(centres).zip(scales) {
-                    let d = t - y;
-                    sum += c * d * d;
+                    for l in 0..LANES {
+                        let d = t - y[l];
+                        sums[l] += c[l] * d * d;
+                    }
                 }
-                let z = factor * sum;
-                let s = z + log_w;
-                if lead >= LEAD_FLOOR && s < lead - (1e-6 + 1e-12 * lead.abs()) {
-                    continue;
+                let first = k * LANES;
+                let heights = self.heights[first..].iter().zip(&self.log_heights[first..]);
+                for (sum, (w, log_w)) in sums.into_iter().zip(heights) {
+                    let z = factor * sum;
+                    let s = z + log_w;
+                    if lead >= LEAD_FLOOR && s < lead - (1e-6 + 1e-12 * lead.abs()) {
+                        continue;
+                    }
+                    g = g.max(w * z.exp());
+                    lead = lead.max(s);
                 }
-                g = g.max(w * z.exp());
-                lead = lead.max(s);
             }
             let h = oscillate(10.0 - g);
             h * h + pen * self.penalty
