@@ -56,6 +56,57 @@ pub struct GeneticRun {
     told_f: Vec<f64>,
     told_cv: Vec<f64>,
     generation: u64,
+    /// The population's rows and those of the current round of breeding (the children
+    /// kept before it, then its rows so far), which a new row must not duplicate.
+    members: RowIndex,
+    round: RowIndex,
+}
+
+/// Rows (copied) ordered by their first variable, so that a duplicate test by pymoo's
+/// rule ([`duplicate`]) compares a row only with the rows whose first variable is
+/// within `1e-16` of its own: `O(log n)` to find them, instead of one test a row.
+#[derive(Debug, Clone, Default)]
+struct RowIndex {
+    dim: usize,
+    rows: Vec<f64>,
+    /// `(first variable, row)`, by increasing first variable.
+    keys: Vec<(f64, usize)>,
+}
+
+impl RowIndex {
+    /// The index of `rows` (`dim` a row), rebuilt in place.
+    fn build(&mut self, dim: usize, rows: &[f64]) {
+        self.dim = dim;
+        self.rows.clear();
+        self.rows.extend_from_slice(rows);
+        self.keys.clear();
+        self.keys
+            .extend(rows.chunks_exact(dim).enumerate().map(|(r, x)| (x[0], r)));
+        self.keys.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    }
+
+    /// Adds a row.
+    fn insert(&mut self, x: &[f64]) {
+        let r = self.keys.len();
+        self.rows.extend_from_slice(x);
+        let at = self.keys.partition_point(|k| k.0 <= x[0]);
+        self.keys.insert(at, (x[0], r));
+    }
+
+    /// Whether `x` duplicates a row of the index ([`duplicate`]). `duplicate` rejects a
+    /// pair as soon as the squared difference of the first variables exceeds `1e-32`;
+    /// that difference grows with the distance of the first variables (rounding is
+    /// monotone), so the rows it accepts are one run of `keys` around `x[0]`.
+    fn contains(&self, x: &[f64]) -> bool {
+        let a = x[0];
+        let near = |b: f64| (a - b) * (a - b) <= 1e-32;
+        let start = self.keys.partition_point(|k| k.0 < a && !near(k.0));
+        let d = self.dim;
+        self.keys[start..]
+            .iter()
+            .take_while(|k| near(k.0))
+            .any(|&(_, r)| duplicate(x, &self.rows[r * d..(r + 1) * d]))
+    }
 }
 
 impl GeneticRun {
@@ -82,6 +133,8 @@ impl GeneticRun {
             told_f: Vec::new(),
             told_cv: Vec::new(),
             generation: 0,
+            members: RowIndex::default(),
+            round: RowIndex::default(),
         }
     }
 
@@ -108,16 +161,31 @@ impl GeneticRun {
         &self.f[i * self.m..(i + 1) * self.m]
     }
 
-    /// Whether `row` (of `rows`, `dim` a row) duplicates an earlier row of `rows`, a
-    /// member of the population or one of the first `kept` rows of `self.asked`.
-    fn is_duplicate(&self, rows: &[f64], row: usize, kept: usize) -> bool {
+    /// Appends to `self.asked` each row of `rows` (`dim` a row) that duplicates no
+    /// earlier row of `rows`, member of the population or child kept before (all of them
+    /// when duplicates are not eliminated), until `self.asked` holds `wanted` rows.
+    /// Returns how many it holds. The population's index ([`RowIndex`]) is built by the
+    /// caller, once for all rounds of a generation.
+    fn keep_new(&mut self, rows: &[f64], wanted: usize) -> usize {
         let d = self.dim();
-        let x = &rows[row * d..(row + 1) * d];
-        rows[..row * d].chunks_exact(d).any(|y| duplicate(x, y))
-            || self.x.chunks_exact(d).any(|y| duplicate(x, y))
-            || self.asked[..kept * d]
-                .chunks_exact(d)
-                .any(|y| duplicate(x, y))
+        let mut kept = self.asked.len() / d;
+        if !self.eliminate_duplicates {
+            let take = (wanted.saturating_sub(kept)).min(rows.len() / d);
+            self.asked.extend_from_slice(&rows[..take * d]);
+            return kept + take;
+        }
+        self.round.build(d, &self.asked);
+        for row in rows.chunks_exact(d) {
+            if kept == wanted {
+                break;
+            }
+            if !self.members.contains(row) && !self.round.contains(row) {
+                self.asked.extend_from_slice(row);
+                kept += 1;
+            }
+            self.round.insert(row);
+        }
+        kept
     }
 
     /// The initial population: `pop_size` random points (integers for integer
@@ -129,11 +197,8 @@ impl GeneticRun {
             sample(&self.bounds, rng, row);
         }
         self.asked.clear();
-        for r in 0..self.pop_size {
-            if !self.eliminate_duplicates || !self.is_duplicate(&rows, r, 0) {
-                self.asked.extend_from_slice(&rows[r * d..(r + 1) * d]);
-            }
-        }
+        self.members.build(d, &self.x);
+        self.keep_new(&rows, self.pop_size);
     }
 
     /// The winner of the binary tournament of members `a` and `b` (pymoo's
@@ -191,6 +256,9 @@ impl GeneticRun {
     fn breed(&mut self, rng: &mut Rng) {
         let d = self.dim();
         self.asked.clear();
+        if self.eliminate_duplicates {
+            self.members.build(d, &self.x);
+        }
         let mut kept = 0;
         for _ in 0..MAX_MATINGS {
             if kept >= self.offspring {
@@ -222,15 +290,7 @@ impl GeneticRun {
                     round_integers(&self.bounds, child);
                 }
             }
-            for r in 0..2 * matings {
-                if kept == self.offspring {
-                    break;
-                }
-                if !self.eliminate_duplicates || !self.is_duplicate(&brood, r, kept) {
-                    self.asked.extend_from_slice(&brood[r * d..(r + 1) * d]);
-                    kept += 1;
-                }
-            }
+            kept = self.keep_new(&brood, self.offspring);
         }
     }
 
