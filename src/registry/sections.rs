@@ -37,9 +37,24 @@ impl Registry {
     /// A later section with the same id replaces the earlier one.
     ///
     /// ```
+    /// use optbench::report::tools::Doc;
+    /// use optbench::report::{Section, SectionInput, SectionOutput};
+    ///
+    /// #[derive(Debug)]
+    /// struct Note;
+    /// impl Section for Note {
+    ///     fn id(&self) -> &str {
+    ///         "note"
+    ///     }
+    ///     fn render(&self, _: &SectionInput<'_>) -> SectionOutput {
+    ///         let mut d = Doc::for_section(self.id());
+    ///         d.h(2, "A note");
+    ///         SectionOutput { blocks: d.into_blocks(), model: None }
+    ///     }
+    /// }
     /// let mut registry = optbench::Registry::empty();
-    /// registry.add_section(optbench::paper::PaperClaims, &["sphere"]);
-    /// assert_eq!(registry.section_ids(), ["claims"]);
+    /// registry.add_section(Note, &["sphere"]);
+    /// assert_eq!(registry.section_ids(), ["note"]);
     /// ```
     pub fn add_section(&mut self, section: impl Section + 'static, problems: &[&str]) -> &mut Self {
         let entry = SectionEntry {
