@@ -1,27 +1,45 @@
 //! Export to the IOHprofiler format, so IOHanalyzer and iohinspector can load the runs.
 //!
-//! The layout is the one of IOHexperimenter's JSON `Analyzer` logger, one folder per
-//! optimiser (IOHanalyzer reads one algorithm per meta file):
+//! The layout is the one of IOHexperimenter's JSON `Analyzer` logger: one meta file per
+//! function, listing a scenario per dimension with its runs, and one `.dat` file per
+//! function and dimension, in one folder per optimiser (IOHanalyzer reads one algorithm
+//! per meta file):
 //! ```text
-//! ioh/<optimizer>/IOHprofiler_f<id>_<name>.json                    meta data, one per problem
-//! ioh/<optimizer>/data_f<id>_<name>/IOHprofiler_f<id>_DIM<d>.dat   the runs
+//! ioh/<folder>/IOHprofiler_f<id>_<name>.json                    meta data, one per function
+//! ioh/<folder>/data_f<id>_<name>/IOHprofiler_f<id>_DIM<d>.dat   the runs of one dimension
 //! ```
-//! `<name>` is the problem's label with every character other than ASCII letters and
-//! digits replaced by `_`.
 //!
-//! **Function ids** are derived from the problem's label alone, so the same problem has the
-//! same id in every experiment: `id = 1 + FNV-1a-64(label) mod 65535`, in 1..=65535
-//! (iohinspector stores function ids as 16-bit unsigned integers). Should two labels of one
-//! experiment collide, the later label in sort order takes the next free id (wrapping from
-//! 65535 to 1); with n problems that happens with probability about n² / 131070.
+//! **Problems of COCO's suites** (those the COCO export writes, [`coco_problem`]) are
+//! exported as IOHexperimenter writes its bbob problems: `<id>` is the COCO function
+//! number, the meta file of a function lists every dimension run, and each run carries
+//! its COCO `instance`, so IOHanalyzer and iohinspector pool the instances of a function
+//! as they do with IOHexperimenter's own data. The export grows with functions and
+//! dimensions, not instances. `<name>` is IOHexperimenter's name of the bbob function
+//! (`Sphere`, ..., `LunacekBiRastrigin`, the names its `include/ioh/problem/bbob/*.hpp`
+//! register, commit d5bb2fe) on the suite bbob, and `<suite>_f<n>` with `-` as `_`
+//! (`bbob_constrained_f4`) on the others, which IOHexperimenter does not have; the meta
+//! file's `"suite"` is the COCO suite's name. As the COCO export does, bbob is written to
+//! `ioh/<optimizer>/` and every other suite to folders of its own,
+//! `ioh/<optimizer>_<suite>/`, so bbob-noisy f101 or bbob-constrained f1 never meet
+//! bbob f1. A scenario's runs are ordered by instance, then repetition.
+//!
+//! **Every other problem** is one function of one dimension, in `ioh/<optimizer>/`:
+//! `<name>` is the problem's label with every character other than ASCII letters and
+//! digits replaced by `_`, its runs each have `instance` 1 (repetitions of one problem
+//! instance), and the meta file's `"suite"` is `optbench`. Its function id is derived from
+//! the label alone, so the same problem has the same id in every experiment:
+//! `id = 1 + FNV-1a-64(label) mod 65535`, in 1..=65535 (iohinspector stores function ids
+//! as 16-bit unsigned integers). Should two labels of one experiment collide, or a label
+//! take the number of a bbob function exported beside it, the later label in sort order
+//! takes the next free id (wrapping from 65535 to 1); with n problems that happens with
+//! probability about n² / 131070.
 //!
 //! The meta file follows IOHexperimenter's format from version 0.3.3 on: `"version"` is
 //! `"0.3.3"`, which IOHanalyzer compares with `compareVersion(version, "0.3.3") >= 0` to
 //! choose this format (IOHanalyzer commit 9f0291a, `check_format` in `R/readFiles.R` and
 //! `read_IOH_v1plus`), and `"attributes"` names the data columns, `["evaluations",
 //! "raw_y"]` (iohinspector requires the key). The meta file lists the runs in file order,
-//! each with `instance` 1 (repetitions of one problem instance), its evaluations and its
-//! best point.
+//! each with its instance, its evaluations and its best point.
 //!
 //! Each run of a `.dat` file starts with the header line `evaluations raw_y`, followed by
 //! one line per improvement of the best-so-far (`<evaluation> <value>`, one space between
@@ -33,6 +51,7 @@
 //! not exported (the format has no notation for them).
 
 use super::analysis::{Analysis, ProblemAnalysis};
+use super::suite::{CocoProblem, SUITES, coco_problem};
 use super::text::{Slugs, num};
 use optbench_store::Result;
 use optbench_store::hash::{FNV_OFFSET, fnv1a};
@@ -59,13 +78,14 @@ pub(crate) fn function_id(label: &str) -> u16 {
     u16::try_from(id).unwrap_or(u16::MAX)
 }
 
-/// The function id of each label: its [`function_id`], or on a collision the next free id,
-/// labels taken in sort order.
+/// The function id of each label: its [`function_id`], or when another label or
+/// `reserved` has it the next free id, labels taken in sort order.
 pub(crate) fn function_ids<'a>(
     labels: impl IntoIterator<Item = &'a str>,
+    reserved: &BTreeSet<u16>,
 ) -> BTreeMap<&'a str, u16> {
     let labels: BTreeSet<&str> = labels.into_iter().collect();
-    let mut taken = BTreeSet::new();
+    let mut taken = reserved.clone();
     let mut ids = BTreeMap::new();
     for label in labels {
         let mut id = function_id(label);
@@ -107,6 +127,47 @@ fn function_name(label: &str) -> String {
     super::text::bounded(name, label)
 }
 
+/// IOHexperimenter's names of the bbob functions f1-f24, in order.
+const BBOB_NAMES: [&str; 24] = [
+    "Sphere",
+    "Ellipsoid",
+    "Rastrigin",
+    "BuecheRastrigin",
+    "LinearSlope",
+    "AttractiveSector",
+    "StepEllipsoid",
+    "Rosenbrock",
+    "RosenbrockRotated",
+    "EllipsoidRotated",
+    "Discus",
+    "BentCigar",
+    "SharpRidge",
+    "DifferentPowers",
+    "RastriginRotated",
+    "Weierstrass",
+    "Schaffers10",
+    "Schaffers1000",
+    "GriewankRosenbrock",
+    "Schwefel",
+    "Gallagher101",
+    "Gallagher21",
+    "Katsuura",
+    "LunacekBiRastrigin",
+];
+
+/// The function name of function `f` of COCO's `suite`: IOHexperimenter's on bbob,
+/// `<suite>_f<f>` (`-` as `_`) otherwise.
+fn coco_function_name(suite: &str, f: u64) -> String {
+    let ioh = usize::try_from(f)
+        .ok()
+        .and_then(|f| f.checked_sub(1))
+        .and_then(|i| BBOB_NAMES.get(i));
+    match ioh {
+        Some(name) if suite == SUITES[0] => (*name).to_owned(),
+        _ => format!("{}_f{f}", suite.replace('-', "_")),
+    }
+}
+
 /// The dimension of a problem's runs.
 fn dimension(p: &ProblemAnalysis<'_>) -> Option<usize> {
     p.info.map(|i| i.dim).or_else(|| {
@@ -118,79 +179,178 @@ fn dimension(p: &ProblemAnalysis<'_>) -> Option<usize> {
     })
 }
 
+/// One meta file and its `.dat` files: a function of one optimiser, its runs by dimension.
+struct Meta<'a> {
+    /// Its folder under `ioh/`.
+    folder: String,
+    /// Its function id.
+    id: u64,
+    /// Its function name.
+    name: String,
+    /// The meta file's suite.
+    suite: &'a str,
+    /// The optimiser's label.
+    optimizer: &'a str,
+    /// The algorithm's info: its parameters.
+    info: String,
+    /// The runs of each dimension, in order, each with its instance; none empty.
+    scenarios: Vec<(u64, Vec<(u64, &'a RunRecord)>)>,
+}
+
+impl Meta<'_> {
+    /// Writes the meta file and its `.dat` files under `ioh`; returns them, the meta file
+    /// first.
+    fn write(&self, ioh: &Path) -> Result<Vec<PathBuf>> {
+        let (fid, name) = (self.id, &self.name);
+        let data_dir = format!("data_f{fid}_{name}");
+        let dat_name = |dim: u64| format!("IOHprofiler_f{fid}_DIM{dim}.dat");
+        let meta = json!({
+            "version": VERSION,
+            "suite": self.suite,
+            "function_id": fid,
+            "function_name": name,
+            "maximization": false,
+            "algorithm": { "name": self.optimizer, "info": self.info },
+            "attributes": ["evaluations", "raw_y"],
+            "scenarios": self.scenarios.iter().map(|(dim, runs)| json!({
+                "dimension": dim,
+                "path": format!("{data_dir}/{}", dat_name(*dim)),
+                "runs": runs.iter().map(|(instance, r)| {
+                    let best = r.trace.last().map_or((0, f64::NAN), |t| (t.eval, t.best));
+                    json!({
+                        "instance": instance,
+                        "evals": r.evaluations,
+                        "best": { "evals": best.0, "y": best.1, "x": r.best_x },
+                    })
+                }).collect::<Vec<_>>(),
+            })).collect::<Vec<_>>(),
+        });
+        let base = ioh.join(&self.folder);
+        let meta_path = base.join(format!("IOHprofiler_f{fid}_{name}.json"));
+        let text = serde_json::to_string_pretty(&meta).unwrap_or_default();
+        write_derived(&meta_path, |w| w.write_all(text.as_bytes()))?;
+        let mut files = vec![meta_path];
+        for (dim, runs) in &self.scenarios {
+            let runs: Vec<&RunRecord> = runs.iter().map(|(_, r)| *r).collect();
+            let dat_path = base.join(&data_dir).join(dat_name(*dim));
+            write_derived(&dat_path, |w| w.write_all(dat_text(&runs).as_bytes()))?;
+            files.push(dat_path);
+        }
+        Ok(files)
+    }
+}
+
+/// The runs of a group that have a trace to export.
+fn exported<'a>(runs: &[&'a RunRecord]) -> impl Iterator<Item = &'a RunRecord> {
+    runs.iter().copied().filter(|r| !r.trace.is_empty())
+}
+
+/// The algorithm info of a group's runs: the first run's parameters.
+fn info(runs: &[&RunRecord]) -> String {
+    runs.first().map_or_else(String::new, |r| r.params.to_string())
+}
+
 /// Writes the export under `dir/ioh`; returns the files written.
 pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
     let mut slugs = Slugs::default();
     let folders: Vec<(String, String)> = analysis
         .optimizers
         .iter()
         .map(|o| (o.clone(), slugs.make(o)))
         .collect();
-    let ids = function_ids(analysis.problems.iter().map(|p| p.label.as_str()));
-    // One (optimiser, problem) a task, written in parallel (a suite has thousands); the
-    // files come back in the task order, whatever the thread count.
-    let tasks: Vec<(&String, &String, &ProblemAnalysis<'_>)> = folders
+    let (coco, other): (Vec<_>, Vec<_>) = analysis
+        .problems
         .iter()
-        .flat_map(|(o, f)| analysis.problems.iter().map(move |p| (o, f, p)))
+        .map(|p| (coco_problem(p), p))
+        .partition(|(b, _)| b.is_some());
+    let coco: Vec<(CocoProblem, &ProblemAnalysis<'_>)> =
+        coco.into_iter().filter_map(|(b, p)| Some((b?, p))).collect();
+    // The bbob functions share the optimisers' folders with the other problems.
+    let bbob: BTreeSet<u16> = coco
+        .iter()
+        .filter(|(b, _)| b.suite == SUITES[0])
+        .filter_map(|(b, _)| u16::try_from(b.function).ok())
         .collect();
-    let written: Vec<Option<[PathBuf; 2]>> = tasks
-        .par_iter()
-        .map(|&(optimizer, folder, p)| -> Result<Option<[PathBuf; 2]>> {
+    let ids = function_ids(other.iter().map(|(_, p)| p.label.as_str()), &bbob);
+    let mut metas = Vec::new();
+    for (optimizer, folder) in &folders {
+        for (_, p) in &other {
             let Some(g) = p.groups.iter().find(|g| &g.optimizer == optimizer) else {
-                return Ok(None);
+                continue;
             };
-            let runs: Vec<&RunRecord> = g
-                .runs
-                .iter()
-                .copied()
-                .filter(|r| !r.trace.is_empty())
-                .collect();
+            let runs: Vec<(u64, &RunRecord)> = exported(&g.runs).map(|r| (1, r)).collect();
             let Some(dim) = dimension(p).filter(|_| !runs.is_empty()) else {
-                return Ok(None);
+                continue;
             };
-            let fid = ids
-                .get(p.label.as_str())
-                .copied()
-                .unwrap_or_else(|| function_id(&p.label));
-            let name = function_name(&p.label);
-            let data_dir = format!("data_f{fid}_{name}");
-            let dat_name = format!("IOHprofiler_f{fid}_DIM{dim}.dat");
-            let meta = json!({
-                "version": VERSION,
-                "suite": "optbench",
-                "function_id": fid,
-                "function_name": name,
-                "maximization": false,
-                "algorithm": {
-                    "name": optimizer,
-                    "info": g.runs.first().map_or_else(String::new, |r| r.params.to_string()),
-                },
-                "attributes": ["evaluations", "raw_y"],
-                "scenarios": [{
-                    "dimension": dim,
-                    "path": format!("{data_dir}/{dat_name}"),
-                    "runs": runs.iter().map(|r| {
-                        let best = r.trace.last().map_or((0, f64::NAN), |t| (t.eval, t.best));
-                        json!({
-                            "instance": 1,
-                            "evals": r.evaluations,
-                            "best": { "evals": best.0, "y": best.1, "x": r.best_x },
-                        })
-                    }).collect::<Vec<_>>(),
-                }],
+            metas.push(Meta {
+                folder: folder.clone(),
+                id: u64::from(
+                    ids.get(p.label.as_str())
+                        .copied()
+                        .unwrap_or_else(|| function_id(&p.label)),
+                ),
+                name: function_name(&p.label),
+                suite: "optbench",
+                optimizer,
+                info: info(&g.runs),
+                scenarios: vec![(dim as u64, runs)],
             });
-            let base = dir.join(optbench_store::layout::IOH_DIR).join(folder);
-            let meta_path = base.join(format!("IOHprofiler_f{fid}_{name}.json"));
-            let text = serde_json::to_string_pretty(&meta).unwrap_or_default();
-            write_derived(&meta_path, |w| w.write_all(text.as_bytes()))?;
-            let dat_path = base.join(&data_dir).join(&dat_name);
-            write_derived(&dat_path, |w| w.write_all(dat_text(&runs).as_bytes()))?;
-            Ok(Some([meta_path, dat_path]))
-        })
+        }
+    }
+    for (optimizer, folder) in &folders {
+        for suite in SUITES {
+            // function -> dimension -> (instance, rep, run); the info of the first group.
+            let mut cells: BTreeMap<u64, BTreeMap<u64, Vec<(u64, u32, &RunRecord)>>> =
+                BTreeMap::new();
+            let mut infos: BTreeMap<u64, String> = BTreeMap::new();
+            for (b, p) in coco.iter().filter(|(b, _)| b.suite == suite) {
+                for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
+                    infos.entry(b.function).or_insert_with(|| info(&g.runs));
+                    let cell = cells.entry(b.function).or_default().entry(b.dim);
+                    let cell = cell.or_default();
+                    cell.extend(exported(&g.runs).map(|r| (b.instance, r.rep, r)));
+                }
+            }
+            cells.retain(|_, dims| {
+                dims.retain(|_, runs| !runs.is_empty());
+                !dims.is_empty()
+            });
+            if cells.is_empty() {
+                continue;
+            }
+            let folder = if suite == SUITES[0] {
+                folder.clone()
+            } else {
+                slugs.make(&format!("{optimizer}_{suite}"))
+            };
+            for (function, dims) in cells {
+                let scenarios = dims
+                    .into_iter()
+                    .map(|(dim, mut runs)| {
+                        runs.sort_by_key(|&(instance, rep, _)| (instance, rep));
+                        (dim, runs.into_iter().map(|(i, _, r)| (i, r)).collect())
+                    })
+                    .collect();
+                metas.push(Meta {
+                    folder: folder.clone(),
+                    id: function,
+                    name: coco_function_name(suite, function),
+                    suite,
+                    optimizer,
+                    info: infos.remove(&function).unwrap_or_default(),
+                    scenarios,
+                });
+            }
+        }
+    }
+    // Written in parallel (a suite has thousands of runs); the files come back in order,
+    // whatever the thread count.
+    let ioh = dir.join(optbench_store::layout::IOH_DIR);
+    let written: Vec<Vec<PathBuf>> = metas
+        .par_iter()
+        .map(|m| m.write(&ioh))
         .collect::<Result<_>>()?;
-    files.extend(written.into_iter().flatten().flatten());
-    Ok(files)
+    Ok(written.into_iter().flatten().collect())
 }
 
 #[cfg(test)]
@@ -202,14 +362,31 @@ mod tests {
         // FNV-1a-64("a") = 0xaf63dc4c8601ec8c (the published test vector), and
         // 0xaf63dc4c8601ec8c mod 65535 = 65086 (Python: `0xaf63dc4c8601ec8c % 65535`).
         assert_eq!(function_id("a"), 65087);
-        let ids = function_ids(["b", "a", "a"]);
+        let none = BTreeSet::new();
+        let ids = function_ids(["b", "a", "a"], &none);
         assert_eq!(ids.len(), 2);
         assert_eq!(ids["a"], 65087);
-        assert_eq!(function_ids(["b"])["b"], ids["b"]);
+        assert_eq!(function_ids(["b"], &none)["b"], ids["b"]);
         // "p551" and "p961" share FNV-1a-64 mod 65535 (id 34529, found by a Python search):
         // the later label in sort order takes the next id.
         assert_eq!((function_id("p551"), function_id("p961")), (34529, 34529));
-        let ids = function_ids(["p961", "p551"]);
+        let ids = function_ids(["p961", "p551"], &none);
         assert_eq!((ids["p551"], ids["p961"]), (34529, 34530));
+        // A reserved id (a bbob function's number beside them) is skipped too.
+        let ids = function_ids(["p961", "p551"], &BTreeSet::from([34529]));
+        assert_eq!((ids["p551"], ids["p961"]), (34530, 34531));
+    }
+
+    #[test]
+    fn coco_functions_are_named_as_iohexperimenter_names_them() {
+        // IOHexperimenter d5bb2fe, include/ioh/problem/bbob/: sphere.hpp registers
+        // (1, ..., "Sphere"), step_ellipsoid.hpp (7, ..., "StepEllipsoid"),
+        // lunacek_bi_rastrigin.hpp (24, ..., "LunacekBiRastrigin").
+        assert_eq!(coco_function_name("bbob", 1), "Sphere");
+        assert_eq!(coco_function_name("bbob", 7), "StepEllipsoid");
+        assert_eq!(coco_function_name("bbob", 24), "LunacekBiRastrigin");
+        assert_eq!(coco_function_name("bbob", 25), "bbob_f25");
+        assert_eq!(coco_function_name("bbob-constrained", 4), "bbob_constrained_f4");
+        assert_eq!(coco_function_name("bbob-noisy", 101), "bbob_noisy_f101");
     }
 }

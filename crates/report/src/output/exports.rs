@@ -11,8 +11,9 @@ use optbench_store::layout::IOH_DIR;
 use std::path::{Path, PathBuf};
 
 /// The IOH export's format version, in its stamp: bump it when `ioh::export` writes
-/// other bytes for the same inputs.
-const IOH_FORMAT: u32 = 1;
+/// other bytes for the same inputs. 2: problems of COCO's suites are one function per COCO
+/// function, their instances as instances.
+const IOH_FORMAT: u32 = 2;
 
 /// `ioh/`: the runs in the IOHprofiler format.
 pub(crate) struct Ioh;
