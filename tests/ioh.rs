@@ -131,3 +131,190 @@ fn iohinspector_loads_every_run() {
     assert_eq!(c_rows[1]["evaluations"], 5);
     assert_eq!(c_rows[2]["raw_y"], 0.5);
 }
+
+/// A bbob experiment of 2 functions (1, 8) x 2 dimensions (2, 3) x the instances
+/// `instances` x 2 optimisers, 2 repetitions, run into `dir/run` and rendered into
+/// `dir/report`; returns its records.
+fn bbob_run(dir: &std::path::Path, instances: &str) -> Vec<optbench::record::RunRecord> {
+    use optbench::Registry;
+    use optbench::experiment::Experiment;
+    let text = format!(
+        r#"
+name = "ioh-bbob"
+seed = 5
+repetitions = 2
+
+[budget]
+evaluations_per_dim = 40
+
+[[suites]]
+id = "bbob"
+functions = [1, 8]
+dimensions = [2, 3]
+instances = "{instances}"
+
+[[optimizers]]
+id = "random"
+
+[[optimizers]]
+id = "ga"
+"#
+    );
+    let registry = Registry::default();
+    let settings = ReportSettings {
+        sweeps: false,
+        downstream: false,
+        ..ReportSettings::default()
+    };
+    let exp = Experiment::parse(&text, std::path::Path::new("ioh-bbob.toml"), &registry)
+        .unwrap()
+        .with_out(dir.join("run"));
+    let records = optbench::pipeline::run_records(
+        &exp,
+        &optbench::pipeline::RunOptions::default().threads(2),
+    )
+    .unwrap()
+    .records;
+    let validation =
+        optbench::validate::run(exp.problems(), &records, &settings.validation(), Some(2))
+            .unwrap();
+    let report = dir.join("report");
+    optbench::pipeline::render(&registry, &report, &records, &validation, &settings).unwrap();
+    records
+}
+
+/// The files under `dir/ioh` but its stamp, by path relative to it.
+fn ioh_files(dir: &std::path::Path) -> Vec<String> {
+    fn walk(root: &std::path::Path, at: &std::path::Path, out: &mut Vec<String>) {
+        for e in std::fs::read_dir(at).unwrap().flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                walk(root, &p, out);
+            } else if e.file_name() != ".optbench-stamp" {
+                out.push(p.strip_prefix(root).unwrap().to_string_lossy().into_owned());
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(&dir.join("ioh"), &dir.join("ioh"), &mut out);
+    out.sort();
+    out
+}
+
+#[test]
+fn a_bbob_export_grows_with_functions_and_dimensions_not_instances() {
+    // Per optimiser and function, IOHexperimenter's layout: one meta file, one .dat per
+    // dimension; 2 optimisers x 2 functions x (1 + 2 dimensions) = 12 files, whatever the
+    // instances.
+    let mut want = Vec::new();
+    for alg in ["ga", "random"] {
+        for (f, name) in [(1, "Sphere"), (8, "Rosenbrock")] {
+            want.push(format!("{alg}/IOHprofiler_f{f}_{name}.json"));
+            for d in [2, 3] {
+                want.push(format!("{alg}/data_f{f}_{name}/IOHprofiler_f{f}_DIM{d}.dat"));
+            }
+        }
+    }
+    want.sort();
+    for instances in ["1", "1-2"] {
+        let dir = tempfile::tempdir().unwrap();
+        bbob_run(dir.path(), instances);
+        assert_eq!(
+            ioh_files(&dir.path().join("report")),
+            want,
+            "instances {instances}"
+        );
+    }
+}
+
+/// Loads the folder `argv[1]` with `DataManager.add_folder` and prints, as JSON, the
+/// loader's warnings and one row per run of its overview.
+const OVERVIEW: &str = r#"
+import json, sys, warnings
+with warnings.catch_warnings(record=True) as caught:
+    warnings.simplefilter("always")
+    from iohinspector import DataManager
+    dm = DataManager()
+    dm.add_folder(sys.argv[1])
+    runs = dm.overview.select(["algorithm_name", "function_id", "function_name",
+        "dimension", "instance", "evals", "best_y"]).to_dicts()
+print(json.dumps({"warnings": [str(w.message) for w in caught], "runs": runs}))
+"#;
+
+#[test]
+fn iohinspector_sees_bbob_functions_dimensions_and_instances() {
+    let Some(python) = python() else {
+        eprintln!(
+            "skipped: no iohinspector Python (set OPTBENCH_IOH_PYTHON or create .venv/ioh: \
+             python3 -m venv .venv/ioh && .venv/ioh/bin/pip install iohinspector==0.0.8)"
+        );
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let records = bbob_run(dir.path(), "1-2");
+    let out = Command::new(&python)
+        .arg("-c")
+        .arg(OVERVIEW)
+        .arg(dir.path().join("report/ioh"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "iohinspector failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    // Each run as (algorithm, function id, function name, dimension, instance,
+    // evaluations, best value bits): iohinspector's, and the records' (function, dim and
+    // instance from the problem's COCO parameters, the name IOHexperimenter gives it).
+    type Row = (String, u64, String, u64, u64, u64, u64);
+    let mut seen: Vec<Row> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["algorithm_name"].as_str().unwrap().to_owned(),
+                r["function_id"].as_u64().unwrap(),
+                r["function_name"].as_str().unwrap().to_owned(),
+                r["dimension"].as_u64().unwrap(),
+                r["instance"].as_u64().unwrap(),
+                r["evals"].as_u64().unwrap(),
+                r["best_y"].as_f64().unwrap().to_bits(),
+            )
+        })
+        .collect();
+    let mut want: Vec<Row> = records
+        .iter()
+        .map(|r| {
+            let p = |k: &str| r.problem_params[k].as_u64().unwrap();
+            let name = match p("function") {
+                1 => "Sphere",
+                8 => "Rosenbrock",
+                f => panic!("f{f}"),
+            };
+            (
+                r.optimizer.clone(),
+                p("function"),
+                name.to_owned(),
+                p("dim"),
+                p("instance"),
+                r.evaluations,
+                r.best_f.unwrap().to_bits(),
+            )
+        })
+        .collect();
+    seen.sort();
+    want.sort();
+    // 2 optimisers x 2 functions x 2 dimensions x 2 instances x 2 repetitions.
+    assert_eq!(want.len(), 32);
+    assert_eq!(seen, want);
+    let ids: std::collections::BTreeSet<u64> = seen.iter().map(|r| r.1).collect();
+    let dims: std::collections::BTreeSet<u64> = seen.iter().map(|r| r.3).collect();
+    let instances: std::collections::BTreeSet<u64> = seen.iter().map(|r| r.4).collect();
+    assert_eq!(
+        (ids.into_iter().collect::<Vec<_>>(), dims.len(), instances.len()),
+        (vec![1, 8], 2, 2)
+    );
+}
