@@ -176,8 +176,7 @@ id = "ga"
     .unwrap()
     .records;
     let validation =
-        optbench::validate::run(exp.problems(), &records, &settings.validation(), Some(2))
-            .unwrap();
+        optbench::validate::run(exp.problems(), &records, &settings.validation(), Some(2)).unwrap();
     let report = dir.join("report");
     optbench::pipeline::render(&registry, &report, &records, &validation, &settings).unwrap();
     records
@@ -211,7 +210,9 @@ fn a_bbob_export_grows_with_functions_and_dimensions_not_instances() {
         for (f, name) in [(1, "Sphere"), (8, "Rosenbrock")] {
             want.push(format!("{alg}/IOHprofiler_f{f}_{name}.json"));
             for d in [2, 3] {
-                want.push(format!("{alg}/data_f{f}_{name}/IOHprofiler_f{f}_DIM{d}.dat"));
+                want.push(format!(
+                    "{alg}/data_f{f}_{name}/IOHprofiler_f{f}_DIM{d}.dat"
+                ));
             }
         }
     }
@@ -314,7 +315,11 @@ fn iohinspector_sees_bbob_functions_dimensions_and_instances() {
     let dims: std::collections::BTreeSet<u64> = seen.iter().map(|r| r.3).collect();
     let instances: std::collections::BTreeSet<u64> = seen.iter().map(|r| r.4).collect();
     assert_eq!(
-        (ids.into_iter().collect::<Vec<_>>(), dims.len(), instances.len()),
+        (
+            ids.into_iter().collect::<Vec<_>>(),
+            dims.len(),
+            instances.len()
+        ),
         (vec![1, 8], 2, 2)
     );
 }

@@ -240,6 +240,9 @@ impl Meta<'_> {
     }
 }
 
+/// The runs of one function by dimension, each with its instance and repetition.
+type Dimensions<'a> = BTreeMap<u64, Vec<(u64, u32, &'a RunRecord)>>;
+
 /// The runs of a group that have a trace to export.
 fn exported<'a>(runs: &[&'a RunRecord]) -> impl Iterator<Item = &'a RunRecord> {
     runs.iter().copied().filter(|r| !r.trace.is_empty())
@@ -247,7 +250,8 @@ fn exported<'a>(runs: &[&'a RunRecord]) -> impl Iterator<Item = &'a RunRecord> {
 
 /// The algorithm info of a group's runs: the first run's parameters.
 fn info(runs: &[&RunRecord]) -> String {
-    runs.first().map_or_else(String::new, |r| r.params.to_string())
+    runs.first()
+        .map_or_else(String::new, |r| r.params.to_string())
 }
 
 /// Writes the export under `dir/ioh`; returns the files written.
@@ -263,8 +267,10 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
         .iter()
         .map(|p| (coco_problem(p), p))
         .partition(|(b, _)| b.is_some());
-    let coco: Vec<(CocoProblem, &ProblemAnalysis<'_>)> =
-        coco.into_iter().filter_map(|(b, p)| Some((b?, p))).collect();
+    let coco: Vec<(CocoProblem, &ProblemAnalysis<'_>)> = coco
+        .into_iter()
+        .filter_map(|(b, p)| Some((b?, p)))
+        .collect();
     // The bbob functions share the optimisers' folders with the other problems.
     let bbob: BTreeSet<u16> = coco
         .iter()
@@ -299,9 +305,8 @@ pub(crate) fn export(dir: &Path, analysis: &Analysis<'_>) -> Result<Vec<PathBuf>
     }
     for (optimizer, folder) in &folders {
         for suite in SUITES {
-            // function -> dimension -> (instance, rep, run); the info of the first group.
-            let mut cells: BTreeMap<u64, BTreeMap<u64, Vec<(u64, u32, &RunRecord)>>> =
-                BTreeMap::new();
+            // The info of each function's first group.
+            let mut cells: BTreeMap<u64, Dimensions<'_>> = BTreeMap::new();
             let mut infos: BTreeMap<u64, String> = BTreeMap::new();
             for (b, p) in coco.iter().filter(|(b, _)| b.suite == suite) {
                 for g in p.groups.iter().filter(|g| &g.optimizer == optimizer) {
@@ -386,7 +391,10 @@ mod tests {
         assert_eq!(coco_function_name("bbob", 7), "StepEllipsoid");
         assert_eq!(coco_function_name("bbob", 24), "LunacekBiRastrigin");
         assert_eq!(coco_function_name("bbob", 25), "bbob_f25");
-        assert_eq!(coco_function_name("bbob-constrained", 4), "bbob_constrained_f4");
+        assert_eq!(
+            coco_function_name("bbob-constrained", 4),
+            "bbob_constrained_f4"
+        );
         assert_eq!(coco_function_name("bbob-noisy", 101), "bbob_noisy_f101");
     }
 }
