@@ -6,7 +6,13 @@
 //! feeds the `P` lines to pycma's `ConstrainedFitnessAL` and compares its `lam` and `mu`
 //! with the `T` lines (RESULTS.md section 2, "f8 re-examined").
 //!
-//! `cargo run --example al_trace -- FUNCTION DIM INSTANCE SEEDS [--populations]`
+//! With `--states`, also `S seed generation {"x": [...], "m": [...], "sigma": s, "ps": [...],
+//! "pc": [...], "C": [...]}`: the unrepaired genotypes the update sees, then the mean,
+//! step size, evolution paths and covariance (column by column) after the tell, and
+//! before the first generation `I seed {"m": [...], "sigma": s, "C": [...]}`;
+//! `experiments/side_by_side/cma_replay.py` feeds them to pycma's `tell`.
+//!
+//! `cargo run --example al_trace -- FUNCTION DIM INSTANCE SEEDS [--populations] [--states]`
 //! (the run is `CmaesParams::default()`, seeded `1..=SEEDS`, 2000 x DIM evaluations).
 
 use optbench_core::{Batch, Evaluations, Form, Problem, Rng, Search};
@@ -25,6 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let instance: u32 = args[2].parse()?;
     let seeds: u64 = args[3].parse()?;
     let populations = args.iter().any(|a| a == "--populations");
+    let states = args.iter().any(|a| a == "--states");
     let p = ConstrainedProblem::new(BbobParams {
         function,
         dim,
@@ -53,7 +60,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             if generation == 0 {
                 println!("X0 {seed} {:?}", run.mean().unwrap_or_default());
+                if states {
+                    println!(
+                        "I {seed} {{\"m\": {:?}, \"sigma\": {:?}, \"C\": {:?}}}",
+                        run.mean().unwrap_or_default(),
+                        run.sigma().unwrap_or(f64::NAN),
+                        run.covariance().unwrap_or_default()
+                    );
+                }
             }
+            let genotypes: Vec<String> = (0..batch.len())
+                .filter_map(|k| run.genotype(k))
+                .map(|x| format!("{x:?}"))
+                .collect();
             evals.clear();
             let mut rows = Vec::new();
             for x in batch.rows() {
@@ -75,6 +94,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let (lam, mu) = run.lagrangian().unwrap_or_default();
             let sigma = run.sigma().unwrap_or(f64::NAN);
             println!("T {seed} {generation} {spent} {sigma:e} {best:e} {lam:?} {mu:?}");
+            if states {
+                let (ps, pc) = run.evolution_paths().unwrap_or_default();
+                println!(
+                    "S {seed} {generation} {{\"x\": [{}], \"m\": {:?}, \"sigma\": {sigma:?}, \"ps\": {ps:?}, \"pc\": {pc:?}, \"C\": {:?}}}",
+                    genotypes.join(","),
+                    run.mean().unwrap_or_default(),
+                    run.covariance().unwrap_or_default()
+                );
+            }
             generation += 1;
         }
     }

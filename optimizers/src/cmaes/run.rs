@@ -127,6 +127,26 @@ impl CmaesRun {
         self.strategy.as_ref().map(Strategy::mean)
     }
 
+    /// The evolution paths `(p_sigma, p_c)` of the current run (none before the first
+    /// ask), for diagnostics.
+    pub fn evolution_paths(&self) -> Option<(&[f64], &[f64])> {
+        self.strategy.as_ref().map(Strategy::paths)
+    }
+
+    /// The current covariance matrix C, column by column (none before the first ask),
+    /// for diagnostics.
+    pub fn covariance(&self) -> Option<&[f64]> {
+        self.strategy.as_ref().map(|s| s.covariance().as_slice())
+    }
+
+    /// The unrepaired genotype `m + sigma B D z_k` of candidate `k` of the generation
+    /// asked last, before its tell (none before the first ask or for `k >= lambda`), for
+    /// diagnostics: the point the update sees, before the box transform.
+    pub fn genotype(&self, k: usize) -> Option<Vec<f64>> {
+        let s = self.strategy.as_ref()?;
+        (k < s.lambda()).then(|| (0..self.bounds.dim()).map(|j| s.candidate(k, j)).collect())
+    }
+
     /// Eigenvalues of the current covariance matrix C, ascending (none before the
     /// first ask); computed on demand, for diagnostics.
     pub fn covariance_eigenvalues(&self) -> Option<Vec<f64>> {

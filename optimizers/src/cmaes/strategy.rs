@@ -104,6 +104,11 @@ impl Strategy {
         self.mean.as_mut_slice()
     }
 
+    /// The evolution paths `(p_sigma, p_c)`.
+    pub(crate) fn paths(&self) -> (&[f64], &[f64]) {
+        (self.ps.as_slice(), self.pc.as_slice())
+    }
+
     /// The covariance matrix C.
     pub(crate) fn covariance(&self) -> &DMatrix<f64> {
         &self.c
