@@ -7,7 +7,7 @@ genotypes; this measures what that algorithm needs inside pycma's loop, sampler 
 
     for i in $(seq 1 15); do echo "$i $(target/debug/examples/al_trace F DIM $i 0 |
         awk '/FOPT/{print $2}')"; done > FOPTS        # optbench's f_opt per instance
-    python pycma_aligned_al.py F DIM REPS FOPTS [--aligned]   # seeds inst + 1000 rep
+    python pycma_aligned_al.py F DIM REPS FOPTS [--aligned [--constants-only | --details-only]]
 """
 import math
 import statistics
@@ -28,10 +28,12 @@ class Aligned(cma.CMAEvolutionStrategy):
 
     def __init__(self, x0, sigma0, opts):
         super().__init__(x0, sigma0, opts)
-        cma_replay.align(self, self.N)
-        t = cma_replay.tutorial(self.N, self.popsize)
-        self.c1_dynamic, self.cmu_dynamic, self.cc_dynamic = t["c1"], t["cmu"], t["cc"]
-        self.adapt_sigma.cs, self.adapt_sigma.damps = t["cs"], t["ds"]
+        if "--constants-only" not in sys.argv:
+            cma_replay.align(self, self.N)
+        if "--details-only" not in sys.argv:
+            t = cma_replay.tutorial(self.N, self.popsize)
+            self.c1_dynamic, self.cmu_dynamic, self.cc_dynamic = t["c1"], t["cmu"], t["cc"]
+            self.adapt_sigma.cs, self.adapt_sigma.damps = t["cs"], t["ds"]
 
 
 def main(fn, dim, reps, fopts, aligned):
@@ -47,7 +49,7 @@ def main(fn, dim, reps, fopts, aligned):
             trace = cmaes_forms.pycma_al(p, 2000 * dim, inst + 1000 * rep)
             rows.append(cmaes_forms.hits(trace, fopt[inst]))
     meds = [statistics.median(r[k] for r in rows) for k in range(3)]
-    print(f"f{fn} {dim}-D {'aligned' if aligned else 'defaults'}: {len(rows)} runs, median "
+    print(f"f{fn} {dim}-D {' '.join(sys.argv[5:]) or 'defaults'}: {len(rows)} runs, median "
           "evaluations to " + ", ".join(f"{t:g}: {m:g}" for t, m in zip(cmaes_forms.TARGETS, meds)))
 
 
