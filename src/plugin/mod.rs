@@ -124,6 +124,58 @@ pub struct PluginFile {
 }
 
 impl PluginFile {
+    /// Reads the command line's form of a plugin, `ID=KIND:COMMAND ARGS...` (`--plugin`):
+    /// KIND is `optimizer` or `problem`, the command is split at blanks, every other
+    /// setting is its default (a fresh process per run, no extra environment). Returns the
+    /// id and the plugin, as in an experiment file's `[plugins.ID]`.
+    ///
+    /// # Example
+    /// ```
+    /// use optbench::plugin::{Kind, PluginFile};
+    ///
+    /// let (id, plugin) = PluginFile::from_flag("js-es=optimizer:node es.mjs --fast").unwrap();
+    /// assert_eq!(id, "js-es");
+    /// assert_eq!(plugin.kind, Kind::Optimizer);
+    /// assert_eq!(plugin.command, ["node", "es.mjs", "--fast"]);
+    /// assert!(!plugin.reuse);
+    /// assert!(PluginFile::from_flag("js-es=solver:node es.mjs").is_err());
+    /// ```
+    ///
+    /// # Errors
+    /// [`CommandLineError::PluginFlag`](crate::error::CommandLineError::PluginFlag) when
+    /// the text is not of that form (no `=` or `:`, another KIND, no command).
+    pub fn from_flag(text: &str) -> crate::Result<(String, PluginFile)> {
+        let fail = || {
+            crate::Error::from(crate::error::CommandLineError::PluginFlag {
+                given: text.to_owned(),
+            })
+        };
+        let (id, rest) = text.split_once('=').ok_or_else(fail)?;
+        let (kind, command) = rest.split_once(':').ok_or_else(fail)?;
+        let kind = match kind.trim() {
+            "optimizer" => Kind::Optimizer,
+            "problem" => Kind::Problem,
+            _ => return Err(fail()),
+        };
+        let command: Vec<String> = command.split_whitespace().map(str::to_owned).collect();
+        if command.is_empty() {
+            return Err(fail());
+        }
+        let file = PluginFile {
+            kind,
+            command,
+            cwd: None,
+            env: BTreeMap::new(),
+            reuse: false,
+            memory: None,
+            deadlines: Deadlines::default(),
+            summary: None,
+            features: None,
+            max_log: None,
+        };
+        Ok((id.trim().to_owned(), file))
+    }
+
     /// The features to offer: the configured ones, checked, or all.
     ///
     /// # Errors
