@@ -100,7 +100,10 @@
 use crate::error::{Error, ExperimentError, Result};
 pub mod capability;
 pub mod fingerprint;
+mod quick;
 pub mod suite;
+
+pub use quick::Quick;
 
 use crate::registry::{
     BuiltOptimizer, BuiltProblem, Registry, Spec, finite_toml, toml_table_to_json,
