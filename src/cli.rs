@@ -18,14 +18,13 @@
 
 use crate::console;
 use crate::error::{CommandLineError, Error, Result};
-use crate::experiment::{BudgetFile, Experiment, ExperimentFile, Overrides, PluginFile};
+use crate::experiment::{Experiment, Overrides, Quick};
 use crate::pipeline::{self, Finished, RunOptions};
-use crate::registry::{Registry, Spec};
+use crate::registry::Registry;
 use crate::runner::MAX_THREADS;
 use crate::shard::Shard;
 use crate::track::TrackError;
 use clap::{Args, Parser, Subcommand};
-use optbench_core::ProblemExt;
 use optbench_report::Rendered;
 use optbench_store::layout::ResultsDir;
 use optbench_store::provenance::Producer;
@@ -237,40 +236,6 @@ struct RunArgs {
     /// `problem`; the command split at spaces), usable by `--optimizer ID` / `--problem ID`.
     #[arg(long = "plugin", conflicts_with = "file")]
     plugins: Vec<String>,
-}
-
-/// Reads `--plugin ID=KIND:COMMAND ARGS...`.
-fn plugin_flag(text: &str) -> Result<(String, crate::plugin::PluginFile)> {
-    use crate::plugin::{Kind, PluginFile};
-    let fail = || {
-        Error::from(CommandLineError::PluginFlag {
-            given: text.to_owned(),
-        })
-    };
-    let (id, rest) = text.split_once('=').ok_or_else(fail)?;
-    let (kind, command) = rest.split_once(':').ok_or_else(fail)?;
-    let kind = match kind.trim() {
-        "optimizer" => Kind::Optimizer,
-        "problem" => Kind::Problem,
-        _ => return Err(fail()),
-    };
-    let command: Vec<String> = command.split_whitespace().map(str::to_owned).collect();
-    if command.is_empty() {
-        return Err(fail());
-    }
-    let file = PluginFile {
-        kind,
-        command,
-        cwd: None,
-        env: Default::default(),
-        reuse: false,
-        memory: None,
-        deadlines: Default::default(),
-        summary: None,
-        features: None,
-        max_log: None,
-    };
-    Ok((id.trim().to_owned(), file))
 }
 
 /// Exit code of a command that did its work but whose outcome failed: `run` with a failed
@@ -769,63 +734,19 @@ fn plugin_check(
     })
 }
 
-/// Builds an experiment from `--problem/--optimizer/--reps/--evals`.
+/// The quick experiment of `--problem/--optimizer/--reps/--evals`.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
-    let missing = |flag: &'static str| Error::from(CommandLineError::Required { flag });
-    if args.problems.is_empty() {
-        return Err(missing("--problem"));
-    }
-    if args.optimizers.is_empty() {
-        return Err(missing("--optimizer"));
-    }
-    let plugin = |s: &String| -> Result<PluginFile> {
-        let spec: Spec = s.parse()?;
-        let head = match &spec.preset {
-            Some(p) => format!("{}@{p}", spec.id),
-            None => spec.id.clone(),
-        };
-        let params = toml::Table::try_from(&spec.params).map_err(|e| Error::Spec(e.to_string()))?;
-        Ok(PluginFile {
-            id: head,
-            adapt: Vec::new(),
-            params,
-        })
+    let quick = Quick {
+        problems: args.problems.clone(),
+        optimizers: args.optimizers.clone(),
+        adapt: args.adapt.clone(),
+        seed: args.seed,
+        repetitions: args.reps,
+        evaluations: args.evals,
+        iterations: args.iterations,
+        plugins: args.plugins.clone(),
     };
-    let optimizer = |s: &String| -> Result<PluginFile> {
-        Ok(PluginFile {
-            adapt: args.adapt.clone(),
-            ..plugin(s)?
-        })
-    };
-    let file = ExperimentFile {
-        name: Some("quick".into()),
-        description: None,
-        seed: args.seed.unwrap_or(1),
-        repetitions: args.reps.ok_or_else(|| missing("--reps"))?,
-        out: None,
-        budget: BudgetFile {
-            evaluations: Some(args.evals.ok_or_else(|| missing("--evals"))?),
-            evaluations_per_dim: None,
-            iterations: args.iterations,
-        },
-        problems: args.problems.iter().map(plugin).collect::<Result<_>>()?,
-        optimizers: args
-            .optimizers
-            .iter()
-            .map(optimizer)
-            .collect::<Result<_>>()?,
-        views: Vec::new(),
-        suites: Vec::new(),
-        plugins: args
-            .plugins
-            .iter()
-            .map(|p| plugin_flag(p))
-            .collect::<Result<_>>()?,
-        downstream: Default::default(),
-        report: Default::default(),
-        inputs: Default::default(),
-    };
-    Experiment::from_file(file, "quick", registry).map_err(|e| e.in_file("<command line>"))
+    Experiment::quick(&quick, registry)
 }
 
 /// The error of an `--at` point of `given` values for `problem` of `dim` variables.
@@ -838,33 +759,13 @@ fn at_length(given: usize, problem: &str, dim: usize) -> Error {
     .into()
 }
 
+/// `optbench eval PROBLEM --at X [--json]`.
 fn eval(registry: &Registry, problem: &str, at: &[f64], as_json: bool) -> Result<()> {
-    let built = registry.problem(&problem.parse()?)?;
-    let p = built.problem.as_ref();
-    let dim = p.bounds().dim();
-    if at.len() != dim {
-        return Err(at_length(at.len(), &built.label, dim));
-    }
-    let f = p.evaluate_finite(at);
+    let point = crate::probe::Point::new(registry, problem, at)?;
     if !as_json {
-        return console::print(&format!("{f}\n"));
+        return console::print(&format!("{}\n", point.value()));
     }
-    let to_map = |ms: Vec<optbench_core::Measure>| crate::runner::measures_to_map(ms);
-    let v = json!({
-        "problem": built.label,
-        "params": built.params,
-        "x": at,
-        "variables": p.variable_names(),
-        "inside_bounds": p.bounds().contains(at),
-        "lower": p.bounds().lower(),
-        "upper": p.bounds().upper(),
-        "optimum": p.optimum(),
-        "optimum_location": p.optimum_location(),
-        "f": f.is_finite().then_some(f),
-        "breakdown": to_map(p.breakdown(at)),
-        "quality": to_map(p.quality(at)),
-    });
-    let mut text = serde_json::to_string_pretty(&v).unwrap_or_default();
+    let mut text = serde_json::to_string_pretty(&point.probe()).unwrap_or_default();
     text.push('\n');
     console::print(&text)
 }

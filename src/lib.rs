@@ -35,6 +35,7 @@ pub mod observe;
 pub(crate) mod paper;
 pub mod pipeline;
 pub mod plugin;
+pub mod probe;
 mod progress;
 pub mod registry;
 pub mod runner;

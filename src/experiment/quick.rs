@@ -130,19 +130,51 @@ mod tests {
     fn a_missing_setting_is_named_by_its_flag() {
         let registry = Registry::default();
         for (quick, flag) in [
-            (Quick { problems: vec![], ..two_by_three() }, "--problem"),
-            (Quick { optimizers: vec![], ..two_by_three() }, "--optimizer"),
-            (Quick { repetitions: None, ..two_by_three() }, "--reps"),
-            (Quick { evaluations: None, ..two_by_three() }, "--evals"),
+            (
+                Quick {
+                    problems: vec![],
+                    ..two_by_three()
+                },
+                "--problem",
+            ),
+            (
+                Quick {
+                    optimizers: vec![],
+                    ..two_by_three()
+                },
+                "--optimizer",
+            ),
+            (
+                Quick {
+                    repetitions: None,
+                    ..two_by_three()
+                },
+                "--reps",
+            ),
+            (
+                Quick {
+                    evaluations: None,
+                    ..two_by_three()
+                },
+                "--evals",
+            ),
         ] {
-            let e = Experiment::quick(&quick, &registry).unwrap_err().to_string();
-            assert_eq!(e, format!("{flag} is required without an experiment file"));
+            let e = Experiment::quick(&quick, &registry)
+                .unwrap_err()
+                .to_string();
+            assert_eq!(
+                e,
+                format!("<command line>: {flag} is required without an experiment file")
+            );
         }
         let bad = Quick {
             plugins: vec!["x=solver:run".into()],
             ..two_by_three()
         };
         let e = Experiment::quick(&bad, &registry).unwrap_err().to_string();
-        assert!(e.starts_with("--plugin \"x=solver:run\": write ID=KIND:COMMAND"), "{e}");
+        assert!(
+            e.starts_with("<command line>: --plugin \"x=solver:run\": write ID=KIND:COMMAND"),
+            "{e}"
+        );
     }
 }
