@@ -111,16 +111,9 @@ pub fn check(options: &CheckOptions, cwd: &Path) -> Verdict {
     let mut verdict = Verdict::default();
     // `plain`: offer no optional feature (plain JSON, one exchange per message).
     let file = |reuse, plain: bool| PluginFile {
-        kind: options.kind,
-        command: options.command.clone(),
-        cwd: None,
-        env: Default::default(),
         reuse,
-        memory: None,
-        deadlines: Default::default(),
-        summary: None,
         features: plain.then(Vec::new),
-        max_log: None,
+        ..PluginFile::command(options.kind, options.command.clone())
     };
     let started = Instant::now();
     let plugin = match Plugin::connect("checked", &file(true, false), cwd) {

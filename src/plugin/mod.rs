@@ -161,7 +161,15 @@ impl PluginFile {
         if command.is_empty() {
             return Err(fail());
         }
-        let file = PluginFile {
+        Ok((id.trim().to_owned(), PluginFile::command(kind, command)))
+    }
+
+    /// The plugin of `kind` run as `command`, with every other setting at its default
+    /// (as an `[plugins.<id>]` table with only `kind` and `command`): started in the
+    /// experiment file's folder, no extra environment, a fresh process per run, the
+    /// default memory limit, deadlines and log size, every optional feature offered.
+    pub fn command(kind: Kind, command: Vec<String>) -> PluginFile {
+        PluginFile {
             kind,
             command,
             cwd: None,
@@ -172,8 +180,7 @@ impl PluginFile {
             summary: None,
             features: None,
             max_log: None,
-        };
-        Ok((id.trim().to_owned(), file))
+        }
     }
 
     /// The features to offer: the configured ones, checked, or all.
@@ -590,16 +597,8 @@ mod tests {
 
     fn file(features: Option<&[&str]>) -> PluginFile {
         PluginFile {
-            kind: Kind::Optimizer,
-            command: vec!["true".into()],
-            cwd: None,
-            env: BTreeMap::new(),
-            reuse: false,
-            memory: None,
-            deadlines: Deadlines::default(),
-            summary: None,
             features: features.map(|f| f.iter().map(|s| s.to_string()).collect()),
-            max_log: None,
+            ..PluginFile::command(Kind::Optimizer, vec!["true".into()])
         }
     }
 
