@@ -107,7 +107,7 @@ mod strategy;
 mod transform;
 mod weights;
 
-pub use params::{CmaesParams, Restarts};
+pub use params::{CmaesParams, Constants, Restarts};
 pub use run::CmaesRun;
 pub use stop::Termination;
 

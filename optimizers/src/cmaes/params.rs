@@ -17,6 +17,30 @@ pub enum Restarts {
     Ipop,
 }
 
+/// Which formulas set the strategy constants (learning rates, damping, `E||N(0, I)||`,
+/// the `h_sigma` test). Both share the weights, `mu_eff`, `c_c`, `c_1` (for `lambda >= 6`)
+/// and the active weights' scaling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Constants {
+    /// Hansen's tutorial (2016, Table 1): `c_mu = 2 (mu_eff - 2 + 1/mu_eff) / ((n + 2)^2 +
+    /// mu_eff)`, `c_sigma = (mu_eff + 2) / (n + mu_eff + 5)`, `d_sigma = 1 + 2 max(0,
+    /// sqrt((mu_eff - 1) / (n + 1)) - 1) + c_sigma`, `E||N(0, I)||` by the series `sqrt(n)
+    /// (1 - 1/(4n) + 1/(21 n^2))`, `h_sigma` when `||p_sigma|| / sqrt(1 - (1 -
+    /// c_sigma)^(2g)) < (1.4 + 2 / (n + 1)) E||N(0, I)||`.
+    #[default]
+    Tutorial,
+    /// pycma 4.6's (`CMAOptions` defaults): `c_mu` with `mu_eff - 2 + 1/mu_eff + 0.25`,
+    /// `c_1` times `min(1, lambda / 6)`, `c_sigma = (mu_eff + 2) / (n + mu_eff + 3)`,
+    /// `d_sigma = 1 + 2 max(0, d sqrt((mu_eff - 1) / (n + 1)) - 1) + c_sigma` with `d =
+    /// max(1, 3 (1 - 2^(-n/9)))`, the exact `E||N(0, I)||` (`sqrt(2) Gamma((n + 1) / 2) /
+    /// Gamma(n / 2)`), `h_sigma` when `||p_sigma||^2 / (1 - (1 - c_sigma)^(2g)) / n - 1 <
+    /// 1 + 4 / (n + 1)`, and `|Delta ln sigma|` capped at 1. Not taken over: pycma's
+    /// mirrored sampling for `lambda < 6` (n = 1 only) and its `1e-5 i` perturbation of
+    /// `C_0`'s diagonal.
+    Pycma,
+}
+
 /// Parameters of CMA-ES. Every default is the tutorial's (Hansen 2016, Table 1) or
 /// pycma's; absent sizes are computed from the dimension `n` when a run starts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,6 +57,9 @@ pub struct CmaesParams {
     /// tutorial's negative weights (its Table 1, pycma's default `CMA_active`). `false`
     /// gives positive weights only (`w_i = 0` for `i > mu`). Default `true`.
     pub active: bool,
+    /// Which formulas set the strategy constants: `tutorial` or `pycma`
+    /// ([`Constants`]). Default `tutorial`.
+    pub constants: Constants,
     /// Restart strategy. Default `none`.
     pub restarts: Restarts,
     /// IPOP's population factor per restart (> 1; pycma's `incpopsize`). Default 2.
@@ -58,6 +85,7 @@ impl Default for CmaesParams {
             popsize: None,
             sigma0: 0.3,
             active: true,
+            constants: Constants::Tutorial,
             restarts: Restarts::None,
             incpopsize: 2.0,
             tolfun: 1e-11,
@@ -126,10 +154,12 @@ impl crate::builtin::Builtin for CmaesParams {
     const ID: &'static str = "cmaes";
     const SUMMARY: &'static str = "CMA-ES as in Hansen's tutorial (2016), pycma's bound transform, IPOP as a preset";
 
+    /// `constants` came after the first records of `cmaes`; at `tutorial`
+    /// it is not recorded, so those records stay as they were.
+    const LATE: &'static [&'static str] = &["constants"];
+
     fn presets() -> Vec<(&'static str, Self)> {
-        vec![
-            ("ipop", Self::ipop()),
-        ]
+        vec![("ipop", Self::ipop())]
     }
 
     fn build(self) -> Result<Cmaes> {

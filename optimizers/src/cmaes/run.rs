@@ -6,7 +6,7 @@ use super::params::{CmaesParams, Restarts};
 use super::stop::Termination;
 use super::strategy::{Strategy, Tolerances, state_bytes};
 use super::transform::BoxTransform;
-use super::weights::Constants;
+use super::weights::Coefficients;
 use optbench_core::limits::{MAX_POINTS_PER_ASK, RunLimits};
 use optbench_core::{Batch, Bounds, Evaluations, Rng, Search};
 use rand::Rng as _;
@@ -172,7 +172,7 @@ impl CmaesRun {
                 self.transform.inverse(j, x)
             };
         }
-        let k = Constants::new(n, lambda, self.p.active);
+        let k = Coefficients::new(n, lambda, self.p.active, self.p.constants);
         self.strategy = Some(Strategy::new(k, &self.start, self.sigma0, &self.c0));
         self.stopped = None;
     }

@@ -2,7 +2,8 @@
 //! arXiv:1604.00772, appendix A, equations (38)-(47) with the active weights (53)).
 
 use super::stop::{Termination, Watch};
-use super::weights::Constants;
+use super::params::Constants;
+use super::weights::Coefficients;
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use optbench_core::Rng;
 use optbench_core::limits::f64_bytes;
@@ -23,7 +24,7 @@ pub(crate) fn state_bytes(n: usize, lambda: usize) -> u64 {
 /// generation needs (nothing is allocated between eigendecompositions).
 #[derive(Debug, Clone)]
 pub(crate) struct Strategy {
-    k: Constants,
+    k: Coefficients,
     mean: DVector<f64>,
     sigma: f64,
     c: DMatrix<f64>,
@@ -54,7 +55,7 @@ pub(crate) struct Strategy {
 impl Strategy {
     /// A run from mean `m0` (genotype) with step size `sigma0` and a diagonal initial
     /// covariance `diag(c0)`.
-    pub(crate) fn new(k: Constants, m0: &[f64], sigma0: f64, c0: &[f64]) -> Self {
+    pub(crate) fn new(k: Coefficients, m0: &[f64], sigma0: f64, c0: &[f64]) -> Self {
         let (n, lambda) = (k.n, k.lambda);
         let d = DVector::from_iterator(n, c0.iter().map(|v| v.sqrt()));
         let b = DMatrix::identity(n, n);
@@ -175,8 +176,12 @@ impl Strategy {
         self.generation += 1;
         let ps_norm = self.ps.norm();
         let g = self.generation as f64;
-        let h_sigma = ps_norm / (1.0 - (1.0 - cs).powf(2.0 * g)).sqrt()
-            < (1.4 + 2.0 / (n as f64 + 1.0)) * chi_n;
+        let bias = 1.0 - (1.0 - cs).powf(2.0 * g);
+        let nf = n as f64;
+        let h_sigma = match k.rule {
+            Constants::Tutorial => ps_norm / bias.sqrt() < (1.4 + 2.0 / (nf + 1.0)) * chi_n,
+            Constants::Pycma => ps_norm * ps_norm / bias / nf - 1.0 < 1.0 + 4.0 / (nf + 1.0),
+        };
 
         // (45) p_c, (47) C with the rank-one and rank-mu terms (active weights (46)).
         let h = if h_sigma { 1.0 } else { 0.0 };
@@ -199,7 +204,12 @@ impl Strategy {
         }
 
         // (44) sigma.
-        self.sigma *= ((cs / ds) * (ps_norm / chi_n - 1.0)).exp();
+        let log_step = (cs / ds) * (ps_norm / chi_n - 1.0);
+        self.sigma *= match self.k.rule {
+            Constants::Tutorial => log_step,
+            Constants::Pycma => log_step.clamp(-1.0, 1.0),
+        }
+        .exp();
 
         if self.generation - self.decomposed_at >= self.k.eigen_gap && !self.decompose() {
             return Some(Termination::ConditionCov);

@@ -1,9 +1,11 @@
 //! The strategy parameters of the tutorial's Table 1 (Hansen 2016, arXiv:1604.00772,
-//! appendix A), computed once per population size.
+//! appendix A) or of pycma 4.6 ([`Constants`]), computed once per population size.
+
+use super::params::Constants;
 
 /// Recombination weights and learning rates for one `(n, lambda, mu)`.
 #[derive(Debug, Clone)]
-pub(crate) struct Constants {
+pub(crate) struct Coefficients {
     /// Dimension n.
     pub n: usize,
     /// Population size lambda.
@@ -31,11 +33,13 @@ pub(crate) struct Constants {
     pub chi_n: f64,
     /// Generations between eigendecompositions: `max(1, floor(1 / (10 n (c1 + cmu))))`.
     pub eigen_gap: u64,
+    /// Whose `h_sigma` test and step-size rule ([`Constants`]).
+    pub rule: Constants,
 }
 
-impl Constants {
-    /// The tutorial's defaults for dimension `n` and population `lambda` (>= 2).
-    pub(crate) fn new(n: usize, lambda: usize, active: bool) -> Self {
+impl Coefficients {
+    /// The constants of `rule` for dimension `n` and population `lambda` (>= 2).
+    pub(crate) fn new(n: usize, lambda: usize, active: bool, rule: Constants) -> Self {
         let nf = n as f64;
         let mu = lambda / 2;
         let raw: Vec<f64> = (1..=lambda)
@@ -46,13 +50,27 @@ impl Constants {
         let mueff = pos_sum * pos_sum / pos_sq;
         let alpha_cov = 2.0;
         let cc = (4.0 + mueff / nf) / (nf + 4.0 + 2.0 * mueff / nf);
-        let c1 = alpha_cov / ((nf + 1.3).powi(2) + mueff);
+        let pycma = rule == Constants::Pycma;
+        // pycma: `interfaces.py` `parameters()` (c1, cmu, as `tell` uses them) and
+        // `sigma_adaptation.py` `compute_cs`, `compute_damps` (without mirrors).
+        let c1_scale = if pycma {
+            (lambda as f64 / 6.0).min(1.0)
+        } else {
+            1.0
+        };
+        let c1 = c1_scale * alpha_cov / ((nf + 1.3).powi(2) + mueff);
+        let rankmu_offset = if pycma { 0.25 } else { 0.0 };
         let cmu = (1.0 - c1).min(
-            alpha_cov * (mueff - 2.0 + 1.0 / mueff)
+            alpha_cov * (rankmu_offset + mueff - 2.0 + 1.0 / mueff)
                 / ((nf + 2.0).powi(2) + alpha_cov * mueff / 2.0),
         );
-        let cs = (mueff + 2.0) / (nf + mueff + 5.0);
-        let ds = 1.0 + 2.0 * (((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
+        let (cs, inner) = if pycma {
+            let inner = (3.0 * (1.0 - 0.5f64.powf(nf / 9.0))).max(1.0);
+            (((mueff + 2.0) / (nf + mueff + 3.0)).min(0.5), inner)
+        } else {
+            ((mueff + 2.0) / (nf + mueff + 5.0), 1.0)
+        };
+        let ds = 1.0 + 2.0 * (inner * ((mueff - 1.0) / (nf + 1.0)).sqrt() - 1.0).max(0.0) + cs;
         // Negative weights (tutorial eq. 53): raw weights i > mu scaled to a sum of
         // -min(alpha_mu^-, alpha_mueff^-, alpha_posdef^-). Weights past mu with a raw
         // value of exactly 0 (odd lambda, i = (lambda + 1) / 2) stay 0.
@@ -74,9 +92,13 @@ impl Constants {
             .map(|(i, &w)| if i < mu { w / pos_sum } else { w * neg_scale })
             .collect();
         let sum_w = weights.iter().sum();
-        let chi_n = nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf));
+        let chi_n = if pycma {
+            expected_norm(n)
+        } else {
+            nf.sqrt() * (1.0 - 1.0 / (4.0 * nf) + 1.0 / (21.0 * nf * nf))
+        };
         let eigen_gap = ((1.0 / (10.0 * nf * (c1 + cmu))).floor() as u64).max(1);
-        Constants {
+        Coefficients {
             n,
             lambda,
             mu,
@@ -90,8 +112,26 @@ impl Constants {
             cmu,
             chi_n,
             eigen_gap,
+            rule,
         }
     }
+}
+
+/// `E||N(0, I_n)|| = sqrt(2) Gamma((n + 1) / 2) / Gamma(n / 2)`, by the ratio's
+/// recurrence `r(n + 1) = n / r(n)` from `r(1) = sqrt(2 / pi)`, `r(2) = sqrt(pi / 2)`
+/// (exact to rounding; pycma tabulates the same values up to n = 100).
+fn expected_norm(n: usize) -> f64 {
+    let (mut r, mut k) = if n % 2 == 1 {
+        ((2.0 / std::f64::consts::PI).sqrt(), 1)
+    } else {
+        ((std::f64::consts::PI / 2.0).sqrt(), 2)
+    };
+    while k < n {
+        // r(k + 2) = (k + 1) / r(k + 1) = (k + 1) r(k) / k.
+        r *= (k + 1) as f64 / k as f64;
+        k += 2;
+    }
+    r
 }
 
 #[cfg(test)]
@@ -105,7 +145,7 @@ mod tests {
     /// tutorial's, so those are checked against the tutorial's closed forms).
     #[test]
     fn tutorial_table_one_for_n10() {
-        let c = Constants::new(10, 10, true);
+        let c = Coefficients::new(10, 10, true, Constants::Tutorial);
         assert_eq!((c.lambda, c.mu), (10, 5));
         let raw: Vec<f64> = (1..=5).map(|i| 5.5f64.ln() - f64::from(i).ln()).collect();
         let s: f64 = raw.iter().sum();
@@ -123,8 +163,38 @@ mod tests {
         assert!(c.weights[5..].iter().all(|&w| w < 0.0));
         let neg: f64 = c.weights[5..].iter().sum();
         assert_abs_diff_eq!(c.sum_w, 1.0 + neg, epsilon = 1e-15);
-        let positive = Constants::new(10, 10, false);
+        let positive = Coefficients::new(10, 10, false, Constants::Tutorial);
         assert_abs_diff_eq!(positive.sum_w, 1.0, epsilon = 1e-15);
         assert_eq!(positive.weights[5..], [0.0; 5]);
+    }
+
+    /// pycma 4.6.0's values for `CMAEvolutionStrategy(n * [0.1], 1, {'popsize': lambda,
+    /// 'CMA_mirrors': 0})`: `sm.parameters(mueff, lambda)`'s c1 and cmu (the rates `tell`
+    /// uses), `adapt_sigma.cs` and `.damps`, `sp.cc`, `Mh.chiN(n)` and `sum(sp.weights)`.
+    /// The rows cover the default population, IPOP's 16-fold (the damping's inner term
+    /// and the cap of 0.5 on c_sigma), a large n, and lambda < 6 (c1 scaled by lambda / 6).
+    #[test]
+    fn pycma_constants_equal_pycma_4_6() {
+        #[rustfmt::skip]
+        let rows: [(usize, usize, [f64; 8]); 5] = [
+            (10, 10, [3.1672992814107017, 0.015283824524751714, 0.02355177665041747, 0.3196142529106334, 1.3196142529106334, 0.29499038303562225, 3.084327759799864, -0.6489457144406467]),
+            (10, 160, [42.38365510043775, 0.011759610851068563, 0.43627483407286, 0.5, 5.750205205235628, 0.3665286336647937, 3.084327759799864, 0.8734821465810497]),
+            (40, 15, [4.5409152090759575, 0.0011694327252618397, 0.0034052196437063466, 0.13758496613517535, 1.1375849661351753, 0.09300921663424917, 6.2851542079433615, -0.3434235813314506]),
+            (2, 6, [2.0286114646100617, 0.1548153998964136, 0.08559277942666424, 0.5, 1.5, 0.6245545390268264, 1.2533141373155003, -1.207323654840602]),
+            (3, 5, [1.649649838880741, 0.08275549376479585, 0.03796215656051165, 0.47710024847552235, 1.4771002484755225, 0.5617301741157911, 1.595769121605731, -1.0166060389134108]),
+        ];
+        for (n, lambda, want) in rows {
+            let c = Coefficients::new(n, lambda, true, Constants::Pycma);
+            let got = [c.mueff, c.c1, c.cmu, c.cs, c.ds, c.cc, c.chi_n, c.sum_w];
+            for (name, (g, w)) in ["mueff", "c1", "cmu", "cs", "ds", "cc", "chi_n", "sum_w"]
+                .iter()
+                .zip(got.iter().zip(want))
+            {
+                assert!(
+                    (g - w).abs() <= 1e-13 * w.abs().max(1.0),
+                    "n = {n}, lambda = {lambda}: {name} = {g}, pycma {w}"
+                );
+            }
+        }
     }
 }
