@@ -35,13 +35,22 @@ fn same_at_one_and_two_threads(text: &str) -> Vec<RunRecord> {
 #[test]
 fn cmaes_on_bbob_constrained_reaches_the_feasible_optimum_at_any_thread_count() {
     // Sphere with 1 and with 6 constraints, 2-D and 5-D, instances 1-3: the optimum is on
-    // the boundary of the feasible set (every active constraint 0).
+    // the boundary of the feasible set (every active constraint 0). Both sets of
+    // constants: the tutorial's and pycma's.
     let records = same_at_one_and_two_threads(
         "repetitions = 1\n[budget]\nevaluations_per_dim = 1500\n[[suites]]\n\
          id = \"bbob-constrained\"\nfunctions = [1, 3]\ndimensions = [2, 5]\n\
-         instances = [1, 2, 3]\n[[optimizers]]\nid = \"cmaes\"\n",
+         instances = [1, 2, 3]\n[[optimizers]]\nid = \"cmaes\"\n\
+         [[optimizers]]\nid = \"cmaes\"\nconstants = \"pycma\"\n",
     );
-    assert_eq!(records.len(), 12);
+    assert_eq!(records.len(), 24);
+    assert_eq!(
+        records
+            .iter()
+            .filter(|r| r.optimizer == "cmaes?constants=pycma")
+            .count(),
+        12
+    );
     for r in &records {
         assert_eq!(r.status, Status::Ok, "{}: {:?}", r.problem, r.message);
         let dim = r.best_x.len() as u64;

@@ -93,6 +93,28 @@ def pycma_al(problem, budget, seed):
     return hits.trace
 
 
+def pycma_plain(problem, budget, seed):
+    """pycma's ask-and-tell loop on an unconstrained problem, with the same start and
+    bounds as `pycma_al` and pycma's own termination criteria (stagnation included)."""
+    hits = Hits()
+    rng = np.random.default_rng(seed)
+    lb, ub, x0 = start(problem, rng)
+    w = ub - lb
+    opts = {"bounds": [list(lb), list(ub)], "CMA_stds": list(w / w.max()),
+            "seed": seed, "verbose": -9}
+    es = cma.CMAEvolutionStrategy(list(x0), 0.3 * w.max(), opts)
+    while not es.stop() and hits.count < budget:
+        X = es.ask()
+        F = []
+        for x in X[: budget - hits.count]:
+            F.append(problem(x))
+            hits.seen(F[-1])
+        if len(F) < len(X):
+            break
+        es.tell(X, F)
+    return hits.trace
+
+
 def cmaes_cmawm(problem, budget, seed):
     """The `cmaes` package's CMAwM loop: evaluate x_for_eval, tell x_for_tell."""
     hits = Hits()
@@ -126,7 +148,12 @@ def cmaes_cmawm(problem, budget, seed):
 PROBLEMS = {
     "bbob-constrained": ([1, 8, 14], [2, 5, 10], 2000),
     "bbob-mixint": ([1, 2], [5, 10], 1000),
+    # experiments/side_by_side/cmaes_bbob.toml: the unimodal bbob functions, no restarts.
+    "bbob": ([1, 2, 6, 8, 10, 11, 12, 14], [5, 10], 2000),
 }
+RUNS = {"bbob-constrained": "pycma_al", "bbob-mixint": "cmaes_cmawm", "bbob": "pycma_plain"}
+# cocoex's suite options: bbob's instances 1-15 are those of year 2009, the others 2022.
+YEARS = {"bbob": "year:2009"}
 INSTANCES = range(1, 16)
 
 
@@ -149,7 +176,7 @@ def reference(suite, out, reps=1, functions=None, dims=None):
     """Runs the reference on every problem of `suite` (or of `functions` x `dims`),
     `reps` runs per instance (seed `inst + 1000 rep`: repetition 0 is seed `inst`); writes
     the traces to `out` after each run (a run already in `out` is kept)."""
-    run = pycma_al if suite == "bbob-constrained" else cmaes_cmawm
+    run = globals()[RUNS[suite]]
     all_functions, all_dims, per_dim = PROBLEMS[suite]
     traces = json.loads(Path(out).read_text()) if Path(out).exists() else {}
     for fn in functions or all_functions:
@@ -159,7 +186,7 @@ def reference(suite, out, reps=1, functions=None, dims=None):
                     k = key(suite, fn, dim, inst, rep)
                     if k in traces:
                         continue
-                    coco = cocoex.Suite(suite, "year:2022", f"dimensions:{dim} "
+                    coco = cocoex.Suite(suite, YEARS.get(suite, "year:2022"), f"dimensions:{dim} "
                                         f"function_indices:{fn} instance_indices:{inst}")
                     with warnings.catch_warnings():
                         warnings.simplefilter("ignore")

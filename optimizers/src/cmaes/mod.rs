@@ -15,8 +15,12 @@
 //! `n / ||C^(-1/2) y||^2`, eq. 46), as pycma does by default (`CMA_active`); `active =
 //! false` gives the positive-weights-only variant. pycma itself differs from the
 //! tutorial in small details (its `c_mu` adds 0.25 to `mu_eff - 2 + 1/mu_eff`, its
-//! `c_sigma` and `d_sigma` formulas, a cap of 1 on `|Delta ln sigma|`); here the
-//! tutorial's formulas are used.
+//! `c_sigma` and `d_sigma` formulas, a cap of 1 on `|Delta ln sigma|`); the tutorial's
+//! formulas are the default, and `constants = "pycma"` takes pycma 4.6's
+//! ([`Constants::Pycma`], unit-tested against pycma's values). On bbob-constrained f8
+//! (the separable ellipsoid with two active constraints) in 10-D, under the augmented
+//! Lagrangian, the tutorial's need about 1.5x pycma's evaluations and pycma's about pycma's
+//! own (`experiments/side_by_side/RESULTS.md`, section 2).
 //!
 //! The eigendecomposition `C = B D^2 B^T` (nalgebra's `SymmetricEigen`, after
 //! symmetrising C) is lazy, as in the tutorial's source code and pycma: it is redone
