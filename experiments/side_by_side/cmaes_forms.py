@@ -7,7 +7,12 @@ cmaes_al.toml and cmawm.toml), the reference runs once per instance on the same 
 the same start distribution (a uniform point of the box, sigma0 = 0.3 of the width, no
 restarts) and the same budget. The statistic is the median over the instances of the
 evaluations until the best feasible value is within each target of the optimum
-(unsuccessful runs count as infinite), and the ratio optbench / reference.
+(unsuccessful runs count as infinite), the ratio optbench / reference, and a 95% bootstrap
+interval of that ratio (both sides resampled; these distributions are heavy-tailed, so a
+median of 15 or 30 runs moves by 1.5x between samples: RESULTS.md section 2). With suite
+`bbob` (experiments/side_by_side/cmaes_bbob.toml) the reference is pycma's plain loop on
+the unconstrained problems, to check `cmaes`'s two sets of constants (`constants =
+"tutorial"` and `"pycma"`) against pycma where no augmented Lagrangian is involved.
 
 Run (the references take about 10 minutes of CPU here):
 
@@ -152,8 +157,9 @@ PROBLEMS = {
     "bbob": ([1, 2, 6, 8, 10, 11, 12, 14], [5, 10], 2000),
 }
 RUNS = {"bbob-constrained": "pycma_al", "bbob-mixint": "cmaes_cmawm", "bbob": "pycma_plain"}
-# cocoex's suite options: bbob's instances 1-15 are those of year 2009, the others 2022.
-YEARS = {"bbob": "year:2009"}
+# cocoex's suite options: bbob's instances 1-15 as optbench numbers them (bbob's own
+# default and `year:2009` list other instances under the same indices), the others 2022's.
+SUITE_OPTIONS = {"bbob": "instances:1-15"}
 INSTANCES = range(1, 16)
 
 
@@ -186,7 +192,7 @@ def reference(suite, out, reps=1, functions=None, dims=None):
                     k = key(suite, fn, dim, inst, rep)
                     if k in traces:
                         continue
-                    coco = cocoex.Suite(suite, YEARS.get(suite, "year:2022"), f"dimensions:{dim} "
+                    coco = cocoex.Suite(suite, SUITE_OPTIONS.get(suite, "year:2022"), f"dimensions:{dim} "
                                         f"function_indices:{fn} instance_indices:{inst}")
                     with warnings.catch_warnings():
                         warnings.simplefilter("ignore")
@@ -194,6 +200,19 @@ def reference(suite, out, reps=1, functions=None, dims=None):
                     traces[k] = trace
                     Path(out).write_text(json.dumps(traces))
                     print(coco[0].id, rep, len(trace), file=sys.stderr, flush=True)
+
+
+def ratio_interval(ours, ref, resamples=2000):
+    """The 2.5 and 97.5 percentiles of median(ours) / median(ref) over `resamples`
+    bootstrap resamples of each side (seeded: the same lists give the same interval);
+    runs that miss the target count as infinite, as in the medians."""
+    rng = np.random.default_rng(12345)
+    a = np.median(rng.choice(np.asarray(ours, float), (resamples, len(ours))), axis=1)
+    b = np.median(rng.choice(np.asarray(ref, float), (resamples, len(ref))), axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r = np.where(np.isinf(a) & np.isinf(b), np.nan, a / b)
+    r = r[~np.isnan(r)]
+    return (np.percentile(r, 2.5), np.percentile(r, 97.5)) if len(r) else (math.nan, math.nan)
 
 
 def compare(reference_files, results):
@@ -215,18 +234,20 @@ def compare(reference_files, results):
         groups[(suite, r["optimizer"], fn, dim)]["ours"].append(ours)
         groups[(suite, r["optimizer"], fn, dim)]["ref"].append(ref)
     ratios = defaultdict(list)
-    print("| suite | optimizer | f | dim | runs | target | median evals optbench | reference | ratio |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| suite | optimizer | f | dim | runs | target | median evals optbench | reference "
+          "| ratio | 95% interval |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for (name, opt, fn, dim), g in sorted(groups.items()):
         for k, t in enumerate(TARGETS):
-            a = statistics.median(h[k] for h in g["ours"])
-            b = statistics.median(h[k] for h in g["ref"])
+            ours, ref = [h[k] for h in g["ours"]], [h[k] for h in g["ref"]]
+            a, b = statistics.median(ours), statistics.median(ref)
             if math.isinf(a) and math.isinf(b):
                 continue
             ratio = a / b
             ratios[name].append(ratio)
-            print(f"| {name} | {opt} | {fn} | {dim} | {len(g['ours'])} | {t:g} | {a:g} | "
-                  f"{b:g} | {ratio:.2f} |")
+            lo, hi = ratio_interval(ours, ref)
+            print(f"| {name} | {opt} | {fn} | {dim} | {len(ours)} | {t:g} | {a:g} | "
+                  f"{b:g} | {ratio:.2f} | {lo:.2f}-{hi:.2f} |")
     for name, rs in ratios.items():
         finite = [r for r in rs if 0 < r < math.inf]
         gm = math.exp(sum(math.log(r) for r in finite) / len(finite)) if finite else math.nan
