@@ -299,69 +299,23 @@ pub trait Search: Send {
     }
 }
 
-impl<O: Optimizer + ?Sized> Optimizer for Box<O> {
-    fn id(&self) -> &str {
-        (**self).id()
-    }
-    fn capabilities(&self) -> Capabilities {
-        (**self).capabilities()
-    }
-    fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
-        (**self).start(bounds, rng)
-    }
-    fn state_size(&self, dim: usize) -> Option<StateSize> {
-        (**self).state_size(dim)
-    }
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        (**self).try_start(bounds, rng, limits)
-    }
-    fn start_run(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-        run: &RunStart,
-    ) -> Result<Box<dyn Search>> {
-        (**self).start_run(bounds, rng, limits, run)
-    }
+macro_rules! forward_optimizer {
+    ($($t:ty),*) => {$(
+        impl<O: Optimizer + ?Sized> Optimizer for $t {
+            fn id(&self) -> &str { (**self).id() }
+            fn capabilities(&self) -> Capabilities { (**self).capabilities() }
+            fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> { (**self).start(bounds, rng) }
+            fn state_size(&self, dim: usize) -> Option<StateSize> { (**self).state_size(dim) }
+            fn try_start(&self, bounds: &Bounds, rng: &mut Rng, limits: &RunLimits) -> Result<Box<dyn Search>> {
+                (**self).try_start(bounds, rng, limits)
+            }
+            fn start_run(&self, bounds: &Bounds, rng: &mut Rng, limits: &RunLimits, run: &RunStart) -> Result<Box<dyn Search>> {
+                (**self).start_run(bounds, rng, limits, run)
+            }
+        }
+    )*};
 }
-
-impl<O: Optimizer + ?Sized> Optimizer for &O {
-    fn id(&self) -> &str {
-        (**self).id()
-    }
-    fn capabilities(&self) -> Capabilities {
-        (**self).capabilities()
-    }
-    fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
-        (**self).start(bounds, rng)
-    }
-    fn state_size(&self, dim: usize) -> Option<StateSize> {
-        (**self).state_size(dim)
-    }
-    fn try_start(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-    ) -> Result<Box<dyn Search>> {
-        (**self).try_start(bounds, rng, limits)
-    }
-    fn start_run(
-        &self,
-        bounds: &Bounds,
-        rng: &mut Rng,
-        limits: &RunLimits,
-        run: &RunStart,
-    ) -> Result<Box<dyn Search>> {
-        (**self).start_run(bounds, rng, limits, run)
-    }
-}
+forward_optimizer!(Box<O>, &O);
 
 impl<S: Search + ?Sized> Search for Box<S> {
     fn ask(&mut self, rng: &mut Rng, batch: &mut Batch) {
