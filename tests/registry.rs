@@ -95,96 +95,22 @@ fn every_built_in_optimizer_has_the_properties() {
     optimizer_properties(&r);
 }
 
-/// A newcomer's optimiser (here a (1+1)-ES with the 1/5th success rule, Rechenberg 1973)
-/// states its registry entry beside itself and registers with one line; the registry's
-/// properties then hold for it untouched.
-mod newcomer {
-    use optbench_core::prelude::*;
-    use serde::{Deserialize, Serialize};
+/// A newcomer's optimiser: the (1+1)-ES with the 1/5th success rule (Rechenberg 1973) of
+/// `examples/custom-optimizer`, this very file, registered here the in-tree way.
+#[path = "../examples/custom-optimizer/src/one_plus_one.rs"]
+mod newcomer;
 
-    /// Parameters of the (1+1)-ES.
-    #[derive(Debug, Clone, Serialize, Deserialize)]
-    #[serde(deny_unknown_fields, default)]
-    pub struct EsParams {
-        /// Initial step size as a fraction of each variable's range.
-        sigma0: f64,
+/// The optimiser's registry entry, stated beside it as an in-tree optimiser states it;
+/// one line (`add_builtin`) then registers it.
+impl optbench_optimizers::builtin::Builtin for newcomer::EsParams {
+    type Optimizer = newcomer::OnePlusOne;
+    const ID: &'static str = "one_plus_one";
+    const SUMMARY: &'static str = "(1+1)-ES with the 1/5th success rule";
+    fn presets() -> Vec<(&'static str, Self)> {
+        vec![("wide", newcomer::EsParams { sigma0: 0.5 })]
     }
-
-    impl Default for EsParams {
-        fn default() -> Self {
-            EsParams { sigma0: 0.1 }
-        }
-    }
-
-    impl optbench_optimizers::builtin::Builtin for EsParams {
-        type Optimizer = OnePlusOne;
-        const ID: &'static str = "one_plus_one";
-        const SUMMARY: &'static str = "(1+1)-ES with the 1/5th success rule";
-        fn presets() -> Vec<(&'static str, Self)> {
-            vec![("wide", EsParams { sigma0: 0.5 })]
-        }
-        fn build(self) -> Result<OnePlusOne, Error> {
-            if !(self.sigma0 > 0.0 && self.sigma0 <= 1.0) {
-                return Err(Error::param("sigma0", self.sigma0, "a number in (0, 1]"));
-            }
-            Ok(OnePlusOne {
-                sigma0: self.sigma0,
-            })
-        }
-    }
-
-    /// The configured optimiser.
-    #[derive(Debug)]
-    pub struct OnePlusOne {
-        sigma0: f64,
-    }
-
-    impl Optimizer for OnePlusOne {
-        fn id(&self) -> &str {
-            "one_plus_one"
-        }
-        fn start(&self, bounds: &Bounds, rng: &mut Rng) -> Box<dyn Search> {
-            let parent = (0..bounds.dim())
-                .map(|j| bounds.from_unit(j, rng.random()))
-                .collect();
-            Box::new(EsRun {
-                bounds: bounds.clone(),
-                parent,
-                parent_f: f64::INFINITY,
-                sigma: self.sigma0,
-            })
-        }
-    }
-
-    struct EsRun {
-        bounds: Bounds,
-        parent: Vec<f64>,
-        parent_f: f64,
-        sigma: f64,
-    }
-
-    impl Search for EsRun {
-        fn ask(&mut self, rng: &mut Rng, batch: &mut Batch) {
-            if self.parent_f.is_infinite() {
-                batch.push(&self.parent);
-                return;
-            }
-            batch.push_with(|j| {
-                let (u1, u2): (f64, f64) = (1.0 - rng.random::<f64>(), rng.random());
-                let n = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
-                self.parent[j] + self.sigma * self.bounds.width(j) * n
-            });
-            self.bounds.clip(batch.row_mut(0));
-        }
-
-        fn tell(&mut self, batch: &Batch, values: &[f64], _: &mut Rng) {
-            let success = values[0] < self.parent_f;
-            if success {
-                self.parent.copy_from_slice(batch.row(0));
-                self.parent_f = values[0];
-            }
-            self.sigma *= if success { 1.5 } else { 1.5f64.powf(-0.25) };
-        }
+    fn build(self) -> optbench_core::Result<newcomer::OnePlusOne> {
+        self.check()
     }
 }
 
