@@ -21,7 +21,7 @@ use crate::error::{CommandLineError, Error, Result};
 use crate::experiment::{Experiment, Overrides, Quick};
 use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::Registry;
-use crate::runner::MAX_THREADS;
+use crate::runner::{MAX_THREADS, ThreadClamp, Threads};
 use crate::shard::Shard;
 use crate::track::TrackError;
 use clap::{Args, Parser, Subcommand};
@@ -374,7 +374,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             eval(registry, &point.problem, &point.at, json).map(|()| Exit::Passed)
         }
         Command::Validate { dir, threads } => {
-            validate(registry, &dir, threads_arg(threads)?).map(|()| Exit::Passed)
+            validate(registry, &dir, threads_arg(threads, None)?).map(|()| Exit::Passed)
         }
         Command::Report { dir, problems } => {
             report(registry, &dir, &problems).map(|()| Exit::Passed)
@@ -490,7 +490,8 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         },
     };
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    let mut options = RunOptions {
+    let options = RunOptions {
+        threads: threads_arg(args.threads, Some(exp.run_count()))?,
         resume: args.resume,
         fresh: args.fresh,
         progress: !args.quiet,
@@ -499,16 +500,6 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         max_run_seconds: args.max_run_seconds,
         ..RunOptions::default()
     };
-    let threads = threads_arg(args.threads)?;
-    if let Some(n) = threads {
-        let runs = exp.run_count().max(1);
-        if n > runs {
-            console::note(&format!(
-                "note: --threads {n} clamped to {runs} (the experiment has {runs} runs)"
-            ));
-        }
-        options.threads = Some(n.min(runs));
-    }
     // Results and the report first: nothing printed before them can cost them.
     let done = pipeline::run(registry, &exp, &options)?;
     notes(&done.notes);
@@ -575,18 +566,27 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
     Ok(if failed { Exit::Failed } else { Exit::Passed })
 }
 
-/// `--threads`: at least 1; more than [`MAX_THREADS`] is clamped, with a note.
-fn threads_arg(threads: Option<usize>) -> Result<Option<usize>> {
-    match threads {
-        Some(0) => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
-        Some(n) if n > MAX_THREADS => {
-            console::note(&format!(
-                "note: --threads {n} clamped to {MAX_THREADS} (the most optbench uses)"
-            ));
-            Ok(Some(MAX_THREADS))
-        }
-        other => Ok(other),
+/// `--threads`, checked and clamped ([`Threads`], also to `runs` when given), with a note
+/// for each clamp.
+fn threads_arg(threads: Option<usize>, runs: Option<usize>) -> Result<Option<usize>> {
+    let Some(asked) = threads else {
+        return Ok(None);
+    };
+    let mut threads = Threads::new(asked)?;
+    if let Some(runs) = runs {
+        threads = threads.at_most_runs(runs);
     }
+    for clamp in &threads.clamps {
+        console::note(&match *clamp {
+            ThreadClamp::ToMax { asked } => {
+                format!("note: --threads {asked} clamped to {MAX_THREADS} (the most optbench uses)")
+            }
+            ThreadClamp::ToRuns { asked, runs } => {
+                format!("note: --threads {asked} clamped to {runs} (the experiment has {runs} runs)")
+            }
+        });
+    }
+    Ok(Some(threads.count))
 }
 
 /// Prints what the validation and the report of a finished set did.

@@ -15,7 +15,7 @@ mod panic;
 
 pub use drive::{RunError, RunTally, drive, drive_keeping};
 pub use optbench_store::hash::derive_seed;
-pub use options::RunOptions;
+pub use options::{RunOptions, ThreadClamp, Threads};
 pub use panic::{Panicked, catch};
 
 use crate::error::{CommandLineError, Error, Result, ResultsError};

@@ -1,5 +1,7 @@
 //! How to run an experiment (not what: that is the [`Experiment`](crate::experiment::Experiment)).
 
+use super::MAX_THREADS;
+use crate::error::{CommandLineError, Result};
 use crate::observe::Observer;
 use crate::shard::Shard;
 use optbench_store::provenance::Producer;
@@ -74,5 +76,141 @@ impl RunOptions {
     pub fn observe(mut self, observer: impl Observer + 'static) -> Self {
         self.observers.push(Arc::new(observer));
         self
+    }
+}
+
+/// A number of worker threads as asked for ([`RunOptions::threads`], `--threads`), checked
+/// and lowered to what a run can use; [`Threads::clamps`] says what was lowered, for the
+/// caller to tell its user.
+///
+/// ```
+/// use optbench::runner::{ThreadClamp, Threads, MAX_THREADS};
+///
+/// let t = Threads::new(1000).unwrap().at_most_runs(10);
+/// assert_eq!(t.count, 10);
+/// assert_eq!(
+///     t.clamps,
+///     [
+///         ThreadClamp::ToMax { asked: 1000 },
+///         ThreadClamp::ToRuns { asked: MAX_THREADS, runs: 10 },
+///     ]
+/// );
+/// assert!(Threads::new(0).is_err());
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Threads {
+    /// The number of threads to use: from 1 to [`MAX_THREADS`].
+    pub count: usize,
+    /// How the count was lowered from what was asked, in the order it was.
+    pub clamps: Vec<ThreadClamp>,
+}
+
+/// One lowering of a number of worker threads ([`Threads`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ThreadClamp {
+    /// More than [`MAX_THREADS`] were asked for: the count is [`MAX_THREADS`].
+    ToMax {
+        /// What was asked for.
+        asked: usize,
+    },
+    /// More threads than the experiment has runs: one thread per run.
+    ToRuns {
+        /// The count before (what was asked for, or [`MAX_THREADS`] if that was lowered).
+        asked: usize,
+        /// The experiment's runs, the count now.
+        runs: usize,
+    },
+}
+
+impl Threads {
+    /// `asked` threads, at most [`MAX_THREADS`].
+    ///
+    /// # Errors
+    /// [`CommandLineError::NoThreads`] for 0.
+    pub fn new(asked: usize) -> Result<Threads> {
+        match asked {
+            0 => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
+            n if n > MAX_THREADS => Ok(Threads {
+                count: MAX_THREADS,
+                clamps: vec![ThreadClamp::ToMax { asked: n }],
+            }),
+            n => Ok(Threads {
+                count: n,
+                clamps: Vec::new(),
+            }),
+        }
+    }
+
+    /// These threads, at most one per run of an experiment of `runs` runs (counted as 1
+    /// when 0, so the count stays at least 1).
+    #[must_use]
+    pub fn at_most_runs(mut self, runs: usize) -> Threads {
+        let runs = runs.max(1);
+        if self.count > runs {
+            self.clamps.push(ThreadClamp::ToRuns {
+                asked: self.count,
+                runs,
+            });
+            self.count = runs;
+        }
+        self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zero_threads_are_refused_naming_the_range() {
+        let e = Threads::new(0).unwrap_err().to_string();
+        assert_eq!(e, "<command line>: --threads 0: must be from 1 to 256");
+    }
+
+    #[test]
+    fn threads_within_the_range_are_kept() {
+        for n in [1, 7, 256] {
+            let t = Threads::new(n).unwrap();
+            assert_eq!((t.count, t.clamps), (n, vec![]), "{n}");
+        }
+    }
+
+    #[test]
+    fn more_than_the_most_is_lowered_to_256() {
+        let t = Threads::new(257).unwrap();
+        assert_eq!(t.count, 256);
+        assert_eq!(t.clamps, [ThreadClamp::ToMax { asked: 257 }]);
+    }
+
+    #[test]
+    fn more_threads_than_runs_are_lowered_to_the_runs() {
+        // 8 threads for 3 runs: 3; for 8 or more runs: unchanged.
+        let t = Threads::new(8).unwrap().at_most_runs(3);
+        assert_eq!(t.count, 3);
+        assert_eq!(t.clamps, [ThreadClamp::ToRuns { asked: 8, runs: 3 }]);
+        for runs in [8, 9, 1000] {
+            assert_eq!(Threads::new(8).unwrap().at_most_runs(runs).count, 8);
+        }
+        // An experiment of no runs still gets one thread.
+        let t = Threads::new(2).unwrap().at_most_runs(0);
+        assert_eq!(t.count, 1);
+        assert_eq!(t.clamps, [ThreadClamp::ToRuns { asked: 2, runs: 1 }]);
+    }
+
+    #[test]
+    fn both_lowerings_are_kept_in_order() {
+        // 100000 asked, 2 runs: first to 256, then from 256 to 2.
+        let t = Threads::new(100_000).unwrap().at_most_runs(2);
+        assert_eq!(t.count, 2);
+        assert_eq!(
+            t.clamps,
+            [
+                ThreadClamp::ToMax { asked: 100_000 },
+                ThreadClamp::ToRuns {
+                    asked: 256,
+                    runs: 2
+                },
+            ]
+        );
     }
 }
