@@ -533,28 +533,8 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
              runs them again"
         ));
     }
-    let early = crate::runner::ended_early(&summary.records, &exp);
-    if !early.is_empty() {
-        let budget = if exp.views().len() == 1 && exp.evaluations_per_dim().is_none() {
-            format!("the budget of {} evaluations", exp.budget().evaluations)
-        } else {
-            "their budget".to_owned()
-        };
-        let mut text = format!(
-            "note: runs ended before {budget} by the optimizer's own limit or stop test \
-             (their budgets are not equal to the others'):"
-        );
-        for line in early.iter().take(EARLY_LISTED) {
-            text.push_str(&format!("\n  {line}"));
-        }
-        if early.len() > EARLY_LISTED {
-            text.push_str(&format!(
-                "\n  ... and {} more (problem, optimiser) cells; the report's runs table counts \
-                 them all (\"ended by optimizer\")",
-                early.len() - EARLY_LISTED
-            ));
-        }
-        console::note(&text);
+    if let Some(note) = crate::runner::ended_early_note(&summary.records, &exp) {
+        console::note(&note);
     }
     if let Some(s) = shard {
         console::note(&format!(
@@ -643,10 +623,6 @@ fn merge(
     }
     Ok(())
 }
-
-/// At most this many cells are listed in the note on runs that ended early (a suite has
-/// thousands of cells).
-const EARLY_LISTED: usize = 10;
 
 /// What `list --json` says about the binary.
 fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {

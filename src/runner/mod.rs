@@ -361,6 +361,47 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
         .collect()
 }
 
+/// At most this many (problem, optimiser) cells are listed in [`ended_early_note`] (a
+/// suite has thousands of cells).
+pub const EARLY_LISTED: usize = 10;
+
+/// The note on the runs of `exp` that ended before their budget by the optimiser's own
+/// limit or stop test ([`ended_early`]): a heading, the first [`EARLY_LISTED`] cells and
+/// how many more there are; `None` when no run did.
+pub fn ended_early_note(records: &[RunRecord], exp: &Experiment) -> Option<String> {
+    // One budget for every run: the note can state it.
+    let budget = (exp.views().len() == 1 && exp.evaluations_per_dim().is_none())
+        .then(|| exp.budget().evaluations);
+    early_note(&ended_early(records, exp), budget)
+}
+
+/// [`ended_early_note`] of the lines `cells`; `budget` is the budget of every run when
+/// they all have the same one.
+fn early_note(cells: &[String], budget: Option<u64>) -> Option<String> {
+    if cells.is_empty() {
+        return None;
+    }
+    let budget = match budget {
+        Some(evaluations) => format!("the budget of {evaluations} evaluations"),
+        None => "their budget".to_owned(),
+    };
+    let mut text = format!(
+        "note: runs ended before {budget} by the optimizer's own limit or stop test \
+         (their budgets are not equal to the others'):"
+    );
+    for line in cells.iter().take(EARLY_LISTED) {
+        text.push_str(&format!("\n  {line}"));
+    }
+    if cells.len() > EARLY_LISTED {
+        text.push_str(&format!(
+            "\n  ... and {} more (problem, optimiser) cells; the report's runs table counts \
+             them all (\"ended by optimizer\")",
+            cells.len() - EARLY_LISTED
+        ));
+    }
+    Some(text)
+}
+
 /// The first external plugin whose identity (command, version, libraries, files) differs
 /// between `records` and the experiment now, in words.
 fn plugin_change(records: &[(usize, RunRecord)], exp: &Experiment) -> Option<String> {
@@ -670,4 +711,53 @@ pub fn measures_to_map(ms: Vec<Measure>) -> BTreeMap<String, Option<f64>> {
     ms.into_iter()
         .map(|m| (m.name, m.value.is_finite().then_some(m.value)))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_run_ended_early_no_note() {
+        assert_eq!(early_note(&[], Some(500)), None);
+        assert_eq!(early_note(&[], None), None);
+    }
+
+    #[test]
+    fn the_note_states_the_one_budget_and_lists_the_cells() {
+        let cells = ["ga on sphere: 2 of 2 runs (fewest evaluations 37 of 500)".to_owned()];
+        assert_eq!(
+            early_note(&cells, Some(500)).unwrap(),
+            "note: runs ended before the budget of 500 evaluations by the optimizer's own \
+             limit or stop test (their budgets are not equal to the others'):\n  \
+             ga on sphere: 2 of 2 runs (fewest evaluations 37 of 500)"
+        );
+        let cells = ["view a: x on y: 1 of 3 runs (fewest evaluations 4 of 9)".to_owned()];
+        assert_eq!(
+            early_note(&cells, None).unwrap(),
+            "note: runs ended before their budget by the optimizer's own limit or stop test \
+             (their budgets are not equal to the others'):\n  \
+             view a: x on y: 1 of 3 runs (fewest evaluations 4 of 9)"
+        );
+    }
+
+    #[test]
+    fn the_note_lists_ten_cells_then_counts_the_rest() {
+        let cells: Vec<String> = (1..=12).map(|i| format!("cell {i}")).collect();
+        let note = early_note(&cells, None).unwrap();
+        let lines: Vec<&str> = note.lines().collect();
+        // The heading, cells 1 to 10, and one line for the 12 - 10 = 2 others.
+        assert_eq!(lines.len(), 12, "{note}");
+        assert_eq!(lines[1], "  cell 1");
+        assert_eq!(lines[10], "  cell 10");
+        assert_eq!(
+            lines[11],
+            "  ... and 2 more (problem, optimiser) cells; the report's runs table counts them \
+             all (\"ended by optimizer\")"
+        );
+        // Exactly ten: nothing more to count.
+        let note = early_note(&cells[..10], None).unwrap();
+        assert_eq!(note.lines().count(), 11);
+        assert!(!note.contains("more"), "{note}");
+    }
 }
