@@ -446,7 +446,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
     let (problems, optimizers) = (registry.problems(), registry.optimizers());
     if as_json {
         let v = json!({
-            "producer": producer_json(registry, producer),
+            "producer": registry.producer_json(&binary_name()),
             "problems": problems,
             "optimizers": optimizers,
         });
@@ -622,16 +622,6 @@ fn merge(
         ));
     }
     Ok(())
-}
-
-/// What `list --json` says about the binary.
-fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
-    json!({
-        "line": producer,
-        "binary": binary_name(),
-        "optbench_version": env!("CARGO_PKG_VERSION"),
-        "added": registry.added(),
-    })
 }
 
 /// `optbench validate DIR`.

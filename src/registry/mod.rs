@@ -252,6 +252,24 @@ impl Registry {
         )
     }
 
+    /// What `optbench list --json` says about `binary` built with this registry: its
+    /// [`Registry::producer_line`], its name, optbench's version and the plugins
+    /// [`Registry::added`] beyond the stock set.
+    ///
+    /// ```
+    /// let p = optbench::Registry::default().producer_json("optbench");
+    /// assert_eq!(p["binary"], "optbench");
+    /// assert_eq!(p["added"]["optimizers"], serde_json::json!([]));
+    /// ```
+    pub fn producer_json(&self, binary: &str) -> Value {
+        serde_json::json!({
+            "line": self.producer_line(binary),
+            "binary": binary,
+            "optbench_version": env!("CARGO_PKG_VERSION"),
+            "added": self.added(),
+        })
+    }
+
     /// Registers a problem under `id`.
     ///
     /// `P` is its parameter type: `Default` gives every parameter's default, and it should
@@ -627,5 +645,49 @@ fn toml_to_json(v: &toml::Value) -> Value {
         toml::Value::Datetime(d) => Value::String(d.to_string()),
         toml::Value::Array(a) => Value::Array(a.iter().map(toml_to_json).collect()),
         toml::Value::Table(t) => Value::Object(toml_table_to_json(t)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[derive(Debug, Default, serde::Serialize, serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct NoParams {}
+
+    #[test]
+    fn producer_json_of_the_stock_registry() {
+        let version = env!("CARGO_PKG_VERSION");
+        assert_eq!(
+            Registry::default().producer_json("optbench"),
+            json!({
+                "line": format!("optbench, optbench {version}, stock plugins"),
+                "binary": "optbench",
+                "optbench_version": version,
+                "added": {"problems": [], "optimizers": []},
+            })
+        );
+    }
+
+    #[test]
+    fn producer_json_names_what_is_added_beyond_the_stock_set() {
+        let version = env!("CARGO_PKG_VERSION");
+        let mut registry = Registry::default();
+        registry.add_optimizer("uniform", "uniform random search", vec![], |_: NoParams| {
+            Ok::<_, optbench_core::Error>(optbench_core::testing::RandomSearch::new(10))
+        });
+        assert_eq!(
+            registry.producer_json("custom"),
+            json!({
+                "line": format!(
+                    "custom, optbench {version}, with optimizer uniform beyond the stock set"
+                ),
+                "binary": "custom",
+                "optbench_version": version,
+                "added": {"problems": [], "optimizers": ["uniform"]},
+            })
+        );
     }
 }
