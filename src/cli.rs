@@ -671,14 +671,6 @@ fn plugin_check(
 ) -> Result<Exit> {
     use crate::conformance as check;
     use crate::plugin::Kind;
-    let mut map = serde_json::Map::new();
-    for p in params {
-        let (k, v) = p
-            .split_once('=')
-            .ok_or_else(|| CommandLineError::ParamFlag { given: p.clone() })?;
-        let v = serde_json::from_str(v).unwrap_or_else(|_| json!(v));
-        map.insert(k.to_owned(), v);
-    }
     let options = check::CheckOptions {
         kind: if role == "problem" {
             Kind::Problem
@@ -689,7 +681,7 @@ fn plugin_check(
         evaluations: evaluations.max(1),
         dim,
         seed,
-        params: map,
+        params: crate::plugin::params_from_pairs(params)?,
     };
     let verdict = check::check(&options, Path::new("."));
     console::print(&format!("{verdict}\n"))?;

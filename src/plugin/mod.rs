@@ -35,6 +35,33 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+/// Reads parameters given as `key=value` pairs (`plugin check --param`) into the table a
+/// plugin's `start` or `define` receives: the value is read as JSON (`3`, `[1, 2]`,
+/// `"x"`), else taken as a string (`name=cma` gives `"cma"`); the text is split at its
+/// first `=`, and a key given again replaces its earlier value.
+///
+/// ```
+/// let p = optbench::plugin::params_from_pairs(&["sigma=0.5".into(), "name=cma".into()]).unwrap();
+/// assert_eq!(serde_json::Value::Object(p), serde_json::json!({"sigma": 0.5, "name": "cma"}));
+/// ```
+///
+/// # Errors
+/// [`CommandLineError::ParamFlag`](crate::error::CommandLineError::ParamFlag) for a pair
+/// without `=`.
+pub fn params_from_pairs(pairs: &[String]) -> crate::Result<serde_json::Map<String, Value>> {
+    let mut map = serde_json::Map::new();
+    for pair in pairs {
+        let (key, value) = pair.split_once('=').ok_or_else(|| {
+            crate::error::CommandLineError::ParamFlag {
+                given: pair.clone(),
+            }
+        })?;
+        let value = serde_json::from_str(value).unwrap_or_else(|_| json!(value));
+        map.insert(key.to_owned(), value);
+    }
+    Ok(map)
+}
+
 /// Whether a plugin is an optimiser or a problem.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -620,5 +647,43 @@ mod tests {
             e.to_string(),
             "features: unknown feature \"zstd\" (allowed: packed, tell_ask)"
         );
+    }
+
+    fn pairs(given: &[&str]) -> crate::Result<Value> {
+        let given: Vec<String> = given.iter().map(|s| s.to_string()).collect();
+        params_from_pairs(&given).map(Value::Object)
+    }
+
+    #[test]
+    fn param_pairs_are_json_else_strings() {
+        assert_eq!(pairs(&[]).unwrap(), json!({}));
+        assert_eq!(
+            pairs(&[
+                "n=3",
+                "x=[1, 2.5]",
+                "on=true",
+                "quoted=\"a b\"",
+                "word=cma",
+                "empty=",
+                "eq=a=b",
+                "n=4",
+            ])
+            .unwrap(),
+            json!({
+                "n": 4,
+                "x": [1, 2.5],
+                "on": true,
+                "quoted": "a b",
+                "word": "cma",
+                "empty": "",
+                "eq": "a=b",
+            })
+        );
+    }
+
+    #[test]
+    fn a_param_without_equals_sign_is_refused_naming_it() {
+        let e = pairs(&["n=3", "sigma"]).unwrap_err().to_string();
+        assert_eq!(e, "<command line>: --param \"sigma\": write key=value");
     }
 }
