@@ -15,10 +15,38 @@ pub enum ExperimentError {
          (see experiments/*.toml)"
     )]
     Empty,
-    /// A key that is unknown, ill-typed or invalid: the message names the key (as
-    /// `table.key`, `list[i].key`) and what is allowed.
-    #[error("{0}")]
-    Setting(String),
+    /// A key that is unknown, ill-typed or invalid: `key = value: problem`, or `key:
+    /// problem` when the check does not repeat the value.
+    #[error("{}: {problem}", shown_key(.key, .value.as_deref()))]
+    Setting {
+        /// The key, as `table.key` or `list[i].key` (`views[0].budget.evaluations`,
+        /// `plugins.js-es`); empty for the file as a whole (shown as `top level`).
+        key: String,
+        /// The value given, as written in the messages (a string quoted: `"a b"`), when
+        /// the message repeats it.
+        value: Option<String>,
+        /// What is wrong and what is allowed.
+        problem: String,
+    },
+    /// More runs than the experiment may hold (every record is held in memory for the
+    /// report).
+    #[error(
+        "{problems} problems x {optimizers} optimizers (over the views) x {repetitions} \
+         repetitions = {runs} runs: at most {max} are allowed (every record is held in \
+         memory for the report)"
+    )]
+    TooManyRuns {
+        /// The problems.
+        problems: usize,
+        /// The optimisers, summed over the views.
+        optimizers: usize,
+        /// The repetitions.
+        repetitions: u32,
+        /// Their product.
+        runs: usize,
+        /// The most runs allowed.
+        max: usize,
+    },
     /// A count of the `[budget]` table that is 0.
     #[error("budget.{key} = 0: must be >= 1{or}")]
     ZeroBudget {
@@ -70,10 +98,94 @@ pub enum ExperimentError {
         error: Box<crate::Error>,
     },
     /// Something the file names cannot be built (an unknown id, a parameter, a plugin
-    /// that fails to start).
+    /// that fails to start), or a setting refused by the part that reads it (a NaN or
+    /// infinite number, [`crate::Error::NonFinite`]; a `[report]` setting), with its own
+    /// message.
     #[error(transparent)]
     Part(Box<crate::Error>),
     /// The resolved experiment cannot be written as TOML.
     #[error(transparent)]
     Write(#[from] toml::ser::Error),
+}
+
+/// How [`ExperimentError::Setting`] names its key: `key = value`, `key`, or `top level`.
+fn shown_key(key: &str, value: Option<&str>) -> String {
+    match (key, value) {
+        ("", _) => "top level".to_owned(),
+        (key, Some(value)) => format!("{key} = {value}"),
+        (key, None) => key.to_owned(),
+    }
+}
+
+impl ExperimentError {
+    /// An invalid `key` (its value not repeated): `problem` says what is wrong and what is
+    /// allowed.
+    pub fn setting(key: impl Into<String>, problem: impl Into<String>) -> Self {
+        ExperimentError::Setting {
+            key: key.into(),
+            value: None,
+            problem: problem.into(),
+        }
+    }
+
+    /// An invalid `key` whose value `value` the message repeats (as written: a string
+    /// quoted with `{:?}`).
+    pub fn setting_value(
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        problem: impl Into<String>,
+    ) -> Self {
+        ExperimentError::Setting {
+            key: key.into(),
+            value: Some(value.to_string()),
+            problem: problem.into(),
+        }
+    }
+
+    /// The key of a [`ExperimentError::Setting`] (`None` for another error).
+    pub fn key(&self) -> Option<&str> {
+        match self {
+            ExperimentError::Setting { key, .. } => Some(key),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_setting_reads_key_value_problem() {
+        let e = ExperimentError::setting_value("repetitions", 0, "must be from 1 to 100000");
+        assert_eq!(e.to_string(), "repetitions = 0: must be from 1 to 100000");
+        assert_eq!(e.key(), Some("repetitions"));
+        let e = ExperimentError::setting_value("name", format!("{:?}", "a b"), "use letters");
+        assert_eq!(e.to_string(), "name = \"a b\": use letters");
+        let e = ExperimentError::setting("views[1].optimizers", "at least one label is needed");
+        assert_eq!(
+            e.to_string(),
+            "views[1].optimizers: at least one label is needed"
+        );
+        let e = ExperimentError::setting("", "missing field `repetitions`");
+        assert_eq!(e.to_string(), "top level: missing field `repetitions`");
+        assert_eq!(e.key(), Some(""));
+        assert_eq!(ExperimentError::Empty.key(), None);
+    }
+
+    #[test]
+    fn too_many_runs_shows_the_product() {
+        let e = ExperimentError::TooManyRuns {
+            problems: 10,
+            optimizers: 3,
+            repetitions: 5000,
+            runs: 150_000,
+            max: 100_000,
+        };
+        assert_eq!(
+            e.to_string(),
+            "10 problems x 3 optimizers (over the views) x 5000 repetitions = 150000 runs: at \
+             most 100000 are allowed (every record is held in memory for the report)"
+        );
+    }
 }

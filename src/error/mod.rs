@@ -137,10 +137,23 @@ impl Error {
         }
     }
 
-    /// An invalid setting of an experiment not yet named by its file (`<experiment>`):
-    /// `message` names the key and what is allowed.
-    pub fn setting(message: String) -> Self {
-        Error::experiment("<experiment>", ExperimentError::Setting(message))
+    /// An invalid `key` of an experiment not yet named by its file (`<experiment>`):
+    /// [`ExperimentError::setting`].
+    pub fn setting(key: impl Into<String>, problem: impl Into<String>) -> Self {
+        Error::experiment("<experiment>", ExperimentError::setting(key, problem))
+    }
+
+    /// An invalid `key` whose value the message repeats, of an experiment not yet named
+    /// by its file: [`ExperimentError::setting_value`].
+    pub fn setting_value(
+        key: impl Into<String>,
+        value: impl std::fmt::Display,
+        problem: impl Into<String>,
+    ) -> Self {
+        Error::experiment(
+            "<experiment>",
+            ExperimentError::setting_value(key, value, problem),
+        )
     }
 
     /// An error of the results directory or file `path`.
@@ -174,7 +187,7 @@ mod tests {
 
     #[test]
     fn in_file_names_the_file_of_an_experiment_error_only() {
-        let e = Error::setting("budget.evaluations: expected an integer".into()).in_file("a.toml");
+        let e = Error::setting("budget.evaluations", "expected an integer").in_file("a.toml");
         assert_eq!(
             e.to_string(),
             "a.toml: budget.evaluations: expected an integer"

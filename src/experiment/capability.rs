@@ -27,26 +27,31 @@ pub(super) fn adaptations(
     optimizers: &mut [BuiltOptimizer],
 ) -> Result<()> {
     if let Some(i) = problems.iter().position(|p| !p.adapt.is_empty()) {
-        return Err(Error::setting(format!(
-            "problems[{i}].adapt: `adapt` belongs to an `[[optimizers]]` table (what the \
-             optimiser may run on without serving it)"
-        )));
+        return Err(Error::setting(
+            format!("problems[{i}].adapt"),
+            "`adapt` belongs to an `[[optimizers]]` table (what the optimiser may run on \
+             without serving it)",
+        ));
     }
     for (i, (file, built)) in files.iter().zip(optimizers.iter_mut()).enumerate() {
         let mut asked = Vec::new();
         for name in &file.adapt {
             let Some(a) = Adaptation::ALL.iter().find(|a| a.name() == name) else {
-                return Err(Error::setting(format!(
-                    "optimizers[{i}].adapt: unknown adaptation `{name}`; allowed: {} (relax: \
-                     integer and categorical variables searched as continuous ones, the \
-                     problem rounding them; ignore_noise: noisy values taken as exact)",
-                    allowed()
-                )));
+                return Err(Error::setting(
+                    format!("optimizers[{i}].adapt"),
+                    format!(
+                        "unknown adaptation `{name}`; allowed: {} (relax: integer and \
+                         categorical variables searched as continuous ones, the problem \
+                         rounding them; ignore_noise: noisy values taken as exact)",
+                        allowed()
+                    ),
+                ));
             };
             if asked.contains(a) {
-                return Err(Error::setting(format!(
-                    "optimizers[{i}].adapt: `{name}` is listed twice"
-                )));
+                return Err(Error::setting(
+                    format!("optimizers[{i}].adapt"),
+                    format!("`{name}` is listed twice"),
+                ));
             }
             asked.push(*a);
         }
@@ -118,15 +123,17 @@ pub(super) fn refuse_incapable(
                 } else {
                     String::new()
                 };
-                return Err(Error::setting(format!(
-                    "optimizers[{i}]: `{}` cannot serve problem `{}`, which has {}: the \
-                     optimiser does not serve {} (`optbench list` shows what each optimiser \
-                     serves){hint}",
-                    o.label,
-                    p.label,
-                    missing.join(", "),
-                    if missing.len() == 1 { "it" } else { "them" },
-                )));
+                return Err(Error::setting(
+                    format!("optimizers[{i}]"),
+                    format!(
+                        "`{}` cannot serve problem `{}`, which has {}: the optimiser does not \
+                         serve {} (`optbench list` shows what each optimiser serves){hint}",
+                        o.label,
+                        p.label,
+                        missing.join(", "),
+                        if missing.len() == 1 { "it" } else { "them" },
+                    ),
+                ));
             }
         }
     }

@@ -238,11 +238,9 @@ impl ExperimentFile {
         serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
             let key = e.path().to_string();
             let message = e.into_inner().message().to_owned();
-            fail(ExperimentError::Setting(if key == "." {
-                format!("top level: {message}")
-            } else {
-                format!("{key}: {message}")
-            }))
+            // serde_path_to_error's path of the file as a whole is `.`.
+            let key = if key == "." { String::new() } else { key };
+            fail(ExperimentError::setting(key, message))
         })
     }
 
@@ -251,19 +249,20 @@ impl ExperimentFile {
     /// # Errors
     /// An unknown, ill-typed or invalid key, named as `report.<key>`.
     pub fn report_settings(&self, name: &str) -> Result<ReportSettings> {
-        let fail = Error::setting;
         let mut report: ReportSettings = serde_path_to_error::deserialize(toml::Value::Table(
             self.report.clone(),
         ))
         .map_err(|e| {
             let key = e.path().to_string();
-            fail(format!("report.{key}: {}", e.into_inner().message()))
+            Error::setting(format!("report.{key}"), e.into_inner().message())
         })?;
         if report.name.is_empty() {
             report.name = name.to_owned();
         }
         report.views = self.views.iter().map(|v| v.name.clone()).collect();
-        report.check().map_err(|e| fail(e.to_string()))?;
+        report
+            .check()
+            .map_err(|e| Error::experiment("<experiment>", part(e.into())))?;
         Ok(report)
     }
 }
@@ -609,7 +608,6 @@ impl Experiment {
         registry: &Registry,
         overrides: &Overrides,
     ) -> Result<Self> {
-        let fail = |message: String| Error::experiment(origin, ExperimentError::Setting(message));
         let mut file = ExperimentFile::parse(text, origin)?;
         let more_or_fewer = overrides.repetitions.filter(|&n| n != file.repetitions);
         if let Some(n) = overrides.repetitions {
@@ -621,11 +619,17 @@ impl Experiment {
             .unwrap_or("experiment");
         let files = Locator::beside(origin, &file.inputs);
         if let Some((value, path)) = files.missing().first() {
-            return Err(fail(format!(
-                "inputs.{value:?}: the copy {} is missing; restore it, or remove the key to \
-                 read `{value}` itself",
-                path.display()
-            )));
+            return Err(Error::experiment(
+                origin,
+                ExperimentError::setting(
+                    format!("inputs.{value:?}"),
+                    format!(
+                        "the copy {} is missing; restore it, or remove the key to read \
+                         `{value}` itself",
+                        path.display()
+                    ),
+                ),
+            ));
         }
         let base = origin.parent().unwrap_or(Path::new(""));
         let mut exp = Self::from_file_in(file, stem, registry, &files).map_err(|e| match e {
@@ -671,7 +675,6 @@ impl Experiment {
         registry: &Registry,
         files: &Locator,
     ) -> Result<Self> {
-        let fail = Error::setting;
         let in_file = |e: ExperimentError| Error::experiment("<experiment>", e);
         let zero_budget = |key, or| in_file(ExperimentError::ZeroBudget { key, or });
         let name = file.name.clone().unwrap_or_else(|| default_name.to_owned());
@@ -680,21 +683,24 @@ impl Experiment {
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || "_-.".contains(c))
         {
-            return Err(fail(format!(
-                "name = {name:?}: use letters, digits, `_`, `-` and `.`"
-            )));
+            return Err(Error::setting_value(
+                "name",
+                format!("{name:?}"),
+                "use letters, digits, `_`, `-` and `.`",
+            ));
         }
         if !(1..=MAX_REPETITIONS).contains(&file.repetitions) {
-            return Err(fail(format!(
-                "repetitions = {}: must be from 1 to {MAX_REPETITIONS}",
-                file.repetitions
-            )));
+            return Err(Error::setting_value(
+                "repetitions",
+                file.repetitions,
+                format!("must be from 1 to {MAX_REPETITIONS}"),
+            ));
         }
         if file.out.as_ref().is_some_and(|o| o.as_os_str().is_empty()) {
-            return Err(fail(
-                "out = \"\": an empty path; name a directory, or leave `out` out for \
-                 reports/<name>"
-                    .into(),
+            return Err(Error::setting_value(
+                "out",
+                "\"\"",
+                "an empty path; name a directory, or leave `out` out for reports/<name>",
             ));
         }
         for (list, key) in [
@@ -702,11 +708,10 @@ impl Experiment {
             (&file.optimizers, "optimizers"),
         ] {
             for (i, entry) in list.iter().enumerate() {
-                finite_toml(&entry.params, &format!("{key}[{i}]"))
-                    .map_err(|e| fail(e.to_string()))?;
+                finite_toml(&entry.params, &format!("{key}[{i}]")).map_err(|e| in_file(part(e)))?;
             }
         }
-        finite_toml(&file.report, "report").map_err(|e| fail(e.to_string()))?;
+        finite_toml(&file.report, "report").map_err(|e| in_file(part(e)))?;
         match (file.budget.evaluations, file.budget.evaluations_per_dim) {
             (Some(0), _) => return Err(zero_budget("evaluations", "")),
             (_, Some(0)) => return Err(zero_budget("evaluations_per_dim", "")),
@@ -757,9 +762,11 @@ impl Experiment {
                 dims.map(|d| per_dim.checked_mul(d))
                     .try_fold(0, |max, e| e.map(|e| e.max(max)))
                     .ok_or_else(|| {
-                        fail(format!(
-                            "budget.evaluations_per_dim = {per_dim}: too large for the dimensions"
-                        ))
+                        Error::setting_value(
+                            "budget.evaluations_per_dim",
+                            per_dim,
+                            "too large for the dimensions",
+                        )
                     })?
             }
         };
@@ -778,13 +785,13 @@ impl Experiment {
         let per_problem: usize = views.iter().map(|v| v.optimizers.len()).sum();
         let runs = problems.len() * per_problem * file.repetitions as usize;
         if runs > MAX_RUNS {
-            return Err(fail(format!(
-                "{} problems x {per_problem} optimizers (over the views) x {} repetitions = \
-                 {runs} runs: at most {MAX_RUNS} are allowed (every record is held in memory \
-                 for the report)",
-                problems.len(),
-                file.repetitions
-            )));
+            return Err(in_file(ExperimentError::TooManyRuns {
+                problems: problems.len(),
+                optimizers: per_problem,
+                repetitions: file.repetitions,
+                runs,
+                max: MAX_RUNS,
+            }));
         }
         let identity = Identity {
             seed: file.seed,
@@ -901,29 +908,34 @@ impl Experiment {
 /// evaluations per run: `evaluations_per_dim` belongs to `[budget]` only.
 fn check_view_budget(b: &BudgetFile, key: &str) -> Result<Budget> {
     if b.evaluations_per_dim.is_some() {
-        return Err(Error::setting(format!(
-            "{key}.evaluations_per_dim: a view's budget takes `evaluations` (per run) and \
-             `iterations`; leave the view's `budget` out to run it at `[budget]`, \
-             evaluations_per_dim included"
-        )));
+        return Err(Error::setting(
+            format!("{key}.evaluations_per_dim"),
+            "a view's budget takes `evaluations` (per run) and `iterations`; leave the \
+             view's `budget` out to run it at `[budget]`, evaluations_per_dim included",
+        ));
     }
     let evaluations = match b.evaluations {
         None => {
-            return Err(Error::setting(format!(
-                "{key}.evaluations: required (objective evaluations per run, >= 1)"
-            )));
+            return Err(Error::setting(
+                format!("{key}.evaluations"),
+                "required (objective evaluations per run, >= 1)",
+            ));
         }
         Some(0) => {
-            return Err(Error::setting(format!(
-                "{key}.evaluations = 0: must be >= 1"
-            )));
+            return Err(Error::setting_value(
+                format!("{key}.evaluations"),
+                0,
+                "must be >= 1",
+            ));
         }
         Some(e) => e,
     };
     if b.iterations == Some(0) {
-        return Err(Error::setting(format!(
-            "{key}.iterations = 0: must be >= 1, or left out"
-        )));
+        return Err(Error::setting_value(
+            format!("{key}.iterations"),
+            0,
+            "must be >= 1, or left out",
+        ));
     }
     Ok(Budget {
         evaluations,
@@ -958,35 +970,41 @@ fn build_views(
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || "_-".contains(c))
         {
-            return Err(Error::setting(format!(
-                "{key}.name = {:?}: use letters, digits, `_` and `-`",
-                v.name
-            )));
+            return Err(Error::setting_value(
+                format!("{key}.name"),
+                format!("{:?}", v.name),
+                "use letters, digits, `_` and `-`",
+            ));
         }
         if views.iter().any(|w| w.name == v.name) {
-            return Err(Error::setting(format!(
-                "{key}.name: `{}` is used twice",
-                v.name
-            )));
+            return Err(Error::setting(
+                format!("{key}.name"),
+                format!("`{}` is used twice", v.name),
+            ));
         }
         if v.optimizers.is_empty() {
-            return Err(Error::setting(format!(
-                "{key}.optimizers: at least one label is needed"
-            )));
+            return Err(Error::setting(
+                format!("{key}.optimizers"),
+                "at least one label is needed",
+            ));
         }
         let mut idx = Vec::with_capacity(v.optimizers.len());
         for label in &v.optimizers {
             let Some(j) = optimizers.iter().position(|o| &o.label == label) else {
                 let known: Vec<&str> = optimizers.iter().map(|o| o.label.as_str()).collect();
-                return Err(Error::setting(format!(
-                    "{key}.optimizers: `{label}` is not an [[optimizers]] label (known: {})",
-                    known.join(", ")
-                )));
+                return Err(Error::setting(
+                    format!("{key}.optimizers"),
+                    format!(
+                        "`{label}` is not an [[optimizers]] label (known: {})",
+                        known.join(", ")
+                    ),
+                ));
             };
             if idx.contains(&j) {
-                return Err(Error::setting(format!(
-                    "{key}.optimizers: `{label}` is listed twice"
-                )));
+                return Err(Error::setting(
+                    format!("{key}.optimizers"),
+                    format!("`{label}` is listed twice"),
+                ));
             }
             idx.push(j);
         }
@@ -1053,14 +1071,23 @@ fn refuse_same_problem(problems: &[BuiltProblem]) -> Result<()> {
     for (i, p) in problems.iter().enumerate() {
         let key = (p.problem.id(), p.params.to_string());
         if let Some(first) = seen.insert(key, &p.label) {
-            return Err(Error::setting(format!(
-                "problems[{i}]: `{}` is the same problem as `{first}` (equal once defaults are \
-                 filled in: {}); list it once",
-                p.label, p.params
-            )));
+            return Err(Error::setting(
+                format!("problems[{i}]"),
+                format!(
+                    "`{}` is the same problem as `{first}` (equal once defaults are filled \
+                     in: {}); list it once",
+                    p.label, p.params
+                ),
+            ));
         }
     }
     Ok(())
+}
+
+/// An error of a part of the experiment (a non-finite number, a `[report]` setting), kept
+/// whole: its own message names the key.
+fn part(e: Error) -> ExperimentError {
+    ExperimentError::Part(Box::new(e))
 }
 
 /// Folds toml's multi-line syntax error into one line with its line number.
@@ -1126,5 +1153,107 @@ mod tests {
             let e = seed_of(bad).unwrap_err();
             assert!(e.contains("18446744073709551615"), "{bad}: {e}");
         }
+    }
+
+    /// The setting of `text` that is refused, as (key, value, whole message).
+    fn refused(text: &str) -> (String, Option<String>, String) {
+        let e = Experiment::parse(text, Path::new("x.toml"), &Registry::default()).unwrap_err();
+        let message = e.to_string();
+        match e {
+            Error::Experiment {
+                error: ExperimentError::Setting { key, value, .. },
+                ..
+            } => (key, value, message),
+            other => panic!("not a setting: {other}"),
+        }
+    }
+
+    const BASE: &str = "repetitions = 1\n[budget]\nevaluations = 10\n\
+                        [[problems]]\nid = \"sphere\"\n[[optimizers]]\nid = \"random\"\n";
+
+    #[test]
+    fn a_refused_setting_carries_its_key_and_value() {
+        let (key, value, message) = refused(&format!("name = \"a b\"\n{BASE}"));
+        assert_eq!((key.as_str(), value.as_deref()), ("name", Some("\"a b\"")));
+        assert_eq!(
+            message,
+            "x.toml: name = \"a b\": use letters, digits, `_`, `-` and `.`"
+        );
+
+        let views = "[[views]]\nname = \"v\"\noptimizers = [\"random\"]\n\
+                     [views.budget]\nevaluations = 0\n";
+        let (key, value, message) = refused(&format!("{BASE}{views}"));
+        assert_eq!(
+            (key.as_str(), value.as_deref()),
+            ("views[0].budget.evaluations", Some("0"))
+        );
+        assert_eq!(
+            message,
+            "x.toml: views[0].budget.evaluations = 0: must be >= 1"
+        );
+
+        let views = "[[views]]\nname = \"v\"\noptimizers = [\"cma\"]\n";
+        let (key, value, message) = refused(&format!("{BASE}{views}"));
+        assert_eq!((key.as_str(), value), ("views[0].optimizers", None));
+        assert_eq!(
+            message,
+            "x.toml: views[0].optimizers: `cma` is not an [[optimizers]] label (known: random)"
+        );
+    }
+
+    #[test]
+    fn a_key_of_the_whole_file_is_empty_and_reads_top_level() {
+        let (key, value, message) = refused("seed = 1\n");
+        assert_eq!((key.as_str(), value), ("", None));
+        assert_eq!(message, "x.toml: top level: missing field `repetitions`");
+        // An unknown key is named by itself.
+        let (key, _, message) = refused(&format!("colour = 1\n{BASE}"));
+        assert_eq!(key, "colour");
+        assert!(
+            message.starts_with("x.toml: colour: unknown field `colour`"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn too_many_runs_is_its_own_error() {
+        // 4 problems x 3 optimisers x 100000 repetitions (each within its own limit) =
+        // 1200000 runs, over MAX_RUNS = 1000000.
+        let problems: String = (2..=5)
+            .map(|d| format!("[[problems]]\nid = \"sphere\"\ndim = {d}\n"))
+            .collect();
+        let optimizers: String = ["random", "ga", "coa"]
+            .iter()
+            .map(|o| format!("[[optimizers]]\nid = \"{o}\"\n"))
+            .collect();
+        let text =
+            format!("repetitions = 100000\n[budget]\nevaluations = 10\n{problems}{optimizers}");
+        let e = Experiment::parse(&text, Path::new("x.toml"), &Registry::default()).unwrap_err();
+        let message = e.to_string();
+        match e {
+            Error::Experiment {
+                error:
+                    ExperimentError::TooManyRuns {
+                        problems,
+                        optimizers,
+                        repetitions,
+                        runs,
+                        max,
+                    },
+                ..
+            } => {
+                assert_eq!(
+                    (problems, optimizers, repetitions, runs, max),
+                    (4, 3, 100_000, 1_200_000, 1_000_000)
+                );
+            }
+            other => panic!("not TooManyRuns: {other}"),
+        }
+        assert_eq!(
+            message,
+            "x.toml: 4 problems x 3 optimizers (over the views) x 100000 repetitions = \
+             1200000 runs: at most 1000000 are allowed (every record is held in memory for \
+             the report)"
+        );
     }
 }

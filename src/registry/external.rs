@@ -69,7 +69,7 @@ impl Registry {
     ) -> Result<Registry> {
         let mut registry = self.clone();
         for (id, file) in plugins {
-            let fail = |message: String| Error::setting(format!("plugins.{id}: {message}"));
+            let fail = |problem: String| Error::setting(format!("plugins.{id}"), problem);
             let taken = match file.kind {
                 Kind::Optimizer => self.optimizers.contains_key(id),
                 Kind::Problem => self.problems.contains_key(id),
