@@ -17,7 +17,7 @@
 //! a file.
 
 use crate::console;
-use crate::error::{CommandLineError, Error, Result};
+use crate::error::{CommandLineError, Error, ExperimentError, QuickField, Result};
 use crate::experiment::{Experiment, Overrides, Quick};
 use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::Registry;
@@ -562,7 +562,9 @@ fn threads_arg(threads: Option<usize>, runs: Option<usize>) -> Result<Option<usi
                 format!("note: --threads {asked} clamped to {MAX_THREADS} (the most optbench uses)")
             }
             ThreadClamp::ToRuns { asked, runs } => {
-                format!("note: --threads {asked} clamped to {runs} (the experiment has {runs} runs)")
+                format!(
+                    "note: --threads {asked} clamped to {runs} (the experiment has {runs} runs)"
+                )
             }
         });
     }
@@ -692,7 +694,8 @@ fn plugin_check(
     })
 }
 
-/// The quick experiment of `--problem/--optimizer/--reps/--evals`.
+/// The quick experiment of `--problem/--optimizer/--reps/--evals`, its errors named as the
+/// command line's: the file `<command line>`, a missing setting by its flag.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
     let quick = Quick {
         problems: args.problems.clone(),
@@ -704,7 +707,26 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
         iterations: args.iterations,
         plugins: args.plugins.clone(),
     };
-    Experiment::quick(&quick, registry)
+    Experiment::quick(&quick, registry).map_err(|e| match e {
+        Error::Experiment {
+            error: ExperimentError::QuickRequired { field },
+            ..
+        } => CommandLineError::Required {
+            flag: quick_flag(field),
+        }
+        .into(),
+        other => other.in_file("<command line>"),
+    })
+}
+
+/// The flag that sets a field of [`Quick`].
+fn quick_flag(field: QuickField) -> &'static str {
+    match field {
+        QuickField::Problems => "--problem",
+        QuickField::Optimizers => "--optimizer",
+        QuickField::Repetitions => "--reps",
+        QuickField::Evaluations => "--evals",
+    }
 }
 
 /// The error of an `--at` point of `given` values for `problem` of `dim` variables.

@@ -103,9 +103,41 @@ pub enum ExperimentError {
     /// message.
     #[error(transparent)]
     Part(Box<crate::Error>),
+    /// A setting of a [`Quick`](crate::experiment::Quick) experiment that has no default
+    /// and was not given.
+    #[error("Quick::{field} is required (a quick experiment has no default for it)")]
+    QuickRequired {
+        /// The field.
+        field: QuickField,
+    },
     /// The resolved experiment cannot be written as TOML.
     #[error(transparent)]
     Write(#[from] toml::ser::Error),
+}
+
+/// A required field of [`Quick`](crate::experiment::Quick), named as the field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum QuickField {
+    /// `Quick::problems` (at least one).
+    Problems,
+    /// `Quick::optimizers` (at least one).
+    Optimizers,
+    /// `Quick::repetitions`.
+    Repetitions,
+    /// `Quick::evaluations`.
+    Evaluations,
+}
+
+impl std::fmt::Display for QuickField {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            QuickField::Problems => "problems",
+            QuickField::Optimizers => "optimizers",
+            QuickField::Repetitions => "repetitions",
+            QuickField::Evaluations => "evaluations",
+        })
+    }
 }
 
 /// How [`ExperimentError::Setting`] names its key: `key = value`, `key`, or `top level`.

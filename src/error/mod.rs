@@ -7,7 +7,7 @@ mod suite;
 mod track;
 
 pub use command_line::{CommandLineError, MergeError, ShardError};
-pub use experiment::ExperimentError;
+pub use experiment::{ExperimentError, QuickField};
 pub use results::ResultsError;
 use std::path::PathBuf;
 pub use suite::SuiteError;
@@ -56,8 +56,9 @@ pub enum Error {
     /// An experiment file that is malformed or invalid.
     #[error("{file}: {error}", file = .file.display())]
     Experiment {
-        /// The file (`<experiment>` until the caller that read it names it, `<command
-        /// line>` for the experiment of `run --problem ... --optimizer ...`).
+        /// The file (`<experiment>` until the caller that read it names it, `<quick>` for
+        /// a [`Quick`](crate::experiment::Quick) experiment, which the command line's
+        /// `run --problem ... --optimizer ...` names `<command line>`).
         file: PathBuf,
         /// What is wrong: the key and what is allowed.
         error: ExperimentError,

@@ -2,12 +2,12 @@
 //! instead of an experiment file.
 
 use super::{BudgetFile, Experiment, ExperimentFile, PluginFile};
-use crate::error::{CommandLineError, Error, Result};
+use crate::error::{Error, ExperimentError, QuickField, Result};
 use crate::registry::{Registry, Spec};
 
-/// The settings of a quick experiment, as the command line's flags give them (each field
-/// names its flag). Its name is `quick`; its output directory `reports/quick` unless
-/// [`Experiment::with_out`] says otherwise.
+/// The settings of a quick experiment, what `optbench run --problem ... --optimizer ...`
+/// gives instead of a file (each field names the flag that sets it). Its name is `quick`;
+/// its output directory `reports/quick` unless [`Experiment::with_out`] says otherwise.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Quick {
     /// `--problem`: problem specifications `id[@preset][?k=v&...]`; at least one.
@@ -30,22 +30,26 @@ pub struct Quick {
     pub plugins: Vec<String>,
 }
 
+/// The name of a quick experiment's "file" in errors.
+const ORIGIN: &str = "<quick>";
+
 impl Experiment {
     /// The experiment the settings of `quick` describe, checked against `registry` as an
     /// experiment file would be (files relative to the current directory); errors name the
-    /// file `<command line>`.
+    /// file `<quick>`.
     ///
     /// # Errors
-    /// [`CommandLineError::Required`] for a missing `--problem`, `--optimizer`, `--reps` or
-    /// `--evals`; a specification or `--plugin` that does not parse; every error of
+    /// [`ExperimentError::QuickRequired`] naming the field for no `problems`, no
+    /// `optimizers`, no `repetitions` or no `evaluations`; a specification or a plugin
+    /// (`ID=KIND:COMMAND ARGS...`) that does not parse; every error of
     /// [`Experiment::from_file`].
     pub fn quick(quick: &Quick, registry: &Registry) -> Result<Self> {
-        let missing = |flag: &'static str| Error::from(CommandLineError::Required { flag });
+        let missing = |field| Error::experiment(ORIGIN, ExperimentError::QuickRequired { field });
         if quick.problems.is_empty() {
-            return Err(missing("--problem"));
+            return Err(missing(QuickField::Problems));
         }
         if quick.optimizers.is_empty() {
-            return Err(missing("--optimizer"));
+            return Err(missing(QuickField::Optimizers));
         }
         let plugin = |s: &String| -> Result<PluginFile> {
             let spec: Spec = s.parse()?;
@@ -71,10 +75,16 @@ impl Experiment {
             name: Some("quick".into()),
             description: None,
             seed: quick.seed.unwrap_or(1),
-            repetitions: quick.repetitions.ok_or_else(|| missing("--reps"))?,
+            repetitions: quick
+                .repetitions
+                .ok_or_else(|| missing(QuickField::Repetitions))?,
             out: None,
             budget: BudgetFile {
-                evaluations: Some(quick.evaluations.ok_or_else(|| missing("--evals"))?),
+                evaluations: Some(
+                    quick
+                        .evaluations
+                        .ok_or_else(|| missing(QuickField::Evaluations))?,
+                ),
                 evaluations_per_dim: None,
                 iterations: quick.iterations,
             },
@@ -95,7 +105,7 @@ impl Experiment {
             report: Default::default(),
             inputs: Default::default(),
         };
-        Experiment::from_file(file, "quick", registry).map_err(|e| e.in_file("<command line>"))
+        Experiment::from_file(file, "quick", registry).map_err(|e| e.in_file(ORIGIN))
     }
 }
 
@@ -127,46 +137,68 @@ mod tests {
     }
 
     #[test]
-    fn a_missing_setting_is_named_by_its_flag() {
+    fn a_missing_setting_is_named_by_its_field() {
         let registry = Registry::default();
-        for (quick, flag) in [
+        for (quick, field, name) in [
             (
                 Quick {
                     problems: vec![],
                     ..two_by_three()
                 },
-                "--problem",
+                QuickField::Problems,
+                "problems",
             ),
             (
                 Quick {
                     optimizers: vec![],
                     ..two_by_three()
                 },
-                "--optimizer",
+                QuickField::Optimizers,
+                "optimizers",
             ),
             (
                 Quick {
                     repetitions: None,
                     ..two_by_three()
                 },
-                "--reps",
+                QuickField::Repetitions,
+                "repetitions",
             ),
             (
                 Quick {
                     evaluations: None,
                     ..two_by_three()
                 },
-                "--evals",
+                QuickField::Evaluations,
+                "evaluations",
             ),
         ] {
-            let e = Experiment::quick(&quick, &registry)
-                .unwrap_err()
-                .to_string();
+            let e = Experiment::quick(&quick, &registry).unwrap_err();
             assert_eq!(
-                e,
-                format!("<command line>: {flag} is required without an experiment file")
+                e.to_string(),
+                format!(
+                    "<quick>: Quick::{name} is required (a quick experiment has no default for \
+                     it)"
+                )
+            );
+            assert!(
+                matches!(
+                    e,
+                    Error::Experiment {
+                        error: ExperimentError::QuickRequired { field: f },
+                        ..
+                    } if f == field
+                ),
+                "{name}"
             );
         }
+        // An error of the experiment it makes names the file `<quick>`.
+        let zero = Quick {
+            repetitions: Some(0),
+            ..two_by_three()
+        };
+        let e = Experiment::quick(&zero, &registry).unwrap_err().to_string();
+        assert_eq!(e, "<quick>: repetitions = 0: must be from 1 to 100000");
         let bad = Quick {
             plugins: vec!["x=solver:run".into()],
             ..two_by_three()
