@@ -208,3 +208,51 @@ fn holm_family_names_the_key_and_the_allowed_values() {
     );
     assert!(e.contains("report.holm_family"), "{e}");
 }
+
+/// A quick experiment's errors name the command line: a missing setting by its flag (the
+/// library names the `Quick` field), any other error in the file `<command line>`.
+#[test]
+fn a_quick_experiment_names_its_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let quick = |drop: &str| {
+        let mut args = vec!["run", "--quiet", "--out", out.to_str().unwrap()];
+        for (flag, value) in [
+            ("--problem", "sphere?dim=2"),
+            ("--optimizer", "random"),
+            ("--reps", "2"),
+            ("--evals", "10"),
+        ] {
+            if flag != drop {
+                args.extend([flag, value]);
+            }
+        }
+        let o = optbench(&args);
+        assert_eq!(o.status.code(), Some(1), "without {drop}");
+        String::from_utf8_lossy(&o.stderr).into_owned()
+    };
+    for flag in ["--problem", "--optimizer", "--reps", "--evals"] {
+        assert_eq!(
+            quick(flag),
+            format!("error: <command line>: {flag} is required without an experiment file\n")
+        );
+    }
+    let o = optbench(&[
+        "run",
+        "--problem",
+        "sphere?dim=2",
+        "--optimizer",
+        "random",
+        "--reps",
+        "2",
+        "--evals",
+        "10",
+        "--iterations",
+        "0",
+    ]);
+    let e = fails(&o);
+    assert_eq!(
+        e,
+        "error: <command line>: budget.iterations = 0: must be >= 1, or left out\n"
+    );
+}
