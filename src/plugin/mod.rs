@@ -51,11 +51,11 @@ use std::sync::Mutex;
 pub fn params_from_pairs(pairs: &[String]) -> crate::Result<serde_json::Map<String, Value>> {
     let mut map = serde_json::Map::new();
     for pair in pairs {
-        let (key, value) = pair.split_once('=').ok_or_else(|| {
-            crate::error::CommandLineError::ParamFlag {
-                given: pair.clone(),
-            }
-        })?;
+        let (key, value) =
+            pair.split_once('=')
+                .ok_or_else(|| crate::error::CommandLineError::ParamFlag {
+                    given: pair.clone(),
+                })?;
         let value = serde_json::from_str(value).unwrap_or_else(|_| json!(value));
         map.insert(key.to_owned(), value);
     }
