@@ -116,6 +116,10 @@ impl Runner {
             write_atomic(&results, &to_jsonl(&previous)?)?;
         }
         exp.store(&out)?;
+        // What the experiment says of its plugins, asked with its files written: the
+        // experiment layer is entered once.
+        let plugins = exp.plugin_provenance();
+        let external: Vec<&str> = exp.file().plugins.keys().map(String::as_str).collect();
         let mut provenance = if self.options.fresh {
             Provenance::default()
         } else {
@@ -139,8 +143,7 @@ impl Runner {
             pool.current_num_threads(),
             &self.options.producer,
         );
-        session.plugins = exp.plugin_provenance();
-        let external: Vec<&str> = exp.file().plugins.keys().map(String::as_str).collect();
+        session.plugins = plugins;
         session.producer = crate::plugin::producer_line(&session.producer, &external);
         let bar = crate::progress::bar(total as u64, self.options.progress);
         let sink = Arc::new(ResultsSink {
