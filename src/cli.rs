@@ -28,7 +28,6 @@ use clap::{Args, Parser, Subcommand};
 use optbench_report::Rendered;
 use optbench_store::layout::ResultsDir;
 use optbench_store::provenance::Producer;
-use optbench_store::record::Status;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -515,11 +514,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         summary.failed,
         ResultsDir::new(&summary.out).results().display()
     ));
-    let by_limit = summary
-        .records
-        .iter()
-        .filter(|r| r.status == Status::Failed && r.limit.is_some())
-        .count();
+    let by_limit = summary.failed_by_limit();
     if summary.retried > 0 {
         console::note(&format!(
             "note: {} runs that had failed by a resource limit ran again (the limit is raised)",
@@ -542,8 +537,11 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
              the report"
         ));
     }
-    let failed = summary.records.iter().any(|r| r.status == Status::Failed);
-    Ok(if failed { Exit::Failed } else { Exit::Passed })
+    Ok(if summary.any_failed() {
+        Exit::Failed
+    } else {
+        Exit::Passed
+    })
 }
 
 /// `--threads`, checked and clamped ([`Threads`], also to `runs` when given), with a note

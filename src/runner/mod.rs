@@ -75,6 +75,23 @@ pub struct RunSummary {
     pub notice: Option<String>,
 }
 
+impl RunSummary {
+    /// Whether a run of the experiment failed (of every record, old and new).
+    pub fn any_failed(&self) -> bool {
+        self.records.iter().any(|r| r.status == Status::Failed)
+    }
+
+    /// Of every record, the runs that failed by a resource limit (the memory limit
+    /// `OPTBENCH_MAX_RUN_MEMORY` or the time limit [`RunOptions::max_run_seconds`]): a
+    /// resume with the limit raised runs them again.
+    pub fn failed_by_limit(&self) -> usize {
+        self.records
+            .iter()
+            .filter(|r| r.status == Status::Failed && r.limit.is_some())
+            .count()
+    }
+}
+
 /// One run to execute.
 struct Job<'a> {
     view: &'a View,
@@ -719,6 +736,48 @@ pub fn measures_to_map(ms: Vec<Measure>) -> BTreeMap<String, Option<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A record of `status` on problem `p`, failed by a memory limit when `limited`.
+    fn record(rep: u32, status: &str, limited: bool) -> RunRecord {
+        let mut r = serde_json::json!({
+            "problem": "p", "problem_params": {}, "optimizer": "o", "params": {}, "rep": rep,
+            "seed": 0, "status": status, "stop": "budget", "best_f": null, "best_x": [],
+            "evaluations": 10, "iterations": 1, "nonfinite": 0, "optimum": null,
+            "trace": [], "seconds": 0.0
+        });
+        if limited {
+            r["limit"] = serde_json::json!({"memory": {"limit": 100, "needed": 200}});
+        }
+        serde_json::from_value(r).unwrap()
+    }
+
+    fn summary(records: Vec<RunRecord>) -> RunSummary {
+        RunSummary {
+            out: PathBuf::from("o"),
+            skipped: 0,
+            executed: records.len(),
+            failed: 0,
+            retried: 0,
+            records,
+            notice: None,
+        }
+    }
+
+    #[test]
+    fn failures_and_failures_by_a_limit_are_counted_over_every_record() {
+        let none = summary(vec![record(0, "ok", false), record(1, "ok", false)]);
+        assert!(!none.any_failed());
+        assert_eq!(none.failed_by_limit(), 0);
+        // Failed: rep 1 (a panic) and reps 2 and 3 (the memory limit); rep 0 passed.
+        let some = summary(vec![
+            record(0, "ok", false),
+            record(1, "failed", false),
+            record(2, "failed", true),
+            record(3, "failed", true),
+        ]);
+        assert!(some.any_failed());
+        assert_eq!(some.failed_by_limit(), 2);
+    }
 
     #[test]
     fn no_run_ended_early_no_note() {
