@@ -17,18 +17,17 @@
 //! a file.
 
 use crate::console;
-use crate::error::{CommandLineError, Error, Result};
+use crate::error::{CommandLineError, Error, ExperimentError, QuickField, Result};
 use crate::experiment::{Experiment, Overrides, Quick};
 use crate::pipeline::{self, Finished, RunOptions};
 use crate::registry::Registry;
-use crate::runner::MAX_THREADS;
+use crate::runner::{MAX_THREADS, ThreadClamp, Threads};
 use crate::shard::Shard;
 use crate::track::TrackError;
 use clap::{Args, Parser, Subcommand};
 use optbench_report::Rendered;
 use optbench_store::layout::ResultsDir;
 use optbench_store::provenance::Producer;
-use optbench_store::record::Status;
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -374,7 +373,7 @@ fn dispatch(command: Command, registry: &Registry, producer: &Producer) -> Resul
             eval(registry, &point.problem, &point.at, json).map(|()| Exit::Passed)
         }
         Command::Validate { dir, threads } => {
-            validate(registry, &dir, threads_arg(threads)?).map(|()| Exit::Passed)
+            validate(registry, &dir, threads_arg(threads, None)?).map(|()| Exit::Passed)
         }
         Command::Report { dir, problems } => {
             report(registry, &dir, &problems).map(|()| Exit::Passed)
@@ -446,7 +445,7 @@ fn list(registry: &Registry, producer: &str, as_json: bool) -> Result<()> {
     let (problems, optimizers) = (registry.problems(), registry.optimizers());
     if as_json {
         let v = json!({
-            "producer": producer_json(registry, producer),
+            "producer": registry.producer_json(&binary_name()),
             "problems": problems,
             "optimizers": optimizers,
         });
@@ -490,7 +489,8 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         },
     };
     let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    let mut options = RunOptions {
+    let options = RunOptions {
+        threads: threads_arg(args.threads, Some(exp.run_count()))?,
         resume: args.resume,
         fresh: args.fresh,
         progress: !args.quiet,
@@ -499,16 +499,6 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         max_run_seconds: args.max_run_seconds,
         ..RunOptions::default()
     };
-    let threads = threads_arg(args.threads)?;
-    if let Some(n) = threads {
-        let runs = exp.run_count().max(1);
-        if n > runs {
-            console::note(&format!(
-                "note: --threads {n} clamped to {runs} (the experiment has {runs} runs)"
-            ));
-        }
-        options.threads = Some(n.min(runs));
-    }
     // Results and the report first: nothing printed before them can cost them.
     let done = pipeline::run(registry, &exp, &options)?;
     notes(&done.notes);
@@ -524,11 +514,7 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
         summary.failed,
         ResultsDir::new(&summary.out).results().display()
     ));
-    let by_limit = summary
-        .records
-        .iter()
-        .filter(|r| r.status == Status::Failed && r.limit.is_some())
-        .count();
+    let by_limit = summary.failed_by_limit();
     if summary.retried > 0 {
         console::note(&format!(
             "note: {} runs that had failed by a resource limit ran again (the limit is raised)",
@@ -542,28 +528,8 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
              runs them again"
         ));
     }
-    let early = crate::runner::ended_early(&summary.records, &exp);
-    if !early.is_empty() {
-        let budget = if exp.views().len() == 1 && exp.evaluations_per_dim().is_none() {
-            format!("the budget of {} evaluations", exp.budget().evaluations)
-        } else {
-            "their budget".to_owned()
-        };
-        let mut text = format!(
-            "note: runs ended before {budget} by the optimizer's own limit or stop test \
-             (their budgets are not equal to the others'):"
-        );
-        for line in early.iter().take(EARLY_LISTED) {
-            text.push_str(&format!("\n  {line}"));
-        }
-        if early.len() > EARLY_LISTED {
-            text.push_str(&format!(
-                "\n  ... and {} more (problem, optimiser) cells; the report's runs table counts \
-                 them all (\"ended by optimizer\")",
-                early.len() - EARLY_LISTED
-            ));
-        }
-        console::note(&text);
+    if let Some(note) = crate::runner::ended_early_note(&summary.records, &exp) {
+        console::note(&note);
     }
     if let Some(s) = shard {
         console::note(&format!(
@@ -571,22 +537,36 @@ fn run(args: RunArgs, registry: &Registry, producer: &Producer) -> Result<Exit> 
              the report"
         ));
     }
-    let failed = summary.records.iter().any(|r| r.status == Status::Failed);
-    Ok(if failed { Exit::Failed } else { Exit::Passed })
+    Ok(if summary.any_failed() {
+        Exit::Failed
+    } else {
+        Exit::Passed
+    })
 }
 
-/// `--threads`: at least 1; more than [`MAX_THREADS`] is clamped, with a note.
-fn threads_arg(threads: Option<usize>) -> Result<Option<usize>> {
-    match threads {
-        Some(0) => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
-        Some(n) if n > MAX_THREADS => {
-            console::note(&format!(
-                "note: --threads {n} clamped to {MAX_THREADS} (the most optbench uses)"
-            ));
-            Ok(Some(MAX_THREADS))
-        }
-        other => Ok(other),
+/// `--threads`, checked and clamped ([`Threads`], also to `runs` when given), with a note
+/// for each clamp.
+fn threads_arg(threads: Option<usize>, runs: Option<usize>) -> Result<Option<usize>> {
+    let Some(asked) = threads else {
+        return Ok(None);
+    };
+    let mut threads = Threads::new(asked)?;
+    if let Some(runs) = runs {
+        threads = threads.at_most_runs(runs);
     }
+    for clamp in &threads.clamps {
+        console::note(&match *clamp {
+            ThreadClamp::ToMax { asked } => {
+                format!("note: --threads {asked} clamped to {MAX_THREADS} (the most optbench uses)")
+            }
+            ThreadClamp::ToRuns { asked, runs } => {
+                format!(
+                    "note: --threads {asked} clamped to {runs} (the experiment has {runs} runs)"
+                )
+            }
+        });
+    }
+    Ok(Some(threads.count))
 }
 
 /// Prints what the validation and the report of a finished set did.
@@ -644,20 +624,6 @@ fn merge(
     Ok(())
 }
 
-/// At most this many cells are listed in the note on runs that ended early (a suite has
-/// thousands of cells).
-const EARLY_LISTED: usize = 10;
-
-/// What `list --json` says about the binary.
-fn producer_json(registry: &Registry, producer: &str) -> serde_json::Value {
-    json!({
-        "line": producer,
-        "binary": binary_name(),
-        "optbench_version": env!("CARGO_PKG_VERSION"),
-        "added": registry.added(),
-    })
-}
-
 /// `optbench validate DIR`.
 fn validate(registry: &Registry, dir: &Path, threads: Option<usize>) -> Result<()> {
     let done = pipeline::validate(registry, dir, threads)?;
@@ -705,14 +671,6 @@ fn plugin_check(
 ) -> Result<Exit> {
     use crate::conformance as check;
     use crate::plugin::Kind;
-    let mut map = serde_json::Map::new();
-    for p in params {
-        let (k, v) = p
-            .split_once('=')
-            .ok_or_else(|| CommandLineError::ParamFlag { given: p.clone() })?;
-        let v = serde_json::from_str(v).unwrap_or_else(|_| json!(v));
-        map.insert(k.to_owned(), v);
-    }
     let options = check::CheckOptions {
         kind: if role == "problem" {
             Kind::Problem
@@ -723,7 +681,7 @@ fn plugin_check(
         evaluations: evaluations.max(1),
         dim,
         seed,
-        params: map,
+        params: crate::plugin::params_from_pairs(params)?,
     };
     let verdict = check::check(&options, Path::new("."));
     console::print(&format!("{verdict}\n"))?;
@@ -734,7 +692,8 @@ fn plugin_check(
     })
 }
 
-/// The quick experiment of `--problem/--optimizer/--reps/--evals`.
+/// The quick experiment of `--problem/--optimizer/--reps/--evals`, its errors named as the
+/// command line's: the file `<command line>`, a missing setting by its flag.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
     let quick = Quick {
         problems: args.problems.clone(),
@@ -746,7 +705,26 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
         iterations: args.iterations,
         plugins: args.plugins.clone(),
     };
-    Experiment::quick(&quick, registry)
+    Experiment::quick(&quick, registry).map_err(|e| match e {
+        Error::Experiment {
+            error: ExperimentError::QuickRequired { field },
+            ..
+        } => CommandLineError::Required {
+            flag: quick_flag(field),
+        }
+        .into(),
+        other => other.in_file("<command line>"),
+    })
+}
+
+/// The flag that sets a field of [`Quick`].
+fn quick_flag(field: QuickField) -> &'static str {
+    match field {
+        QuickField::Problems => "--problem",
+        QuickField::Optimizers => "--optimizer",
+        QuickField::Repetitions => "--reps",
+        QuickField::Evaluations => "--evals",
+    }
 }
 
 /// The error of an `--at` point of `given` values for `problem` of `dim` variables.

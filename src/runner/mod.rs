@@ -15,7 +15,7 @@ mod panic;
 
 pub use drive::{RunError, RunTally, drive, drive_keeping};
 pub use optbench_store::hash::derive_seed;
-pub use options::RunOptions;
+pub use options::{RunOptions, ThreadClamp, Threads};
 pub use panic::{Panicked, catch};
 
 use crate::error::{CommandLineError, Error, Result, ResultsError};
@@ -75,6 +75,23 @@ pub struct RunSummary {
     pub notice: Option<String>,
 }
 
+impl RunSummary {
+    /// Whether a run of the experiment failed (of every record, old and new).
+    pub fn any_failed(&self) -> bool {
+        self.records.iter().any(|r| r.status == Status::Failed)
+    }
+
+    /// Of every record, the runs that failed by a resource limit (the memory limit
+    /// `OPTBENCH_MAX_RUN_MEMORY` or the time limit [`RunOptions::max_run_seconds`]): a
+    /// resume with the limit raised runs them again.
+    pub fn failed_by_limit(&self) -> usize {
+        self.records
+            .iter()
+            .filter(|r| r.status == Status::Failed && r.limit.is_some())
+            .count()
+    }
+}
+
 /// One run to execute.
 struct Job<'a> {
     view: &'a View,
@@ -116,6 +133,10 @@ impl Runner {
             write_atomic(&results, &to_jsonl(&previous)?)?;
         }
         exp.store(&out)?;
+        // What the experiment says of its plugins, asked with its files written: the
+        // experiment layer is entered once.
+        let plugins = exp.plugin_provenance();
+        let external: Vec<&str> = exp.file().plugins.keys().map(String::as_str).collect();
         let mut provenance = if self.options.fresh {
             Provenance::default()
         } else {
@@ -139,8 +160,7 @@ impl Runner {
             pool.current_num_threads(),
             &self.options.producer,
         );
-        session.plugins = exp.plugin_provenance();
-        let external: Vec<&str> = exp.file().plugins.keys().map(String::as_str).collect();
+        session.plugins = plugins;
         session.producer = crate::plugin::producer_line(&session.producer, &external);
         let bar = crate::progress::bar(total as u64, self.options.progress);
         let sink = Arc::new(ResultsSink {
@@ -359,6 +379,47 @@ pub fn ended_early(records: &[RunRecord], exp: &Experiment) -> Vec<String> {
             )
         })
         .collect()
+}
+
+/// At most this many (problem, optimiser) cells are listed in [`ended_early_note`] (a
+/// suite has thousands of cells).
+pub const EARLY_LISTED: usize = 10;
+
+/// The note on the runs of `exp` that ended before their budget by the optimiser's own
+/// limit or stop test ([`ended_early`]): a heading, the first [`EARLY_LISTED`] cells and
+/// how many more there are; `None` when no run did.
+pub fn ended_early_note(records: &[RunRecord], exp: &Experiment) -> Option<String> {
+    // One budget for every run: the note can state it.
+    let budget = (exp.views().len() == 1 && exp.evaluations_per_dim().is_none())
+        .then(|| exp.budget().evaluations);
+    early_note(&ended_early(records, exp), budget)
+}
+
+/// [`ended_early_note`] of the lines `cells`; `budget` is the budget of every run when
+/// they all have the same one.
+fn early_note(cells: &[String], budget: Option<u64>) -> Option<String> {
+    if cells.is_empty() {
+        return None;
+    }
+    let budget = match budget {
+        Some(evaluations) => format!("the budget of {evaluations} evaluations"),
+        None => "their budget".to_owned(),
+    };
+    let mut text = format!(
+        "note: runs ended before {budget} by the optimizer's own limit or stop test \
+         (their budgets are not equal to the others'):"
+    );
+    for line in cells.iter().take(EARLY_LISTED) {
+        text.push_str(&format!("\n  {line}"));
+    }
+    if cells.len() > EARLY_LISTED {
+        text.push_str(&format!(
+            "\n  ... and {} more (problem, optimiser) cells; the report's runs table counts \
+             them all (\"ended by optimizer\")",
+            cells.len() - EARLY_LISTED
+        ));
+    }
+    Some(text)
 }
 
 /// The first external plugin whose identity (command, version, libraries, files) differs
@@ -670,4 +731,95 @@ pub fn measures_to_map(ms: Vec<Measure>) -> BTreeMap<String, Option<f64>> {
     ms.into_iter()
         .map(|m| (m.name, m.value.is_finite().then_some(m.value)))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A record of `status` on problem `p`, failed by a memory limit when `limited`.
+    fn record(rep: u32, status: &str, limited: bool) -> RunRecord {
+        let mut r = serde_json::json!({
+            "problem": "p", "problem_params": {}, "optimizer": "o", "params": {}, "rep": rep,
+            "seed": 0, "status": status, "stop": "budget", "best_f": null, "best_x": [],
+            "evaluations": 10, "iterations": 1, "nonfinite": 0, "optimum": null,
+            "trace": [], "seconds": 0.0
+        });
+        if limited {
+            r["limit"] = serde_json::json!({"memory": {"limit": 100, "needed": 200}});
+        }
+        serde_json::from_value(r).unwrap()
+    }
+
+    fn summary(records: Vec<RunRecord>) -> RunSummary {
+        RunSummary {
+            out: PathBuf::from("o"),
+            skipped: 0,
+            executed: records.len(),
+            failed: 0,
+            retried: 0,
+            records,
+            notice: None,
+        }
+    }
+
+    #[test]
+    fn failures_and_failures_by_a_limit_are_counted_over_every_record() {
+        let none = summary(vec![record(0, "ok", false), record(1, "ok", false)]);
+        assert!(!none.any_failed());
+        assert_eq!(none.failed_by_limit(), 0);
+        // Failed: rep 1 (a panic) and reps 2 and 3 (the memory limit); rep 0 passed.
+        let some = summary(vec![
+            record(0, "ok", false),
+            record(1, "failed", false),
+            record(2, "failed", true),
+            record(3, "failed", true),
+        ]);
+        assert!(some.any_failed());
+        assert_eq!(some.failed_by_limit(), 2);
+    }
+
+    #[test]
+    fn no_run_ended_early_no_note() {
+        assert_eq!(early_note(&[], Some(500)), None);
+        assert_eq!(early_note(&[], None), None);
+    }
+
+    #[test]
+    fn the_note_states_the_one_budget_and_lists_the_cells() {
+        let cells = ["ga on sphere: 2 of 2 runs (fewest evaluations 37 of 500)".to_owned()];
+        assert_eq!(
+            early_note(&cells, Some(500)).unwrap(),
+            "note: runs ended before the budget of 500 evaluations by the optimizer's own \
+             limit or stop test (their budgets are not equal to the others'):\n  \
+             ga on sphere: 2 of 2 runs (fewest evaluations 37 of 500)"
+        );
+        let cells = ["view a: x on y: 1 of 3 runs (fewest evaluations 4 of 9)".to_owned()];
+        assert_eq!(
+            early_note(&cells, None).unwrap(),
+            "note: runs ended before their budget by the optimizer's own limit or stop test \
+             (their budgets are not equal to the others'):\n  \
+             view a: x on y: 1 of 3 runs (fewest evaluations 4 of 9)"
+        );
+    }
+
+    #[test]
+    fn the_note_lists_ten_cells_then_counts_the_rest() {
+        let cells: Vec<String> = (1..=12).map(|i| format!("cell {i}")).collect();
+        let note = early_note(&cells, None).unwrap();
+        let lines: Vec<&str> = note.lines().collect();
+        // The heading, cells 1 to 10, and one line for the 12 - 10 = 2 others.
+        assert_eq!(lines.len(), 12, "{note}");
+        assert_eq!(lines[1], "  cell 1");
+        assert_eq!(lines[10], "  cell 10");
+        assert_eq!(
+            lines[11],
+            "  ... and 2 more (problem, optimiser) cells; the report's runs table counts them \
+             all (\"ended by optimizer\")"
+        );
+        // Exactly ten: nothing more to count.
+        let note = early_note(&cells[..10], None).unwrap();
+        assert_eq!(note.lines().count(), 11);
+        assert!(!note.contains("more"), "{note}");
+    }
 }
