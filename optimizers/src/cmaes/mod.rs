@@ -17,10 +17,13 @@
 //! tutorial in small details (its `c_mu` adds 0.25 to `mu_eff - 2 + 1/mu_eff`, its
 //! `c_sigma` and `d_sigma` formulas, a cap of 1 on `|Delta ln sigma|`); the tutorial's
 //! formulas are the default, and `constants = "pycma"` takes pycma 4.6's
-//! ([`Constants::Pycma`], unit-tested against pycma's values). On bbob-constrained f8
-//! (the separable ellipsoid with two active constraints) in 10-D, under the augmented
-//! Lagrangian, the tutorial's need about 1.5x pycma's evaluations and pycma's about pycma's
-//! own (`experiments/side_by_side/RESULTS.md`, section 2).
+//! ([`Constants::Pycma`], unit-tested against pycma's values). Neither set is better
+//! across the bbob functions measured against pycma's own loop, constrained or not
+//! (`experiments/side_by_side/RESULTS.md`, section 2): the medians of both are within
+//! about 1.2x of pycma's there, so the default stays the tutorial's and earlier records
+//! stay as they were. On the ellipsoids with constraints in 10-D pycma's set reaches the
+//! last targets in as many runs as pycma, the tutorial's in somewhat fewer: `constants =
+//! "pycma"` is the setting for a like-for-like comparison with pycma.
 //!
 //! The eigendecomposition `C = B D^2 B^T` (nalgebra's `SymmetricEigen`, after
 //! symmetrising C) is lazy, as in the tutorial's source code and pycma: it is redone
