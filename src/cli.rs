@@ -554,8 +554,8 @@ fn threads_arg(threads: Option<usize>, runs: Option<usize>) -> Result<Option<usi
     if let Some(runs) = runs {
         threads = threads.at_most_runs(runs);
     }
-    for clamp in &threads.clamps {
-        console::note(&match *clamp {
+    if let Some(clamp) = threads.clamp {
+        console::note(&match clamp {
             ThreadClamp::ToMax { asked } => {
                 format!("note: --threads {asked} clamped to {MAX_THREADS} (the most optbench uses)")
             }

@@ -176,10 +176,13 @@ fn threads_are_clamped_to_the_runs_with_a_note() {
     let dir = tempfile::tempdir().unwrap();
     let o = run_file(dir.path(), GOOD, &["--threads", "100000"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(
-        stderr(&o).contains("note: --threads 100000 clamped to 2"),
-        "{}",
-        stderr(&o)
+    // One note, naming what was asked and why: not "clamped to 256", then "256 to 2".
+    let err = stderr(&o);
+    let notes: Vec<&str> = err.lines().filter(|l| l.contains("clamped")).collect();
+    assert_eq!(
+        notes,
+        ["note: --threads 100000 clamped to 2 (the experiment has 2 runs)"],
+        "{err}"
     );
 }
 

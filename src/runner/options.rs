@@ -80,32 +80,26 @@ impl RunOptions {
 }
 
 /// A number of worker threads as asked for ([`RunOptions::threads`], `--threads`), checked
-/// and lowered to what a run can use; [`Threads::clamps`] says what was lowered, for the
-/// caller to tell its user.
+/// and lowered to what a run can use; [`Threads::clamp`] says why it was lowered, for the
+/// caller to tell its user in one note.
 ///
 /// ```
-/// use optbench::runner::{ThreadClamp, Threads, MAX_THREADS};
+/// use optbench::runner::{ThreadClamp, Threads};
 ///
 /// let t = Threads::new(1000).unwrap().at_most_runs(10);
 /// assert_eq!(t.count, 10);
-/// assert_eq!(
-///     t.clamps,
-///     [
-///         ThreadClamp::ToMax { asked: 1000 },
-///         ThreadClamp::ToRuns { asked: MAX_THREADS, runs: 10 },
-///     ]
-/// );
+/// assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 1000, runs: 10 }));
 /// assert!(Threads::new(0).is_err());
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Threads {
     /// The number of threads to use: from 1 to [`MAX_THREADS`].
     pub count: usize,
-    /// How the count was lowered from what was asked, in the order it was.
-    pub clamps: Vec<ThreadClamp>,
+    /// Why the count is below what was asked for; `None` when it is what was asked.
+    pub clamp: Option<ThreadClamp>,
 }
 
-/// One lowering of a number of worker threads ([`Threads`]).
+/// Why a number of worker threads was lowered ([`Threads`]); each names what was asked.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ThreadClamp {
     /// More than [`MAX_THREADS`] were asked for: the count is [`MAX_THREADS`].
@@ -113,9 +107,10 @@ pub enum ThreadClamp {
         /// What was asked for.
         asked: usize,
     },
-    /// More threads than the experiment has runs: one thread per run.
+    /// More threads than the experiment has runs (and than [`MAX_THREADS`] if that was
+    /// asked too): one thread per run.
     ToRuns {
-        /// The count before (what was asked for, or [`MAX_THREADS`] if that was lowered).
+        /// What was asked for.
         asked: usize,
         /// The experiment's runs, the count now.
         runs: usize,
@@ -132,11 +127,11 @@ impl Threads {
             0 => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
             n if n > MAX_THREADS => Ok(Threads {
                 count: MAX_THREADS,
-                clamps: vec![ThreadClamp::ToMax { asked: n }],
+                clamp: Some(ThreadClamp::ToMax { asked: n }),
             }),
             n => Ok(Threads {
                 count: n,
-                clamps: Vec::new(),
+                clamp: None,
             }),
         }
     }
@@ -147,10 +142,11 @@ impl Threads {
     pub fn at_most_runs(mut self, runs: usize) -> Threads {
         let runs = runs.max(1);
         if self.count > runs {
-            self.clamps.push(ThreadClamp::ToRuns {
-                asked: self.count,
-                runs,
-            });
+            let asked = match self.clamp {
+                Some(ThreadClamp::ToMax { asked } | ThreadClamp::ToRuns { asked, .. }) => asked,
+                None => self.count,
+            };
+            self.clamp = Some(ThreadClamp::ToRuns { asked, runs });
             self.count = runs;
         }
         self
@@ -171,7 +167,7 @@ mod tests {
     fn threads_within_the_range_are_kept() {
         for n in [1, 7, 256] {
             let t = Threads::new(n).unwrap();
-            assert_eq!((t.count, t.clamps), (n, vec![]), "{n}");
+            assert_eq!((t.count, t.clamp), (n, None), "{n}");
         }
     }
 
@@ -179,7 +175,7 @@ mod tests {
     fn more_than_the_most_is_lowered_to_256() {
         let t = Threads::new(257).unwrap();
         assert_eq!(t.count, 256);
-        assert_eq!(t.clamps, [ThreadClamp::ToMax { asked: 257 }]);
+        assert_eq!(t.clamp, Some(ThreadClamp::ToMax { asked: 257 }));
     }
 
     #[test]
@@ -187,30 +183,27 @@ mod tests {
         // 8 threads for 3 runs: 3; for 8 or more runs: unchanged.
         let t = Threads::new(8).unwrap().at_most_runs(3);
         assert_eq!(t.count, 3);
-        assert_eq!(t.clamps, [ThreadClamp::ToRuns { asked: 8, runs: 3 }]);
+        assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 8, runs: 3 }));
         for runs in [8, 9, 1000] {
             assert_eq!(Threads::new(8).unwrap().at_most_runs(runs).count, 8);
         }
         // An experiment of no runs still gets one thread.
         let t = Threads::new(2).unwrap().at_most_runs(0);
         assert_eq!(t.count, 1);
-        assert_eq!(t.clamps, [ThreadClamp::ToRuns { asked: 2, runs: 1 }]);
+        assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 2, runs: 1 }));
     }
 
     #[test]
-    fn both_lowerings_are_kept_in_order() {
-        // 100000 asked, 2 runs: first to 256, then from 256 to 2.
+    fn both_lowerings_are_one_clamp_naming_what_was_asked() {
+        // 100000 asked, 2 runs: to 2, for the runs (not "256, then 2").
         let t = Threads::new(100_000).unwrap().at_most_runs(2);
         assert_eq!(t.count, 2);
         assert_eq!(
-            t.clamps,
-            [
-                ThreadClamp::ToMax { asked: 100_000 },
-                ThreadClamp::ToRuns {
-                    asked: 256,
-                    runs: 2
-                },
-            ]
+            t.clamp,
+            Some(ThreadClamp::ToRuns {
+                asked: 100_000,
+                runs: 2
+            })
         );
     }
 }
