@@ -136,37 +136,37 @@ fn iohinspector_loads_every_run() {
 /// `instances` x 2 optimisers, 2 repetitions, run into `dir/run` and rendered into
 /// `dir/report`; returns its records.
 fn bbob_run(dir: &std::path::Path, instances: &str) -> Vec<optbench::record::RunRecord> {
+    let suites = format!(
+        "[[suites]]\nid = \"bbob\"\nfunctions = [1, 8]\ndimensions = [2, 3]\n\
+         instances = \"{instances}\"\n"
+    );
+    suites_run(dir, &suites, &["random", "ga"])
+}
+
+/// An experiment of the `[[suites]]` tables `suites` and the optimisers `optimizers`, 2
+/// repetitions of 40 evaluations per variable, run into `dir/run` and rendered into
+/// `dir/report`; returns its records.
+fn suites_run(
+    dir: &std::path::Path,
+    suites: &str,
+    optimizers: &[&str],
+) -> Vec<optbench::record::RunRecord> {
     use optbench::Registry;
     use optbench::experiment::Experiment;
-    let text = format!(
-        r#"
-name = "ioh-bbob"
-seed = 5
-repetitions = 2
-
-[budget]
-evaluations_per_dim = 40
-
-[[suites]]
-id = "bbob"
-functions = [1, 8]
-dimensions = [2, 3]
-instances = "{instances}"
-
-[[optimizers]]
-id = "random"
-
-[[optimizers]]
-id = "ga"
-"#
+    let mut text = format!(
+        "name = \"ioh-suites\"\nseed = 5\nrepetitions = 2\n\
+         [budget]\nevaluations_per_dim = 40\n{suites}"
     );
+    for o in optimizers {
+        text.push_str(&format!("[[optimizers]]\nid = \"{o}\"\n"));
+    }
     let registry = Registry::default();
     let settings = ReportSettings {
         sweeps: false,
         downstream: false,
         ..ReportSettings::default()
     };
-    let exp = Experiment::parse(&text, std::path::Path::new("ioh-bbob.toml"), &registry)
+    let exp = Experiment::parse(&text, std::path::Path::new("ioh-suites.toml"), &registry)
         .unwrap()
         .with_out(dir.join("run"));
     let records = optbench::pipeline::run_records(
@@ -226,6 +226,91 @@ fn a_bbob_export_grows_with_functions_and_dimensions_not_instances() {
             "instances {instances}"
         );
     }
+}
+
+#[test]
+fn two_suites_export_into_folders_of_their_own() {
+    // bbob f1 and bbob-noisy f101 (the sphere with moderate Gaussian noise), 2-D, one
+    // instance: bbob in the optimiser's folder, as IOHexperimenter writes bbob, and
+    // bbob-noisy in `<optimizer>_bbob-noisy`, each with its own function only.
+    let dir = tempfile::tempdir().unwrap();
+    let suites = "[[suites]]\nid = \"bbob\"\nfunctions = [1]\ndimensions = [2]\n\
+                  instances = \"1\"\n[[suites]]\nid = \"bbob-noisy\"\nfunctions = [101]\n\
+                  dimensions = [2]\ninstances = \"1\"\n";
+    let records = suites_run(dir.path(), suites, &["random"]);
+    assert_eq!(records.len(), 4);
+    let files = ioh_files(&dir.path().join("report"));
+    let (bbob, noisy): (Vec<&String>, Vec<&String>) =
+        files.iter().partition(|f| f.starts_with("random/"));
+    assert_eq!(
+        bbob,
+        [
+            "random/IOHprofiler_f1_Sphere.json",
+            "random/data_f1_Sphere/IOHprofiler_f1_DIM2.dat"
+        ],
+        "{files:?}"
+    );
+    assert_eq!(noisy.len(), 2, "{files:?}");
+    assert!(
+        noisy.iter().all(|f| f.starts_with("random_bbob-noisy/")),
+        "{files:?}"
+    );
+    assert!(
+        noisy
+            .iter()
+            .any(|f| f.contains("IOHprofiler_f101_") && f.ends_with(".json"))
+            && noisy
+                .iter()
+                .any(|f| f.ends_with("IOHprofiler_f101_DIM2.dat")),
+        "{files:?}"
+    );
+    // Each meta file names its own suite and function, and its runs are the records'.
+    for (file, suite, id) in [
+        (bbob[0], "bbob", 1),
+        (
+            noisy.iter().find(|f| f.ends_with(".json")).unwrap(),
+            "bbob-noisy",
+            101,
+        ),
+    ] {
+        let text = std::fs::read_to_string(dir.path().join("report/ioh").join(file)).unwrap();
+        let meta: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(meta["function_id"], id, "{file}: {text}");
+        assert_eq!(meta["suite"], suite, "{file}: {text}");
+        let runs: usize = meta["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["runs"].as_array().unwrap().len())
+            .sum();
+        assert_eq!(runs, 2, "{file}: {text}");
+    }
+    // iohinspector reads both folders as one data set: both functions, all four runs.
+    let Some(python) = python() else {
+        eprintln!("iohinspector part skipped: no iohinspector Python (see the module doc)");
+        return;
+    };
+    let out = Command::new(&python)
+        .arg("-c")
+        .arg(OVERVIEW)
+        .arg(dir.path().join("report/ioh"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    let mut ids: Vec<u64> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["function_id"].as_u64().unwrap())
+        .collect();
+    ids.sort_unstable();
+    assert_eq!(ids, [1, 1, 101, 101]);
 }
 
 /// Loads the folder `argv[1]` with `DataManager.add_folder` and prints, as JSON, the
