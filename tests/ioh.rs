@@ -36,6 +36,25 @@ fn python() -> Option<PathBuf> {
     p.is_file().then_some(p)
 }
 
+/// Runs the iohinspector script `script` on `folder` with `python` and returns its JSON
+/// output, after checking that it succeeded and that the loader warned of nothing.
+fn inspect(python: &std::path::Path, script: &str, folder: &std::path::Path) -> serde_json::Value {
+    let out = Command::new(python)
+        .arg("-c")
+        .arg(script)
+        .arg(folder)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "iohinspector failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    v
+}
+
 #[test]
 fn iohinspector_loads_every_run() {
     let Some(python) = python() else {
@@ -62,19 +81,7 @@ fn iohinspector_loads_every_run() {
         ..ReportSettings::default()
     };
     render(dir.path(), &records, &fixtures::problems(), &settings).unwrap();
-    let out = Command::new(&python)
-        .arg("-c")
-        .arg(LOADER)
-        .arg(dir.path().join("ioh"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "iohinspector failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    let v = inspect(&python, LOADER, &dir.path().join("ioh"));
 
     // The fixture: on both problems `a` has 5 runs (1000 evaluations, best 0.001 (rep + 1)),
     // `b` 5 exported runs (1000 evaluations, best 0.5 + rep; its failed run and its run
@@ -290,19 +297,7 @@ fn two_suites_export_into_folders_of_their_own() {
         eprintln!("iohinspector part skipped: no iohinspector Python (see the module doc)");
         return;
     };
-    let out = Command::new(&python)
-        .arg("-c")
-        .arg(OVERVIEW)
-        .arg(dir.path().join("report/ioh"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    let v = inspect(&python, OVERVIEW, &dir.path().join("report/ioh"));
     let mut ids: Vec<u64> = v["runs"]
         .as_array()
         .unwrap()
@@ -338,19 +333,7 @@ fn iohinspector_sees_bbob_functions_dimensions_and_instances() {
     };
     let dir = tempfile::tempdir().unwrap();
     let records = bbob_run(dir.path(), "1-2");
-    let out = Command::new(&python)
-        .arg("-c")
-        .arg(OVERVIEW)
-        .arg(dir.path().join("report/ioh"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "iohinspector failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["warnings"], serde_json::json!([]), "{}", v["warnings"]);
+    let v = inspect(&python, OVERVIEW, &dir.path().join("report/ioh"));
     // Each run as (algorithm, function id, function name, dimension, instance,
     // evaluations, best value bits): iohinspector's, and the records' (function, dim and
     // instance from the problem's COCO parameters, the name IOHexperimenter gives it).
