@@ -550,7 +550,9 @@ fn threads_arg(threads: Option<usize>, runs: Option<usize>) -> Result<Option<usi
     let Some(asked) = threads else {
         return Ok(None);
     };
-    let mut threads = Threads::new(asked)?;
+    let asked = std::num::NonZeroUsize::new(asked)
+        .ok_or(CommandLineError::NoThreads { max: MAX_THREADS })?;
+    let mut threads = Threads::new(asked);
     if let Some(runs) = runs {
         threads = threads.at_most_runs(runs);
     }
@@ -681,7 +683,7 @@ fn plugin_check(
         evaluations: evaluations.max(1),
         dim,
         seed,
-        params: crate::plugin::params_from_pairs(params)?,
+        params: crate::plugin::params_from_pairs(params).map_err(CommandLineError::from)?,
     };
     let verdict = check::check(&options, Path::new("."));
     console::print(&format!("{verdict}\n"))?;
@@ -693,7 +695,7 @@ fn plugin_check(
 }
 
 /// The quick experiment of `--problem/--optimizer/--reps/--evals`, its errors named as the
-/// command line's: the file `<command line>`, a missing setting by its flag.
+/// command line's: the file `<command line>`, a missing setting or a bad plugin by its flag.
 fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
     let quick = Quick {
         problems: args.problems.clone(),
@@ -713,6 +715,10 @@ fn quick_experiment(args: &RunArgs, registry: &Registry) -> Result<Experiment> {
             flag: quick_flag(field),
         }
         .into(),
+        Error::Experiment {
+            error: ExperimentError::QuickPlugin(e),
+            ..
+        } => CommandLineError::from(e).into(),
         other => other.in_file("<command line>"),
     })
 }

@@ -256,3 +256,41 @@ fn a_quick_experiment_names_its_flags() {
         "error: <command line>: budget.iterations = 0: must be >= 1, or left out\n"
     );
 }
+
+/// The command line's short forms, refused by the library in its own terms ("0 threads",
+/// "not key=value", "not ID=KIND:COMMAND"), read as the flag they came from.
+#[test]
+fn bad_short_forms_name_their_flags() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--quiet",
+            "--problem",
+            "sphere?dim=2",
+            "--optimizer",
+            "random",
+            "--reps",
+            "1",
+            "--evals",
+            "10",
+        ];
+        args.extend(extra);
+        fails(&optbench(&args))
+    };
+    assert_eq!(
+        run(&["--threads", "0"]),
+        "error: <command line>: --threads 0: must be from 1 to 256\n"
+    );
+    assert_eq!(
+        run(&["--plugin", "x=solver:run"]),
+        "error: <command line>: --plugin \"x=solver:run\": write ID=KIND:COMMAND ARGS..., \
+         KIND optimizer or problem, e.g. --plugin 'js-es=optimizer:node \
+         plugins/js/one_plus_one.mjs'\n"
+    );
+    assert_eq!(
+        fails(&optbench(&[
+            "plugin", "check", "--param", "sigma", "--", "true"
+        ])),
+        "error: <command line>: --param \"sigma\": write key=value\n"
+    );
+}

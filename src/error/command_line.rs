@@ -73,6 +73,16 @@ pub enum CommandLineError {
     Merge(#[from] MergeError),
 }
 
+impl From<super::FormError> for CommandLineError {
+    /// The flag the text came from: `--param` for a pair, `--plugin` for a plugin.
+    fn from(e: super::FormError) -> Self {
+        match e {
+            super::FormError::Pair { given } => CommandLineError::ParamFlag { given },
+            super::FormError::Plugin { given } => CommandLineError::PluginFlag { given },
+        }
+    }
+}
+
 /// The advice of every error about a Slurm array that does not make shards.
 const SLURM_ARRAY: &str = "shards need an array of evenly spaced ids (--array=MIN-MAX or \
                            --array=MIN-MAX:STEP), or pass --shard K/N";

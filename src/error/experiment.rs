@@ -110,6 +110,10 @@ pub enum ExperimentError {
         /// The field.
         field: QuickField,
     },
+    /// A plugin of a [`Quick`](crate::experiment::Quick) experiment that is not of the form
+    /// `ID=KIND:COMMAND ARGS...`.
+    #[error("plugins: {0}")]
+    QuickPlugin(super::FormError),
     /// The resolved experiment cannot be written as TOML.
     #[error(transparent)]
     Write(#[from] toml::ser::Error),

@@ -2,12 +2,14 @@
 
 mod command_line;
 mod experiment;
+mod form;
 mod results;
 mod suite;
 mod track;
 
 pub use command_line::{CommandLineError, MergeError, ShardError};
 pub use experiment::{ExperimentError, QuickField};
+pub use form::FormError;
 pub use results::ResultsError;
 use std::path::PathBuf;
 pub use suite::SuiteError;

@@ -26,7 +26,7 @@ pub struct Quick {
     /// `--iterations`: an iteration limit per run.
     pub iterations: Option<u64>,
     /// `--plugin`: external plugins in the form `ID=KIND:COMMAND ARGS...`
-    /// ([`crate::plugin::PluginFile::from_flag`]), usable as problems or optimisers by id.
+    /// ([`crate::plugin::PluginFile::from_spec`]), usable as problems or optimisers by id.
     pub plugins: Vec<String>,
 }
 
@@ -99,8 +99,9 @@ impl Experiment {
             plugins: quick
                 .plugins
                 .iter()
-                .map(|p| crate::plugin::PluginFile::from_flag(p))
-                .collect::<Result<_>>()?,
+                .map(|p| crate::plugin::PluginFile::from_spec(p))
+                .collect::<std::result::Result<_, _>>()
+                .map_err(|e| Error::experiment(ORIGIN, ExperimentError::QuickPlugin(e)))?,
             downstream: Default::default(),
             report: Default::default(),
             inputs: Default::default(),
@@ -205,7 +206,7 @@ mod tests {
         };
         let e = Experiment::quick(&bad, &registry).unwrap_err().to_string();
         assert!(
-            e.starts_with("<command line>: --plugin \"x=solver:run\": write ID=KIND:COMMAND"),
+            e.starts_with("<quick>: plugins: \"x=solver:run\": write ID=KIND:COMMAND"),
             "{e}"
         );
     }

@@ -28,6 +28,7 @@ pub use error::SetupError;
 pub use fault::{Failure, Fault};
 pub use process::{DETERMINISM_ENV, Launch, MAX_LINE, Process, Wait, log_path};
 
+use crate::error::FormError;
 use message::Hello;
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
@@ -46,16 +47,15 @@ use std::sync::Mutex;
 /// ```
 ///
 /// # Errors
-/// [`CommandLineError::ParamFlag`](crate::error::CommandLineError::ParamFlag) for a pair
-/// without `=`.
-pub fn params_from_pairs(pairs: &[String]) -> crate::Result<serde_json::Map<String, Value>> {
+/// [`FormError::Pair`] for a pair without `=`.
+pub fn params_from_pairs(
+    pairs: &[String],
+) -> std::result::Result<serde_json::Map<String, Value>, FormError> {
     let mut map = serde_json::Map::new();
     for pair in pairs {
-        let (key, value) =
-            pair.split_once('=')
-                .ok_or_else(|| crate::error::CommandLineError::ParamFlag {
-                    given: pair.clone(),
-                })?;
+        let (key, value) = pair.split_once('=').ok_or_else(|| FormError::Pair {
+            given: pair.clone(),
+        })?;
         let value = serde_json::from_str(value).unwrap_or_else(|_| json!(value));
         map.insert(key.to_owned(), value);
     }
@@ -151,7 +151,8 @@ pub struct PluginFile {
 }
 
 impl PluginFile {
-    /// Reads the command line's form of a plugin, `ID=KIND:COMMAND ARGS...` (`--plugin`):
+    /// Reads the short form of a plugin, `ID=KIND:COMMAND ARGS...` (the command line's
+    /// `--plugin`):
     /// KIND is `optimizer` or `problem`, the command is split at blanks, every other
     /// setting is its default (a fresh process per run, no extra environment). Returns the
     /// id and the plugin, as in an experiment file's `[plugins.ID]`.
@@ -160,22 +161,20 @@ impl PluginFile {
     /// ```
     /// use optbench::plugin::{Kind, PluginFile};
     ///
-    /// let (id, plugin) = PluginFile::from_flag("js-es=optimizer:node es.mjs --fast").unwrap();
+    /// let (id, plugin) = PluginFile::from_spec("js-es=optimizer:node es.mjs --fast").unwrap();
     /// assert_eq!(id, "js-es");
     /// assert_eq!(plugin.kind, Kind::Optimizer);
     /// assert_eq!(plugin.command, ["node", "es.mjs", "--fast"]);
     /// assert!(!plugin.reuse);
-    /// assert!(PluginFile::from_flag("js-es=solver:node es.mjs").is_err());
+    /// assert!(PluginFile::from_spec("js-es=solver:node es.mjs").is_err());
     /// ```
     ///
     /// # Errors
-    /// [`CommandLineError::PluginFlag`](crate::error::CommandLineError::PluginFlag) when
-    /// the text is not of that form (no `=` or `:`, another KIND, no command).
-    pub fn from_flag(text: &str) -> crate::Result<(String, PluginFile)> {
-        let fail = || {
-            crate::Error::from(crate::error::CommandLineError::PluginFlag {
-                given: text.to_owned(),
-            })
+    /// [`FormError::Plugin`] when the text is not of that form (no `=` or `:`, another
+    /// KIND, no command).
+    pub fn from_spec(text: &str) -> std::result::Result<(String, PluginFile), FormError> {
+        let fail = || FormError::Plugin {
+            given: text.to_owned(),
         };
         let (id, rest) = text.split_once('=').ok_or_else(fail)?;
         let (kind, command) = rest.split_once(':').ok_or_else(fail)?;
@@ -649,7 +648,7 @@ mod tests {
         );
     }
 
-    fn pairs(given: &[&str]) -> crate::Result<Value> {
+    fn pairs(given: &[&str]) -> std::result::Result<Value, FormError> {
         let given: Vec<String> = given.iter().map(|s| s.to_string()).collect();
         params_from_pairs(&given).map(Value::Object)
     }
@@ -684,6 +683,6 @@ mod tests {
     #[test]
     fn a_param_without_equals_sign_is_refused_naming_it() {
         let e = pairs(&["n=3", "sigma"]).unwrap_err().to_string();
-        assert_eq!(e, "<command line>: --param \"sigma\": write key=value");
+        assert_eq!(e, "\"sigma\": write key=value");
     }
 }

@@ -1,10 +1,10 @@
 //! How to run an experiment (not what: that is the [`Experiment`](crate::experiment::Experiment)).
 
 use super::MAX_THREADS;
-use crate::error::{CommandLineError, Result};
 use crate::observe::Observer;
 use crate::shard::Shard;
 use optbench_store::provenance::Producer;
+use std::num::NonZeroUsize;
 use std::sync::Arc;
 
 /// How to run an experiment: threads, resume or fresh, a shard, the producer named in
@@ -86,10 +86,9 @@ impl RunOptions {
 /// ```
 /// use optbench::runner::{ThreadClamp, Threads};
 ///
-/// let t = Threads::new(1000).unwrap().at_most_runs(10);
+/// let t = Threads::new(1000.try_into().unwrap()).at_most_runs(10);
 /// assert_eq!(t.count, 10);
 /// assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 1000, runs: 10 }));
-/// assert!(Threads::new(0).is_err());
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Threads {
@@ -118,21 +117,18 @@ pub enum ThreadClamp {
 }
 
 impl Threads {
-    /// `asked` threads, at most [`MAX_THREADS`].
-    ///
-    /// # Errors
-    /// [`CommandLineError::NoThreads`] for 0.
-    pub fn new(asked: usize) -> Result<Threads> {
-        match asked {
-            0 => Err(CommandLineError::NoThreads { max: MAX_THREADS }.into()),
-            n if n > MAX_THREADS => Ok(Threads {
+    /// `asked` threads, at most [`MAX_THREADS`] (0 is not a number of threads: the
+    /// caller refuses it in its own terms).
+    pub fn new(asked: NonZeroUsize) -> Threads {
+        match asked.get() {
+            n if n > MAX_THREADS => Threads {
                 count: MAX_THREADS,
                 clamp: Some(ThreadClamp::ToMax { asked: n }),
-            }),
-            n => Ok(Threads {
+            },
+            n => Threads {
                 count: n,
                 clamp: None,
-            }),
+            },
         }
     }
 
@@ -157,23 +153,21 @@ impl Threads {
 mod tests {
     use super::*;
 
-    #[test]
-    fn zero_threads_are_refused_naming_the_range() {
-        let e = Threads::new(0).unwrap_err().to_string();
-        assert_eq!(e, "<command line>: --threads 0: must be from 1 to 256");
+    fn threads(n: usize) -> Threads {
+        Threads::new(NonZeroUsize::new(n).unwrap())
     }
 
     #[test]
     fn threads_within_the_range_are_kept() {
         for n in [1, 7, 256] {
-            let t = Threads::new(n).unwrap();
+            let t = threads(n);
             assert_eq!((t.count, t.clamp), (n, None), "{n}");
         }
     }
 
     #[test]
     fn more_than_the_most_is_lowered_to_256() {
-        let t = Threads::new(257).unwrap();
+        let t = threads(257);
         assert_eq!(t.count, 256);
         assert_eq!(t.clamp, Some(ThreadClamp::ToMax { asked: 257 }));
     }
@@ -181,14 +175,14 @@ mod tests {
     #[test]
     fn more_threads_than_runs_are_lowered_to_the_runs() {
         // 8 threads for 3 runs: 3; for 8 or more runs: unchanged.
-        let t = Threads::new(8).unwrap().at_most_runs(3);
+        let t = threads(8).at_most_runs(3);
         assert_eq!(t.count, 3);
         assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 8, runs: 3 }));
         for runs in [8, 9, 1000] {
-            assert_eq!(Threads::new(8).unwrap().at_most_runs(runs).count, 8);
+            assert_eq!(threads(8).at_most_runs(runs).count, 8);
         }
         // An experiment of no runs still gets one thread.
-        let t = Threads::new(2).unwrap().at_most_runs(0);
+        let t = threads(2).at_most_runs(0);
         assert_eq!(t.count, 1);
         assert_eq!(t.clamp, Some(ThreadClamp::ToRuns { asked: 2, runs: 1 }));
     }
@@ -196,7 +190,7 @@ mod tests {
     #[test]
     fn both_lowerings_are_one_clamp_naming_what_was_asked() {
         // 100000 asked, 2 runs: to 2, for the runs (not "256, then 2").
-        let t = Threads::new(100_000).unwrap().at_most_runs(2);
+        let t = threads(100_000).at_most_runs(2);
         assert_eq!(t.count, 2);
         assert_eq!(
             t.clamp,
